@@ -1,0 +1,41 @@
+# Gratin::Engine — the core library. Links OpenGL and EGL (both through libepoxy), pugixml, OpenEXR and
+# libpng; never Qt or VTK (DESIGN.md: the linker proves the boundary).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(pugixml REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(glm REQUIRED)
+
+add_library(GratinEngine SHARED
+    src/Error.cpp
+    src/Log.cpp
+    src/ImageFile.cpp
+    src/ImageCompare.cpp
+    src/Parameter.cpp
+    src/Node.cpp
+    src/NodeRegistry.cpp
+    src/Graph.cpp
+    src/ShaderHeader.cpp
+    src/GenericNode.cpp
+    src/GenericImageNode.cpp
+    src/PipelineFile.cpp
+    src/XmlValues.cpp
+    src/gl/HeadlessContext.cpp
+    src/gl/DebugOutput.cpp
+    src/gl/Texture.cpp
+    src/gl/Framebuffer.cpp
+    src/gl/Program.cpp
+    src/gl/GpuTransfer.cpp
+    src/gl/FullscreenTriangle.cpp
+)
+add_library(Gratin::Engine ALIAS GratinEngine)
+set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine)
+target_include_directories(GratinEngine
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE src)
+target_link_libraries(GratinEngine
+    PUBLIC PkgConfig::EPOXY pugixml::pugixml glm::glm
+    PRIVATE OpenEXR::OpenEXR PNG::PNG)
+# KHR_debug messages reach the engine log in debug builds (and whenever GRATIN_GL_DEBUG=1).
+target_compile_definitions(GratinEngine PRIVATE $<$<CONFIG:Debug>:GRATIN_GL_DEBUG_DEFAULT=1>)

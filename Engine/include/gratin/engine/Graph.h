@@ -1,0 +1,148 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gratin/engine/Node.h"
+#include "gratin/engine/Size.h"
+
+namespace gratin {
+
+/** @brief One end of an edge: a node and the index of one of its ports. */
+struct Endpoint {
+    NodeId node = kNoNode;
+    int port = -1;
+    bool operator==(const Endpoint&) const = default;
+};
+
+/** @brief An edge from an output port to an input port. */
+struct Connection {
+    Endpoint from;  ///< output port of the producing node
+    Endpoint to;    ///< input port of the consuming node
+    bool operator==(const Connection&) const = default;
+};
+
+/** @brief What one evaluation did. */
+struct EvaluationStats {
+    int executed = 0;  ///< nodes whose apply() ran
+    int failed = 0;    ///< of those, nodes that reported an error
+};
+
+/**
+ * @brief A directed acyclic multigraph of nodes whose edges carry textures (paper section 3).
+ *
+ * Adjacency is kept per port: a node's input sources and output targets are reached in O(1)
+ * (the paper's adjacency matrix, without its O(n^2) memory). Two kinds of topological lists:
+ * one of the whole graph (depth-first, for animation) and one per node (the node and what it
+ * reaches, for edits of that node). Both are rebuilt after a structural change, which is also
+ * when nodes added since get their GPU resources (Node::init).
+ *
+ * A change marks nodes dirty; evaluate() runs the dirty nodes and everything downstream of them,
+ * each once, in topological order, and nothing else.
+ */
+class Graph {
+public:
+    Graph();
+    ~Graph();
+    Graph(const Graph&) = delete;
+    Graph& operator=(const Graph&) = delete;
+
+    /**
+     * @brief Takes ownership of @p node. An empty or taken @p name gets a unique one made from
+     *        the type name ("Image", "Image 2", ...).
+     */
+    NodeId addNode(std::unique_ptr<Node> node, const std::string& name = "");
+    /** @brief Removes the node and its edges; nodes it fed become dirty. Returns the node. */
+    std::unique_ptr<Node> removeNode(NodeId id);
+    /** @brief Renames; throws Error if another node has that name. */
+    void renameNode(NodeId id, const std::string& name);
+
+    /**
+     * @brief Connects an output to an input.
+     * @throws Error when a port does not exist, the input already has a source, or the edge
+     *         would make a cycle (the message names the nodes of the cycle).
+     */
+    void connect(Endpoint from, Endpoint to);
+    void connect(NodeId from, int output, NodeId to, int input) { connect({from, output}, {to, input}); }
+    /** @brief Removes the edge into @p to, if any. */
+    void disconnect(Endpoint to);
+
+    std::size_t nodeCount() const { return m_liveCount; }
+    bool contains(NodeId id) const;
+    Node& node(NodeId id);
+    const Node& node(NodeId id) const;
+    /** @brief The node of that instance name, nullptr when none. */
+    Node* findNode(const std::string& name);
+    const Node* findNode(const std::string& name) const;
+    /** @brief Ids of all nodes, in the order they were added. */
+    std::vector<NodeId> nodeIds() const;
+    /** @brief All edges, ordered by consumer (in the order nodes were added) then input port. */
+    std::vector<Connection> connections() const;
+
+    /** @brief Source of input @p port of @p id, or nullopt when unconnected. O(1). */
+    std::optional<Endpoint> source(NodeId id, int port) const;
+    /** @brief Inputs fed by output @p port of @p id. O(1). */
+    const std::vector<Endpoint>& targets(NodeId id, int port) const;
+    /** @brief Nodes with no edge leaving them (the results of the pipeline), in added order. */
+    std::vector<NodeId> sinks() const;
+
+    /** @brief Topological list of the whole graph. */
+    const std::vector<NodeId>& topologicalOrder();
+    /** @brief @p id and every node it reaches, in topological order. */
+    const std::vector<NodeId>& downstreamOrder(NodeId id);
+
+    void markDirty(NodeId id);
+    void markAllDirty();
+    bool isDirty(NodeId id) const;
+
+    /**
+     * @brief Rebuilds lists and initialises new nodes if the structure changed, then runs dirty
+     *        nodes and their downstream. A node that throws gets the error recorded (see
+     *        Node::error()) and logged; the others still run.
+     */
+    EvaluationStats evaluate();
+
+    /** @brief Output size of nodes without input and without override (default 512x512). */
+    Size defaultOutputSize() const { return m_defaultSize; }
+    void setDefaultOutputSize(Size size);
+
+    /** @brief Directory against which nodes resolve relative file paths. */
+    const std::string& baseDirectory() const { return m_baseDirectory; }
+    void setBaseDirectory(std::string directory) { m_baseDirectory = std::move(directory); }
+
+    /** @brief Calls clean() on every initialised node (needs the GL context current). */
+    void releaseGpuResources();
+
+    /** @brief Number of times the lists were rebuilt (for tests and benchmarks). */
+    std::uint64_t rebuildCount() const { return m_rebuildCount; }
+    /** @brief Rebuilds the lists now (normally done lazily). */
+    void rebuild();
+
+private:
+    friend class Node;
+    struct Entry;
+    Entry& entry(NodeId id);
+    const Entry& entry(NodeId id) const;
+    void structureChanged();
+    void ensureStructure();
+    bool reaches(NodeId from, NodeId to) const;
+    void onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
+                        const std::vector<std::string>& oldOutputs);
+    void run(NodeId id, EvaluationStats& stats);
+
+    std::vector<std::unique_ptr<Entry>> m_entries;  // indexed by NodeId; null once removed
+    std::size_t m_liveCount = 0;
+    std::vector<NodeId> m_topological;
+    std::vector<NodeId> m_dirty;
+    bool m_structureValid = false;
+    std::uint64_t m_structureVersion = 1;
+    std::uint64_t m_rebuildCount = 0;
+    std::uint32_t m_epoch = 0;
+    Size m_defaultSize{512, 512};
+    std::string m_baseDirectory;
+};
+
+}  // namespace gratin

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gratin/engine/Parameter.h"
+
+namespace gratin {
+
+/** @brief What a generic node's generated header declares. */
+struct ShaderInterface {
+    std::string glslVersion = "450 core";
+    std::vector<std::string> inputs;   ///< one `uniform sampler2D` each
+    std::vector<std::string> outputs;  ///< one `layout(location = i) out vec4` each (fragment)
+    const ParameterSet* parameters = nullptr;  ///< one uniform each
+};
+
+/** @name Pieces every generic kind's header is made of.
+ *  @{ */
+std::string versionDirective(const std::string& glslVersion);
+std::string samplerUniforms(const std::vector<std::string>& inputs);
+std::string parameterUniforms(const ParameterSet* parameters);
+std::string fragmentOutputs(const std::vector<std::string>& outputs);
+/** @} */
+
+/**
+ * @brief Header of the generic image node's fragment shader (paper Figure 6): version, outputs,
+ *        input samplers, parameter uniforms, then `in vec2 texcoord;`.
+ */
+std::string imageFragmentHeader(const ShaderInterface& interface);
+
+/** @brief Body a new image node starts with: copies the first input (a gradient with none). */
+std::string defaultImageBody(const std::vector<std::string>& inputs,
+                             const std::vector<std::string>& outputs);
+
+/** @brief Number of lines of a header (user line = driver line - this). */
+int lineCount(const std::string& text);
+
+}  // namespace gratin

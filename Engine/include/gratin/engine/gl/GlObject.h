@@ -1,0 +1,52 @@
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <utility>
+
+namespace gratin::gl {
+
+/** @brief Tag for constructors that create no GL object (members built later, or no context yet). */
+struct NoCreateT {
+    explicit constexpr NoCreateT() = default;
+};
+inline constexpr NoCreateT NoCreate{};
+
+/**
+ * @brief Move-only owner of one GL object name. @p Traits provides `static void destroy(GLuint)`.
+ *        A move empties the source, so each name is deleted exactly once.
+ */
+template <class Traits>
+class GlObject {
+public:
+    explicit GlObject(NoCreateT) noexcept {}
+    GlObject(const GlObject&) = delete;
+    GlObject& operator=(const GlObject&) = delete;
+    GlObject(GlObject&& other) noexcept : m_id(std::exchange(other.m_id, 0)) {}
+    GlObject& operator=(GlObject&& other) noexcept {
+        if (this != &other) {
+            reset();
+            m_id = std::exchange(other.m_id, 0);
+        }
+        return *this;
+    }
+    ~GlObject() { reset(); }
+
+    GLuint id() const { return m_id; }
+    explicit operator bool() const { return m_id != 0; }
+
+    /** @brief Gives up ownership without deleting the GL object. */
+    GLuint release() { return std::exchange(m_id, 0); }
+
+protected:
+    explicit GlObject(GLuint id) noexcept : m_id(id) {}
+    void reset() {
+        if (m_id != 0) Traits::destroy(m_id);
+        m_id = 0;
+    }
+
+private:
+    GLuint m_id = 0;
+};
+
+}  // namespace gratin::gl

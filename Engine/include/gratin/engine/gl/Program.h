@@ -1,0 +1,67 @@
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "gratin/engine/gl/GlObject.h"
+
+namespace gratin::gl {
+
+enum class ShaderStage { Vertex, TessControl, TessEvaluation, Geometry, Fragment };
+
+/** @brief "vertex", "tess-control", "tess-evaluation", "geometry", "fragment". */
+const char* toString(ShaderStage stage);
+
+struct ShaderSource {
+    ShaderStage stage;
+    std::string code;
+};
+
+/** @brief One diagnostic of the GLSL compiler or linker, with the line it names (if any). */
+struct ShaderMessage {
+    ShaderStage stage = ShaderStage::Fragment;
+    int line = -1;         ///< line in the compiled source as the driver numbers it; -1 unknown
+    bool isError = true;   ///< false for warnings
+    bool fromLinker = false;
+    std::string text;      ///< the driver's message without its location prefix
+};
+
+/**
+ * @brief Splits a driver's info log into messages. Understands Mesa ("0:12(3): error: ..."),
+ *        NVIDIA ("0(12) : error C1008: ...") and the "ERROR: 0:12: ..." style of others.
+ */
+std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& log);
+
+struct ProgramTraits {
+    static void destroy(GLuint id) { glDeleteProgram(id); }
+};
+
+struct ProgramBuildResult;
+
+/** @brief A linked GLSL program with a cache of uniform locations. */
+class Program : public GlObject<ProgramTraits> {
+public:
+    explicit Program(NoCreateT) noexcept : GlObject(NoCreate) {}
+    Program(Program&&) noexcept = default;
+    Program& operator=(Program&&) noexcept = default;
+
+    /** @brief Compiles and links; failure is an expected outcome, reported in the result. */
+    static ProgramBuildResult build(const std::vector<ShaderSource>& sources);
+
+    /** @brief Location of a uniform, -1 when the program has no such active uniform. */
+    GLint uniformLocation(const std::string& name) const;
+    void use() const { glUseProgram(id()); }
+
+private:
+    explicit Program(GLuint id) noexcept : GlObject(id) {}
+    mutable std::unordered_map<std::string, GLint> m_locations;
+};
+
+struct ProgramBuildResult {
+    Program program{NoCreate};           ///< empty when the build failed
+    std::vector<ShaderMessage> messages;  ///< errors and warnings of every stage and the linker
+    bool ok() const { return bool(program); }
+};
+
+}  // namespace gratin::gl

@@ -1,0 +1,228 @@
+#include "gratin/engine/GenericNode.h"
+
+#include <algorithm>
+#include <set>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/ShaderHeader.h"
+
+namespace gratin {
+namespace {
+
+constexpr int kMaxOutputs = 8;
+
+void setUniform(const gl::Program& program, const Parameter& p) {
+    const GLint location = program.uniformLocation(p.name());
+    if (location < 0) return;  // declared but unused: the compiler removed it
+    const auto& v = p.value();
+    const GLuint id = program.id();
+    auto f = [&](int i) { return float(v[std::size_t(i)]); };
+    auto n = [&](int i) { return GLint(v[std::size_t(i)]); };
+    switch (p.type()) {
+        case ParameterType::Float: glProgramUniform1f(id, location, f(0)); break;
+        case ParameterType::Vec2: glProgramUniform2f(id, location, f(0), f(1)); break;
+        case ParameterType::Vec3: glProgramUniform3f(id, location, f(0), f(1), f(2)); break;
+        case ParameterType::Vec4:
+        case ParameterType::Color: glProgramUniform4f(id, location, f(0), f(1), f(2), f(3)); break;
+        case ParameterType::Int:
+        case ParameterType::Bool:
+        case ParameterType::Enum: glProgramUniform1i(id, location, n(0)); break;
+        case ParameterType::IVec2: glProgramUniform2i(id, location, n(0), n(1)); break;
+        case ParameterType::IVec3: glProgramUniform3i(id, location, n(0), n(1), n(2)); break;
+        case ParameterType::IVec4: glProgramUniform4i(id, location, n(0), n(1), n(2), n(3)); break;
+        case ParameterType::Mat4: {
+            float m[16];
+            for (int i = 0; i < 16; ++i) m[i] = f(i);  // column-major, as GLSL
+            glProgramUniformMatrix4fv(id, location, 1, GL_FALSE, m);
+            break;
+        }
+    }
+}
+
+std::optional<gl::ShaderStage> stageFromString(const std::string& name) {
+    for (auto s : {gl::ShaderStage::Vertex, gl::ShaderStage::TessControl,
+                   gl::ShaderStage::TessEvaluation, gl::ShaderStage::Geometry,
+                   gl::ShaderStage::Fragment})
+        if (name == gl::toString(s)) return s;
+    return std::nullopt;
+}
+
+}  // namespace
+
+GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {}
+
+void GenericNode::addUserParameter(Parameter parameter) {
+    const std::string& n = parameter.name();
+    if (inputIndex(n) >= 0 || outputIndex(n) >= 0 || n == "texcoord")
+        throw Error("parameter name '" + n + "' is also the name of a port");
+    parameters().add(std::move(parameter));
+    invalidateProgram();  // the header declares one uniform more
+}
+
+void GenericNode::removeUserParameter(const std::string& name) {
+    parameters().at(name);  // throws when there is no such parameter
+    parameters().remove(name);
+    invalidateProgram();
+}
+
+void GenericNode::setGlslVersion(const std::string& version) {
+    if (version.empty() || version.find('\n') != std::string::npos)
+        throw Error("invalid GLSL version '" + version + "'");
+    if (version == m_glslVersion) return;
+    m_glslVersion = version;
+    invalidateProgram();
+}
+
+void GenericNode::setPortNames(std::vector<std::string> inputs, std::vector<std::string> outputs) {
+    if (outputs.empty() || outputs.size() > kMaxOutputs)
+        throw Error("a generic node needs 1 to " + std::to_string(kMaxOutputs) + " outputs, got " +
+                    std::to_string(outputs.size()));
+    std::set<std::string> seen;
+    for (const auto* names : {&inputs, &outputs}) {
+        for (const std::string& name : *names) {
+            if (!isGlslIdentifier(name) || name == "texcoord")
+                throw Error("port name '" + name + "' is not a usable GLSL identifier");
+            if (!seen.insert(name).second) throw Error("port name '" + name + "' is used twice");
+            if (parameters().find(name))
+                throw Error("port name '" + name + "' is also the name of a parameter");
+        }
+    }
+    setPorts(std::move(inputs), std::move(outputs));
+    invalidateProgram();
+}
+
+const std::string& GenericNode::source(gl::ShaderStage stage) const {
+    static const std::string empty;
+    auto it = m_sources.find(stage);
+    return it == m_sources.end() ? empty : it->second;
+}
+
+void GenericNode::setSource(gl::ShaderStage stage, std::string code) {
+    auto stages = editableStages();
+    if (std::find(stages.begin(), stages.end(), stage) == stages.end())
+        throw Error(std::string("node '") + name() + "' has no editable " + gl::toString(stage) +
+                    " stage");
+    m_sources[stage] = std::move(code);
+    invalidateProgram();
+}
+
+void GenericNode::invalidateProgram() {
+    m_programOutOfDate = true;
+    markDirty();
+}
+
+const gl::Program* GenericNode::ensureProgram() {
+    if (m_programOutOfDate) {
+        m_programOutOfDate = false;
+        gl::ProgramBuildResult build = gl::Program::build(programSources());
+        // Report lines of the user's code, not of the generated source.
+        m_messages.clear();
+        m_buildError.clear();
+        for (gl::ShaderMessage msg : build.messages) {
+            if (msg.line >= 0) msg.line -= lineCount(header(msg.stage));
+            if (msg.isError && m_buildError.empty()) {
+                Error e(msg.text, ErrorContext{.node = name(),
+                                               .stage = gl::toString(msg.stage),
+                                               .shaderLine = msg.line > 0 ? std::optional(msg.line)
+                                                                          : std::nullopt});
+                m_buildError = e.what();
+            }
+            m_messages.push_back(std::move(msg));
+        }
+        if (build.ok()) m_program = std::move(build.program);
+    }
+    // An error stays on the node until the code compiles, even when the old program draws.
+    if (!m_buildError.empty())
+        setError(m_buildError + (m_program ? " (showing the last program that compiled)" : ""));
+    return m_program ? &m_program : nullptr;
+}
+
+void GenericNode::ensureOutputs(Size size) {
+    if (size == m_size && int(m_outputs.size()) == outputCount() && m_framebuffer) return;
+    m_outputs.clear();
+    std::vector<const gl::Texture2D*> targets;
+    for (int i = 0; i < outputCount(); ++i) m_outputs.emplace_back(size.width, size.height);
+    for (const auto& t : m_outputs) targets.push_back(&t);
+    m_framebuffer = gl::Framebuffer(targets);
+    m_size = size;
+}
+
+void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
+    for (int i = 0; i < inputCount(); ++i) {
+        if (const gl::Texture2D* t = inputTexture(i)) t->bind(GLuint(i));
+        else glBindTextureUnit(GLuint(i), 0);  // unconnected: sampling returns zero
+        const GLint location = program.uniformLocation(inputNames()[std::size_t(i)]);
+        if (location >= 0) glProgramUniform1i(program.id(), location, i);
+    }
+    for (const Parameter& p : parameters()) setUniform(program, p);
+}
+
+void GenericNode::clearOutputs() const {
+    const float zero[4] = {0, 0, 0, 0};
+    for (int i = 0; i < outputCount(); ++i)
+        glClearNamedFramebufferfv(m_framebuffer.id(), GL_COLOR, i, zero);
+}
+
+const gl::Texture2D* GenericNode::outputTexture(int port) const {
+    if (port < 0 || port >= int(m_outputs.size())) return nullptr;
+    return &m_outputs[std::size_t(port)];
+}
+
+void GenericNode::clean() {
+    m_outputs.clear();
+    m_framebuffer = gl::Framebuffer(gl::NoCreate);
+    m_program = gl::Program(gl::NoCreate);
+    m_programOutOfDate = true;
+    m_size = {};
+}
+
+void GenericNode::writeSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("glsl") = m_glslVersion.c_str();
+    for (const std::string& name : inputNames())
+        settings.append_child("input").append_attribute("name") = name.c_str();
+    for (const std::string& name : outputNames())
+        settings.append_child("output").append_attribute("name") = name.c_str();
+    for (gl::ShaderStage stage : editableStages()) {
+        pugi::xml_node shader = settings.append_child("shader");
+        shader.append_attribute("stage") = gl::toString(stage);
+        shader.append_child(pugi::node_cdata).set_value(source(stage).c_str());
+    }
+}
+
+void GenericNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    auto fail = [&](const pugi::xml_node& at, const std::string& message) {
+        throw Error(message, ErrorContext{.file = context.file,
+                                          .line = context.lineOf ? std::optional(context.lineOf(at))
+                                                                 : std::nullopt,
+                                          .element = at.name(),
+                                          .node = name()});
+    };
+    if (pugi::xml_attribute glsl = settings.attribute("glsl")) setGlslVersion(glsl.value());
+    std::vector<std::string> inputs, outputs;
+    for (pugi::xml_node child : settings.children()) {
+        const std::string tag = child.name();
+        if (tag == "input" || tag == "output") {
+            const std::string port = child.attribute("name").value();
+            if (port.empty()) fail(child, "missing attribute 'name'");
+            (tag == "input" ? inputs : outputs).push_back(port);
+        } else if (tag == "shader") {
+            const std::string stageName = child.attribute("stage").value();
+            const auto stage = stageFromString(stageName);
+            if (!stage) fail(child, "unknown shader stage '" + stageName + "'");
+            try {
+                setSource(*stage, child.text().get());
+            } catch (const Error& e) {
+                fail(child, e.message());
+            }
+        } else if (child.type() == pugi::node_element) {
+            fail(child, "unknown setting <" + tag + ">");
+        }
+    }
+    try {
+        setPortNames(std::move(inputs), std::move(outputs));
+    } catch (const Error& e) {
+        fail(settings, e.message());
+    }
+}
+
+}  // namespace gratin

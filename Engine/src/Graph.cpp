@@ -1,0 +1,407 @@
+#include "gratin/engine/Graph.h"
+
+#include <algorithm>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Log.h"
+
+namespace gratin {
+
+struct Graph::Entry {
+    std::unique_ptr<Node> node;
+    std::vector<std::optional<Endpoint>> inputs;  // one source per input port
+    std::vector<std::vector<Endpoint>> outputs;   // any number of targets per output port
+    bool dirty = true;
+    bool initialized = false;
+    bool ran = false;                 // scratch flag of evaluate()
+    std::uint32_t mark = 0;           // scratch epoch of graph walks
+    std::size_t topologicalIndex = 0;
+    std::vector<NodeId> downstream;   // cached per-node topological list
+    std::uint64_t downstreamVersion = 0;
+};
+
+namespace {
+
+std::uint32_t index(NodeId id) { return static_cast<std::uint32_t>(id); }
+
+}  // namespace
+
+Graph::Graph() = default;
+
+Graph::~Graph() = default;
+
+Graph::Entry& Graph::entry(NodeId id) {
+    return const_cast<Entry&>(static_cast<const Graph*>(this)->entry(id));
+}
+
+const Graph::Entry& Graph::entry(NodeId id) const {
+    if (!contains(id)) throw Error("no node with id " + std::to_string(index(id)) + " in the graph");
+    return *m_entries[index(id)];
+}
+
+bool Graph::contains(NodeId id) const {
+    return index(id) < m_entries.size() && m_entries[index(id)] != nullptr;
+}
+
+Node& Graph::node(NodeId id) { return *entry(id).node; }
+const Node& Graph::node(NodeId id) const { return *entry(id).node; }
+
+Node* Graph::findNode(const std::string& name) {
+    return const_cast<Node*>(static_cast<const Graph*>(this)->findNode(name));
+}
+
+const Node* Graph::findNode(const std::string& name) const {
+    for (const auto& e : m_entries)
+        if (e && e->node->name() == name) return e->node.get();
+    return nullptr;
+}
+
+std::vector<NodeId> Graph::nodeIds() const {
+    std::vector<NodeId> ids;
+    ids.reserve(m_liveCount);
+    for (std::uint32_t i = 0; i < m_entries.size(); ++i)
+        if (m_entries[i]) ids.push_back(NodeId{i});
+    return ids;
+}
+
+NodeId Graph::addNode(std::unique_ptr<Node> node, const std::string& name) {
+    if (!node) throw Error("cannot add a null node");
+    std::string unique = name.empty() ? node->typeInfo().name : name;
+    if (unique.empty()) unique = "node";
+    if (findNode(unique)) {
+        const std::string stem = unique;
+        for (int n = 2; findNode(unique); ++n) unique = stem + " " + std::to_string(n);
+    }
+    const NodeId id{std::uint32_t(m_entries.size())};
+    auto e = std::make_unique<Entry>();
+    node->m_graph = this;
+    node->m_id = id;
+    node->m_name = unique;
+    e->inputs.resize(std::size_t(node->inputCount()));
+    e->outputs.resize(std::size_t(node->outputCount()));
+    e->node = std::move(node);
+    m_entries.push_back(std::move(e));
+    ++m_liveCount;
+    m_dirty.push_back(id);
+    structureChanged();
+    return id;
+}
+
+std::unique_ptr<Node> Graph::removeNode(NodeId id) {
+    Entry& e = entry(id);
+    for (int port = 0; port < int(e.inputs.size()); ++port) disconnect({id, port});
+    for (auto& targets : e.outputs) {
+        for (const Endpoint& t : targets) {
+            entry(t.node).inputs[std::size_t(t.port)].reset();
+            markDirty(t.node);
+        }
+        targets.clear();
+    }
+    std::unique_ptr<Node> node = std::move(e.node);
+    if (e.initialized) node->clean();
+    node->m_graph = nullptr;
+    node->m_id = kNoNode;
+    m_entries[index(id)].reset();
+    --m_liveCount;
+    structureChanged();
+    return node;
+}
+
+void Graph::renameNode(NodeId id, const std::string& name) {
+    Node& n = node(id);
+    if (name.empty()) throw Error("a node name cannot be empty");
+    if (const Node* other = findNode(name); other && other != &n)
+        throw Error("another node is already named '" + name + "'");
+    n.m_name = name;
+}
+
+void Graph::connect(Endpoint from, Endpoint to) {
+    const Node& producer = node(from.node);
+    const Node& consumer = node(to.node);
+    if (from.port < 0 || from.port >= producer.outputCount())
+        throw Error("node '" + producer.name() + "' has no output " + std::to_string(from.port));
+    if (to.port < 0 || to.port >= consumer.inputCount())
+        throw Error("node '" + consumer.name() + "' has no input " + std::to_string(to.port));
+    Entry& target = entry(to.node);
+    if (const auto& existing = target.inputs[std::size_t(to.port)]) {
+        if (*existing == from) return;
+        throw Error("input '" + consumer.inputNames()[std::size_t(to.port)] + "' of node '" +
+                    consumer.name() + "' is already connected to '" +
+                    node(existing->node).name() + "'; disconnect it first");
+    }
+    if (from.node == to.node || reaches(to.node, from.node))
+        throw Error("connecting '" + producer.name() + "' to '" + consumer.name() +
+                    "' would make a cycle: '" + consumer.name() + "' already feeds '" +
+                    producer.name() + "'" + (from.node == to.node ? " (same node)" : ""));
+    target.inputs[std::size_t(to.port)] = from;
+    entry(from.node).outputs[std::size_t(from.port)].push_back(to);
+    markDirty(to.node);
+    structureChanged();
+}
+
+void Graph::disconnect(Endpoint to) {
+    Entry& target = entry(to.node);
+    if (to.port < 0 || to.port >= int(target.inputs.size())) return;
+    auto& source = target.inputs[std::size_t(to.port)];
+    if (!source) return;
+    auto& targets = entry(source->node).outputs[std::size_t(source->port)];
+    std::erase(targets, to);
+    source.reset();
+    markDirty(to.node);
+    structureChanged();
+}
+
+std::vector<Connection> Graph::connections() const {
+    std::vector<Connection> out;
+    for (std::uint32_t i = 0; i < m_entries.size(); ++i) {
+        if (!m_entries[i]) continue;
+        const auto& inputs = m_entries[i]->inputs;
+        for (int port = 0; port < int(inputs.size()); ++port)
+            if (inputs[std::size_t(port)]) out.push_back({*inputs[std::size_t(port)], {NodeId{i}, port}});
+    }
+    return out;
+}
+
+std::optional<Endpoint> Graph::source(NodeId id, int port) const {
+    const Entry& e = entry(id);
+    if (port < 0 || port >= int(e.inputs.size())) return std::nullopt;
+    return e.inputs[std::size_t(port)];
+}
+
+const std::vector<Endpoint>& Graph::targets(NodeId id, int port) const {
+    static const std::vector<Endpoint> none;
+    const Entry& e = entry(id);
+    if (port < 0 || port >= int(e.outputs.size())) return none;
+    return e.outputs[std::size_t(port)];
+}
+
+std::vector<NodeId> Graph::sinks() const {
+    std::vector<NodeId> out;
+    for (std::uint32_t i = 0; i < m_entries.size(); ++i) {
+        if (!m_entries[i]) continue;
+        const auto& outputs = m_entries[i]->outputs;
+        if (std::all_of(outputs.begin(), outputs.end(), [](const auto& t) { return t.empty(); }))
+            out.push_back(NodeId{i});
+    }
+    return out;
+}
+
+bool Graph::reaches(NodeId from, NodeId to) const {
+    // Depth-first over output edges; marks with a fresh epoch instead of clearing flags.
+    const std::uint32_t epoch = ++const_cast<Graph*>(this)->m_epoch;
+    std::vector<NodeId> stack{from};
+    while (!stack.empty()) {
+        const NodeId id = stack.back();
+        stack.pop_back();
+        if (id == to) return true;
+        Entry& e = const_cast<Entry&>(entry(id));
+        if (e.mark == epoch) continue;
+        e.mark = epoch;
+        for (const auto& targets : e.outputs)
+            for (const Endpoint& t : targets) stack.push_back(t.node);
+    }
+    return false;
+}
+
+void Graph::structureChanged() {
+    m_structureValid = false;
+    ++m_structureVersion;
+}
+
+void Graph::rebuild() {
+    // Iterative depth-first search; reverse post-order is a topological order.
+    m_topological.clear();
+    m_topological.reserve(m_liveCount);
+    const std::uint32_t epoch = ++m_epoch;
+    struct Frame {
+        NodeId id;
+        std::size_t port;
+        std::size_t target;
+    };
+    std::vector<Frame> stack;
+    for (std::uint32_t i = 0; i < m_entries.size(); ++i) {
+        if (!m_entries[i] || m_entries[i]->mark == epoch) continue;
+        m_entries[i]->mark = epoch;
+        stack.push_back({NodeId{i}, 0, 0});
+        while (!stack.empty()) {
+            Frame& f = stack.back();
+            Entry& e = *m_entries[index(f.id)];
+            bool descended = false;
+            while (f.port < e.outputs.size() && !descended) {
+                const auto& targets = e.outputs[f.port];
+                if (f.target >= targets.size()) {
+                    ++f.port;
+                    f.target = 0;
+                    continue;
+                }
+                const NodeId next = targets[f.target++].node;
+                Entry& n = *m_entries[index(next)];
+                if (n.mark != epoch) {
+                    n.mark = epoch;
+                    stack.push_back({next, 0, 0});
+                    descended = true;
+                }
+            }
+            if (!descended) {
+                m_topological.push_back(f.id);
+                stack.pop_back();
+            }
+        }
+    }
+    std::reverse(m_topological.begin(), m_topological.end());
+    for (std::size_t i = 0; i < m_topological.size(); ++i)
+        m_entries[index(m_topological[i])]->topologicalIndex = i;
+    m_structureValid = true;
+    ++m_rebuildCount;
+}
+
+void Graph::ensureStructure() {
+    if (!m_structureValid) rebuild();
+}
+
+const std::vector<NodeId>& Graph::topologicalOrder() {
+    ensureStructure();
+    return m_topological;
+}
+
+const std::vector<NodeId>& Graph::downstreamOrder(NodeId id) {
+    ensureStructure();
+    Entry& e = entry(id);
+    if (e.downstreamVersion == m_structureVersion) return e.downstream;
+    // Mark what @p id reaches, then keep the marked nodes of the global list from its position.
+    const std::uint32_t epoch = ++m_epoch;
+    std::vector<NodeId> stack{id};
+    std::size_t reached = 0;
+    while (!stack.empty()) {
+        Entry& n = entry(stack.back());
+        stack.pop_back();
+        if (n.mark == epoch) continue;
+        n.mark = epoch;
+        ++reached;
+        for (const auto& targets : n.outputs)
+            for (const Endpoint& t : targets) stack.push_back(t.node);
+    }
+    e.downstream.clear();
+    e.downstream.reserve(reached);
+    for (std::size_t i = e.topologicalIndex; i < m_topological.size() && e.downstream.size() < reached; ++i)
+        if (m_entries[index(m_topological[i])]->mark == epoch) e.downstream.push_back(m_topological[i]);
+    e.downstreamVersion = m_structureVersion;
+    return e.downstream;
+}
+
+void Graph::markDirty(NodeId id) {
+    Entry& e = entry(id);
+    if (e.dirty) return;
+    e.dirty = true;
+    m_dirty.push_back(id);
+}
+
+void Graph::markAllDirty() {
+    for (NodeId id : nodeIds()) markDirty(id);
+}
+
+bool Graph::isDirty(NodeId id) const { return entry(id).dirty; }
+
+void Graph::setDefaultOutputSize(Size size) {
+    if (size.empty()) throw Error("invalid default output size " + size.toString());
+    if (size == m_defaultSize) return;
+    m_defaultSize = size;
+    markAllDirty();
+}
+
+void Graph::run(NodeId id, EvaluationStats& stats) {
+    Node& n = *entry(id).node;
+    n.clearError();
+    try {
+        n.apply();
+    } catch (const std::exception& e) {
+        n.setError(e.what());
+    }
+    ++stats.executed;
+    if (!n.error().empty()) {
+        ++stats.failed;
+        logError("node '" + n.name() + "': " + n.error());
+    }
+}
+
+EvaluationStats Graph::evaluate() {
+    ensureStructure();
+    for (NodeId id : m_topological) {
+        Entry& e = entry(id);
+        if (e.initialized) continue;
+        e.initialized = true;
+        try {
+            e.node->init();
+        } catch (const std::exception& ex) {
+            e.node->setError(ex.what());
+            logError("node '" + e.node->name() + "': " + ex.what());
+        }
+    }
+    EvaluationStats stats;
+    std::erase_if(m_dirty, [this](NodeId id) { return !contains(id); });
+    if (m_dirty.empty()) return stats;
+    if (m_dirty.size() == 1) {
+        // The common interactive case: one edited node, its own topological list.
+        for (NodeId id : downstreamOrder(m_dirty.front())) run(id, stats);
+    } else {
+        // Several changes: one pass over the whole list, running a node if it is dirty or
+        // one of its sources ran in this pass.
+        for (NodeId id : m_topological) {
+            Entry& e = entry(id);
+            e.ran = e.dirty;
+            for (std::size_t p = 0; p < e.inputs.size() && !e.ran; ++p)
+                e.ran = e.inputs[p] && entry(e.inputs[p]->node).ran;
+            if (e.ran) run(id, stats);
+        }
+    }
+    for (NodeId id : m_dirty) entry(id).dirty = false;
+    m_dirty.clear();
+    return stats;
+}
+
+void Graph::releaseGpuResources() {
+    for (auto& e : m_entries) {
+        if (!e || !e->initialized) continue;
+        e->node->clean();
+        e->initialized = false;
+        markDirty(e->node->id());
+    }
+}
+
+void Graph::onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
+                           const std::vector<std::string>& oldOutputs) {
+    Entry& e = entry(id);
+    Node& n = *e.node;
+    // Edges survive on ports whose names survive; the others are dropped.
+    std::vector<std::optional<Endpoint>> inputs(std::size_t(n.inputCount()));
+    for (std::size_t old = 0; old < e.inputs.size(); ++old) {
+        if (!e.inputs[old]) continue;
+        const int now = n.inputIndex(oldInputs[old]);
+        auto& sourceTargets = entry(e.inputs[old]->node).outputs[std::size_t(e.inputs[old]->port)];
+        std::erase(sourceTargets, Endpoint{id, int(old)});
+        if (now >= 0) {
+            inputs[std::size_t(now)] = e.inputs[old];
+            sourceTargets.push_back({id, now});
+        }
+    }
+    std::vector<std::vector<Endpoint>> outputs(std::size_t(n.outputCount()));
+    for (std::size_t old = 0; old < e.outputs.size(); ++old) {
+        const int now = n.outputIndex(oldOutputs[old]);
+        for (const Endpoint& t : e.outputs[old]) {
+            auto& in = entry(t.node).inputs[std::size_t(t.port)];
+            if (now >= 0) {
+                in = Endpoint{id, now};
+                outputs[std::size_t(now)].push_back(t);
+            } else {
+                in.reset();
+            }
+            markDirty(t.node);
+        }
+    }
+    e.inputs = std::move(inputs);
+    e.outputs = std::move(outputs);
+    markDirty(id);
+    structureChanged();
+}
+
+}  // namespace gratin

@@ -1,0 +1,308 @@
+#include "gratin/engine/PipelineFile.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "XmlValues.h"
+#include "gratin/engine/Error.h"
+
+namespace gratin {
+namespace {
+
+/** Everything a reader needs to say where a problem is. */
+class Reader {
+public:
+    Reader(const std::string& text, std::string fileName) : m_lines(text), m_file(std::move(fileName)) {}
+
+    [[noreturn]] void fail(const pugi::xml_node& at, const std::string& message,
+                           const std::string& nodeName = "") const {
+        throw Error(message, ErrorContext{.file = m_file.empty() ? "<pipeline>" : m_file,
+                                          .line = m_lines.lineOf(at),
+                                          .element = at.name(),
+                                          .node = nodeName});
+    }
+
+    const char* required(const pugi::xml_node& at, const char* attribute,
+                         const std::string& nodeName = "") const {
+        pugi::xml_attribute a = at.attribute(attribute);
+        if (!a) fail(at, std::string("missing attribute '") + attribute + "'", nodeName);
+        return a.value();
+    }
+
+    int requiredInt(const pugi::xml_node& at, const char* attribute,
+                    const std::string& nodeName = "") const {
+        int value = 0;
+        const char* text = required(at, attribute, nodeName);
+        if (!parseInt(text, value))
+            fail(at, std::string("attribute '") + attribute + "' must be an integer, got '" + text + "'",
+                 nodeName);
+        return value;
+    }
+
+    float optionalFloat(const pugi::xml_node& at, const char* attribute, float fallback,
+                        const std::string& nodeName = "") const {
+        pugi::xml_attribute a = at.attribute(attribute);
+        if (!a) return fallback;
+        float value = 0.f;
+        if (!parseFloat(a.value(), value))
+            fail(at, std::string("attribute '") + attribute + "' must be a number, got '" +
+                         a.value() + "'", nodeName);
+        return value;
+    }
+
+    SettingsContext settingsContext(const std::string& baseDirectory) const {
+        return {m_file, baseDirectory, [this](const pugi::xml_node& n) { return m_lines.lineOf(n); }};
+    }
+
+private:
+    LineIndex m_lines;
+    std::string m_file;
+};
+
+std::string joinNames(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out.empty() ? "none" : out;
+}
+
+std::vector<std::string> splitItems(const std::string& text) {
+    std::vector<std::string> items;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, '|');) items.push_back(item);
+    return items;
+}
+
+void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
+    const std::string& nodeName = node.name();
+    const std::string name = r.required(e, "name", nodeName);
+    const std::string typeName = r.required(e, "type", nodeName);
+    const auto type = parameterTypeFromString(typeName);
+    if (!type) r.fail(e, "parameter '" + name + "': unknown type '" + typeName + "'", nodeName);
+    const std::string value = r.required(e, "value", nodeName);
+    try {
+        if (const Parameter* existing = node.parameters().find(name)) {
+            if (existing->type() != *type)
+                r.fail(e, "parameter '" + name + "' is of type " + toString(existing->type()) +
+                              " in node type '" + node.typeInfo().id + "', the file says " + typeName,
+                       nodeName);
+            node.parameters().setValueFromText(name, value);
+            return;
+        }
+        if (!node.acceptsUserParameters())
+            r.fail(e, "node type '" + node.typeInfo().id + "' has no parameter '" + name + "'",
+                   nodeName);
+        Parameter p(name, *type);
+        p.setLabel(e.attribute("label").value());
+        p.setEnumItems(splitItems(e.attribute("items").value()));
+        p.setRange(r.optionalFloat(e, "min", 0.f, nodeName), r.optionalFloat(e, "max", 1.f, nodeName));
+        if (pugi::xml_attribute d = e.attribute("default")) p.setDefault(p.parse(d.value()));
+        p.setValue(p.parse(value));
+        node.addUserParameter(std::move(p));
+    } catch (const Error& error) {
+        if (!error.context().file.empty()) throw;
+        r.fail(e, error.message(), nodeName);
+    }
+}
+
+std::unique_ptr<Node> readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& registry,
+                               Graph& graph) {
+    const std::string name = r.required(e, "name");
+    const std::string type = r.required(e, "type", name);
+    const int version = r.requiredInt(e, "version", name);
+    if (graph.findNode(name)) r.fail(e, "two nodes are named '" + name + "'", name);
+    std::unique_ptr<Node> node;
+    try {
+        node = registry.create(type, version);
+    } catch (const Error& error) {
+        r.fail(e, error.message(), name);
+    }
+    // The name is needed for messages before the node joins the graph.
+    Graph scratch;
+    const NodeId id = scratch.addNode(std::move(node), name);
+    Node& n = scratch.node(id);
+    n.setPosition({r.optionalFloat(e, "x", 0.f, name), r.optionalFloat(e, "y", 0.f, name)});
+    // Parameters first: settings may refer to them (a port may not share a parameter's name).
+    for (pugi::xml_node child : e.children("parameter")) readParameter(r, child, n);
+    for (pugi::xml_node child : e.children()) {
+        const std::string tag = child.name();
+        if (tag == "parameter") continue;
+        if (tag == "size") {
+            n.setSizeOverride(Size{r.requiredInt(child, "width", name), r.requiredInt(child, "height", name)});
+            if (n.sizeOverride()->empty()) r.fail(child, "size must be positive", name);
+        } else if (tag == "settings") {
+            try {
+                n.readSettings(child, r.settingsContext(graph.baseDirectory()));
+            } catch (const Error& error) {
+                if (!error.context().file.empty()) throw;
+                r.fail(child, error.message(), name);
+            }
+        } else if (child.type() == pugi::node_element) {
+            r.fail(child, "unknown element <" + tag + "> in a node", name);
+        }
+    }
+    return scratch.removeNode(id);
+}
+
+void readConnection(const Reader& r, const pugi::xml_node& e, Graph& graph) {
+    const std::string fromName = r.required(e, "from");
+    const std::string outputName = r.required(e, "output");
+    const std::string toName = r.required(e, "to");
+    const std::string inputName = r.required(e, "input");
+    Node* from = graph.findNode(fromName);
+    if (!from) r.fail(e, "no node named '" + fromName + "'");
+    Node* to = graph.findNode(toName);
+    if (!to) r.fail(e, "no node named '" + toName + "'");
+    const int output = from->outputIndex(outputName);
+    if (output < 0)
+        r.fail(e, "node '" + fromName + "' has no output '" + outputName + "' (outputs: " +
+                      joinNames(from->outputNames()) + ")");
+    const int input = to->inputIndex(inputName);
+    if (input < 0)
+        r.fail(e, "node '" + toName + "' has no input '" + inputName + "' (inputs: " +
+                      joinNames(to->inputNames()) + ")");
+    try {
+        graph.connect(from->id(), output, to->id(), input);
+    } catch (const Error& error) {
+        r.fail(e, error.message());
+    }
+}
+
+void writeParameter(pugi::xml_node& parent, const Parameter& p, bool declaration) {
+    pugi::xml_node e = parent.append_child("parameter");
+    e.append_attribute("name") = p.name().c_str();
+    e.append_attribute("type") = toString(p.type());
+    e.append_attribute("value") = p.formatValue().c_str();
+    if (!declaration) return;
+    e.append_attribute("default") = p.formatDefault().c_str();
+    e.append_attribute("min") = formatFloat(float(p.minimum())).c_str();
+    e.append_attribute("max") = formatFloat(float(p.maximum())).c_str();
+    if (p.label() != p.name()) e.append_attribute("label") = p.label().c_str();
+    if (!p.enumItems().empty()) {
+        std::string items;
+        for (const std::string& item : p.enumItems()) items += (items.empty() ? "" : "|") + item;
+        e.append_attribute("items") = items.c_str();
+    }
+}
+
+}  // namespace
+
+std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry& registry,
+                                     const std::string& fileName) {
+    const std::string shownName = fileName.empty() ? "<pipeline>" : fileName;
+    pugi::xml_document doc;
+    const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
+    if (!parsed)
+        throw Error(std::string("malformed XML: ") + parsed.description(),
+                    ErrorContext{.file = shownName, .line = LineIndex(text).lineAt(parsed.offset)});
+    Reader r(text, fileName);
+    pugi::xml_node root = doc.document_element();
+    if (std::string(root.name()) != "gratin")
+        r.fail(root, std::string("not a Gratin pipeline: the root element is <") + root.name() +
+                         ">, expected <gratin>");
+    const int format = r.requiredInt(root, "format");
+    if (format < 1 || format > kPipelineFormatVersion)
+        r.fail(root, "format version " + std::to_string(format) + " is not supported (this Gratin "
+                     "reads versions 1 to " + std::to_string(kPipelineFormatVersion) + ")");
+
+    auto graph = std::make_unique<Graph>();
+    if (!fileName.empty())
+        graph->setBaseDirectory(std::filesystem::absolute(fileName).parent_path().string());
+    if (root.attribute("width") || root.attribute("height")) {
+        const Size size{r.requiredInt(root, "width"), r.requiredInt(root, "height")};
+        if (size.empty()) r.fail(root, "the default size must be positive, got " + size.toString());
+        graph->setDefaultOutputSize(size);
+    }
+    for (pugi::xml_node e : root.children()) {
+        const std::string tag = e.name();
+        if (tag == "node") {
+            std::unique_ptr<Node> node = readNode(r, e, registry, *graph);
+            const std::string name = node->name();
+            graph->addNode(std::move(node), name);
+        } else if (tag == "connection") {
+            readConnection(r, e, *graph);
+        } else if (e.type() == pugi::node_element) {
+            r.fail(e, "unknown element <" + tag + "> (expected <node> or <connection>)");
+        }
+    }
+    return graph;
+}
+
+std::unique_ptr<Graph> loadPipeline(const std::string& path, const NodeRegistry& registry) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot open the pipeline file", ErrorContext{.file = path});
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw Error("cannot read the pipeline file", ErrorContext{.file = path});
+    return parsePipeline(text.str(), registry, path);
+}
+
+std::string serializePipeline(const Graph& graph) {
+    pugi::xml_document doc;
+    pugi::xml_node declaration = doc.append_child(pugi::node_declaration);
+    declaration.append_attribute("version") = "1.0";
+    declaration.append_attribute("encoding") = "UTF-8";
+    pugi::xml_node root = doc.append_child("gratin");
+    root.append_attribute("format") = kPipelineFormatVersion;
+    root.append_attribute("width") = graph.defaultOutputSize().width;
+    root.append_attribute("height") = graph.defaultOutputSize().height;
+    for (NodeId id : graph.nodeIds()) {
+        const Node& n = graph.node(id);
+        pugi::xml_node e = root.append_child("node");
+        e.append_attribute("type") = n.typeInfo().id.c_str();
+        e.append_attribute("version") = n.typeInfo().version;
+        e.append_attribute("name") = n.name().c_str();
+        e.append_attribute("x") = formatFloat(n.position().x).c_str();
+        e.append_attribute("y") = formatFloat(n.position().y).c_str();
+        if (const auto& size = n.sizeOverride()) {
+            pugi::xml_node s = e.append_child("size");
+            s.append_attribute("width") = size->width;
+            s.append_attribute("height") = size->height;
+        }
+        for (const Parameter& p : n.parameters()) writeParameter(e, p, n.acceptsUserParameters());
+        pugi::xml_node settings = e.append_child("settings");
+        n.writeSettings(settings);
+        if (!settings.first_child() && !settings.first_attribute()) e.remove_child(settings);
+    }
+    for (const Connection& c : graph.connections()) {
+        const Node& from = graph.node(c.from.node);
+        const Node& to = graph.node(c.to.node);
+        pugi::xml_node e = root.append_child("connection");
+        e.append_attribute("from") = from.name().c_str();
+        e.append_attribute("output") = from.outputNames()[std::size_t(c.from.port)].c_str();
+        e.append_attribute("to") = to.name().c_str();
+        e.append_attribute("input") = to.inputNames()[std::size_t(c.to.port)].c_str();
+    }
+    std::ostringstream out;
+    doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
+    return out.str();
+}
+
+void writeFileAtomically(const std::string& path, const std::string& contents) {
+    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (!out) throw Error("cannot write (is the folder missing or read-only?)", ErrorContext{.file = path});
+        out << contents;
+        out.flush();
+        if (!out) {
+            out.close();
+            std::filesystem::remove(temporary);
+            throw Error("writing failed (disk full?)", ErrorContext{.file = path});
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) {
+        std::filesystem::remove(temporary);
+        throw Error("cannot replace the file: " + ec.message(), ErrorContext{.file = path});
+    }
+}
+
+void savePipeline(const Graph& graph, const std::string& path) {
+    writeFileAtomically(path, serializePipeline(graph));
+}
+
+}  // namespace gratin

@@ -1,0 +1,139 @@
+#include "gratin/engine/gl/Program.h"
+
+#include <regex>
+#include <sstream>
+
+namespace gratin::gl {
+namespace {
+
+GLenum toGl(ShaderStage stage) {
+    switch (stage) {
+        case ShaderStage::Vertex: return GL_VERTEX_SHADER;
+        case ShaderStage::TessControl: return GL_TESS_CONTROL_SHADER;
+        case ShaderStage::TessEvaluation: return GL_TESS_EVALUATION_SHADER;
+        case ShaderStage::Geometry: return GL_GEOMETRY_SHADER;
+        case ShaderStage::Fragment: return GL_FRAGMENT_SHADER;
+    }
+    return GL_FRAGMENT_SHADER;
+}
+
+std::string shaderLog(GLuint shader) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
+std::string programLog(GLuint program) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(std::max(length, 1)), '\0');
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
+bool mentionsError(const std::string& kind) {
+    return kind.find("rror") != std::string::npos || kind.find("RROR") != std::string::npos;
+}
+
+}  // namespace
+
+const char* toString(ShaderStage stage) {
+    switch (stage) {
+        case ShaderStage::Vertex: return "vertex";
+        case ShaderStage::TessControl: return "tess-control";
+        case ShaderStage::TessEvaluation: return "tess-evaluation";
+        case ShaderStage::Geometry: return "geometry";
+        case ShaderStage::Fragment: return "fragment";
+    }
+    return "?";
+}
+
+std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& log) {
+    // Mesa:   0:12(3): error: ...        NVIDIA: 0(12) : error C1008: ...
+    // Others: ERROR: 0:12: ...
+    static const std::regex mesa(R"(^\s*\d+:(\d+)\(\d+\):\s*(\w+)\s*:?\s*(.*)$)");
+    static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(\w+)\s*\w*\s*:?\s*(.*)$)");
+    static const std::regex other(R"(^\s*(\w+)\s*:\s*\d+:(\d+)\s*:\s*(.*)$)");
+    std::vector<ShaderMessage> messages;
+    std::istringstream lines(log);
+    std::string line;
+    std::smatch m;
+    while (std::getline(lines, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.find_first_not_of(" \t") == std::string::npos) continue;
+        ShaderMessage msg;
+        msg.stage = stage;
+        if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia)) {
+            msg.line = std::stoi(m[1]);
+            msg.isError = mentionsError(m[2]);
+            msg.text = m[3];
+        } else if (std::regex_match(line, m, other)) {
+            msg.line = std::stoi(m[2]);
+            msg.isError = mentionsError(m[1]);
+            msg.text = m[3];
+        } else {
+            msg.isError = line.find("warning") == std::string::npos;
+            msg.text = line;
+        }
+        messages.push_back(std::move(msg));
+    }
+    return messages;
+}
+
+ProgramBuildResult Program::build(const std::vector<ShaderSource>& sources) {
+    ProgramBuildResult result;
+    std::vector<GLuint> shaders;
+    bool compiled = true;
+    for (const ShaderSource& source : sources) {
+        GLuint shader = glCreateShader(toGl(source.stage));
+        const char* text = source.code.c_str();
+        glShaderSource(shader, 1, &text, nullptr);
+        glCompileShader(shader);
+        GLint status = GL_FALSE;
+        glGetShaderiv(shader, GL_COMPILE_STATUS, &status);
+        auto messages = parseShaderLog(source.stage, shaderLog(shader));
+        if (status != GL_TRUE) {
+            compiled = false;
+            // A failing compile with an empty log still has to say something.
+            if (messages.empty()) messages.push_back({source.stage, -1, true, false, "compilation failed"});
+        }
+        result.messages.insert(result.messages.end(), messages.begin(), messages.end());
+        shaders.push_back(shader);
+    }
+    if (compiled) {
+        GLuint program = glCreateProgram();
+        for (GLuint shader : shaders) glAttachShader(program, shader);
+        glLinkProgram(program);
+        GLint status = GL_FALSE;
+        glGetProgramiv(program, GL_LINK_STATUS, &status);
+        const ShaderStage last = sources.empty() ? ShaderStage::Fragment : sources.back().stage;
+        for (ShaderMessage& msg : parseShaderLog(last, programLog(program))) {
+            msg.fromLinker = true;
+            msg.isError = status != GL_TRUE && msg.isError;
+            result.messages.push_back(std::move(msg));
+        }
+        for (GLuint shader : shaders) glDetachShader(program, shader);
+        if (status == GL_TRUE) {
+            result.program = Program(program);
+        } else {
+            if (result.messages.empty()) result.messages.push_back({last, -1, true, true, "link failed"});
+            glDeleteProgram(program);
+        }
+    }
+    for (GLuint shader : shaders) glDeleteShader(shader);
+    return result;
+}
+
+GLint Program::uniformLocation(const std::string& name) const {
+    auto it = m_locations.find(name);
+    if (it != m_locations.end()) return it->second;
+    const GLint location = glGetUniformLocation(id(), name.c_str());
+    m_locations.emplace(name, location);
+    return location;
+}
+
+}  // namespace gratin::gl

@@ -1,0 +1,71 @@
+#include "gratin/nodes/ImageLoaderNode.h"
+
+#include <filesystem>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Graph.h"
+#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+
+namespace gratin::nodes {
+
+std::unique_ptr<NodeHandle> ImageLoaderNode::makeHandle() {
+    NodeTypeInfo info;
+    info.id = kTypeId;
+    info.version = kVersion;
+    info.name = "Image file";
+    info.path = "Image/";
+    info.description = "Loads an EXR or PNG image.";
+    info.help =
+        "Reads the file once (again only when the path changes) into an RGBA32F texture of the\n"
+        "image's size. EXR: the R, G, B, A channels, HDR values kept. PNG: sRGB decoded to\n"
+        "linear. A relative path is relative to the pipeline file's folder.";
+    info.outputs = {"image"};
+    return makeNodeHandle<ImageLoaderNode>(std::move(info));
+}
+
+ImageLoaderNode::ImageLoaderNode(const NodeHandle& handle) : Node(handle) {}
+
+void ImageLoaderNode::setFile(std::string path) {
+    if (path == m_file) return;
+    m_file = std::move(path);
+    markDirty();
+}
+
+std::string ImageLoaderNode::resolvedFile() const {
+    std::filesystem::path path(m_file);
+    if (path.is_relative() && graph() && !graph()->baseDirectory().empty())
+        path = std::filesystem::path(graph()->baseDirectory()) / path;
+    return path.lexically_normal().string();
+}
+
+void ImageLoaderNode::apply() {
+    if (m_file.empty()) throw Error("no image file set", ErrorContext{.node = name()});
+    const std::string path = resolvedFile();
+    if (m_texture && path == m_loadedFile) return;
+    m_texture = gl::uploadImage(readImage(path));
+    m_loadedFile = path;
+}
+
+void ImageLoaderNode::clean() {
+    m_texture = gl::Texture2D(gl::NoCreate);
+    m_loadedFile.clear();
+}
+
+const gl::Texture2D* ImageLoaderNode::outputTexture(int port) const {
+    return port == 0 && m_texture ? &m_texture : nullptr;
+}
+
+Size ImageLoaderNode::outputSize() const {
+    return m_texture ? Size{m_texture.width(), m_texture.height()} : Size{};
+}
+
+void ImageLoaderNode::writeSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("file") = m_file.c_str();
+}
+
+void ImageLoaderNode::readSettings(const pugi::xml_node& settings, const SettingsContext&) {
+    setFile(settings.attribute("file").value());
+}
+
+}  // namespace gratin::nodes

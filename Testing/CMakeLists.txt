@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that need no GL context.
+add_executable(gratin-unit-tests
+    Unit/ImageFileTest.cpp
+    Unit/ImageCompareTest.cpp
+    Unit/ParameterTest.cpp
+    Unit/GraphTest.cpp
+    Unit/ShaderHeaderTest.cpp
+    Unit/PipelineFileTest.cpp
+    Unit/TestNodes.cpp
+)
+target_link_libraries(gratin-unit-tests PRIVATE Gratin::Engine GTest::gtest_main)
+target_compile_definitions(gratin-unit-tests PRIVATE
+    GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
+    GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
+gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(GL)
+add_subdirectory(Cli)
+if(GRATIN_BUILD_BENCHMARKS)
+    add_subdirectory(Benchmarks)
+endif()

@@ -1,0 +1,114 @@
+// Tests for gratin/engine/ImageCompare.h.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/ImageCompare.h"
+
+namespace gratin {
+namespace {
+
+Image makeImage(int width, int height) {
+    Image image(width, height);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i % 17) / 16.f;
+    return image;
+}
+
+TEST(ImageCompare, IdenticalImages) {
+    const Image a = makeImage(8, 5);
+    const ImageDifference d = compareImages(a, a);
+    EXPECT_EQ(d.rmse, 0.0);
+    EXPECT_EQ(d.maxAbs, 0.0);
+    EXPECT_EQ(d.maxX, 0);
+    EXPECT_EQ(d.maxY, 0);
+    EXPECT_EQ(d.maxChannel, 0);
+    EXPECT_TRUE(std::isinf(d.psnr));
+    EXPECT_GT(d.psnr, 0.0);
+}
+
+TEST(ImageCompare, OneKnownPixelDifference) {
+    const Image a = makeImage(4, 3);
+    Image b = a;
+    b.pixel(2, 1)[1] += 0.5f;  // exact in float: the values are multiples of 1/16
+    const ImageDifference d = compareImages(a, b);
+    const double rmse = std::sqrt(0.25 / 48.0);  // one squared 0.5 among 4 x 3 x 4 components
+    EXPECT_DOUBLE_EQ(d.rmse, rmse);
+    EXPECT_DOUBLE_EQ(d.psnr, 20.0 * std::log10(1.0 / rmse));
+    EXPECT_EQ(d.maxAbs, 0.5);
+    EXPECT_EQ(d.maxX, 2);
+    EXPECT_EQ(d.maxY, 1);
+    EXPECT_EQ(d.maxChannel, 1);
+    // Symmetric.
+    const ImageDifference e = compareImages(b, a);
+    EXPECT_EQ(e.rmse, d.rmse);
+    EXPECT_EQ(e.maxX, 2);
+}
+
+TEST(ImageCompare, AlphaCountsAndLargestWins) {
+    const Image a = makeImage(3, 3);
+    Image b = a;
+    b.pixel(0, 0)[0] -= 0.25f;
+    b.pixel(1, 2)[3] += 0.75f;  // alpha, bottom row
+    b.pixel(2, 2)[2] += 0.75f;  // a tie after it in reading order: the first one wins
+    const ImageDifference d = compareImages(a, b);
+    EXPECT_DOUBLE_EQ(d.rmse, std::sqrt((0.0625 + 0.5625 + 0.5625) / 36.0));
+    EXPECT_EQ(d.maxAbs, 0.75);
+    EXPECT_EQ(d.maxX, 1);
+    EXPECT_EQ(d.maxY, 2);
+    EXPECT_EQ(d.maxChannel, 3);
+}
+
+TEST(ImageCompare, SizeMismatchThrowsGivingBothSizes) {
+    try {
+        compareImages(Image(64, 32), Image(32, 32));
+        ADD_FAILURE() << "no Error for different sizes";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("image sizes differ: 64x32 vs 32x32"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(differenceImage(Image(2, 3), Image(3, 2)), Error);
+}
+
+TEST(ImageCompare, NanAndInfinity) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    Image a(2, 1);
+    Image b(2, 1);
+    a.pixel(0, 0)[0] = b.pixel(0, 0)[0] = nan;  // both NaN: no difference
+    a.pixel(0, 0)[1] = b.pixel(0, 0)[1] = inf;  // equal infinities: no difference
+    EXPECT_EQ(compareImages(a, b).rmse, 0.0);
+
+    b.pixel(1, 0)[2] = nan;  // NaN against 0: 1e30, fails any threshold, stays finite
+    const ImageDifference d = compareImages(a, b);
+    EXPECT_EQ(d.maxAbs, 1.0e30);
+    EXPECT_EQ(d.maxX, 1);
+    EXPECT_EQ(d.maxChannel, 2);
+    EXPECT_DOUBLE_EQ(d.rmse, 1.0e30 / std::sqrt(8.0));
+    EXPECT_TRUE(std::isfinite(d.psnr));
+    EXPECT_LT(d.psnr, -500.0);
+}
+
+TEST(ImageCompare, DifferenceImage) {
+    Image a(2, 2);
+    Image b(2, 2);
+    a.pixel(1, 0)[0] = 0.25f;
+    b.pixel(1, 0)[0] = 0.75f;
+    b.pixel(0, 1)[2] = -0.125f;
+    a.pixel(1, 1)[3] = 0.5f;  // alpha differences do not show
+    const Image d = differenceImage(a, b, 4.f);
+    ASSERT_EQ(d.width, 2);
+    ASSERT_EQ(d.height, 2);
+    EXPECT_EQ(d.pixel(1, 0)[0], 2.f);
+    EXPECT_EQ(d.pixel(0, 1)[2], 0.5f);
+    EXPECT_EQ(d.pixel(0, 0)[1], 0.f);
+    for (std::size_t i = 3; i < d.pixels.size(); i += 4) EXPECT_EQ(d.pixels[i], 1.f);
+    EXPECT_EQ(differenceImage(a, b).pixel(1, 0)[0], 0.5f);
+}
+
+}  // namespace
+}  // namespace gratin

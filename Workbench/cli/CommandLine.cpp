@@ -1,0 +1,66 @@
+#include "CommandLine.h"
+
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
+
+namespace gratin::cli {
+
+Arguments::Arguments(const std::vector<std::string>& args,
+                     const std::vector<std::string>& valueOptions,
+                     const std::vector<std::string>& flags) {
+    auto contains = [](const std::vector<std::string>& list, const std::string& s) {
+        return std::find(list.begin(), list.end(), s) != list.end();
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        if (arg.size() < 2 || arg.rfind("--", 0) != 0) {
+            m_positionals.push_back(arg);
+            continue;
+        }
+        std::string name = arg;
+        std::optional<std::string> inlineValue;
+        if (auto eq = arg.find('='); eq != std::string::npos) {
+            name = arg.substr(0, eq);
+            inlineValue = arg.substr(eq + 1);
+        }
+        if (contains(flags, name) && !inlineValue) {
+            m_values[name].push_back("");
+        } else if (contains(valueOptions, name)) {
+            if (inlineValue) {
+                m_values[name].push_back(*inlineValue);
+            } else {
+                if (i + 1 >= args.size()) throw std::invalid_argument("option " + name + " needs a value");
+                m_values[name].push_back(args[++i]);
+            }
+        } else {
+            throw std::invalid_argument("unknown option " + name);
+        }
+    }
+}
+
+std::optional<std::string> Arguments::value(const std::string& option) const {
+    auto it = m_values.find(option);
+    if (it == m_values.end() || it->second.empty()) return std::nullopt;
+    return it->second.back();
+}
+
+std::vector<std::string> Arguments::values(const std::string& option) const {
+    auto it = m_values.find(option);
+    return it == m_values.end() ? std::vector<std::string>{} : it->second;
+}
+
+std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+    const auto x = text.find_first_of("xX");
+    if (x == std::string::npos) return std::nullopt;
+    int w = 0, h = 0;
+    const char* begin = text.data();
+    auto r1 = std::from_chars(begin, begin + x, w);
+    auto r2 = std::from_chars(begin + x + 1, begin + text.size(), h);
+    if (r1.ec != std::errc() || r1.ptr != begin + x || r2.ec != std::errc() ||
+        r2.ptr != begin + text.size() || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        return std::nullopt;
+    return std::pair{w, h};
+}
+
+}  // namespace gratin::cli

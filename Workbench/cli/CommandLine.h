@@ -1,0 +1,46 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gratin::cli {
+
+/** @brief Exit codes of every command: compare uses all three. */
+enum ExitCode { kSuccess = 0, kFailure = 1, kError = 2 };
+
+/**
+ * @brief Arguments of one command: positionals, and options of the form "--name value"
+ *        (repeatable) or "--flag". Unknown options are an error, so typos do not pass silently.
+ */
+class Arguments {
+public:
+    /**
+     * @param valueOptions options that take a value, e.g. {"--node", "--set"}
+     * @param flags options without value, e.g. {"--help"}
+     * @throws std::invalid_argument with a message for unknown options or missing values
+     */
+    Arguments(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions,
+              const std::vector<std::string>& flags);
+
+    const std::vector<std::string>& positionals() const { return m_positionals; }
+    bool has(const std::string& option) const { return m_values.count(option) > 0; }
+    /** @brief Last value given for @p option, if any. */
+    std::optional<std::string> value(const std::string& option) const;
+    /** @brief Every value given for a repeatable option, in order. */
+    std::vector<std::string> values(const std::string& option) const;
+
+private:
+    std::vector<std::string> m_positionals;
+    std::map<std::string, std::vector<std::string>> m_values;
+};
+
+/** @brief Parses "WxH" (e.g. "1920x1080"); nullopt when malformed or not positive. */
+std::optional<std::pair<int, int>> parseSize(const std::string& text);
+
+int runRender(const std::vector<std::string>& args);
+int runInfo(const std::vector<std::string>& args);
+int runCompare(const std::vector<std::string>& args);
+
+}  // namespace gratin::cli
