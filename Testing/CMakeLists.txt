@@ -11,7 +11,7 @@ add_executable(gratin-unit-tests
     Unit/PipelineFileTest.cpp
     Unit/TestNodes.cpp
 )
-target_link_libraries(gratin-unit-tests PRIVATE Gratin::Engine GTest::gtest_main)
+target_link_libraries(gratin-unit-tests PRIVATE Gratin::Engine Gratin::Nodes GTest::gtest_main)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")

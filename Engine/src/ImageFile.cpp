@@ -58,7 +58,9 @@ std::string lowercaseExtension(const std::string& path) {
 
 [[noreturn]] void failUnknownExtension(const std::string& path) {
     const std::string ext = lowercaseExtension(path);
-    fail(path, "unsupported image file type '" + ext + "' (supported: .exr, .png)");
+    fail(path, (ext.empty() ? std::string("no file extension")
+                            : "unsupported image file type '" + ext + "'") +
+                   " (supported: .exr, .png)");
 }
 
 std::string sizeText(std::int64_t w, std::int64_t h) {
@@ -276,12 +278,12 @@ void writeExrFile(const std::string& path, const std::string& temporary,
     // which writes the line offset table, swallows errors.
     std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
     if (!stream) fail(path, "cannot create " + temporary + ": " + errnoMessage(errno));
-    guarded(path, "cannot write EXR file", [&] {
+    {
         Imf::StdOFStream output(stream, temporary.c_str());
         Imf::OutputFile file(output, header);
         file.setFrameBuffer(frameBuffer);
         file.writePixels(height);
-    });
+    }
     stream.close();
     if (!stream) fail(path, "error writing " + temporary);
 }

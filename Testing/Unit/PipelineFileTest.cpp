@@ -1,0 +1,204 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/GenericImageNode.h"
+#include "gratin/engine/PipelineFile.h"
+#include "gratin/nodes/BuiltinNodes.h"
+
+using namespace gratin;
+namespace fs = std::filesystem;
+
+namespace {
+
+const NodeRegistry& registry() {
+    static NodeRegistry r = [] {
+        NodeRegistry out;
+        nodes::registerBuiltinNodes(out);
+        return out;
+    }();
+    return r;
+}
+
+std::string readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+const char* kValid = R"(<?xml version="1.0" encoding="UTF-8"?>
+<gratin format="1" width="64" height="32">
+  <node type="gratin.generic.image" version="1" name="gen" x="1.5" y="-2">
+    <parameter name="a" type="float" value="0.25" default="0.5" min="0" max="2" label="Gain" />
+    <parameter name="mode" type="enum" value="1" default="0" min="0" max="1" items="add|mul" />
+    <settings glsl="450 core">
+      <output name="out" />
+      <shader stage="fragment"><![CDATA[void main() { out = vec4(a); }
+]]></shader>
+    </settings>
+  </node>
+  <node type="gratin.generic.image" version="1" name="use" x="0" y="0">
+    <size width="16" height="8" />
+    <settings glsl="450 core">
+      <input name="src" />
+      <output name="result" />
+      <shader stage="fragment"><![CDATA[void main() { result = texture(src, texcoord); }
+]]></shader>
+    </settings>
+  </node>
+  <connection from="gen" output="out" to="use" input="src" />
+</gratin>
+)";
+
+/** Parses @p text, expecting an Error whose text names the file, @p line and @p element. */
+void expectLoadError(const std::string& text, int line, const std::string& element,
+                     const std::string& fragment) {
+    try {
+        parsePipeline(text, registry(), "bad.gratin");
+        ADD_FAILURE() << "no error for: " << fragment;
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("bad.gratin:" + std::to_string(line) + ":"), std::string::npos) << what;
+        if (!element.empty()) {
+            EXPECT_NE(what.find("<" + element + ">"), std::string::npos) << what;
+        }
+        EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(PipelineFile, ParsesNodesParametersSettingsAndConnections) {
+    auto graph = parsePipeline(kValid, registry(), "valid.gratin");
+    EXPECT_EQ(graph->nodeCount(), 2u);
+    EXPECT_EQ(graph->defaultOutputSize(), (Size{64, 32}));
+    auto& gen = dynamic_cast<GenericImageNode&>(*graph->findNode("gen"));
+    EXPECT_EQ(gen.position().x, 1.5f);
+    EXPECT_EQ(gen.parameters().at("a").component(0), 0.25);
+    EXPECT_EQ(gen.parameters().at("a").defaultValue()[0], 0.5);
+    EXPECT_EQ(gen.parameters().at("a").label(), "Gain");
+    EXPECT_EQ(gen.parameters().at("mode").enumItems(), (std::vector<std::string>{"add", "mul"}));
+    EXPECT_EQ(gen.outputNames(), std::vector<std::string>{"out"});
+    EXPECT_EQ(gen.source(gl::ShaderStage::Fragment), "void main() { out = vec4(a); }\n");
+    const Node& use = *graph->findNode("use");
+    EXPECT_EQ(use.sizeOverride(), (Size{16, 8}));
+    EXPECT_EQ(graph->source(use.id(), 0)->node, gen.id());
+}
+
+TEST(PipelineFile, LoadThenSaveIsByteIdentical) {
+    auto graph = parsePipeline(kValid, registry());
+    EXPECT_EQ(serializePipeline(*graph), kValid);
+}
+
+TEST(PipelineFile, ExamplesAreInCanonicalForm) {
+    int checked = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(GRATIN_EXAMPLES_DIR) / "pipelines")) {
+        if (entry.path().extension() != ".gratin") continue;
+        const std::string text = readFile(entry.path());
+        auto graph = parsePipeline(text, registry(), entry.path().string());
+        EXPECT_EQ(serializePipeline(*graph), text) << entry.path();
+        ++checked;
+    }
+    EXPECT_GE(checked, 3);
+}
+
+TEST(PipelineFile, SaveIsAtomicAndReloads) {
+    const fs::path dir = fs::temp_directory_path() / ("gratin-save-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "p.gratin";
+    {
+        std::ofstream old(file);
+        old << "previous contents";
+    }
+    auto graph = parsePipeline(kValid, registry());
+    savePipeline(*graph, file.string());
+    EXPECT_EQ(readFile(file), kValid);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
+        << "no temporary file left behind";
+    auto reloaded = loadPipeline(file.string(), registry());
+    EXPECT_EQ(serializePipeline(*reloaded), kValid);
+    EXPECT_THROW(savePipeline(*graph, (dir / "missing" / "p.gratin").string()), Error);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+    fs::remove_all(dir);
+}
+
+TEST(PipelineFile, MissingFileIsAnError) {
+    try {
+        loadPipeline("/nonexistent/dir/p.gratin", registry());
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/p.gratin"), std::string::npos);
+    }
+}
+
+TEST(PipelineFile, MalformedXml) {
+    expectLoadError(replaced(kValid, "<connection from", "<connection <from"), 21, "", "malformed XML");
+    expectLoadError("<gratin format=\"1\">\n  <node>\n</gratin>\n", 3, "", "malformed XML");
+}
+
+TEST(PipelineFile, UnknownNodeType) {
+    expectLoadError(replaced(kValid, "gratin.generic.image\" version=\"1\" name=\"use\"",
+                             "gratin.generic.imaje\" version=\"1\" name=\"use\""),
+                    12, "node", "unknown node type 'gratin.generic.imaje'");
+}
+
+TEST(PipelineFile, UnsupportedVersionNamesTheInstalledOnes) {
+    expectLoadError(replaced(kValid, "version=\"1\" name=\"gen\"", "version=\"7\" name=\"gen\""), 3,
+                    "node", "version 7 of node type 'gratin.generic.image' is not installed (installed: 1)");
+}
+
+TEST(PipelineFile, MissingPort) {
+    expectLoadError(replaced(kValid, "input=\"src\"", "input=\"img3\""), 21, "connection",
+                    "node 'use' has no input 'img3' (inputs: src)");
+    expectLoadError(replaced(kValid, "output=\"out\"", "output=\"color\""), 21, "connection",
+                    "node 'gen' has no output 'color' (outputs: out)");
+    expectLoadError(replaced(kValid, "to=\"use\"", "to=\"nobody\""), 21, "connection",
+                    "no node named 'nobody'");
+}
+
+TEST(PipelineFile, ValueOfTheWrongType) {
+    expectLoadError(replaced(kValid, "value=\"0.25\"", "value=\"abc\""), 4, "parameter",
+                    "parameter 'a' of type float expects 1 number, got 'abc'");
+    expectLoadError(replaced(kValid, "type=\"float\"", "type=\"double\""), 4, "parameter",
+                    "unknown type 'double'");
+    expectLoadError(replaced(kValid, "width=\"64\"", "width=\"wide\""), 2, "gratin",
+                    "attribute 'width' must be an integer");
+    expectLoadError(replaced(kValid, "x=\"1.5\"", "x=\"left\""), 3, "node",
+                    "attribute 'x' must be a number");
+}
+
+TEST(PipelineFile, CycleInTheFile) {
+    std::string text = kValid;
+    text = replaced(text, "<shader stage=\"fragment\"><![CDATA[void main() { out = vec4(a); }",
+                    "<shader stage=\"fragment\"><![CDATA[void main() { out = vec4(a); }");
+    text = replaced(text, "      <output name=\"out\" />",
+                    "      <input name=\"back\" />\n      <output name=\"out\" />");
+    text = replaced(text, "</gratin>",
+                    "  <connection from=\"use\" output=\"result\" to=\"gen\" input=\"back\" />\n</gratin>");
+    expectLoadError(text, 23, "connection", "would make a cycle");
+}
+
+TEST(PipelineFile, StructuralMistakes) {
+    expectLoadError("<pipeline format=\"1\" />", 1, "pipeline", "not a Gratin pipeline");
+    expectLoadError(replaced(kValid, "format=\"1\"", "format=\"9\""), 2, "gratin",
+                    "format version 9 is not supported");
+    expectLoadError(replaced(kValid, "name=\"use\"", "name=\"gen\""), 12, "node",
+                    "two nodes are named 'gen'");
+    expectLoadError(replaced(kValid, " name=\"use\"", ""), 12, "node", "missing attribute 'name'");
+    expectLoadError(replaced(kValid, "<size width", "<sise width"), 13, "sise", "unknown element");
+    expectLoadError(replaced(kValid, "stage=\"fragment\"><![CDATA[void main() { result",
+                             "stage=\"geometry\"><![CDATA[void main() { result"),
+                    17, "shader", "has no editable geometry stage");
+    expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"a b\" />"), 14,
+                    "settings", "is not a usable GLSL identifier");
+}

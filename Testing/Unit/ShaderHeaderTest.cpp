@@ -1,0 +1,43 @@
+#include <gtest/gtest.h>
+
+#include "gratin/engine/ShaderHeader.h"
+
+using namespace gratin;
+
+TEST(ShaderHeader, Figure6Header) {
+    const std::string header = imageFragmentHeader({"420 core", {"img1", "img2"}, {"maxColor"}, nullptr});
+    EXPECT_EQ(header,
+              "#version 420 core\n"
+              "layout(location = 0) out vec4 maxColor;\n"
+              "uniform sampler2D img1;\n"
+              "uniform sampler2D img2;\n"
+              "in vec2 texcoord;\n");
+    EXPECT_EQ(lineCount(header), 5);
+}
+
+TEST(ShaderHeader, OneUniformPerParameterAndOneOutputPerTarget) {
+    ParameterSet params;
+    params.add(Parameter("a", ParameterType::Float));
+    params.add(Parameter("tint", ParameterType::Color));
+    params.add(Parameter("mode", ParameterType::Enum));
+    params.add(Parameter("xform", ParameterType::Mat4));
+    const std::string header = imageFragmentHeader({"450 core", {}, {"normal", "depth"}, &params});
+    EXPECT_EQ(header,
+              "#version 450 core\n"
+              "layout(location = 0) out vec4 normal;\n"
+              "layout(location = 1) out vec4 depth;\n"
+              "uniform float a;\n"
+              "uniform vec4 tint;\n"
+              "uniform int mode;\n"
+              "uniform mat4 xform;\n"
+              "in vec2 texcoord;\n");
+}
+
+TEST(ShaderHeader, DefaultBodyCopiesTheFirstInput) {
+    EXPECT_EQ(defaultImageBody({"src", "other"}, {"out0", "out1"}),
+              "void main() {\n"
+              "    out0 = texture(src, texcoord);\n"
+              "    out1 = texture(src, texcoord);\n"
+              "}\n");
+    EXPECT_EQ(defaultImageBody({}, {"o"}), "void main() {\n    o = vec4(texcoord, 0.0, 1.0);\n}\n");
+}
