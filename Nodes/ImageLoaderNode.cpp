@@ -40,7 +40,7 @@ std::string ImageLoaderNode::resolvedFile() const {
 }
 
 void ImageLoaderNode::apply() {
-    if (m_file.empty()) throw Error("no image file set", ErrorContext{.node = name()});
+    if (m_file.empty()) throw Error("no image file set");
     const std::string path = resolvedFile();
     if (m_texture && path == m_loadedFile) return;
     m_texture = gl::uploadImage(readImage(path));

@@ -121,8 +121,7 @@ const gl::Program* GenericNode::ensureProgram() {
         for (gl::ShaderMessage msg : build.messages) {
             if (msg.line >= 0) msg.line -= lineCount(header(msg.stage));
             if (msg.isError && m_buildError.empty()) {
-                Error e(msg.text, ErrorContext{.node = name(),
-                                               .stage = gl::toString(msg.stage),
+                Error e(msg.text, ErrorContext{.stage = gl::toString(msg.stage),
                                                .shaderLine = msg.line > 0 ? std::optional(msg.line)
                                                                           : std::nullopt});
                 m_buildError = e.what();

@@ -1,1 +1,14 @@
-
+# Tests that need an OpenGL 4.5 context (EGL: llvmpipe headless, or a GPU).
+add_executable(gratin-gl-tests
+    GlTestContext.cpp
+    GenericImageNodeGLTest.cpp
+    GpuTransferGLTest.cpp
+    GlObjectsGLTest.cpp
+)
+target_link_libraries(gratin-gl-tests PRIVATE Gratin::Engine Gratin::Nodes GTest::gtest_main)
+target_compile_definitions(gratin-gl-tests PRIVATE
+    GRATIN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data"
+    GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
+# Under ctest a missing context is a failure, not a skip: CI must prove the GPU path.
+gtest_discover_tests(gratin-gl-tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GRATIN_REQUIRE_GL=1" LABELS gl)

@@ -68,7 +68,8 @@ protected:
     const gl::Program* ensureProgram();
     /** @brief (Re)allocates one RGBA32F texture per output at @p size, attached to one FBO. */
     void ensureOutputs(Size size);
-    /** @brief Binds input textures to units 0..n-1 and sets the samplers and parameters. */
+    /** @brief Binds input textures to units 0..n-1 and sets the samplers and parameters.
+     *         An unconnected input samples as (0, 0, 0, 1), GL's value for no texture. */
     void bindInputsAndParameters(const gl::Program& program) const;
     const gl::Framebuffer& framebuffer() const { return m_framebuffer; }
     /** @brief Clears every output to transparent black (no program to draw with). */
