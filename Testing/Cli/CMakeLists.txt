@@ -1,1 +1,95 @@
+# Tests of the gratin command line: help, exit codes, errors, and image regression.
+set(run ${CMAKE_COMMAND} -DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR})
+set(check -P ${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheck.cmake)
+set(gratin $<TARGET_FILE:gratin>)
+set(pipelines ${CMAKE_SOURCE_DIR}/Examples/pipelines)
+set(baselines ${CMAKE_SOURCE_DIR}/Testing/Data/Baseline)
+set(bad ${CMAKE_SOURCE_DIR}/Testing/Data/Bad)
 
+# gratin_cli_test(NAME EXIT CMD... [STDOUT regex] [STDERR regex])
+function(gratin_cli_test name exit)
+    cmake_parse_arguments(T "" "STDOUT;STDERR" "CMD" ${ARGN})
+    list(JOIN T_CMD "@@" cmd)
+    set(extra "")
+    if(DEFINED T_STDOUT)
+        list(APPEND extra "-DEXPECT_STDOUT=${T_STDOUT}")
+    endif()
+    if(DEFINED T_STDERR)
+        list(APPEND extra "-DEXPECT_STDERR=${T_STDERR}")
+    endif()
+    add_test(NAME cli.${name}
+             COMMAND ${run} "-DCMD=${cmd}" -DEXPECT_EXIT=${exit} ${extra} ${check})
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+gratin_cli_test(help 0 CMD ${gratin} --help STDOUT "usage: gratin <command>")
+gratin_cli_test(help-render 0 CMD ${gratin} render --help STDOUT "usage: gratin render PIPELINE")
+gratin_cli_test(help-info 0 CMD ${gratin} info --help STDOUT "usage: gratin info PIPELINE")
+gratin_cli_test(help-compare 0 CMD ${gratin} compare --help STDOUT "usage: gratin compare A B")
+gratin_cli_test(no-command 2 CMD ${gratin} STDERR "usage: gratin")
+gratin_cli_test(unknown-command 2 CMD ${gratin} paint STDERR "unknown command 'paint'")
+
+gratin_cli_test(info 0 CMD ${gratin} info ${pipelines}/figure6-max.gratin
+    STDOUT "node 'max'  gratin.generic.image v1.*input  img2  <- img2.image")
+gratin_cli_test(info-missing-file 2 CMD ${gratin} info ${bad}/does-not-exist.gratin
+    STDERR "does-not-exist.gratin: cannot open")
+gratin_cli_test(info-unknown-type 2 CMD ${gratin} info ${bad}/unknown-type.gratin
+    STDERR "unknown-type.gratin:3: <node>: node 'typo': unknown node type 'gratin.generic.imag'")
+gratin_cli_test(render-malformed 2 CMD ${gratin} render ${bad}/malformed.gratin --output bad.png
+    STDERR "malformed.gratin:6: malformed XML")
+gratin_cli_test(render-compile-error 2 CMD ${gratin} render ${bad}/compile-error.gratin --output ce.png
+    STDERR "node 'broken': fragment shader line 3: ")
+gratin_cli_test(render-unknown-option 2 CMD ${gratin} render ${pipelines}/pattern.gratin --colour red
+    STDERR "unknown option --colour")
+gratin_cli_test(render-bad-size 2 CMD ${gratin} render ${pipelines}/pattern.gratin --size 12by4
+    STDERR "--size expects WxH")
+gratin_cli_test(render-set-unknown-parameter 2
+    CMD ${gratin} render ${pipelines}/pattern.gratin --set rings.nothing=1 --output x.png
+    STDERR "no parameter 'nothing'")
+gratin_cli_test(render-set-wrong-type 2
+    CMD ${gratin} render ${pipelines}/pattern.gratin --set rings.frequency=high --output x.png
+    STDERR "node 'rings': parameter 'frequency' of type float expects 1 number")
+gratin_cli_test(render-several-sinks 2 CMD ${gratin} render ${bad}/two-sinks.gratin --output x.png
+    STDERR "several final nodes \\('a', 'b'\\); choose one with --node")
+gratin_cli_test(render-exr-layers 0
+    CMD ${gratin} render ${bad}/two-sinks.gratin --node a --output layers.exr STDOUT "layers.exr")
+
+gratin_cli_test(compare-identical 0 CMD ${gratin} compare ${baselines}/pattern.png ${baselines}/pattern.png
+    STDOUT "RMSE 0 .*PSNR inf dB.*PASS")
+gratin_cli_test(compare-different 1 CMD ${gratin} compare ${baselines}/figure6-max.png ${baselines}/blend.png
+    STDOUT "max \\|A-B\\| .* at pixel \\([0-9]+, [0-9]+\\) channel .*FAIL")
+gratin_cli_test(compare-size-mismatch 1 CMD ${gratin} compare ${baselines}/pattern.png ${baselines}/blend.png
+    STDOUT "sizes differ: 512x512 vs 240x160")
+gratin_cli_test(compare-missing-file 2 CMD ${gratin} compare ${baselines}/pattern.png ${bad}/nothing.png
+    STDERR "nothing.png")
+gratin_cli_test(compare-bad-threshold 2 CMD ${gratin} compare ${baselines}/pattern.png ${baselines}/pattern.png --threshold -1
+    STDERR "--threshold expects a non-negative number")
+
+# Image regression against baselines that were looked at (Testing/Data/Baseline/).
+function(gratin_regression_test name pipeline baseline)
+    cmake_parse_arguments(T "" "" "ARGS" ${ARGN})
+    list(JOIN T_ARGS "%%" args)
+    add_test(NAME regression.${name}
+             COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipeline}
+                     -DBASELINE=${baseline} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/${name}.png
+                     -DTHRESHOLD=0.005 "-DARGS=${args}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake)
+    set_tests_properties(regression.${name} PROPERTIES LABELS "regression;gl")
+endfunction()
+gratin_regression_test(pattern ${pipelines}/pattern.gratin ${baselines}/pattern.png)
+gratin_regression_test(figure6-max ${pipelines}/figure6-max.gratin ${baselines}/figure6-max.png)
+gratin_regression_test(blend ${pipelines}/blend.gratin ${baselines}/blend.png)
+gratin_regression_test(blend-wipe ${pipelines}/blend.gratin ${baselines}/blend-wipe.png
+    ARGS --set blend.wipe=true --set blend.amount=0.4)
+
+# The regression check must be able to fail: a changed parameter or size is caught.
+gratin_cli_test(regression-catches-a-change 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
+        -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/changed.png
+        -DTHRESHOLD=0.005 "-DARGS=--set%%rings.frequency=13" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "differs from")
+gratin_cli_test(render-size-option 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
+        -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/small.png
+        -DTHRESHOLD=0.005 "-DARGS=--size%%64x32" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "sizes differ: 64x32 vs 512x512")

@@ -1,0 +1,26 @@
+# Image regression: renders a pipeline headless and compares it with a baseline that a person
+# looked at. On failure the render and a difference image (x10) stay beside the test for review.
+#   GRATIN     the gratin executable
+#   PIPELINE   .gratin file
+#   BASELINE   reference PNG or EXR
+#   OUTPUT     where to write the render (its folder is created)
+#   THRESHOLD  largest RMSE that passes
+#   ARGS       extra render arguments (optional, joined with "%%", so the whole call can itself be nested in a RunAndCheck test)
+string(REPLACE "%%" ";" ARGS "${ARGS}")
+get_filename_component(out_dir ${OUTPUT} DIRECTORY)
+file(MAKE_DIRECTORY ${out_dir})
+execute_process(COMMAND ${GRATIN} render ${PIPELINE} --output ${OUTPUT} ${ARGS}
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("render: ${status}\n${out}${err}")
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "render failed with status ${status}")
+endif()
+string(REGEX REPLACE "\\.[^.]*$" "-diff.png" diff ${OUTPUT})
+execute_process(COMMAND ${GRATIN} compare ${OUTPUT} ${BASELINE} --threshold ${THRESHOLD}
+                        --diff ${diff} --diff-scale 10
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("compare: ${status}\n${out}${err}")
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${OUTPUT} differs from ${BASELINE}; see ${diff}. If the new image is "
+                        "right, look at it, then run Testing/update-baselines.sh")
+endif()

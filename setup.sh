@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Gratin set-up on Debian 12: installs the missing Debian packages, configures and builds, then
+#   ./setup.sh run    renders the bundled default pipeline headless and prints the image's path
+#   ./setup.sh test   runs every test through ctest (headless; X tests under Xvfb)
+# Both are idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+    cmake ninja-build g++ pkg-config
+    libepoxy-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 mesa-utils
+    libglm-dev libeigen3-dev libpugixml-dev libopenexr-dev libpng-dev
+    libvtk9-dev libopenmesh-dev qt6-base-dev libqt6opengl6-dev
+    libgtest-dev libbenchmark-dev xvfb xauth
+)
+BUILD_DIR=${GRATIN_BUILD_DIR:-build}
+DEFAULT_PIPELINE=Examples/pipelines/figure6-max.gratin
+
+install_missing_packages() {
+    local missing=()
+    for package in "${PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+            missing+=("$package")
+    done
+    [ ${#missing[@]} -eq 0 ] && return
+    echo "setup: installing ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo=sudo
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+    if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+        cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    fi
+    cmake --build "$BUILD_DIR"
+}
+
+case "${1:-}" in
+    run)
+        install_missing_packages
+        build
+        "$BUILD_DIR/bin/gratin" render "$DEFAULT_PIPELINE" --output "$BUILD_DIR/default.png"
+        ;;
+    test)
+        install_missing_packages
+        build
+        # Tests that need X (workbench widgets, VTK windows) get a virtual display.
+        xvfb-run -a -s "-screen 0 1280x1024x24" \
+            ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)"
+        ;;
+    *)
+        echo "usage: $0 run|test" >&2
+        exit 2
+        ;;
+esac
