@@ -1,1 +1,16 @@
+# Google Benchmark programs; each compares with a baseline in the same run (see
+# Documentation/performance.md). Not timed in ctest: ctest only runs each once as a smoke test.
+find_package(benchmark REQUIRED)
 
+add_executable(gratin-bench-scheduling SchedulingBenchmark.cpp ${CMAKE_SOURCE_DIR}/Testing/Unit/TestNodes.cpp)
+target_include_directories(gratin-bench-scheduling PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Unit)
+target_link_libraries(gratin-bench-scheduling PRIVATE Gratin::Engine benchmark::benchmark)
+
+add_executable(gratin-bench-pipeline PipelineBenchmark.cpp)
+target_link_libraries(gratin-bench-pipeline PRIVATE Gratin::Engine benchmark::benchmark)
+
+add_test(NAME benchmark.scheduling.smoke
+         COMMAND gratin-bench-scheduling --benchmark_min_time=0.01)
+add_test(NAME benchmark.pipeline.smoke
+         COMMAND gratin-bench-pipeline --benchmark_min_time=0 --benchmark_filter=/64/)
+set_tests_properties(benchmark.scheduling.smoke benchmark.pipeline.smoke PROPERTIES LABELS benchmark)

@@ -55,7 +55,7 @@ std::vector<NodeId> makeRandomDag(Graph& graph, int n, unsigned seed) {
     std::mt19937 rng(seed);
     std::vector<NodeId> ids;
     for (int i = 0; i < n; ++i) {
-        const int inputs = i == 0 ? 0 : int(rng() % 4);
+        const int inputs = i == 0 ? 0 : 1 + int(rng() % 3);
         ids.push_back(addCounting(graph, inputs));
         // Sources only from earlier nodes, so no cycle can appear.
         for (int port = 0; port < inputs; ++port) {
