@@ -51,9 +51,8 @@ Node* Graph::findNode(const std::string& name) {
 }
 
 const Node* Graph::findNode(const std::string& name) const {
-    for (const auto& e : m_entries)
-        if (e && e->node->name() == name) return e->node.get();
-    return nullptr;
+    auto it = m_byName.find(name);
+    return it == m_byName.end() ? nullptr : m_entries[index(it->second)]->node.get();
 }
 
 std::vector<NodeId> Graph::nodeIds() const {
@@ -70,13 +69,15 @@ NodeId Graph::addNode(std::unique_ptr<Node> node, const std::string& name) {
     if (unique.empty()) unique = "node";
     if (findNode(unique)) {
         const std::string stem = unique;
-        for (int n = 2; findNode(unique); ++n) unique = stem + " " + std::to_string(n);
+        int& suffix = m_nextSuffix.try_emplace(stem, 2).first->second;
+        while (findNode(unique = stem + " " + std::to_string(suffix))) ++suffix;
     }
     const NodeId id{std::uint32_t(m_entries.size())};
     auto e = std::make_unique<Entry>();
     node->m_graph = this;
     node->m_id = id;
     node->m_name = unique;
+    m_byName.emplace(unique, id);
     e->inputs.resize(std::size_t(node->inputCount()));
     e->outputs.resize(std::size_t(node->outputCount()));
     e->node = std::move(node);
@@ -101,6 +102,7 @@ std::unique_ptr<Node> Graph::removeNode(NodeId id) {
     if (e.initialized) node->clean();
     node->m_graph = nullptr;
     node->m_id = kNoNode;
+    m_byName.erase(node->m_name);
     m_entries[index(id)].reset();
     --m_liveCount;
     structureChanged();
@@ -112,7 +114,9 @@ void Graph::renameNode(NodeId id, const std::string& name) {
     if (name.empty()) throw Error("a node name cannot be empty");
     if (const Node* other = findNode(name); other && other != &n)
         throw Error("another node is already named '" + name + "'");
+    m_byName.erase(n.m_name);
     n.m_name = name;
+    m_byName.emplace(name, id);
 }
 
 void Graph::connect(Endpoint from, Endpoint to) {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "gratin/engine/Node.h"
@@ -134,6 +135,8 @@ private:
     void run(NodeId id, EvaluationStats& stats);
 
     std::vector<std::unique_ptr<Entry>> m_entries;  // indexed by NodeId; null once removed
+    std::unordered_map<std::string, NodeId> m_byName;
+    std::unordered_map<std::string, int> m_nextSuffix;  // "Image" -> 3 once "Image 2" exists
     std::size_t m_liveCount = 0;
     std::vector<NodeId> m_topological;
     std::vector<NodeId> m_dirty;
