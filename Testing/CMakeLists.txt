@@ -22,3 +22,8 @@ add_subdirectory(Cli)
 if(GRATIN_BUILD_BENCHMARKS)
     add_subdirectory(Benchmarks)
 endif()
+
+# The module boundary, proven by the linker: the engine library needs neither Qt nor VTK, even
+# indirectly.
+add_test(NAME engine.links-no-qt-or-vtk
+         COMMAND sh -c "ldd \"$1\" | grep -Ei 'libQt|libvtk' && exit 1 || exit 0" -- $<TARGET_FILE:GratinEngine>)

@@ -107,8 +107,8 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
     }
 }
 
-std::unique_ptr<Node> readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& registry,
-                               Graph& graph) {
+/** Adds the node to @p graph, then reads into it (a failure discards the whole graph anyway). */
+void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& registry, Graph& graph) {
     const std::string name = r.required(e, "name");
     const std::string type = r.required(e, "type", name);
     const int version = r.requiredInt(e, "version", name);
@@ -119,10 +119,7 @@ std::unique_ptr<Node> readNode(const Reader& r, const pugi::xml_node& e, const N
     } catch (const Error& error) {
         r.fail(e, error.message(), name);
     }
-    // The name is needed for messages before the node joins the graph.
-    Graph scratch;
-    const NodeId id = scratch.addNode(std::move(node), name);
-    Node& n = scratch.node(id);
+    Node& n = graph.node(graph.addNode(std::move(node), name));
     n.setPosition({r.optionalFloat(e, "x", 0.f, name), r.optionalFloat(e, "y", 0.f, name)});
     // Parameters first: settings may refer to them (a port may not share a parameter's name).
     for (pugi::xml_node child : e.children("parameter")) readParameter(r, child, n);
@@ -143,7 +140,6 @@ std::unique_ptr<Node> readNode(const Reader& r, const pugi::xml_node& e, const N
             r.fail(child, "unknown element <" + tag + "> in a node", name);
         }
     }
-    return scratch.removeNode(id);
 }
 
 void readConnection(const Reader& r, const pugi::xml_node& e, Graph& graph) {
@@ -218,9 +214,7 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
     for (pugi::xml_node e : root.children()) {
         const std::string tag = e.name();
         if (tag == "node") {
-            std::unique_ptr<Node> node = readNode(r, e, registry, *graph);
-            const std::string name = node->name();
-            graph->addNode(std::move(node), name);
+            readNode(r, e, registry, *graph);
         } else if (tag == "connection") {
             readConnection(r, e, *graph);
         } else if (e.type() == pugi::node_element) {

@@ -34,11 +34,7 @@ Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colorTargets, int 
     glNamedFramebufferDrawBuffers(id(), m_attachmentCount, drawBuffers.data());
     const GLenum status = glCheckNamedFramebufferStatus(id(), GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw Error("framebuffer incomplete (status 0x" + [status] {
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "%04x", status);
-            return std::string(buf);
-        }() + ")");
+        throw Error("framebuffer incomplete (status " + std::to_string(status) + ")");
 }
 
 void Framebuffer::bindForDrawing() const {
