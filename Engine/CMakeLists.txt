@@ -12,6 +12,7 @@ add_library(GratinEngine SHARED
     src/Log.cpp
     src/ImageFile.cpp
     src/ImageCompare.cpp
+    src/Curve.cpp
     src/Parameter.cpp
     src/Node.cpp
     src/NodeRegistry.cpp

@@ -9,6 +9,8 @@ add_executable(gratin-unit-tests
     Unit/GraphTest.cpp
     Unit/ShaderHeaderTest.cpp
     Unit/PipelineFileTest.cpp
+    Unit/CurveTest.cpp
+    Unit/AnimationTest.cpp
     Unit/TestNodes.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE Gratin::Engine Gratin::Nodes GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Graph.h"
 #include "gratin/engine/ShaderHeader.h"
 
 namespace gratin {
@@ -53,7 +54,8 @@ GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {}
 
 void GenericNode::addUserParameter(Parameter parameter) {
     const std::string& n = parameter.name();
-    if (inputIndex(n) >= 0 || outputIndex(n) >= 0 || n == "texcoord")
+    if (isReservedName(n)) throw Error("parameter name '" + n + "' is reserved by the header");
+    if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
         throw Error("parameter name '" + n + "' is also the name of a port");
     parameters().add(std::move(parameter));
     invalidateProgram();  // the header declares one uniform more
@@ -80,7 +82,7 @@ void GenericNode::setPortNames(std::vector<std::string> inputs, std::vector<std:
     std::set<std::string> seen;
     for (const auto* names : {&inputs, &outputs}) {
         for (const std::string& name : *names) {
-            if (!isGlslIdentifier(name) || name == "texcoord")
+            if (!isGlslIdentifier(name) || isReservedName(name))
                 throw Error("port name '" + name + "' is not a usable GLSL identifier");
             if (!seen.insert(name).second) throw Error("port name '" + name + "' is used twice");
             if (parameters().find(name))
@@ -128,7 +130,10 @@ const gl::Program* GenericNode::ensureProgram() {
             }
             m_messages.push_back(std::move(msg));
         }
-        if (build.ok()) m_program = std::move(build.program);
+        if (build.ok()) {
+            m_program = std::move(build.program);
+            m_usesTime = m_program.uniformLocation("time") >= 0 || m_program.uniformLocation("frame") >= 0;
+        }
     }
     // An error stays on the node until the code compiles, even when the old program draws.
     if (!m_buildError.empty())
@@ -154,6 +159,10 @@ void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
         if (location >= 0) glProgramUniform1i(program.id(), location, i);
     }
     for (const Parameter& p : parameters()) setUniform(program, p);
+    if (graph()) {
+        if (GLint t = program.uniformLocation("time"); t >= 0) glProgramUniform1f(program.id(), t, float(graph()->time()));
+        if (GLint f = program.uniformLocation("frame"); f >= 0) glProgramUniform1i(program.id(), f, graph()->frame());
+    }
 }
 
 void GenericNode::clearOutputs() const {

@@ -1,6 +1,7 @@
 #include "gratin/engine/Graph.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Log.h"
@@ -311,6 +312,28 @@ void Graph::setDefaultOutputSize(Size size) {
     if (size == m_defaultSize) return;
     m_defaultSize = size;
     markAllDirty();
+}
+
+void Graph::setTimeline(const Timeline& timeline) {
+    if (timeline.lastFrame < timeline.firstFrame)
+        throw Error("the last frame (" + std::to_string(timeline.lastFrame) +
+                    ") is before the first one (" + std::to_string(timeline.firstFrame) + ")");
+    if (!(timeline.fps > 0.0) || !std::isfinite(timeline.fps))
+        throw Error("the frame rate must be positive, got " + std::to_string(timeline.fps));
+    const bool rateChanged = timeline.fps != m_timeline.fps;
+    m_timeline = timeline;
+    if (rateChanged) setFrame(m_frame);  // the same frame is another time now
+}
+
+void Graph::setFrame(int frame) {
+    m_frame = frame;
+    const double t = time();
+    for (auto& e : m_entries) {
+        if (!e) continue;
+        Node& n = *e->node;
+        n.parameters().applyTime(t);  // marks the node dirty when a value changes
+        if (n.readsTime()) markDirty(n.id());
+    }
 }
 
 void Graph::run(NodeId id, EvaluationStats& stats) {

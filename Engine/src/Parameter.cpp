@@ -175,6 +175,57 @@ bool Parameter::sameDeclaration(const Parameter& o) const {
            m_max == o.m_max && m_enumItems == o.m_enumItems && m_default == o.m_default;
 }
 
+const Curve* Parameter::curve(int component) const {
+    auto it = m_curves.find(component);
+    return it == m_curves.end() ? nullptr : &it->second;
+}
+
+Parameter& Parameter::setCurve(int component, Curve curve) {
+    if (component < 0 || component >= size())
+        throw Error("parameter '" + m_name + "' of type " + toString(m_type) + " has no component " +
+                    std::to_string(component));
+    if (curve.empty()) m_curves.erase(component);
+    else m_curves[component] = std::move(curve);
+    return *this;
+}
+
+std::vector<int> Parameter::animatedComponents() const {
+    std::vector<int> out;
+    for (const auto& [component, curve] : m_curves) out.push_back(component);
+    return out;
+}
+
+std::vector<double> Parameter::valueAt(double time) const {
+    std::vector<double> values(m_value.begin(), m_value.begin() + size());
+    for (const auto& [component, curve] : m_curves) values[std::size_t(component)] = curve.evaluate(time);
+    const Components r = rounded(values);
+    return std::vector<double>(r.begin(), r.begin() + size());
+}
+
+void ParameterSet::setCurve(const std::string& name, int component, Curve curve) {
+    Parameter& p = mutableAt(name);
+    p.setCurve(component, std::move(curve));
+    if (m_onChange) m_onChange(p);
+}
+
+bool ParameterSet::isAnimated() const {
+    return std::any_of(m_parameters.begin(), m_parameters.end(),
+                       [](const Parameter& p) { return p.isAnimated(); });
+}
+
+bool ParameterSet::applyTime(double time) {
+    bool changed = false;
+    for (Parameter& p : m_parameters) {
+        if (!p.isAnimated()) continue;
+        const Parameter::Components before = p.value();
+        p.setValue(p.valueAt(time));
+        if (p.value() == before) continue;
+        changed = true;
+        if (m_onChange) m_onChange(p);
+    }
+    return changed;
+}
+
 Parameter& ParameterSet::add(Parameter parameter) {
     if (!isGlslIdentifier(parameter.name()))
         throw Error("parameter name '" + parameter.name() + "' is not a valid GLSL identifier");

@@ -53,6 +53,36 @@ public:
         return value;
     }
 
+    double requiredDouble(const pugi::xml_node& at, const char* attribute,
+                          const std::string& nodeName = "") const {
+        double value = 0.0;
+        const char* text = required(at, attribute, nodeName);
+        if (!parseDouble(text, value))
+            fail(at, std::string("attribute '") + attribute + "' must be a number, got '" + text + "'",
+                 nodeName);
+        return value;
+    }
+
+    double optionalDouble(const pugi::xml_node& at, const char* attribute, double fallback,
+                          const std::string& nodeName = "") const {
+        return at.attribute(attribute) ? requiredDouble(at, attribute, nodeName) : fallback;
+    }
+
+    /** Parses "dt dv" into a Bézier handle. */
+    Handle optionalHandle(const pugi::xml_node& at, const char* attribute,
+                          const std::string& nodeName) const {
+        pugi::xml_attribute a = at.attribute(attribute);
+        if (!a) return {};
+        std::istringstream in(a.value());
+        std::string dt, dv, extra;
+        Handle h;
+        if (!(in >> dt >> dv) || (in >> extra) || !parseDouble(dt.c_str(), h.dt) ||
+            !parseDouble(dv.c_str(), h.dv))
+            fail(at, std::string("attribute '") + attribute + "' must be two numbers 'dt dv', got '" +
+                         a.value() + "'", nodeName);
+        return h;
+    }
+
     SettingsContext settingsContext(const std::string& baseDirectory) const {
         return {m_file, baseDirectory, [this](const pugi::xml_node& n) { return m_lines.lineOf(n); }};
     }
@@ -75,6 +105,55 @@ std::vector<std::string> splitItems(const std::string& text) {
     return items;
 }
 
+Curve readCurve(const Reader& r, const pugi::xml_node& e, const std::string& nodeName) {
+    Curve curve;
+    auto extrapolation = [&](const char* attribute) {
+        const char* text = e.attribute(attribute).as_string("constant");
+        const auto mode = extrapolationFromString(text);
+        if (!mode)
+            r.fail(e, std::string("unknown extrapolation '") + text + "' (constant, linear, repeat, "
+                      "repeat-offset, mirror)", nodeName);
+        return *mode;
+    };
+    curve.setExtrapolation(extrapolation("before"), extrapolation("after"));
+    for (pugi::xml_node k : e.children()) {
+        if (k.type() != pugi::node_element) continue;
+        if (std::string(k.name()) != "key") r.fail(k, "unknown element <" + std::string(k.name()) + "> in a curve", nodeName);
+        Keyframe key;
+        key.time = r.requiredDouble(k, "time", nodeName);
+        key.value = r.requiredDouble(k, "value", nodeName);
+        const char* mode = k.attribute("interpolation").as_string("linear");
+        const auto interpolation = interpolationFromString(mode);
+        if (!interpolation)
+            r.fail(k, std::string("unknown interpolation '") + mode + "' (step, linear, hermite, bezier)", nodeName);
+        key.interpolation = *interpolation;
+        key.leftTangent = r.optionalDouble(k, "left-tangent", 0.0, nodeName);
+        key.rightTangent = r.optionalDouble(k, "right-tangent", 0.0, nodeName);
+        key.leftHandle = r.optionalHandle(k, "left-handle", nodeName);
+        key.rightHandle = r.optionalHandle(k, "right-handle", nodeName);
+        for (const Keyframe& other : curve.keys())
+            if (other.time == key.time) r.fail(k, "two keys at time " + formatDouble(key.time), nodeName);
+        curve.setKey(key);
+    }
+    if (curve.empty()) r.fail(e, "a curve needs at least one <key>", nodeName);
+    return curve;
+}
+
+void readCurves(const Reader& r, const pugi::xml_node& e, Node& node, const std::string& name) {
+    for (pugi::xml_node c : e.children()) {
+        if (c.type() != pugi::node_element) continue;
+        if (std::string(c.name()) != "curve")
+            r.fail(c, "unknown element <" + std::string(c.name()) + "> in a parameter", node.name());
+        const int component = r.requiredInt(c, "component", node.name());
+        try {
+            node.parameters().setCurve(name, component, readCurve(r, c, node.name()));
+        } catch (const Error& error) {
+            if (!error.context().file.empty()) throw;
+            r.fail(c, error.message(), node.name());
+        }
+    }
+}
+
 void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
     const std::string& nodeName = node.name();
     const std::string name = r.required(e, "name", nodeName);
@@ -89,6 +168,7 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
                               " in node type '" + node.typeInfo().id + "', the file says " + typeName,
                        nodeName);
             node.parameters().setValueFromText(name, value);
+            readCurves(r, e, node, name);
             return;
         }
         if (!node.acceptsUserParameters())
@@ -101,6 +181,7 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
         if (pugi::xml_attribute d = e.attribute("default")) p.setDefault(p.parse(d.value()));
         p.setValue(p.parse(value));
         node.addUserParameter(std::move(p));
+        readCurves(r, e, node, name);
     } catch (const Error& error) {
         if (!error.context().file.empty()) throw;
         r.fail(e, error.message(), nodeName);
@@ -166,11 +247,30 @@ void readConnection(const Reader& r, const pugi::xml_node& e, Graph& graph) {
     }
 }
 
+void writeCurve(pugi::xml_node& parameter, int component, const Curve& curve) {
+    pugi::xml_node c = parameter.append_child("curve");
+    c.append_attribute("component") = component;
+    c.append_attribute("before") = toString(curve.before());
+    c.append_attribute("after") = toString(curve.after());
+    for (const Keyframe& key : curve.keys()) {
+        pugi::xml_node k = c.append_child("key");
+        k.append_attribute("time") = formatDouble(key.time).c_str();
+        k.append_attribute("value") = formatDouble(key.value).c_str();
+        k.append_attribute("interpolation") = toString(key.interpolation);
+        // Only what differs from the defaults, so simple curves stay short.
+        if (key.leftTangent != 0.0) k.append_attribute("left-tangent") = formatDouble(key.leftTangent).c_str();
+        if (key.rightTangent != 0.0) k.append_attribute("right-tangent") = formatDouble(key.rightTangent).c_str();
+        for (auto [name, h] : {std::pair{"left-handle", key.leftHandle}, std::pair{"right-handle", key.rightHandle}})
+            if (h != Handle{}) k.append_attribute(name) = (formatDouble(h.dt) + " " + formatDouble(h.dv)).c_str();
+    }
+}
+
 void writeParameter(pugi::xml_node& parent, const Parameter& p, bool declaration) {
     pugi::xml_node e = parent.append_child("parameter");
     e.append_attribute("name") = p.name().c_str();
     e.append_attribute("type") = toString(p.type());
     e.append_attribute("value") = p.formatValue().c_str();
+    for (int component : p.animatedComponents()) writeCurve(e, component, *p.curve(component));
     if (!declaration) return;
     e.append_attribute("default") = p.formatDefault().c_str();
     e.append_attribute("min") = formatFloat(float(p.minimum())).c_str();
@@ -211,16 +311,27 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
         if (size.empty()) r.fail(root, "the default size must be positive, got " + size.toString());
         graph->setDefaultOutputSize(size);
     }
+    int frame = graph->timeline().firstFrame;
     for (pugi::xml_node e : root.children()) {
         const std::string tag = e.name();
-        if (tag == "node") {
+        if (tag == "timeline") {
+            const Timeline timeline{r.requiredInt(e, "first"), r.requiredInt(e, "last"),
+                                    r.requiredDouble(e, "fps")};
+            try {
+                graph->setTimeline(timeline);
+            } catch (const Error& error) {
+                r.fail(e, error.message());
+            }
+            frame = e.attribute("frame") ? r.requiredInt(e, "frame") : timeline.firstFrame;
+        } else if (tag == "node") {
             readNode(r, e, registry, *graph);
         } else if (tag == "connection") {
             readConnection(r, e, *graph);
         } else if (e.type() == pugi::node_element) {
-            r.fail(e, "unknown element <" + tag + "> (expected <node> or <connection>)");
+            r.fail(e, "unknown element <" + tag + "> (expected <timeline>, <node> or <connection>)");
         }
     }
+    graph->setFrame(frame);  // animated parameters take their values at the saved frame
     return graph;
 }
 
@@ -242,6 +353,11 @@ std::string serializePipeline(const Graph& graph) {
     root.append_attribute("format") = kPipelineFormatVersion;
     root.append_attribute("width") = graph.defaultOutputSize().width;
     root.append_attribute("height") = graph.defaultOutputSize().height;
+    pugi::xml_node timeline = root.append_child("timeline");
+    timeline.append_attribute("first") = graph.timeline().firstFrame;
+    timeline.append_attribute("last") = graph.timeline().lastFrame;
+    timeline.append_attribute("fps") = formatDouble(graph.timeline().fps).c_str();
+    timeline.append_attribute("frame") = graph.frame();
     for (NodeId id : graph.nodeIds()) {
         const Node& n = graph.node(id);
         pugi::xml_node e = root.append_child("node");

@@ -22,6 +22,12 @@ std::string parameterUniforms(const ParameterSet* parameters) {
     return out;
 }
 
+std::string timeUniforms() { return "uniform float time;\nuniform int frame;\n"; }
+
+bool isReservedName(const std::string& name) {
+    return name == "texcoord" || name == "time" || name == "frame";
+}
+
 std::string fragmentOutputs(const std::vector<std::string>& outputs) {
     std::string out;
     for (std::size_t i = 0; i < outputs.size(); ++i)
@@ -32,7 +38,7 @@ std::string fragmentOutputs(const std::vector<std::string>& outputs) {
 std::string imageFragmentHeader(const ShaderInterface& interface) {
     return versionDirective(interface.glslVersion) + fragmentOutputs(interface.outputs) +
            samplerUniforms(interface.inputs) + parameterUniforms(interface.parameters) +
-           "in vec2 texcoord;\n";
+           timeUniforms() + "in vec2 texcoord;\n";
 }
 
 std::string defaultImageBody(const std::vector<std::string>& inputs,

@@ -25,6 +25,18 @@ std::string formatFloat(float value) {
     return std::string(buffer, r.ptr);
 }
 
+std::string formatDouble(double value) {
+    char buffer[32];
+    auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, r.ptr);
+}
+
+bool parseDouble(const char* text, double& value) {
+    const char* end = text + std::strlen(text);
+    auto r = std::from_chars(text, end, value);
+    return r.ec == std::errc() && r.ptr == end && end != text && std::isfinite(value);
+}
+
 bool parseInt(const char* text, int& value) {
     const char* end = text + std::strlen(text);
     auto r = std::from_chars(text, end, value);

@@ -20,8 +20,10 @@ private:
 
 /** @brief Shortest text that reads back as the same float. */
 std::string formatFloat(float value);
+std::string formatDouble(double value);
 /** @brief Parses a whole attribute as an int / a float; false when it is not one. */
 bool parseInt(const char* text, int& value);
 bool parseFloat(const char* text, float& value);
+bool parseDouble(const char* text, double& value);
 
 }  // namespace gratin

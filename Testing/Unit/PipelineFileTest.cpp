@@ -32,6 +32,7 @@ std::string readFile(const fs::path& path) {
 
 const char* kValid = R"(<?xml version="1.0" encoding="UTF-8"?>
 <gratin format="1" width="64" height="32">
+  <timeline first="0" last="100" fps="25" frame="0" />
   <node type="gratin.generic.image" version="1" name="gen" x="1.5" y="-2">
     <parameter name="a" type="float" value="0.25" default="0.5" min="0" max="2" label="Gain" />
     <parameter name="mode" type="enum" value="1" default="0" min="0" max="1" items="add|mul" />
@@ -142,38 +143,38 @@ TEST(PipelineFile, MissingFileIsAnError) {
 }
 
 TEST(PipelineFile, MalformedXml) {
-    expectLoadError(replaced(kValid, "<connection from", "<connection <from"), 21, "", "malformed XML");
+    expectLoadError(replaced(kValid, "<connection from", "<connection <from"), 22, "", "malformed XML");
     expectLoadError("<gratin format=\"1\">\n  <node>\n</gratin>\n", 3, "", "malformed XML");
 }
 
 TEST(PipelineFile, UnknownNodeType) {
     expectLoadError(replaced(kValid, "gratin.generic.image\" version=\"1\" name=\"use\"",
                              "gratin.generic.imaje\" version=\"1\" name=\"use\""),
-                    12, "node", "unknown node type 'gratin.generic.imaje'");
+                    13, "node", "unknown node type 'gratin.generic.imaje'");
 }
 
 TEST(PipelineFile, UnsupportedVersionNamesTheInstalledOnes) {
-    expectLoadError(replaced(kValid, "version=\"1\" name=\"gen\"", "version=\"7\" name=\"gen\""), 3,
+    expectLoadError(replaced(kValid, "version=\"1\" name=\"gen\"", "version=\"7\" name=\"gen\""), 4,
                     "node", "version 7 of node type 'gratin.generic.image' is not installed (installed: 1)");
 }
 
 TEST(PipelineFile, MissingPort) {
-    expectLoadError(replaced(kValid, "input=\"src\"", "input=\"img3\""), 21, "connection",
+    expectLoadError(replaced(kValid, "input=\"src\"", "input=\"img3\""), 22, "connection",
                     "node 'use' has no input 'img3' (inputs: src)");
-    expectLoadError(replaced(kValid, "output=\"out\"", "output=\"color\""), 21, "connection",
+    expectLoadError(replaced(kValid, "output=\"out\"", "output=\"color\""), 22, "connection",
                     "node 'gen' has no output 'color' (outputs: out)");
-    expectLoadError(replaced(kValid, "to=\"use\"", "to=\"nobody\""), 21, "connection",
+    expectLoadError(replaced(kValid, "to=\"use\"", "to=\"nobody\""), 22, "connection",
                     "no node named 'nobody'");
 }
 
 TEST(PipelineFile, ValueOfTheWrongType) {
-    expectLoadError(replaced(kValid, "value=\"0.25\"", "value=\"abc\""), 4, "parameter",
+    expectLoadError(replaced(kValid, "value=\"0.25\"", "value=\"abc\""), 5, "parameter",
                     "parameter 'a' of type float expects 1 number, got 'abc'");
-    expectLoadError(replaced(kValid, "type=\"float\"", "type=\"double\""), 4, "parameter",
+    expectLoadError(replaced(kValid, "type=\"float\"", "type=\"double\""), 5, "parameter",
                     "unknown type 'double'");
     expectLoadError(replaced(kValid, "width=\"64\"", "width=\"wide\""), 2, "gratin",
                     "attribute 'width' must be an integer");
-    expectLoadError(replaced(kValid, "x=\"1.5\"", "x=\"left\""), 3, "node",
+    expectLoadError(replaced(kValid, "x=\"1.5\"", "x=\"left\""), 4, "node",
                     "attribute 'x' must be a number");
 }
 
@@ -185,20 +186,20 @@ TEST(PipelineFile, CycleInTheFile) {
                     "      <input name=\"back\" />\n      <output name=\"out\" />");
     text = replaced(text, "</gratin>",
                     "  <connection from=\"use\" output=\"result\" to=\"gen\" input=\"back\" />\n</gratin>");
-    expectLoadError(text, 23, "connection", "would make a cycle");
+    expectLoadError(text, 24, "connection", "would make a cycle");
 }
 
 TEST(PipelineFile, StructuralMistakes) {
     expectLoadError("<pipeline format=\"1\" />", 1, "pipeline", "not a Gratin pipeline");
     expectLoadError(replaced(kValid, "format=\"1\"", "format=\"9\""), 2, "gratin",
                     "format version 9 is not supported");
-    expectLoadError(replaced(kValid, "name=\"use\"", "name=\"gen\""), 12, "node",
+    expectLoadError(replaced(kValid, "name=\"use\"", "name=\"gen\""), 13, "node",
                     "two nodes are named 'gen'");
-    expectLoadError(replaced(kValid, " name=\"use\"", ""), 12, "node", "missing attribute 'name'");
-    expectLoadError(replaced(kValid, "<size width", "<sise width"), 13, "sise", "unknown element");
+    expectLoadError(replaced(kValid, " name=\"use\"", ""), 13, "node", "missing attribute 'name'");
+    expectLoadError(replaced(kValid, "<size width", "<sise width"), 14, "sise", "unknown element");
     expectLoadError(replaced(kValid, "stage=\"fragment\"><![CDATA[void main() { result",
                              "stage=\"geometry\"><![CDATA[void main() { result"),
-                    17, "shader", "has no editable geometry stage");
-    expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"a b\" />"), 14,
+                    18, "shader", "has no editable geometry stage");
+    expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"a b\" />"), 15,
                     "settings", "is not a usable GLSL identifier");
 }

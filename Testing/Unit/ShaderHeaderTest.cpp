@@ -11,8 +11,10 @@ TEST(ShaderHeader, Figure6Header) {
               "layout(location = 0) out vec4 maxColor;\n"
               "uniform sampler2D img1;\n"
               "uniform sampler2D img2;\n"
+              "uniform float time;\n"
+              "uniform int frame;\n"
               "in vec2 texcoord;\n");
-    EXPECT_EQ(lineCount(header), 5);
+    EXPECT_EQ(lineCount(header), 7);
 }
 
 TEST(ShaderHeader, OneUniformPerParameterAndOneOutputPerTarget) {
@@ -30,6 +32,8 @@ TEST(ShaderHeader, OneUniformPerParameterAndOneOutputPerTarget) {
               "uniform vec4 tint;\n"
               "uniform int mode;\n"
               "uniform mat4 xform;\n"
+              "uniform float time;\n"
+              "uniform int frame;\n"
               "in vec2 texcoord;\n");
 }
 

@@ -50,6 +50,9 @@ public:
     /** @brief True once a program has compiled (it stays in use when a later edit fails). */
     bool hasProgram() const { return bool(m_program); }
 
+    /** @brief True when the compiled code reads `time` or `frame` (or nothing compiled yet). */
+    bool readsTime() const override { return !m_program || m_usesTime; }
+
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override { return m_size; }
 
@@ -83,6 +86,7 @@ private:
     std::map<gl::ShaderStage, std::string> m_sources;
     gl::Program m_program{gl::NoCreate};
     bool m_programOutOfDate = true;
+    bool m_usesTime = false;
     std::string m_buildError;
     std::vector<gl::ShaderMessage> m_messages;
     std::vector<gl::Texture2D> m_outputs;

@@ -26,6 +26,14 @@ struct Connection {
     bool operator==(const Connection&) const = default;
 };
 
+/** @brief The frame range and rate of a pipeline's animation. */
+struct Timeline {
+    int firstFrame = 0;
+    int lastFrame = 100;
+    double fps = 25.0;
+    bool operator==(const Timeline&) const = default;
+};
+
 /** @brief What one evaluation did. */
 struct EvaluationStats {
     int executed = 0;  ///< nodes whose apply() ran
@@ -110,6 +118,22 @@ public:
     Size defaultOutputSize() const { return m_defaultSize; }
     void setDefaultOutputSize(Size size);
 
+    /** @name Time: every node sees the current frame and time (frame / fps, in seconds).
+     *  @{ */
+    const Timeline& timeline() const { return m_timeline; }
+    /** @brief Sets range and rate; throws Error for an empty range or a rate <= 0. */
+    void setTimeline(const Timeline& timeline);
+    int frame() const { return m_frame; }
+    double time() const { return double(m_frame) / m_timeline.fps; }
+    /**
+     * @brief Goes to @p frame (any integer, inside the range or not). Animated parameters take
+     *        their values at the new time (a node whose value changed becomes dirty), and nodes
+     *        that read the time (Node::readsTime) become dirty. The next evaluate() runs them
+     *        and what is downstream, in the order of the whole-graph topological list.
+     */
+    void setFrame(int frame);
+    /** @} */
+
     /** @brief Directory against which nodes resolve relative file paths. */
     const std::string& baseDirectory() const { return m_baseDirectory; }
     void setBaseDirectory(std::string directory) { m_baseDirectory = std::move(directory); }
@@ -145,6 +169,8 @@ private:
     std::uint64_t m_rebuildCount = 0;
     std::uint32_t m_epoch = 0;
     Size m_defaultSize{512, 512};
+    Timeline m_timeline;
+    int m_frame = 0;
     std::string m_baseDirectory;
 };
 

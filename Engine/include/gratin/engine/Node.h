@@ -75,6 +75,13 @@ public:
     const std::optional<Size>& sizeOverride() const { return m_sizeOverride; }
     void setSizeOverride(std::optional<Size> size);
 
+    /**
+     * @brief True when apply() reads the graph's time or frame itself, so every frame change
+     *        must re-run the node (generic nodes whose code uses the `time` or `frame` uniform).
+     *        Animated parameters need no such answer: a new value marks the node dirty.
+     */
+    virtual bool readsTime() const { return false; }
+
     virtual void init() {}
     virtual void clean() {}
     virtual void apply() = 0;

@@ -2,9 +2,12 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "gratin/engine/Curve.h"
 
 namespace gratin {
 
@@ -67,6 +70,20 @@ public:
     /** @brief Same name, type, label, range, items and default (not the current value). */
     bool sameDeclaration(const Parameter& other) const;
 
+    /** @name Animation: any component may follow a keyframe curve.
+     *  @{ */
+    bool isAnimated() const { return !m_curves.empty(); }
+    /** @brief The curve of @p component, nullptr when that component is not animated. */
+    const Curve* curve(int component) const;
+    /** @brief Animates @p component (an empty curve removes the animation). */
+    Parameter& setCurve(int component, Curve curve);
+    /** @brief Components that carry a curve, ascending. */
+    std::vector<int> animatedComponents() const;
+    /** @brief The value at @p time: curves where present, the current value elsewhere, rounded
+     *         for the type. */
+    std::vector<double> valueAt(double time) const;
+    /** @} */
+
 private:
     std::string format(const Components& components) const;
     Components rounded(const std::vector<double>& components) const;
@@ -79,6 +96,7 @@ private:
     std::vector<std::string> m_enumItems;
     Components m_value{};
     Components m_default{};
+    std::map<int, Curve> m_curves;
 };
 
 /**
@@ -106,6 +124,14 @@ public:
     void setValueFromText(const std::string& name, const std::string& text);
 
     void setChangeCallback(ChangeCallback callback) { m_onChange = std::move(callback); }
+
+    /** @brief Animates one component of a parameter (throws Error for a bad component). */
+    void setCurve(const std::string& name, int component, Curve curve);
+    /** @brief True when any parameter carries a curve. */
+    bool isAnimated() const;
+    /** @brief Sets every animated parameter to its value at @p time; notifies real changes only.
+     *  @return true when some value changed */
+    bool applyTime(double time);
 
     auto begin() const { return m_parameters.begin(); }
     auto end() const { return m_parameters.end(); }

@@ -20,12 +20,16 @@ struct ShaderInterface {
 std::string versionDirective(const std::string& glslVersion);
 std::string samplerUniforms(const std::vector<std::string>& inputs);
 std::string parameterUniforms(const ParameterSet* parameters);
+/** @brief `uniform float time;` (seconds) and `uniform int frame;`, set from the graph. */
+std::string timeUniforms();
+/** @brief Names the header declares itself, unusable for ports and parameters. */
+bool isReservedName(const std::string& name);
 std::string fragmentOutputs(const std::vector<std::string>& outputs);
 /** @} */
 
 /**
  * @brief Header of the generic image node's fragment shader (paper Figure 6): version, outputs,
- *        input samplers, parameter uniforms, then `in vec2 texcoord;`.
+ *        input samplers, parameter uniforms, time uniforms, then `in vec2 texcoord;`.
  */
 std::string imageFragmentHeader(const ShaderInterface& interface);
 
