@@ -93,3 +93,31 @@ gratin_cli_test(render-size-option 1
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/small.png
         -DTHRESHOLD=0.005 "-DARGS=--size%%64x32" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
     STDERR "sizes differ: 64x32 vs 512x512")
+
+# Animation: frame ranges, sequences, video, progress.
+gratin_regression_test(flame-frame40 ${pipelines}/flame.gratin ${baselines}/flame-frame40.png ARGS --frame 40)
+add_test(NAME cli.sequence-frame-matches-single-render
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/flame.gratin
+                 -DFIRST=28 -DLAST=31 -DFRAME=30 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sequence
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/SequenceFrameMatchesSingleRender.cmake)
+set_tests_properties(cli.sequence-frame-matches-single-render PROPERTIES LABELS "cli;gl")
+gratin_cli_test(render-frames-progress 0
+    CMD ${gratin} render ${pipelines}/flame.gratin --frames 3-5 --size 32x48 --output "progress-##.png"
+    STDOUT "progress-03.png\n.*progress-04.png\n.*progress-05.png" STDERR "frame 5 \\(3/3\\)")
+gratin_cli_test(render-frames-bad-range 2 CMD ${gratin} render ${pipelines}/flame.gratin --frames 9-2
+    STDERR "--frames 9-2: the last frame is before the first")
+gratin_cli_test(render-frame-and-frames 2 CMD ${gratin} render ${pipelines}/flame.gratin --frame 1 --frames 1-2
+    STDERR "use --frame or --frames, not both")
+gratin_cli_test(render-video-without-ffmpeg 2
+    CMD ${CMAKE_COMMAND} -E env PATH=/nonexistent ${gratin} render ${pipelines}/flame.gratin --frames 0-2 --output v.mp4
+    STDERR "video output needs ffmpeg")
+find_program(FFPROBE ffprobe)
+if(FFPROBE)
+    add_test(NAME cli.render-video
+             COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DFFPROBE=${FFPROBE}
+                     -DPIPELINE=${pipelines}/flame.gratin -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/flame.mp4
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderVideo.cmake)
+    set_tests_properties(cli.render-video PROPERTIES LABELS "cli;gl")
+else()
+    message(WARNING "ffprobe not found: the video output test is not built (install ffmpeg)")
+endif()

@@ -277,3 +277,38 @@ TEST_F(GenericImageNodeTest, MissingImageFileIsANodeErrorNotACrash) {
     EXPECT_EQ(graph.evaluate().failed, 1);
     EXPECT_NE(graph.node(id).error().find("nope.png"), std::string::npos) << graph.node(id).error();
 }
+
+TEST_F(GenericImageNodeTest, TimeAndFrameUniformsFollowTheGraph) {
+    Graph graph;
+    graph.setDefaultOutputSize({2, 2});
+    graph.setTimeline({0, 100, 20.0});
+    GenericImageNode& clock = addImageNode(graph, "clock", {}, {"o"},
+                                           "void main() { o = vec4(time, float(frame), 0, 1); }\n");
+    GenericImageNode& still = addImageNode(graph, "still", {}, {"o"}, "void main() { o = vec4(1); }\n");
+    graph.evaluate();
+    EXPECT_TRUE(clock.readsTime());
+    EXPECT_FALSE(still.readsTime()) << "its compiled code has no time uniform";
+    graph.setFrame(30);
+    EXPECT_EQ(graph.evaluate().executed, 1) << "only the node that reads the time";
+    const Image out = readOutput(clock);
+    EXPECT_FLOAT_EQ(out.pixel(0, 0)[0], 1.5f);
+    EXPECT_FLOAT_EQ(out.pixel(0, 0)[1], 30.f);
+}
+
+TEST_F(GenericImageNodeTest, KeyframedParameterDrivesTheShader) {
+    Graph graph;
+    graph.setDefaultOutputSize({1, 1});
+    GenericImageNode& node = addImageNode(graph, "anim", {}, {"o"}, "void main() { o = vec4(level); }\n");
+    Parameter level("level", ParameterType::Float);
+    Keyframe a, b;
+    b.time = 4.0;
+    b.value = 2.0;
+    level.setCurve(0, Curve({a, b}));
+    node.addUserParameter(level);
+    graph.setFrame(50);  // 2 s at the default 25 fps
+    graph.evaluate();
+    EXPECT_FLOAT_EQ(readOutput(node).pixel(0, 0)[0], 1.f);
+    graph.setFrame(75);
+    EXPECT_EQ(graph.evaluate().executed, 1);
+    EXPECT_FLOAT_EQ(readOutput(node).pixel(0, 0)[0], 1.5f);
+}

@@ -1,7 +1,10 @@
+#include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "CommandLine.h"
+#include "FrameOutput.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/PipelineFile.h"
@@ -24,6 +27,11 @@ const char* kHelp =
     "                       (8-bit sRGB, one output); default: PIPELINE's name with .png\n"
     "  --port NAME          output written to a PNG (default: the node's first output)\n"
     "  --size WxH           default output size of nodes without input (e.g. 1920x1080)\n"
+    "  --frame N            render frame N (default: the frame saved in the pipeline)\n"
+    "  --frames A-B         render frames A to B: an image sequence (a run of '#' in FILE is\n"
+    "                       the frame number, else '-NNNN' goes before the extension), or a\n"
+    "                       video when FILE ends in .mp4, .mkv, .webm, .mov or .gif (needs ffmpeg)\n"
+    "  --fps F              frame rate (default: the pipeline's); time = frame / F seconds\n"
     "  --set NODE.PARAM=VALUE\n"
     "                       set a parameter before rendering (repeatable); VALUE as in the\n"
     "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 1'\n"
@@ -64,11 +72,52 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
+struct FrameRange {
+    int first;
+    int last;
+};
+
+int parseInteger(const std::string& option, const std::string& text) {
+    int value = 0;
+    auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty())
+        throw Error(option + " expects an integer, got '" + text + "'");
+    return value;
+}
+
+/** "A-B" with A <= B (A may be negative: "-10-20"); a single "N" is the range N-N. */
+FrameRange parseFrames(const std::string& text) {
+    const auto dash = text.find('-', 1);
+    if (dash == std::string::npos) {
+        const int frame = parseInteger("--frames", text);
+        return {frame, frame};
+    }
+    const FrameRange range{parseInteger("--frames", text.substr(0, dash)),
+                           parseInteger("--frames", text.substr(dash + 1))};
+    if (range.last < range.first) throw Error("--frames " + text + ": the last frame is before the first");
+    return range;
+}
+
+/** Writes one output of @p node (PNG, or every output as EXR layers). */
+void writeNodeImage(const Node& node, const std::string& path, int port) {
+    if (lowerExtension(path) == ".exr") {
+        std::vector<ImageLayer> layers;
+        for (int p = 0; p < node.outputCount(); ++p)
+            layers.push_back({node.outputCount() == 1 ? "" : node.outputNames()[std::size_t(p)],
+                              gl::readbackImage(*node.outputTexture(p))});
+        writeExr(path, layers);
+    } else {
+        writePng(path, gl::readbackImage(*node.outputTexture(port)));
+    }
+}
+
 }  // namespace
 
 int runRender(const std::vector<std::string>& rawArgs) {
     try {
-        const Arguments args(rawArgs, {"--node", "--output", "--port", "--size", "--set"}, {"--help"});
+        const Arguments args(rawArgs,
+                             {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps"},
+                             {"--help"});
         if (args.has("--help")) {
             std::cout << kHelp;
             return kSuccess;
@@ -77,12 +126,16 @@ int runRender(const std::vector<std::string>& rawArgs) {
             std::cerr << "gratin render: expected one PIPELINE file\n\n" << kHelp;
             return kError;
         }
+        if (args.has("--frame") && args.has("--frames")) throw Error("use --frame or --frames, not both");
         const std::string pipelinePath = args.positionals().front();
-        std::string output = args.value("--output").value_or(
-            std::filesystem::path(pipelinePath).stem().string() + ".png");
+        const bool sequence = args.has("--frames");
+        const std::string stem = std::filesystem::path(pipelinePath).stem().string();
+        const std::string output = args.value("--output").value_or(stem + (sequence ? "-####.png" : ".png"));
+        const bool video = isVideoPath(output);
         const std::string ext = lowerExtension(output);
-        if (ext != ".png" && ext != ".exr")
-            throw Error("--output must end in .png or .exr, got '" + output + "'");
+        if (ext != ".png" && ext != ".exr" && !video)
+            throw Error("--output must end in .png or .exr (or a video extension with --frames), got '" +
+                        output + "'");
 
         // The context first: it must outlive every GL object of the graph.
         auto context = gl::HeadlessContext::create();
@@ -94,40 +147,59 @@ int runRender(const std::vector<std::string>& rawArgs) {
             if (!size) throw Error("--size expects WxH with positive integers, got '" + *sizeText + "'");
             graph->setDefaultOutputSize({size->first, size->second});
         }
+        if (auto fpsText = args.value("--fps")) {
+            Timeline timeline = graph->timeline();
+            timeline.fps = std::strtod(fpsText->c_str(), nullptr);
+            if (!(timeline.fps > 0)) throw Error("--fps expects a positive number, got '" + *fpsText + "'");
+            graph->setTimeline(timeline);
+        }
         for (const std::string& assignment : args.values("--set")) applySetting(*graph, assignment);
         Node& target = chooseNode(*graph, args.value("--node"));
-
-        const EvaluationStats stats = graph->evaluate();
-        int failures = 0;
-        for (NodeId id : graph->nodeIds()) {
-            const Node& n = graph->node(id);
-            if (n.error().empty()) continue;
-            std::cerr << "gratin render: " << pipelinePath << ": node '" << n.name() << "': "
-                      << n.error() << '\n';
-            ++failures;
+        int port = 0;
+        if (auto portName = args.value("--port")) {
+            port = target.outputIndex(*portName);
+            if (port < 0) throw Error("--port: node '" + target.name() + "' has no output '" + *portName + "'");
         }
-        if (!target.outputTexture(0))
-            throw Error("node '" + target.name() + "' produced no image");
 
-        if (ext == ".exr") {
-            std::vector<ImageLayer> layers;
-            for (int port = 0; port < target.outputCount(); ++port)
-                layers.push_back({target.outputCount() == 1 ? "" : target.outputNames()[std::size_t(port)],
-                                  gl::readbackImage(*target.outputTexture(port))});
-            writeExr(output, layers);
-        } else {
-            int port = 0;
-            if (auto portName = args.value("--port")) {
-                port = target.outputIndex(*portName);
-                if (port < 0) throw Error("--port: node '" + target.name() + "' has no output '" + *portName + "'");
+        FrameRange frames{graph->frame(), graph->frame()};
+        if (auto f = args.value("--frame")) frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
+        if (auto f = args.value("--frames")) frames = parseFrames(*f);
+
+        std::set<std::string> reported;  // each node error once, not once per frame
+        int executed = 0;
+        std::unique_ptr<VideoEncoder> encoder;
+        Progress progress(frames.last - frames.first + 1);
+        for (int frame = frames.first; frame <= frames.last; ++frame) {
+            graph->setFrame(frame);
+            executed += graph->evaluate().executed;
+            for (NodeId id : graph->nodeIds()) {
+                const Node& n = graph->node(id);
+                if (!n.error().empty() && reported.insert(n.name() + n.error()).second)
+                    std::cerr << "gratin render: " << pipelinePath << ": frame " << frame << ": node '"
+                              << n.name() << "': " << n.error() << '\n';
             }
-            writePng(output, gl::readbackImage(*target.outputTexture(port)));
+            if (!target.outputTexture(port)) throw Error("node '" + target.name() + "' produced no image");
+            if (video) {
+                const Image image = gl::readbackImage(*target.outputTexture(port));
+                if (!encoder) encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
+                                                                       graph->timeline().fps);
+                encoder->addFrame(image);
+            } else {
+                const std::string path = sequence ? framePath(output, frame) : output;
+                writeNodeImage(target, path, port);
+                std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
+            }
+            if (sequence) progress.frameDone(frame);
         }
-        const Size size = target.outputSize();
-        std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
-        std::cerr << "rendered node '" << target.name() << "' (" << size.toString() << ", "
-                  << stats.executed << " nodes run) with " << context->description() << '\n';
-        return failures == 0 ? kSuccess : kError;
+        if (sequence) progress.finish();
+        if (encoder) {
+            encoder->finish();
+            std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
+        }
+        std::cerr << "rendered node '" << target.name() << "' (" << target.outputSize().toString() << ", "
+                  << (frames.last - frames.first + 1) << " frame(s), " << executed << " node runs) with "
+                  << context->description() << '\n';
+        return reported.empty() ? kSuccess : kError;
     } catch (const std::exception& e) {
         std::cerr << "gratin render: " << e.what() << '\n';
         return kError;

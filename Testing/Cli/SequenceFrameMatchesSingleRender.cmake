@@ -1,0 +1,36 @@
+# Frame K of a rendered sequence must equal a single render at frame K, bit for bit.
+#   GRATIN, PIPELINE, FIRST, LAST (the sequence), FRAME (K, inside it), DIR (scratch folder)
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR})
+execute_process(COMMAND ${GRATIN} render ${PIPELINE} --frames ${FIRST}-${LAST} --output "${DIR}/seq-####.exr"
+                RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "sequence render failed (${status}): ${err}")
+endif()
+execute_process(COMMAND ${GRATIN} render ${PIPELINE} --frame ${FRAME} --output ${DIR}/single.exr
+                RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "single render failed (${status}): ${err}")
+endif()
+string(LENGTH "${FRAME}" digits)
+set(padded "000${FRAME}")
+string(LENGTH "${padded}" length)
+math(EXPR start "${length} - 4")
+string(SUBSTRING "${padded}" ${start} 4 padded)
+execute_process(COMMAND ${GRATIN} compare ${DIR}/seq-${padded}.exr ${DIR}/single.exr --threshold 0
+                RESULT_VARIABLE status OUTPUT_VARIABLE out)
+message("${out}")
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "frame ${FRAME} of the sequence differs from the single render")
+endif()
+# And a neighbouring frame must differ, or the comparison proves nothing.
+math(EXPR other "${FRAME} - 1")
+set(padded "000${other}")
+string(LENGTH "${padded}" length)
+math(EXPR start "${length} - 4")
+string(SUBSTRING "${padded}" ${start} 4 padded)
+execute_process(COMMAND ${GRATIN} compare ${DIR}/seq-${padded}.exr ${DIR}/single.exr --threshold 0
+                RESULT_VARIABLE status OUTPUT_QUIET)
+if(NOT status EQUAL 1)
+    message(FATAL_ERROR "frames ${other} and ${FRAME} are identical: the animation does not move")
+endif()

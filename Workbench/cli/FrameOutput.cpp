@@ -1,0 +1,124 @@
+#include "FrameOutput.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/ImageFile.h"
+
+namespace gratin::cli {
+namespace {
+
+std::string shellQuote(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string padded(int frame, int width) {
+    std::string digits = std::to_string(std::abs(frame));
+    if (int(digits.size()) < width) digits.insert(0, std::size_t(width) - digits.size(), '0');
+    return (frame < 0 ? "-" : "") + digits;
+}
+
+}  // namespace
+
+std::string framePath(const std::string& pattern, int frame) {
+    const auto first = pattern.find('#');
+    if (first != std::string::npos) {
+        const auto last = pattern.find_first_not_of('#', first);
+        const std::size_t width = (last == std::string::npos ? pattern.size() : last) - first;
+        return pattern.substr(0, first) + padded(frame, int(width)) +
+               (last == std::string::npos ? "" : pattern.substr(last));
+    }
+    const std::filesystem::path path(pattern);
+    const std::string ext = path.extension().string();
+    return pattern.substr(0, pattern.size() - ext.size()) + "-" + padded(frame, 4) + ext;
+}
+
+bool isVideoPath(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".mp4" || ext == ".mkv" || ext == ".webm" || ext == ".mov" || ext == ".gif";
+}
+
+std::string VideoEncoder::findFfmpeg() {
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "/usr/bin:/bin");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+        const std::string candidate = (dir.empty() ? "." : dir) + "/ffmpeg";
+        if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    return {};
+}
+
+VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps)
+    : m_path(path), m_width(width), m_height(height) {
+    const std::string ffmpeg = findFfmpeg();
+    if (ffmpeg.empty())
+        throw Error("video output needs ffmpeg (Debian package 'ffmpeg'); install it or write an "
+                    "image sequence (e.g. --output frame-####.png)",
+                    ErrorContext{.file = path});
+    std::ostringstream command;
+    command << shellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgba -s " << width
+            << "x" << height << " -r " << fps << " -i -"
+            << " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'"
+            << (isVideoPath(path) && path.ends_with(".gif") ? "" : " -pix_fmt yuv420p") << " "
+            << shellQuote(path);
+    m_pipe = ::popen(command.str().c_str(), "w");
+    if (!m_pipe) throw Error("cannot start ffmpeg", ErrorContext{.file = path});
+}
+
+VideoEncoder::~VideoEncoder() {
+    if (m_pipe) ::pclose(m_pipe);
+}
+
+void VideoEncoder::addFrame(const Image& image) {
+    if (image.width != m_width || image.height != m_height)
+        throw Error("frame size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    " differs from the video's " + std::to_string(m_width) + "x" + std::to_string(m_height),
+                    ErrorContext{.file = m_path});
+    std::vector<unsigned char> bytes(image.pixels.size());
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        float v = image.pixels[i];
+        if (!std::isfinite(v)) v = 0.f;
+        v = std::clamp(v, 0.f, 1.f);
+        if (i % 4 != 3) v = linearToSrgb(v);  // alpha stays linear
+        bytes[i] = static_cast<unsigned char>(std::lround(v * 255.f));
+    }
+    if (std::fwrite(bytes.data(), 1, bytes.size(), m_pipe) != bytes.size())
+        throw Error("ffmpeg stopped accepting frames", ErrorContext{.file = m_path});
+}
+
+void VideoEncoder::finish() {
+    const int status = ::pclose(m_pipe);
+    m_pipe = nullptr;
+    if (status != 0) throw Error("ffmpeg failed (status " + std::to_string(status) + ")", ErrorContext{.file = m_path});
+}
+
+Progress::Progress(int total) : m_total(total), m_terminal(::isatty(STDERR_FILENO) == 1) {}
+
+void Progress::frameDone(int frame) {
+    ++m_done;
+    if (!m_terminal) {
+        std::fprintf(stderr, "frame %d (%d/%d)\n", frame, m_done, m_total);
+        return;
+    }
+    constexpr int kWidth = 40;
+    const int filled = m_total > 0 ? m_done * kWidth / m_total : kWidth;
+    std::fprintf(stderr, "\r[%s%s] %d/%d frame %d", std::string(std::size_t(filled), '#').c_str(),
+                 std::string(std::size_t(kWidth - filled), '.').c_str(), m_done, m_total, frame);
+    std::fflush(stderr);
+}
+
+void Progress::finish() {
+    if (m_terminal) std::fputc('\n', stderr);
+}
+
+}  // namespace gratin::cli

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "gratin/engine/Image.h"
+
+namespace gratin::cli {
+
+/**
+ * @brief File name of @p frame in a sequence: a run of '#' in @p pattern becomes the frame number
+ *        padded to that width ("out-####.png" -> "out-0042.png"); without '#', "-NNNN" is put
+ *        before the extension ("out.png" -> "out-0042.png").
+ */
+std::string framePath(const std::string& pattern, int frame);
+
+/** @brief True for outputs encoded as video (.mp4, .mkv, .webm, .mov, .gif). */
+bool isVideoPath(const std::string& path);
+
+/**
+ * @brief Encodes frames into a video by piping 8-bit sRGB RGBA to ffmpeg (Debian package
+ *        ffmpeg). Odd sizes are padded to even ones, as H.264 needs.
+ */
+class VideoEncoder {
+public:
+    /** @throws Error when ffmpeg is not installed or cannot start. */
+    VideoEncoder(const std::string& path, int width, int height, double fps);
+    ~VideoEncoder();
+    VideoEncoder(const VideoEncoder&) = delete;
+    VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+    /** @brief Adds one frame (same size as the first); throws Error if ffmpeg went away. */
+    void addFrame(const Image& image);
+    /** @brief Waits for ffmpeg; throws Error when it failed. */
+    void finish();
+
+    /** @brief The ffmpeg found on PATH, "" when none. */
+    static std::string findFfmpeg();
+
+private:
+    std::string m_path;
+    int m_width;
+    int m_height;
+    std::FILE* m_pipe = nullptr;
+};
+
+/**
+ * @brief Frame progress on standard error: a bar redrawn in place on a terminal, one plain line
+ *        per frame otherwise (logs, CI).
+ */
+class Progress {
+public:
+    explicit Progress(int total);
+    void frameDone(int frame);
+    void finish();
+
+private:
+    int m_total;
+    int m_done = 0;
+    bool m_terminal;
+};
+
+}  // namespace gratin::cli
