@@ -8,7 +8,9 @@ find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
 
 add_library(GratinEngine SHARED
+    src/AtomicFile.cpp
     src/Error.cpp
+    src/Text.cpp
     src/Log.cpp
     src/ImageFile.cpp
     src/ImageCompare.cpp

@@ -64,8 +64,11 @@ void ImageLoaderNode::writeSettings(pugi::xml_node& settings) const {
     settings.append_attribute("file") = m_file.c_str();
 }
 
-void ImageLoaderNode::readSettings(const pugi::xml_node& settings, const SettingsContext&) {
-    setFile(settings.attribute("file").value());
+void ImageLoaderNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    context.expectOnly(settings, {"file"}, {});
+    const std::string file = settings.attribute("file").value();
+    if (file.empty()) context.fail(settings, "missing attribute 'file' (the image to load)");
+    setFile(file);
 }
 
 }  // namespace gratin::nodes

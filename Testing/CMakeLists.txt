@@ -10,6 +10,7 @@ add_executable(gratin-unit-tests
     Unit/ShaderHeaderTest.cpp
     Unit/PipelineFileTest.cpp
     Unit/CurveTest.cpp
+    Unit/ShaderLogTest.cpp
     Unit/AnimationTest.cpp
     Unit/TestNodes.cpp
 )
@@ -28,4 +29,5 @@ endif()
 # The module boundary, proven by the linker: the engine library needs neither Qt nor VTK, even
 # indirectly.
 add_test(NAME engine.links-no-qt-or-vtk
-         COMMAND sh -c "ldd \"$1\" | grep -Ei 'libQt|libvtk' && exit 1 || exit 0" -- $<TARGET_FILE:GratinEngine>)
+         COMMAND sh -c "deps=$(ldd \"$1\") || exit 2; echo \"$deps\" | grep -Eiq 'libQt|libvtk' && exit 1; exit 0"
+                 -- $<TARGET_FILE:GratinEngine>)

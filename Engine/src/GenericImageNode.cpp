@@ -22,7 +22,11 @@ std::unique_ptr<NodeHandle> GenericImageNode::makeHandle() {
 }
 
 GenericImageNode::GenericImageNode(const NodeHandle& handle) : GenericNode(handle) {
-    setSource(gl::ShaderStage::Fragment, defaultImageBody(inputNames(), outputNames()));
+    setSource(gl::ShaderStage::Fragment, defaultSource(gl::ShaderStage::Fragment));
+}
+
+std::string GenericImageNode::defaultSource(gl::ShaderStage stage) const {
+    return stage == gl::ShaderStage::Fragment ? defaultImageBody(inputNames(), outputNames()) : "";
 }
 
 std::vector<gl::ShaderStage> GenericImageNode::editableStages() const {
@@ -48,7 +52,6 @@ void GenericImageNode::clean() {
 }
 
 void GenericImageNode::apply() {
-    if (!m_triangle) init();
     ensureOutputs(resolveOutputSize());
     const gl::Program* program = ensureProgram();
     if (!program) {

@@ -50,7 +50,10 @@ std::optional<gl::ShaderStage> stageFromString(const std::string& name) {
 
 }  // namespace
 
-GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {}
+GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
+    // One uniform per parameter: adding or removing one changes the header.
+    parameters().setStructureCallback([this] { invalidateProgram(); });
+}
 
 void GenericNode::addUserParameter(Parameter parameter) {
     const std::string& n = parameter.name();
@@ -58,13 +61,11 @@ void GenericNode::addUserParameter(Parameter parameter) {
     if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
         throw Error("parameter name '" + n + "' is also the name of a port");
     parameters().add(std::move(parameter));
-    invalidateProgram();  // the header declares one uniform more
 }
 
 void GenericNode::removeUserParameter(const std::string& name) {
     parameters().at(name);  // throws when there is no such parameter
     parameters().remove(name);
-    invalidateProgram();
 }
 
 void GenericNode::setGlslVersion(const std::string& version) {
@@ -89,7 +90,12 @@ void GenericNode::setPortNames(std::vector<std::string> inputs, std::vector<std:
                 throw Error("port name '" + name + "' is also the name of a parameter");
         }
     }
+    // Code still equal to the default of the old ports follows the new ones.
+    std::map<gl::ShaderStage, std::string> defaults;
+    for (gl::ShaderStage stage : editableStages()) defaults[stage] = defaultSource(stage);
     setPorts(std::move(inputs), std::move(outputs));
+    for (auto& [stage, code] : defaults)
+        if (source(stage) == code) m_sources[stage] = defaultSource(stage);
     invalidateProgram();
 }
 
@@ -120,12 +126,18 @@ const gl::Program* GenericNode::ensureProgram() {
         // Report lines of the user's code, not of the generated source.
         m_messages.clear();
         m_buildError.clear();
+        const auto editable = editableStages();
         for (gl::ShaderMessage msg : build.messages) {
-            if (msg.line >= 0) msg.line -= lineCount(header(msg.stage));
+            const bool generated = std::find(editable.begin(), editable.end(), msg.stage) == editable.end();
+            // Linker lines mean nothing in the user's code; compiler lines are shifted past the
+            // generated header.
+            if (msg.fromLinker) msg.line = -1;
+            else if (msg.line >= 0 && !generated) msg.line -= lineCount(header(msg.stage));
             if (msg.isError && m_buildError.empty()) {
-                Error e(msg.text, ErrorContext{.stage = gl::toString(msg.stage),
-                                               .shaderLine = msg.line > 0 ? std::optional(msg.line)
-                                                                          : std::nullopt});
+                const std::string stage = msg.fromLinker ? "link" : gl::toString(msg.stage);
+                Error e(msg.text, ErrorContext{.stage = generated && !msg.fromLinker ? "generated " + stage : stage,
+                                               .shaderLine = msg.line > 0 && !generated ? std::optional(msg.line)
+                                                                                        : std::nullopt});
                 m_buildError = e.what();
             }
             m_messages.push_back(std::move(msg));
@@ -198,39 +210,40 @@ void GenericNode::writeSettings(pugi::xml_node& settings) const {
 }
 
 void GenericNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    auto fail = [&](const pugi::xml_node& at, const std::string& message) {
-        throw Error(message, ErrorContext{.file = context.file,
-                                          .line = context.lineOf ? std::optional(context.lineOf(at))
-                                                                 : std::nullopt,
-                                          .element = at.name(),
-                                          .node = name()});
-    };
+    const auto& fail = context.fail;
+    context.expectOnly(settings, {"glsl"}, {"input", "output", "shader"});
     if (pugi::xml_attribute glsl = settings.attribute("glsl")) setGlslVersion(glsl.value());
     std::vector<std::string> inputs, outputs;
+    std::map<gl::ShaderStage, std::string> sources;
     for (pugi::xml_node child : settings.children()) {
+        if (child.type() != pugi::node_element) continue;
         const std::string tag = child.name();
         if (tag == "input" || tag == "output") {
+            context.expectOnly(child, {"name"}, {});
             const std::string port = child.attribute("name").value();
             if (port.empty()) fail(child, "missing attribute 'name'");
             (tag == "input" ? inputs : outputs).push_back(port);
-        } else if (tag == "shader") {
-            const std::string stageName = child.attribute("stage").value();
-            const auto stage = stageFromString(stageName);
-            if (!stage) fail(child, "unknown shader stage '" + stageName + "'");
-            try {
-                setSource(*stage, child.text().get());
-            } catch (const Error& e) {
-                fail(child, e.message());
-            }
-        } else if (child.type() == pugi::node_element) {
-            fail(child, "unknown setting <" + tag + ">");
+            continue;
         }
+        context.expectOnly(child, {"stage"}, {});
+        const std::string stageName = child.attribute("stage").value();
+        const auto stage = stageFromString(stageName);
+        if (!stage) fail(child, "unknown shader stage '" + stageName + "'");
+        const auto stages = editableStages();
+        if (std::find(stages.begin(), stages.end(), *stage) == stages.end())
+            fail(child, "node '" + name() + "' has no editable " + stageName + " stage");
+        if (sources.count(*stage)) fail(child, "a second " + stageName + " shader");
+        // Code holding "]]>" is saved as several CDATA sections: join them all.
+        std::string code;
+        for (pugi::xml_node part : child.children()) code += part.value();
+        sources[*stage] = std::move(code);
     }
     try {
         setPortNames(std::move(inputs), std::move(outputs));
     } catch (const Error& e) {
         fail(settings, e.message());
     }
+    for (auto& [stage, code] : sources) setSource(stage, std::move(code));
 }
 
 }  // namespace gratin

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Log.h"
@@ -14,7 +15,9 @@ struct Graph::Entry {
     std::vector<std::vector<Endpoint>> outputs;   // any number of targets per output port
     bool dirty = true;
     bool initialized = false;
+    bool scheduled = false;           // dirty when evaluate() started
     bool ran = false;                 // scratch flag of evaluate()
+    std::string loggedError;          // last error written to the log
     std::uint32_t mark = 0;           // scratch epoch of graph walks
     std::size_t topologicalIndex = 0;
     std::vector<NodeId> downstream;   // cached per-node topological list
@@ -191,15 +194,15 @@ std::vector<NodeId> Graph::sinks() const {
     return out;
 }
 
-bool Graph::reaches(NodeId from, NodeId to) const {
+bool Graph::reaches(NodeId from, NodeId to) {
     // Depth-first over output edges; marks with a fresh epoch instead of clearing flags.
-    const std::uint32_t epoch = ++const_cast<Graph*>(this)->m_epoch;
+    const std::uint32_t epoch = ++m_epoch;
     std::vector<NodeId> stack{from};
     while (!stack.empty()) {
         const NodeId id = stack.back();
         stack.pop_back();
         if (id == to) return true;
-        Entry& e = const_cast<Entry&>(entry(id));
+        Entry& e = entry(id);
         if (e.mark == epoch) continue;
         e.mark = epoch;
         for (const auto& targets : e.outputs)
@@ -308,7 +311,9 @@ void Graph::markAllDirty() {
 bool Graph::isDirty(NodeId id) const { return entry(id).dirty; }
 
 void Graph::setDefaultOutputSize(Size size) {
-    if (size.empty()) throw Error("invalid default output size " + size.toString());
+    if (!size.valid())
+        throw Error("default output size " + size.toString() + " is not between 1x1 and " +
+                    std::to_string(kMaxTextureSize) + "x" + std::to_string(kMaxTextureSize));
     if (size == m_defaultSize) return;
     m_defaultSize = size;
     markAllDirty();
@@ -337,52 +342,58 @@ void Graph::setFrame(int frame) {
 }
 
 void Graph::run(NodeId id, EvaluationStats& stats) {
-    Node& n = *entry(id).node;
+    Entry& e = entry(id);
+    Node& n = *e.node;
     n.clearError();
     try {
+        // New nodes (and nodes whose init failed) get their GPU resources on their first run,
+        // which follows the structural rebuild that added them.
+        if (!e.initialized) {
+            n.init();
+            e.initialized = true;
+        }
         n.apply();
-    } catch (const std::exception& e) {
-        n.setError(e.what());
+    } catch (const std::exception& ex) {
+        n.setError(ex.what());
     }
     ++stats.executed;
-    if (!n.error().empty()) {
-        ++stats.failed;
+    if (n.error().empty()) {
+        e.loggedError.clear();
+        return;
+    }
+    ++stats.failed;
+    if (n.error() != e.loggedError) {  // once, not at every frame of an animation
         logError("node '" + n.name() + "': " + n.error());
+        e.loggedError = n.error();
     }
 }
 
 EvaluationStats Graph::evaluate() {
     ensureStructure();
-    for (NodeId id : m_topological) {
-        Entry& e = entry(id);
-        if (e.initialized) continue;
-        e.initialized = true;
-        try {
-            e.node->init();
-        } catch (const std::exception& ex) {
-            e.node->setError(ex.what());
-            logError("node '" + e.node->name() + "': " + ex.what());
-        }
-    }
     EvaluationStats stats;
-    std::erase_if(m_dirty, [this](NodeId id) { return !contains(id); });
-    if (m_dirty.empty()) return stats;
-    if (m_dirty.size() == 1) {
+    // Marks made while nodes run (a node dirtying another) wait for the next evaluate().
+    std::vector<NodeId> dirty = std::exchange(m_dirty, {});
+    std::erase_if(dirty, [this](NodeId id) { return !contains(id); });
+    for (NodeId id : dirty) {
+        Entry& e = entry(id);
+        e.dirty = false;
+        e.scheduled = true;
+    }
+    if (dirty.size() == 1) {
         // The common interactive case: one edited node, its own topological list.
-        for (NodeId id : downstreamOrder(m_dirty.front())) run(id, stats);
-    } else {
-        // Several changes: one pass over the whole list, running a node if it is dirty or
+        for (NodeId id : downstreamOrder(dirty.front())) run(id, stats);
+    } else if (!dirty.empty()) {
+        // Several changes: one pass over the whole list, running a node if it was dirty or
         // one of its sources ran in this pass.
         for (NodeId id : m_topological) {
             Entry& e = entry(id);
-            e.ran = e.dirty;
+            e.ran = e.scheduled;
             for (std::size_t p = 0; p < e.inputs.size() && !e.ran; ++p)
                 e.ran = e.inputs[p] && entry(e.inputs[p]->node).ran;
             if (e.ran) run(id, stats);
         }
     }
-    for (NodeId id : m_dirty) entry(id).dirty = false;
-    m_dirty.clear();
+    for (NodeId id : dirty) entry(id).scheduled = false;
     return stats;
 }
 
@@ -399,18 +410,21 @@ void Graph::onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
                            const std::vector<std::string>& oldOutputs) {
     Entry& e = entry(id);
     Node& n = *e.node;
-    // Edges survive on ports whose names survive; the others are dropped.
+    // Edges survive on ports whose names survive; the others are dropped. Every endpoint of
+    // this node is first taken out of its sources' lists, then the kept ones are put back, so a
+    // source feeding several of its inputs keeps one entry per edge.
+    for (const auto& source : e.inputs)
+        if (source) std::erase_if(entry(source->node).outputs[std::size_t(source->port)],
+                                  [id](const Endpoint& t) { return t.node == id; });
     std::vector<std::optional<Endpoint>> inputs(std::size_t(n.inputCount()));
     for (std::size_t old = 0; old < e.inputs.size(); ++old) {
-        if (!e.inputs[old]) continue;
         const int now = n.inputIndex(oldInputs[old]);
-        auto& sourceTargets = entry(e.inputs[old]->node).outputs[std::size_t(e.inputs[old]->port)];
-        std::erase(sourceTargets, Endpoint{id, int(old)});
-        if (now >= 0) {
-            inputs[std::size_t(now)] = e.inputs[old];
-            sourceTargets.push_back({id, now});
-        }
+        if (e.inputs[old] && now >= 0) inputs[std::size_t(now)] = e.inputs[old];
     }
+    for (int port = 0; port < int(inputs.size()); ++port)
+        if (const auto& source = inputs[std::size_t(port)])
+            entry(source->node).outputs[std::size_t(source->port)].push_back({id, port});
+
     std::vector<std::vector<Endpoint>> outputs(std::size_t(n.outputCount()));
     for (std::size_t old = 0; old < e.outputs.size(); ++old) {
         const int now = n.outputIndex(oldOutputs[old]);

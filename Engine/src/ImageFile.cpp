@@ -1,5 +1,8 @@
 #include "gratin/engine/ImageFile.h"
 
+#include "AtomicFile.h"
+#include "gratin/engine/Text.h"
+
 #include <OpenEXR/ImfArray.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfCompression.h>
@@ -49,13 +52,6 @@ std::string errnoMessage(int error) {
     return std::error_code(error, std::generic_category()).message();
 }
 
-std::string lowercaseExtension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
 [[noreturn]] void failUnknownExtension(const std::string& path) {
     const std::string ext = lowercaseExtension(path);
     fail(path, (ext.empty() ? std::string("no file extension")
@@ -74,23 +70,6 @@ void checkImageForWriting(const std::string& path, const Image& image, const std
         fail(path, "image" + what + " of " + sizeText(image.width, image.height) + " holds " +
                        std::to_string(image.pixels.size()) + " floats, expected " +
                        std::to_string(expected));
-}
-
-// Writes through a temporary file in the same directory and renames it over @p path, so readers
-// never see a half-written file and a failure leaves the previous file untouched.
-template <class WriteFunction>
-void writeAtomically(const std::string& path, WriteFunction&& write) {
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-    try {
-        write(temporary);
-        std::error_code ec;
-        fs::rename(temporary, path, ec);
-        if (ec) fail(path, "cannot replace the file with " + temporary + ": " + ec.message());
-    } catch (...) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        throw;
-    }
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -1,12 +1,25 @@
 #include "gratin/engine/Node.h"
 
 #include <algorithm>
+#include <cstring>
 #include <utility>
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 
 namespace gratin {
+
+void SettingsContext::expectOnly(const pugi::xml_node& at, std::initializer_list<const char*> attributes,
+                                 std::initializer_list<const char*> children) const {
+    auto listed = [](std::initializer_list<const char*> names, const char* name) {
+        return std::any_of(names.begin(), names.end(), [&](const char* n) { return std::strcmp(n, name) == 0; });
+    };
+    for (pugi::xml_attribute a : at.attributes())
+        if (!listed(attributes, a.name())) fail(at, std::string("unknown attribute '") + a.name() + "'");
+    for (pugi::xml_node child : at.children())
+        if (child.type() == pugi::node_element && !listed(children, child.name()))
+            fail(child, std::string("unknown element <") + child.name() + ">");
+}
 
 Node::Node(const NodeHandle& handle)
     : m_handle(&handle), m_inputs(handle.info().inputs), m_outputs(handle.info().outputs) {
@@ -35,6 +48,9 @@ void Node::removeUserParameter(const std::string& name) {
 }
 
 void Node::setSizeOverride(std::optional<Size> size) {
+    if (size && !size->valid())
+        throw Error("output size " + size->toString() + " is not between 1x1 and " +
+                    std::to_string(kMaxTextureSize) + "x" + std::to_string(kMaxTextureSize));
     if (size == m_sizeOverride) return;
     m_sizeOverride = size;
     markDirty();

@@ -3,6 +3,7 @@
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/Node.h"
+#include "gratin/engine/Text.h"
 
 namespace gratin {
 
@@ -42,10 +43,10 @@ std::unique_ptr<Node> NodeRegistry::create(const std::string& id, int version) c
     if (const NodeHandle* handle = find(id, version)) return handle->createInstance();
     const std::vector<int> installed = versions(id);
     if (installed.empty()) throw Error("unknown node type '" + id + "'");
-    std::string list;
-    for (int v : installed) list += (list.empty() ? "" : ", ") + std::to_string(v);
+    std::vector<std::string> list;
+    for (int v : installed) list.push_back(std::to_string(v));
     throw Error("version " + std::to_string(version) + " of node type '" + id +
-                "' is not installed (installed: " + list + ")");
+                "' is not installed (installed: " + join(list) + ")");
 }
 
 std::vector<const NodeHandle*> NodeRegistry::handles() const {

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cfloat>
+#include <climits>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Text.h"
 
 namespace gratin {
 namespace {
@@ -35,6 +39,36 @@ constexpr TypeInfo kTypes[] = {
 
 const TypeInfo& info(ParameterType type) { return kTypes[static_cast<int>(type)]; }
 
+// GLSL 4.50 keywords, reserved words and the built-in functions a generic node's code is likely
+// to call: a port or parameter of that name would break the generated header or the user's code.
+const std::set<std::string>& reservedGlslWords() {
+    static const std::set<std::string> words = {
+        "attribute", "const", "uniform", "varying", "buffer", "shared", "coherent", "volatile",
+        "restrict", "readonly", "writeonly", "atomic_uint", "layout", "centroid", "flat", "smooth",
+        "noperspective", "patch", "sample", "break", "continue", "do", "for", "while", "switch",
+        "case", "default", "if", "else", "subroutine", "in", "out", "inout", "float", "double",
+        "int", "void", "bool", "true", "false", "invariant", "precise", "discard", "return",
+        "mat2", "mat3", "mat4", "dmat2", "dmat3", "dmat4", "vec2", "vec3", "vec4", "ivec2",
+        "ivec3", "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4", "uint", "uvec2",
+        "uvec3", "uvec4", "lowp", "mediump", "highp", "precision", "sampler1D", "sampler2D",
+        "sampler3D", "samplerCube", "sampler2DArray", "sampler2DShadow", "image2D", "struct",
+        "common", "partition", "active", "asm", "class", "union", "enum", "typedef", "template",
+        "this", "resource", "goto", "inline", "noinline", "public", "static", "extern",
+        "external", "interface", "long", "short", "half", "fixed", "unsigned", "superp", "input",
+        "output", "filter", "sizeof", "cast", "namespace", "using", "main",
+        // built-in functions
+        "radians", "degrees", "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh",
+        "pow", "exp", "log", "exp2", "log2", "sqrt", "inversesqrt", "abs", "sign", "floor",
+        "trunc", "round", "ceil", "fract", "mod", "modf", "min", "max", "clamp", "mix", "step",
+        "smoothstep", "isnan", "isinf", "fma", "length", "distance", "dot", "cross", "normalize",
+        "reflect", "refract", "faceforward", "transpose", "inverse", "determinant",
+        "outerProduct", "matrixCompMult", "lessThan", "greaterThan", "equal", "notEqual", "any",
+        "all", "not", "texture", "textureLod", "textureSize", "texelFetch", "textureGrad",
+        "textureOffset", "textureGather", "textureQueryLevels", "imageLoad", "imageStore",
+        "dFdx", "dFdy", "fwidth", "emit", "EmitVertex", "EndPrimitive", "barrier"};
+    return words;
+}
+
 std::string formatNumber(double value, bool integral) {
     char buffer[64];
     auto result = integral ? std::to_chars(buffer, buffer + sizeof buffer, std::llround(value))
@@ -57,7 +91,7 @@ std::optional<ParameterType> parameterTypeFromString(const std::string& name) {
 
 bool isGlslIdentifier(const std::string& name) {
     if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
-    if (name.rfind("gl_", 0) == 0) return false;
+    if (name.rfind("gl_", 0) == 0 || reservedGlslWords().count(name)) return false;
     return std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
     });
@@ -86,6 +120,10 @@ Parameter& Parameter::setRange(double min, double max) {
 }
 
 Parameter& Parameter::setEnumItems(std::vector<std::string> items) {
+    for (const std::string& item : items)
+        if (item.empty() || item.find('|') != std::string::npos)
+            throw Error("enum parameter '" + m_name + "': item '" + item +
+                        "' must be non-empty and must not contain '|'");
     m_enumItems = std::move(items);
     return *this;
 }
@@ -95,9 +133,15 @@ Parameter::Components Parameter::rounded(const std::vector<double>& components) 
     const std::size_t n = std::min(components.size(), std::size_t(size()));
     for (std::size_t i = 0; i < n; ++i) {
         double v = components[i];
+        // Out-of-range values are clamped to what the GPU's type holds (files cannot hold
+        // them: parse() refuses them).
+        if (std::isnan(v)) v = 0.0;
         if (m_type == ParameterType::Bool) v = v != 0.0 ? 1.0 : 0.0;
-        else if (isIntegral(m_type)) v = double(std::llround(v));
-        else v = double(float(v));
+        else if (m_type == ParameterType::Enum)
+            v = std::clamp(double(std::llround(std::clamp(v, 0.0, 1e9))), 0.0,
+                           double(std::max<std::size_t>(m_enumItems.size(), 1) - 1));
+        else if (isIntegral(m_type)) v = double(std::llround(std::clamp(v, double(INT_MIN), double(INT_MAX))));
+        else v = double(float(std::clamp(v, -double(FLT_MAX), double(FLT_MAX))));
         out[i] = v;
     }
     return out;
@@ -151,13 +195,13 @@ std::vector<double> Parameter::parse(const std::string& text) const {
         const char* end = token.data() + token.size();
         bool ok = false;
         if (isIntegral(m_type)) {
-            long long i = 0;
+            int i = 0;  // 32-bit, as the GPU's int
             auto r = std::from_chars(token.data(), end, i);
             ok = r.ec == std::errc() && r.ptr == end;
             v = double(i);
         } else {
             auto r = std::from_chars(token.data(), end, v);
-            ok = r.ec == std::errc() && r.ptr == end && std::isfinite(v);
+            ok = r.ec == std::errc() && r.ptr == end && std::abs(v) <= double(FLT_MAX);  // 32-bit float
         }
         if (!ok)
             throw Error("parameter '" + m_name + "' of type " + toString(m_type) + " expects " +
@@ -230,12 +274,23 @@ Parameter& ParameterSet::add(Parameter parameter) {
     if (!isGlslIdentifier(parameter.name()))
         throw Error("parameter name '" + parameter.name() + "' is not a valid GLSL identifier");
     if (find(parameter.name())) throw Error("parameter '" + parameter.name() + "' already exists");
+    if (parameter.type() == ParameterType::Enum && parameter.enumItems().empty())
+        throw Error("enum parameter '" + parameter.name() + "' needs at least one item");
     m_parameters.push_back(std::move(parameter));
+    if (m_onStructureChange) m_onStructureChange();
     return m_parameters.back();
 }
 
 void ParameterSet::remove(const std::string& name) {
-    std::erase_if(m_parameters, [&](const Parameter& p) { return p.name() == name; });
+    if (std::erase_if(m_parameters, [&](const Parameter& p) { return p.name() == name; }) &&
+        m_onStructureChange)
+        m_onStructureChange();
+}
+
+void ParameterSet::clear() {
+    if (m_parameters.empty()) return;
+    m_parameters.clear();
+    if (m_onStructureChange) m_onStructureChange();
 }
 
 const Parameter* ParameterSet::find(const std::string& name) const {
@@ -246,9 +301,9 @@ const Parameter* ParameterSet::find(const std::string& name) const {
 
 const Parameter& ParameterSet::at(const std::string& name) const {
     if (const Parameter* p = find(name)) return *p;
-    std::string known;
-    for (const Parameter& p : m_parameters) known += (known.empty() ? "" : ", ") + p.name();
-    throw Error("no parameter '" + name + "'" + (known.empty() ? "" : " (parameters: " + known + ")"));
+    std::vector<std::string> known;
+    for (const Parameter& p : m_parameters) known.push_back(p.name());
+    throw Error("no parameter '" + name + "'" + (known.empty() ? "" : " (parameters: " + join(known) + ")"));
 }
 
 Parameter& ParameterSet::mutableAt(const std::string& name) {

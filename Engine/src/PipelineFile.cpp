@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "AtomicFile.h"
 #include "XmlValues.h"
+#include "gratin/engine/Text.h"
 #include "gratin/engine/Error.h"
 
 namespace gratin {
@@ -83,19 +86,13 @@ public:
         return h;
     }
 
-    SettingsContext settingsContext(const std::string& baseDirectory) const {
-        return {m_file, baseDirectory, [this](const pugi::xml_node& n) { return m_lines.lineOf(n); }};
-    }
-
 private:
     LineIndex m_lines;
     std::string m_file;
 };
 
 std::string joinNames(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-    return out.empty() ? "none" : out;
+    return names.empty() ? "none" : join(names);
 }
 
 std::vector<std::string> splitItems(const std::string& text) {
@@ -177,6 +174,8 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
         Parameter p(name, *type);
         p.setLabel(e.attribute("label").value());
         p.setEnumItems(splitItems(e.attribute("items").value()));
+        if (p.type() == ParameterType::Enum && p.enumItems().empty())
+            r.fail(e, "enum parameter '" + name + "' needs at least one item (items=\"a|b\")", nodeName);
         p.setRange(r.optionalFloat(e, "min", 0.f, nodeName), r.optionalFloat(e, "max", 1.f, nodeName));
         if (pugi::xml_attribute d = e.attribute("default")) p.setDefault(p.parse(d.value()));
         p.setValue(p.parse(value));
@@ -191,6 +190,7 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
 /** Adds the node to @p graph, then reads into it (a failure discards the whole graph anyway). */
 void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& registry, Graph& graph) {
     const std::string name = r.required(e, "name");
+    if (name.empty()) r.fail(e, "the node name is empty");
     const std::string type = r.required(e, "type", name);
     const int version = r.requiredInt(e, "version", name);
     if (graph.findNode(name)) r.fail(e, "two nodes are named '" + name + "'", name);
@@ -202,24 +202,39 @@ void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& regi
     }
     Node& n = graph.node(graph.addNode(std::move(node), name));
     n.setPosition({r.optionalFloat(e, "x", 0.f, name), r.optionalFloat(e, "y", 0.f, name)});
-    // Parameters first: settings may refer to them (a port may not share a parameter's name).
-    for (pugi::xml_node child : e.children("parameter")) readParameter(r, child, n);
+    std::set<std::string> seen;
     for (pugi::xml_node child : e.children()) {
+        if (child.type() != pugi::node_element) continue;
         const std::string tag = child.name();
-        if (tag == "parameter") continue;
-        if (tag == "size") {
-            n.setSizeOverride(Size{r.requiredInt(child, "width", name), r.requiredInt(child, "height", name)});
-            if (n.sizeOverride()->empty()) r.fail(child, "size must be positive", name);
-        } else if (tag == "settings") {
-            try {
-                n.readSettings(child, r.settingsContext(graph.baseDirectory()));
-            } catch (const Error& error) {
-                if (!error.context().file.empty()) throw;
-                r.fail(child, error.message(), name);
-            }
-        } else if (child.type() == pugi::node_element) {
+        if (tag != "parameter" && tag != "size" && tag != "settings")
             r.fail(child, "unknown element <" + tag + "> in a node", name);
+        if (tag != "parameter" && !seen.insert(tag).second) r.fail(child, "a second <" + tag + ">", name);
+    }
+    if (pugi::xml_node size = e.child("size")) {
+        try {
+            n.setSizeOverride(Size{r.requiredInt(size, "width", name), r.requiredInt(size, "height", name)});
+        } catch (const Error& error) {
+            if (!error.context().file.empty()) throw;
+            r.fail(size, error.message(), name);
         }
+    }
+    // Settings before parameters: they set the ports a parameter name must not clash with.
+    if (pugi::xml_node settings = e.child("settings")) {
+        SettingsContext context{graph.baseDirectory(), [&](const pugi::xml_node& at, const std::string& message) {
+                                    r.fail(at, message, name);
+                                }};
+        try {
+            n.readSettings(settings, context);
+        } catch (const Error& error) {
+            if (!error.context().file.empty()) throw;
+            r.fail(settings, error.message(), name);
+        }
+    }
+    std::set<std::string> parameters;
+    for (pugi::xml_node child : e.children("parameter")) {
+        if (!parameters.insert(child.attribute("name").value()).second)
+            r.fail(child, std::string("a second parameter '") + child.attribute("name").value() + "'", name);
+        readParameter(r, child, n);
     }
 }
 
@@ -276,11 +291,7 @@ void writeParameter(pugi::xml_node& parent, const Parameter& p, bool declaration
     e.append_attribute("min") = formatFloat(float(p.minimum())).c_str();
     e.append_attribute("max") = formatFloat(float(p.maximum())).c_str();
     if (p.label() != p.name()) e.append_attribute("label") = p.label().c_str();
-    if (!p.enumItems().empty()) {
-        std::string items;
-        for (const std::string& item : p.enumItems()) items += (items.empty() ? "" : "|") + item;
-        e.append_attribute("items") = items.c_str();
-    }
+    if (!p.enumItems().empty()) e.append_attribute("items") = join(p.enumItems(), "|").c_str();
 }
 
 }  // namespace
@@ -307,9 +318,12 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
     if (!fileName.empty())
         graph->setBaseDirectory(std::filesystem::absolute(fileName).parent_path().string());
     if (root.attribute("width") || root.attribute("height")) {
-        const Size size{r.requiredInt(root, "width"), r.requiredInt(root, "height")};
-        if (size.empty()) r.fail(root, "the default size must be positive, got " + size.toString());
-        graph->setDefaultOutputSize(size);
+        try {
+            graph->setDefaultOutputSize({r.requiredInt(root, "width"), r.requiredInt(root, "height")});
+        } catch (const Error& error) {
+            if (!error.context().file.empty()) throw;
+            r.fail(root, error.message());
+        }
     }
     int frame = graph->timeline().firstFrame;
     for (pugi::xml_node e : root.children()) {
@@ -390,26 +404,6 @@ std::string serializePipeline(const Graph& graph) {
     return out.str();
 }
 
-void writeFileAtomically(const std::string& path, const std::string& contents) {
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error("cannot write (is the folder missing or read-only?)", ErrorContext{.file = path});
-        out << contents;
-        out.flush();
-        if (!out) {
-            out.close();
-            std::filesystem::remove(temporary);
-            throw Error("writing failed (disk full?)", ErrorContext{.file = path});
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        std::filesystem::remove(temporary);
-        throw Error("cannot replace the file: " + ec.message(), ErrorContext{.file = path});
-    }
-}
 
 void savePipeline(const Graph& graph, const std::string& path) {
     writeFileAtomically(path, serializePipeline(graph));

@@ -131,7 +131,6 @@ void BM_RawOpenGL(benchmark::State& state) {
     glDeleteTextures(kPasses, textures);
     glDeleteProgram(firstProgram);
     glDeleteProgram(passProgram);
-    scratch.releaseGpuResources();
 }
 
 }  // namespace

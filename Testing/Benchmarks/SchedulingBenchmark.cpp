@@ -19,12 +19,13 @@ std::vector<NodeId> build(Graph& graph, Shape shape) {
     return shape == Shape::Chain ? makeChain(graph, kNodes) : makeRandomDag(graph, kNodes, 42);
 }
 
-/** Change one parameter of the first node, evaluate: reports time per re-executed node. */
-void BM_ParameterChange(benchmark::State& state, Shape shape) {
+/** Change one parameter of node @p which, evaluate: reports time per re-executed node. Near
+ *  the end of a chain few nodes re-run, so fixed costs per evaluation show there. */
+void BM_ParameterChange(benchmark::State& state, Shape shape, int which) {
     Graph graph;
     const auto ids = build(graph, shape);
     graph.evaluate();
-    Node& first = graph.node(ids.front());
+    Node& first = graph.node(ids[std::size_t(which)]);
     double value = 0;
     std::int64_t executed = 0;
     for (auto _ : state) {
@@ -79,9 +80,12 @@ void BM_AllPerNodeListsRebuild(benchmark::State& state, Shape shape) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ParameterChange, chain1000, Shape::Chain);
+BENCHMARK_CAPTURE(BM_ParameterChange, chain1000_first, Shape::Chain, 0);
+BENCHMARK_CAPTURE(BM_ParameterChange, chain1000_middle, Shape::Chain, kNodes / 2);
+BENCHMARK_CAPTURE(BM_ParameterChange, chain1000_last, Shape::Chain, kNodes - 1);
 BENCHMARK_CAPTURE(BM_BareApplyLoop, chain1000, Shape::Chain);
-BENCHMARK_CAPTURE(BM_ParameterChange, randomDag1000, Shape::RandomDag);
+BENCHMARK_CAPTURE(BM_ParameterChange, randomDag1000_first, Shape::RandomDag, 0);
+BENCHMARK_CAPTURE(BM_ParameterChange, randomDag1000_middle, Shape::RandomDag, kNodes / 2);
 BENCHMARK_CAPTURE(BM_BareApplyLoop, randomDag1000, Shape::RandomDag);
 BENCHMARK_CAPTURE(BM_TopologicalRebuild, chain1000, Shape::Chain)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TopologicalRebuild, randomDag1000, Shape::RandomDag)->Unit(benchmark::kMicrosecond);

@@ -51,8 +51,16 @@ gratin_cli_test(render-set-wrong-type 2
     STDERR "node 'rings': parameter 'frequency' of type float expects 1 number")
 gratin_cli_test(render-several-sinks 2 CMD ${gratin} render ${bad}/two-sinks.gratin --output x.png
     STDERR "several final nodes \\('a', 'b'\\); choose one with --node")
-gratin_cli_test(render-exr-layers 0
-    CMD ${gratin} render ${bad}/two-sinks.gratin --node a --output layers.exr STDOUT "layers.exr")
+add_executable(exr-layers exr-layers.cpp)
+target_link_libraries(exr-layers PRIVATE Gratin::Engine)
+add_test(NAME cli.render-exr-layers
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DLAYERS=$<TARGET_FILE:exr-layers>
+                 -DPIPELINE=${bad}/two-sinks.gratin -DNODE=a -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/layers.exr
+                 "-DEXPECTED=^green\nred\n$" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderExrLayers.cmake)
+set_tests_properties(cli.render-exr-layers PROPERTIES LABELS "cli;gl")
+gratin_cli_test(render-exr-with-port 2
+    CMD ${gratin} render ${bad}/two-sinks.gratin --node a --port green --output layers.exr
+    STDERR "--port chooses the output of a PNG")
 
 gratin_cli_test(compare-identical 0 CMD ${gratin} compare ${baselines}/pattern.png ${baselines}/pattern.png
     STDOUT "RMSE 0 .*PSNR inf dB.*PASS")

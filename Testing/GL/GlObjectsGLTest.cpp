@@ -2,6 +2,7 @@
 
 #include "GlTestContext.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Log.h"
 #include "gratin/engine/gl/Framebuffer.h"
 #include "gratin/engine/gl/Program.h"
 #include "gratin/engine/gl/Texture.h"
@@ -45,19 +46,15 @@ TEST(GlObjects, ProgramBuildReportsErrorsAsValues) {
     EXPECT_TRUE(result.messages.front().isError);
 }
 
-TEST(ShaderLog, ParsesTheCommonDriverFormats) {
-    auto mesa = gl::parseShaderLog(gl::ShaderStage::Fragment, "0:12(5): error: `x' undeclared\n");
-    ASSERT_EQ(mesa.size(), 1u);
-    EXPECT_EQ(mesa[0].line, 12);
-    EXPECT_EQ(mesa[0].text, "`x' undeclared");
-    auto nvidia = gl::parseShaderLog(gl::ShaderStage::Vertex,
-                                     "0(7) : error C1008: undefined variable \"x\"\n0(9) : warning C7022: unrecognized profile\n");
-    ASSERT_EQ(nvidia.size(), 2u);
-    EXPECT_EQ(nvidia[0].line, 7);
-    EXPECT_TRUE(nvidia[0].isError);
-    EXPECT_EQ(nvidia[1].line, 9);
-    EXPECT_FALSE(nvidia[1].isError);
-    auto other = gl::parseShaderLog(gl::ShaderStage::Fragment, "ERROR: 0:4: 'x' : undeclared identifier\n");
-    ASSERT_EQ(other.size(), 1u);
-    EXPECT_EQ(other[0].line, 4);
+TEST(GlObjects, DebugOutputReachesTheEngineLog) {
+    GRATIN_REQUIRE_CONTEXT();
+    std::vector<std::string> messages;
+    const LogSink previous = setLogSink([&](LogLevel level, const std::string& message) {
+        if (level == LogLevel::Error) messages.push_back(message);
+    });
+    glEnable(GL_TEXTURE_2D);  // not an enable of the core profile: GL_INVALID_ENUM
+    glGetError();
+    setLogSink(previous);
+    ASSERT_FALSE(messages.empty()) << "the test context is a debug context; KHR_debug must report";
+    EXPECT_NE(messages.front().find("GL ["), std::string::npos) << messages.front();
 }

@@ -23,6 +23,20 @@ bool isTopological(Graph& graph, const std::vector<NodeId>& order) {
     return true;
 }
 
+/** Nodes reachable from @p from (itself included), by a search over targets() only. */
+std::set<NodeId> reachableFrom(const Graph& graph, NodeId from) {
+    std::set<NodeId> seen;
+    std::vector<NodeId> stack{from};
+    while (!stack.empty()) {
+        const NodeId id = stack.back();
+        stack.pop_back();
+        if (!seen.insert(id).second) continue;
+        for (int port = 0; port < graph.node(id).outputCount(); ++port)
+            for (const Endpoint& t : graph.targets(id, port)) stack.push_back(t.node);
+    }
+    return seen;
+}
+
 std::map<NodeId, int> runsOf(Graph& graph) {
     std::map<NodeId, int> runs;
     for (NodeId id : graph.nodeIds()) runs[id] = counting(graph, id).runs;
@@ -69,11 +83,10 @@ TEST(Graph, TopologicalListsAreValid) {
         ASSERT_FALSE(down.empty());
         EXPECT_EQ(down.front(), id);
         EXPECT_TRUE(isTopological(graph, down));
-        // Exactly the reachable nodes: every target of a listed node is listed.
-        std::set<NodeId> listed(down.begin(), down.end());
+        // Exactly the reachable nodes, each once.
+        const std::set<NodeId> listed(down.begin(), down.end());
         EXPECT_EQ(listed.size(), down.size());
-        for (NodeId n : down)
-            for (const Endpoint& t : graph.targets(n, 0)) EXPECT_TRUE(listed.count(t.node));
+        EXPECT_EQ(listed, reachableFrom(graph, id));
     }
 }
 
@@ -119,10 +132,8 @@ TEST(Graph, ChangesOnRandomDagRunExactlyTheReachableNodes) {
     Graph graph;
     const auto ids = makeRandomDag(graph, 120, 3);
     for (std::size_t pick : {0u, 5u, 60u, 119u}) {
-        const auto& expected = graph.downstreamOrder(ids[pick]);
-        const std::set<NodeId> expectedSet(expected.begin(), expected.end());
         EXPECT_EQ(executedBy(graph, [&] { graph.node(ids[pick]).parameters().setValue("k", {double(pick)}); }),
-                  expectedSet);
+                  reachableFrom(graph, ids[pick]));
     }
 }
 
@@ -235,4 +246,106 @@ TEST(Graph, ExceptionInApplyIsRecordedAndTheRestRuns) {
     EXPECT_EQ(stats.failed, 1);
     EXPECT_EQ(graph.node(bad).error(), "boom");
     EXPECT_EQ(counting(graph, good).runs, 1);
+}
+
+namespace {
+
+/** A CPU node with changeable ports, GPU-less lifecycle counters and an optional failing init. */
+class PortNode final : public Node {
+public:
+    using Node::Node;
+    void rename(std::vector<std::string> inputs, std::vector<std::string> outputs) {
+        setPorts(std::move(inputs), std::move(outputs));
+    }
+    void init() override {
+        ++inits;
+        if (failInit) throw Error("no GPU for you");
+    }
+    void clean() override { ++cleans; }
+    void apply() override {
+        ++runs;
+        if (dirtyOnApply) dirtyOnApply->markDirty();
+    }
+    int inits = 0, cleans = 0, runs = 0;
+    bool failInit = false;
+    Node* dirtyOnApply = nullptr;
+};
+
+const NodeHandle& portHandle() {
+    static BasicNodeHandle handle({"test.ports", 1, "Ports", "", "", "", {"a", "b"}, {"x", "y"}, ""},
+                                  [](const NodeHandle& h) { return std::make_unique<PortNode>(h); });
+    return handle;
+}
+
+PortNode& addPortNode(Graph& graph, const std::string& name) {
+    return dynamic_cast<PortNode&>(graph.node(graph.addNode(portHandle().createInstance(), name)));
+}
+
+}  // namespace
+
+TEST(Graph, RenamingPortsKeepsTheEdgesOfSurvivingNames) {
+    Graph graph;
+    PortNode& source = addPortNode(graph, "source");
+    PortNode& node = addPortNode(graph, "node");
+    PortNode& sink = addPortNode(graph, "sink");
+    // One output feeding both inputs, and both outputs feeding the sink.
+    graph.connect(source.id(), 0, node.id(), 0);
+    graph.connect(source.id(), 0, node.id(), 1);
+    graph.connect(node.id(), 0, sink.id(), 0);
+    graph.connect(node.id(), 1, sink.id(), 1);
+    node.rename({"b", "c", "a"}, {"y", "z"});
+    EXPECT_EQ(graph.source(node.id(), 0)->node, source.id()) << "'b' kept, now port 0";
+    EXPECT_FALSE(graph.source(node.id(), 1)) << "'c' is new";
+    EXPECT_EQ(graph.source(node.id(), 2)->node, source.id()) << "'a' kept, now port 2";
+    EXPECT_EQ(graph.targets(source.id(), 0).size(), 2u) << "one entry per edge";
+    EXPECT_EQ(graph.targets(node.id(), 0).size(), 1u) << "'y' kept, now output 0";
+    EXPECT_EQ(graph.targets(node.id(), 1).size(), 0u);
+    EXPECT_EQ(graph.source(sink.id(), 1)->port, 0);
+    EXPECT_FALSE(graph.source(sink.id(), 0)) << "'x' is gone";
+    EXPECT_EQ(graph.connections().size(), 3u);
+    EXPECT_EQ(reachableFrom(graph, source.id()).size(), 3u);
+}
+
+TEST(Graph, LifecycleInitOnFirstRunCleanOnRemoveAndRelease) {
+    Graph graph;
+    PortNode& a = addPortNode(graph, "a");
+    PortNode& b = addPortNode(graph, "b");
+    graph.evaluate();
+    EXPECT_EQ(a.inits, 1);
+    graph.evaluate();
+    EXPECT_EQ(a.inits, 1) << "once";
+    graph.releaseGpuResources();
+    EXPECT_EQ(a.cleans, 1);
+    EXPECT_EQ(graph.evaluate().executed, 2) << "released nodes run again, re-initialised";
+    EXPECT_EQ(b.inits, 2);
+    auto removed = graph.removeNode(b.id());
+    EXPECT_EQ(dynamic_cast<PortNode&>(*removed).cleans, 2);
+}
+
+TEST(Graph, AFailedInitIsReportedAndRetried) {
+    Graph graph;
+    PortNode& a = addPortNode(graph, "a");
+    a.failInit = true;
+    EXPECT_EQ(graph.evaluate().failed, 1);
+    EXPECT_EQ(a.error(), "no GPU for you");
+    EXPECT_EQ(a.runs, 0) << "no apply() without resources";
+    a.failInit = false;
+    a.markDirty();
+    EXPECT_EQ(graph.evaluate().failed, 0);
+    EXPECT_EQ(a.inits, 2);
+    EXPECT_EQ(a.runs, 1);
+}
+
+TEST(Graph, DirtyMarksMadeWhileEvaluatingWaitForTheNextEvaluation) {
+    Graph graph;
+    PortNode& a = addPortNode(graph, "a");
+    PortNode& b = addPortNode(graph, "b");
+    graph.evaluate();
+    a.dirtyOnApply = &b;
+    a.markDirty();
+    graph.evaluate();
+    EXPECT_TRUE(graph.isDirty(b.id()));
+    a.dirtyOnApply = nullptr;
+    graph.evaluate();
+    EXPECT_EQ(b.runs, 2);
 }

@@ -37,8 +37,8 @@ const char* kValid = R"(<?xml version="1.0" encoding="UTF-8"?>
     <parameter name="a" type="float" value="0.25" default="0.5" min="0" max="2" label="Gain" />
     <parameter name="mode" type="enum" value="1" default="0" min="0" max="1" items="add|mul" />
     <settings glsl="450 core">
-      <output name="out" />
-      <shader stage="fragment"><![CDATA[void main() { out = vec4(a); }
+      <output name="color" />
+      <shader stage="fragment"><![CDATA[void main() { color = vec4(a); }
 ]]></shader>
     </settings>
   </node>
@@ -51,7 +51,7 @@ const char* kValid = R"(<?xml version="1.0" encoding="UTF-8"?>
 ]]></shader>
     </settings>
   </node>
-  <connection from="gen" output="out" to="use" input="src" />
+  <connection from="gen" output="color" to="use" input="src" />
 </gratin>
 )";
 
@@ -89,8 +89,8 @@ TEST(PipelineFile, ParsesNodesParametersSettingsAndConnections) {
     EXPECT_EQ(gen.parameters().at("a").defaultValue()[0], 0.5);
     EXPECT_EQ(gen.parameters().at("a").label(), "Gain");
     EXPECT_EQ(gen.parameters().at("mode").enumItems(), (std::vector<std::string>{"add", "mul"}));
-    EXPECT_EQ(gen.outputNames(), std::vector<std::string>{"out"});
-    EXPECT_EQ(gen.source(gl::ShaderStage::Fragment), "void main() { out = vec4(a); }\n");
+    EXPECT_EQ(gen.outputNames(), std::vector<std::string>{"color"});
+    EXPECT_EQ(gen.source(gl::ShaderStage::Fragment), "void main() { color = vec4(a); }\n");
     const Node& use = *graph->findNode("use");
     EXPECT_EQ(use.sizeOverride(), (Size{16, 8}));
     EXPECT_EQ(graph->source(use.id(), 0)->node, gen.id());
@@ -161,8 +161,8 @@ TEST(PipelineFile, UnsupportedVersionNamesTheInstalledOnes) {
 TEST(PipelineFile, MissingPort) {
     expectLoadError(replaced(kValid, "input=\"src\"", "input=\"img3\""), 22, "connection",
                     "node 'use' has no input 'img3' (inputs: src)");
-    expectLoadError(replaced(kValid, "output=\"out\"", "output=\"color\""), 22, "connection",
-                    "node 'gen' has no output 'color' (outputs: out)");
+    expectLoadError(replaced(kValid, "output=\"color\"", "output=\"colour\""), 22, "connection",
+                    "node 'gen' has no output 'colour' (outputs: color)");
     expectLoadError(replaced(kValid, "to=\"use\"", "to=\"nobody\""), 22, "connection",
                     "no node named 'nobody'");
 }
@@ -180,10 +180,8 @@ TEST(PipelineFile, ValueOfTheWrongType) {
 
 TEST(PipelineFile, CycleInTheFile) {
     std::string text = kValid;
-    text = replaced(text, "<shader stage=\"fragment\"><![CDATA[void main() { out = vec4(a); }",
-                    "<shader stage=\"fragment\"><![CDATA[void main() { out = vec4(a); }");
-    text = replaced(text, "      <output name=\"out\" />",
-                    "      <input name=\"back\" />\n      <output name=\"out\" />");
+    text = replaced(text, "      <output name=\"color\" />",
+                    "      <input name=\"back\" />\n      <output name=\"color\" />");
     text = replaced(text, "</gratin>",
                     "  <connection from=\"use\" output=\"result\" to=\"gen\" input=\"back\" />\n</gratin>");
     expectLoadError(text, 24, "connection", "would make a cycle");
@@ -202,4 +200,81 @@ TEST(PipelineFile, StructuralMistakes) {
                     18, "shader", "has no editable geometry stage");
     expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"a b\" />"), 15,
                     "settings", "is not a usable GLSL identifier");
+}
+
+namespace {
+
+/** A graph holding one generic image node, built through the API. */
+std::unique_ptr<Graph> oneImageNode(GenericImageNode*& node) {
+    auto graph = std::make_unique<Graph>();
+    auto created = registry().create(GenericImageNode::kTypeId, GenericImageNode::kVersion);
+    node = dynamic_cast<GenericImageNode*>(created.get());
+    graph->addNode(std::move(created), "n");
+    return graph;
+}
+
+}  // namespace
+
+TEST(PipelineFile, RoundTripOfTrickyContent) {
+    GenericImageNode* node = nullptr;
+    auto graph = oneImageNode(node);
+    // Code holding the CDATA terminator, ports renamed so that a parameter can take the
+    // default port's name, an enum, and extreme but valid values.
+    node->setPortNames({"src"}, {"dst"});
+    node->setSource(gl::ShaderStage::Fragment, "// a ]]> b ]]]]> c\nvoid main() { dst = vec4(image); }\n");
+    node->addUserParameter(Parameter("image", ParameterType::Float).setDefault({3.4e38}));
+    node->addUserParameter(Parameter("n", ParameterType::Int).setDefault({-2147483648.0}));
+    node->addUserParameter(Parameter("mode", ParameterType::Enum).setEnumItems({"a b", "c"}).setDefault({1}));
+    node->addUserParameter(Parameter("tiny", ParameterType::Float).setDefault({1e-45}));
+    const std::string text = serializePipeline(*graph);
+    auto reloaded = parsePipeline(text, registry());
+    const auto& again = dynamic_cast<const GenericImageNode&>(*reloaded->findNode("n"));
+    EXPECT_EQ(again.source(gl::ShaderStage::Fragment), node->source(gl::ShaderStage::Fragment));
+    EXPECT_EQ(again.parameters().at("image").component(0), double(3.4e38f));
+    EXPECT_EQ(again.parameters().at("n").component(0), -2147483648.0);
+    EXPECT_EQ(again.parameters().at("mode").enumItems(), (std::vector<std::string>{"a b", "c"}));
+    EXPECT_EQ(again.parameters().at("tiny").component(0), double(1e-45f));
+    EXPECT_EQ(serializePipeline(*reloaded), text);
+}
+
+TEST(PipelineFile, ValuesOutsideTheGpuTypesAreRefused) {
+    expectLoadError(replaced(kValid, "value=\"0.25\"", "value=\"1e39\""), 5, "parameter", "expects 1 number");
+    expectLoadError(replaced(kValid, "<parameter name=\"a\" type=\"float\" value=\"0.25\"",
+                             "<parameter name=\"a\" type=\"int\" value=\"3000000000\""),
+                    5, "parameter", "expects 1 integer");
+    expectLoadError(replaced(kValid, " items=\"add|mul\"", ""), 6, "parameter", "needs at least one item");
+    expectLoadError(replaced(kValid, "<size width=\"16\"", "<size width=\"100000\""), 14, "size",
+                    "output size 100000x8 is not between 1x1 and 16384x16384");
+    // In memory, out-of-range values are clamped to what the GPU type holds.
+    Parameter f("f", ParameterType::Float);
+    f.setValue({1e300});
+    EXPECT_EQ(f.formatValue(), "3.4028235e+38");
+    EXPECT_THROW(Parameter("e", ParameterType::Enum).setEnumItems({"a|b"}), Error);
+}
+
+TEST(PipelineFile, DuplicatesAndEmptyNamesAreErrors) {
+    expectLoadError(replaced(kValid, "name=\"gen\"", "name=\"\""), 4, "node", "the node name is empty");
+    expectLoadError(replaced(kValid, "<parameter name=\"mode\"", "<parameter name=\"a\""), 6, "parameter",
+                    "a second parameter 'a'");
+    expectLoadError(replaced(kValid, "<size width=\"16\" height=\"8\" />",
+                             "<size width=\"16\" height=\"8\" />\n    <size width=\"1\" height=\"1\" />"),
+                    15, "size", "a second <size>");
+    expectLoadError(replaced(kValid, "<settings glsl=\"450 core\">", "<settings glsl=\"450 core\" colour=\"red\">"),
+                    7, "settings", "unknown attribute 'colour'");
+    expectLoadError(replaced(kValid, "<output name=\"color\" />", "<output name=\"color\" />\n      <uniform />"),
+                    9, "uniform", "unknown element <uniform>");
+    expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"texture\" />"), 15, "settings",
+                    "port name 'texture' is not a usable GLSL identifier");
+}
+
+TEST(PipelineFile, ImageLoaderSettingsAreChecked) {
+    const std::string loader = "<gratin format=\"1\">\n  <node type=\"gratin.image.load\" version=\"1\" name=\"l\">\n"
+                               "    <settings %s />\n  </node>\n</gratin>\n";
+    auto with = [&](const std::string& attributes) {
+        std::string text = loader;
+        return text.replace(text.find("%s"), 2, attributes);
+    };
+    expectLoadError(with(""), 3, "settings", "missing attribute 'file'");
+    expectLoadError(with("fiel=\"x.png\""), 3, "settings", "unknown attribute 'fiel'");
+    EXPECT_NO_THROW(parsePipeline(with("file=\"x.png\""), registry()));
 }

@@ -21,7 +21,7 @@ TEST(ShaderHeader, OneUniformPerParameterAndOneOutputPerTarget) {
     ParameterSet params;
     params.add(Parameter("a", ParameterType::Float));
     params.add(Parameter("tint", ParameterType::Color));
-    params.add(Parameter("mode", ParameterType::Enum));
+    params.add(Parameter("mode", ParameterType::Enum).setEnumItems({"a", "b"}));
     params.add(Parameter("xform", ParameterType::Mat4));
     const std::string header = imageFragmentHeader({"450 core", {}, {"normal", "depth"}, &params});
     EXPECT_EQ(header,

@@ -50,7 +50,7 @@ std::vector<std::string> Arguments::values(const std::string& option) const {
     return it == m_values.end() ? std::vector<std::string>{} : it->second;
 }
 
-std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+std::optional<Size> parseSize(const std::string& text) {
     const auto x = text.find_first_of("xX");
     if (x == std::string::npos) return std::nullopt;
     int w = 0, h = 0;
@@ -58,9 +58,9 @@ std::optional<std::pair<int, int>> parseSize(const std::string& text) {
     auto r1 = std::from_chars(begin, begin + x, w);
     auto r2 = std::from_chars(begin + x + 1, begin + text.size(), h);
     if (r1.ec != std::errc() || r1.ptr != begin + x || r2.ec != std::errc() ||
-        r2.ptr != begin + text.size() || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        r2.ptr != begin + text.size() || !Size{w, h}.valid())
         return std::nullopt;
-    return std::pair{w, h};
+    return Size{w, h};
 }
 
 }  // namespace gratin::cli

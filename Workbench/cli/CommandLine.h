@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "gratin/engine/Size.h"
+
 namespace gratin::cli {
 
 /** @brief Exit codes of every command: compare uses all three. */
@@ -36,8 +38,8 @@ private:
     std::map<std::string, std::vector<std::string>> m_values;
 };
 
-/** @brief Parses "WxH" (e.g. "1920x1080"); nullopt when malformed or not positive. */
-std::optional<std::pair<int, int>> parseSize(const std::string& text);
+/** @brief Parses "WxH" (e.g. "1920x1080"); nullopt when malformed or not a valid size. */
+std::optional<Size> parseSize(const std::string& text);
 
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);

@@ -1,12 +1,13 @@
 #include <charconv>
 #include <filesystem>
 #include <iostream>
-#include <set>
 
 #include "CommandLine.h"
 #include "FrameOutput.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/ImageFile.h"
+#include "gratin/engine/Log.h"
+#include "gratin/engine/Text.h"
 #include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
@@ -61,16 +62,11 @@ Node& chooseNode(Graph& graph, const std::optional<std::string>& requested) {
     const std::vector<NodeId> sinks = graph.sinks();
     if (sinks.size() == 1) return graph.node(sinks.front());
     if (sinks.empty()) throw Error("the pipeline has no nodes");
-    std::string names;
-    for (NodeId id : sinks) names += (names.empty() ? "'" : ", '") + graph.node(id).name() + "'";
-    throw Error("the pipeline has several final nodes (" + names + "); choose one with --node");
+    std::vector<std::string> names;
+    for (NodeId id : sinks) names.push_back("'" + graph.node(id).name() + "'");
+    throw Error("the pipeline has several final nodes (" + join(names) + "); choose one with --node");
 }
 
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
 
 struct FrameRange {
     int first;
@@ -100,7 +96,7 @@ FrameRange parseFrames(const std::string& text) {
 
 /** Writes one output of @p node (PNG, or every output as EXR layers). */
 void writeNodeImage(const Node& node, const std::string& path, int port) {
-    if (lowerExtension(path) == ".exr") {
+    if (lowercaseExtension(path) == ".exr") {
         std::vector<ImageLayer> layers;
         for (int p = 0; p < node.outputCount(); ++p)
             layers.push_back({node.outputCount() == 1 ? "" : node.outputNames()[std::size_t(p)],
@@ -132,7 +128,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
         const std::string stem = std::filesystem::path(pipelinePath).stem().string();
         const std::string output = args.value("--output").value_or(stem + (sequence ? "-####.png" : ".png"));
         const bool video = isVideoPath(output);
-        const std::string ext = lowerExtension(output);
+        const std::string ext = lowercaseExtension(output);
         if (ext != ".png" && ext != ".exr" && !video)
             throw Error("--output must end in .png or .exr (or a video extension with --frames), got '" +
                         output + "'");
@@ -144,8 +140,10 @@ int runRender(const std::vector<std::string>& rawArgs) {
         std::unique_ptr<Graph> graph = loadPipeline(pipelinePath, registry);
         if (auto sizeText = args.value("--size")) {
             const auto size = parseSize(*sizeText);
-            if (!size) throw Error("--size expects WxH with positive integers, got '" + *sizeText + "'");
-            graph->setDefaultOutputSize({size->first, size->second});
+            if (!size)
+                throw Error("--size expects WxH, each between 1 and " + std::to_string(kMaxTextureSize) +
+                            ", got '" + *sizeText + "'");
+            graph->setDefaultOutputSize(*size);
         }
         if (auto fpsText = args.value("--fps")) {
             Timeline timeline = graph->timeline();
@@ -156,6 +154,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
         for (const std::string& assignment : args.values("--set")) applySetting(*graph, assignment);
         Node& target = chooseNode(*graph, args.value("--node"));
         int port = 0;
+        if (args.has("--port") && ext == ".exr")
+            throw Error("--port chooses the output of a PNG or video; an EXR holds every output as a layer");
         if (auto portName = args.value("--port")) {
             port = target.outputIndex(*portName);
             if (port < 0) throw Error("--port: node '" + target.name() + "' has no output '" + *portName + "'");
@@ -165,20 +165,30 @@ int runRender(const std::vector<std::string>& rawArgs) {
         if (auto f = args.value("--frame")) frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
         if (auto f = args.value("--frames")) frames = parseFrames(*f);
 
-        std::set<std::string> reported;  // each node error once, not once per frame
+        // Node errors reach the log from the graph; say where they happened.
+        int frame = frames.first;
+        const LogSink previousSink = setLogSink([&](LogLevel level, const std::string& message) {
+            if (level >= LogLevel::Warning)
+                std::cerr << "gratin render: " << pipelinePath << ": frame " << frame << ": " << message << '\n';
+        });
+        struct RestoreSink {
+            LogSink sink;
+            ~RestoreSink() { setLogSink(std::move(sink)); }
+        } restore{previousSink};
+
         int executed = 0;
         std::unique_ptr<VideoEncoder> encoder;
         Progress progress(frames.last - frames.first + 1);
-        for (int frame = frames.first; frame <= frames.last; ++frame) {
+        for (; frame <= frames.last; ++frame) {
             graph->setFrame(frame);
-            executed += graph->evaluate().executed;
-            for (NodeId id : graph->nodeIds()) {
-                const Node& n = graph->node(id);
-                if (!n.error().empty() && reported.insert(n.name() + n.error()).second)
-                    std::cerr << "gratin render: " << pipelinePath << ": frame " << frame << ": node '"
-                              << n.name() << "': " << n.error() << '\n';
-            }
-            if (!target.outputTexture(port)) throw Error("node '" + target.name() + "' produced no image");
+            const EvaluationStats stats = graph->evaluate();
+            executed += stats.executed;
+            // A batch render must not pass a broken image off as a result.
+            if (stats.failed > 0)
+                throw Error("frame " + std::to_string(frame) + ": " + std::to_string(stats.failed) +
+                            " node(s) failed; nothing written for this frame");
+            for (int p = 0; p < target.outputCount(); ++p)
+                if (!target.outputTexture(p)) throw Error("node '" + target.name() + "' produced no image");
             if (video) {
                 const Image image = gl::readbackImage(*target.outputTexture(port));
                 if (!encoder) encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
@@ -199,7 +209,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
         std::cerr << "rendered node '" << target.name() << "' (" << target.outputSize().toString() << ", "
                   << (frames.last - frames.first + 1) << " frame(s), " << executed << " node runs) with "
                   << context->description() << '\n';
-        return reported.empty() ? kSuccess : kError;
+        return kSuccess;
     } catch (const std::exception& e) {
         std::cerr << "gratin render: " << e.what() << '\n';
         return kError;

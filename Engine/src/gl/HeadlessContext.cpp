@@ -82,8 +82,8 @@ std::vector<Candidate> deviceCandidates(std::string& notes) {
 /** Tries one display; on success fills @p egl, otherwise appends why to @p notes. */
 bool tryCandidate(const Candidate& c, bool debug, EGLDisplay& display,
                   EGLContext& context, std::string& notes) {
-    auto fail = [&](const std::string& what) {
-        notes += "  " + c.label + ": " + what + " (" + eglErrorName(eglGetError()) + ")\n";
+    auto fail = [&](const std::string& what, EGLint error = eglGetError()) {
+        notes += "  " + c.label + ": " + what + " (" + eglErrorName(error) + ")\n";
         if (display != EGL_NO_DISPLAY) eglTerminate(display);
         display = EGL_NO_DISPLAY;
         return false;
@@ -118,9 +118,10 @@ bool tryCandidate(const Candidate& c, bool debug, EGLDisplay& display,
     if (context == EGL_NO_CONTEXT) return fail("no OpenGL 4.5 core context");
     // Rendering goes to framebuffer objects only, so no surface is needed.
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+        const EGLint error = eglGetError();  // before eglDestroyContext resets it
         eglDestroyContext(display, context);
         context = EGL_NO_CONTEXT;
-        return fail("cannot make the context current without a surface");
+        return fail("cannot make the context current without a surface", error);
     }
     if (epoxy_gl_version() < 45) {
         notes += "  " + c.label + ": context reports OpenGL " +
@@ -178,7 +179,8 @@ HeadlessContext::~HeadlessContext() {
     if (!m_egl) return;
     eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(m_egl->display, m_egl->context);
-    eglTerminate(m_egl->display);
+    // No eglTerminate: EGL hands out one display per device, shared by every context on it, and
+    // terminating it would break another HeadlessContext still alive on the same device.
 }
 
 void HeadlessContext::makeCurrent() {

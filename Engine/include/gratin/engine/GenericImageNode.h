@@ -21,6 +21,7 @@ public:
 
     std::vector<gl::ShaderStage> editableStages() const override;
     std::string header(gl::ShaderStage stage) const override;
+    std::string defaultSource(gl::ShaderStage stage) const override;
 
     void init() override;
     void clean() override;

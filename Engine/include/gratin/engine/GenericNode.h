@@ -40,6 +40,8 @@ public:
     virtual std::vector<gl::ShaderStage> editableStages() const = 0;
     /** @brief The generated header of @p stage (what comes before the user's code). */
     virtual std::string header(gl::ShaderStage stage) const = 0;
+    /** @brief The code a new node of this kind starts with, for the current ports. */
+    virtual std::string defaultSource(gl::ShaderStage stage) const = 0;
 
     const std::string& source(gl::ShaderStage stage) const;
     /** @brief Replaces the user's code of @p stage; it is compiled at the next apply(). */

@@ -153,7 +153,7 @@ private:
     const Entry& entry(NodeId id) const;
     void structureChanged();
     void ensureStructure();
-    bool reaches(NodeId from, NodeId to) const;
+    bool reaches(NodeId from, NodeId to);
     void onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
                         const std::vector<std::string>& oldOutputs);
     void run(NodeId id, EvaluationStats& stats);

@@ -26,9 +26,12 @@ inline constexpr NodeId kNoNode{0xffffffffu};
 
 /** @brief Context given to Node::readSettings for errors and relative paths. */
 struct SettingsContext {
-    std::string file;                    ///< pipeline file ("" when parsed from a string)
-    std::string baseDirectory;           ///< for relative paths in settings
-    std::function<int(const pugi::xml_node&)> lineOf;  ///< line of an element in the file
+    std::string baseDirectory;  ///< for relative paths in settings
+    /** @brief Throws Error naming the file, the line of @p at, its element and the node. */
+    std::function<void(const pugi::xml_node& at, const std::string& message)> fail;
+    /** @brief Fails unless @p at has only the attributes and child elements listed. */
+    void expectOnly(const pugi::xml_node& at, std::initializer_list<const char*> attributes,
+                    std::initializer_list<const char*> children) const;
 };
 
 /**

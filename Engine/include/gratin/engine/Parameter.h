@@ -110,7 +110,7 @@ public:
     /** @brief Adds a parameter; throws Error if the name is taken or is not a GLSL identifier. */
     Parameter& add(Parameter parameter);
     void remove(const std::string& name);
-    void clear() { m_parameters.clear(); }
+    void clear();
 
     std::size_t size() const { return m_parameters.size(); }
     bool empty() const { return m_parameters.empty(); }
@@ -124,6 +124,8 @@ public:
     void setValueFromText(const std::string& name, const std::string& text);
 
     void setChangeCallback(ChangeCallback callback) { m_onChange = std::move(callback); }
+    /** @brief Called when a parameter is added or removed (a generic node's header changes). */
+    void setStructureCallback(std::function<void()> callback) { m_onStructureChange = std::move(callback); }
 
     /** @brief Animates one component of a parameter (throws Error for a bad component). */
     void setCurve(const std::string& name, int component, Curve curve);
@@ -140,9 +142,11 @@ private:
     Parameter& mutableAt(const std::string& name);
     std::vector<Parameter> m_parameters;
     ChangeCallback m_onChange;
+    std::function<void()> m_onStructureChange;
 };
 
-/** @brief True for [A-Za-z_][A-Za-z0-9_]* that does not start with "gl_". */
+/** @brief True for [A-Za-z_][A-Za-z0-9_]* that is not a GLSL keyword or common built-in
+ *         function and does not start with "gl_". */
 bool isGlslIdentifier(const std::string& name);
 
 }  // namespace gratin
