@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Helpers shared by tests and benchmarks: CPU-only counting nodes, a registry of built-ins.
+add_library(gratin-test-support STATIC Support/TestNodes.cpp Support/BuiltinRegistry.cpp)
+target_include_directories(gratin-test-support PUBLIC Support)
+target_link_libraries(gratin-test-support PUBLIC Gratin::Engine Gratin::Nodes)
+
 # Tests that need no GL context.
 add_executable(gratin-unit-tests
     Unit/ImageFileTest.cpp
@@ -12,9 +17,8 @@ add_executable(gratin-unit-tests
     Unit/CurveTest.cpp
     Unit/ShaderLogTest.cpp
     Unit/AnimationTest.cpp
-    Unit/TestNodes.cpp
 )
-target_link_libraries(gratin-unit-tests PRIVATE Gratin::Engine Gratin::Nodes GTest::gtest_main)
+target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")

@@ -9,7 +9,8 @@
 
 namespace gratin {
 
-void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+void writeAtomically(const std::string& path,
+                     const std::function<void(const std::string&)>& write) {
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     try {
         write(temporary);
@@ -26,7 +27,9 @@ void writeAtomically(const std::string& path, const std::function<void(const std
 void writeFileAtomically(const std::string& path, const std::string& contents) {
     writeAtomically(path, [&](const std::string& temporary) {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error("cannot write (is the folder missing or read-only?)", ErrorContext{.file = path});
+        if (!out)
+            throw Error("cannot write (is the folder missing or read-only?)",
+                        ErrorContext{.file = path});
         out.write(contents.data(), std::streamsize(contents.size()));
         out.close();
         if (!out) throw Error("writing failed (disk full?)", ErrorContext{.file = path});

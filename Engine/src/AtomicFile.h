@@ -10,7 +10,8 @@ namespace gratin {
  *        @p path: readers never see a half-written file, and a failure leaves the previous file
  *        untouched and no temporary behind. Errors (from @p write or the rename) throw Error.
  */
-void writeAtomically(const std::string& path, const std::function<void(const std::string& temporary)>& write);
+void writeAtomically(const std::string& path,
+                     const std::function<void(const std::string& temporary)>& write);
 
 /** @brief writeAtomically() of a text or binary string. */
 void writeFileAtomically(const std::string& path, const std::string& contents);

@@ -9,7 +9,8 @@ namespace gratin {
 namespace {
 
 constexpr const char* kInterpolationNames[] = {"step", "linear", "hermite", "bezier"};
-constexpr const char* kExtrapolationNames[] = {"constant", "linear", "repeat", "repeat-offset", "mirror"};
+constexpr const char* kExtrapolationNames[] = {"constant", "linear", "repeat", "repeat-offset",
+                                               "mirror"};
 
 double cubicBezier(double p0, double p1, double p2, double p3, double s) {
     const double u = 1.0 - s;
@@ -42,8 +43,12 @@ double evaluateHermite(const Keyframe& a, const Keyframe& b, double time) {
 
 }  // namespace
 
-const char* toString(Interpolation i) { return kInterpolationNames[static_cast<int>(i)]; }
-const char* toString(Extrapolation e) { return kExtrapolationNames[static_cast<int>(e)]; }
+const char* toString(Interpolation i) {
+    return kInterpolationNames[static_cast<int>(i)];
+}
+const char* toString(Extrapolation e) {
+    return kExtrapolationNames[static_cast<int>(e)];
+}
 
 std::optional<Interpolation> interpolationFromString(const std::string& name) {
     for (int i = 0; i < 4; ++i)
@@ -66,8 +71,10 @@ void Curve::setKey(const Keyframe& key) {
         throw Error("a key needs a finite time and value");
     auto it = std::lower_bound(m_keys.begin(), m_keys.end(), key.time,
                                [](const Keyframe& k, double t) { return k.time < t; });
-    if (it != m_keys.end() && it->time == key.time) *it = key;
-    else m_keys.insert(it, key);
+    if (it != m_keys.end() && it->time == key.time)
+        *it = key;
+    else
+        m_keys.insert(it, key);
 }
 
 void Curve::removeKey(double time) {
@@ -88,10 +95,14 @@ double Curve::evaluateInside(double time) const {
     const Keyframe& a = *(next - 1);
     const Keyframe& b = *next;
     switch (a.interpolation) {
-        case Interpolation::Step: return a.value;
-        case Interpolation::Linear: return a.value + (b.value - a.value) * (time - a.time) / (b.time - a.time);
-        case Interpolation::Hermite: return evaluateHermite(a, b, time);
-        case Interpolation::Bezier: return evaluateBezier(a, b, time);
+        case Interpolation::Step:
+            return a.value;
+        case Interpolation::Linear:
+            return a.value + (b.value - a.value) * (time - a.time) / (b.time - a.time);
+        case Interpolation::Hermite:
+            return evaluateHermite(a, b, time);
+        case Interpolation::Bezier:
+            return evaluateBezier(a, b, time);
     }
     return a.value;
 }
@@ -101,9 +112,12 @@ double Curve::endSlope(bool atEnd) const {
     const Keyframe& a = atEnd ? m_keys[m_keys.size() - 2] : m_keys[0];
     const Keyframe& b = atEnd ? m_keys.back() : m_keys[1];
     switch (a.interpolation) {
-        case Interpolation::Step: return 0.0;
-        case Interpolation::Linear: return (b.value - a.value) / (b.time - a.time);
-        case Interpolation::Hermite: return atEnd ? b.leftTangent : a.rightTangent;
+        case Interpolation::Step:
+            return 0.0;
+        case Interpolation::Linear:
+            return (b.value - a.value) / (b.time - a.time);
+        case Interpolation::Hermite:
+            return atEnd ? b.leftTangent : a.rightTangent;
         case Interpolation::Bezier: {
             const Handle& h = atEnd ? b.leftHandle : a.rightHandle;
             if (h.dt == 0.0) return 0.0;
@@ -121,7 +135,8 @@ double Curve::evaluate(double time) const {
     const Extrapolation mode = isBefore ? m_before : m_after;
     const double span = last - first;
     switch (mode) {
-        case Extrapolation::Constant: return isBefore ? m_keys.front().value : m_keys.back().value;
+        case Extrapolation::Constant:
+            return isBefore ? m_keys.front().value : m_keys.back().value;
         case Extrapolation::Linear:
             return isBefore ? m_keys.front().value + (time - first) * endSlope(false)
                             : m_keys.back().value + (time - last) * endSlope(true);
@@ -149,7 +164,8 @@ void Curve::makeSmooth() {
     for (std::size_t i = 0; i < n; ++i) {
         double slope = 0.0;
         if (i > 0 && i + 1 < n)
-            slope = (m_keys[i + 1].value - m_keys[i - 1].value) / (m_keys[i + 1].time - m_keys[i - 1].time);
+            slope = (m_keys[i + 1].value - m_keys[i - 1].value) /
+                    (m_keys[i + 1].time - m_keys[i - 1].time);
         m_keys[i].leftTangent = m_keys[i].rightTangent = slope;
         m_keys[i].interpolation = Interpolation::Hermite;
     }

@@ -44,7 +44,9 @@ std::vector<gl::ShaderSource> GenericImageNode::programSources() const {
              header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)}};
 }
 
-void GenericImageNode::init() { m_triangle = std::make_unique<gl::FullscreenTriangle>(); }
+void GenericImageNode::init() {
+    m_triangle = std::make_unique<gl::FullscreenTriangle>();
+}
 
 void GenericImageNode::clean() {
     m_triangle.reset();

@@ -20,17 +20,33 @@ void setUniform(const gl::Program& program, const Parameter& p) {
     auto f = [&](int i) { return float(v[std::size_t(i)]); };
     auto n = [&](int i) { return GLint(v[std::size_t(i)]); };
     switch (p.type()) {
-        case ParameterType::Float: glProgramUniform1f(id, location, f(0)); break;
-        case ParameterType::Vec2: glProgramUniform2f(id, location, f(0), f(1)); break;
-        case ParameterType::Vec3: glProgramUniform3f(id, location, f(0), f(1), f(2)); break;
+        case ParameterType::Float:
+            glProgramUniform1f(id, location, f(0));
+            break;
+        case ParameterType::Vec2:
+            glProgramUniform2f(id, location, f(0), f(1));
+            break;
+        case ParameterType::Vec3:
+            glProgramUniform3f(id, location, f(0), f(1), f(2));
+            break;
         case ParameterType::Vec4:
-        case ParameterType::Color: glProgramUniform4f(id, location, f(0), f(1), f(2), f(3)); break;
+        case ParameterType::Color:
+            glProgramUniform4f(id, location, f(0), f(1), f(2), f(3));
+            break;
         case ParameterType::Int:
         case ParameterType::Bool:
-        case ParameterType::Enum: glProgramUniform1i(id, location, n(0)); break;
-        case ParameterType::IVec2: glProgramUniform2i(id, location, n(0), n(1)); break;
-        case ParameterType::IVec3: glProgramUniform3i(id, location, n(0), n(1), n(2)); break;
-        case ParameterType::IVec4: glProgramUniform4i(id, location, n(0), n(1), n(2), n(3)); break;
+        case ParameterType::Enum:
+            glProgramUniform1i(id, location, n(0));
+            break;
+        case ParameterType::IVec2:
+            glProgramUniform2i(id, location, n(0), n(1));
+            break;
+        case ParameterType::IVec3:
+            glProgramUniform3i(id, location, n(0), n(1), n(2));
+            break;
+        case ParameterType::IVec4:
+            glProgramUniform4i(id, location, n(0), n(1), n(2), n(3));
+            break;
         case ParameterType::Mat4: {
             float m[16];
             for (int i = 0; i < 16; ++i) m[i] = f(i);  // column-major, as GLSL
@@ -41,9 +57,9 @@ void setUniform(const gl::Program& program, const Parameter& p) {
 }
 
 std::optional<gl::ShaderStage> stageFromString(const std::string& name) {
-    for (auto s : {gl::ShaderStage::Vertex, gl::ShaderStage::TessControl,
-                   gl::ShaderStage::TessEvaluation, gl::ShaderStage::Geometry,
-                   gl::ShaderStage::Fragment})
+    for (auto s :
+         {gl::ShaderStage::Vertex, gl::ShaderStage::TessControl, gl::ShaderStage::TessEvaluation,
+          gl::ShaderStage::Geometry, gl::ShaderStage::Fragment})
         if (name == gl::toString(s)) return s;
     return std::nullopt;
 }
@@ -128,23 +144,29 @@ const gl::Program* GenericNode::ensureProgram() {
         m_buildError.clear();
         const auto editable = editableStages();
         for (gl::ShaderMessage msg : build.messages) {
-            const bool generated = std::find(editable.begin(), editable.end(), msg.stage) == editable.end();
+            const bool generated =
+                std::find(editable.begin(), editable.end(), msg.stage) == editable.end();
             // Linker lines mean nothing in the user's code; compiler lines are shifted past the
             // generated header.
-            if (msg.fromLinker) msg.line = -1;
-            else if (msg.line >= 0 && !generated) msg.line -= lineCount(header(msg.stage));
+            if (msg.fromLinker)
+                msg.line = -1;
+            else if (msg.line >= 0 && !generated)
+                msg.line -= lineCount(header(msg.stage));
             if (msg.isError && m_buildError.empty()) {
                 const std::string stage = msg.fromLinker ? "link" : gl::toString(msg.stage);
-                Error e(msg.text, ErrorContext{.stage = generated && !msg.fromLinker ? "generated " + stage : stage,
-                                               .shaderLine = msg.line > 0 && !generated ? std::optional(msg.line)
-                                                                                        : std::nullopt});
+                Error e(msg.text,
+                        ErrorContext{
+                            .stage = generated && !msg.fromLinker ? "generated " + stage : stage,
+                            .shaderLine = msg.line > 0 && !generated ? std::optional(msg.line)
+                                                                     : std::nullopt});
                 m_buildError = e.what();
             }
             m_messages.push_back(std::move(msg));
         }
         if (build.ok()) {
             m_program = std::move(build.program);
-            m_usesTime = m_program.uniformLocation("time") >= 0 || m_program.uniformLocation("frame") >= 0;
+            m_usesTime =
+                m_program.uniformLocation("time") >= 0 || m_program.uniformLocation("frame") >= 0;
         }
     }
     // An error stays on the node until the code compiles, even when the old program draws.
@@ -165,15 +187,19 @@ void GenericNode::ensureOutputs(Size size) {
 
 void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
     for (int i = 0; i < inputCount(); ++i) {
-        if (const gl::Texture2D* t = inputTexture(i)) t->bind(GLuint(i));
-        else glBindTextureUnit(GLuint(i), 0);  // unconnected: sampling returns zero
+        if (const gl::Texture2D* t = inputTexture(i))
+            t->bind(GLuint(i));
+        else
+            glBindTextureUnit(GLuint(i), 0);  // unconnected: sampling returns zero
         const GLint location = program.uniformLocation(inputNames()[std::size_t(i)]);
         if (location >= 0) glProgramUniform1i(program.id(), location, i);
     }
     for (const Parameter& p : parameters()) setUniform(program, p);
     if (graph()) {
-        if (GLint t = program.uniformLocation("time"); t >= 0) glProgramUniform1f(program.id(), t, float(graph()->time()));
-        if (GLint f = program.uniformLocation("frame"); f >= 0) glProgramUniform1i(program.id(), f, graph()->frame());
+        if (GLint t = program.uniformLocation("time"); t >= 0)
+            glProgramUniform1f(program.id(), t, float(graph()->time()));
+        if (GLint f = program.uniformLocation("frame"); f >= 0)
+            glProgramUniform1i(program.id(), f, graph()->frame());
     }
 }
 

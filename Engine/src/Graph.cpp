@@ -15,18 +15,20 @@ struct Graph::Entry {
     std::vector<std::vector<Endpoint>> outputs;   // any number of targets per output port
     bool dirty = true;
     bool initialized = false;
-    bool scheduled = false;           // dirty when evaluate() started
-    bool ran = false;                 // scratch flag of evaluate()
-    std::string loggedError;          // last error written to the log
-    std::uint32_t mark = 0;           // scratch epoch of graph walks
+    bool scheduled = false;   // dirty when evaluate() started
+    bool ran = false;         // scratch flag of evaluate()
+    std::string loggedError;  // last error written to the log
+    std::uint32_t mark = 0;   // scratch epoch of graph walks
     std::size_t topologicalIndex = 0;
-    std::vector<NodeId> downstream;   // cached per-node topological list
+    std::vector<NodeId> downstream;  // cached per-node topological list
     std::uint64_t downstreamVersion = 0;
 };
 
 namespace {
 
-std::uint32_t index(NodeId id) { return static_cast<std::uint32_t>(id); }
+std::uint32_t index(NodeId id) {
+    return static_cast<std::uint32_t>(id);
+}
 
 }  // namespace
 
@@ -39,7 +41,8 @@ Graph::Entry& Graph::entry(NodeId id) {
 }
 
 const Graph::Entry& Graph::entry(NodeId id) const {
-    if (!contains(id)) throw Error("no node with id " + std::to_string(index(id)) + " in the graph");
+    if (!contains(id))
+        throw Error("no node with id " + std::to_string(index(id)) + " in the graph");
     return *m_entries[index(id)];
 }
 
@@ -47,8 +50,12 @@ bool Graph::contains(NodeId id) const {
     return index(id) < m_entries.size() && m_entries[index(id)] != nullptr;
 }
 
-Node& Graph::node(NodeId id) { return *entry(id).node; }
-const Node& Graph::node(NodeId id) const { return *entry(id).node; }
+Node& Graph::node(NodeId id) {
+    return *entry(id).node;
+}
+const Node& Graph::node(NodeId id) const {
+    return *entry(id).node;
+}
 
 Node* Graph::findNode(const std::string& name) {
     return const_cast<Node*>(static_cast<const Graph*>(this)->findNode(name));
@@ -134,8 +141,8 @@ void Graph::connect(Endpoint from, Endpoint to) {
     if (const auto& existing = target.inputs[std::size_t(to.port)]) {
         if (*existing == from) return;
         throw Error("input '" + consumer.inputNames()[std::size_t(to.port)] + "' of node '" +
-                    consumer.name() + "' is already connected to '" +
-                    node(existing->node).name() + "'; disconnect it first");
+                    consumer.name() + "' is already connected to '" + node(existing->node).name() +
+                    "'; disconnect it first");
     }
     if (from.node == to.node || reaches(to.node, from.node))
         throw Error("connecting '" + producer.name() + "' to '" + consumer.name() +
@@ -165,7 +172,8 @@ std::vector<Connection> Graph::connections() const {
         if (!m_entries[i]) continue;
         const auto& inputs = m_entries[i]->inputs;
         for (int port = 0; port < int(inputs.size()); ++port)
-            if (inputs[std::size_t(port)]) out.push_back({*inputs[std::size_t(port)], {NodeId{i}, port}});
+            if (inputs[std::size_t(port)])
+                out.push_back({*inputs[std::size_t(port)], {NodeId{i}, port}});
     }
     return out;
 }
@@ -291,8 +299,10 @@ const std::vector<NodeId>& Graph::downstreamOrder(NodeId id) {
     }
     e.downstream.clear();
     e.downstream.reserve(reached);
-    for (std::size_t i = e.topologicalIndex; i < m_topological.size() && e.downstream.size() < reached; ++i)
-        if (m_entries[index(m_topological[i])]->mark == epoch) e.downstream.push_back(m_topological[i]);
+    for (std::size_t i = e.topologicalIndex;
+         i < m_topological.size() && e.downstream.size() < reached; ++i)
+        if (m_entries[index(m_topological[i])]->mark == epoch)
+            e.downstream.push_back(m_topological[i]);
     e.downstreamVersion = m_structureVersion;
     return e.downstream;
 }
@@ -308,7 +318,9 @@ void Graph::markAllDirty() {
     for (NodeId id : nodeIds()) markDirty(id);
 }
 
-bool Graph::isDirty(NodeId id) const { return entry(id).dirty; }
+bool Graph::isDirty(NodeId id) const {
+    return entry(id).dirty;
+}
 
 void Graph::setDefaultOutputSize(Size size) {
     if (!size.valid())
@@ -414,8 +426,9 @@ void Graph::onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
     // this node is first taken out of its sources' lists, then the kept ones are put back, so a
     // source feeding several of its inputs keeps one entry per edge.
     for (const auto& source : e.inputs)
-        if (source) std::erase_if(entry(source->node).outputs[std::size_t(source->port)],
-                                  [id](const Endpoint& t) { return t.node == id; });
+        if (source)
+            std::erase_if(entry(source->node).outputs[std::size_t(source->port)],
+                          [id](const Endpoint& t) { return t.node == id; });
     std::vector<std::optional<Endpoint>> inputs(std::size_t(n.inputCount()));
     for (std::size_t old = 0; old < e.inputs.size(); ++old) {
         const int now = n.inputIndex(oldInputs[old]);

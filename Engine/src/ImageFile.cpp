@@ -1,8 +1,5 @@
 #include "gratin/engine/ImageFile.h"
 
-#include "AtomicFile.h"
-#include "gratin/engine/Text.h"
-
 #include <OpenEXR/ImfArray.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfCompression.h>
@@ -29,7 +26,9 @@
 #include <system_error>
 #include <utility>
 
+#include "AtomicFile.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Text.h"
 
 namespace gratin {
 

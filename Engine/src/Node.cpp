@@ -9,13 +9,20 @@
 
 namespace gratin {
 
-void SettingsContext::expectOnly(const pugi::xml_node& at, std::initializer_list<const char*> attributes,
+std::unique_ptr<Node> BasicNodeHandle::createInstance() const {
+    return m_factory(*this);
+}
+
+void SettingsContext::expectOnly(const pugi::xml_node& at,
+                                 std::initializer_list<const char*> attributes,
                                  std::initializer_list<const char*> children) const {
     auto listed = [](std::initializer_list<const char*> names, const char* name) {
-        return std::any_of(names.begin(), names.end(), [&](const char* n) { return std::strcmp(n, name) == 0; });
+        return std::any_of(names.begin(), names.end(),
+                           [&](const char* n) { return std::strcmp(n, name) == 0; });
     };
     for (pugi::xml_attribute a : at.attributes())
-        if (!listed(attributes, a.name())) fail(at, std::string("unknown attribute '") + a.name() + "'");
+        if (!listed(attributes, a.name()))
+            fail(at, std::string("unknown attribute '") + a.name() + "'");
     for (pugi::xml_node child : at.children())
         if (child.type() == pugi::node_element && !listed(children, child.name()))
             fail(child, std::string("unknown element <") + child.name() + ">");
@@ -56,7 +63,9 @@ void Node::setSizeOverride(std::optional<Size> size) {
     markDirty();
 }
 
-const gl::Texture2D* Node::outputTexture(int) const { return nullptr; }
+const gl::Texture2D* Node::outputTexture(int) const {
+    return nullptr;
+}
 
 void Node::writeSettings(pugi::xml_node&) const {}
 

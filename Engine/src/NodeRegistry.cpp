@@ -56,6 +56,8 @@ std::vector<const NodeHandle*> NodeRegistry::handles() const {
     return out;
 }
 
-void registerEngineNodes(NodeRegistry& registry) { registry.add(GenericImageNode::makeHandle()); }
+void registerEngineNodes(NodeRegistry& registry) {
+    registry.add(GenericImageNode::makeHandle());
+}
 
 }  // namespace gratin

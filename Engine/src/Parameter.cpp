@@ -1,8 +1,8 @@
 #include "gratin/engine/Parameter.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cfloat>
+#include <charconv>
 #include <climits>
 #include <cmath>
 #include <set>
@@ -37,7 +37,9 @@ constexpr TypeInfo kTypes[] = {
     {ParameterType::Mat4, "mat4", "mat4", 16, false},
 };
 
-const TypeInfo& info(ParameterType type) { return kTypes[static_cast<int>(type)]; }
+const TypeInfo& info(ParameterType type) {
+    return kTypes[static_cast<int>(type)];
+}
 
 // GLSL 4.50 keywords, reserved words and the built-in functions a generic node's code is likely
 // to call: a port or parameter of that name would break the generated header or the user's code.
@@ -47,25 +49,25 @@ const std::set<std::string>& reservedGlslWords() {
         "restrict", "readonly", "writeonly", "atomic_uint", "layout", "centroid", "flat", "smooth",
         "noperspective", "patch", "sample", "break", "continue", "do", "for", "while", "switch",
         "case", "default", "if", "else", "subroutine", "in", "out", "inout", "float", "double",
-        "int", "void", "bool", "true", "false", "invariant", "precise", "discard", "return",
-        "mat2", "mat3", "mat4", "dmat2", "dmat3", "dmat4", "vec2", "vec3", "vec4", "ivec2",
-        "ivec3", "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4", "uint", "uvec2",
-        "uvec3", "uvec4", "lowp", "mediump", "highp", "precision", "sampler1D", "sampler2D",
-        "sampler3D", "samplerCube", "sampler2DArray", "sampler2DShadow", "image2D", "struct",
-        "common", "partition", "active", "asm", "class", "union", "enum", "typedef", "template",
-        "this", "resource", "goto", "inline", "noinline", "public", "static", "extern",
-        "external", "interface", "long", "short", "half", "fixed", "unsigned", "superp", "input",
-        "output", "filter", "sizeof", "cast", "namespace", "using", "main",
+        "int", "void", "bool", "true", "false", "invariant", "precise", "discard", "return", "mat2",
+        "mat3", "mat4", "dmat2", "dmat3", "dmat4", "vec2", "vec3", "vec4", "ivec2", "ivec3",
+        "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4", "uint", "uvec2", "uvec3",
+        "uvec4", "lowp", "mediump", "highp", "precision", "sampler1D", "sampler2D", "sampler3D",
+        "samplerCube", "sampler2DArray", "sampler2DShadow", "image2D", "struct", "common",
+        "partition", "active", "asm", "class", "union", "enum", "typedef", "template", "this",
+        "resource", "goto", "inline", "noinline", "public", "static", "extern", "external",
+        "interface", "long", "short", "half", "fixed", "unsigned", "superp", "input", "output",
+        "filter", "sizeof", "cast", "namespace", "using", "main",
         // built-in functions
         "radians", "degrees", "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh",
-        "pow", "exp", "log", "exp2", "log2", "sqrt", "inversesqrt", "abs", "sign", "floor",
-        "trunc", "round", "ceil", "fract", "mod", "modf", "min", "max", "clamp", "mix", "step",
-        "smoothstep", "isnan", "isinf", "fma", "length", "distance", "dot", "cross", "normalize",
-        "reflect", "refract", "faceforward", "transpose", "inverse", "determinant",
-        "outerProduct", "matrixCompMult", "lessThan", "greaterThan", "equal", "notEqual", "any",
-        "all", "not", "texture", "textureLod", "textureSize", "texelFetch", "textureGrad",
-        "textureOffset", "textureGather", "textureQueryLevels", "imageLoad", "imageStore",
-        "dFdx", "dFdy", "fwidth", "emit", "EmitVertex", "EndPrimitive", "barrier"};
+        "pow", "exp", "log", "exp2", "log2", "sqrt", "inversesqrt", "abs", "sign", "floor", "trunc",
+        "round", "ceil", "fract", "mod", "modf", "min", "max", "clamp", "mix", "step", "smoothstep",
+        "isnan", "isinf", "fma", "length", "distance", "dot", "cross", "normalize", "reflect",
+        "refract", "faceforward", "transpose", "inverse", "determinant", "outerProduct",
+        "matrixCompMult", "lessThan", "greaterThan", "equal", "notEqual", "any", "all", "not",
+        "texture", "textureLod", "textureSize", "texelFetch", "textureGrad", "textureOffset",
+        "textureGather", "textureQueryLevels", "imageLoad", "imageStore", "dFdx", "dFdy", "fwidth",
+        "emit", "EmitVertex", "EndPrimitive", "barrier"};
     return words;
 }
 
@@ -78,10 +80,18 @@ std::string formatNumber(double value, bool integral) {
 
 }  // namespace
 
-const char* toString(ParameterType type) { return info(type).name; }
-const char* glslType(ParameterType type) { return info(type).glsl; }
-int componentCount(ParameterType type) { return info(type).components; }
-bool isIntegral(ParameterType type) { return info(type).integral; }
+const char* toString(ParameterType type) {
+    return info(type).name;
+}
+const char* glslType(ParameterType type) {
+    return info(type).glsl;
+}
+int componentCount(ParameterType type) {
+    return info(type).components;
+}
+bool isIntegral(ParameterType type) {
+    return info(type).integral;
+}
 
 std::optional<ParameterType> parameterTypeFromString(const std::string& name) {
     for (const TypeInfo& t : kTypes)
@@ -136,12 +146,15 @@ Parameter::Components Parameter::rounded(const std::vector<double>& components) 
         // Out-of-range values are clamped to what the GPU's type holds (files cannot hold
         // them: parse() refuses them).
         if (std::isnan(v)) v = 0.0;
-        if (m_type == ParameterType::Bool) v = v != 0.0 ? 1.0 : 0.0;
+        if (m_type == ParameterType::Bool)
+            v = v != 0.0 ? 1.0 : 0.0;
         else if (m_type == ParameterType::Enum)
             v = std::clamp(double(std::llround(std::clamp(v, 0.0, 1e9))), 0.0,
                            double(std::max<std::size_t>(m_enumItems.size(), 1) - 1));
-        else if (isIntegral(m_type)) v = double(std::llround(std::clamp(v, double(INT_MIN), double(INT_MAX))));
-        else v = double(float(std::clamp(v, -double(FLT_MAX), double(FLT_MAX))));
+        else if (isIntegral(m_type))
+            v = double(std::llround(std::clamp(v, double(INT_MIN), double(INT_MAX))));
+        else
+            v = double(float(std::clamp(v, -double(FLT_MAX), double(FLT_MAX))));
         out[i] = v;
     }
     return out;
@@ -162,8 +175,10 @@ std::string Parameter::format(const Components& components) const {
     std::string out;
     for (int i = 0; i < size(); ++i) {
         if (i) out += ' ';
-        if (m_type == ParameterType::Bool) out += components[std::size_t(i)] != 0.0 ? "true" : "false";
-        else out += formatNumber(components[std::size_t(i)], isIntegral(m_type));
+        if (m_type == ParameterType::Bool)
+            out += components[std::size_t(i)] != 0.0 ? "true" : "false";
+        else
+            out += formatNumber(components[std::size_t(i)], isIntegral(m_type));
     }
     return out;
 }
@@ -201,7 +216,8 @@ std::vector<double> Parameter::parse(const std::string& text) const {
             v = double(i);
         } else {
             auto r = std::from_chars(token.data(), end, v);
-            ok = r.ec == std::errc() && r.ptr == end && std::abs(v) <= double(FLT_MAX);  // 32-bit float
+            ok = r.ec == std::errc() && r.ptr == end &&
+                 std::abs(v) <= double(FLT_MAX);  // 32-bit float
         }
         if (!ok)
             throw Error("parameter '" + m_name + "' of type " + toString(m_type) + " expects " +
@@ -226,10 +242,12 @@ const Curve* Parameter::curve(int component) const {
 
 Parameter& Parameter::setCurve(int component, Curve curve) {
     if (component < 0 || component >= size())
-        throw Error("parameter '" + m_name + "' of type " + toString(m_type) + " has no component " +
-                    std::to_string(component));
-    if (curve.empty()) m_curves.erase(component);
-    else m_curves[component] = std::move(curve);
+        throw Error("parameter '" + m_name + "' of type " + toString(m_type) +
+                    " has no component " + std::to_string(component));
+    if (curve.empty())
+        m_curves.erase(component);
+    else
+        m_curves[component] = std::move(curve);
     return *this;
 }
 
@@ -241,7 +259,8 @@ std::vector<int> Parameter::animatedComponents() const {
 
 std::vector<double> Parameter::valueAt(double time) const {
     std::vector<double> values(m_value.begin(), m_value.begin() + size());
-    for (const auto& [component, curve] : m_curves) values[std::size_t(component)] = curve.evaluate(time);
+    for (const auto& [component, curve] : m_curves)
+        values[std::size_t(component)] = curve.evaluate(time);
     const Components r = rounded(values);
     return std::vector<double>(r.begin(), r.begin() + size());
 }
@@ -303,7 +322,8 @@ const Parameter& ParameterSet::at(const std::string& name) const {
     if (const Parameter* p = find(name)) return *p;
     std::vector<std::string> known;
     for (const Parameter& p : m_parameters) known.push_back(p.name());
-    throw Error("no parameter '" + name + "'" + (known.empty() ? "" : " (parameters: " + join(known) + ")"));
+    throw Error("no parameter '" + name + "'" +
+                (known.empty() ? "" : " (parameters: " + join(known) + ")"));
 }
 
 Parameter& ParameterSet::mutableAt(const std::string& name) {

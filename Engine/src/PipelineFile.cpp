@@ -9,8 +9,8 @@
 
 #include "AtomicFile.h"
 #include "XmlValues.h"
-#include "gratin/engine/Text.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Text.h"
 
 namespace gratin {
 namespace {
@@ -18,7 +18,8 @@ namespace {
 /** Everything a reader needs to say where a problem is. */
 class Reader {
 public:
-    Reader(const std::string& text, std::string fileName) : m_lines(text), m_file(std::move(fileName)) {}
+    Reader(const std::string& text, std::string fileName)
+        : m_lines(text), m_file(std::move(fileName)) {}
 
     [[noreturn]] void fail(const pugi::xml_node& at, const std::string& message,
                            const std::string& nodeName = "") const {
@@ -40,8 +41,10 @@ public:
         int value = 0;
         const char* text = required(at, attribute, nodeName);
         if (!parseInt(text, value))
-            fail(at, std::string("attribute '") + attribute + "' must be an integer, got '" + text + "'",
-                 nodeName);
+            fail(
+                at,
+                std::string("attribute '") + attribute + "' must be an integer, got '" + text + "'",
+                nodeName);
         return value;
     }
 
@@ -51,8 +54,10 @@ public:
         if (!a) return fallback;
         float value = 0.f;
         if (!parseFloat(a.value(), value))
-            fail(at, std::string("attribute '") + attribute + "' must be a number, got '" +
-                         a.value() + "'", nodeName);
+            fail(at,
+                 std::string("attribute '") + attribute + "' must be a number, got '" + a.value() +
+                     "'",
+                 nodeName);
         return value;
     }
 
@@ -61,7 +66,8 @@ public:
         double value = 0.0;
         const char* text = required(at, attribute, nodeName);
         if (!parseDouble(text, value))
-            fail(at, std::string("attribute '") + attribute + "' must be a number, got '" + text + "'",
+            fail(at,
+                 std::string("attribute '") + attribute + "' must be a number, got '" + text + "'",
                  nodeName);
         return value;
     }
@@ -81,8 +87,10 @@ public:
         Handle h;
         if (!(in >> dt >> dv) || (in >> extra) || !parseDouble(dt.c_str(), h.dt) ||
             !parseDouble(dv.c_str(), h.dv))
-            fail(at, std::string("attribute '") + attribute + "' must be two numbers 'dt dv', got '" +
-                         a.value() + "'", nodeName);
+            fail(at,
+                 std::string("attribute '") + attribute + "' must be two numbers 'dt dv', got '" +
+                     a.value() + "'",
+                 nodeName);
         return h;
     }
 
@@ -108,28 +116,36 @@ Curve readCurve(const Reader& r, const pugi::xml_node& e, const std::string& nod
         const char* text = e.attribute(attribute).as_string("constant");
         const auto mode = extrapolationFromString(text);
         if (!mode)
-            r.fail(e, std::string("unknown extrapolation '") + text + "' (constant, linear, repeat, "
-                      "repeat-offset, mirror)", nodeName);
+            r.fail(e,
+                   std::string("unknown extrapolation '") + text +
+                       "' (constant, linear, repeat, "
+                       "repeat-offset, mirror)",
+                   nodeName);
         return *mode;
     };
     curve.setExtrapolation(extrapolation("before"), extrapolation("after"));
     for (pugi::xml_node k : e.children()) {
         if (k.type() != pugi::node_element) continue;
-        if (std::string(k.name()) != "key") r.fail(k, "unknown element <" + std::string(k.name()) + "> in a curve", nodeName);
+        if (std::string(k.name()) != "key")
+            r.fail(k, "unknown element <" + std::string(k.name()) + "> in a curve", nodeName);
         Keyframe key;
         key.time = r.requiredDouble(k, "time", nodeName);
         key.value = r.requiredDouble(k, "value", nodeName);
         const char* mode = k.attribute("interpolation").as_string("linear");
         const auto interpolation = interpolationFromString(mode);
         if (!interpolation)
-            r.fail(k, std::string("unknown interpolation '") + mode + "' (step, linear, hermite, bezier)", nodeName);
+            r.fail(
+                k,
+                std::string("unknown interpolation '") + mode + "' (step, linear, hermite, bezier)",
+                nodeName);
         key.interpolation = *interpolation;
         key.leftTangent = r.optionalDouble(k, "left-tangent", 0.0, nodeName);
         key.rightTangent = r.optionalDouble(k, "right-tangent", 0.0, nodeName);
         key.leftHandle = r.optionalHandle(k, "left-handle", nodeName);
         key.rightHandle = r.optionalHandle(k, "right-handle", nodeName);
         for (const Keyframe& other : curve.keys())
-            if (other.time == key.time) r.fail(k, "two keys at time " + formatDouble(key.time), nodeName);
+            if (other.time == key.time)
+                r.fail(k, "two keys at time " + formatDouble(key.time), nodeName);
         curve.setKey(key);
     }
     if (curve.empty()) r.fail(e, "a curve needs at least one <key>", nodeName);
@@ -140,7 +156,8 @@ void readCurves(const Reader& r, const pugi::xml_node& e, Node& node, const std:
     for (pugi::xml_node c : e.children()) {
         if (c.type() != pugi::node_element) continue;
         if (std::string(c.name()) != "curve")
-            r.fail(c, "unknown element <" + std::string(c.name()) + "> in a parameter", node.name());
+            r.fail(c, "unknown element <" + std::string(c.name()) + "> in a parameter",
+                   node.name());
         const int component = r.requiredInt(c, "component", node.name());
         try {
             node.parameters().setCurve(name, component, readCurve(r, c, node.name()));
@@ -161,8 +178,9 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
     try {
         if (const Parameter* existing = node.parameters().find(name)) {
             if (existing->type() != *type)
-                r.fail(e, "parameter '" + name + "' is of type " + toString(existing->type()) +
-                              " in node type '" + node.typeInfo().id + "', the file says " + typeName,
+                r.fail(e,
+                       "parameter '" + name + "' is of type " + toString(existing->type()) +
+                           " in node type '" + node.typeInfo().id + "', the file says " + typeName,
                        nodeName);
             node.parameters().setValueFromText(name, value);
             readCurves(r, e, node, name);
@@ -175,8 +193,10 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
         p.setLabel(e.attribute("label").value());
         p.setEnumItems(splitItems(e.attribute("items").value()));
         if (p.type() == ParameterType::Enum && p.enumItems().empty())
-            r.fail(e, "enum parameter '" + name + "' needs at least one item (items=\"a|b\")", nodeName);
-        p.setRange(r.optionalFloat(e, "min", 0.f, nodeName), r.optionalFloat(e, "max", 1.f, nodeName));
+            r.fail(e, "enum parameter '" + name + "' needs at least one item (items=\"a|b\")",
+                   nodeName);
+        p.setRange(r.optionalFloat(e, "min", 0.f, nodeName),
+                   r.optionalFloat(e, "max", 1.f, nodeName));
         if (pugi::xml_attribute d = e.attribute("default")) p.setDefault(p.parse(d.value()));
         p.setValue(p.parse(value));
         node.addUserParameter(std::move(p));
@@ -188,7 +208,8 @@ void readParameter(const Reader& r, const pugi::xml_node& e, Node& node) {
 }
 
 /** Adds the node to @p graph, then reads into it (a failure discards the whole graph anyway). */
-void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& registry, Graph& graph) {
+void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& registry,
+              Graph& graph) {
     const std::string name = r.required(e, "name");
     if (name.empty()) r.fail(e, "the node name is empty");
     const std::string type = r.required(e, "type", name);
@@ -208,11 +229,13 @@ void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& regi
         const std::string tag = child.name();
         if (tag != "parameter" && tag != "size" && tag != "settings")
             r.fail(child, "unknown element <" + tag + "> in a node", name);
-        if (tag != "parameter" && !seen.insert(tag).second) r.fail(child, "a second <" + tag + ">", name);
+        if (tag != "parameter" && !seen.insert(tag).second)
+            r.fail(child, "a second <" + tag + ">", name);
     }
     if (pugi::xml_node size = e.child("size")) {
         try {
-            n.setSizeOverride(Size{r.requiredInt(size, "width", name), r.requiredInt(size, "height", name)});
+            n.setSizeOverride(
+                Size{r.requiredInt(size, "width", name), r.requiredInt(size, "height", name)});
         } catch (const Error& error) {
             if (!error.context().file.empty()) throw;
             r.fail(size, error.message(), name);
@@ -220,7 +243,8 @@ void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& regi
     }
     // Settings before parameters: they set the ports a parameter name must not clash with.
     if (pugi::xml_node settings = e.child("settings")) {
-        SettingsContext context{graph.baseDirectory(), [&](const pugi::xml_node& at, const std::string& message) {
+        SettingsContext context{graph.baseDirectory(),
+                                [&](const pugi::xml_node& at, const std::string& message) {
                                     r.fail(at, message, name);
                                 }};
         try {
@@ -233,7 +257,9 @@ void readNode(const Reader& r, const pugi::xml_node& e, const NodeRegistry& regi
     std::set<std::string> parameters;
     for (pugi::xml_node child : e.children("parameter")) {
         if (!parameters.insert(child.attribute("name").value()).second)
-            r.fail(child, std::string("a second parameter '") + child.attribute("name").value() + "'", name);
+            r.fail(child,
+                   std::string("a second parameter '") + child.attribute("name").value() + "'",
+                   name);
         readParameter(r, child, n);
     }
 }
@@ -249,12 +275,12 @@ void readConnection(const Reader& r, const pugi::xml_node& e, Graph& graph) {
     if (!to) r.fail(e, "no node named '" + toName + "'");
     const int output = from->outputIndex(outputName);
     if (output < 0)
-        r.fail(e, "node '" + fromName + "' has no output '" + outputName + "' (outputs: " +
-                      joinNames(from->outputNames()) + ")");
+        r.fail(e, "node '" + fromName + "' has no output '" + outputName +
+                      "' (outputs: " + joinNames(from->outputNames()) + ")");
     const int input = to->inputIndex(inputName);
     if (input < 0)
-        r.fail(e, "node '" + toName + "' has no input '" + inputName + "' (inputs: " +
-                      joinNames(to->inputNames()) + ")");
+        r.fail(e, "node '" + toName + "' has no input '" + inputName +
+                      "' (inputs: " + joinNames(to->inputNames()) + ")");
     try {
         graph.connect(from->id(), output, to->id(), input);
     } catch (const Error& error) {
@@ -273,10 +299,14 @@ void writeCurve(pugi::xml_node& parameter, int component, const Curve& curve) {
         k.append_attribute("value") = formatDouble(key.value).c_str();
         k.append_attribute("interpolation") = toString(key.interpolation);
         // Only what differs from the defaults, so simple curves stay short.
-        if (key.leftTangent != 0.0) k.append_attribute("left-tangent") = formatDouble(key.leftTangent).c_str();
-        if (key.rightTangent != 0.0) k.append_attribute("right-tangent") = formatDouble(key.rightTangent).c_str();
-        for (auto [name, h] : {std::pair{"left-handle", key.leftHandle}, std::pair{"right-handle", key.rightHandle}})
-            if (h != Handle{}) k.append_attribute(name) = (formatDouble(h.dt) + " " + formatDouble(h.dv)).c_str();
+        if (key.leftTangent != 0.0)
+            k.append_attribute("left-tangent") = formatDouble(key.leftTangent).c_str();
+        if (key.rightTangent != 0.0)
+            k.append_attribute("right-tangent") = formatDouble(key.rightTangent).c_str();
+        for (auto [name, h] :
+             {std::pair{"left-handle", key.leftHandle}, std::pair{"right-handle", key.rightHandle}})
+            if (h != Handle{})
+                k.append_attribute(name) = (formatDouble(h.dt) + " " + formatDouble(h.dv)).c_str();
     }
 }
 
@@ -311,15 +341,18 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
                          ">, expected <gratin>");
     const int format = r.requiredInt(root, "format");
     if (format < 1 || format > kPipelineFormatVersion)
-        r.fail(root, "format version " + std::to_string(format) + " is not supported (this Gratin "
-                     "reads versions 1 to " + std::to_string(kPipelineFormatVersion) + ")");
+        r.fail(root, "format version " + std::to_string(format) +
+                         " is not supported (this Gratin "
+                         "reads versions 1 to " +
+                         std::to_string(kPipelineFormatVersion) + ")");
 
     auto graph = std::make_unique<Graph>();
     if (!fileName.empty())
         graph->setBaseDirectory(std::filesystem::absolute(fileName).parent_path().string());
     if (root.attribute("width") || root.attribute("height")) {
         try {
-            graph->setDefaultOutputSize({r.requiredInt(root, "width"), r.requiredInt(root, "height")});
+            graph->setDefaultOutputSize(
+                {r.requiredInt(root, "width"), r.requiredInt(root, "height")});
         } catch (const Error& error) {
             if (!error.context().file.empty()) throw;
             r.fail(root, error.message());
@@ -342,7 +375,8 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
         } else if (tag == "connection") {
             readConnection(r, e, *graph);
         } else if (e.type() == pugi::node_element) {
-            r.fail(e, "unknown element <" + tag + "> (expected <timeline>, <node> or <connection>)");
+            r.fail(e,
+                   "unknown element <" + tag + "> (expected <timeline>, <node> or <connection>)");
         }
     }
     graph->setFrame(frame);  // animated parameters take their values at the saved frame
@@ -403,7 +437,6 @@ std::string serializePipeline(const Graph& graph) {
     doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
     return out.str();
 }
-
 
 void savePipeline(const Graph& graph, const std::string& path) {
     writeFileAtomically(path, serializePipeline(graph));

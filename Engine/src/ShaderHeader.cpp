@@ -22,7 +22,9 @@ std::string parameterUniforms(const ParameterSet* parameters) {
     return out;
 }
 
-std::string timeUniforms() { return "uniform float time;\nuniform int frame;\n"; }
+std::string timeUniforms() {
+    return "uniform float time;\nuniform int frame;\n";
+}
 
 bool isReservedName(const std::string& name) {
     return name == "texcoord" || name == "time" || name == "frame";
@@ -45,9 +47,10 @@ std::string defaultImageBody(const std::vector<std::string>& inputs,
                              const std::vector<std::string>& outputs) {
     std::string body = "void main() {\n";
     for (const std::string& out : outputs)
-        body += "    " + out + " = " +
-                (inputs.empty() ? "vec4(texcoord, 0.0, 1.0)" : "texture(" + inputs[0] + ", texcoord)") +
-                ";\n";
+        body +=
+            "    " + out + " = " +
+            (inputs.empty() ? "vec4(texcoord, 0.0, 1.0)" : "texture(" + inputs[0] + ", texcoord)") +
+            ";\n";
     return body + "}\n";
 }
 

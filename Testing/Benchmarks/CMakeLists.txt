@@ -2,9 +2,8 @@
 # Documentation/performance.md). Not timed in ctest: ctest only runs each once as a smoke test.
 find_package(benchmark REQUIRED)
 
-add_executable(gratin-bench-scheduling SchedulingBenchmark.cpp ${CMAKE_SOURCE_DIR}/Testing/Unit/TestNodes.cpp)
-target_include_directories(gratin-bench-scheduling PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Unit)
-target_link_libraries(gratin-bench-scheduling PRIVATE Gratin::Engine benchmark::benchmark)
+add_executable(gratin-bench-scheduling SchedulingBenchmark.cpp)
+target_link_libraries(gratin-bench-scheduling PRIVATE gratin-test-support benchmark::benchmark)
 
 add_executable(gratin-bench-pipeline PipelineBenchmark.cpp)
 target_link_libraries(gratin-bench-pipeline PRIVATE Gratin::Engine benchmark::benchmark)

@@ -92,8 +92,10 @@ void BM_RawOpenGL(benchmark::State& state) {
     const int w = int(state.range(0)), h = int(state.range(1));
     // The very sources the graph compiles: generated header + the same bodies.
     Graph scratch;
-    const std::string firstSource = addPass(scratch, true).header(gl::ShaderStage::Fragment) + kFirstBody;
-    const std::string passSource = addPass(scratch, false).header(gl::ShaderStage::Fragment) + kPassBody;
+    const std::string firstSource =
+        addPass(scratch, true).header(gl::ShaderStage::Fragment) + kFirstBody;
+    const std::string passSource =
+        addPass(scratch, false).header(gl::ShaderStage::Fragment) + kPassBody;
     const GLuint firstProgram = link(firstSource);
     const GLuint passProgram = link(passSource);
     const GLint srcLocation = glGetUniformLocation(passProgram, "src");
@@ -135,8 +137,16 @@ void BM_RawOpenGL(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_GratinGraph)->Args({1920, 1080})->Args({64, 64})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RawOpenGL)->Args({1920, 1080})->Args({64, 64})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GratinGraph)
+    ->Args({1920, 1080})
+    ->Args({64, 64})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RawOpenGL)
+    ->Args({1920, 1080})
+    ->Args({64, 64})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

@@ -33,8 +33,8 @@ void BM_ParameterChange(benchmark::State& state, Shape shape, int which) {
         executed += graph.evaluate().executed;
     }
     state.counters["nodes_per_change"] = double(executed) / double(state.iterations());
-    state.counters["time_per_node"] =
-        benchmark::Counter(double(executed), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["time_per_node"] = benchmark::Counter(
+        double(executed), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 /** Baseline: the same apply() calls over the same order, without any graph bookkeeping. */
@@ -47,9 +47,9 @@ void BM_BareApplyLoop(benchmark::State& state, Shape shape) {
         for (Node* node : order) node->apply();
         benchmark::ClobberMemory();
     }
-    state.counters["time_per_node"] = benchmark::Counter(
-        double(order.size()) * double(state.iterations()),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["time_per_node"] =
+        benchmark::Counter(double(order.size()) * double(state.iterations()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 /** Rebuild of the whole-graph topological list (what a structural change costs). */
@@ -88,8 +88,11 @@ BENCHMARK_CAPTURE(BM_ParameterChange, randomDag1000_first, Shape::RandomDag, 0);
 BENCHMARK_CAPTURE(BM_ParameterChange, randomDag1000_middle, Shape::RandomDag, kNodes / 2);
 BENCHMARK_CAPTURE(BM_BareApplyLoop, randomDag1000, Shape::RandomDag);
 BENCHMARK_CAPTURE(BM_TopologicalRebuild, chain1000, Shape::Chain)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_TopologicalRebuild, randomDag1000, Shape::RandomDag)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_AllPerNodeListsRebuild, chain1000, Shape::Chain)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_AllPerNodeListsRebuild, randomDag1000, Shape::RandomDag)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TopologicalRebuild, randomDag1000, Shape::RandomDag)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_AllPerNodeListsRebuild, chain1000, Shape::Chain)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_AllPerNodeListsRebuild, randomDag1000, Shape::RandomDag)
+    ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -5,7 +5,7 @@ add_executable(gratin-gl-tests
     GpuTransferGLTest.cpp
     GlObjectsGLTest.cpp
 )
-target_link_libraries(gratin-gl-tests PRIVATE Gratin::Engine Gratin::Nodes GTest::gtest_main)
+target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")

@@ -4,13 +4,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
-#include "gratin/nodes/BuiltinNodes.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
 using namespace gratin;
@@ -19,17 +19,13 @@ namespace fs = std::filesystem;
 namespace {
 
 const NodeRegistry& registry() {
-    static NodeRegistry r = [] {
-        NodeRegistry out;
-        nodes::registerBuiltinNodes(out);
-        return out;
-    }();
-    return r;
+    return gratin::testing::builtinRegistry();
 }
 
 /** An image node with the given ports and body, added to @p graph. */
-GenericImageNode& addImageNode(Graph& graph, const std::string& name, std::vector<std::string> inputs,
-                               std::vector<std::string> outputs, const std::string& body) {
+GenericImageNode& addImageNode(Graph& graph, const std::string& name,
+                               std::vector<std::string> inputs, std::vector<std::string> outputs,
+                               const std::string& body) {
     auto node = registry().create(GenericImageNode::kTypeId, GenericImageNode::kVersion);
     auto& image = dynamic_cast<GenericImageNode&>(*node);
     image.setPortNames(std::move(inputs), std::move(outputs));
@@ -59,8 +55,9 @@ class GenericImageNodeTest : public ::testing::Test {
 protected:
     void SetUp() override {
         GRATIN_REQUIRE_CONTEXT();
-        m_dir = fs::temp_directory_path() / ("gratin-gl-" + std::to_string(::getpid()) + "-" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        m_dir = fs::temp_directory_path() /
+                ("gratin-gl-" + std::to_string(::getpid()) + "-" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(m_dir);
     }
     void TearDown() override {
@@ -99,14 +96,15 @@ TEST_F(GenericImageNodeTest, Figure6MaxOfTwoKnownImages) {
     // texture() at texel centres with linear filtering: exact up to the rasteriser's filter
     // weights (llvmpipe's are off by ~1 ulp).
     for (std::size_t i = 0; i < result.pixels.size(); ++i)
-        EXPECT_NEAR(result.pixels[i], std::max(a.pixels[i], b.pixels[i]), 1e-5) << "component " << i;
+        EXPECT_NEAR(result.pixels[i], std::max(a.pixels[i], b.pixels[i]), 1e-5)
+            << "component " << i;
 }
 
 TEST_F(GenericImageNodeTest, GeneratedPatternSamplesPixelCentresTopRowFirst) {
     Graph graph;
     graph.setDefaultOutputSize({8, 4});
-    GenericImageNode& node = addImageNode(graph, "uv", {}, {"uv"},
-                                          "void main() { uv = vec4(texcoord, gl_FragCoord.xy); }\n");
+    GenericImageNode& node = addImageNode(
+        graph, "uv", {}, {"uv"}, "void main() { uv = vec4(texcoord, gl_FragCoord.xy); }\n");
     graph.evaluate();
     ASSERT_EQ(node.error(), "");
     const Image out = readOutput(node);
@@ -126,9 +124,10 @@ TEST_F(GenericImageNodeTest, GeneratedPatternSamplesPixelCentresTopRowFirst) {
 TEST_F(GenericImageNodeTest, SeveralOutputsAreRenderTargetsOfOnePass) {
     Graph graph;
     graph.setDefaultOutputSize({4, 4});
-    GenericImageNode& node = addImageNode(graph, "mrt", {}, {"first", "second", "third"},
-                                          "void main() { first = vec4(1, 0, 0, 1);\n"
-                                          "  second = vec4(0, 2, 0, 1); third = vec4(texcoord, 3, 1); }\n");
+    GenericImageNode& node =
+        addImageNode(graph, "mrt", {}, {"first", "second", "third"},
+                     "void main() { first = vec4(1, 0, 0, 1);\n"
+                     "  second = vec4(0, 2, 0, 1); third = vec4(texcoord, 3, 1); }\n");
     graph.evaluate();
     ASSERT_EQ(node.error(), "");
     EXPECT_EQ(readOutput(node, 0).pixel(1, 1)[0], 1.f);
@@ -139,13 +138,14 @@ TEST_F(GenericImageNodeTest, SeveralOutputsAreRenderTargetsOfOnePass) {
 TEST_F(GenericImageNodeTest, EveryParameterTypeReachesItsUniform) {
     Graph graph;
     graph.setDefaultOutputSize({1, 1});
-    GenericImageNode& node = addImageNode(graph, "params", {}, {"a", "b", "c", "d"},
-                                          "void main() {\n"
-                                          "    a = vec4(f, float(i), on ? 1.0 : 0.0, float(choice));\n"
-                                          "    b = vec4(v3, float(iv.x + iv.y));\n"
-                                          "    c = tint;\n"
-                                          "    d = m * vec4(1.0, 2.0, 3.0, 1.0);\n"
-                                          "}\n");
+    GenericImageNode& node =
+        addImageNode(graph, "params", {}, {"a", "b", "c", "d"},
+                     "void main() {\n"
+                     "    a = vec4(f, float(i), on ? 1.0 : 0.0, float(choice));\n"
+                     "    b = vec4(v3, float(iv.x + iv.y));\n"
+                     "    c = tint;\n"
+                     "    d = m * vec4(1.0, 2.0, 3.0, 1.0);\n"
+                     "}\n");
     auto add = [&](const char* name, ParameterType type, const std::string& value) {
         Parameter p(name, type);
         if (type == ParameterType::Enum) p.setEnumItems({"x", "y", "z"});
@@ -165,7 +165,8 @@ TEST_F(GenericImageNodeTest, EveryParameterTypeReachesItsUniform) {
     ASSERT_EQ(node.error(), "");
     auto expectPixel = [&](int port, std::array<float, 4> expected) {
         const Image out = readOutput(node, port);
-        for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(out.pixel(0, 0)[c], expected[std::size_t(c)]) << port << "." << c;
+        for (int c = 0; c < 4; ++c)
+            EXPECT_FLOAT_EQ(out.pixel(0, 0)[c], expected[std::size_t(c)]) << port << "." << c;
     };
     expectPixel(0, {0.75f, -3.f, 1.f, 2.f});
     expectPixel(1, {1.f, 2.f, 3.f, 9.f});
@@ -180,7 +181,8 @@ TEST_F(GenericImageNodeTest, EveryParameterTypeReachesItsUniform) {
 TEST_F(GenericImageNodeTest, OutputSizeFollowsFirstInputDefaultOrOverride) {
     Graph graph;
     graph.setDefaultOutputSize({32, 16});
-    GenericImageNode& source = addImageNode(graph, "source", {}, {"o"}, "void main() { o = vec4(1); }\n");
+    GenericImageNode& source =
+        addImageNode(graph, "source", {}, {"o"}, "void main() { o = vec4(1); }\n");
     GenericImageNode& copy = addImageNode(graph, "copy", {"unused", "src"}, {"o"},
                                           "void main() { o = texture(src, texcoord); }\n");
     GenericImageNode& fixed = addImageNode(graph, "fixed", {"src"}, {"o"},
@@ -214,16 +216,19 @@ TEST_F(GenericImageNodeTest, UnconnectedInputReadsOpaqueBlack) {
 TEST_F(GenericImageNodeTest, CompileErrorNamesTheUsersLineAndKeepsTheLastGoodProgram) {
     Graph graph;
     graph.setDefaultOutputSize({4, 4});
-    GenericImageNode& node = addImageNode(graph, "edit", {}, {"o"}, "void main() {\n    o = vec4(0.25);\n}\n");
+    GenericImageNode& node =
+        addImageNode(graph, "edit", {}, {"o"}, "void main() {\n    o = vec4(0.25);\n}\n");
     GenericImageNode& after = addImageNode(graph, "after", {"src"}, {"o"},
                                            "void main() { o = 2.0 * texture(src, texcoord); }\n");
-    GenericImageNode& other = addImageNode(graph, "other", {}, {"o"}, "void main() { o = vec4(3.0); }\n");
+    GenericImageNode& other =
+        addImageNode(graph, "other", {}, {"o"}, "void main() { o = vec4(3.0); }\n");
     graph.connect(node.id(), 0, after.id(), 0);
     graph.evaluate();
     ASSERT_TRUE(node.hasProgram());
     EXPECT_FLOAT_EQ(readOutput(after).pixel(0, 0)[0], 0.5f);
 
-    node.setSource(gl::ShaderStage::Fragment, "void main() {\n    float x = 1.0;\n    o = vec4(undefinedThing);\n}\n");
+    node.setSource(gl::ShaderStage::Fragment,
+                   "void main() {\n    float x = 1.0;\n    o = vec4(undefinedThing);\n}\n");
     const EvaluationStats stats = graph.evaluate();
     EXPECT_EQ(stats.executed, 2) << "the edited node and its downstream still run";
     EXPECT_EQ(stats.failed, 1);
@@ -258,10 +263,12 @@ TEST_F(GenericImageNodeTest, NodeThatNeverCompiledOutputsZeroAndReportsIt) {
 TEST_F(GenericImageNodeTest, ChainAccumulatesThroughTextures) {
     Graph graph;
     graph.setDefaultOutputSize({16, 16});
-    GenericImageNode* previous = &addImageNode(graph, "n0", {}, {"o"}, "void main() { o = vec4(0.0); }\n");
+    GenericImageNode* previous =
+        &addImageNode(graph, "n0", {}, {"o"}, "void main() { o = vec4(0.0); }\n");
     for (int i = 1; i <= 10; ++i) {
-        GenericImageNode& next = addImageNode(graph, "n" + std::to_string(i), {"src"}, {"o"},
-                                              "void main() { o = texture(src, texcoord) + vec4(0.5); }\n");
+        GenericImageNode& next =
+            addImageNode(graph, "n" + std::to_string(i), {"src"}, {"o"},
+                         "void main() { o = texture(src, texcoord) + vec4(0.5); }\n");
         graph.connect(previous->id(), 0, next.id(), 0);
         previous = &next;
     }
@@ -284,7 +291,8 @@ TEST_F(GenericImageNodeTest, TimeAndFrameUniformsFollowTheGraph) {
     graph.setTimeline({0, 100, 20.0});
     GenericImageNode& clock = addImageNode(graph, "clock", {}, {"o"},
                                            "void main() { o = vec4(time, float(frame), 0, 1); }\n");
-    GenericImageNode& still = addImageNode(graph, "still", {}, {"o"}, "void main() { o = vec4(1); }\n");
+    GenericImageNode& still =
+        addImageNode(graph, "still", {}, {"o"}, "void main() { o = vec4(1); }\n");
     graph.evaluate();
     EXPECT_TRUE(clock.readsTime());
     EXPECT_FALSE(still.readsTime()) << "its compiled code has no time uniform";
@@ -298,7 +306,8 @@ TEST_F(GenericImageNodeTest, TimeAndFrameUniformsFollowTheGraph) {
 TEST_F(GenericImageNodeTest, KeyframedParameterDrivesTheShader) {
     Graph graph;
     graph.setDefaultOutputSize({1, 1});
-    GenericImageNode& node = addImageNode(graph, "anim", {}, {"o"}, "void main() { o = vec4(level); }\n");
+    GenericImageNode& node =
+        addImageNode(graph, "anim", {}, {"o"}, "void main() { o = vec4(level); }\n");
     Parameter level("level", ParameterType::Float);
     Keyframe a, b;
     b.time = 4.0;

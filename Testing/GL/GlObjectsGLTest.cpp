@@ -38,8 +38,9 @@ TEST(GlObjects, FramebufferTakesUpToEightTargets) {
 
 TEST(GlObjects, ProgramBuildReportsErrorsAsValues) {
     GRATIN_REQUIRE_CONTEXT();
-    auto result = gl::Program::build({{gl::ShaderStage::Fragment,
-                                       "#version 450 core\nout vec4 c;\nvoid main() { c = nope; }\n"}});
+    auto result =
+        gl::Program::build({{gl::ShaderStage::Fragment,
+                             "#version 450 core\nout vec4 c;\nvoid main() { c = nope; }\n"}});
     EXPECT_FALSE(result.ok());
     ASSERT_FALSE(result.messages.empty());
     EXPECT_EQ(result.messages.front().line, 3);

@@ -30,8 +30,12 @@ State& state() {
 
 }  // namespace
 
-gl::HeadlessContext* sharedContext() { return state().context.get(); }
-const std::string& contextFailure() { return state().failure; }
+gl::HeadlessContext* sharedContext() {
+    return state().context.get();
+}
+const std::string& contextFailure() {
+    return state().failure;
+}
 
 bool contextRequired() {
     const char* env = std::getenv("GRATIN_REQUIRE_GL");

@@ -15,11 +15,11 @@ bool contextRequired();
 }  // namespace gratin::testing
 
 /** Skips the test (or fails it when GRATIN_REQUIRE_GL=1) when no GL context exists. */
-#define GRATIN_REQUIRE_CONTEXT()                                                        \
-    do {                                                                                \
-        if (!::gratin::testing::sharedContext()) {                                      \
-            if (::gratin::testing::contextRequired())                                   \
-                FAIL() << "no OpenGL context: " << ::gratin::testing::contextFailure(); \
+#define GRATIN_REQUIRE_CONTEXT()                                                          \
+    do {                                                                                  \
+        if (!::gratin::testing::sharedContext()) {                                        \
+            if (::gratin::testing::contextRequired())                                     \
+                FAIL() << "no OpenGL context: " << ::gratin::testing::contextFailure();   \
             GTEST_SKIP() << "no OpenGL context: " << ::gratin::testing::contextFailure(); \
-        }                                                                               \
+        }                                                                                 \
     } while (false)

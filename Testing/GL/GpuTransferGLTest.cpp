@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
+#include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "gratin/engine/GenericNode.h"
 #include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
-#include "gratin/nodes/BuiltinNodes.h"
 
 using namespace gratin;
 
@@ -25,9 +25,8 @@ TEST(GpuTransfer, UploadThenReadbackIsExactAndCounted) {
 
 TEST(GpuTransfer, SteadyStateEvaluationTransfersNothing) {
     GRATIN_REQUIRE_CONTEXT();
-    NodeRegistry registry;
-    nodes::registerBuiltinNodes(registry);
-    auto graph = loadPipeline(std::string(GRATIN_EXAMPLES_DIR) + "/pipelines/figure6-max.gratin", registry);
+    auto graph = loadPipeline(std::string(GRATIN_EXAMPLES_DIR) + "/pipelines/figure6-max.gratin",
+                              gratin::testing::builtinRegistry());
     gl::resetTransferStats();
     EXPECT_EQ(graph->evaluate().failed, 0);
     EXPECT_EQ(gl::transferStats().uploads, 2u) << "the two photos, once";
@@ -35,8 +34,10 @@ TEST(GpuTransfer, SteadyStateEvaluationTransfersNothing) {
     // Edits of the shader and re-evaluations of everything: all on the GPU.
     auto& max = dynamic_cast<GenericNode&>(*graph->findNode("max"));
     for (int i = 0; i < 5; ++i) {
-        max.setSource(gl::ShaderStage::Fragment, "void main() { maxColor = min(texture(img1, texcoord), "
-                                                 "texture(img2, texcoord)) * " + std::to_string(i) + ".0; }\n");
+        max.setSource(gl::ShaderStage::Fragment,
+                      "void main() { maxColor = min(texture(img1, texcoord), "
+                      "texture(img2, texcoord)) * " +
+                          std::to_string(i) + ".0; }\n");
         graph->evaluate();
         graph->markAllDirty();
         graph->evaluate();

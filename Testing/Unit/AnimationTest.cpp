@@ -2,11 +2,11 @@
 
 #include <set>
 
+#include "BuiltinRegistry.h"
 #include "TestNodes.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/PipelineFile.h"
-#include "gratin/nodes/BuiltinNodes.h"
 
 using namespace gratin;
 using namespace gratin::testing;
@@ -69,7 +69,8 @@ TEST(Animation, GoingToAFrameRunsOnlyTimeDependentNodesAndTheirDownstream) {
     graph.evaluate();
 
     auto runsOf = [&](NodeId id) {
-        return id == clock ? dynamic_cast<ClockNode&>(graph.node(id)).runs : counting(graph, id).runs;
+        return id == clock ? dynamic_cast<ClockNode&>(graph.node(id)).runs
+                           : counting(graph, id).runs;
     };
     const std::vector<NodeId> all{animated, after, clock, afterClock, still, afterStill};
     std::vector<int> before;
@@ -111,8 +112,7 @@ TEST(Animation, TimelineIsValidated) {
 }
 
 TEST(Animation, CurvesAndTimelineRoundTripThroughFiles) {
-    NodeRegistry registry;
-    nodes::registerBuiltinNodes(registry);
+    const NodeRegistry& registry = builtinRegistry();
     const std::string text = R"(<?xml version="1.0" encoding="UTF-8"?>
 <gratin format="1" width="64" height="64">
   <timeline first="10" last="120" fps="24" frame="12" />
@@ -145,18 +145,19 @@ TEST(Animation, CurvesAndTimelineRoundTripThroughFiles) {
     EXPECT_EQ(speed.curve(0)->keys().size(), 3u);
     EXPECT_EQ(speed.curve(0)->after(), Extrapolation::RepeatWithOffset);
     EXPECT_EQ(speed.curve(0)->keys()[1].leftHandle, (Handle{-0.5, 0.125}));
-    EXPECT_FLOAT_EQ(float(speed.component(0)), float(speed.curve(0)->evaluate(0.5))) << "value at frame 12";
+    EXPECT_FLOAT_EQ(float(speed.component(0)), float(speed.curve(0)->evaluate(0.5)))
+        << "value at frame 12";
     EXPECT_EQ(serializePipeline(*graph), text);
 }
 
 TEST(Animation, BadCurvesInFilesNameTheLine) {
-    NodeRegistry registry;
-    nodes::registerBuiltinNodes(registry);
+    const NodeRegistry& registry = builtinRegistry();
     auto expectError = [&](const std::string& curve, const std::string& fragment) {
-        const std::string text = "<gratin format=\"1\">\n"
-                                 "  <node type=\"gratin.generic.image\" version=\"1\" name=\"n\">\n"
-                                 "    <parameter name=\"a\" type=\"vec2\" value=\"0 0\">\n" + curve +
-                                 "    </parameter>\n  </node>\n</gratin>\n";
+        const std::string text =
+            "<gratin format=\"1\">\n"
+            "  <node type=\"gratin.generic.image\" version=\"1\" name=\"n\">\n"
+            "    <parameter name=\"a\" type=\"vec2\" value=\"0 0\">\n" +
+            curve + "    </parameter>\n  </node>\n</gratin>\n";
         try {
             parsePipeline(text, registry, "anim.gratin");
             ADD_FAILURE() << fragment;
@@ -165,16 +166,21 @@ TEST(Animation, BadCurvesInFilesNameTheLine) {
             EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
         }
     };
-    expectError("<curve component=\"2\"><key time=\"0\" value=\"1\" /></curve>\n", "has no component 2");
+    expectError("<curve component=\"2\"><key time=\"0\" value=\"1\" /></curve>\n",
+                "has no component 2");
     expectError("<curve component=\"0\" after=\"bounce\"><key time=\"0\" value=\"1\" /></curve>\n",
                 "unknown extrapolation 'bounce'");
-    expectError("<curve component=\"0\"><key time=\"0\" value=\"1\" interpolation=\"cubic\" /></curve>\n",
-                "unknown interpolation 'cubic'");
+    expectError(
+        "<curve component=\"0\"><key time=\"0\" value=\"1\" interpolation=\"cubic\" /></curve>\n",
+        "unknown interpolation 'cubic'");
     expectError("<curve component=\"0\"><key time=\"zero\" value=\"1\" /></curve>\n",
                 "attribute 'time' must be a number");
-    expectError("<curve component=\"0\"><key time=\"0\" value=\"1\" /><key time=\"0\" value=\"2\" /></curve>\n",
-                "two keys at time 0");
+    expectError(
+        "<curve component=\"0\"><key time=\"0\" value=\"1\" /><key time=\"0\" value=\"2\" "
+        "/></curve>\n",
+        "two keys at time 0");
     expectError("<curve component=\"0\" />\n", "a curve needs at least one <key>");
-    expectError("<curve component=\"0\"><key time=\"0\" value=\"1\" right-handle=\"1\" /></curve>\n",
-                "must be two numbers 'dt dv'");
+    expectError(
+        "<curve component=\"0\"><key time=\"0\" value=\"1\" right-handle=\"1\" /></curve>\n",
+        "must be two numbers 'dt dv'");
 }

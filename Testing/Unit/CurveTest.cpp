@@ -25,7 +25,8 @@ Curve threeKeys(Interpolation i = Interpolation::Linear) {
 }  // namespace
 
 TEST(Curve, ValuesAtTheKeysAreExactForEveryInterpolation) {
-    for (auto i : {Interpolation::Step, Interpolation::Linear, Interpolation::Hermite, Interpolation::Bezier}) {
+    for (auto i : {Interpolation::Step, Interpolation::Linear, Interpolation::Hermite,
+                   Interpolation::Bezier}) {
         const Curve c = threeKeys(i);
         EXPECT_EQ(c.evaluate(0), 1) << toString(i);
         EXPECT_EQ(c.evaluate(2), 5) << toString(i);
@@ -59,7 +60,8 @@ TEST(Curve, HermiteUsesTheTangents) {
     a.rightTangent = b.leftTangent = 0.0;
     Curve flat({a, b});
     EXPECT_NEAR(flat.evaluate(1.0), 2.0, 1e-12);
-    EXPECT_NEAR(flat.evaluate(0.5), 4.0 * (3 * 0.0625 - 2 * 0.015625), 1e-12);  // 4 * smoothstep(0.25)
+    EXPECT_NEAR(flat.evaluate(0.5), 4.0 * (3 * 0.0625 - 2 * 0.015625),
+                1e-12);  // 4 * smoothstep(0.25)
     // The slope at the start follows the right tangent.
     a.rightTangent = 10.0;
     Curve steep({a, b});
@@ -162,7 +164,8 @@ TEST(Curve, MakeSmoothGivesCatmullRomTangents) {
 }
 
 TEST(Curve, NamesRoundTrip) {
-    for (auto i : {Interpolation::Step, Interpolation::Linear, Interpolation::Hermite, Interpolation::Bezier})
+    for (auto i : {Interpolation::Step, Interpolation::Linear, Interpolation::Hermite,
+                   Interpolation::Bezier})
         EXPECT_EQ(interpolationFromString(toString(i)), i);
     for (auto e : {Extrapolation::Constant, Extrapolation::Linear, Extrapolation::Repeat,
                    Extrapolation::RepeatWithOffset, Extrapolation::Mirror})

@@ -93,7 +93,8 @@ TEST(Graph, TopologicalListsAreValid) {
 TEST(Graph, ParameterChangeOnChainRunsTheNodeAndWhatFollows) {
     Graph graph;
     const auto ids = makeChain(graph, 10);
-    const auto ran = executedBy(graph, [&] { graph.node(ids[6]).parameters().setValue("k", {2.0}); });
+    const auto ran =
+        executedBy(graph, [&] { graph.node(ids[6]).parameters().setValue("k", {2.0}); });
     EXPECT_EQ(ran, std::set<NodeId>(ids.begin() + 6, ids.end()));
 }
 
@@ -120,10 +121,11 @@ TEST(Graph, ParameterChangeOnDiamondRunsTheJoinOnce) {
     EXPECT_EQ(executedBy(graph, [&] { graph.node(e).parameters().setValue("k", {1}); }),
               (std::set<NodeId>{e}));
     // Two changes at once: the union, each node once, in order.
-    EXPECT_EQ(executedBy(graph, [&] {
-                  graph.node(b).parameters().setValue("k", {3});
-                  graph.node(e).parameters().setValue("k", {3});
-              }),
+    EXPECT_EQ(executedBy(graph,
+                         [&] {
+                             graph.node(b).parameters().setValue("k", {3});
+                             graph.node(e).parameters().setValue("k", {3});
+                         }),
               (std::set<NodeId>{b, d, e}));
     EXPECT_LT(counting(graph, b).lastRunSequence, counting(graph, d).lastRunSequence);
 }
@@ -132,8 +134,10 @@ TEST(Graph, ChangesOnRandomDagRunExactlyTheReachableNodes) {
     Graph graph;
     const auto ids = makeRandomDag(graph, 120, 3);
     for (std::size_t pick : {0u, 5u, 60u, 119u}) {
-        EXPECT_EQ(executedBy(graph, [&] { graph.node(ids[pick]).parameters().setValue("k", {double(pick)}); }),
-                  reachableFrom(graph, ids[pick]));
+        EXPECT_EQ(
+            executedBy(graph,
+                       [&] { graph.node(ids[pick]).parameters().setValue("k", {double(pick)}); }),
+            reachableFrom(graph, ids[pick]));
     }
 }
 
@@ -272,8 +276,9 @@ public:
 };
 
 const NodeHandle& portHandle() {
-    static BasicNodeHandle handle({"test.ports", 1, "Ports", "", "", "", {"a", "b"}, {"x", "y"}, ""},
-                                  [](const NodeHandle& h) { return std::make_unique<PortNode>(h); });
+    static BasicNodeHandle handle(
+        {"test.ports", 1, "Ports", "", "", "", {"a", "b"}, {"x", "y"}, ""},
+        [](const NodeHandle& h) { return std::make_unique<PortNode>(h); });
     return handle;
 }
 

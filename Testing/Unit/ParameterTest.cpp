@@ -7,10 +7,12 @@ using namespace gratin;
 
 TEST(Parameter, EveryTypeHasAGlslTypeAndComponentCount) {
     const std::pair<ParameterType, const char*> expected[] = {
-        {ParameterType::Float, "float"}, {ParameterType::Int, "int"},     {ParameterType::Bool, "bool"},
-        {ParameterType::Vec2, "vec2"},   {ParameterType::Vec3, "vec3"},   {ParameterType::Vec4, "vec4"},
-        {ParameterType::IVec2, "ivec2"}, {ParameterType::IVec3, "ivec3"}, {ParameterType::IVec4, "ivec4"},
-        {ParameterType::Color, "vec4"},  {ParameterType::Enum, "int"},    {ParameterType::Mat4, "mat4"}};
+        {ParameterType::Float, "float"}, {ParameterType::Int, "int"},
+        {ParameterType::Bool, "bool"},   {ParameterType::Vec2, "vec2"},
+        {ParameterType::Vec3, "vec3"},   {ParameterType::Vec4, "vec4"},
+        {ParameterType::IVec2, "ivec2"}, {ParameterType::IVec3, "ivec3"},
+        {ParameterType::IVec4, "ivec4"}, {ParameterType::Color, "vec4"},
+        {ParameterType::Enum, "int"},    {ParameterType::Mat4, "mat4"}};
     for (const auto& [type, glsl] : expected) {
         EXPECT_STREQ(glslType(type), glsl);
         EXPECT_EQ(parameterTypeFromString(toString(type)), type);

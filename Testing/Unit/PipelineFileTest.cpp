@@ -4,10 +4,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "BuiltinRegistry.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/PipelineFile.h"
-#include "gratin/nodes/BuiltinNodes.h"
 
 using namespace gratin;
 namespace fs = std::filesystem;
@@ -15,12 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const NodeRegistry& registry() {
-    static NodeRegistry r = [] {
-        NodeRegistry out;
-        nodes::registerBuiltinNodes(out);
-        return out;
-    }();
-    return r;
+    return gratin::testing::builtinRegistry();
 }
 
 std::string readFile(const fs::path& path) {
@@ -143,7 +138,8 @@ TEST(PipelineFile, MissingFileIsAnError) {
 }
 
 TEST(PipelineFile, MalformedXml) {
-    expectLoadError(replaced(kValid, "<connection from", "<connection <from"), 22, "", "malformed XML");
+    expectLoadError(replaced(kValid, "<connection from", "<connection <from"), 22, "",
+                    "malformed XML");
     expectLoadError("<gratin format=\"1\">\n  <node>\n</gratin>\n", 3, "", "malformed XML");
 }
 
@@ -154,8 +150,9 @@ TEST(PipelineFile, UnknownNodeType) {
 }
 
 TEST(PipelineFile, UnsupportedVersionNamesTheInstalledOnes) {
-    expectLoadError(replaced(kValid, "version=\"1\" name=\"gen\"", "version=\"7\" name=\"gen\""), 4,
-                    "node", "version 7 of node type 'gratin.generic.image' is not installed (installed: 1)");
+    expectLoadError(
+        replaced(kValid, "version=\"1\" name=\"gen\"", "version=\"7\" name=\"gen\""), 4, "node",
+        "version 7 of node type 'gratin.generic.image' is not installed (installed: 1)");
 }
 
 TEST(PipelineFile, MissingPort) {
@@ -182,8 +179,9 @@ TEST(PipelineFile, CycleInTheFile) {
     std::string text = kValid;
     text = replaced(text, "      <output name=\"color\" />",
                     "      <input name=\"back\" />\n      <output name=\"color\" />");
-    text = replaced(text, "</gratin>",
-                    "  <connection from=\"use\" output=\"result\" to=\"gen\" input=\"back\" />\n</gratin>");
+    text = replaced(
+        text, "</gratin>",
+        "  <connection from=\"use\" output=\"result\" to=\"gen\" input=\"back\" />\n</gratin>");
     expectLoadError(text, 24, "connection", "would make a cycle");
 }
 
@@ -221,10 +219,12 @@ TEST(PipelineFile, RoundTripOfTrickyContent) {
     // Code holding the CDATA terminator, ports renamed so that a parameter can take the
     // default port's name, an enum, and extreme but valid values.
     node->setPortNames({"src"}, {"dst"});
-    node->setSource(gl::ShaderStage::Fragment, "// a ]]> b ]]]]> c\nvoid main() { dst = vec4(image); }\n");
+    node->setSource(gl::ShaderStage::Fragment,
+                    "// a ]]> b ]]]]> c\nvoid main() { dst = vec4(image); }\n");
     node->addUserParameter(Parameter("image", ParameterType::Float).setDefault({3.4e38}));
     node->addUserParameter(Parameter("n", ParameterType::Int).setDefault({-2147483648.0}));
-    node->addUserParameter(Parameter("mode", ParameterType::Enum).setEnumItems({"a b", "c"}).setDefault({1}));
+    node->addUserParameter(
+        Parameter("mode", ParameterType::Enum).setEnumItems({"a b", "c"}).setDefault({1}));
     node->addUserParameter(Parameter("tiny", ParameterType::Float).setDefault({1e-45}));
     const std::string text = serializePipeline(*graph);
     auto reloaded = parsePipeline(text, registry());
@@ -238,11 +238,13 @@ TEST(PipelineFile, RoundTripOfTrickyContent) {
 }
 
 TEST(PipelineFile, ValuesOutsideTheGpuTypesAreRefused) {
-    expectLoadError(replaced(kValid, "value=\"0.25\"", "value=\"1e39\""), 5, "parameter", "expects 1 number");
+    expectLoadError(replaced(kValid, "value=\"0.25\"", "value=\"1e39\""), 5, "parameter",
+                    "expects 1 number");
     expectLoadError(replaced(kValid, "<parameter name=\"a\" type=\"float\" value=\"0.25\"",
                              "<parameter name=\"a\" type=\"int\" value=\"3000000000\""),
                     5, "parameter", "expects 1 integer");
-    expectLoadError(replaced(kValid, " items=\"add|mul\"", ""), 6, "parameter", "needs at least one item");
+    expectLoadError(replaced(kValid, " items=\"add|mul\"", ""), 6, "parameter",
+                    "needs at least one item");
     expectLoadError(replaced(kValid, "<size width=\"16\"", "<size width=\"100000\""), 14, "size",
                     "output size 100000x8 is not between 1x1 and 16384x16384");
     // In memory, out-of-range values are clamped to what the GPU type holds.
@@ -253,23 +255,28 @@ TEST(PipelineFile, ValuesOutsideTheGpuTypesAreRefused) {
 }
 
 TEST(PipelineFile, DuplicatesAndEmptyNamesAreErrors) {
-    expectLoadError(replaced(kValid, "name=\"gen\"", "name=\"\""), 4, "node", "the node name is empty");
-    expectLoadError(replaced(kValid, "<parameter name=\"mode\"", "<parameter name=\"a\""), 6, "parameter",
-                    "a second parameter 'a'");
-    expectLoadError(replaced(kValid, "<size width=\"16\" height=\"8\" />",
-                             "<size width=\"16\" height=\"8\" />\n    <size width=\"1\" height=\"1\" />"),
-                    15, "size", "a second <size>");
-    expectLoadError(replaced(kValid, "<settings glsl=\"450 core\">", "<settings glsl=\"450 core\" colour=\"red\">"),
+    expectLoadError(replaced(kValid, "name=\"gen\"", "name=\"\""), 4, "node",
+                    "the node name is empty");
+    expectLoadError(replaced(kValid, "<parameter name=\"mode\"", "<parameter name=\"a\""), 6,
+                    "parameter", "a second parameter 'a'");
+    expectLoadError(
+        replaced(kValid, "<size width=\"16\" height=\"8\" />",
+                 "<size width=\"16\" height=\"8\" />\n    <size width=\"1\" height=\"1\" />"),
+        15, "size", "a second <size>");
+    expectLoadError(replaced(kValid, "<settings glsl=\"450 core\">",
+                             "<settings glsl=\"450 core\" colour=\"red\">"),
                     7, "settings", "unknown attribute 'colour'");
-    expectLoadError(replaced(kValid, "<output name=\"color\" />", "<output name=\"color\" />\n      <uniform />"),
+    expectLoadError(replaced(kValid, "<output name=\"color\" />",
+                             "<output name=\"color\" />\n      <uniform />"),
                     9, "uniform", "unknown element <uniform>");
-    expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"texture\" />"), 15, "settings",
-                    "port name 'texture' is not a usable GLSL identifier");
+    expectLoadError(replaced(kValid, "<input name=\"src\" />", "<input name=\"texture\" />"), 15,
+                    "settings", "port name 'texture' is not a usable GLSL identifier");
 }
 
 TEST(PipelineFile, ImageLoaderSettingsAreChecked) {
-    const std::string loader = "<gratin format=\"1\">\n  <node type=\"gratin.image.load\" version=\"1\" name=\"l\">\n"
-                               "    <settings %s />\n  </node>\n</gratin>\n";
+    const std::string loader =
+        "<gratin format=\"1\">\n  <node type=\"gratin.image.load\" version=\"1\" name=\"l\">\n"
+        "    <settings %s />\n  </node>\n</gratin>\n";
     auto with = [&](const std::string& attributes) {
         std::string text = loader;
         return text.replace(text.find("%s"), 2, attributes);

@@ -5,7 +5,8 @@
 using namespace gratin;
 
 TEST(ShaderHeader, Figure6Header) {
-    const std::string header = imageFragmentHeader({"420 core", {"img1", "img2"}, {"maxColor"}, nullptr});
+    const std::string header =
+        imageFragmentHeader({"420 core", {"img1", "img2"}, {"maxColor"}, nullptr});
     EXPECT_EQ(header,
               "#version 420 core\n"
               "layout(location = 0) out vec4 maxColor;\n"

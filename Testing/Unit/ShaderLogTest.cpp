@@ -10,13 +10,15 @@ TEST(ShaderLog, ParsesTheCommonDriverFormats) {
     EXPECT_EQ(mesa[0].line, 12);
     EXPECT_EQ(mesa[0].text, "`x' undeclared");
     auto nvidia = gl::parseShaderLog(gl::ShaderStage::Vertex,
-                                     "0(7) : error C1008: undefined variable \"x\"\n0(9) : warning C7022: unrecognized profile\n");
+                                     "0(7) : error C1008: undefined variable \"x\"\n0(9) : warning "
+                                     "C7022: unrecognized profile\n");
     ASSERT_EQ(nvidia.size(), 2u);
     EXPECT_EQ(nvidia[0].line, 7);
     EXPECT_TRUE(nvidia[0].isError);
     EXPECT_EQ(nvidia[1].line, 9);
     EXPECT_FALSE(nvidia[1].isError);
-    auto other = gl::parseShaderLog(gl::ShaderStage::Fragment, "ERROR: 0:4: 'x' : undeclared identifier\n");
+    auto other =
+        gl::parseShaderLog(gl::ShaderStage::Fragment, "ERROR: 0:4: 'x' : undeclared identifier\n");
     ASSERT_EQ(other.size(), 1u);
     EXPECT_EQ(other[0].line, 4);
 }

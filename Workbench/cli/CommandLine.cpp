@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <iostream>
 #include <stdexcept>
 
 namespace gratin::cli {
@@ -30,7 +31,8 @@ Arguments::Arguments(const std::vector<std::string>& args,
             if (inlineValue) {
                 m_values[name].push_back(*inlineValue);
             } else {
-                if (i + 1 >= args.size()) throw std::invalid_argument("option " + name + " needs a value");
+                if (i + 1 >= args.size())
+                    throw std::invalid_argument("option " + name + " needs a value");
                 m_values[name].push_back(args[++i]);
             }
         } else {
@@ -48,6 +50,28 @@ std::optional<std::string> Arguments::value(const std::string& option) const {
 std::vector<std::string> Arguments::values(const std::string& option) const {
     auto it = m_values.find(option);
     return it == m_values.end() ? std::vector<std::string>{} : it->second;
+}
+
+int runCommand(const CommandSpec& spec, const std::vector<std::string>& rawArgs,
+               const std::function<int(const Arguments&)>& body) {
+    try {
+        std::vector<std::string> flags = spec.flags;
+        flags.push_back("--help");
+        const Arguments args(rawArgs, spec.valueOptions, flags);
+        if (args.has("--help")) {
+            std::cout << spec.help;
+            return kSuccess;
+        }
+        if (args.positionals().size() != spec.positionals) {
+            std::cerr << "gratin " << spec.name << ": expected " << spec.positionalsText << "\n\n"
+                      << spec.help;
+            return kError;
+        }
+        return body(args);
+    } catch (const std::exception& e) {
+        std::cerr << "gratin " << spec.name << ": " << e.what() << '\n';
+        return kError;
+    }
 }
 
 std::optional<Size> parseSize(const std::string& text) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,6 +38,23 @@ private:
     std::vector<std::string> m_positionals;
     std::map<std::string, std::vector<std::string>> m_values;
 };
+
+/** @brief What every command shares: its name, help text, options and positional count. */
+struct CommandSpec {
+    const char* name;  ///< "render"
+    const char* help;  ///< printed by --help and after a usage error
+    std::vector<std::string> valueOptions;
+    std::vector<std::string> flags;  ///< --help is always accepted
+    std::size_t positionals;         ///< exact number of positional arguments
+    const char* positionalsText;     ///< "one PIPELINE file", for the usage error
+};
+
+/**
+ * @brief Parses @p args for @p spec, answers --help, checks the positionals, then runs @p body.
+ *        Exceptions become "gratin NAME: message" on standard error and exit status 2.
+ */
+int runCommand(const CommandSpec& spec, const std::vector<std::string>& args,
+               const std::function<int(const Arguments&)>& body);
 
 /** @brief Parses "WxH" (e.g. "1920x1080"); nullopt when malformed or not a valid size. */
 std::optional<Size> parseSize(const std::string& text);

@@ -27,7 +27,8 @@ const char* kHelp =
 double parseNumber(const std::string& option, const std::string& text) {
     double value = 0.0;
     auto r = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(value) || value < 0)
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(value) ||
+        value < 0)
         throw Error(option + " expects a non-negative number, got '" + text + "'");
     return value;
 }
@@ -35,17 +36,11 @@ double parseNumber(const std::string& option, const std::string& text) {
 }  // namespace
 
 int runCompare(const std::vector<std::string>& rawArgs) {
-    try {
-        const Arguments args(rawArgs, {"--threshold", "--diff", "--diff-scale"}, {"--help"});
-        if (args.has("--help")) {
-            std::cout << kHelp;
-            return kSuccess;
-        }
-        if (args.positionals().size() != 2) {
-            std::cerr << "gratin compare: expected two image files\n\n" << kHelp;
-            return kError;
-        }
-        const double threshold = parseNumber("--threshold", args.value("--threshold").value_or("0.001"));
+    const CommandSpec spec{"compare", kHelp, {"--threshold", "--diff", "--diff-scale"},
+                           {},        2,     "two image files"};
+    return runCommand(spec, rawArgs, [](const Arguments& args) {
+        const double threshold =
+            parseNumber("--threshold", args.value("--threshold").value_or("0.001"));
         const double scale = parseNumber("--diff-scale", args.value("--diff-scale").value_or("1"));
         const Image a = readImage(args.positionals()[0]);
         const Image b = readImage(args.positionals()[1]);
@@ -58,21 +53,19 @@ int runCompare(const std::vector<std::string>& rawArgs) {
         static const char* channels = "RGBA";
         char line[256];
         std::snprintf(line, sizeof line,
-                      "RMSE %.6g  max |A-B| %.6g at pixel (%d, %d) channel %c  PSNR %s dB\n", d.rmse,
-                      d.maxAbs, d.maxX, d.maxY, channels[d.maxChannel],
+                      "RMSE %.6g  max |A-B| %.6g at pixel (%d, %d) channel %c  PSNR %s dB\n",
+                      d.rmse, d.maxAbs, d.maxX, d.maxY, channels[d.maxChannel],
                       std::isinf(d.psnr) ? "inf" : std::to_string(d.psnr).c_str());
         std::cout << line;
-        if (auto diff = args.value("--diff")) writeImage(*diff, differenceImage(a, b, float(scale)));
+        if (auto diff = args.value("--diff"))
+            writeImage(*diff, differenceImage(a, b, float(scale)));
         if (d.rmse <= threshold) {
             std::cout << "PASS (RMSE <= " << threshold << ")\n";
             return kSuccess;
         }
         std::cout << "FAIL (RMSE > " << threshold << ")\n";
         return kFailure;
-    } catch (const std::exception& e) {
-        std::cerr << "gratin compare: " << e.what() << '\n';
-        return kError;
-    }
+    });
 }
 
 }  // namespace gratin::cli

@@ -44,7 +44,8 @@ std::string framePath(const std::string& pattern, int frame) {
 
 bool isVideoPath(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     return ext == ".mp4" || ext == ".mkv" || ext == ".webm" || ext == ".mov" || ext == ".gif";
 }
 
@@ -62,9 +63,10 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
     : m_path(path), m_width(width), m_height(height) {
     const std::string ffmpeg = findFfmpeg();
     if (ffmpeg.empty())
-        throw Error("video output needs ffmpeg (Debian package 'ffmpeg'); install it or write an "
-                    "image sequence (e.g. --output frame-####.png)",
-                    ErrorContext{.file = path});
+        throw Error(
+            "video output needs ffmpeg (Debian package 'ffmpeg'); install it or write an "
+            "image sequence (e.g. --output frame-####.png)",
+            ErrorContext{.file = path});
     std::ostringstream command;
     command << shellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgba -s " << width
             << "x" << height << " -r " << fps << " -i -"
@@ -81,8 +83,9 @@ VideoEncoder::~VideoEncoder() {
 
 void VideoEncoder::addFrame(const Image& image) {
     if (image.width != m_width || image.height != m_height)
-        throw Error("frame size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                    " differs from the video's " + std::to_string(m_width) + "x" + std::to_string(m_height),
+        throw Error("frame size " + std::to_string(image.width) + "x" +
+                        std::to_string(image.height) + " differs from the video's " +
+                        std::to_string(m_width) + "x" + std::to_string(m_height),
                     ErrorContext{.file = m_path});
     std::vector<unsigned char> bytes(image.pixels.size());
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
@@ -99,7 +102,9 @@ void VideoEncoder::addFrame(const Image& image) {
 void VideoEncoder::finish() {
     const int status = ::pclose(m_pipe);
     m_pipe = nullptr;
-    if (status != 0) throw Error("ffmpeg failed (status " + std::to_string(status) + ")", ErrorContext{.file = m_path});
+    if (status != 0)
+        throw Error("ffmpeg failed (status " + std::to_string(status) + ")",
+                    ErrorContext{.file = m_path});
 }
 
 Progress::Progress(int total) : m_total(total), m_terminal(::isatty(STDERR_FILENO) == 1) {}

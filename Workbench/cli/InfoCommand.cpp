@@ -17,49 +17,40 @@ const char* kHelp =
 }  // namespace
 
 int runInfo(const std::vector<std::string>& rawArgs) {
-    try {
-        const Arguments args(rawArgs, {}, {"--help"});
-        if (args.has("--help")) {
-            std::cout << kHelp;
-            return kSuccess;
-        }
-        if (args.positionals().size() != 1) {
-            std::cerr << "gratin info: expected one PIPELINE file\n\n" << kHelp;
-            return kError;
-        }
-        NodeRegistry registry;
-        nodes::registerBuiltinNodes(registry);
-        auto graph = loadPipeline(args.positionals().front(), registry);
-        std::cout << args.positionals().front() << ": " << graph->nodeCount() << " nodes, default size "
-                  << graph->defaultOutputSize().toString() << "\n";
-        for (NodeId id : graph->topologicalOrder()) {
-            const Node& n = graph->node(id);
-            std::cout << "\nnode '" << n.name() << "'  " << n.typeInfo().id << " v"
-                      << n.typeInfo().version << "\n";
-            for (int port = 0; port < n.inputCount(); ++port) {
-                std::cout << "  input  " << n.inputNames()[std::size_t(port)];
-                if (auto src = graph->source(id, port)) {
-                    const Node& from = graph->node(src->node);
-                    std::cout << "  <- " << from.name() << "." << from.outputNames()[std::size_t(src->port)];
-                } else {
-                    std::cout << "  (unconnected)";
+    return runCommand(
+        {"info", kHelp, {}, {}, 1, "one PIPELINE file"}, rawArgs, [](const Arguments& args) {
+            NodeRegistry registry;
+            nodes::registerBuiltinNodes(registry);
+            auto graph = loadPipeline(args.positionals().front(), registry);
+            std::cout << args.positionals().front() << ": " << graph->nodeCount()
+                      << " nodes, default size " << graph->defaultOutputSize().toString() << "\n";
+            for (NodeId id : graph->topologicalOrder()) {
+                const Node& n = graph->node(id);
+                std::cout << "\nnode '" << n.name() << "'  " << n.typeInfo().id << " v"
+                          << n.typeInfo().version << "\n";
+                for (int port = 0; port < n.inputCount(); ++port) {
+                    std::cout << "  input  " << n.inputNames()[std::size_t(port)];
+                    if (auto src = graph->source(id, port)) {
+                        const Node& from = graph->node(src->node);
+                        std::cout << "  <- " << from.name() << "."
+                                  << from.outputNames()[std::size_t(src->port)];
+                    } else {
+                        std::cout << "  (unconnected)";
+                    }
+                    std::cout << "\n";
                 }
-                std::cout << "\n";
+                for (const std::string& out : n.outputNames())
+                    std::cout << "  output " << out << "\n";
+                for (const Parameter& p : n.parameters()) {
+                    std::cout << "  param  " << p.name() << " : " << toString(p.type()) << " = "
+                              << p.formatValue();
+                    if (!isIntegral(p.type()) || p.type() == ParameterType::Int)
+                        std::cout << "  [" << p.minimum() << ", " << p.maximum() << "]";
+                    std::cout << "\n";
+                }
             }
-            for (const std::string& out : n.outputNames()) std::cout << "  output " << out << "\n";
-            for (const Parameter& p : n.parameters()) {
-                std::cout << "  param  " << p.name() << " : " << toString(p.type()) << " = "
-                          << p.formatValue();
-                if (!isIntegral(p.type()) || p.type() == ParameterType::Int)
-                    std::cout << "  [" << p.minimum() << ", " << p.maximum() << "]";
-                std::cout << "\n";
-            }
-        }
-        return kSuccess;
-    } catch (const std::exception& e) {
-        std::cerr << "gratin info: " << e.what() << '\n';
-        return kError;
-    }
+            return kSuccess;
+        });
 }
 
 }  // namespace gratin::cli

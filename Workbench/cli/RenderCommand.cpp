@@ -7,8 +7,8 @@
 #include "gratin/engine/Error.h"
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/Log.h"
-#include "gratin/engine/Text.h"
 #include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
 #include "gratin/nodes/BuiltinNodes.h"
@@ -31,7 +31,8 @@ const char* kHelp =
     "  --frame N            render frame N (default: the frame saved in the pipeline)\n"
     "  --frames A-B         render frames A to B: an image sequence (a run of '#' in FILE is\n"
     "                       the frame number, else '-NNNN' goes before the extension), or a\n"
-    "                       video when FILE ends in .mp4, .mkv, .webm, .mov or .gif (needs ffmpeg)\n"
+    "                       video when FILE ends in .mp4, .mkv, .webm, .mov or .gif (needs "
+    "ffmpeg)\n"
     "  --fps F              frame rate (default: the pipeline's); time = frame / F seconds\n"
     "  --set NODE.PARAM=VALUE\n"
     "                       set a parameter before rendering (repeatable); VALUE as in the\n"
@@ -64,9 +65,9 @@ Node& chooseNode(Graph& graph, const std::optional<std::string>& requested) {
     if (sinks.empty()) throw Error("the pipeline has no nodes");
     std::vector<std::string> names;
     for (NodeId id : sinks) names.push_back("'" + graph.node(id).name() + "'");
-    throw Error("the pipeline has several final nodes (" + join(names) + "); choose one with --node");
+    throw Error("the pipeline has several final nodes (" + join(names) +
+                "); choose one with --node");
 }
-
 
 struct FrameRange {
     int first;
@@ -90,7 +91,8 @@ FrameRange parseFrames(const std::string& text) {
     }
     const FrameRange range{parseInteger("--frames", text.substr(0, dash)),
                            parseInteger("--frames", text.substr(dash + 1))};
-    if (range.last < range.first) throw Error("--frames " + text + ": the last frame is before the first");
+    if (range.last < range.first)
+        throw Error("--frames " + text + ": the last frame is before the first");
     return range;
 }
 
@@ -110,28 +112,27 @@ void writeNodeImage(const Node& node, const std::string& path, int port) {
 }  // namespace
 
 int runRender(const std::vector<std::string>& rawArgs) {
-    try {
-        const Arguments args(rawArgs,
-                             {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps"},
-                             {"--help"});
-        if (args.has("--help")) {
-            std::cout << kHelp;
-            return kSuccess;
-        }
-        if (args.positionals().size() != 1) {
-            std::cerr << "gratin render: expected one PIPELINE file\n\n" << kHelp;
-            return kError;
-        }
-        if (args.has("--frame") && args.has("--frames")) throw Error("use --frame or --frames, not both");
+    const CommandSpec spec{
+        "render",
+        kHelp,
+        {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps"},
+        {},
+        1,
+        "one PIPELINE file"};
+    return runCommand(spec, rawArgs, [](const Arguments& args) {
+        if (args.has("--frame") && args.has("--frames"))
+            throw Error("use --frame or --frames, not both");
         const std::string pipelinePath = args.positionals().front();
         const bool sequence = args.has("--frames");
         const std::string stem = std::filesystem::path(pipelinePath).stem().string();
-        const std::string output = args.value("--output").value_or(stem + (sequence ? "-####.png" : ".png"));
+        const std::string output =
+            args.value("--output").value_or(stem + (sequence ? "-####.png" : ".png"));
         const bool video = isVideoPath(output);
         const std::string ext = lowercaseExtension(output);
         if (ext != ".png" && ext != ".exr" && !video)
-            throw Error("--output must end in .png or .exr (or a video extension with --frames), got '" +
-                        output + "'");
+            throw Error(
+                "--output must end in .png or .exr (or a video extension with --frames), got '" +
+                output + "'");
 
         // The context first: it must outlive every GL object of the graph.
         auto context = gl::HeadlessContext::create();
@@ -141,35 +142,42 @@ int runRender(const std::vector<std::string>& rawArgs) {
         if (auto sizeText = args.value("--size")) {
             const auto size = parseSize(*sizeText);
             if (!size)
-                throw Error("--size expects WxH, each between 1 and " + std::to_string(kMaxTextureSize) +
-                            ", got '" + *sizeText + "'");
+                throw Error("--size expects WxH, each between 1 and " +
+                            std::to_string(kMaxTextureSize) + ", got '" + *sizeText + "'");
             graph->setDefaultOutputSize(*size);
         }
         if (auto fpsText = args.value("--fps")) {
             Timeline timeline = graph->timeline();
             timeline.fps = std::strtod(fpsText->c_str(), nullptr);
-            if (!(timeline.fps > 0)) throw Error("--fps expects a positive number, got '" + *fpsText + "'");
+            if (!(timeline.fps > 0))
+                throw Error("--fps expects a positive number, got '" + *fpsText + "'");
             graph->setTimeline(timeline);
         }
         for (const std::string& assignment : args.values("--set")) applySetting(*graph, assignment);
         Node& target = chooseNode(*graph, args.value("--node"));
         int port = 0;
         if (args.has("--port") && ext == ".exr")
-            throw Error("--port chooses the output of a PNG or video; an EXR holds every output as a layer");
+            throw Error(
+                "--port chooses the output of a PNG or video; an EXR holds every output as a "
+                "layer");
         if (auto portName = args.value("--port")) {
             port = target.outputIndex(*portName);
-            if (port < 0) throw Error("--port: node '" + target.name() + "' has no output '" + *portName + "'");
+            if (port < 0)
+                throw Error("--port: node '" + target.name() + "' has no output '" + *portName +
+                            "'");
         }
 
         FrameRange frames{graph->frame(), graph->frame()};
-        if (auto f = args.value("--frame")) frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
+        if (auto f = args.value("--frame"))
+            frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
         if (auto f = args.value("--frames")) frames = parseFrames(*f);
 
         // Node errors reach the log from the graph; say where they happened.
         int frame = frames.first;
         const LogSink previousSink = setLogSink([&](LogLevel level, const std::string& message) {
             if (level >= LogLevel::Warning)
-                std::cerr << "gratin render: " << pipelinePath << ": frame " << frame << ": " << message << '\n';
+                std::cerr << "gratin render: " << pipelinePath << ": frame " << frame << ": "
+                          << message << '\n';
         });
         struct RestoreSink {
             LogSink sink;
@@ -188,11 +196,13 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 throw Error("frame " + std::to_string(frame) + ": " + std::to_string(stats.failed) +
                             " node(s) failed; nothing written for this frame");
             for (int p = 0; p < target.outputCount(); ++p)
-                if (!target.outputTexture(p)) throw Error("node '" + target.name() + "' produced no image");
+                if (!target.outputTexture(p))
+                    throw Error("node '" + target.name() + "' produced no image");
             if (video) {
                 const Image image = gl::readbackImage(*target.outputTexture(port));
-                if (!encoder) encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
-                                                                       graph->timeline().fps);
+                if (!encoder)
+                    encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
+                                                             graph->timeline().fps);
                 encoder->addFrame(image);
             } else {
                 const std::string path = sequence ? framePath(output, frame) : output;
@@ -206,14 +216,11 @@ int runRender(const std::vector<std::string>& rawArgs) {
             encoder->finish();
             std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
         }
-        std::cerr << "rendered node '" << target.name() << "' (" << target.outputSize().toString() << ", "
-                  << (frames.last - frames.first + 1) << " frame(s), " << executed << " node runs) with "
-                  << context->description() << '\n';
+        std::cerr << "rendered node '" << target.name() << "' (" << target.outputSize().toString()
+                  << ", " << (frames.last - frames.first + 1) << " frame(s), " << executed
+                  << " node runs) with " << context->description() << '\n';
         return kSuccess;
-    } catch (const std::exception& e) {
-        std::cerr << "gratin render: " << e.what() << '\n';
-        return kError;
-    }
+    });
 }
 
 }  // namespace gratin::cli

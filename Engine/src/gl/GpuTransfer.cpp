@@ -61,7 +61,9 @@ Image readbackImage(const Texture2D& texture, int level) {
     return image;
 }
 
-TransferStats transferStats() { return {g_uploads.load(), g_readbacks.load(), g_bytes.load()}; }
+TransferStats transferStats() {
+    return {g_uploads.load(), g_readbacks.load(), g_bytes.load()};
+}
 
 void resetTransferStats() {
     g_uploads = 0;

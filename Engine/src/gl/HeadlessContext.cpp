@@ -31,17 +31,28 @@ struct Candidate {
 
 std::string eglErrorName(EGLint error) {
     switch (error) {
-        case EGL_SUCCESS: return "EGL_SUCCESS";
-        case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-        case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-        case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-        case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-        case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-        case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-        case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-        case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-        case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-        default: return "EGL error " + std::to_string(error);
+        case EGL_SUCCESS:
+            return "EGL_SUCCESS";
+        case EGL_NOT_INITIALIZED:
+            return "EGL_NOT_INITIALIZED";
+        case EGL_BAD_ACCESS:
+            return "EGL_BAD_ACCESS";
+        case EGL_BAD_ALLOC:
+            return "EGL_BAD_ALLOC";
+        case EGL_BAD_ATTRIBUTE:
+            return "EGL_BAD_ATTRIBUTE";
+        case EGL_BAD_CONFIG:
+            return "EGL_BAD_CONFIG";
+        case EGL_BAD_CONTEXT:
+            return "EGL_BAD_CONTEXT";
+        case EGL_BAD_DISPLAY:
+            return "EGL_BAD_DISPLAY";
+        case EGL_BAD_MATCH:
+            return "EGL_BAD_MATCH";
+        case EGL_BAD_PARAMETER:
+            return "EGL_BAD_PARAMETER";
+        default:
+            return "EGL error " + std::to_string(error);
     }
 }
 
@@ -80,8 +91,8 @@ std::vector<Candidate> deviceCandidates(std::string& notes) {
 }
 
 /** Tries one display; on success fills @p egl, otherwise appends why to @p notes. */
-bool tryCandidate(const Candidate& c, bool debug, EGLDisplay& display,
-                  EGLContext& context, std::string& notes) {
+bool tryCandidate(const Candidate& c, bool debug, EGLDisplay& display, EGLContext& context,
+                  std::string& notes) {
     auto fail = [&](const std::string& what, EGLint error = eglGetError()) {
         notes += "  " + c.label + ": " + what + " (" + eglErrorName(error) + ")\n";
         if (display != EGL_NO_DISPLAY) eglTerminate(display);
@@ -108,11 +119,14 @@ bool tryCandidate(const Candidate& c, bool debug, EGLDisplay& display,
             return fail("no OpenGL config");
         config = EGL_NO_CONFIG_KHR;
     }
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                     EGL_CONTEXT_MINOR_VERSION, 5,
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     4,
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     5,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                     EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE,
+                                     EGL_CONTEXT_OPENGL_DEBUG,
+                                     debug ? EGL_TRUE : EGL_FALSE,
                                      EGL_NONE};
     context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
     if (context == EGL_NO_CONTEXT) return fail("no OpenGL 4.5 core context");
@@ -124,8 +138,8 @@ bool tryCandidate(const Candidate& c, bool debug, EGLDisplay& display,
         return fail("cannot make the context current without a surface", error);
     }
     if (epoxy_gl_version() < 45) {
-        notes += "  " + c.label + ": context reports OpenGL " +
-                 std::to_string(epoxy_gl_version()) + ", 4.5 needed\n";
+        notes += "  " + c.label + ": context reports OpenGL " + std::to_string(epoxy_gl_version()) +
+                 ", 4.5 needed\n";
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display, context);
         context = EGL_NO_CONTEXT;

@@ -8,11 +8,16 @@ namespace {
 
 GLenum toGl(ShaderStage stage) {
     switch (stage) {
-        case ShaderStage::Vertex: return GL_VERTEX_SHADER;
-        case ShaderStage::TessControl: return GL_TESS_CONTROL_SHADER;
-        case ShaderStage::TessEvaluation: return GL_TESS_EVALUATION_SHADER;
-        case ShaderStage::Geometry: return GL_GEOMETRY_SHADER;
-        case ShaderStage::Fragment: return GL_FRAGMENT_SHADER;
+        case ShaderStage::Vertex:
+            return GL_VERTEX_SHADER;
+        case ShaderStage::TessControl:
+            return GL_TESS_CONTROL_SHADER;
+        case ShaderStage::TessEvaluation:
+            return GL_TESS_EVALUATION_SHADER;
+        case ShaderStage::Geometry:
+            return GL_GEOMETRY_SHADER;
+        case ShaderStage::Fragment:
+            return GL_FRAGMENT_SHADER;
     }
     return GL_FRAGMENT_SHADER;
 }
@@ -28,8 +33,12 @@ std::string infoLog(GLuint object, GetLength getLength, GetLog getLog) {
     return log;
 }
 
-std::string shaderLog(GLuint shader) { return infoLog(shader, glGetShaderiv, glGetShaderInfoLog); }
-std::string programLog(GLuint program) { return infoLog(program, glGetProgramiv, glGetProgramInfoLog); }
+std::string shaderLog(GLuint shader) {
+    return infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
+}
+std::string programLog(GLuint program) {
+    return infoLog(program, glGetProgramiv, glGetProgramInfoLog);
+}
 
 bool mentionsError(const std::string& kind) {
     return kind.find("rror") != std::string::npos || kind.find("RROR") != std::string::npos;
@@ -39,11 +48,16 @@ bool mentionsError(const std::string& kind) {
 
 const char* toString(ShaderStage stage) {
     switch (stage) {
-        case ShaderStage::Vertex: return "vertex";
-        case ShaderStage::TessControl: return "tess-control";
-        case ShaderStage::TessEvaluation: return "tess-evaluation";
-        case ShaderStage::Geometry: return "geometry";
-        case ShaderStage::Fragment: return "fragment";
+        case ShaderStage::Vertex:
+            return "vertex";
+        case ShaderStage::TessControl:
+            return "tess-control";
+        case ShaderStage::TessEvaluation:
+            return "tess-evaluation";
+        case ShaderStage::Geometry:
+            return "geometry";
+        case ShaderStage::Fragment:
+            return "fragment";
     }
     return "?";
 }
@@ -95,7 +109,8 @@ ProgramBuildResult Program::build(const std::vector<ShaderSource>& sources) {
         if (status != GL_TRUE) {
             compiled = false;
             // A failing compile with an empty log still has to say something.
-            if (messages.empty()) messages.push_back({source.stage, -1, true, false, "compilation failed"});
+            if (messages.empty())
+                messages.push_back({source.stage, -1, true, false, "compilation failed"});
         }
         result.messages.insert(result.messages.end(), messages.begin(), messages.end());
         shaders.push_back(shader);
@@ -116,7 +131,8 @@ ProgramBuildResult Program::build(const std::vector<ShaderSource>& sources) {
         if (status == GL_TRUE) {
             result.program = Program(program);
         } else {
-            if (result.messages.empty()) result.messages.push_back({last, -1, true, true, "link failed"});
+            if (result.messages.empty())
+                result.messages.push_back({last, -1, true, true, "link failed"});
             glDeleteProgram(program);
         }
     }

@@ -13,10 +13,14 @@ GLuint createTexture() {
 
 GLint toGl(Wrap wrap) {
     switch (wrap) {
-        case Wrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
-        case Wrap::Repeat: return GL_REPEAT;
-        case Wrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
-        case Wrap::ClampToBorder: return GL_CLAMP_TO_BORDER;
+        case Wrap::ClampToEdge:
+            return GL_CLAMP_TO_EDGE;
+        case Wrap::Repeat:
+            return GL_REPEAT;
+        case Wrap::MirroredRepeat:
+            return GL_MIRRORED_REPEAT;
+        case Wrap::ClampToBorder:
+            return GL_CLAMP_TO_BORDER;
     }
     return GL_CLAMP_TO_EDGE;
 }

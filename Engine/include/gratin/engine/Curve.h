@@ -11,7 +11,8 @@ enum class Interpolation {
     Step,     ///< holds the key's value until the next key
     Linear,   ///< straight line to the next key
     Hermite,  ///< cubic Hermite: this key's right tangent, the next key's left tangent (slopes)
-    Bezier,   ///< cubic Bézier in (time, value) through this key's right and the next key's left handle
+    Bezier,   ///< cubic Bézier in (time, value) through this key's right and the next key's left
+              ///< handle
 };
 
 /** @brief What a curve does before its first key or after its last one. */
@@ -37,7 +38,7 @@ struct Handle {
 
 /** @brief One key of a curve. The interpolation applies from this key to the next one. */
 struct Keyframe {
-    double time = 0.0;   ///< seconds
+    double time = 0.0;  ///< seconds
     double value = 0.0;
     Interpolation interpolation = Interpolation::Linear;
     double leftTangent = 0.0;   ///< Hermite slope arriving at this key (value per second)

@@ -75,7 +75,9 @@ public:
      *         would make a cycle (the message names the nodes of the cycle).
      */
     void connect(Endpoint from, Endpoint to);
-    void connect(NodeId from, int output, NodeId to, int input) { connect({from, output}, {to, input}); }
+    void connect(NodeId from, int output, NodeId to, int input) {
+        connect({from, output}, {to, input});
+    }
     /** @brief Removes the edge into @p to, if any. */
     void disconnect(Endpoint to);
 

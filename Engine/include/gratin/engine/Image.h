@@ -20,7 +20,9 @@ struct Image {
     Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h) * 4, 0.f) {}
 
     bool empty() const { return width == 0 || height == 0; }
-    float* pixel(int x, int y) { return &pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4]; }
+    float* pixel(int x, int y) {
+        return &pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
+    }
     const float* pixel(int x, int y) const {
         return &pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
     }

@@ -6,12 +6,12 @@ namespace gratin {
 
 /** @brief How two images differ, over all four channels of every pixel. */
 struct ImageDifference {
-    double rmse = 0.0;       ///< root mean square of the per-component differences
-    double maxAbs = 0.0;     ///< largest absolute per-component difference
-    int maxX = 0;            ///< pixel (column) of that largest difference
-    int maxY = 0;            ///< pixel (row, 0 = top) of that largest difference
-    int maxChannel = 0;      ///< channel (0 R, 1 G, 2 B, 3 A) of that largest difference
-    double psnr = 0.0;       ///< 20 log10(1 / rmse) in dB (peak 1.0); +infinity when identical
+    double rmse = 0.0;    ///< root mean square of the per-component differences
+    double maxAbs = 0.0;  ///< largest absolute per-component difference
+    int maxX = 0;         ///< pixel (column) of that largest difference
+    int maxY = 0;         ///< pixel (row, 0 = top) of that largest difference
+    int maxChannel = 0;   ///< channel (0 R, 1 G, 2 B, 3 A) of that largest difference
+    double psnr = 0.0;    ///< 20 log10(1 / rmse) in dB (peak 1.0); +infinity when identical
 };
 
 /**

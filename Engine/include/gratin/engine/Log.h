@@ -14,10 +14,18 @@ using LogSink = std::function<void(LogLevel, const std::string&)>;
 LogSink setLogSink(LogSink sink);
 
 void log(LogLevel level, const std::string& message);
-inline void logDebug(const std::string& m) { log(LogLevel::Debug, m); }
-inline void logInfo(const std::string& m) { log(LogLevel::Info, m); }
-inline void logWarning(const std::string& m) { log(LogLevel::Warning, m); }
-inline void logError(const std::string& m) { log(LogLevel::Error, m); }
+inline void logDebug(const std::string& m) {
+    log(LogLevel::Debug, m);
+}
+inline void logInfo(const std::string& m) {
+    log(LogLevel::Info, m);
+}
+inline void logWarning(const std::string& m) {
+    log(LogLevel::Warning, m);
+}
+inline void logError(const std::string& m) {
+    log(LogLevel::Error, m);
+}
 
 const char* toString(LogLevel level);
 

@@ -2,12 +2,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/vec2.hpp>
 #include <optional>
+#include <pugixml.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <pugixml.hpp>
 
 #include "gratin/engine/NodeHandle.h"
 #include "gratin/engine/Parameter.h"
@@ -94,7 +93,8 @@ public:
     /** @brief Size of the outputs as last rendered (empty before the first apply). */
     virtual Size outputSize() const { return {}; }
 
-    /** @brief Node-specific settings in and out of pipeline files (child elements of <settings>). */
+    /** @brief Node-specific settings in and out of pipeline files (child elements of <settings>).
+     */
     virtual void writeSettings(pugi::xml_node& settings) const;
     /** @throws Error naming file, line and element for invalid settings. */
     virtual void readSettings(const pugi::xml_node& settings, const SettingsContext& context);

@@ -11,15 +11,15 @@ class Node;
 
 /** @brief What a node type tells about itself (paper's NodeHandle, Figure 11). */
 struct NodeTypeInfo {
-    std::string id;            ///< string id written in pipelines, e.g. "gratin.generic.image"
-    int version = 1;           ///< written in pipelines; several versions may be installed
-    std::string name;          ///< shown in the node library, e.g. "Image"
-    std::string path;          ///< where it sits in the node library, e.g. "Generic/"
-    std::string description;   ///< one line
-    std::string help;          ///< longer text for the help panel
+    std::string id;           ///< string id written in pipelines, e.g. "gratin.generic.image"
+    int version = 1;          ///< written in pipelines; several versions may be installed
+    std::string name;         ///< shown in the node library, e.g. "Image"
+    std::string path;         ///< where it sits in the node library, e.g. "Generic/"
+    std::string description;  ///< one line
+    std::string help;         ///< longer text for the help panel
     std::vector<std::string> inputs;   ///< default input port names
     std::vector<std::string> outputs;  ///< default output port names
-    std::string library;       ///< file the type comes from ("" for built into the engine)
+    std::string library;               ///< file the type comes from ("" for built into the engine)
 };
 
 /** @brief A node type: its description and a factory for instances. */
@@ -37,7 +37,9 @@ public:
     BasicNodeHandle(NodeTypeInfo info, Factory factory)
         : m_info(std::move(info)), m_factory(std::move(factory)) {}
     const NodeTypeInfo& info() const override { return m_info; }
-    std::unique_ptr<Node> createInstance() const override { return m_factory(*this); }
+    std::unique_ptr<Node> createInstance() const override;
+    /** @brief The factory, to create nodes that report another handle (node files). */
+    const Factory& factory() const { return m_factory; }
 
 private:
     NodeTypeInfo m_info;

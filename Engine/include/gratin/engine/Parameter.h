@@ -12,7 +12,20 @@
 namespace gratin {
 
 /** @brief The types a node parameter can have; each maps to one GLSL uniform type. */
-enum class ParameterType { Float, Int, Bool, Vec2, Vec3, Vec4, IVec2, IVec3, IVec4, Color, Enum, Mat4 };
+enum class ParameterType {
+    Float,
+    Int,
+    Bool,
+    Vec2,
+    Vec3,
+    Vec4,
+    IVec2,
+    IVec3,
+    IVec4,
+    Color,
+    Enum,
+    Mat4
+};
 
 /** @brief "float", "int", "bool", "vec2" ... "color", "enum", "mat4" (the names used in files). */
 const char* toString(ParameterType type);
@@ -125,7 +138,9 @@ public:
 
     void setChangeCallback(ChangeCallback callback) { m_onChange = std::move(callback); }
     /** @brief Called when a parameter is added or removed (a generic node's header changes). */
-    void setStructureCallback(std::function<void()> callback) { m_onStructureChange = std::move(callback); }
+    void setStructureCallback(std::function<void()> callback) {
+        m_onStructureChange = std::move(callback);
+    }
 
     /** @brief Animates one component of a parameter (throws Error for a bad component). */
     void setCurve(const std::string& name, int component, Curve curve);

@@ -15,8 +15,8 @@ inline constexpr int kPipelineFormatVersion = 1;
  * @brief Builds a graph from .gratin XML text (format: Documentation/file-format.md).
  * @param fileName used in error messages and as the base of relative paths
  * @throws Error naming file and line (and the element, once the XML parses) for malformed XML,
- *         an unknown node type or version, a missing port, a value of the wrong type or a cycle. A new graph is built
- *         each time, so a failure never leaves a half-loaded pipeline behind.
+ *         an unknown node type or version, a missing port, a value of the wrong type or a cycle. A
+ * new graph is built each time, so a failure never leaves a half-loaded pipeline behind.
  */
 std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry& registry,
                                      const std::string& fileName = "");

@@ -6,7 +6,8 @@
 
 namespace gratin::gl {
 
-/** @brief Tag for constructors that create no GL object (members built later, or no context yet). */
+/** @brief Tag for constructors that create no GL object (members built later, or no context yet).
+ */
 struct NoCreateT {
     explicit constexpr NoCreateT() = default;
 };

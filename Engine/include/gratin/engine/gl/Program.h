@@ -21,10 +21,10 @@ struct ShaderSource {
 /** @brief One diagnostic of the GLSL compiler or linker, with the line it names (if any). */
 struct ShaderMessage {
     ShaderStage stage = ShaderStage::Fragment;
-    int line = -1;         ///< line in the compiled source as the driver numbers it; -1 unknown
-    bool isError = true;   ///< false for warnings
+    int line = -1;        ///< line in the compiled source as the driver numbers it; -1 unknown
+    bool isError = true;  ///< false for warnings
     bool fromLinker = false;
-    std::string text;      ///< the driver's message without its location prefix
+    std::string text;  ///< the driver's message without its location prefix
 };
 
 /**
@@ -59,7 +59,7 @@ private:
 };
 
 struct ProgramBuildResult {
-    Program program{NoCreate};           ///< empty when the build failed
+    Program program{NoCreate};            ///< empty when the build failed
     std::vector<ShaderMessage> messages;  ///< errors and warnings of every stage and the linker
     bool ok() const { return bool(program); }
 };

@@ -32,7 +32,8 @@ CountingNode& counting(Graph& graph, NodeId id);
 
 /** @brief A chain of @p n nodes, each feeding the next. */
 std::vector<NodeId> makeChain(Graph& graph, int n);
-/** @brief A random DAG of @p n nodes; each but the first takes 1 to 3 inputs from the 50 before it. */
+/** @brief A random DAG of @p n nodes; each but the first takes 1 to 3 inputs from the 50 before it.
+ */
 std::vector<NodeId> makeRandomDag(Graph& graph, int n, unsigned seed);
 
 }  // namespace gratin::testing

@@ -40,7 +40,9 @@ NodeId addCounting(Graph& graph, int inputs, const std::string& name) {
     return graph.addNode(countingHandle(inputs).createInstance(), name);
 }
 
-CountingNode& counting(Graph& graph, NodeId id) { return dynamic_cast<CountingNode&>(graph.node(id)); }
+CountingNode& counting(Graph& graph, NodeId id) {
+    return dynamic_cast<CountingNode&>(graph.node(id));
+}
 
 std::vector<NodeId> makeChain(Graph& graph, int n) {
     std::vector<NodeId> ids;
