@@ -23,6 +23,7 @@ add_library(GratinEngine SHARED
     src/GenericNode.cpp
     src/GenericImageNode.cpp
     src/PipelineFile.cpp
+    src/PipelineXml.cpp
     src/XmlValues.cpp
     src/gl/HeadlessContext.cpp
     src/gl/DebugOutput.cpp

@@ -15,7 +15,8 @@ struct Graph::Entry {
     std::vector<std::vector<Endpoint>> outputs;   // any number of targets per output port
     bool dirty = true;
     bool initialized = false;
-    bool scheduled = false;   // dirty when evaluate() started
+    bool scheduled = false;      // dirty when evaluate() started
+    bool inputsTouched = true;   // edges or default size changed since the last run
     bool ran = false;         // scratch flag of evaluate()
     std::string loggedError;  // last error written to the log
     std::uint32_t mark = 0;   // scratch epoch of graph walks
@@ -105,7 +106,7 @@ std::unique_ptr<Node> Graph::removeNode(NodeId id) {
     for (auto& targets : e.outputs) {
         for (const Endpoint& t : targets) {
             entry(t.node).inputs[std::size_t(t.port)].reset();
-            markDirty(t.node);
+            markInputsChanged(t.node);
         }
         targets.clear();
     }
@@ -150,7 +151,7 @@ void Graph::connect(Endpoint from, Endpoint to) {
                     producer.name() + "'" + (from.node == to.node ? " (same node)" : ""));
     target.inputs[std::size_t(to.port)] = from;
     entry(from.node).outputs[std::size_t(from.port)].push_back(to);
-    markDirty(to.node);
+    markInputsChanged(to.node);
     structureChanged();
 }
 
@@ -162,7 +163,7 @@ void Graph::disconnect(Endpoint to) {
     auto& targets = entry(source->node).outputs[std::size_t(source->port)];
     std::erase(targets, to);
     source.reset();
-    markDirty(to.node);
+    markInputsChanged(to.node);
     structureChanged();
 }
 
@@ -312,6 +313,12 @@ void Graph::markDirty(NodeId id) {
     if (e.dirty) return;
     e.dirty = true;
     m_dirty.push_back(id);
+    if (m_onDirty) m_onDirty();
+}
+
+void Graph::markInputsChanged(NodeId id) {
+    entry(id).inputsTouched = true;
+    markDirty(id);
 }
 
 void Graph::markAllDirty() {
@@ -328,7 +335,7 @@ void Graph::setDefaultOutputSize(Size size) {
                     std::to_string(kMaxTextureSize) + "x" + std::to_string(kMaxTextureSize));
     if (size == m_defaultSize) return;
     m_defaultSize = size;
-    markAllDirty();
+    for (NodeId id : nodeIds()) markInputsChanged(id);
 }
 
 void Graph::setTimeline(const Timeline& timeline) {
@@ -349,14 +356,17 @@ void Graph::setFrame(int frame) {
         if (!e) continue;
         Node& n = *e->node;
         n.parameters().applyTime(t);  // marks the node dirty when a value changes
+        n.onFrameChanged(m_timeline, frame);
         if (n.readsTime()) markDirty(n.id());
     }
 }
 
-void Graph::run(NodeId id, EvaluationStats& stats) {
+void Graph::run(NodeId id, EvaluationStats& stats, bool inputsRan) {
     Entry& e = entry(id);
     Node& n = *e.node;
     n.clearError();
+    n.m_inputsChanged = inputsRan || e.inputsTouched;
+    e.inputsTouched = false;
     try {
         // New nodes (and nodes whose init failed) get their GPU resources on their first run,
         // which follows the structural rebuild that added them.
@@ -368,6 +378,7 @@ void Graph::run(NodeId id, EvaluationStats& stats) {
     } catch (const std::exception& ex) {
         n.setError(ex.what());
     }
+    n.m_inputsChanged = false;
     ++stats.executed;
     if (n.error().empty()) {
         e.loggedError.clear();
@@ -393,16 +404,17 @@ EvaluationStats Graph::evaluate() {
     }
     if (dirty.size() == 1) {
         // The common interactive case: one edited node, its own topological list.
-        for (NodeId id : downstreamOrder(dirty.front())) run(id, stats);
+        for (NodeId id : downstreamOrder(dirty.front())) run(id, stats, id != dirty.front());
     } else if (!dirty.empty()) {
         // Several changes: one pass over the whole list, running a node if it was dirty or
         // one of its sources ran in this pass.
         for (NodeId id : m_topological) {
             Entry& e = entry(id);
-            e.ran = e.scheduled;
-            for (std::size_t p = 0; p < e.inputs.size() && !e.ran; ++p)
-                e.ran = e.inputs[p] && entry(e.inputs[p]->node).ran;
-            if (e.ran) run(id, stats);
+            bool inputsRan = false;
+            for (std::size_t p = 0; p < e.inputs.size() && !inputsRan; ++p)
+                inputsRan = e.inputs[p] && entry(e.inputs[p]->node).ran;
+            e.ran = e.scheduled || inputsRan;
+            if (e.ran) run(id, stats, inputsRan);
         }
     }
     for (NodeId id : dirty) entry(id).scheduled = false;
@@ -449,12 +461,12 @@ void Graph::onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
             } else {
                 in.reset();
             }
-            markDirty(t.node);
+            markInputsChanged(t.node);
         }
     }
     e.inputs = std::move(inputs);
     e.outputs = std::move(outputs);
-    markDirty(id);
+    markInputsChanged(id);
     structureChanged();
 }
 

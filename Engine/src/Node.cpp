@@ -63,6 +63,8 @@ void Node::setSizeOverride(std::optional<Size> size) {
     markDirty();
 }
 
+void Node::onFrameChanged(const Timeline&, int) {}
+
 const gl::Texture2D* Node::outputTexture(int) const {
     return nullptr;
 }

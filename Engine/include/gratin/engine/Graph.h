@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -107,6 +108,8 @@ public:
 
     void markDirty(NodeId id);
     void markAllDirty();
+    /** @brief Called whenever a node becomes dirty (a group hears about edits of its inner graph). */
+    void setDirtyCallback(std::function<void()> callback) { m_onDirty = std::move(callback); }
     bool isDirty(NodeId id) const;
 
     /**
@@ -158,7 +161,9 @@ private:
     bool reaches(NodeId from, NodeId to);
     void onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
                         const std::vector<std::string>& oldOutputs);
-    void run(NodeId id, EvaluationStats& stats);
+    void run(NodeId id, EvaluationStats& stats, bool inputsRan);
+    /** Dirty, and its inputs changed (an edge, or the size its inputs default to). */
+    void markInputsChanged(NodeId id);
 
     std::vector<std::unique_ptr<Entry>> m_entries;  // indexed by NodeId; null once removed
     std::unordered_map<std::string, NodeId> m_byName;
@@ -171,6 +176,7 @@ private:
     std::uint64_t m_rebuildCount = 0;
     std::uint32_t m_epoch = 0;
     Size m_defaultSize{512, 512};
+    std::function<void()> m_onDirty;
     Timeline m_timeline;
     int m_frame = 0;
     std::string m_baseDirectory;

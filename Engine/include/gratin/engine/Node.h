@@ -18,6 +18,7 @@ namespace gl {
 class Texture2D;
 }
 class Graph;
+struct Timeline;
 
 /** @brief Typed id of a node in a graph; never reused for another node of that graph. */
 enum class NodeId : std::uint32_t {};
@@ -28,6 +29,9 @@ struct SettingsContext {
     std::string baseDirectory;  ///< for relative paths in settings
     /** @brief Throws Error naming the file, the line of @p at, its element and the node. */
     std::function<void(const pugi::xml_node& at, const std::string& message)> fail;
+    /** @brief Reads <node> and <connection> children of an element into a graph (groups),
+     *         with errors naming the same file and lines. */
+    std::function<void(const pugi::xml_node& at, Graph& graph)> readGraph;
     /** @brief Fails unless @p at has only the attributes and child elements listed. */
     void expectOnly(const pugi::xml_node& at, std::initializer_list<const char*> attributes,
                     std::initializer_list<const char*> children) const;
@@ -83,6 +87,8 @@ public:
      *        Animated parameters need no such answer: a new value marks the node dirty.
      */
     virtual bool readsTime() const { return false; }
+    /** @brief Told of every frame change, before readsTime() is asked (groups pass it on). */
+    virtual void onFrameChanged(const Timeline& timeline, int frame);
 
     virtual void init() {}
     virtual void clean() {}
@@ -110,6 +116,12 @@ public:
     Graph* graph() const { return m_graph; }
 
 protected:
+    /**
+     * @brief During apply(): true when what feeds the inputs may have changed since the last
+     *        apply (a source re-ran, an edge or the default size changed); false when only this
+     *        node's own parameters, code or inner state changed.
+     */
+    bool inputsChanged() const { return m_inputsChanged; }
     /** @brief Texture feeding input @p port, nullptr when unconnected or not rendered yet. */
     const gl::Texture2D* inputTexture(int port) const;
     /** @brief Output size by policy: override, else first connected input's, else default. */
@@ -129,6 +141,7 @@ private:
     glm::vec2 m_position{0.f};
     std::optional<Size> m_sizeOverride;
     std::string m_error;
+    bool m_inputsChanged = false;
 };
 
 }  // namespace gratin
