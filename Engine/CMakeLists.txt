@@ -19,6 +19,8 @@ add_library(GratinEngine SHARED
     src/Node.cpp
     src/NodeRegistry.cpp
     src/Graph.cpp
+    src/GroupNode.cpp
+    src/Grouping.cpp
     src/ShaderHeader.cpp
     src/GenericNode.cpp
     src/GenericImageNode.cpp

@@ -17,6 +17,7 @@ add_executable(gratin-unit-tests
     Unit/CurveTest.cpp
     Unit/ShaderLogTest.cpp
     Unit/AnimationTest.cpp
+    Unit/GroupTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-unit-tests PRIVATE

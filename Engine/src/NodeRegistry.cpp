@@ -2,6 +2,8 @@
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericImageNode.h"
+#include "gratin/engine/GroupNode.h"
+#include "gratin/engine/GroupNode.h"
 #include "gratin/engine/Node.h"
 #include "gratin/engine/Text.h"
 
@@ -58,6 +60,10 @@ std::vector<const NodeHandle*> NodeRegistry::handles() const {
 
 void registerEngineNodes(NodeRegistry& registry) {
     registry.add(GenericImageNode::makeHandle());
+    for (const NodeHandle* group :
+         {&GroupNode::handle(), &GroupInputNode::handle(), &GroupOutputNode::handle()})
+        registry.add(
+            std::make_unique<BasicNodeHandle>(dynamic_cast<const BasicNodeHandle&>(*group)));
 }
 
 }  // namespace gratin

@@ -129,3 +129,14 @@ if(FFPROBE)
 else()
     message(WARNING "ffprobe not found: the video output test is not built (install ffmpeg)")
 endif()
+
+# Groups: a grouped example, and parameters inside groups from the command line.
+gratin_regression_test(sharpen ${pipelines}/sharpen.gratin ${baselines}/sharpen.png)
+gratin_cli_test(render-set-inside-group 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/sharpen.gratin
+        -DBASELINE=${baselines}/sharpen.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/sharper.png
+        -DTHRESHOLD=0.005 "-DARGS=--set%%sharpen/unsharp.amount=4" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "differs from")
+gratin_cli_test(render-set-unknown-group-node 2
+    CMD ${gratin} render ${pipelines}/sharpen.gratin --set sharpen/nothing.amount=4 --output x.png
+    STDERR "no node named 'sharpen/nothing'")

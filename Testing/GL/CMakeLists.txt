@@ -4,6 +4,7 @@ add_executable(gratin-gl-tests
     GenericImageNodeGLTest.cpp
     GpuTransferGLTest.cpp
     GlObjectsGLTest.cpp
+    GroupGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE

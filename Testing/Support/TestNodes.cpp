@@ -19,6 +19,7 @@ void CountingNode::apply() {
 NodeRegistry& countingRegistry() {
     static NodeRegistry registry = [] {
         NodeRegistry r;
+        registerEngineNodes(r);  // groups of counting nodes, in files too
         for (int inputs = 0; inputs <= 3; ++inputs) {
             NodeTypeInfo info;
             info.id = "test.count" + std::to_string(inputs);

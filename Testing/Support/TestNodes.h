@@ -23,7 +23,7 @@ public:
 
 /** @brief Handles of counting nodes with 0, 1, 2 and 3 inputs ("test.count0" ...). */
 const NodeHandle& countingHandle(int inputs);
-/** @brief A registry holding the counting handles. */
+/** @brief A registry holding the counting handles and the engine's own types (groups). */
 NodeRegistry& countingRegistry();
 
 /** @brief Adds a counting node with @p inputs inputs and a float parameter "k". */

@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 #include "FrameOutput.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Grouping.h"
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/Log.h"
 #include "gratin/engine/PipelineFile.h"
@@ -36,7 +37,8 @@ const char* kHelp =
     "  --fps F              frame rate (default: the pipeline's); time = frame / F seconds\n"
     "  --set NODE.PARAM=VALUE\n"
     "                       set a parameter before rendering (repeatable); VALUE as in the\n"
-    "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 1'\n"
+    "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 1';\n"
+    "                       a node inside a group is GROUP/NODE: --set 'blur/x.radius=3'\n"
     "  --help               this text\n";
 
 void applySetting(Graph& graph, const std::string& assignment) {
@@ -46,7 +48,7 @@ void applySetting(Graph& graph, const std::string& assignment) {
     if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 == target.size())
         throw Error("--set expects NODE.PARAM=VALUE, got '" + assignment + "'");
     const std::string nodeName = target.substr(0, dot);
-    Node* node = graph.findNode(nodeName);
+    Node* node = findNodeByPath(graph, nodeName);
     if (!node) throw Error("--set " + assignment + ": no node named '" + nodeName + "'");
     try {
         node->parameters().setValueFromText(target.substr(dot + 1), assignment.substr(eq + 1));

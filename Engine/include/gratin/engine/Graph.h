@@ -17,7 +17,7 @@ namespace gratin {
 struct Endpoint {
     NodeId node = kNoNode;
     int port = -1;
-    bool operator==(const Endpoint&) const = default;
+    auto operator<=>(const Endpoint&) const = default;
 };
 
 /** @brief An edge from an output port to an input port. */

@@ -1,0 +1,201 @@
+#include "gratin/engine/GroupNode.h"
+
+#include <set>
+
+#include "PipelineXml.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/gl/Texture.h"
+
+namespace gratin {
+namespace {
+
+NodeTypeInfo proxyInfo(const char* id, const char* name, std::vector<std::string> inputs,
+                       std::vector<std::string> outputs) {
+    NodeTypeInfo info;
+    info.id = id;
+    info.name = name;
+    info.path = "Group/";
+    info.description = std::string(name) + " of the group this node is in.";
+    info.inputs = std::move(inputs);
+    info.outputs = std::move(outputs);
+    return info;
+}
+
+void readPortSetting(const pugi::xml_node& settings, const SettingsContext& context,
+                     std::string& port) {
+    context.expectOnly(settings, {"port"}, {});
+    port = settings.attribute("port").value();
+    if (port.empty() || port.find_first_of(" \t\n/") != std::string::npos)
+        context.fail(settings, "attribute 'port' must name the group's port (no spaces or '/'), "
+                               "got '" + port + "'");
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------
+
+const NodeHandle& GroupNode::handle() {
+    static const BasicNodeHandle h(
+        [] {
+            NodeTypeInfo info;
+            info.id = kTypeId;
+            info.version = kVersion;
+            info.name = "Group";
+            info.path = "Group/";
+            info.description = "Nodes folded into one; same results as the unfolded nodes.";
+            info.help =
+                "A group holds a graph of its own. Its inputs and outputs are the 'Group input'\n"
+                "and 'Group output' nodes inside it. Parameters of the inner nodes stay editable\n"
+                "(in the CLI: --set group/inner.param=value).";
+            return info;
+        }(),
+        [](const NodeHandle& h) { return std::make_unique<GroupNode>(h); });
+    return h;
+}
+
+GroupNode::GroupNode(const NodeHandle& handle) : Node(handle), m_inner(std::make_unique<Graph>()) {
+    // An edit inside makes the group dirty outside, except the marks of its own evaluation.
+    m_inner->setDirtyCallback([this] {
+        if (!m_applying) markDirty();
+    });
+}
+
+GroupNode::~GroupNode() = default;
+
+void GroupNode::refreshPorts() {
+    m_inputProxies.clear();
+    m_outputProxies.clear();
+    std::vector<std::string> inputs, outputs;
+    for (NodeId id : m_inner->nodeIds()) {
+        Node& n = m_inner->node(id);
+        if (auto* in = dynamic_cast<GroupInputNode*>(&n)) {
+            in->setGroup(this, int(m_inputProxies.size()));
+            m_inputProxies.push_back(id);
+            inputs.push_back(in->port());
+        } else if (auto* out = dynamic_cast<GroupOutputNode*>(&n)) {
+            m_outputProxies.push_back(id);
+            outputs.push_back(out->port());
+        }
+    }
+    for (const auto* names : {&inputs, &outputs}) {
+        std::set<std::string> unique(names->begin(), names->end());
+        if (unique.size() != names->size())
+            throw Error("two ports of group '" + name() + "' have the same name");
+    }
+    setPorts(std::move(inputs), std::move(outputs));
+}
+
+void GroupNode::apply() {
+    m_applying = true;
+    struct Reset {
+        bool& flag;
+        ~Reset() { flag = false; }
+    } reset{m_applying};
+    if (graph()) {
+        m_inner->setBaseDirectory(graph()->baseDirectory());
+        m_inner->setDefaultOutputSize(graph()->defaultOutputSize());
+    }
+    // What feeds the group changed: everything the inputs reach inside must re-run.
+    if (inputsChanged())
+        for (NodeId proxy : m_inputProxies) m_inner->markDirty(proxy);
+    const EvaluationStats stats = m_inner->evaluate();
+    if (stats.failed > 0) {
+        std::string errors;
+        for (NodeId id : m_inner->nodeIds())
+            if (!m_inner->node(id).error().empty())
+                errors += (errors.empty() ? "" : "; ") + ("node '" + m_inner->node(id).name() +
+                                                          "': " + m_inner->node(id).error());
+        setError(errors);
+    }
+}
+
+void GroupNode::clean() { m_inner->releaseGpuResources(); }
+
+void GroupNode::onFrameChanged(const Timeline& timeline, int frame) {
+    m_inner->setTimeline(timeline);
+    m_inner->setFrame(frame);  // marks what moves inside, and through the callback the group
+}
+
+const gl::Texture2D* GroupNode::outputTexture(int port) const {
+    if (port < 0 || port >= int(m_outputProxies.size())) return nullptr;
+    return dynamic_cast<const GroupOutputNode&>(m_inner->node(m_outputProxies[std::size_t(port)]))
+        .source();
+}
+
+Size GroupNode::outputSize() const {
+    const gl::Texture2D* t = outputTexture(0);
+    return t ? Size{t->width(), t->height()} : Size{};
+}
+
+void GroupNode::writeSettings(pugi::xml_node& settings) const {
+    pugi::xml_node graph = settings.append_child("graph");
+    writeGraphElements(*m_inner, graph);
+}
+
+void GroupNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    context.expectOnly(settings, {}, {"graph"});
+    pugi::xml_node graph = settings.child("graph");
+    if (!graph) context.fail(settings, "a group needs its <graph>");
+    auto inner = std::make_unique<Graph>();
+    inner->setBaseDirectory(context.baseDirectory);
+    context.readGraph(graph, *inner);
+    inner->setDirtyCallback([this] {
+        if (!m_applying) markDirty();
+    });
+    m_inner = std::move(inner);
+    try {
+        refreshPorts();
+    } catch (const Error& e) {
+        context.fail(settings, e.message());
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+
+const NodeHandle& GroupInputNode::handle() {
+    static const BasicNodeHandle h(proxyInfo(kTypeId, "Group input", {}, {"image"}),
+                                   [](const NodeHandle& h) { return std::make_unique<GroupInputNode>(h); });
+    return h;
+}
+
+GroupInputNode::GroupInputNode(const NodeHandle& handle) : Node(handle) {}
+
+void GroupInputNode::setGroup(const GroupNode* group, int index) {
+    m_group = group;
+    m_index = index;
+}
+
+const gl::Texture2D* GroupInputNode::outputTexture(int port) const {
+    return port == 0 && m_group ? m_group->groupInputTexture(m_index) : nullptr;
+}
+
+Size GroupInputNode::outputSize() const {
+    const gl::Texture2D* t = outputTexture(0);
+    return t ? Size{t->width(), t->height()} : Size{};
+}
+
+void GroupInputNode::writeSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("port") = m_port.c_str();
+}
+
+void GroupInputNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    readPortSetting(settings, context, m_port);
+}
+
+const NodeHandle& GroupOutputNode::handle() {
+    static const BasicNodeHandle h(proxyInfo(kTypeId, "Group output", {"image"}, {}),
+                                   [](const NodeHandle& h) { return std::make_unique<GroupOutputNode>(h); });
+    return h;
+}
+
+GroupOutputNode::GroupOutputNode(const NodeHandle& handle) : Node(handle) {}
+
+void GroupOutputNode::writeSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("port") = m_port.c_str();
+}
+
+void GroupOutputNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    readPortSetting(settings, context, m_port);
+}
+
+}  // namespace gratin
