@@ -17,6 +17,8 @@ add_library(GratinEngine SHARED
     src/Curve.cpp
     src/Parameter.cpp
     src/Node.cpp
+    src/NodeFile.cpp
+    src/NodeLibrary.cpp
     src/NodeRegistry.cpp
     src/Graph.cpp
     src/GroupNode.cpp
@@ -25,6 +27,7 @@ add_library(GratinEngine SHARED
     src/GenericNode.cpp
     src/GenericImageNode.cpp
     src/PipelineFile.cpp
+    src/PluginNode.cpp
     src/PipelineXml.cpp
     src/XmlValues.cpp
     src/gl/HeadlessContext.cpp
@@ -34,6 +37,7 @@ add_library(GratinEngine SHARED
     src/gl/Program.cpp
     src/gl/GpuTransfer.cpp
     src/gl/FullscreenTriangle.cpp
+    src/gl/RenderTargets.cpp
 )
 add_library(Gratin::Engine ALIAS GratinEngine)
 set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine)
@@ -42,6 +46,6 @@ target_include_directories(GratinEngine
     PRIVATE src)
 target_link_libraries(GratinEngine
     PUBLIC PkgConfig::EPOXY pugixml::pugixml glm::glm
-    PRIVATE OpenEXR::OpenEXR PNG::PNG)
+    PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
 # KHR_debug messages reach the engine log in debug builds (and whenever GRATIN_GL_DEBUG=1).
 target_compile_definitions(GratinEngine PRIVATE $<$<CONFIG:Debug>:GRATIN_GL_DEBUG_DEFAULT=1>)

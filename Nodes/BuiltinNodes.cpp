@@ -1,12 +1,14 @@
 #include "gratin/nodes/BuiltinNodes.h"
 
 #include "gratin/nodes/ImageLoaderNode.h"
+#include "gratin/nodes/ImageSaverNode.h"
 
 namespace gratin::nodes {
 
 void registerBuiltinNodes(NodeRegistry& registry) {
     registerEngineNodes(registry);
     registry.add(ImageLoaderNode::makeHandle());
+    registry.add(ImageSaverNode::makeHandle());
 }
 
 }  // namespace gratin::nodes

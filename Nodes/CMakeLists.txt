@@ -1,6 +1,9 @@
-# Gratin::Nodes — built-in nodes written against the same API a user plugin uses.
+# Built-in nodes, written against the same Node API a user plugin uses.
+
+# Gratin::Nodes: the image file nodes, linked into the tools.
 add_library(GratinNodes SHARED
     ImageLoaderNode.cpp
+    ImageSaverNode.cpp
     BuiltinNodes.cpp
 )
 add_library(Gratin::Nodes ALIAS GratinNodes)
@@ -8,3 +11,25 @@ set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes)
 target_include_directories(GratinNodes PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(GratinNodes PUBLIC Gratin::Engine)
+
+# The node library directory: plugins and node files found at run time (NodeLibrary), in the
+# build tree as in the installed tree, beside bin/.
+set(GRATIN_NODE_DIR ${CMAKE_BINARY_DIR}/lib/gratin/nodes)
+
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedGlsl.cmake)
+gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
+                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/Filters/gaussianBlur.glsl)
+add_library(gratin-filters MODULE
+    Filters/FiltersPlugin.cpp
+    Filters/GaussianBlurNode.cpp
+)
+target_include_directories(gratin-filters PRIVATE ${CMAKE_CURRENT_BINARY_DIR} Filters)
+target_link_libraries(gratin-filters PRIVATE Gratin::Engine)
+set_target_properties(gratin-filters PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${GRATIN_NODE_DIR}
+                      CXX_VISIBILITY_PRESET hidden)
+
+# Node files (groups shipped as node types), copied beside the plugins.
+file(GLOB node_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/library/*.gratin-node)
+foreach(file ${node_files})
+    configure_file(${file} ${GRATIN_NODE_DIR}/ COPYONLY)
+endforeach()

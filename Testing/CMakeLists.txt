@@ -5,6 +5,7 @@ include(GoogleTest)
 add_library(gratin-test-support STATIC Support/TestNodes.cpp Support/BuiltinRegistry.cpp)
 target_include_directories(gratin-test-support PUBLIC Support)
 target_link_libraries(gratin-test-support PUBLIC Gratin::Engine Gratin::Nodes)
+add_dependencies(gratin-test-support gratin-filters)
 
 # Tests that need no GL context.
 add_executable(gratin-unit-tests

@@ -175,15 +175,7 @@ const gl::Program* GenericNode::ensureProgram() {
     return m_program ? &m_program : nullptr;
 }
 
-void GenericNode::ensureOutputs(Size size) {
-    if (size == m_size && int(m_outputs.size()) == outputCount() && m_framebuffer) return;
-    m_outputs.clear();
-    std::vector<const gl::Texture2D*> targets;
-    for (int i = 0; i < outputCount(); ++i) m_outputs.emplace_back(size.width, size.height);
-    for (const auto& t : m_outputs) targets.push_back(&t);
-    m_framebuffer = gl::Framebuffer(targets);
-    m_size = size;
-}
+void GenericNode::ensureOutputs(Size size) { m_targets.ensure(size, outputCount()); }
 
 void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
     for (int i = 0; i < inputCount(); ++i) {
@@ -203,23 +195,14 @@ void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
     }
 }
 
-void GenericNode::clearOutputs() const {
-    const float zero[4] = {0, 0, 0, 0};
-    for (int i = 0; i < outputCount(); ++i)
-        glClearNamedFramebufferfv(m_framebuffer.id(), GL_COLOR, i, zero);
-}
+void GenericNode::clearOutputs() const { m_targets.clear(); }
 
-const gl::Texture2D* GenericNode::outputTexture(int port) const {
-    if (port < 0 || port >= int(m_outputs.size())) return nullptr;
-    return &m_outputs[std::size_t(port)];
-}
+const gl::Texture2D* GenericNode::outputTexture(int port) const { return m_targets.texture(port); }
 
 void GenericNode::clean() {
-    m_outputs.clear();
-    m_framebuffer = gl::Framebuffer(gl::NoCreate);
+    m_targets.release();
     m_program = gl::Program(gl::NoCreate);
     m_programOutOfDate = true;
-    m_size = {};
 }
 
 void GenericNode::writeSettings(pugi::xml_node& settings) const {

@@ -9,8 +9,12 @@
 
 namespace gratin {
 
-std::unique_ptr<Node> BasicNodeHandle::createInstance() const {
-    return m_factory(*this);
+std::unique_ptr<Node> NodeHandle::createInstance() const {
+    return createInstanceAs(*this);
+}
+
+std::unique_ptr<Node> BasicNodeHandle::createInstanceAs(const NodeHandle& reported) const {
+    return m_factory(reported);
 }
 
 void SettingsContext::expectOnly(const pugi::xml_node& at,

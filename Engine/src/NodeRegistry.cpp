@@ -58,6 +58,14 @@ std::vector<const NodeHandle*> NodeRegistry::handles() const {
     return out;
 }
 
+std::vector<std::unique_ptr<NodeHandle>> NodeRegistry::takeAll() {
+    std::vector<std::unique_ptr<NodeHandle>> out;
+    for (auto& [id, versions] : m_types)
+        for (auto& [version, handle] : versions) out.push_back(std::move(handle));
+    m_types.clear();
+    return out;
+}
+
 void registerEngineNodes(NodeRegistry& registry) {
     registry.add(GenericImageNode::makeHandle());
     for (const NodeHandle* group :

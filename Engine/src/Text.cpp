@@ -1,9 +1,33 @@
 #include "gratin/engine/Text.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 namespace gratin {
+namespace {
+
+std::string padded(int frame, int width) {
+    std::string digits = std::to_string(std::abs(frame));
+    if (int(digits.size()) < width) digits.insert(0, std::size_t(width) - digits.size(), '0');
+    return (frame < 0 ? "-" : "") + digits;
+}
+
+}  // namespace
+
+std::string framePath(const std::string& pattern, int frame) {
+    const auto first = pattern.find('#');
+    if (first != std::string::npos) {
+        const auto last = pattern.find_first_not_of('#', first);
+        const std::size_t width = (last == std::string::npos ? pattern.size() : last) - first;
+        return pattern.substr(0, first) + padded(frame, int(width)) +
+               (last == std::string::npos ? "" : pattern.substr(last));
+    }
+    const std::filesystem::path path(pattern);
+    const std::string ext = path.extension().string();
+    return pattern.substr(0, pattern.size() - ext.size()) + "-" + padded(frame, 4) + ext;
+}
+
 
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
     std::string out;

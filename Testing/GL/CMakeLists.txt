@@ -5,6 +5,7 @@ add_executable(gratin-gl-tests
     GpuTransferGLTest.cpp
     GlObjectsGLTest.cpp
     GroupGLTest.cpp
+    BuiltinNodesGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE

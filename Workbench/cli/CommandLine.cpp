@@ -5,6 +5,9 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "gratin/engine/NodeLibrary.h"
+#include "gratin/nodes/BuiltinNodes.h"
+
 namespace gratin::cli {
 
 Arguments::Arguments(const std::vector<std::string>& args,
@@ -72,6 +75,14 @@ int runCommand(const CommandSpec& spec, const std::vector<std::string>& rawArgs,
         std::cerr << "gratin " << spec.name << ": " << e.what() << '\n';
         return kError;
     }
+}
+
+std::unique_ptr<NodeRegistry> loadNodeTypes() {
+    auto registry = std::make_unique<NodeRegistry>();
+    nodes::registerBuiltinNodes(*registry);
+    const LibraryReport report = NodeLibrary::load(*registry, NodeLibrary::searchPath());
+    for (const std::string& error : report.errors) std::cerr << "gratin: warning: " << error << '\n';
+    return registry;
 }
 
 std::optional<Size> parseSize(const std::string& text) {

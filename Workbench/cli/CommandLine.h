@@ -2,10 +2,12 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "gratin/engine/NodeRegistry.h"
 #include "gratin/engine/Size.h"
 
 namespace gratin::cli {
@@ -56,11 +58,19 @@ struct CommandSpec {
 int runCommand(const CommandSpec& spec, const std::vector<std::string>& args,
                const std::function<int(const Arguments&)>& body);
 
+/**
+ * @brief Every node type: the built-in ones, then the node files and plugins of the node
+ *        library's search path (NodeLibrary). Files that fail to load are reported on standard
+ *        error as warnings; they do not stop the command.
+ */
+std::unique_ptr<NodeRegistry> loadNodeTypes();
+
 /** @brief Parses "WxH" (e.g. "1920x1080"); nullopt when malformed or not a valid size. */
 std::optional<Size> parseSize(const std::string& text);
 
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
+int runNodes(const std::vector<std::string>& args);
 
 }  // namespace gratin::cli

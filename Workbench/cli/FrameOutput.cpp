@@ -11,6 +11,7 @@
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/ImageFile.h"
+#include "gratin/engine/Text.h"
 
 namespace gratin::cli {
 namespace {
@@ -21,26 +22,9 @@ std::string shellQuote(const std::string& text) {
     return out + "'";
 }
 
-std::string padded(int frame, int width) {
-    std::string digits = std::to_string(std::abs(frame));
-    if (int(digits.size()) < width) digits.insert(0, std::size_t(width) - digits.size(), '0');
-    return (frame < 0 ? "-" : "") + digits;
-}
 
 }  // namespace
 
-std::string framePath(const std::string& pattern, int frame) {
-    const auto first = pattern.find('#');
-    if (first != std::string::npos) {
-        const auto last = pattern.find_first_not_of('#', first);
-        const std::size_t width = (last == std::string::npos ? pattern.size() : last) - first;
-        return pattern.substr(0, first) + padded(frame, int(width)) +
-               (last == std::string::npos ? "" : pattern.substr(last));
-    }
-    const std::filesystem::path path(pattern);
-    const std::string ext = path.extension().string();
-    return pattern.substr(0, pattern.size() - ext.size()) + "-" + padded(frame, 4) + ext;
-}
 
 bool isVideoPath(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();

@@ -7,13 +7,6 @@
 
 namespace gratin::cli {
 
-/**
- * @brief File name of @p frame in a sequence: a run of '#' in @p pattern becomes the frame number
- *        padded to that width ("out-####.png" -> "out-0042.png"); without '#', "-NNNN" is put
- *        before the extension ("out.png" -> "out-0042.png").
- */
-std::string framePath(const std::string& pattern, int frame);
-
 /** @brief True for outputs encoded as video (.mp4, .mkv, .webm, .mov, .gif). */
 bool isVideoPath(const std::string& path);
 

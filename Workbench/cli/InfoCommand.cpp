@@ -3,7 +3,6 @@
 #include "CommandLine.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/PipelineFile.h"
-#include "gratin/nodes/BuiltinNodes.h"
 
 namespace gratin::cli {
 namespace {
@@ -19,9 +18,8 @@ const char* kHelp =
 int runInfo(const std::vector<std::string>& rawArgs) {
     return runCommand(
         {"info", kHelp, {}, {}, 1, "one PIPELINE file"}, rawArgs, [](const Arguments& args) {
-            NodeRegistry registry;
-            nodes::registerBuiltinNodes(registry);
-            auto graph = loadPipeline(args.positionals().front(), registry);
+            const auto registry = loadNodeTypes();
+            auto graph = loadPipeline(args.positionals().front(), *registry);
             std::cout << args.positionals().front() << ": " << graph->nodeCount()
                       << " nodes, default size " << graph->defaultOutputSize().toString() << "\n";
             for (NodeId id : graph->topologicalOrder()) {

@@ -12,7 +12,6 @@
 #include "gratin/engine/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
-#include "gratin/nodes/BuiltinNodes.h"
 
 namespace gratin::cli {
 namespace {
@@ -138,9 +137,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
 
         // The context first: it must outlive every GL object of the graph.
         auto context = gl::HeadlessContext::create();
-        NodeRegistry registry;
-        nodes::registerBuiltinNodes(registry);
-        std::unique_ptr<Graph> graph = loadPipeline(pipelinePath, registry);
+        const auto registry = loadNodeTypes();
+        std::unique_ptr<Graph> graph = loadPipeline(pipelinePath, *registry);
         if (auto sizeText = args.value("--size")) {
             const auto size = parseSize(*sizeText);
             if (!size)

@@ -14,6 +14,7 @@ const char* kUsage =
     "  render PIPELINE   evaluate a .gratin pipeline headless and write an EXR or PNG image\n"
     "  info PIPELINE     list the nodes, ports and parameters of a pipeline\n"
     "  compare A B       compare two images (RMSE, max difference, PSNR) for regression tests\n"
+    "  nodes             list the installed node types (built-in, node files, plugins)\n"
     "\n"
     "'gratin <command> --help' describes each command.\n"
     "Exit status: 0 success, 1 comparison failed, 2 error.\n";
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (command == "render") return gratin::cli::runRender(args);
     if (command == "info") return gratin::cli::runInfo(args);
     if (command == "compare") return gratin::cli::runCompare(args);
+    if (command == "nodes") return gratin::cli::runNodes(args);
     std::cerr << "gratin: unknown command '" << command << "'\n\n" << kUsage;
     return gratin::cli::kError;
 }

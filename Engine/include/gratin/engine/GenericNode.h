@@ -7,6 +7,7 @@
 #include "gratin/engine/Node.h"
 #include "gratin/engine/gl/Framebuffer.h"
 #include "gratin/engine/gl/Program.h"
+#include "gratin/engine/gl/RenderTargets.h"
 #include "gratin/engine/gl/Texture.h"
 
 namespace gratin {
@@ -56,7 +57,7 @@ public:
     bool readsTime() const override { return !m_program || m_usesTime; }
 
     const gl::Texture2D* outputTexture(int port) const override;
-    Size outputSize() const override { return m_size; }
+    Size outputSize() const override { return m_targets.size(); }
 
     void writeSettings(pugi::xml_node& settings) const override;
     void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
@@ -76,7 +77,7 @@ protected:
     /** @brief Binds input textures to units 0..n-1 and sets the samplers and parameters.
      *         An unconnected input samples as (0, 0, 0, 1), GL's value for no texture. */
     void bindInputsAndParameters(const gl::Program& program) const;
-    const gl::Framebuffer& framebuffer() const { return m_framebuffer; }
+    const gl::Framebuffer& framebuffer() const { return m_targets.framebuffer(); }
     /** @brief Clears every output to transparent black (no program to draw with). */
     void clearOutputs() const;
 
@@ -91,9 +92,7 @@ private:
     bool m_usesTime = false;
     std::string m_buildError;
     std::vector<gl::ShaderMessage> m_messages;
-    std::vector<gl::Texture2D> m_outputs;
-    gl::Framebuffer m_framebuffer{gl::NoCreate};
-    Size m_size;
+    gl::RenderTargets m_targets;
 };
 
 }  // namespace gratin

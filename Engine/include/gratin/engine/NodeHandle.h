@@ -27,7 +27,13 @@ class NodeHandle {
 public:
     virtual ~NodeHandle() = default;
     virtual const NodeTypeInfo& info() const = 0;
-    virtual std::unique_ptr<Node> createInstance() const = 0;
+    /** @brief A new node of this type. */
+    std::unique_ptr<Node> createInstance() const;
+    /**
+     * @brief A new node of this type's class that reports @p reported as its type: how a node
+     *        file makes instances of the generic or group class under its own id.
+     */
+    virtual std::unique_ptr<Node> createInstanceAs(const NodeHandle& reported) const = 0;
 };
 
 /** @brief The common handle: a fixed description and a factory function. */
@@ -37,9 +43,7 @@ public:
     BasicNodeHandle(NodeTypeInfo info, Factory factory)
         : m_info(std::move(info)), m_factory(std::move(factory)) {}
     const NodeTypeInfo& info() const override { return m_info; }
-    std::unique_ptr<Node> createInstance() const override;
-    /** @brief The factory, to create nodes that report another handle (node files). */
-    const Factory& factory() const { return m_factory; }
+    std::unique_ptr<Node> createInstanceAs(const NodeHandle& reported) const override;
 
 private:
     NodeTypeInfo m_info;

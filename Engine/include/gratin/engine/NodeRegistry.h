@@ -35,7 +35,15 @@ public:
     /** @brief Every installed handle, ordered by id then version. */
     std::vector<const NodeHandle*> handles() const;
 
+    /** @brief Removes and returns every handle (to move types from one registry to another). */
+    std::vector<std::unique_ptr<NodeHandle>> takeAll();
+    /** @brief Keeps @p resource (a loaded plugin library) alive as long as this registry, after
+     *         its handles are gone. Nodes made from a plugin's types must die before it. */
+    void keepAlive(std::shared_ptr<void> resource) { m_resources.push_back(std::move(resource)); }
+
 private:
+    // Declared first, destroyed last: the handles' code may live in these libraries.
+    std::vector<std::shared_ptr<void>> m_resources;
     std::map<std::string, std::map<int, std::unique_ptr<NodeHandle>>> m_types;
 };
 

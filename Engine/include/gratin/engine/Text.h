@@ -8,6 +8,13 @@ namespace gratin {
 /** @brief "a, b, c" (or with another separator). */
 std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
 
+/**
+ * @brief File name of @p frame in a sequence: a run of '#' in @p pattern becomes the frame number
+ *        padded to that width ("out-####.png" -> "out-0042.png"); without '#', "-NNNN" is put
+ *        before the extension ("out.png" -> "out-0042.png").
+ */
+std::string framePath(const std::string& pattern, int frame);
+
 /** @brief Extension of a path with its dot, lower case: "Photo.PNG" -> ".png"; "" when none. */
 std::string lowercaseExtension(const std::string& path);
 

@@ -4,7 +4,8 @@
 
 namespace gratin::nodes {
 
-/** @brief Registers every built-in node of this library (and the engine's own types). */
+/** @brief Registers the engine's own types and this library's (image loader and saver). The
+ *         other built-in nodes are plugins, found by NodeLibrary in lib/gratin/nodes. */
 void registerBuiltinNodes(NodeRegistry& registry);
 
 }  // namespace gratin::nodes

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <vector>
+
+#include "gratin/engine/Size.h"
+#include "gratin/engine/gl/Framebuffer.h"
+#include "gratin/engine/gl/Texture.h"
+
+namespace gratin::gl {
+
+/**
+ * @brief A node's outputs: one RGBA32F texture per output, all attached to one framebuffer
+ *        (attachment i = output i = `layout(location = i)`). Reallocated only when the size or
+ *        the number of outputs changes.
+ */
+class RenderTargets {
+public:
+    /** @brief Makes sure there are @p count textures of @p size. */
+    void ensure(Size size, int count);
+    void release();
+
+    int count() const { return int(m_textures.size()); }
+    Size size() const { return m_size; }
+    const Texture2D* texture(int i) const {
+        return i >= 0 && i < count() ? &m_textures[std::size_t(i)] : nullptr;
+    }
+    const Framebuffer& framebuffer() const { return m_framebuffer; }
+    /** @brief Binds the framebuffer with the viewport on the whole size. */
+    void bind() const { m_framebuffer.bindForDrawing(); }
+    /** @brief Clears every target to @p value. */
+    void clear(float r = 0.f, float g = 0.f, float b = 0.f, float a = 0.f) const;
+
+private:
+    std::vector<Texture2D> m_textures;
+    Framebuffer m_framebuffer{NoCreate};
+    Size m_size;
+};
+
+}  // namespace gratin::gl

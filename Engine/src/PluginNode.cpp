@@ -1,0 +1,86 @@
+#include "gratin/engine/PluginNode.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/gl/Texture.h"
+
+namespace gratin {
+
+void PluginNode::clean() {
+    m_outputs.release();
+    m_triangle.reset();
+}
+
+gl::Program PluginNode::fullscreenProgram(const std::string& fragmentSource) {
+    // The vertex shader follows the fragment shader's #version line.
+    std::string version = "450 core";
+    if (fragmentSource.rfind("#version ", 0) == 0)
+        version = fragmentSource.substr(9, fragmentSource.find('\n') - 9);
+    gl::ProgramBuildResult build =
+        gl::Program::build({{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
+                            {gl::ShaderStage::Fragment, fragmentSource}});
+    if (build.ok()) return std::move(build.program);
+    std::string messages;
+    for (const gl::ShaderMessage& m : build.messages)
+        messages += std::string("\n  ") + gl::toString(m.stage) +
+                    (m.line > 0 ? " line " + std::to_string(m.line) : "") + ": " + m.text;
+    throw Error("a built-in shader does not compile:" + messages);
+}
+
+std::string PluginNode::readShaderFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw Error("cannot open the shader file", ErrorContext{.file = path});
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+gl::RenderTargets& PluginNode::outputs(Size size) {
+    m_outputs.ensure(size, outputCount());
+    return m_outputs;
+}
+
+void PluginNode::bindInput(int port, GLuint unit) const {
+    if (const gl::Texture2D* t = inputTexture(port)) t->bind(unit);
+    else glBindTextureUnit(unit, 0);
+}
+
+Size PluginNode::inputSize(int port) const {
+    const gl::Texture2D* t = inputTexture(port);
+    return t ? Size{t->width(), t->height()} : Size{};
+}
+
+void PluginNode::drawFullscreen(const gl::Program& program, const gl::RenderTargets& targets) {
+    if (!m_triangle) m_triangle = std::make_unique<gl::FullscreenTriangle>();
+    targets.bind();
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    program.use();
+    m_triangle->draw();
+}
+
+void PluginNode::setUniform(const gl::Program& p, const char* name, float v) {
+    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform1f(p.id(), l, v);
+}
+void PluginNode::setUniform(const gl::Program& p, const char* name, int v) {
+    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform1i(p.id(), l, v);
+}
+void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec2 v) {
+    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform2f(p.id(), l, v.x, v.y);
+}
+void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec3 v) {
+    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform3f(p.id(), l, v.x, v.y, v.z);
+}
+void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec4 v) {
+    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform4f(p.id(), l, v.x, v.y, v.z, v.w);
+}
+void PluginNode::setUniform(const gl::Program& p, const char* name, const glm::mat4& v) {
+    if (GLint l = p.uniformLocation(name); l >= 0)
+        glProgramUniformMatrix4fv(p.id(), l, 1, GL_FALSE, glm::value_ptr(v));
+}
+
+}  // namespace gratin

@@ -1,0 +1,13 @@
+// The built-in filter nodes, built as a plugin through the same API a user plugin uses.
+#include "GaussianBlurNode.h"
+#include "gratin/engine/Plugin.h"
+
+namespace {
+
+void registerFilters(gratin::NodeRegistry& registry) {
+    registry.add(gratin::nodes::GaussianBlurNode::makeHandle());
+}
+
+}  // namespace
+
+GRATIN_PLUGIN("gratin-filters", registerFilters)

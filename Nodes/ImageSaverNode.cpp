@@ -1,0 +1,74 @@
+#include "gratin/nodes/ImageSaverNode.h"
+
+#include <filesystem>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Graph.h"
+#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/Text.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+
+namespace gratin::nodes {
+
+std::unique_ptr<NodeHandle> ImageSaverNode::makeHandle() {
+    NodeTypeInfo info;
+    info.id = kTypeId;
+    info.version = kVersion;
+    info.name = "Save image";
+    info.path = "Image/";
+    info.description = "Writes its input to an EXR or PNG file, and passes it on.";
+    info.help =
+        "Each run writes the input: .exr as 32-bit float RGBA, .png as 8-bit sRGB (clamped).\n"
+        "A run of '#' in the path becomes the frame number (out-####.png), so rendering frames\n"
+        "writes a sequence. A relative path is relative to the pipeline file's folder. The output\n"
+        "is the input itself, so the saver can sit in the middle of a pipeline.";
+    info.inputs = {"image"};
+    info.outputs = {"image"};
+    return makeNodeHandle<ImageSaverNode>(std::move(info));
+}
+
+ImageSaverNode::ImageSaverNode(const NodeHandle& handle) : Node(handle) {}
+
+void ImageSaverNode::setFile(std::string path) {
+    if (path == m_file) return;
+    m_file = std::move(path);
+    markDirty();
+}
+
+std::string ImageSaverNode::resolvedFile(int frame) const {
+    std::filesystem::path path(m_file.find('#') == std::string::npos ? m_file : framePath(m_file, frame));
+    if (path.is_relative() && graph() && !graph()->baseDirectory().empty())
+        path = std::filesystem::path(graph()->baseDirectory()) / path;
+    return path.lexically_normal().string();
+}
+
+void ImageSaverNode::apply() {
+    if (m_file.empty()) throw Error("no file to save to");
+    const gl::Texture2D* input = inputTexture(0);
+    if (!input) throw Error("input 'image' is not connected");
+    const std::string path = resolvedFile(graph() ? graph()->frame() : 0);
+    writeImage(path, gl::readbackImage(*input));
+    m_lastWritten = path;
+}
+
+const gl::Texture2D* ImageSaverNode::outputTexture(int port) const {
+    return port == 0 ? inputTexture(0) : nullptr;
+}
+
+Size ImageSaverNode::outputSize() const {
+    const gl::Texture2D* t = outputTexture(0);
+    return t ? Size{t->width(), t->height()} : Size{};
+}
+
+void ImageSaverNode::writeSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("file") = m_file.c_str();
+}
+
+void ImageSaverNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    context.expectOnly(settings, {"file"}, {});
+    const std::string file = settings.attribute("file").value();
+    if (file.empty()) context.fail(settings, "missing attribute 'file' (where to save)");
+    setFile(file);
+}
+
+}  // namespace gratin::nodes

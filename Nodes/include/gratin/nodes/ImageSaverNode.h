@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gratin/engine/Node.h"
+
+namespace gratin::nodes {
+
+/**
+ * @brief Writes its input to an image file (EXR 32-bit float or PNG 8-bit sRGB, by extension)
+ *        each time it runs, and passes the input on unchanged (no copy). A '#' run in the path is
+ *        the frame number, so an animation writes one file per frame. This is the one node that
+ *        reads a texture back during evaluation, by design.
+ */
+class ImageSaverNode final : public Node {
+public:
+    static constexpr const char* kTypeId = "gratin.image.save";
+    static constexpr int kVersion = 1;
+    static std::unique_ptr<NodeHandle> makeHandle();
+
+    explicit ImageSaverNode(const NodeHandle& handle);
+
+    const std::string& file() const { return m_file; }
+    void setFile(std::string path);
+    /** @brief The path written at @p frame: absolute, or relative to the pipeline's folder. */
+    std::string resolvedFile(int frame) const;
+    /** @brief The file written by the last run, "" before. */
+    const std::string& lastWritten() const { return m_lastWritten; }
+
+    void apply() override;
+    const gl::Texture2D* outputTexture(int port) const override;
+    Size outputSize() const override;
+
+    void writeSettings(pugi::xml_node& settings) const override;
+    void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
+
+private:
+    std::string m_file;
+    std::string m_lastWritten;
+};
+
+}  // namespace gratin::nodes

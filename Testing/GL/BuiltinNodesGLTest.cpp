@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "BuiltinRegistry.h"
+#include "GlTestContext.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Graph.h"
+#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/nodes/ImageLoaderNode.h"
+#include "gratin/nodes/ImageSaverNode.h"
+
+using namespace gratin;
+namespace fs = std::filesystem;
+
+namespace {
+
+class BuiltinNodesTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        GRATIN_REQUIRE_CONTEXT();
+        m_dir = fs::temp_directory_path() / ("gratin-builtin-" + std::to_string(::getpid()));
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override {
+        if (!m_dir.empty()) fs::remove_all(m_dir);
+    }
+
+    /** A loader of @p image (written to an EXR), added to @p graph. */
+    NodeId addImage(Graph& graph, const Image& image, const std::string& name) {
+        const std::string file = (m_dir / (name + ".exr")).string();
+        writeExr(file, {{"", image}});
+        auto node = registry().create(nodes::ImageLoaderNode::kTypeId, 1);
+        dynamic_cast<nodes::ImageLoaderNode&>(*node).setFile(file);
+        return graph.addNode(std::move(node), name);
+    }
+    NodeId add(Graph& graph, const std::string& type, const std::string& name) {
+        return graph.addNode(registry().create(type, 1), name);
+    }
+    static const NodeRegistry& registry() { return gratin::testing::builtinRegistry(); }
+
+    fs::path m_dir;
+};
+
+/** Separable Gaussian with clamped edges, on the CPU: the reference for the GPU blur. */
+Image blurOnCpu(const Image& in, float sigma) {
+    const int radius = int(std::ceil(3.f * sigma));
+    std::vector<double> w(std::size_t(2 * radius + 1));
+    double total = 0;
+    for (int i = -radius; i <= radius; ++i) total += w[std::size_t(i + radius)] = std::exp(-0.5 * i * i / (sigma * sigma));
+    auto pass = [&](const Image& src, int dx, int dy) {
+        Image out(src.width, src.height);
+        for (int y = 0; y < src.height; ++y)
+            for (int x = 0; x < src.width; ++x)
+                for (int c = 0; c < 4; ++c) {
+                    double sum = 0;
+                    for (int i = -radius; i <= radius; ++i) {
+                        const int sx = std::clamp(x + i * dx, 0, src.width - 1);
+                        const int sy = std::clamp(y + i * dy, 0, src.height - 1);
+                        sum += w[std::size_t(i + radius)] * src.pixel(sx, sy)[c];
+                    }
+                    out.pixel(x, y)[c] = float(sum / total);
+                }
+        return out;
+    };
+    return pass(pass(in, 1, 0), 0, 1);
+}
+
+}  // namespace
+
+TEST_F(BuiltinNodesTest, GaussianBlurMatchesACpuReference) {
+    Image image(23, 17);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float((i * 7919) % 101) / 50.f - 0.5f;
+    Graph graph;
+    const NodeId source = addImage(graph, image, "noise");
+    const NodeId blur = add(graph, "gratin.filter.gaussian-blur", "blur");
+    graph.connect(source, 0, blur, 0);
+    for (float sigma : {0.f, 0.7f, 2.5f}) {
+        graph.node(blur).parameters().setValue("sigma", {sigma});
+        ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(blur).error();
+        const Image gpu = gl::readbackImage(*graph.node(blur).outputTexture(0));
+        const Image cpu = sigma == 0.f ? image : blurOnCpu(image, sigma);
+        ASSERT_EQ(gpu.width, 23);
+        double worst = 0;
+        for (std::size_t i = 0; i < gpu.pixels.size(); ++i) worst = std::max(worst, double(std::abs(gpu.pixels[i] - cpu.pixels[i])));
+        EXPECT_LT(worst, 1e-5) << "sigma " << sigma;
+    }
+}
+
+TEST_F(BuiltinNodesTest, GaussianBlurWithoutInputIsANodeError) {
+    Graph graph;
+    const NodeId blur = add(graph, "gratin.filter.gaussian-blur", "blur");
+    EXPECT_EQ(graph.evaluate().failed, 1);
+    EXPECT_NE(graph.node(blur).error().find("not connected"), std::string::npos);
+}
+
+TEST_F(BuiltinNodesTest, SaverWritesEachFrameAndPassesItsInputOn) {
+    Image image(4, 3);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i) * 0.25f;
+    Graph graph;
+    graph.setBaseDirectory(m_dir.string());
+    const NodeId source = addImage(graph, image, "src");
+    const NodeId saver = add(graph, nodes::ImageSaverNode::kTypeId, "save");
+    dynamic_cast<nodes::ImageSaverNode&>(graph.node(saver)).setFile("out-##.exr");
+    graph.connect(source, 0, saver, 0);
+    graph.setFrame(7);
+    ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(saver).error();
+    EXPECT_EQ(readImage((m_dir / "out-07.exr").string()).pixels, image.pixels);
+    EXPECT_EQ(graph.node(saver).outputTexture(0), graph.node(source).outputTexture(0)) << "no copy";
+}
