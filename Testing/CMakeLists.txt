@@ -19,12 +19,18 @@ add_executable(gratin-unit-tests
     Unit/ShaderLogTest.cpp
     Unit/AnimationTest.cpp
     Unit/GroupTest.cpp
+    Unit/NodeLibraryTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
 gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(Plugins)
+target_compile_definitions(gratin-unit-tests PRIVATE
+    GRATIN_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/Plugins")
+add_dependencies(gratin-unit-tests GoodPlugin WrongAbiPlugin ThrowingPlugin NotAPlugin)
 
 add_subdirectory(GL)
 add_subdirectory(Cli)

@@ -140,3 +140,8 @@ gratin_cli_test(render-set-inside-group 1
 gratin_cli_test(render-set-unknown-group-node 2
     CMD ${gratin} render ${pipelines}/sharpen.gratin --set sharpen/nothing.amount=4 --output x.png
     STDERR "no node named 'sharpen/nothing'")
+# Built-in plugin (Gaussian blur) and node file (sharpen) from the node library.
+gratin_regression_test(blur ${pipelines}/blur.gratin ${baselines}/blur.png)
+gratin_cli_test(nodes-lists-library-types 0 CMD ${gratin} nodes
+    STDOUT "gratin.filter.gaussian-blur v1  Filter/Gaussian blur  \\([^)]*gratin-filters.so\\).*gratin.filter.sharpen v1")
+gratin_cli_test(help-nodes 0 CMD ${gratin} nodes --help STDOUT "GRATIN_NODE_PATH")

@@ -16,18 +16,22 @@ void CountingNode::apply() {
     lastRunSequence = sequence++;
 }
 
+void registerCountingNodes(NodeRegistry& registry) {
+    for (int inputs = 0; inputs <= 3; ++inputs) {
+        NodeTypeInfo info;
+        info.id = "test.count" + std::to_string(inputs);
+        info.name = "Count";
+        for (int i = 0; i < inputs; ++i) info.inputs.push_back("in" + std::to_string(i));
+        info.outputs = {"out"};
+        registry.add(makeNodeHandle<CountingNode>(info));
+    }
+}
+
 NodeRegistry& countingRegistry() {
     static NodeRegistry registry = [] {
         NodeRegistry r;
         registerEngineNodes(r);  // groups of counting nodes, in files too
-        for (int inputs = 0; inputs <= 3; ++inputs) {
-            NodeTypeInfo info;
-            info.id = "test.count" + std::to_string(inputs);
-            info.name = "Count";
-            for (int i = 0; i < inputs; ++i) info.inputs.push_back("in" + std::to_string(i));
-            info.outputs = {"out"};
-            r.add(makeNodeHandle<CountingNode>(info));
-        }
+        registerCountingNodes(r);
         return r;
     }();
     return registry;

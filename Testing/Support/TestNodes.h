@@ -25,6 +25,8 @@ public:
 const NodeHandle& countingHandle(int inputs);
 /** @brief A registry holding the counting handles and the engine's own types (groups). */
 NodeRegistry& countingRegistry();
+/** @brief Adds the counting types ("test.count0" ... "test.count3") to @p registry. */
+void registerCountingNodes(NodeRegistry& registry);
 
 /** @brief Adds a counting node with @p inputs inputs and a float parameter "k". */
 NodeId addCounting(Graph& graph, int inputs, const std::string& name = "");
