@@ -17,6 +17,10 @@ option(GRATIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 include(GNUInstallDirs)
+# The node library is lib/gratin/nodes beside bin/ in the build and install trees alike, so the
+# libraries go to lib/ (not lib/<multiarch>/), and installed programs find them through RPATH.
+set(CMAKE_INSTALL_LIBDIR lib)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -24,6 +28,19 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_subdirectory(Engine)
 add_subdirectory(Nodes)
 add_subdirectory(Workbench)
+
+# The CMake package: find_package(Gratin) gives Gratin::Engine, Gratin::Nodes and
+# gratin_add_plugin() (see Examples/plugin/).
+include(CMakePackageConfigHelpers)
+set(GRATIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Gratin)
+install(EXPORT GratinTargets NAMESPACE Gratin:: DESTINATION ${GRATIN_CMAKE_DIR})
+configure_package_config_file(cmake/GratinConfig.cmake.in ${CMAKE_BINARY_DIR}/GratinConfig.cmake
+                              INSTALL_DESTINATION ${GRATIN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/GratinConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/GratinConfig.cmake ${CMAKE_BINARY_DIR}/GratinConfigVersion.cmake
+              cmake/GratinPlugin.cmake
+        DESTINATION ${GRATIN_CMAKE_DIR})
 
 if(GRATIN_BUILD_TESTS)
     enable_testing()

@@ -40,7 +40,7 @@ add_library(GratinEngine SHARED
     src/gl/RenderTargets.cpp
 )
 add_library(Gratin::Engine ALIAS GratinEngine)
-set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine)
+set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine EXPORT_NAME Engine)
 target_include_directories(GratinEngine
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
@@ -49,3 +49,8 @@ target_link_libraries(GratinEngine
     PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
 # KHR_debug messages reach the engine log in debug builds (and whenever GRATIN_GL_DEBUG=1).
 target_compile_definitions(GratinEngine PRIVATE $<$<CONFIG:Debug>:GRATIN_GL_DEBUG_DEFAULT=1>)
+
+install(TARGETS GratinEngine EXPORT GratinTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -7,7 +7,7 @@ add_library(GratinNodes SHARED
     BuiltinNodes.cpp
 )
 add_library(Gratin::Nodes ALIAS GratinNodes)
-set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes)
+set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes EXPORT_NAME Nodes)
 target_include_directories(GratinNodes PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(GratinNodes PUBLIC Gratin::Engine)
@@ -33,3 +33,10 @@ file(GLOB node_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/library/*.gra
 foreach(file ${node_files})
     configure_file(${file} ${GRATIN_NODE_DIR}/ COPYONLY)
 endforeach()
+
+install(TARGETS GratinNodes EXPORT GratinTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS gratin-filters LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gratin/nodes)
+install(FILES ${node_files} DESTINATION ${CMAKE_INSTALL_LIBDIR}/gratin/nodes)

@@ -145,3 +145,10 @@ gratin_regression_test(blur ${pipelines}/blur.gratin ${baselines}/blur.png)
 gratin_cli_test(nodes-lists-library-types 0 CMD ${gratin} nodes
     STDOUT "gratin.filter.gaussian-blur v1  Filter/Gaussian blur  \\([^)]*gratin-filters.so\\).*gratin.filter.sharpen v1")
 gratin_cli_test(help-nodes 0 CMD ${gratin} nodes --help STDOUT "GRATIN_NODE_PATH")
+
+# The installable package and an out-of-tree plugin built with find_package(Gratin).
+add_test(NAME package.out-of-tree-plugin
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DGRATIN=${gratin}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/OutOfTreePlugin.cmake)
+set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" TIMEOUT 300)
