@@ -18,10 +18,12 @@ set(GRATIN_NODE_DIR ${CMAKE_BINARY_DIR}/lib/gratin/nodes)
 
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedGlsl.cmake)
 gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
-                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/Filters/gaussianBlur.glsl)
+                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/Filters/gaussianBlur.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/fftPass.glsl)
 add_library(gratin-filters MODULE
     Filters/FiltersPlugin.cpp
     Filters/GaussianBlurNode.cpp
+    Filters/FftNode.cpp
 )
 target_include_directories(gratin-filters PRIVATE ${CMAKE_CURRENT_BINARY_DIR} Filters)
 target_link_libraries(gratin-filters PRIVATE Gratin::Engine)

@@ -73,6 +73,7 @@ GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
 
 void GenericNode::addUserParameter(Parameter parameter) {
     const std::string& n = parameter.name();
+    if (!isGlslIdentifier(n)) throw Error("parameter name '" + n + "' is not a usable GLSL identifier");
     if (isReservedName(n)) throw Error("parameter name '" + n + "' is reserved by the header");
     if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
         throw Error("parameter name '" + n + "' is also the name of a port");

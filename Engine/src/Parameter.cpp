@@ -99,12 +99,15 @@ std::optional<ParameterType> parameterTypeFromString(const std::string& name) {
     return std::nullopt;
 }
 
-bool isGlslIdentifier(const std::string& name) {
+bool isIdentifier(const std::string& name) {
     if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
-    if (name.rfind("gl_", 0) == 0 || reservedGlslWords().count(name)) return false;
     return std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
     });
+}
+
+bool isGlslIdentifier(const std::string& name) {
+    return isIdentifier(name) && name.rfind("gl_", 0) != 0 && !reservedGlslWords().count(name);
 }
 
 Parameter::Parameter(std::string name, ParameterType type) : m_name(std::move(name)), m_type(type) {
@@ -290,8 +293,8 @@ bool ParameterSet::applyTime(double time) {
 }
 
 Parameter& ParameterSet::add(Parameter parameter) {
-    if (!isGlslIdentifier(parameter.name()))
-        throw Error("parameter name '" + parameter.name() + "' is not a valid GLSL identifier");
+    if (!isIdentifier(parameter.name()))
+        throw Error("parameter name '" + parameter.name() + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
     if (find(parameter.name())) throw Error("parameter '" + parameter.name() + "' already exists");
     if (parameter.type() == ParameterType::Enum && parameter.enumItems().empty())
         throw Error("enum parameter '" + parameter.name() + "' needs at least one item");

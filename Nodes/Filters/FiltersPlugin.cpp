@@ -1,4 +1,5 @@
 // The built-in filter nodes, built as a plugin through the same API a user plugin uses.
+#include "FftNode.h"
 #include "GaussianBlurNode.h"
 #include "gratin/engine/Plugin.h"
 
@@ -6,6 +7,7 @@ namespace {
 
 void registerFilters(gratin::NodeRegistry& registry) {
     registry.add(gratin::nodes::GaussianBlurNode::makeHandle());
+    registry.add(gratin::nodes::FftNode::makeHandle());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 
 #include "BuiltinRegistry.h"
@@ -109,4 +110,89 @@ TEST_F(BuiltinNodesTest, SaverWritesEachFrameAndPassesItsInputOn) {
     ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(saver).error();
     EXPECT_EQ(readImage((m_dir / "out-07.exr").string()).pixels, image.pixels);
     EXPECT_EQ(graph.node(saver).outputTexture(0), graph.node(source).outputTexture(0)) << "no copy";
+}
+
+namespace {
+
+/** The 2D DFT on the CPU, in texture coordinates (row 0 = bottom), of the (R + iG) pairs. */
+std::vector<std::complex<double>> dftOnCpu(const Image& image) {
+    const int w = image.width, h = image.height;
+    auto at = [&](int x, int y) {  // texture row y is image row h-1-y
+        const float* p = image.pixel(x, h - 1 - y);
+        return std::complex<double>(p[0], p[1]);
+    };
+    std::vector<std::complex<double>> out(std::size_t(w * h));
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u) {
+            std::complex<double> sum = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    sum += at(x, y) * std::polar(1.0, -2.0 * M_PI * (double(u * x) / w + double(v * y) / h));
+            out[std::size_t(v * w + u)] = sum;
+        }
+    return out;
+}
+
+}  // namespace
+
+TEST_F(BuiltinNodesTest, FftMatchesACpuDftAndForwardThenInverseIsTheIdentity) {
+    Image image(16, 8);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float((i * 2654435761u) % 1000) / 500.f - 1.f;
+    Graph graph;
+    const NodeId source = addImage(graph, image, "signal");
+    const NodeId forward = add(graph, "gratin.filter.fft", "forward");
+    const NodeId inverse = add(graph, "gratin.filter.fft", "inverse");
+    graph.node(inverse).parameters().setValue("inverse", {1});
+    graph.connect(source, 0, forward, 0);
+    graph.connect(forward, 0, inverse, 0);
+    ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(forward).error();
+
+    const Image spectrum = gl::readbackImage(*graph.node(forward).outputTexture(0));
+    const auto reference = dftOnCpu(image);
+    double worst = 0;
+    for (int v = 0; v < 8; ++v)
+        for (int u = 0; u < 16; ++u) {
+            const float* p = spectrum.pixel(u, 7 - v);
+            worst = std::max(worst, std::abs(std::complex<double>(p[0], p[1]) - reference[std::size_t(v * 16 + u)]));
+        }
+    EXPECT_LT(worst, 1e-3) << "spectrum vs CPU DFT";
+
+    const Image back = gl::readbackImage(*graph.node(inverse).outputTexture(0));
+    double roundTrip = 0;
+    for (std::size_t i = 0; i < back.pixels.size(); ++i)
+        roundTrip = std::max(roundTrip, double(std::abs(back.pixels[i] - image.pixels[i])));
+    EXPECT_LT(roundTrip, 1e-4) << "forward then inverse";
+}
+
+TEST_F(BuiltinNodesTest, FftOfASinePeaksAtItsFrequency) {
+    const int w = 64, h = 16, cycles = 5;
+    Image image(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) image.pixel(x, y)[0] = float(std::cos(2.0 * M_PI * cycles * x / w));
+    Graph graph;
+    const NodeId source = addImage(graph, image, "sine");
+    const NodeId fft = add(graph, "gratin.filter.fft", "fft");
+    graph.connect(source, 0, fft, 0);
+    ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(fft).error();
+    const Image spectrum = gl::readbackImage(*graph.node(fft).outputTexture(0));
+    auto magnitude = [&](int u, int v) {
+        const float* p = spectrum.pixel(u, h - 1 - v);
+        return std::hypot(double(p[0]), double(p[1]));
+    };
+    EXPECT_NEAR(magnitude(cycles, 0), w * h / 2.0, 1e-2);
+    EXPECT_NEAR(magnitude(w - cycles, 0), w * h / 2.0, 1e-2) << "the negative frequency";
+    double elsewhere = 0;
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u)
+            if (!(v == 0 && (u == cycles || u == w - cycles))) elsewhere = std::max(elsewhere, magnitude(u, v));
+    EXPECT_LT(elsewhere, 1e-2);
+}
+
+TEST_F(BuiltinNodesTest, FftRefusesSizesThatAreNotPowersOfTwo) {
+    Graph graph;
+    const NodeId source = addImage(graph, Image(12, 8), "odd");
+    const NodeId fft = add(graph, "gratin.filter.fft", "fft");
+    graph.connect(source, 0, fft, 0);
+    EXPECT_EQ(graph.evaluate().failed, 1);
+    EXPECT_NE(graph.node(fft).error().find("power-of-two sizes, got 12x8"), std::string::npos) << graph.node(fft).error();
 }

@@ -160,8 +160,11 @@ private:
     std::function<void()> m_onStructureChange;
 };
 
-/** @brief True for [A-Za-z_][A-Za-z0-9_]* that is not a GLSL keyword or common built-in
- *         function and does not start with "gl_". */
+/** @brief True for [A-Za-z_][A-Za-z0-9_]* (what any parameter name must be). */
+bool isIdentifier(const std::string& name);
+/** @brief An identifier that is not a GLSL keyword or common built-in function and does not
+ *         start with "gl_" (what a generic node's port and parameter names must be: each
+ *         becomes a name in the generated header). */
 bool isGlslIdentifier(const std::string& name);
 
 }  // namespace gratin
