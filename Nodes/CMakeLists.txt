@@ -19,11 +19,17 @@ set(GRATIN_NODE_DIR ${CMAKE_BINARY_DIR}/lib/gratin/nodes)
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedGlsl.cmake)
 gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
                   FILES ${CMAKE_CURRENT_SOURCE_DIR}/Filters/gaussianBlur.glsl
-                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/fftPass.glsl)
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/fftPass.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonInit.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonSmooth.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonResidual.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonRestrict.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonProlong.glsl)
 add_library(gratin-filters MODULE
     Filters/FiltersPlugin.cpp
     Filters/GaussianBlurNode.cpp
     Filters/FftNode.cpp
+    Filters/PoissonNode.cpp
 )
 target_include_directories(gratin-filters PRIVATE ${CMAKE_CURRENT_BINARY_DIR} Filters)
 target_link_libraries(gratin-filters PRIVATE Gratin::Engine)
@@ -33,7 +39,9 @@ set_target_properties(gratin-filters PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTO
 # Node files (groups shipped as node types), copied beside the plugins.
 file(GLOB node_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/library/*.gratin-node)
 foreach(file ${node_files})
-    configure_file(${file} ${GRATIN_NODE_DIR}/ COPYONLY)
+    # A full destination name: "DIR/" would be taken as a file name while DIR does not exist.
+    get_filename_component(name ${file} NAME)
+    configure_file(${file} ${GRATIN_NODE_DIR}/${name} COPYONLY)
 endforeach()
 
 install(TARGETS GratinNodes EXPORT GratinTargets

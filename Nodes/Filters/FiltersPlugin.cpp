@@ -1,6 +1,7 @@
 // The built-in filter nodes, built as a plugin through the same API a user plugin uses.
 #include "FftNode.h"
 #include "GaussianBlurNode.h"
+#include "PoissonNode.h"
 #include "gratin/engine/Plugin.h"
 
 namespace {
@@ -8,6 +9,7 @@ namespace {
 void registerFilters(gratin::NodeRegistry& registry) {
     registry.add(gratin::nodes::GaussianBlurNode::makeHandle());
     registry.add(gratin::nodes::FftNode::makeHandle());
+    registry.add(gratin::nodes::PoissonNode::makeHandle());
 }
 
 }  // namespace

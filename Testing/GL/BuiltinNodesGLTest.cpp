@@ -196,3 +196,74 @@ TEST_F(BuiltinNodesTest, FftRefusesSizesThatAreNotPowersOfTwo) {
     EXPECT_EQ(graph.evaluate().failed, 1);
     EXPECT_NE(graph.node(fft).error().find("power-of-two sizes, got 12x8"), std::string::npos) << graph.node(fft).error();
 }
+
+namespace {
+
+/** max |f - lap(u)| over free pixels (alpha of @p constraints <= 0.5), 5-point, Neumann. */
+double poissonResidual(const Image& u, const Image& f, const Image& constraints) {
+    double worst = 0;
+    for (int y = 0; y < u.height; ++y)
+        for (int x = 0; x < u.width; ++x) {
+            if (constraints.pixel(x, y)[3] > 0.5f) continue;
+            for (int c = 0; c < 3; ++c) {
+                double lap = 0;
+                for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                    const int qx = x + dx, qy = y + dy;
+                    if (qx < 0 || qy < 0 || qx >= u.width || qy >= u.height) continue;
+                    lap += double(u.pixel(qx, qy)[c]) - u.pixel(x, y)[c];
+                }
+                worst = std::max(worst, std::abs(double(f.pixel(x, y)[c]) - lap));
+            }
+        }
+    return worst;
+}
+
+}  // namespace
+
+TEST_F(BuiltinNodesTest, PoissonSolvesAKnownProblemToTheStatedResidual) {
+    // u* known; f = its discrete Laplacian; u* fixed on the border and on a sparse grid.
+    for (Size size : {Size{64, 64}, Size{75, 41}}) {
+        const int w = size.width, h = size.height;
+        Image exact(w, h), f(w, h), constraints(w, h);
+        auto value = [&](int x, int y, int c) {
+            return float(std::sin(M_PI * (3.0 + c) * x / w) * std::cos(2.0 * M_PI * y / h) + 0.5 * x / w);
+        };
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 3; ++c) exact.pixel(x, y)[c] = value(x, y, c);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const bool fixedPixel = x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x % 20 == 10 && y % 20 == 10);
+                for (int c = 0; c < 3; ++c) {
+                    double lap = 0;
+                    for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                        const int qx = std::clamp(x + dx, 0, w - 1), qy = std::clamp(y + dy, 0, h - 1);
+                        lap += double(exact.pixel(qx, qy)[c]) - exact.pixel(x, y)[c];
+                    }
+                    f.pixel(x, y)[c] = float(lap);
+                    constraints.pixel(x, y)[c] = fixedPixel ? exact.pixel(x, y)[c] : 0.f;
+                }
+                constraints.pixel(x, y)[3] = fixedPixel ? 1.f : 0.f;
+            }
+        Graph graph;
+        const NodeId c = addImage(graph, constraints, "constraints" + size.toString());
+        const NodeId rhs = addImage(graph, f, "rhs" + size.toString());
+        const NodeId poisson = add(graph, "gratin.filter.poisson", "poisson");
+        graph.connect(c, 0, poisson, 0);
+        graph.connect(rhs, 0, poisson, 1);
+        graph.node(poisson).parameters().setValue("cycles", {1});
+        ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(poisson).error();
+        const double afterOne = poissonResidual(gl::readbackImage(*graph.node(poisson).outputTexture(0)), f, constraints);
+        graph.node(poisson).parameters().setValue("cycles", {20});
+        graph.evaluate();
+        const Image u = gl::readbackImage(*graph.node(poisson).outputTexture(0));
+        const double residual = poissonResidual(u, f, constraints);
+        double error = 0;
+        for (std::size_t i = 0; i < u.pixels.size(); ++i)
+            if (i % 4 != 3) error = std::max(error, double(std::abs(u.pixels[i] - exact.pixels[i])));
+        EXPECT_LT(residual, 1e-5) << size.toString() << " (after one cycle: " << afterOne << ")";
+        EXPECT_LT(residual, afterOne / 100) << "the V-cycles converge";
+        EXPECT_LT(error, 1e-3) << size.toString();
+        for (int y = 0; y < h; y += 7) EXPECT_EQ(u.pixel(0, y)[0], exact.pixel(0, y)[0]) << "fixed pixels keep their value";
+    }
+}
