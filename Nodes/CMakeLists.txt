@@ -24,12 +24,15 @@ gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonSmooth.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonResidual.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonRestrict.glsl
-                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonProlong.glsl)
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonProlong.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/colorStatistics.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/colorTransfer.glsl)
 add_library(gratin-filters MODULE
     Filters/FiltersPlugin.cpp
     Filters/GaussianBlurNode.cpp
     Filters/FftNode.cpp
     Filters/PoissonNode.cpp
+    Filters/ColorTransferNode.cpp
 )
 target_include_directories(gratin-filters PRIVATE ${CMAKE_CURRENT_BINARY_DIR} Filters)
 target_link_libraries(gratin-filters PRIVATE Gratin::Engine)

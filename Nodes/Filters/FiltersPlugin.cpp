@@ -1,4 +1,5 @@
 // The built-in filter nodes, built as a plugin through the same API a user plugin uses.
+#include "ColorTransferNode.h"
 #include "FftNode.h"
 #include "GaussianBlurNode.h"
 #include "PoissonNode.h"
@@ -10,6 +11,7 @@ void registerFilters(gratin::NodeRegistry& registry) {
     registry.add(gratin::nodes::GaussianBlurNode::makeHandle());
     registry.add(gratin::nodes::FftNode::makeHandle());
     registry.add(gratin::nodes::PoissonNode::makeHandle());
+    registry.add(gratin::nodes::ColorTransferNode::makeHandle());
 }
 
 }  // namespace

@@ -152,3 +152,6 @@ add_test(NAME package.out-of-tree-plugin
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DGRATIN=${gratin}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/OutOfTreePlugin.cmake)
 set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" TIMEOUT 300)
+gratin_regression_test(diffusion ${pipelines}/diffusion.gratin ${baselines}/diffusion.png)
+gratin_regression_test(color-transfer ${pipelines}/color-transfer.gratin ${baselines}/color-transfer.png)
+gratin_regression_test(fft-lowpass ${pipelines}/fft-lowpass.gratin ${baselines}/fft-lowpass.png)

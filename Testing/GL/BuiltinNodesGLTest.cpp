@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -266,4 +267,71 @@ TEST_F(BuiltinNodesTest, PoissonSolvesAKnownProblemToTheStatedResidual) {
         EXPECT_LT(error, 1e-3) << size.toString();
         for (int y = 0; y < h; y += 7) EXPECT_EQ(u.pixel(0, y)[0], exact.pixel(0, y)[0]) << "fixed pixels keep their value";
     }
+}
+
+namespace {
+
+std::array<std::pair<double, double>, 3> meanAndDeviation(const Image& image) {
+    std::array<std::pair<double, double>, 3> out{};
+    const double n = double(image.width) * image.height;
+    for (int c = 0; c < 3; ++c) {
+        double sum = 0, squares = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const double v = image.pixel(x, y)[c];
+                sum += v;
+                squares += v * v;
+            }
+        const double mean = sum / n;
+        out[std::size_t(c)] = {mean, std::sqrt(std::max(0.0, squares / n - mean * mean))};
+    }
+    return out;
+}
+
+Image pattern(int w, int h, float offset, float spread) {
+    Image image(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 4; ++c)
+                image.pixel(x, y)[c] = c == 3 ? 1.f
+                                              : offset + spread * float(((x * 73 + y * 151 + c * 37) % 97)) / 97.f;
+    return image;
+}
+
+}  // namespace
+
+TEST_F(BuiltinNodesTest, ColorTransferMatchesThePalettesMeanAndDeviation) {
+    const Image image = pattern(37, 23, 0.1f, 0.5f);
+    const Image palette = pattern(50, 31, 0.4f, 0.2f);
+    Graph graph;
+    const NodeId a = addImage(graph, image, "image");
+    const NodeId b = addImage(graph, palette, "palette");
+    const NodeId transfer = add(graph, "gratin.filter.color-transfer", "transfer");
+    graph.connect(a, 0, transfer, 0);
+    graph.connect(b, 0, transfer, 1);
+    graph.node(transfer).parameters().setValueFromText("space", "rgb");
+    ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(transfer).error();
+    const auto expected = meanAndDeviation(palette);
+    const auto actual = meanAndDeviation(gl::readbackImage(*graph.node(transfer).outputTexture(0)));
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(actual[std::size_t(c)].first, expected[std::size_t(c)].first, 1e-4) << "mean " << c;
+        EXPECT_NEAR(actual[std::size_t(c)].second, expected[std::size_t(c)].second, 1e-4) << "deviation " << c;
+    }
+    graph.node(transfer).parameters().setValue("amount", {0});
+    graph.evaluate();
+    EXPECT_EQ(gl::readbackImage(*graph.node(transfer).outputTexture(0)).pixels, image.pixels) << "amount 0";
+}
+
+TEST_F(BuiltinNodesTest, ColorTransferInLabSpaceOfAnImageOntoItselfChangesNothing) {
+    const Image image = pattern(29, 19, 0.2f, 0.6f);
+    Graph graph;
+    const NodeId a = addImage(graph, image, "image");
+    const NodeId transfer = add(graph, "gratin.filter.color-transfer", "transfer");
+    graph.connect(a, 0, transfer, 0);
+    graph.connect(a, 0, transfer, 1);
+    ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(transfer).error();
+    const Image out = gl::readbackImage(*graph.node(transfer).outputTexture(0));
+    double worst = 0;
+    for (std::size_t i = 0; i < out.pixels.size(); ++i) worst = std::max(worst, double(std::abs(out.pixels[i] - image.pixels[i])));
+    EXPECT_LT(worst, 1e-4) << "l-alpha-beta there and back";
 }
