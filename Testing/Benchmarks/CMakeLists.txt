@@ -8,8 +8,15 @@ target_link_libraries(gratin-bench-scheduling PRIVATE gratin-test-support benchm
 add_executable(gratin-bench-pipeline PipelineBenchmark.cpp)
 target_link_libraries(gratin-bench-pipeline PRIVATE Gratin::Engine benchmark::benchmark)
 
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_executable(gratin-bench-solvers SolverBenchmark.cpp)
+target_link_libraries(gratin-bench-solvers PRIVATE gratin-test-support benchmark::benchmark Eigen3::Eigen)
+
+add_test(NAME benchmark.solvers.smoke
+         COMMAND gratin-bench-solvers --benchmark_min_time=0 --benchmark_filter=/64)
 add_test(NAME benchmark.scheduling.smoke
          COMMAND gratin-bench-scheduling --benchmark_min_time=0.01)
 add_test(NAME benchmark.pipeline.smoke
          COMMAND gratin-bench-pipeline --benchmark_min_time=0 --benchmark_filter=/64/)
-set_tests_properties(benchmark.scheduling.smoke benchmark.pipeline.smoke PROPERTIES LABELS benchmark)
+set_tests_properties(benchmark.scheduling.smoke benchmark.pipeline.smoke benchmark.solvers.smoke
+                     PROPERTIES LABELS benchmark)
