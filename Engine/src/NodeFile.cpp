@@ -6,6 +6,7 @@
 
 #include "AtomicFile.h"
 #include "PipelineXml.h"
+#include "gratin/engine/Text.h"
 
 namespace gratin {
 namespace {
@@ -13,7 +14,8 @@ namespace {
 /** A node type defined by a node file: the stored node, re-read for every instance. */
 class NodeFileHandle final : public NodeHandle {
 public:
-    NodeFileHandle(NodeTypeInfo info, const NodeHandle& base, std::string text, const NodeRegistry& registry)
+    NodeFileHandle(NodeTypeInfo info, const NodeHandle& base, std::string text,
+                   const NodeRegistry& registry)
         : m_info(std::move(info)), m_base(base), m_text(std::move(text)), m_registry(registry) {}
 
     const NodeTypeInfo& info() const override { return m_info; }
@@ -39,14 +41,6 @@ private:
     std::string m_text;
     const NodeRegistry& m_registry;
 };
-
-std::string readWholeFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot open the node file", ErrorContext{.file = path});
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 }  // namespace
 
@@ -74,7 +68,7 @@ void saveNodeFile(const Node& node, const NodeTypeInfo& info, const std::string&
 }
 
 std::unique_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegistry& registry) {
-    std::string text = readWholeFile(path);
+    std::string text = readFileText(path, "node file");
     pugi::xml_document doc;
     const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
     if (!parsed)

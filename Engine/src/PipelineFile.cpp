@@ -67,12 +67,7 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
 }
 
 std::unique_ptr<Graph> loadPipeline(const std::string& path, const NodeRegistry& registry) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot open the pipeline file", ErrorContext{.file = path});
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error("cannot read the pipeline file", ErrorContext{.file = path});
-    return parsePipeline(text.str(), registry, path);
+    return parsePipeline(readFileText(path, "pipeline file"), registry, path);
 }
 
 std::string serializePipeline(const Graph& graph) {

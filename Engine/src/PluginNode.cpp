@@ -1,11 +1,11 @@
 #include "gratin/engine/PluginNode.h"
 
 #include <fstream>
+#include <glm/gtc/type_ptr.hpp>
 #include <sstream>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Text.h"
 #include "gratin/engine/gl/Texture.h"
 
 namespace gratin {
@@ -20,9 +20,9 @@ gl::Program PluginNode::fullscreenProgram(const std::string& fragmentSource) {
     std::string version = "450 core";
     if (fragmentSource.rfind("#version ", 0) == 0)
         version = fragmentSource.substr(9, fragmentSource.find('\n') - 9);
-    gl::ProgramBuildResult build =
-        gl::Program::build({{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
-                            {gl::ShaderStage::Fragment, fragmentSource}});
+    gl::ProgramBuildResult build = gl::Program::build(
+        {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
+         {gl::ShaderStage::Fragment, fragmentSource}});
     if (build.ok()) return std::move(build.program);
     std::string messages;
     for (const gl::ShaderMessage& m : build.messages)
@@ -32,11 +32,7 @@ gl::Program PluginNode::fullscreenProgram(const std::string& fragmentSource) {
 }
 
 std::string PluginNode::readShaderFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw Error("cannot open the shader file", ErrorContext{.file = path});
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return readFileText(path, "shader file");
 }
 
 gl::RenderTargets& PluginNode::outputs(Size size) {
@@ -45,8 +41,10 @@ gl::RenderTargets& PluginNode::outputs(Size size) {
 }
 
 void PluginNode::bindInput(int port, GLuint unit) const {
-    if (const gl::Texture2D* t = inputTexture(port)) t->bind(unit);
-    else glBindTextureUnit(unit, 0);
+    if (const gl::Texture2D* t = inputTexture(port))
+        t->bind(unit);
+    else
+        glBindTextureUnit(unit, 0);
 }
 
 Size PluginNode::inputSize(int port) const {
@@ -76,7 +74,8 @@ void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec3 v)
     if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform3f(p.id(), l, v.x, v.y, v.z);
 }
 void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec4 v) {
-    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform4f(p.id(), l, v.x, v.y, v.z, v.w);
+    if (GLint l = p.uniformLocation(name); l >= 0)
+        glProgramUniform4f(p.id(), l, v.x, v.y, v.z, v.w);
 }
 void PluginNode::setUniform(const gl::Program& p, const char* name, const glm::mat4& v) {
     if (GLint l = p.uniformLocation(name); l >= 0)

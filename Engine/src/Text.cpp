@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gratin/engine/Error.h"
 
 namespace gratin {
 namespace {
@@ -28,7 +32,6 @@ std::string framePath(const std::string& pattern, int frame) {
     return pattern.substr(0, pattern.size() - ext.size()) + "-" + padded(frame, 4) + ext;
 }
 
-
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
     std::string out;
     for (const std::string& item : items) {
@@ -36,6 +39,15 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
         out += item;
     }
     return out;
+}
+
+std::string readFileText(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot open the " + what, ErrorContext{.file = path});
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw Error("cannot read the " + what, ErrorContext{.file = path});
+    return text.str();
 }
 
 std::string lowercaseExtension(const std::string& path) {

@@ -5,11 +5,11 @@ find_package(benchmark REQUIRED)
 add_executable(gratin-bench-scheduling SchedulingBenchmark.cpp)
 target_link_libraries(gratin-bench-scheduling PRIVATE gratin-test-support benchmark::benchmark)
 
-add_executable(gratin-bench-pipeline PipelineBenchmark.cpp)
+add_executable(gratin-bench-pipeline PipelineBenchmark.cpp GlBenchmarkMain.cpp)
 target_link_libraries(gratin-bench-pipeline PRIVATE Gratin::Engine benchmark::benchmark)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
-add_executable(gratin-bench-solvers SolverBenchmark.cpp)
+add_executable(gratin-bench-solvers SolverBenchmark.cpp GlBenchmarkMain.cpp)
 target_link_libraries(gratin-bench-solvers PRIVATE gratin-test-support benchmark::benchmark Eigen3::Eigen)
 
 add_test(NAME benchmark.solvers.smoke

@@ -6,11 +6,11 @@
 #include <memory>
 #include <stdexcept>
 
+#include "GlBenchmarkMain.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/NodeRegistry.h"
 #include "gratin/engine/gl/FullscreenTriangle.h"
-#include "gratin/engine/gl/HeadlessContext.h"
 
 using namespace gratin;
 
@@ -19,11 +19,6 @@ namespace {
 constexpr int kPasses = 20;
 const char* kFirstBody = "void main() { o = vec4(texcoord, 0.5, 1.0); }\n";
 const char* kPassBody = "void main() { o = texture(src, texcoord) * 0.99 + vec4(0.01); }\n";
-
-gl::HeadlessContext& context() {
-    static auto* ctx = gl::HeadlessContext::create().release();  // lives until exit
-    return *ctx;
-}
 
 const NodeRegistry& registry() {
     static NodeRegistry r = [] {
@@ -44,7 +39,7 @@ GenericImageNode& addPass(Graph& graph, bool first) {
 }
 
 void BM_GratinGraph(benchmark::State& state) {
-    context();
+    gratin::testing::benchmarkContext();
     Graph graph;
     graph.setDefaultOutputSize({int(state.range(0)), int(state.range(1))});
     GenericImageNode* previous = &addPass(graph, true);
@@ -88,7 +83,7 @@ GLuint link(const std::string& fragment) {
 }
 
 void BM_RawOpenGL(benchmark::State& state) {
-    context();
+    gratin::testing::benchmarkContext();
     const int w = int(state.range(0)), h = int(state.range(1));
     // The very sources the graph compiles: generated header + the same bodies.
     Graph scratch;
@@ -147,16 +142,3 @@ BENCHMARK(BM_RawOpenGL)
     ->Args({64, 64})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    try {
-        benchmark::AddCustomContext("renderer", context().description());
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}

@@ -5,30 +5,28 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
-#include <unsupported/Eigen/FFT>
-
 #include <cmath>
 #include <complex>
 #include <memory>
+#include <unsupported/Eigen/FFT>
 
 #include "BuiltinRegistry.h"
+#include "GlBenchmarkMain.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/gl/GpuTransfer.h"
-#include "gratin/engine/gl/HeadlessContext.h"
 
 using namespace gratin;
 
 namespace {
 
-gl::HeadlessContext& context() {
-    static auto* ctx = gl::HeadlessContext::create().release();  // lives until exit
-    return *ctx;
-}
-
 /** The benchmark problem: u fixed on the border and on a grid of dots, f = 0.05 elsewhere. */
-bool isFixed(int x, int y, int n) { return x == 0 || y == 0 || x == n - 1 || y == n - 1 || (x % 32 == 16 && y % 32 == 16); }
-float fixedValue(int x, int y, int n) { return float(std::sin(6.0 * x / n) * std::cos(4.0 * y / n)); }
+bool isFixed(int x, int y, int n) {
+    return x == 0 || y == 0 || x == n - 1 || y == n - 1 || (x % 32 == 16 && y % 32 == 16);
+}
+float fixedValue(int x, int y, int n) {
+    return float(std::sin(6.0 * x / n) * std::cos(4.0 * y / n));
+}
 
 const char* kConstraintsBody =
     "void main() {\n"
@@ -40,6 +38,17 @@ const char* kConstraintsBody =
     "    constraints = vec4(vec3(fixedPixel ? v : 0.0), fixedPixel ? 1.0 : 0.0);\n"
     "    rhs = vec4(vec3(0.05), 0.0);\n"
     "}\n";
+
+/** A generic image node with outputs @p outputs and code @p body, added to @p graph. */
+GenericImageNode& addGenerator(Graph& graph, std::vector<std::string> outputs,
+                               const std::string& body) {
+    auto node = gratin::testing::builtinRegistry().create(GenericImageNode::kTypeId, 1);
+    auto& generator = dynamic_cast<GenericImageNode&>(*node);
+    generator.setPortNames({}, std::move(outputs));
+    generator.setSource(gl::ShaderStage::Fragment, body);
+    graph.addNode(std::move(node), "generator");
+    return generator;
+}
 
 /** Max residual of the solution's red channel, on the CPU (for the report, not timed). */
 double residualOf(const Image& u, int n) {
@@ -55,19 +64,17 @@ double residualOf(const Image& u, int n) {
 }
 
 void BM_PoissonGpuMultigrid(benchmark::State& state) {
-    context();
+    gratin::testing::benchmarkContext();
     const int n = int(state.range(0));
     Graph graph;
     graph.setDefaultOutputSize({n, n});
-    auto sourceNode = gratin::testing::builtinRegistry().create(GenericImageNode::kTypeId, 1);
-    auto& source = dynamic_cast<GenericImageNode&>(*sourceNode);
-    source.setPortNames({}, {"constraints", "rhs"});
+    GenericImageNode& problem = addGenerator(graph, {"constraints", "rhs"}, kConstraintsBody);
     Parameter size("size", ParameterType::Float);
     size.setDefault({double(n)});
-    source.addUserParameter(size);
-    source.setSource(gl::ShaderStage::Fragment, kConstraintsBody);
-    const NodeId s = graph.addNode(std::move(sourceNode), "problem");
-    const NodeId poisson = graph.addNode(gratin::testing::builtinRegistry().create("gratin.filter.poisson", 1), "poisson");
+    problem.addUserParameter(size);
+    const NodeId s = problem.id();
+    const NodeId poisson = graph.addNode(
+        gratin::testing::builtinRegistry().create("gratin.filter.poisson", 1), "poisson");
     graph.connect(s, 0, poisson, 0);
     graph.connect(s, 1, poisson, 1);
     graph.node(poisson).parameters().setValue("cycles", {double(state.range(1))});
@@ -78,7 +85,8 @@ void BM_PoissonGpuMultigrid(benchmark::State& state) {
         graph.evaluate();
         glFinish();
     }
-    state.counters["residual"] = residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
+    state.counters["residual"] =
+        residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
 }
 
 void BM_PoissonCpuEigenCG(benchmark::State& state) {
@@ -99,8 +107,10 @@ void BM_PoissonCpuEigenCG(benchmark::State& state) {
             for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
                 const int qx = x + dx, qy = y + dy;
                 const int j = index[std::size_t(qy * n + qx)];
-                if (j >= 0) entries.emplace_back(i, j, -1.0);
-                else b[i] += fixedValue(qx, qy, n);
+                if (j >= 0)
+                    entries.emplace_back(i, j, -1.0);
+                else
+                    b[i] += fixedValue(qx, qy, n);
             }
         }
     Eigen::SparseMatrix<double> a(unknowns, unknowns);
@@ -118,17 +128,16 @@ void BM_PoissonCpuEigenCG(benchmark::State& state) {
 }
 
 void BM_FftGpu(benchmark::State& state) {
-    context();
+    gratin::testing::benchmarkContext();
     const int n = int(state.range(0));
     Graph graph;
     graph.setDefaultOutputSize({n, n});
-    auto sourceNode = gratin::testing::builtinRegistry().create(GenericImageNode::kTypeId, 1);
-    auto& source = dynamic_cast<GenericImageNode&>(*sourceNode);
-    source.setPortNames({}, {"signal"});
-    source.setSource(gl::ShaderStage::Fragment,
-                     "void main() { signal = vec4(sin(40.0 * texcoord.x), 0.0, cos(9.0 * texcoord.y), 0.0); }\n");
-    const NodeId s = graph.addNode(std::move(sourceNode), "signal");
-    const NodeId fft = graph.addNode(gratin::testing::builtinRegistry().create("gratin.filter.fft", 1), "fft");
+    const NodeId s = addGenerator(graph, {"signal"},
+                                  "void main() { signal = vec4(sin(40.0 * texcoord.x), 0.0, "
+                                  "cos(9.0 * texcoord.y), 0.0); }\n")
+                         .id();
+    const NodeId fft =
+        graph.addNode(gratin::testing::builtinRegistry().create("gratin.filter.fft", 1), "fft");
     graph.connect(s, 0, fft, 0);
     graph.evaluate();
     glFinish();
@@ -143,7 +152,8 @@ void BM_FftCpuEigen(benchmark::State& state) {
     // The same work: two complex n x n signals (the GPU node's R+iG and B+iA), rows then columns.
     const int n = int(state.range(0));
     std::vector<std::complex<float>> signals(std::size_t(2 * n * n), {0.5f, 0.25f});
-    std::vector<std::complex<float>> line(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
+    std::vector<std::complex<float>> line(static_cast<std::size_t>(n)),
+        out(static_cast<std::size_t>(n));
     Eigen::FFT<float> fft;
     for (auto _ : state) {
         for (int s = 0; s < 2; ++s) {
@@ -165,20 +175,11 @@ void BM_FftCpuEigen(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_PoissonGpuMultigrid)->Args({1024, 40})->Args({64, 40})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PoissonGpuMultigrid)
+    ->Args({1024, 40})
+    ->Args({64, 40})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_PoissonCpuEigenCG)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FftGpu)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FftCpuEigen)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    try {
-        benchmark::AddCustomContext("renderer", context().description());
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}

@@ -15,6 +15,13 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
  */
 std::string framePath(const std::string& pattern, int frame);
 
+/**
+ * @brief The whole contents of a file.
+ * @param what what the file is, for the message ("pipeline file", "shader file")
+ * @throws Error "cannot open the <what>" / "cannot read the <what>", naming the file
+ */
+std::string readFileText(const std::string& path, const std::string& what);
+
 /** @brief Extension of a path with its dot, lower case: "Photo.PNG" -> ".png"; "" when none. */
 std::string lowercaseExtension(const std::string& path);
 

@@ -1,0 +1,29 @@
+// main() of the GPU benchmarks: a headless context first, its renderer in the report's context.
+#include "GlBenchmarkMain.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <exception>
+
+namespace gratin::testing {
+
+gl::HeadlessContext& benchmarkContext() {
+    static auto* context = gl::HeadlessContext::create().release();  // GL objects outlive main()
+    return *context;
+}
+
+}  // namespace gratin::testing
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    try {
+        benchmark::AddCustomContext("renderer", gratin::testing::benchmarkContext().description());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
