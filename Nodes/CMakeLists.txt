@@ -10,7 +10,7 @@ add_library(Gratin::Nodes ALIAS GratinNodes)
 set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes EXPORT_NAME Nodes)
 target_include_directories(GratinNodes PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(GratinNodes PUBLIC Gratin::Engine)
+target_link_libraries(GratinNodes PUBLIC Gratin::Engine PRIVATE Gratin::Readers)
 
 # The node library directory: plugins and node files found at run time (NodeLibrary), in the
 # build tree as in the installed tree, beside bin/.

@@ -6,6 +6,7 @@
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/readers/ImageReader.h"
 
 namespace gratin::nodes {
 
@@ -15,11 +16,12 @@ std::unique_ptr<NodeHandle> ImageLoaderNode::makeHandle() {
     info.version = kVersion;
     info.name = "Image file";
     info.path = "Image/";
-    info.description = "Loads an EXR or PNG image.";
+    info.description = "Loads an EXR, PNG, JPEG or TIFF image.";
     info.help =
         "Reads the file once (again only when the path changes) into an RGBA32F texture of the\n"
-        "image's size. EXR: the R, G, B, A channels, HDR values kept. PNG: sRGB decoded to\n"
-        "linear. A relative path is relative to the pipeline file's folder.";
+        "image's size. EXR: the R, G, B, A channels, HDR values kept. PNG, JPEG and 8/16-bit\n"
+        "TIFF: sRGB decoded to linear. Floating-point TIFF (elevations, measurements): values\n"
+        "kept as they are. A relative path is relative to the pipeline file's folder.";
     info.outputs = {"image"};
     return makeNodeHandle<ImageLoaderNode>(std::move(info));
 }
@@ -43,7 +45,7 @@ void ImageLoaderNode::apply() {
     if (m_file.empty()) throw Error("no image file set");
     const std::string path = resolvedFile();
     if (m_texture && path == m_loadedFile) return;
-    m_texture = gl::uploadImage(readImage(path));
+    m_texture = gl::uploadImage(readers::readImageFile(path));
     m_loadedFile = path;
 }
 

@@ -20,8 +20,12 @@ add_executable(gratin-unit-tests
     Unit/AnimationTest.cpp
     Unit/GroupTest.cpp
     Unit/NodeLibraryTest.cpp
+    Unit/ImageReaderTest.cpp
 )
-target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support GTest::gtest_main)
+find_package(VTK 9.1 REQUIRED COMPONENTS IOImage CommonDataModel)
+target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
+                      VTK::CommonDataModel GTest::gtest_main)
+vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDataModel)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
