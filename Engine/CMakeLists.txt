@@ -38,6 +38,7 @@ add_library(GratinEngine SHARED
     src/gl/GpuTransfer.cpp
     src/gl/FullscreenTriangle.cpp
     src/gl/RenderTargets.cpp
+    src/gl/Mesh.cpp
 )
 add_library(Gratin::Engine ALIAS GratinEngine)
 set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine EXPORT_NAME Engine)

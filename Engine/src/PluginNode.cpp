@@ -13,22 +13,60 @@ namespace gratin {
 void PluginNode::clean() {
     m_outputs.release();
     m_triangle.reset();
+    if (m_depth) glDeleteRenderbuffers(1, &m_depth);
+    m_depth = 0;
+    m_depthSize = {};
 }
+
+namespace {
+
+gl::Program buildOrThrow(const std::vector<gl::ShaderSource>& sources) {
+    gl::ProgramBuildResult build = gl::Program::build(sources);
+    if (build.ok()) return std::move(build.program);
+    std::string messages;
+    for (const gl::ShaderMessage& m : build.messages)
+        messages += std::string("\n  ") + gl::toString(m.stage) +
+                    (m.line > 0 ? " line " + std::to_string(m.line) : "") + ": " + m.text;
+    throw Error("a plugin's shader does not compile:" + messages);
+}
+
+}  // namespace
 
 gl::Program PluginNode::fullscreenProgram(const std::string& fragmentSource) {
     // The vertex shader follows the fragment shader's #version line.
     std::string version = "450 core";
     if (fragmentSource.rfind("#version ", 0) == 0)
         version = fragmentSource.substr(9, fragmentSource.find('\n') - 9);
-    gl::ProgramBuildResult build = gl::Program::build(
-        {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
-         {gl::ShaderStage::Fragment, fragmentSource}});
-    if (build.ok()) return std::move(build.program);
-    std::string messages;
-    for (const gl::ShaderMessage& m : build.messages)
-        messages += std::string("\n  ") + gl::toString(m.stage) +
-                    (m.line > 0 ? " line " + std::to_string(m.line) : "") + ": " + m.text;
-    throw Error("a built-in shader does not compile:" + messages);
+    return buildOrThrow({{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
+                         {gl::ShaderStage::Fragment, fragmentSource}});
+}
+
+gl::Program PluginNode::meshProgram(const std::string& vertexSource, const std::string& fragmentSource) {
+    return buildOrThrow({{gl::ShaderStage::Vertex, vertexSource}, {gl::ShaderStage::Fragment, fragmentSource}});
+}
+
+void PluginNode::drawMesh(const gl::Program& program, const gl::Mesh& mesh, const gl::RenderTargets& targets,
+                          glm::vec4 clear) {
+    const Size size = targets.size();
+    if (!m_depth || m_depthSize != size) {
+        if (m_depth) glDeleteRenderbuffers(1, &m_depth);
+        glCreateRenderbuffers(1, &m_depth);
+        glNamedRenderbufferStorage(m_depth, GL_DEPTH_COMPONENT32F, size.width, size.height);
+        m_depthSize = size;
+    }
+    // The targets' framebuffer borrows the depth buffer for this draw only.
+    glNamedFramebufferRenderbuffer(targets.framebuffer().id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth);
+    targets.clear(clear.r, clear.g, clear.b, clear.a);
+    const float far = 1.f;
+    glClearNamedFramebufferfv(targets.framebuffer().id(), GL_DEPTH, 0, &far);
+    targets.bind();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    program.use();
+    mesh.draw();
+    glDisable(GL_DEPTH_TEST);
+    glNamedFramebufferRenderbuffer(targets.framebuffer().id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, 0);
 }
 
 std::string PluginNode::readShaderFile(const std::string& path) {

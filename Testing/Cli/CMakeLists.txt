@@ -155,3 +155,7 @@ set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" T
 gratin_regression_test(diffusion ${pipelines}/diffusion.gratin ${baselines}/diffusion.png)
 gratin_regression_test(color-transfer ${pipelines}/color-transfer.gratin ${baselines}/color-transfer.png)
 gratin_regression_test(fft-lowpass ${pipelines}/fft-lowpass.gratin ${baselines}/fft-lowpass.png)
+add_test(NAME cli.saver-writes-frames
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/save.gratin
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/saver -P ${CMAKE_CURRENT_SOURCE_DIR}/SaverWritesFrames.cmake)
+set_tests_properties(cli.saver-writes-frames PROPERTIES LABELS "cli;gl")

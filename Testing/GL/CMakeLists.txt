@@ -6,6 +6,7 @@ add_executable(gratin-gl-tests
     GlObjectsGLTest.cpp
     GroupGLTest.cpp
     BuiltinNodesGLTest.cpp
+    PluginNodeGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE

@@ -10,6 +10,7 @@
 
 #include "gratin/engine/Node.h"
 #include "gratin/engine/gl/FullscreenTriangle.h"
+#include "gratin/engine/gl/Mesh.h"
 #include "gratin/engine/gl/Program.h"
 #include "gratin/engine/gl/RenderTargets.h"
 
@@ -48,6 +49,15 @@ protected:
 
     /** @brief Draws @p program over the whole of @p targets. */
     void drawFullscreen(const gl::Program& program, const gl::RenderTargets& targets);
+    /**
+     * @brief Draws @p mesh with @p program into @p targets, cleared first to @p clear, with a
+     *        depth buffer of the targets' size (depth test LESS). The program reads attributes
+     *        0 position, 1 normal, 2 texture coordinates (gl::Mesh).
+     */
+    void drawMesh(const gl::Program& program, const gl::Mesh& mesh, const gl::RenderTargets& targets,
+                  glm::vec4 clear = glm::vec4(0.f));
+    /** @brief Links a vertex and a fragment shader (complete sources). @throws Error. */
+    static gl::Program meshProgram(const std::string& vertexSource, const std::string& fragmentSource);
 
     /** @name Uniforms by name; a name the program does not use is ignored. @{ */
     static void setUniform(const gl::Program& p, const char* name, float v);
@@ -66,6 +76,8 @@ protected:
 private:
     gl::RenderTargets m_outputs;
     std::unique_ptr<gl::FullscreenTriangle> m_triangle;
+    GLuint m_depth = 0;  // renderbuffer of drawMesh()
+    Size m_depthSize;
 };
 
 }  // namespace gratin

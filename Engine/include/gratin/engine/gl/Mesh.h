@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "gratin/engine/gl/Buffer.h"
+#include "gratin/engine/gl/VertexArray.h"
+
+namespace gratin::gl {
+
+/** @brief Triangle mesh data on the CPU: what readers produce and Mesh uploads. */
+struct MeshData {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;      ///< empty or one per position
+    std::vector<glm::vec2> texcoords;    ///< empty or one per position
+    std::vector<std::uint32_t> indices;  ///< three per triangle
+};
+
+/**
+ * @brief A triangle mesh on the GPU: one vertex buffer per attribute and an index buffer in a
+ *        vertex array, with the attribute locations generic object nodes declare:
+ *        0 position (vec3), 1 normal (vec3), 2 texture coordinates (vec2).
+ */
+class Mesh {
+public:
+    /** @brief Uploads @p data (throws Error for inconsistent sizes or out-of-range indices). */
+    explicit Mesh(const MeshData& data);
+
+    static constexpr GLuint kPositionLocation = 0;
+    static constexpr GLuint kNormalLocation = 1;
+    static constexpr GLuint kTexcoordLocation = 2;
+
+    std::size_t vertexCount() const { return m_vertexCount; }
+    std::size_t triangleCount() const { return m_indexCount / 3; }
+    /** @brief Draws every triangle with the program and framebuffer currently bound. */
+    void draw() const;
+
+private:
+    VertexArray m_vao;
+    Buffer m_positions{NoCreate}, m_normals{NoCreate}, m_texcoords{NoCreate}, m_indices{NoCreate};
+    std::size_t m_vertexCount = 0;
+    std::size_t m_indexCount = 0;
+};
+
+}  // namespace gratin::gl
