@@ -25,7 +25,10 @@ add_library(GratinEngine SHARED
     src/Grouping.cpp
     src/ShaderHeader.cpp
     src/GenericNode.cpp
+    src/FullscreenGenericNode.cpp
     src/GenericImageNode.cpp
+    src/GenericPingPongNode.cpp
+    src/GenericPyramidNode.cpp
     src/PipelineFile.cpp
     src/PluginNode.cpp
     src/PipelineXml.cpp

@@ -1,6 +1,5 @@
 #include "gratin/engine/GenericImageNode.h"
 
-#include "gratin/engine/ShaderHeader.h"
 
 namespace gratin {
 
@@ -21,36 +20,8 @@ std::unique_ptr<NodeHandle> GenericImageNode::makeHandle() {
     return makeNodeHandle<GenericImageNode>(std::move(info));
 }
 
-GenericImageNode::GenericImageNode(const NodeHandle& handle) : GenericNode(handle) {
+GenericImageNode::GenericImageNode(const NodeHandle& handle) : FullscreenGenericNode(handle) {
     setSource(gl::ShaderStage::Fragment, defaultSource(gl::ShaderStage::Fragment));
-}
-
-std::string GenericImageNode::defaultSource(gl::ShaderStage stage) const {
-    return stage == gl::ShaderStage::Fragment ? defaultImageBody(inputNames(), outputNames()) : "";
-}
-
-std::vector<gl::ShaderStage> GenericImageNode::editableStages() const {
-    return {gl::ShaderStage::Fragment};
-}
-
-std::string GenericImageNode::header(gl::ShaderStage stage) const {
-    if (stage != gl::ShaderStage::Fragment) return {};
-    return imageFragmentHeader({glslVersion(), inputNames(), outputNames(), &parameters()});
-}
-
-std::vector<gl::ShaderSource> GenericImageNode::programSources() const {
-    return {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(glslVersion())},
-            {gl::ShaderStage::Fragment,
-             header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)}};
-}
-
-void GenericImageNode::init() {
-    m_triangle = std::make_unique<gl::FullscreenTriangle>();
-}
-
-void GenericImageNode::clean() {
-    m_triangle.reset();
-    GenericNode::clean();
 }
 
 void GenericImageNode::apply() {
@@ -60,12 +31,7 @@ void GenericImageNode::apply() {
         clearOutputs();
         return;
     }
-    framebuffer().bindForDrawing();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    program->use();
-    bindInputsAndParameters(*program);
-    m_triangle->draw();
+    drawPass(*program, framebuffer());
 }
 
 }  // namespace gratin

@@ -208,6 +208,7 @@ void GenericNode::clean() {
 
 void GenericNode::writeSettings(pugi::xml_node& settings) const {
     settings.append_attribute("glsl") = m_glslVersion.c_str();
+    writeKindSettings(settings);
     for (const std::string& name : inputNames())
         settings.append_child("input").append_attribute("name") = name.c_str();
     for (const std::string& name : outputNames())
@@ -221,7 +222,10 @@ void GenericNode::writeSettings(pugi::xml_node& settings) const {
 
 void GenericNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
     const auto& fail = context.fail;
-    context.expectOnly(settings, {"glsl"}, {"input", "output", "shader"});
+    std::vector<std::string> attributes = kindSettingAttributes();
+    attributes.push_back("glsl");
+    context.expectOnly(settings, attributes, {"input", "output", "shader"});
+    readKindSettings(settings, context);
     if (pugi::xml_attribute glsl = settings.attribute("glsl")) setGlslVersion(glsl.value());
     std::vector<std::string> inputs, outputs;
     std::map<gl::ShaderStage, std::string> sources;

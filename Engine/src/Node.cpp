@@ -17,12 +17,10 @@ std::unique_ptr<Node> BasicNodeHandle::createInstanceAs(const NodeHandle& report
     return m_factory(reported);
 }
 
-void SettingsContext::expectOnly(const pugi::xml_node& at,
-                                 std::initializer_list<const char*> attributes,
-                                 std::initializer_list<const char*> children) const {
-    auto listed = [](std::initializer_list<const char*> names, const char* name) {
-        return std::any_of(names.begin(), names.end(),
-                           [&](const char* n) { return std::strcmp(n, name) == 0; });
+void SettingsContext::expectOnly(const pugi::xml_node& at, const std::vector<std::string>& attributes,
+                                 const std::vector<std::string>& children) const {
+    auto listed = [](const std::vector<std::string>& names, const char* name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
     };
     for (pugi::xml_attribute a : at.attributes())
         if (!listed(attributes, a.name()))

@@ -2,6 +2,8 @@
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericImageNode.h"
+#include "gratin/engine/GenericPingPongNode.h"
+#include "gratin/engine/GenericPyramidNode.h"
 #include "gratin/engine/GroupNode.h"
 #include "gratin/engine/GroupNode.h"
 #include "gratin/engine/Node.h"
@@ -68,6 +70,8 @@ std::vector<std::unique_ptr<NodeHandle>> NodeRegistry::takeAll() {
 
 void registerEngineNodes(NodeRegistry& registry) {
     registry.add(GenericImageNode::makeHandle());
+    registry.add(GenericPingPongNode::makeHandle());
+    registry.add(GenericPyramidNode::makeHandle());
     for (const NodeHandle* group :
          {&GroupNode::handle(), &GroupInputNode::handle(), &GroupOutputNode::handle()})
         registry.add(

@@ -40,7 +40,7 @@ std::string fragmentOutputs(const std::vector<std::string>& outputs) {
 std::string imageFragmentHeader(const ShaderInterface& interface) {
     return versionDirective(interface.glslVersion) + fragmentOutputs(interface.outputs) +
            samplerUniforms(interface.inputs) + parameterUniforms(interface.parameters) +
-           timeUniforms() + "in vec2 texcoord;\n";
+           timeUniforms() + interface.kindDeclarations + "in vec2 texcoord;\n";
 }
 
 std::string defaultImageBody(const std::vector<std::string>& inputs,

@@ -159,3 +159,6 @@ add_test(NAME cli.saver-writes-frames
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/save.gratin
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/saver -P ${CMAKE_CURRENT_SOURCE_DIR}/SaverWritesFrames.cmake)
 set_tests_properties(cli.saver-writes-frames PROPERTIES LABELS "cli;gl")
+# Generic ping-pong and pyramid kinds: the paper's Figures 10 and 9.
+gratin_regression_test(figure10-anisotropic ${pipelines}/figure10-anisotropic.gratin ${baselines}/figure10-anisotropic.png)
+gratin_regression_test(figure9-minmax ${pipelines}/figure9-minmax.gratin ${baselines}/figure9-minmax.png)

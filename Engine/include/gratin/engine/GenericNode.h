@@ -65,6 +65,12 @@ public:
     void clean() override;
 
 protected:
+    /** @brief Attributes of <settings> a kind adds (its own settings), read and written by
+     *         readKindSettings() and writeKindSettings(). */
+    virtual std::vector<std::string> kindSettingAttributes() const { return {}; }
+    virtual void writeKindSettings(pugi::xml_node&) const {}
+    virtual void readKindSettings(const pugi::xml_node&, const SettingsContext&) {}
+
     /** @brief Every stage of the program: generated ones (e.g. the full-screen vertex shader)
      *         and the user's, each with its header. */
     virtual std::vector<gl::ShaderSource> programSources() const = 0;

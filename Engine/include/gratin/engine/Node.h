@@ -33,8 +33,8 @@ struct SettingsContext {
      *         with errors naming the same file and lines. */
     std::function<void(const pugi::xml_node& at, Graph& graph)> readGraph;
     /** @brief Fails unless @p at has only the attributes and child elements listed. */
-    void expectOnly(const pugi::xml_node& at, std::initializer_list<const char*> attributes,
-                    std::initializer_list<const char*> children) const;
+    void expectOnly(const pugi::xml_node& at, const std::vector<std::string>& attributes,
+                    const std::vector<std::string>& children) const;
 };
 
 /**

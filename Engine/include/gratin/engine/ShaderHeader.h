@@ -13,6 +13,7 @@ struct ShaderInterface {
     std::vector<std::string> inputs;   ///< one `uniform sampler2D` each
     std::vector<std::string> outputs;  ///< one `layout(location = i) out vec4` each (fragment)
     const ParameterSet* parameters = nullptr;  ///< one uniform each
+    std::string kindDeclarations;  ///< what a kind adds (ping-pong and pyramid samplers ...)
 };
 
 /** @name Pieces every generic kind's header is made of.
@@ -29,7 +30,8 @@ std::string fragmentOutputs(const std::vector<std::string>& outputs);
 
 /**
  * @brief Header of the generic image node's fragment shader (paper Figure 6): version, outputs,
- *        input samplers, parameter uniforms, time uniforms, then `in vec2 texcoord;`.
+ *        input samplers, parameter uniforms, time uniforms, the kind's declarations, then
+ *        `in vec2 texcoord;`.
  */
 std::string imageFragmentHeader(const ShaderInterface& interface);
 

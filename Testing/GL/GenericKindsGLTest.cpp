@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "BuiltinRegistry.h"
+#include "GlTestContext.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/GenericPingPongNode.h"
+#include "gratin/engine/GenericPyramidNode.h"
+#include "gratin/engine/Graph.h"
+#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/nodes/ImageLoaderNode.h"
+
+using namespace gratin;
+namespace fs = std::filesystem;
+
+namespace {
+
+class GenericKindsTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        GRATIN_REQUIRE_CONTEXT();
+        m_dir = fs::temp_directory_path() / ("gratin-kinds-" + std::to_string(::getpid()));
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override {
+        if (!m_dir.empty()) fs::remove_all(m_dir);
+    }
+    NodeId addImage(Graph& graph, const Image& image) {
+        const std::string file = (m_dir / "input.exr").string();
+        writeExr(file, {{"", image}});
+        auto node = gratin::testing::builtinRegistry().create(nodes::ImageLoaderNode::kTypeId, 1);
+        dynamic_cast<nodes::ImageLoaderNode&>(*node).setFile(file);
+        return graph.addNode(std::move(node), "input");
+    }
+    template <class Kind>
+    Kind& addKind(Graph& graph, std::vector<std::string> outputs, const std::string& body) {
+        auto node = gratin::testing::builtinRegistry().create(Kind::kTypeId, 1);
+        auto& kind = dynamic_cast<Kind&>(*node);
+        kind.setPortNames({"img"}, std::move(outputs));
+        kind.setSource(gl::ShaderStage::Fragment, body);
+        graph.addNode(std::move(node), "kind");
+        return kind;
+    }
+    fs::path m_dir;
+};
+
+Image noise(int w, int h) {
+    Image image(w, h);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float((i * 2654435761u) % 1009) / 1009.f * 4.f - 2.f;
+    return image;
+}
+
+}  // namespace
+
+TEST_F(GenericKindsTest, Figure9MinMaxPyramidEndsOnTheTrueMinAndMax) {
+    const Image image = noise(32, 16);
+    Graph graph;
+    const NodeId input = addImage(graph, image);
+    auto& pyramid = addKind<GenericPyramidNode>(graph, {"minColor", "maxColor"},
+        "void main() {\n"
+        "    if (isFinest) {\n"
+        "        minColor = maxColor = texelFetch(img, ivec2(gl_FragCoord.xy), 0);\n"
+        "        return;\n"
+        "    }\n"
+        "    ivec2 p = 2 * ivec2(gl_FragCoord.xy);\n"
+        "    ivec2 last = textureSize(prevLevel0, 0) - 1;\n"
+        "    vec4 a = vec4(1e30), b = vec4(-1e30);\n"
+        "    for (int j = 0; j < 2; ++j)\n"
+        "        for (int i = 0; i < 2; ++i) {\n"
+        "            a = min(a, texelFetch(prevLevel0, min(p + ivec2(i, j), last), 0));\n"
+        "            b = max(b, texelFetch(prevLevel1, min(p + ivec2(i, j), last), 0));\n"
+        "        }\n"
+        "    minColor = a;\n"
+        "    maxColor = b;\n"
+        "}\n");
+    graph.connect(input, 0, pyramid.id(), 0);
+    ASSERT_EQ(graph.evaluate().failed, 0) << pyramid.error();
+    const int coarsest = GenericPyramidNode::levelCount({32, 16}) - 1;
+    EXPECT_EQ(coarsest, 5);
+    const Image lo = gl::readbackImage(*pyramid.outputTexture(0), coarsest);
+    const Image hi = gl::readbackImage(*pyramid.outputTexture(1), coarsest);
+    ASSERT_EQ(lo.width, 1);
+    for (int c = 0; c < 4; ++c) {
+        float expectedMin = 1e30f, expectedMax = -1e30f;
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 32; ++x) {
+                expectedMin = std::min(expectedMin, image.pixel(x, y)[c]);
+                expectedMax = std::max(expectedMax, image.pixel(x, y)[c]);
+            }
+        EXPECT_EQ(lo.pixel(0, 0)[c], expectedMin) << c;
+        EXPECT_EQ(hi.pixel(0, 0)[c], expectedMax) << c;
+    }
+}
+
+TEST_F(GenericKindsTest, DefaultPyramidIsAMeanPyramidAndLevelsRunInTheChosenOrder) {
+    Image image(8, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) image.pixel(x, y)[0] = float(x + 8 * y);
+    Graph graph;
+    const NodeId input = addImage(graph, image);
+    auto node = gratin::testing::builtinRegistry().create(GenericPyramidNode::kTypeId, 1);
+    auto& mean = dynamic_cast<GenericPyramidNode&>(*node);
+    graph.addNode(std::move(node), "mean");
+    graph.connect(input, 0, mean.id(), 0);
+    ASSERT_EQ(graph.evaluate().failed, 0) << mean.error();
+    EXPECT_FLOAT_EQ(gl::readbackImage(*mean.outputTexture(0), 3).pixel(0, 0)[0], 31.5f) << "the mean of 0..63";
+
+    // Coarse to fine: each level counts one more than the coarser one computed before it.
+    auto& counter = addKind<GenericPyramidNode>(graph, {"count"},
+        "void main() {\n"
+        "    float before = isCoarsest ? -1.0 : texelFetch(prevLevel0, ivec2(gl_FragCoord.xy) / 2, 0).r;\n"
+        "    count = vec4(before + 1.0, float(numLevel), float(nbLevels), 1.0);\n"
+        "}\n");
+    counter.setOrder(GenericPyramidNode::Order::CoarseToFine);
+    graph.connect(input, 0, counter.id(), 0);
+    ASSERT_EQ(graph.evaluate().failed, 0) << counter.error();
+    const float* finest = gl::readbackImage(*counter.outputTexture(0), 0).pixel(5, 2);
+    EXPECT_EQ(finest[0], 3.f) << "three coarser levels came first";
+    EXPECT_EQ(finest[1], 0.f);
+    EXPECT_EQ(finest[2], 4.f);
+}
+
+TEST_F(GenericKindsTest, PingPongPassesEqualACpuReference) {
+    const Image image = noise(19, 7);
+    Graph graph;
+    const NodeId input = addImage(graph, image);
+    auto& node = addKind<GenericPingPongNode>(graph, {"result"},
+        "void main() {\n"
+        "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+        "    if (numPass == 0) { result = texelFetch(img, p, 0); return; }\n"
+        "    int last = textureSize(pingpong0, 0).x - 1;\n"
+        "    result = 0.25 * texelFetch(pingpong0, ivec2(max(p.x - 1, 0), p.y), 0) + 0.5 * texelFetch(pingpong0, p, 0) +\n"
+        "             0.25 * texelFetch(pingpong0, ivec2(min(p.x + 1, last), p.y), 0);\n"
+        "}\n");
+    graph.connect(input, 0, node.id(), 0);
+    for (int passes : {1, 2, 7}) {
+        node.setPasses(passes);
+        ASSERT_EQ(graph.evaluate().failed, 0) << node.error();
+        Image cpu = image;
+        for (int pass = 1; pass < passes; ++pass) {
+            const Image previous = cpu;
+            for (int y = 0; y < cpu.height; ++y)
+                for (int x = 0; x < cpu.width; ++x)
+                    for (int c = 0; c < 4; ++c)
+                        cpu.pixel(x, y)[c] = 0.25f * previous.pixel(std::max(x - 1, 0), y)[c] + 0.5f * previous.pixel(x, y)[c] +
+                                             0.25f * previous.pixel(std::min(x + 1, cpu.width - 1), y)[c];
+        }
+        const Image gpu = gl::readbackImage(*node.outputTexture(0));
+        double worst = 0;
+        for (std::size_t i = 0; i < gpu.pixels.size(); ++i) worst = std::max(worst, double(std::abs(gpu.pixels[i] - cpu.pixels[i])));
+        EXPECT_LT(worst, 1e-5) << passes << " passes";
+    }
+}
+
+TEST_F(GenericKindsTest, KindSettingsRoundTripAndBadValuesNameTheLine) {
+    Graph graph;
+    auto& pingpong = addKind<GenericPingPongNode>(graph, {"result"}, "void main() { result = vec4(numPass); }\n");
+    pingpong.setPasses(42);
+    auto node = gratin::testing::builtinRegistry().create(GenericPyramidNode::kTypeId, 1);
+    dynamic_cast<GenericPyramidNode&>(*node).setOrder(GenericPyramidNode::Order::CoarseToFine);
+    graph.addNode(std::move(node), "pyramid");
+    const std::string text = serializePipeline(graph);
+    EXPECT_NE(text.find("passes=\"42\""), std::string::npos);
+    EXPECT_NE(text.find("order=\"coarse-to-fine\""), std::string::npos);
+    auto reloaded = parsePipeline(text, gratin::testing::builtinRegistry());
+    EXPECT_EQ(serializePipeline(*reloaded), text);
+    EXPECT_EQ(dynamic_cast<GenericPingPongNode&>(*reloaded->findNode("kind")).passes(), 42);
+    std::string bad = text;
+    bad.replace(bad.find("passes=\"42\""), 11, "passes=\"0\"");
+    try {
+        parsePipeline(bad, gratin::testing::builtinRegistry(), "kinds.gratin");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("kinds.gratin:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("passes must be between 1 and 10000"), std::string::npos) << e.what();
+    }
+}
