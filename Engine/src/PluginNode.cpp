@@ -13,9 +13,6 @@ namespace gratin {
 void PluginNode::clean() {
     m_outputs.release();
     m_triangle.reset();
-    if (m_depth) glDeleteRenderbuffers(1, &m_depth);
-    m_depth = 0;
-    m_depthSize = {};
 }
 
 namespace {
@@ -47,18 +44,8 @@ gl::Program PluginNode::meshProgram(const std::string& vertexSource, const std::
 
 void PluginNode::drawMesh(const gl::Program& program, const gl::Mesh& mesh, const gl::RenderTargets& targets,
                           glm::vec4 clear) {
-    const Size size = targets.size();
-    if (!m_depth || m_depthSize != size) {
-        if (m_depth) glDeleteRenderbuffers(1, &m_depth);
-        glCreateRenderbuffers(1, &m_depth);
-        glNamedRenderbufferStorage(m_depth, GL_DEPTH_COMPONENT32F, size.width, size.height);
-        m_depthSize = size;
-    }
-    // The targets' framebuffer borrows the depth buffer for this draw only.
-    glNamedFramebufferRenderbuffer(targets.framebuffer().id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth);
+    if (!targets.hasDepth()) throw Error("drawMesh() needs targets with a depth texture");
     targets.clear(clear.r, clear.g, clear.b, clear.a);
-    const float far = 1.f;
-    glClearNamedFramebufferfv(targets.framebuffer().id(), GL_DEPTH, 0, &far);
     targets.bind();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -66,15 +53,14 @@ void PluginNode::drawMesh(const gl::Program& program, const gl::Mesh& mesh, cons
     program.use();
     mesh.draw();
     glDisable(GL_DEPTH_TEST);
-    glNamedFramebufferRenderbuffer(targets.framebuffer().id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, 0);
 }
 
 std::string PluginNode::readShaderFile(const std::string& path) {
     return readFileText(path, "shader file");
 }
 
-gl::RenderTargets& PluginNode::outputs(Size size) {
-    m_outputs.ensure(size, outputCount());
+gl::RenderTargets& PluginNode::outputs(Size size, bool depth) {
+    m_outputs.ensure(size, outputCount(), depth);
     return m_outputs;
 }
 

@@ -27,7 +27,7 @@ public:
         data.indices = {3, 4, 5, 0, 1, 2};  // the near one first: the depth test must sort it out
         m_mesh = std::make_unique<gl::Mesh>(data);
     }
-    void apply() override { drawMesh(m_program, *m_mesh, outputs({16, 16}), glm::vec4(0, 0, 1, 1)); }
+    void apply() override { drawMesh(m_program, *m_mesh, outputs({16, 16}, true), glm::vec4(0, 0, 1, 1)); }
     void clean() override {
         m_mesh.reset();
         m_program = gl::Program(gl::NoCreate);

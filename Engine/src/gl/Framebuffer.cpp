@@ -18,7 +18,7 @@ constexpr int kMaxAttachments = 8;
 
 }  // namespace
 
-Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colorTargets, int level)
+Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colorTargets, int level, const Texture2D* depth)
     : GlObject(createFramebuffer()) {
     if (colorTargets.empty() || colorTargets.size() > kMaxAttachments)
         throw Error("a framebuffer needs 1 to 8 colour targets, got " +
@@ -32,6 +32,7 @@ Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colorTargets, int 
         drawBuffers[i] = GL_COLOR_ATTACHMENT0 + i;
     }
     glNamedFramebufferDrawBuffers(id(), m_attachmentCount, drawBuffers.data());
+    if (depth) glNamedFramebufferTexture(id(), GL_DEPTH_ATTACHMENT, depth->id(), 0);
     const GLenum status = glCheckNamedFramebufferStatus(id(), GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
         throw Error("framebuffer incomplete (status " + std::to_string(status) + ")");

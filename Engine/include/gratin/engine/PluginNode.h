@@ -37,8 +37,9 @@ protected:
     /** @brief The text of a GLSL file (for plugins that ship shaders beside the library). */
     static std::string readShaderFile(const std::string& path);
 
-    /** @brief The output targets, (re)allocated at @p size: one texture per output. */
-    gl::RenderTargets& outputs(Size size);
+    /** @brief The output targets, (re)allocated at @p size: one texture per output, and a
+     *         depth texture when @p depth (needed by drawMesh()). */
+    gl::RenderTargets& outputs(Size size, bool depth = false);
     /** @brief The output targets as they are. */
     const gl::RenderTargets& outputs() const { return m_outputs; }
 
@@ -50,9 +51,9 @@ protected:
     /** @brief Draws @p program over the whole of @p targets. */
     void drawFullscreen(const gl::Program& program, const gl::RenderTargets& targets);
     /**
-     * @brief Draws @p mesh with @p program into @p targets, cleared first to @p clear, with a
-     *        depth buffer of the targets' size (depth test LESS). The program reads attributes
-     *        0 position, 1 normal, 2 texture coordinates (gl::Mesh).
+     * @brief Draws @p mesh with @p program into @p targets (which need a depth texture), cleared
+     *        first to @p clear, with the depth test LESS. The program reads attributes
+     *        0 position, 1 normal, 2 texture coordinates (gl::Mesh). @throws Error without depth.
      */
     void drawMesh(const gl::Program& program, const gl::Mesh& mesh, const gl::RenderTargets& targets,
                   glm::vec4 clear = glm::vec4(0.f));
@@ -76,8 +77,6 @@ protected:
 private:
     gl::RenderTargets m_outputs;
     std::unique_ptr<gl::FullscreenTriangle> m_triangle;
-    GLuint m_depth = 0;  // renderbuffer of drawMesh()
-    Size m_depthSize;
 };
 
 }  // namespace gratin

@@ -18,8 +18,10 @@ struct FramebufferTraits {
 class Framebuffer : public GlObject<FramebufferTraits> {
 public:
     explicit Framebuffer(NoCreateT) noexcept : GlObject(NoCreate) {}
-    /** @brief Attaches level @p level of each texture as colour attachment i, in order. */
-    explicit Framebuffer(const std::vector<const Texture2D*>& colorTargets, int level = 0);
+    /** @brief Attaches level @p level of each texture as colour attachment i, in order, and
+     *         @p depth (a depth texture of the same size) when given. */
+    explicit Framebuffer(const std::vector<const Texture2D*>& colorTargets, int level = 0,
+                         const Texture2D* depth = nullptr);
     Framebuffer(Framebuffer&&) noexcept = default;
     Framebuffer& operator=(Framebuffer&&) noexcept = default;
 
