@@ -26,6 +26,8 @@ add_library(GratinEngine SHARED
     src/ShaderHeader.cpp
     src/GenericNode.cpp
     src/FullscreenGenericNode.cpp
+    src/Camera.cpp
+    src/GenericGridNode.cpp
     src/GenericImageNode.cpp
     src/GenericPingPongNode.cpp
     src/GenericPyramidNode.cpp

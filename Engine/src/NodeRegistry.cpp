@@ -1,6 +1,7 @@
 #include "gratin/engine/NodeRegistry.h"
 
 #include "gratin/engine/Error.h"
+#include "gratin/engine/GenericGridNode.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/GenericPingPongNode.h"
 #include "gratin/engine/GenericPyramidNode.h"
@@ -71,6 +72,7 @@ std::vector<std::unique_ptr<NodeHandle>> NodeRegistry::takeAll() {
 void registerEngineNodes(NodeRegistry& registry) {
     registry.add(GenericImageNode::makeHandle());
     registry.add(GenericPingPongNode::makeHandle());
+    registry.add(GenericGridNode::makeHandle());
     registry.add(GenericPyramidNode::makeHandle());
     for (const NodeHandle* group :
          {&GroupNode::handle(), &GroupInputNode::handle(), &GroupOutputNode::handle()})

@@ -162,3 +162,4 @@ set_tests_properties(cli.saver-writes-frames PROPERTIES LABELS "cli;gl")
 # Generic ping-pong and pyramid kinds: the paper's Figures 10 and 9.
 gratin_regression_test(figure10-anisotropic ${pipelines}/figure10-anisotropic.gratin ${baselines}/figure10-anisotropic.png)
 gratin_regression_test(figure9-minmax ${pipelines}/figure9-minmax.gratin ${baselines}/figure9-minmax.png)
+gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin ${baselines}/figure7-quadratic.png)

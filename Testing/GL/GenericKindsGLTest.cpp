@@ -6,6 +6,7 @@
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/GenericGridNode.h"
 #include "gratin/engine/GenericPingPongNode.h"
 #include "gratin/engine/GenericPyramidNode.h"
 #include "gratin/engine/Graph.h"
@@ -178,4 +179,54 @@ TEST_F(GenericKindsTest, KindSettingsRoundTripAndBadValuesNameTheLine) {
         EXPECT_NE(std::string(e.what()).find("kinds.gratin:"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("passes must be between 1 and 10000"), std::string::npos) << e.what();
     }
+}
+
+TEST_F(GenericKindsTest, GridSeenFromAboveShowsItsNormalsAndTheClearColourAround) {
+    Graph graph;
+    graph.setDefaultOutputSize({33, 33});
+    auto node = gratin::testing::builtinRegistry().create(GenericGridNode::kTypeId, 1);
+    auto& grid = dynamic_cast<GenericGridNode&>(*node);
+    graph.addNode(std::move(node), "grid");
+    Camera top;
+    top.pitch = 1.5607964f;  // straight down
+    top.yaw = 0.f;
+    grid.setCamera(top);
+    grid.setResolution(8);
+    ASSERT_EQ(graph.evaluate().failed, 0) << grid.error();
+    Image out = gl::readbackImage(*grid.outputTexture(0));
+    EXPECT_NEAR(out.pixel(16, 16)[0], 0.5f, 1e-3) << "flat: the normal faces the camera";
+    EXPECT_NEAR(out.pixel(16, 16)[2], 1.0f, 1e-3);
+    EXPECT_EQ(out.pixel(0, 0)[3], 0.f) << "the corners are outside the grid: clear colour";
+
+    // A paraboloid z = x^2 + y^2: normals lean outwards, so left and right differ.
+    grid.setSource(gl::ShaderStage::Vertex,
+                   "out vec3 normalV;\nout vec2 uv;\n"
+                   "void main() {\n"
+                   "    vec3 p = vec3(inVertex.xy, dot(inVertex.xy, inVertex.xy) * 0.3);\n"
+                   "    normalV = normalize(vec3(-0.6 * inVertex.xy, 1.0));  // world space\n"
+                   "    uv = inTexcoord;\n"
+                   "    gl_Position = proj * view * model * vec4(p, 1.0);\n"
+                   "}\n");
+    ASSERT_EQ(graph.evaluate().failed, 0) << grid.error();
+    out = gl::readbackImage(*grid.outputTexture(0));
+    const float left = out.pixel(9, 16)[0] + out.pixel(9, 16)[1];
+    const float right = out.pixel(23, 16)[0] + out.pixel(23, 16)[1];
+    EXPECT_GT(std::abs(left - right), 0.1f) << "the normals tilt opposite ways on both sides";
+}
+
+TEST(Camera, TextRoundTripAndTrackballMoves) {
+    Camera c;
+    c.target = {1.f, -2.f, 0.5f};
+    c.fit({-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f});
+    EXPECT_EQ(c.target, glm::vec3(0.f));
+    EXPECT_NEAR(glm::length(c.eye()), c.distance, 1e-5f);
+    const Camera back = *Camera::parse(c.format());
+    EXPECT_EQ(back, c);
+    c.orbit(0.f, 10.f);
+    EXPECT_LT(c.pitch, 1.571f) << "never over the pole";
+    const float d = c.distance;
+    c.zoom(0.5f);
+    EXPECT_FLOAT_EQ(c.distance, 0.5f * d);
+    EXPECT_FALSE(Camera::parse("1 2 3"));
+    EXPECT_FALSE(Camera::parse("0 0 0 -1 0 0 45")) << "negative distance";
 }
