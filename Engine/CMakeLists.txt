@@ -28,6 +28,7 @@ add_library(GratinEngine SHARED
     src/FullscreenGenericNode.cpp
     src/Camera.cpp
     src/GenericGridNode.cpp
+    src/GenericMeshNode.cpp
     src/GenericImageNode.cpp
     src/GenericPingPongNode.cpp
     src/GenericPyramidNode.cpp

@@ -1,5 +1,6 @@
 #include "gratin/nodes/BuiltinNodes.h"
 
+#include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
 
@@ -9,6 +10,7 @@ void registerBuiltinNodes(NodeRegistry& registry) {
     registerEngineNodes(registry);
     registry.add(ImageLoaderNode::makeHandle());
     registry.add(ImageSaverNode::makeHandle());
+    registry.add(GenericObjectNode::makeHandle());
 }
 
 }  // namespace gratin::nodes

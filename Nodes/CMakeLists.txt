@@ -4,6 +4,7 @@
 add_library(GratinNodes SHARED
     ImageLoaderNode.cpp
     ImageSaverNode.cpp
+    GenericObjectNode.cpp
     BuiltinNodes.cpp
 )
 add_library(Gratin::Nodes ALIAS GratinNodes)

@@ -1,9 +1,12 @@
-# Gratin::Readers — files to engine data through VTK's readers (no GL here). Images today;
-# meshes, volumes and terrain come with the generic object, grid and volume nodes.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage)
+# Gratin::Readers — files to engine data through VTK's readers (no GL here): images (JPEG,
+# TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK). Volumes and terrain to come.
+set(gratin_vtk_modules CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${gratin_vtk_modules})
+list(TRANSFORM gratin_vtk_modules PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_targets)
 
 add_library(GratinReaders SHARED
     src/ImageReader.cpp
+    src/MeshReader.cpp
     src/VtkMessages.cpp
 )
 add_library(Gratin::Readers ALIAS GratinReaders)
@@ -11,8 +14,8 @@ set_target_properties(GratinReaders PROPERTIES OUTPUT_NAME gratin-readers EXPORT
 target_include_directories(GratinReaders
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
-target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
-vtk_module_autoinit(TARGETS GratinReaders MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets})
+vtk_module_autoinit(TARGETS GratinReaders MODULES ${gratin_vtk_targets})
 
 install(TARGETS GratinReaders EXPORT GratinTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -21,6 +21,7 @@ add_executable(gratin-unit-tests
     Unit/GroupTest.cpp
     Unit/NodeLibraryTest.cpp
     Unit/ImageReaderTest.cpp
+    Unit/MeshReaderTest.cpp
 )
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage CommonDataModel)
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage

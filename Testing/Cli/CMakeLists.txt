@@ -163,3 +163,5 @@ set_tests_properties(cli.saver-writes-frames PROPERTIES LABELS "cli;gl")
 gratin_regression_test(figure10-anisotropic ${pipelines}/figure10-anisotropic.gratin ${baselines}/figure10-anisotropic.png)
 gratin_regression_test(figure9-minmax ${pipelines}/figure9-minmax.gratin ${baselines}/figure9-minmax.png)
 gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin ${baselines}/figure7-quadratic.png)
+# Generic object node: a scanned statue read through Readers/ (VTK).
+gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png)

@@ -13,6 +13,7 @@
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
 using namespace gratin;
@@ -229,4 +230,26 @@ TEST(Camera, TextRoundTripAndTrackballMoves) {
     EXPECT_FLOAT_EQ(c.distance, 0.5f * d);
     EXPECT_FALSE(Camera::parse("1 2 3"));
     EXPECT_FALSE(Camera::parse("0 0 0 -1 0 0 45")) << "negative distance";
+}
+
+TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
+    Graph graph;
+    graph.setDefaultOutputSize({64, 64});
+    auto node = gratin::testing::builtinRegistry().create(nodes::GenericObjectNode::kTypeId, 1);
+    auto& object = dynamic_cast<nodes::GenericObjectNode&>(*node);
+    object.setMeshFile(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    graph.addNode(std::move(node), "angel");
+    ASSERT_EQ(graph.evaluate().failed, 0) << object.error();
+    EXPECT_EQ(object.triangleCount(), 35804u);
+    EXPECT_GT(object.camera().distance, 300.f) << "framed on the statue (about 400 units tall)";
+    const Image out = gl::readbackImage(*object.outputTexture(0));
+    int covered = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) covered += out.pixel(x, y)[3] > 0.5f;
+    EXPECT_GT(covered, 64 * 64 / 10) << "the statue fills part of the view";
+    EXPECT_LT(covered, 64 * 64 * 9 / 10) << "and the background the rest";
+    // A missing mesh is a node error naming the file, not a crash.
+    object.setMeshFile((m_dir / "nothing.ply").string());
+    EXPECT_EQ(graph.evaluate().failed, 1);
+    EXPECT_NE(object.error().find("nothing.ply"), std::string::npos) << object.error();
 }

@@ -3,21 +3,14 @@
 #include <cstdint>
 #include <vector>
 
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
-
+#include "gratin/engine/MeshData.h"
 #include "gratin/engine/gl/Buffer.h"
 #include "gratin/engine/gl/VertexArray.h"
 
 namespace gratin::gl {
 
-/** @brief Triangle mesh data on the CPU: what readers produce and Mesh uploads. */
-struct MeshData {
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;      ///< empty or one per position
-    std::vector<glm::vec2> texcoords;    ///< empty or one per position
-    std::vector<std::uint32_t> indices;  ///< three per triangle
-};
+using gratin::MeshData;
+
 
 /**
  * @brief A triangle mesh on the GPU: one vertex buffer per attribute and an index buffer in a

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <memory>
+
+#include "gratin/engine/Camera.h"
+#include "gratin/engine/GenericNode.h"
+#include "gratin/engine/gl/Mesh.h"
+#include "gratin/engine/gl/RenderTargets.h"
+
+namespace gratin {
+
+/**
+ * @brief Base of the generic kinds that draw a triangle mesh (grid, object): the user's vertex
+ *        and fragment shaders, the node's trackball camera, a depth test, and outputs that may
+ *        form a g-buffer. Each kind supplies its mesh.
+ *
+ * Vertex header: `layout(location = 0) in vec3 inVertex`, `layout(location = 1) in vec3
+ * inNormal`, `layout(location = 2) in vec2 inTexcoord`, `uniform mat4 model, view, proj`,
+ * `uniform mat3 normalMatrix`, the input samplers, parameters, time. Fragment header: the
+ * outputs, samplers, parameters, time. Varyings between the stages are the user's.
+ */
+class GenericMeshNode : public GenericNode {
+public:
+    explicit GenericMeshNode(const NodeHandle& handle);
+
+    std::vector<gl::ShaderStage> editableStages() const override;
+    std::string header(gl::ShaderStage stage) const override;
+    std::string defaultSource(gl::ShaderStage stage) const override;
+
+    const Camera& camera() const { return m_camera; }
+    void setCamera(const Camera& camera);
+
+    void apply() override;
+    void clean() override;
+    const gl::Texture2D* outputTexture(int port) const override { return m_targets.texture(port); }
+    Size outputSize() const override { return m_targets.size(); }
+
+protected:
+    /** @brief The mesh to draw, (re)built when its settings changed; throws Error if none. */
+    virtual const gl::Mesh& mesh() = 0;
+    /** @brief Drops the GPU mesh (clean()). */
+    virtual void releaseMesh() = 0;
+    std::vector<gl::ShaderSource> programSources() const override;
+    std::vector<std::string> kindSettingAttributes() const override { return {"camera"}; }
+    void writeKindSettings(pugi::xml_node& settings) const override;
+    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
+
+private:
+    Camera m_camera;
+    gl::RenderTargets m_targets;
+};
+
+}  // namespace gratin

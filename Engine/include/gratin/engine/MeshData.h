@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
+
+namespace gratin {
+
+/** @brief Triangle mesh data on the CPU: what readers produce and gl::Mesh uploads (no GL here). */
+struct MeshData {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;      ///< empty or one per position
+    std::vector<glm::vec2> texcoords;    ///< empty or one per position
+    std::vector<std::uint32_t> indices;  ///< three per triangle
+};
+
+/** @brief The axis-aligned bounds of the positions; {0, 0} for an empty mesh. */
+inline std::pair<glm::vec3, glm::vec3> bounds(const MeshData& mesh) {
+    if (mesh.positions.empty()) return {glm::vec3(0.f), glm::vec3(0.f)};
+    glm::vec3 lo = mesh.positions.front(), hi = lo;
+    for (const glm::vec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return {lo, hi};
+}
+
+}  // namespace gratin

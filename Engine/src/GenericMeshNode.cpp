@@ -1,0 +1,105 @@
+#include "gratin/engine/GenericMeshNode.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/ShaderHeader.h"
+
+namespace gratin {
+
+GenericMeshNode::GenericMeshNode(const NodeHandle& handle) : GenericNode(handle) {}
+
+std::vector<gl::ShaderStage> GenericMeshNode::editableStages() const {
+    return {gl::ShaderStage::Vertex, gl::ShaderStage::Fragment};
+}
+
+std::string GenericMeshNode::header(gl::ShaderStage stage) const {
+    const std::string common = samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
+    if (stage == gl::ShaderStage::Vertex)
+        return versionDirective(glslVersion()) +
+               "layout(location = 0) in vec3 inVertex;\n"
+               "layout(location = 1) in vec3 inNormal;\n"
+               "layout(location = 2) in vec2 inTexcoord;\n"
+               "uniform mat4 model;\nuniform mat4 view;\nuniform mat4 proj;\nuniform mat3 normalMatrix;\n" + common;
+    if (stage == gl::ShaderStage::Fragment) return versionDirective(glslVersion()) + fragmentOutputs(outputNames()) + common;
+    return {};
+}
+
+std::string GenericMeshNode::defaultSource(gl::ShaderStage stage) const {
+    if (stage == gl::ShaderStage::Vertex)
+        return "out vec3 normalV;\n"
+               "out vec2 uv;\n"
+               "void main() {\n"
+               "    normalV = normalMatrix * inNormal;\n"
+               "    uv = inTexcoord;\n"
+               "    gl_Position = proj * view * model * vec4(inVertex, 1.0);\n"
+               "}\n";
+    if (stage != gl::ShaderStage::Fragment) return {};
+    std::string body = "in vec3 normalV;\nin vec2 uv;\nvoid main() {\n";
+    for (const std::string& out : outputNames()) body += "    " + out + " = vec4(normalize(normalV) * 0.5 + 0.5, 1.0);\n";
+    return body + "}\n";
+}
+
+std::vector<gl::ShaderSource> GenericMeshNode::programSources() const {
+    return {{gl::ShaderStage::Vertex, header(gl::ShaderStage::Vertex) + source(gl::ShaderStage::Vertex)},
+            {gl::ShaderStage::Fragment, header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)}};
+}
+
+void GenericMeshNode::setCamera(const Camera& camera) {
+    if (camera == m_camera) return;
+    m_camera = camera;
+    markDirty();
+}
+
+void GenericMeshNode::apply() {
+    const Size size = resolveOutputSize();
+    m_targets.ensure(size, outputCount(), true);
+    m_targets.clear();
+    const gl::Mesh& shape = mesh();
+    const gl::Program* program = ensureProgram();
+    if (!program) return;
+    const glm::mat4 model(1.f);
+    const glm::mat4 view = m_camera.view();
+    const glm::mat4 proj = m_camera.projection(float(size.width) / float(size.height));
+    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(view * model));
+    auto matrix = [&](const char* name, const glm::mat4& m) {
+        if (GLint l = program->uniformLocation(name); l >= 0)
+            glProgramUniformMatrix4fv(program->id(), l, 1, GL_FALSE, glm::value_ptr(m));
+    };
+    matrix("model", model);
+    matrix("view", view);
+    matrix("proj", proj);
+    if (GLint l = program->uniformLocation("normalMatrix"); l >= 0)
+        glProgramUniformMatrix3fv(program->id(), l, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    m_targets.bind();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    program->use();
+    bindInputsAndParameters(*program);
+    shape.draw();
+    glDisable(GL_DEPTH_TEST);
+}
+
+void GenericMeshNode::clean() {
+    releaseMesh();
+    m_targets.release();
+    GenericNode::clean();
+}
+
+void GenericMeshNode::writeKindSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("camera") = m_camera.format().c_str();
+}
+
+void GenericMeshNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    if (pugi::xml_attribute a = settings.attribute("camera")) {
+        const auto camera = Camera::parse(a.value());
+        if (!camera)
+            context.fail(settings, std::string("attribute 'camera' must be 'tx ty tz distance yaw pitch fov' "
+                                               "(distance > 0, 0 < fov < 180), got '") + a.value() + "'");
+        setCamera(*camera);
+    }
+}
+
+}  // namespace gratin

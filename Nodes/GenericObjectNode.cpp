@@ -1,0 +1,81 @@
+#include "gratin/nodes/GenericObjectNode.h"
+
+#include <filesystem>
+
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Graph.h"
+#include "gratin/readers/MeshReader.h"
+
+namespace gratin::nodes {
+
+std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
+    NodeTypeInfo info;
+    info.id = kTypeId;
+    info.version = kVersion;
+    info.name = "Object";
+    info.path = "Generic/";
+    info.description = "A mesh file drawn with your vertex and fragment shaders.";
+    info.help =
+        "Reads the 'mesh' file (.obj, .ply, .stl, .vtp, .vtk; relative to the pipeline's\n"
+        "folder), triangulated, with normals computed when the file has none. The vertex shader\n"
+        "gets inVertex, inNormal, inTexcoord and the camera's model, view, proj, normalMatrix;\n"
+        "several outputs make a g-buffer (normals, depth, positions...). A new node frames the\n"
+        "mesh; the camera is saved with the node.";
+    info.outputs = {"color"};
+    return makeNodeHandle<GenericObjectNode>(std::move(info));
+}
+
+GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode(handle) {
+    for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
+}
+
+void GenericObjectNode::setMeshFile(std::string path) {
+    if (path == m_file) return;
+    m_file = std::move(path);
+    markDirty();
+}
+
+const gl::Mesh& GenericObjectNode::mesh() {
+    if (m_file.empty()) throw Error("no mesh file set");
+    std::filesystem::path path(m_file);
+    if (path.is_relative() && graph() && !graph()->baseDirectory().empty())
+        path = std::filesystem::path(graph()->baseDirectory()) / path;
+    const std::string resolved = path.lexically_normal().string();
+    if (!m_mesh || resolved != m_loaded) {
+        const MeshData data = readers::readMesh(resolved);
+        m_mesh = std::make_unique<gl::Mesh>(data);
+        m_loaded = resolved;
+        if (!m_cameraFromFile) {
+            Camera framed = camera();
+            const auto [lo, hi] = bounds(data);
+            framed.fit(lo, hi);
+            setCamera(framed);
+            m_cameraFromFile = true;  // framed once; from now on the camera is the user's
+        }
+    }
+    return *m_mesh;
+}
+
+void GenericObjectNode::releaseMesh() {
+    m_mesh.reset();
+    m_loaded.clear();
+}
+
+std::vector<std::string> GenericObjectNode::kindSettingAttributes() const {
+    std::vector<std::string> attributes = GenericMeshNode::kindSettingAttributes();
+    attributes.push_back("mesh");
+    return attributes;
+}
+
+void GenericObjectNode::writeKindSettings(pugi::xml_node& settings) const {
+    settings.append_attribute("mesh") = m_file.c_str();
+    GenericMeshNode::writeKindSettings(settings);
+}
+
+void GenericObjectNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    setMeshFile(settings.attribute("mesh").value());
+    m_cameraFromFile = bool(settings.attribute("camera"));
+    GenericMeshNode::readKindSettings(settings, context);
+}
+
+}  // namespace gratin::nodes

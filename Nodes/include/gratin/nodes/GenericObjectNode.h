@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gratin/engine/GenericMeshNode.h"
+
+namespace gratin::nodes {
+
+/**
+ * @brief The generic object node (paper 4.2): a triangle mesh read from a file (OBJ, PLY, STL,
+ *        VTP, legacy VTK, through Readers/) drawn with the user's vertex and fragment shaders
+ *        by GenericMeshNode. It lives in Nodes/ because reading the file needs Readers/ (VTK),
+ *        which the engine does not depend on. The file is read again only when its path
+ *        changes; a new node frames the mesh with its camera.
+ */
+class GenericObjectNode final : public GenericMeshNode {
+public:
+    static constexpr const char* kTypeId = "gratin.generic.object";
+    static constexpr int kVersion = 1;
+    static std::unique_ptr<NodeHandle> makeHandle();
+
+    explicit GenericObjectNode(const NodeHandle& handle);
+
+    const std::string& meshFile() const { return m_file; }
+    void setMeshFile(std::string path);
+    std::size_t triangleCount() const { return m_mesh ? m_mesh->triangleCount() : 0; }
+
+protected:
+    const gl::Mesh& mesh() override;
+    void releaseMesh() override;
+    std::vector<std::string> kindSettingAttributes() const override;
+    void writeKindSettings(pugi::xml_node& settings) const override;
+    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
+
+private:
+    std::string m_file;
+    std::string m_loaded;
+    bool m_cameraFromFile = false;
+    std::unique_ptr<gl::Mesh> m_mesh;
+};
+
+}  // namespace gratin::nodes

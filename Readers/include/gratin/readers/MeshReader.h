@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include "gratin/engine/MeshData.h"
+
+namespace gratin::readers {
+
+/**
+ * @brief Reads a triangle mesh through VTK's readers, by extension: .obj, .ply, .stl, .vtp
+ *        (VTK XML poly data) and .vtk (legacy). Polygons are triangulated; normals the file
+ *        lacks are computed (vtkPolyDataNormals: averaged over the faces around each vertex,
+ *        orientation made consistent, no splitting, so vertices stay shared); texture
+ *        coordinates are kept when the file has them.
+ * @throws Error naming the file when it is missing, unreadable, corrupt, of an unknown type, or
+ *         holds no triangle.
+ */
+MeshData readMesh(const std::string& path);
+
+/** @brief The extensions readMesh() accepts, with their dots. */
+const char* supportedMeshExtensions();
+
+}  // namespace gratin::readers

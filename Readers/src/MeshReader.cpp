@@ -1,0 +1,186 @@
+#include "gratin/readers/MeshReader.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkAlgorithm.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkPolyDataReader.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "VtkMessages.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Text.h"
+
+namespace gratin::readers {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) {
+    throw Error(message, ErrorContext{.file = path});
+}
+
+/**
+ * vtkPLYReader does not stop on a truncated file (it loops on "unexpected end of file"), so
+ * the body's size is checked against the header first: at least one line per element (ASCII),
+ * or the bytes of the fixed-size properties plus one count byte per list (binary).
+ */
+void checkPlyLength(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line, format;
+    std::uint64_t elements = 0, minimumBytes = 0, current = 0;
+    std::uint64_t stride = 0;
+    auto closeElement = [&] { minimumBytes += current * stride; };
+    const std::map<std::string, int> sizes = {{"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1},
+                                              {"short", 2}, {"ushort", 2}, {"int16", 2}, {"uint16", 2},
+                                              {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
+                                              {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::istringstream words(line);
+        std::string word;
+        words >> word;
+        if (word == "format") words >> format;
+        else if (word == "element") {
+            closeElement();
+            std::string name;
+            words >> name >> current;
+            elements += current;
+            stride = 0;
+        } else if (word == "property") {
+            std::string type;
+            words >> type;
+            if (type == "list") {
+                std::string countType;
+                words >> countType;
+                stride += std::uint64_t(sizes.count(countType) ? sizes.at(countType) : 1);
+            } else {
+                stride += std::uint64_t(sizes.count(type) ? sizes.at(type) : 0);
+            }
+        } else if (word == "end_header") {
+            closeElement();
+            break;
+        }
+    }
+    const auto bodyStart = in.tellg();
+    in.seekg(0, std::ios::end);
+    const auto body = std::uint64_t(in.tellg() - bodyStart);
+    if (format == "ascii") {
+        in.seekg(bodyStart);
+        std::uint64_t lines = 0;
+        while (lines < elements && std::getline(in, line)) ++lines;
+        if (lines < elements)
+            fail(path, "truncated PLY file: " + std::to_string(elements) + " elements declared, " +
+                           std::to_string(lines) + " lines found");
+    } else if (body < minimumBytes) {
+        fail(path, "truncated PLY file: at least " + std::to_string(minimumBytes) + " bytes of data declared, " +
+                       std::to_string(body) + " found");
+    }
+}
+
+vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::string& path) {
+    if (ext == ".obj") {
+        auto r = vtkSmartPointer<vtkOBJReader>::New();
+        r->SetFileName(path.c_str());
+        return r;
+    }
+    if (ext == ".ply") {
+        auto r = vtkSmartPointer<vtkPLYReader>::New();
+        if (!r->CanReadFile(path.c_str())) fail(path, "not a PLY file (no 'ply' header)");
+        checkPlyLength(path);
+        r->SetFileName(path.c_str());
+        return r;
+    }
+    if (ext == ".stl") {
+        auto r = vtkSmartPointer<vtkSTLReader>::New();
+        r->SetFileName(path.c_str());
+        return r;
+    }
+    if (ext == ".vtp") {
+        auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+        if (!r->CanReadFile(path.c_str())) fail(path, "not a VTK XML poly data file");
+        r->SetFileName(path.c_str());
+        return r;
+    }
+    if (ext == ".vtk") {
+        auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+        r->SetFileName(path.c_str());
+        return r;
+    }
+    fail(path, (ext.empty() ? std::string("no file extension") : "unsupported mesh file type '" + ext + "'") +
+                   " (supported: " + supportedMeshExtensions() + ")");
+}
+
+}  // namespace
+
+const char* supportedMeshExtensions() { return ".obj, .ply, .stl, .vtp, .vtk"; }
+
+MeshData readMesh(const std::string& path) {
+    const std::string ext = lowercaseExtension(path);
+    if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".vtp" && ext != ".vtk") readerFor(ext, path);  // fails
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open the mesh file: no such file");
+    auto reader = readerFor(ext, path);
+    VtkMessages messages;
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(reader->GetOutputPort());
+    triangles->PassVertsOff();
+    triangles->PassLinesOff();
+    triangles->Update();
+    if (const std::string said = messages.text(); !said.empty() || reader->GetErrorCode() != 0)
+        fail(path, "corrupt or unreadable mesh file" + (said.empty() ? "" : ": " + said));
+    vtkPolyData* poly = triangles->GetOutput();
+    if (!poly || poly->GetNumberOfPolys() == 0) fail(path, "the mesh has no triangles");
+
+    vtkSmartPointer<vtkPolyData> withNormals = poly;
+    if (!poly->GetPointData()->GetNormals()) {
+        vtkNew<vtkPolyDataNormals> normals;
+        normals->SetInputData(poly);
+        normals->ComputePointNormalsOn();
+        normals->SplittingOff();  // keep vertices shared: one normal each
+        normals->ConsistencyOn();
+        normals->Update();
+        withNormals = normals->GetOutput();
+    }
+    MeshData mesh;
+    const vtkIdType n = withNormals->GetNumberOfPoints();
+    vtkDataArray* normals = withNormals->GetPointData()->GetNormals();
+    vtkDataArray* tcoords = withNormals->GetPointData()->GetTCoords();
+    mesh.positions.reserve(std::size_t(n));
+    for (vtkIdType i = 0; i < n; ++i) {
+        double p[3];
+        withNormals->GetPoint(i, p);
+        mesh.positions.emplace_back(float(p[0]), float(p[1]), float(p[2]));
+        if (normals) {
+            const double* v = normals->GetTuple3(i);
+            mesh.normals.emplace_back(float(v[0]), float(v[1]), float(v[2]));
+        }
+        if (tcoords && tcoords->GetNumberOfComponents() >= 2) {
+            const double* t = tcoords->GetTuple(i);
+            mesh.texcoords.emplace_back(float(t[0]), float(t[1]));
+        }
+    }
+    vtkCellArray* polys = withNormals->GetPolys();
+    mesh.indices.reserve(std::size_t(polys->GetNumberOfCells()) * 3);
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    for (polys->InitTraversal(); polys->GetNextCell(count, ids);) {
+        if (count != 3) continue;  // the triangle filter leaves only triangles
+        for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(ids[k]));
+    }
+    if (mesh.indices.empty()) fail(path, "the mesh has no triangles");
+    return mesh;
+}
+
+}  // namespace gratin::readers

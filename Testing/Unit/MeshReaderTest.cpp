@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <glm/geometric.hpp>
+
+#include "gratin/engine/Error.h"
+#include "gratin/readers/MeshReader.h"
+
+using namespace gratin;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path sharedMeshes() { return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data" / "meshes"; }
+
+struct TempDir {
+    fs::path path = fs::temp_directory_path() / ("gratin-meshes-" + std::to_string(::getpid()));
+    TempDir() { fs::create_directories(path); }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+void expectError(const std::string& path, const std::string& fragment) {
+    try {
+        readers::readMesh(path);
+        ADD_FAILURE() << path;
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+
+TEST(MeshReader, TheCommittedScanReadsWithNormals) {
+    const MeshData angel = readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    EXPECT_EQ(angel.positions.size(), 18412u);
+    EXPECT_EQ(angel.indices.size(), 35804u * 3);
+    ASSERT_EQ(angel.normals.size(), angel.positions.size()) << "computed: the file has no point arrays";
+    for (std::size_t i = 0; i < angel.normals.size(); i += 997) EXPECT_NEAR(glm::length(angel.normals[i]), 1.f, 1e-3f);
+    const auto [lo, hi] = bounds(angel);
+    EXPECT_NEAR(lo.z, -116.6f, 0.1f);
+    EXPECT_NEAR(hi.z, 205.2f, 0.1f);
+}
+
+TEST(MeshReader, EveryFormatOfTheSharedMeshes) {
+    if (!fs::exists(sharedMeshes())) GTEST_SKIP() << "shared test data not found: " << sharedMeshes();
+    const std::pair<const char*, std::size_t> meshes[] = {
+        {"bunny.ply", 69451}, {"armadillo.obj", 86482}, {"masif_2V9T_B.ply", 8272},
+        {"horse.ply", 96966}, {"greatWhite.stl", 6264}};
+    for (const auto& [name, triangles] : meshes) {
+        const MeshData mesh = readers::readMesh((sharedMeshes() / name).string());
+        EXPECT_EQ(mesh.indices.size(), triangles * 3) << name;
+        EXPECT_EQ(mesh.normals.size(), mesh.positions.size()) << name;
+    }
+}
+
+TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
+    TempDir dir;
+    expectError((dir.path / "missing.obj").string(), "no such file");
+    expectError((dir.path / "mesh.fbx").string(), "unsupported mesh file type '.fbx' (supported: .obj");
+    const std::string magic = (dir.path / "magic.ply").string();
+    std::ofstream(magic) << "not a ply at all\n";
+    expectError(magic, "not a PLY file");
+    const std::string points = (dir.path / "points.obj").string();
+    std::ofstream(points) << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    expectError(points, "the mesh has no triangles");
+    if (fs::exists(sharedMeshes())) {
+        // The bunny cut after its header and a few vertices.
+        std::ifstream in(sharedMeshes() / "bunny.ply", std::ios::binary);
+        std::string head(2000, '\0');
+        in.read(head.data(), std::streamsize(head.size()));
+        const std::string cut = (dir.path / "cut.ply").string();
+        std::ofstream(cut, std::ios::binary) << head;
+        try {
+            const MeshData mesh = readers::readMesh(cut);
+            ADD_FAILURE() << "a truncated PLY read with " << mesh.indices.size() / 3 << " triangles";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("cut.ply"), std::string::npos) << e.what();
+        }
+    }
+}
