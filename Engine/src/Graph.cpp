@@ -15,11 +15,11 @@ struct Graph::Entry {
     std::vector<std::vector<Endpoint>> outputs;   // any number of targets per output port
     bool dirty = true;
     bool initialized = false;
-    bool scheduled = false;      // dirty when evaluate() started
-    bool inputsTouched = true;   // edges or default size changed since the last run
-    bool ran = false;         // scratch flag of evaluate()
-    std::string loggedError;  // last error written to the log
-    std::uint32_t mark = 0;   // scratch epoch of graph walks
+    bool scheduled = false;     // dirty when evaluate() started
+    bool inputsTouched = true;  // edges or default size changed since the last run
+    bool ran = false;           // scratch flag of evaluate()
+    std::string loggedError;    // last error written to the log
+    std::uint32_t mark = 0;     // scratch epoch of graph walks
     std::size_t topologicalIndex = 0;
     std::vector<NodeId> downstream;  // cached per-node topological list
     std::uint64_t downstreamVersion = 0;
@@ -385,7 +385,7 @@ void Graph::run(NodeId id, EvaluationStats& stats, bool inputsRan) {
         return;
     }
     ++stats.failed;
-    if (n.error() != e.loggedError) {  // once, not at every frame of an animation
+    if (m_logErrors && n.error() != e.loggedError) {  // once, not at every frame of an animation
         logError("node '" + n.name() + "': " + n.error());
         e.loggedError = n.error();
     }

@@ -4,6 +4,7 @@
 
 #include "PipelineXml.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/Text.h"
 #include "gratin/engine/gl/Texture.h"
 
 namespace gratin {
@@ -26,8 +27,10 @@ void readPortSetting(const pugi::xml_node& settings, const SettingsContext& cont
     context.expectOnly(settings, {"port"}, {});
     port = settings.attribute("port").value();
     if (port.empty() || port.find_first_of(" \t\n/") != std::string::npos)
-        context.fail(settings, "attribute 'port' must name the group's port (no spaces or '/'), "
-                               "got '" + port + "'");
+        context.fail(settings,
+                     "attribute 'port' must name the group's port (no spaces or '/'), "
+                     "got '" +
+                         port + "'");
 }
 
 }  // namespace
@@ -55,12 +58,22 @@ const NodeHandle& GroupNode::handle() {
 
 GroupNode::GroupNode(const NodeHandle& handle) : Node(handle), m_inner(std::make_unique<Graph>()) {
     // An edit inside makes the group dirty outside, except the marks of its own evaluation.
-    m_inner->setDirtyCallback([this] {
-        if (!m_applying) markDirty();
-    });
+    adoptInner();
 }
 
 GroupNode::~GroupNode() = default;
+
+void GroupNode::adoptInner() {
+    // An edit inside makes the group dirty outside; a mark made while the group itself runs
+    // its inner graph is remembered and passed on when it is done.
+    m_inner->setDirtyCallback([this] {
+        if (m_applying)
+            m_markedWhileApplying = true;
+        else
+            markDirty();
+    });
+    m_inner->setLogErrors(false);  // the group reports them, with the inner node's name
+}
 
 void GroupNode::refreshPorts() {
     m_inputProxies.clear();
@@ -87,29 +100,41 @@ void GroupNode::refreshPorts() {
 
 void GroupNode::apply() {
     m_applying = true;
+    m_markedWhileApplying = false;
     struct Reset {
         bool& flag;
         ~Reset() { flag = false; }
     } reset{m_applying};
     if (graph()) {
-        m_inner->setBaseDirectory(graph()->baseDirectory());
+        // A group made from a node file keeps the node file's folder for its relative paths.
+        if (m_inner->baseDirectory().empty()) m_inner->setBaseDirectory(graph()->baseDirectory());
         m_inner->setDefaultOutputSize(graph()->defaultOutputSize());
+        if (m_inner->timeline() != graph()->timeline()) m_inner->setTimeline(graph()->timeline());
+        if (m_inner->frame() != graph()->frame()) m_inner->setFrame(graph()->frame());
     }
     // What feeds the group changed: everything the inputs reach inside must re-run.
     if (inputsChanged())
         for (NodeId proxy : m_inputProxies) m_inner->markDirty(proxy);
-    const EvaluationStats stats = m_inner->evaluate();
-    if (stats.failed > 0) {
-        std::string errors;
-        for (NodeId id : m_inner->nodeIds())
-            if (!m_inner->node(id).error().empty())
-                errors += (errors.empty() ? "" : "; ") + ("node '" + m_inner->node(id).name() +
-                                                          "': " + m_inner->node(id).error());
-        setError(errors);
+    m_markedWhileApplying = false;  // marks made so far are run by this evaluation
+    m_inner->evaluate();
+    // Errors of every inner node, not only of those that ran now: a node that failed earlier
+    // and did not re-run still fails.
+    std::vector<std::string> errors;
+    for (NodeId id : m_inner->nodeIds())
+        if (const Node& n = m_inner->node(id); !n.error().empty())
+            errors.push_back("node '" + n.name() + "': " + n.error());
+    if (!errors.empty()) setError(join(errors, "; "));
+    // Marks made while the inner graph ran (a node dirtying another) wait for the next
+    // evaluation, as in any graph: the group is dirty again outside.
+    if (m_markedWhileApplying) {
+        m_applying = false;
+        markDirty();
     }
 }
 
-void GroupNode::clean() { m_inner->releaseGpuResources(); }
+void GroupNode::clean() {
+    m_inner->releaseGpuResources();
+}
 
 void GroupNode::onFrameChanged(const Timeline& timeline, int frame) {
     m_inner->setTimeline(timeline);
@@ -139,10 +164,8 @@ void GroupNode::readSettings(const pugi::xml_node& settings, const SettingsConte
     auto inner = std::make_unique<Graph>();
     inner->setBaseDirectory(context.baseDirectory);
     context.readGraph(graph, *inner);
-    inner->setDirtyCallback([this] {
-        if (!m_applying) markDirty();
-    });
     m_inner = std::move(inner);
+    adoptInner();
     try {
         refreshPorts();
     } catch (const Error& e) {
@@ -153,8 +176,9 @@ void GroupNode::readSettings(const pugi::xml_node& settings, const SettingsConte
 // ------------------------------------------------------------------------------------------------
 
 const NodeHandle& GroupInputNode::handle() {
-    static const BasicNodeHandle h(proxyInfo(kTypeId, "Group input", {}, {"image"}),
-                                   [](const NodeHandle& h) { return std::make_unique<GroupInputNode>(h); });
+    static const BasicNodeHandle h(
+        proxyInfo(kTypeId, "Group input", {}, {"image"}),
+        [](const NodeHandle& h) { return std::make_unique<GroupInputNode>(h); });
     return h;
 }
 
@@ -183,8 +207,9 @@ void GroupInputNode::readSettings(const pugi::xml_node& settings, const Settings
 }
 
 const NodeHandle& GroupOutputNode::handle() {
-    static const BasicNodeHandle h(proxyInfo(kTypeId, "Group output", {"image"}, {}),
-                                   [](const NodeHandle& h) { return std::make_unique<GroupOutputNode>(h); });
+    static const BasicNodeHandle h(
+        proxyInfo(kTypeId, "Group output", {"image"}, {}),
+        [](const NodeHandle& h) { return std::make_unique<GroupOutputNode>(h); });
     return h;
 }
 

@@ -1,10 +1,9 @@
 #include "gratin/engine/Grouping.h"
 
 #include <algorithm>
+#include <glm/common.hpp>
 #include <map>
 #include <set>
-
-#include <glm/common.hpp>
 
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GroupNode.h"
@@ -48,7 +47,8 @@ Proxy& addProxy(Graph& inner, const std::string& port, glm::vec2 position) {
     auto& proxy = dynamic_cast<Proxy&>(*node);
     proxy.setPort(port);
     proxy.setPosition(position);
-    inner.addNode(std::move(node), std::string(Proxy::kTypeId == GroupInputNode::kTypeId ? "in " : "out ") + port);
+    inner.addNode(std::move(node),
+                  std::string(Proxy::kTypeId == GroupInputNode::kTypeId ? "in " : "out ") + port);
     return proxy;
 }
 
@@ -57,7 +57,11 @@ Proxy& addProxy(Graph& inner, const std::string& port, glm::vec2 position) {
 NodeId groupNodes(Graph& graph, const std::vector<NodeId>& nodes, const std::string& name) {
     if (nodes.empty()) throw Error("nothing to group: the selection is empty");
     const std::set<NodeId> selected(nodes.begin(), nodes.end());
-    for (NodeId id : selected) graph.node(id);  // throws for an unknown id
+    for (NodeId id : selected) {
+        const Node& n = graph.node(id);  // throws for an unknown id
+        if (dynamic_cast<const GroupInputNode*>(&n) || dynamic_cast<const GroupOutputNode*>(&n))
+            throw Error("cannot group: node '" + n.name() + "' is a port of the group it is in");
+    }
     // An outside node both reached from and reaching the selection would sit in a cycle
     // through the group.
     const std::set<NodeId> after = reachedFrom(graph, selected, true);
@@ -91,7 +95,7 @@ NodeId groupNodes(Graph& graph, const std::vector<NodeId>& nodes, const std::str
 
     std::set<std::string> inputNames, outputNames;
     std::map<Endpoint, NodeId> inputProxyOf, outputProxyOf;
-    std::vector<std::pair<Endpoint, std::string>> outerInputs;    // outside source -> group port
+    std::vector<std::pair<Endpoint, std::string>> outerInputs;   // outside source -> group port
     std::vector<std::pair<std::string, Endpoint>> outerOutputs;  // group port -> outside target
     for (const Connection& c : edges) {
         const bool fromInside = selected.count(c.from.node) > 0;
@@ -102,8 +106,8 @@ NodeId groupNodes(Graph& graph, const std::vector<NodeId>& nodes, const std::str
             const Endpoint target{moved[c.to.node], c.to.port};
             auto it = inputProxyOf.find(c.from);
             if (it == inputProxyOf.end()) {
-                const std::string port =
-                    uniqueName(inner.node(target.node).inputNames()[std::size_t(target.port)], inputNames);
+                const std::string port = uniqueName(
+                    inner.node(target.node).inputNames()[std::size_t(target.port)], inputNames);
                 auto& proxy = addProxy<GroupInputNode>(inner, port, {left.x - 150.f, centre.y});
                 it = inputProxyOf.emplace(c.from, proxy.id()).first;
                 outerInputs.push_back({c.from, port});
@@ -113,24 +117,28 @@ NodeId groupNodes(Graph& graph, const std::vector<NodeId>& nodes, const std::str
             const Endpoint source{moved[c.from.node], c.from.port};
             auto it = outputProxyOf.find(source);
             if (it == outputProxyOf.end()) {
-                const std::string port =
-                    uniqueName(inner.node(source.node).outputNames()[std::size_t(source.port)], outputNames);
+                const std::string port = uniqueName(
+                    inner.node(source.node).outputNames()[std::size_t(source.port)], outputNames);
                 auto& proxy = addProxy<GroupOutputNode>(inner, port, {right.x + 150.f, centre.y});
                 inner.connect(source.node, source.port, proxy.id(), 0);
                 it = outputProxyOf.emplace(source, proxy.id()).first;
             }
-            outerOutputs.push_back({dynamic_cast<GroupOutputNode&>(inner.node(it->second)).port(), c.to});
+            outerOutputs.push_back(
+                {dynamic_cast<GroupOutputNode&>(inner.node(it->second)).port(), c.to});
         }
     }
-    // A selection whose results feed nothing outside still shows them: its sinks' outputs.
-    if (outputProxyOf.empty()) {
-        for (NodeId id : inner.sinks()) {
-            Node& sink = inner.node(id);
-            if (sink.outputCount() == 0 || dynamic_cast<GroupInputNode*>(&sink)) continue;
-            auto& proxy = addProxy<GroupOutputNode>(inner, uniqueName(sink.outputNames()[0], outputNames),
-                                                    {right.x + 150.f, centre.y});
-            inner.connect(id, 0, proxy.id(), 0);
-        }
+    // Selected nodes whose results fed nothing (the pipeline's results) stay visible: their
+    // first output becomes a group output too.
+    for (const auto& [before, now] : moved) {
+        Node& n = inner.node(now);
+        if (n.outputCount() == 0 || outputProxyOf.count(Endpoint{now, 0})) continue;
+        bool fedSomething = false;
+        for (const Connection& c : edges) fedSomething = fedSomething || c.from.node == before;
+        if (fedSomething) continue;
+        auto& proxy = addProxy<GroupOutputNode>(inner, uniqueName(n.outputNames()[0], outputNames),
+                                                {right.x + 150.f, centre.y});
+        inner.connect(now, 0, proxy.id(), 0);
+        outputProxyOf.emplace(Endpoint{now, 0}, proxy.id());
     }
     g.refreshPorts();
     g.setPosition(centre);
@@ -148,12 +156,16 @@ std::vector<NodeId> ungroupNode(Graph& graph, NodeId groupId) {
     Graph& inner = group->inner();
     // What the group is connected to outside.
     std::vector<std::optional<Endpoint>> outerSource(std::size_t(group->inputCount()));
-    for (int port = 0; port < group->inputCount(); ++port) outerSource[std::size_t(port)] = graph.source(groupId, port);
+    for (int port = 0; port < group->inputCount(); ++port)
+        outerSource[std::size_t(port)] = graph.source(groupId, port);
     std::vector<std::vector<Endpoint>> outerTargets(std::size_t(group->outputCount()));
-    for (int port = 0; port < group->outputCount(); ++port) outerTargets[std::size_t(port)] = graph.targets(groupId, port);
+    for (int port = 0; port < group->outputCount(); ++port)
+        outerTargets[std::size_t(port)] = graph.targets(groupId, port);
     std::map<NodeId, int> inputPortOf, outputPortOf;
-    for (int port = 0; port < group->inputCount(); ++port) inputPortOf[group->inputProxy(port)] = port;
-    for (int port = 0; port < group->outputCount(); ++port) outputPortOf[group->outputProxy(port)] = port;
+    for (int port = 0; port < group->inputCount(); ++port)
+        inputPortOf[group->inputProxy(port)] = port;
+    for (int port = 0; port < group->outputCount(); ++port)
+        outputPortOf[group->outputProxy(port)] = port;
 
     const std::vector<Connection> edges = inner.connections();
     std::map<NodeId, NodeId> moved;
@@ -194,7 +206,8 @@ Node* findNodeByPath(Graph& graph, const std::string& path) {
     std::size_t start = 0;
     while (true) {
         const std::size_t slash = path.find('/', start);
-        Node* node = current->findNode(path.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
+        Node* node = current->findNode(
+            path.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
         if (!node || slash == std::string::npos) return node;
         auto* group = dynamic_cast<GroupNode*>(node);
         if (!group) return nullptr;

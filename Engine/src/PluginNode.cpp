@@ -38,12 +38,14 @@ gl::Program PluginNode::fullscreenProgram(const std::string& fragmentSource) {
                          {gl::ShaderStage::Fragment, fragmentSource}});
 }
 
-gl::Program PluginNode::meshProgram(const std::string& vertexSource, const std::string& fragmentSource) {
-    return buildOrThrow({{gl::ShaderStage::Vertex, vertexSource}, {gl::ShaderStage::Fragment, fragmentSource}});
+gl::Program PluginNode::meshProgram(const std::string& vertexSource,
+                                    const std::string& fragmentSource) {
+    return buildOrThrow(
+        {{gl::ShaderStage::Vertex, vertexSource}, {gl::ShaderStage::Fragment, fragmentSource}});
 }
 
-void PluginNode::drawMesh(const gl::Program& program, const gl::Mesh& mesh, const gl::RenderTargets& targets,
-                          glm::vec4 clear) {
+void PluginNode::drawMesh(const gl::Program& program, const gl::Mesh& mesh,
+                          const gl::RenderTargets& targets, glm::vec4 clear) {
     if (!targets.hasDepth()) throw Error("drawMesh() needs targets with a depth texture");
     targets.clear(clear.r, clear.g, clear.b, clear.a);
     targets.bind();
@@ -90,6 +92,9 @@ void PluginNode::setUniform(const gl::Program& p, const char* name, float v) {
 }
 void PluginNode::setUniform(const gl::Program& p, const char* name, int v) {
     if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform1i(p.id(), l, v);
+}
+void PluginNode::setUniform(const gl::Program& p, const char* name, glm::ivec2 v) {
+    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform2i(p.id(), l, v.x, v.y);
 }
 void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec2 v) {
     if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform2f(p.id(), l, v.x, v.y);

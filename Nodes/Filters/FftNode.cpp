@@ -6,7 +6,9 @@
 namespace gratin::nodes {
 namespace {
 
-bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
+bool isPowerOfTwo(int n) {
+    return n > 0 && (n & (n - 1)) == 0;
+}
 
 }  // namespace
 
@@ -31,7 +33,9 @@ FftNode::FftNode(const NodeHandle& handle) : PluginNode(handle) {
     parameters().add(Parameter("inverse", ParameterType::Bool).setLabel("Inverse transform"));
 }
 
-void FftNode::init() { m_program = fullscreenProgram(kFftPassGlsl); }
+void FftNode::init() {
+    m_program = fullscreenProgram(kFftPassGlsl);
+}
 
 void FftNode::apply() {
     const Size size = inputSize(0);
@@ -47,13 +51,13 @@ void FftNode::apply() {
     // Every stage reads the previous one's texture; the last writes the output.
     std::vector<std::pair<int, int>> stages;  // (axis, Ns)
     for (int axis = 0; axis < 2; ++axis)
-        for (int ns = 1; ns < (axis == 0 ? size.width : size.height); ns *= 2) stages.push_back({axis, ns});
+        for (int ns = 1; ns < (axis == 0 ? size.width : size.height); ns *= 2)
+            stages.push_back({axis, ns});
     const gl::Texture2D* source = inputTexture(0);
     if (stages.empty()) {  // 1x1: the transform is the identity
-        source->bind(0);
-        setUniform(m_program, "stage", 1);
-        setUniform(m_program, "scale", 1.f);
-        drawFullscreen(m_program, outputs(size));
+        const gl::RenderTargets& out = outputs(size);
+        glCopyImageSubData(source->id(), GL_TEXTURE_2D, 0, 0, 0, 0, out.texture(0)->id(),
+                           GL_TEXTURE_2D, 0, 0, 0, 0, 1, 1, 1);
         return;
     }
     for (std::size_t s = 0; s < stages.size(); ++s) {
@@ -62,7 +66,8 @@ void FftNode::apply() {
         source->bind(0);
         setUniform(m_program, "axis", stages[s].first);
         setUniform(m_program, "stage", stages[s].second);
-        setUniform(m_program, "scale", last && inverse ? 1.f / float(size.width * size.height) : 1.f);
+        setUniform(m_program, "scale",
+                   last && inverse ? 1.f / float(size.width * size.height) : 1.f);
         drawFullscreen(m_program, target);
         source = target.texture(0);
     }

@@ -31,7 +31,9 @@ GaussianBlurNode::GaussianBlurNode(const NodeHandle& handle) : PluginNode(handle
                          .setDefault({2.0}));
 }
 
-void GaussianBlurNode::init() { m_program = fullscreenProgram(kGaussianBlurGlsl); }
+void GaussianBlurNode::init() {
+    m_program = fullscreenProgram(kGaussianBlurGlsl);
+}
 
 void GaussianBlurNode::apply() {
     const Size size = inputSize(0);
@@ -43,11 +45,11 @@ void GaussianBlurNode::apply() {
 
     m_horizontal.ensure(size, 1);
     bindInput(0, 0);
-    glProgramUniform2i(m_program.id(), m_program.uniformLocation("direction"), 1, 0);
+    setUniform(m_program, "direction", glm::ivec2(1, 0));
     drawFullscreen(m_program, m_horizontal);
 
     m_horizontal.texture(0)->bind(0);
-    glProgramUniform2i(m_program.id(), m_program.uniformLocation("direction"), 0, 1);
+    setUniform(m_program, "direction", glm::ivec2(0, 1));
     drawFullscreen(m_program, outputs(size));
 }
 

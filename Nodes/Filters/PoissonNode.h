@@ -10,7 +10,7 @@ namespace gratin::nodes {
 /**
  * @brief Poisson diffusion / reconstruction on the GPU with multigrid V-cycles (paper 4.3):
  *        solves lap(u) = f on free pixels, u = c on fixed ones (constraint alpha > 0.5), with
- *        Neumann borders. Weighted-Jacobi smoothing, full-weighting restriction of residuals,
+ *        Neumann borders. Weighted-Jacobi smoothing, restriction of residuals by 2x2 means,
  *        bilinear prolongation of corrections; a coarse pixel with a fixed child is fixed.
  *        With no 'laplacian' input (f = 0) it diffuses the fixed colours smoothly into the free
  *        pixels (membrane interpolation).

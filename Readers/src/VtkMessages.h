@@ -15,7 +15,8 @@ public:
     VtkMessages(const VtkMessages&) = delete;
     VtkMessages& operator=(const VtkMessages&) = delete;
 
-    /** @brief What VTK said since construction, first line first; "" when nothing. */
+    /** @brief The text of VTK's last message since construction (without VTK's file, line and
+     *         object prefix); "" when VTK said nothing. */
     std::string text() const;
 
 private:

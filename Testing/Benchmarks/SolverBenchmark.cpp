@@ -151,11 +151,13 @@ void BM_FftGpu(benchmark::State& state) {
 void BM_FftCpuEigen(benchmark::State& state) {
     // The same work: two complex n x n signals (the GPU node's R+iG and B+iA), rows then columns.
     const int n = int(state.range(0));
-    std::vector<std::complex<float>> signals(std::size_t(2 * n * n), {0.5f, 0.25f});
+    const std::vector<std::complex<float>> input(std::size_t(2 * n * n), {0.5f, 0.25f});
+    std::vector<std::complex<float>> signals;
     std::vector<std::complex<float>> line(static_cast<std::size_t>(n)),
         out(static_cast<std::size_t>(n));
     Eigen::FFT<float> fft;
     for (auto _ : state) {
+        signals = input;  // the same data every time (transforming in place would overflow)
         for (int s = 0; s < 2; ++s) {
             std::complex<float>* image = signals.data() + std::size_t(s * n * n);
             for (int y = 0; y < n; ++y) {

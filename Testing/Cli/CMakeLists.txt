@@ -165,3 +165,9 @@ gratin_regression_test(figure9-minmax ${pipelines}/figure9-minmax.gratin ${basel
 gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin ${baselines}/figure7-quadratic.png)
 # Generic object node: a scanned statue read through Readers/ (VTK).
 gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png)
+# --set on a keyframed parameter replaces its keyframes (the render changes).
+gratin_cli_test(render-set-animated-parameter 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/flame.gratin
+        -DBASELINE=${baselines}/flame-frame40.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/flame-dark.png
+        -DTHRESHOLD=0.005 "-DARGS=--frame%%40%%--set%%flame.intensity=0.2" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "replaces its keyframes.*differs from")

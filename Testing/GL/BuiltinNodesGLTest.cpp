@@ -51,7 +51,8 @@ Image blurOnCpu(const Image& in, float sigma) {
     const int radius = int(std::ceil(3.f * sigma));
     std::vector<double> w(std::size_t(2 * radius + 1));
     double total = 0;
-    for (int i = -radius; i <= radius; ++i) total += w[std::size_t(i + radius)] = std::exp(-0.5 * i * i / (sigma * sigma));
+    for (int i = -radius; i <= radius; ++i)
+        total += w[std::size_t(i + radius)] = std::exp(-0.5 * i * i / (sigma * sigma));
     auto pass = [&](const Image& src, int dx, int dy) {
         Image out(src.width, src.height);
         for (int y = 0; y < src.height; ++y)
@@ -74,7 +75,8 @@ Image blurOnCpu(const Image& in, float sigma) {
 
 TEST_F(BuiltinNodesTest, GaussianBlurMatchesACpuReference) {
     Image image(23, 17);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float((i * 7919) % 101) / 50.f - 0.5f;
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = float((i * 7919) % 101) / 50.f - 0.5f;
     Graph graph;
     const NodeId source = addImage(graph, image, "noise");
     const NodeId blur = add(graph, "gratin.filter.gaussian-blur", "blur");
@@ -86,7 +88,8 @@ TEST_F(BuiltinNodesTest, GaussianBlurMatchesACpuReference) {
         const Image cpu = sigma == 0.f ? image : blurOnCpu(image, sigma);
         ASSERT_EQ(gpu.width, 23);
         double worst = 0;
-        for (std::size_t i = 0; i < gpu.pixels.size(); ++i) worst = std::max(worst, double(std::abs(gpu.pixels[i] - cpu.pixels[i])));
+        for (std::size_t i = 0; i < gpu.pixels.size(); ++i)
+            worst = std::max(worst, double(std::abs(gpu.pixels[i] - cpu.pixels[i])));
         EXPECT_LT(worst, 1e-5) << "sigma " << sigma;
     }
 }
@@ -128,7 +131,8 @@ std::vector<std::complex<double>> dftOnCpu(const Image& image) {
             std::complex<double> sum = 0;
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x)
-                    sum += at(x, y) * std::polar(1.0, -2.0 * M_PI * (double(u * x) / w + double(v * y) / h));
+                    sum += at(x, y) *
+                           std::polar(1.0, -2.0 * M_PI * (double(u * x) / w + double(v * y) / h));
             out[std::size_t(v * w + u)] = sum;
         }
     return out;
@@ -138,7 +142,8 @@ std::vector<std::complex<double>> dftOnCpu(const Image& image) {
 
 TEST_F(BuiltinNodesTest, FftMatchesACpuDftAndForwardThenInverseIsTheIdentity) {
     Image image(16, 8);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float((i * 2654435761u) % 1000) / 500.f - 1.f;
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = float((i * 2654435761u) % 1000) / 500.f - 1.f;
     Graph graph;
     const NodeId source = addImage(graph, image, "signal");
     const NodeId forward = add(graph, "gratin.filter.fft", "forward");
@@ -154,7 +159,8 @@ TEST_F(BuiltinNodesTest, FftMatchesACpuDftAndForwardThenInverseIsTheIdentity) {
     for (int v = 0; v < 8; ++v)
         for (int u = 0; u < 16; ++u) {
             const float* p = spectrum.pixel(u, 7 - v);
-            worst = std::max(worst, std::abs(std::complex<double>(p[0], p[1]) - reference[std::size_t(v * 16 + u)]));
+            worst = std::max(worst, std::abs(std::complex<double>(p[0], p[1]) -
+                                             reference[std::size_t(v * 16 + u)]));
         }
     EXPECT_LT(worst, 1e-3) << "spectrum vs CPU DFT";
 
@@ -169,7 +175,8 @@ TEST_F(BuiltinNodesTest, FftOfASinePeaksAtItsFrequency) {
     const int w = 64, h = 16, cycles = 5;
     Image image(w, h);
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) image.pixel(x, y)[0] = float(std::cos(2.0 * M_PI * cycles * x / w));
+        for (int x = 0; x < w; ++x)
+            image.pixel(x, y)[0] = float(std::cos(2.0 * M_PI * cycles * x / w));
     Graph graph;
     const NodeId source = addImage(graph, image, "sine");
     const NodeId fft = add(graph, "gratin.filter.fft", "fft");
@@ -185,7 +192,8 @@ TEST_F(BuiltinNodesTest, FftOfASinePeaksAtItsFrequency) {
     double elsewhere = 0;
     for (int v = 0; v < h; ++v)
         for (int u = 0; u < w; ++u)
-            if (!(v == 0 && (u == cycles || u == w - cycles))) elsewhere = std::max(elsewhere, magnitude(u, v));
+            if (!(v == 0 && (u == cycles || u == w - cycles)))
+                elsewhere = std::max(elsewhere, magnitude(u, v));
     EXPECT_LT(elsewhere, 1e-2);
 }
 
@@ -195,7 +203,8 @@ TEST_F(BuiltinNodesTest, FftRefusesSizesThatAreNotPowersOfTwo) {
     const NodeId fft = add(graph, "gratin.filter.fft", "fft");
     graph.connect(source, 0, fft, 0);
     EXPECT_EQ(graph.evaluate().failed, 1);
-    EXPECT_NE(graph.node(fft).error().find("power-of-two sizes, got 12x8"), std::string::npos) << graph.node(fft).error();
+    EXPECT_NE(graph.node(fft).error().find("power-of-two sizes, got 12x8"), std::string::npos)
+        << graph.node(fft).error();
 }
 
 namespace {
@@ -227,18 +236,21 @@ TEST_F(BuiltinNodesTest, PoissonSolvesAKnownProblemToTheStatedResidual) {
         const int w = size.width, h = size.height;
         Image exact(w, h), f(w, h), constraints(w, h);
         auto value = [&](int x, int y, int c) {
-            return float(std::sin(M_PI * (3.0 + c) * x / w) * std::cos(2.0 * M_PI * y / h) + 0.5 * x / w);
+            return float(std::sin(M_PI * (3.0 + c) * x / w) * std::cos(2.0 * M_PI * y / h) +
+                         0.5 * x / w);
         };
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
                 for (int c = 0; c < 3; ++c) exact.pixel(x, y)[c] = value(x, y, c);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
-                const bool fixedPixel = x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x % 20 == 10 && y % 20 == 10);
+                const bool fixedPixel =
+                    x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x % 20 == 10 && y % 20 == 10);
                 for (int c = 0; c < 3; ++c) {
                     double lap = 0;
                     for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-                        const int qx = std::clamp(x + dx, 0, w - 1), qy = std::clamp(y + dy, 0, h - 1);
+                        const int qx = std::clamp(x + dx, 0, w - 1),
+                                  qy = std::clamp(y + dy, 0, h - 1);
                         lap += double(exact.pixel(qx, qy)[c]) - exact.pixel(x, y)[c];
                     }
                     f.pixel(x, y)[c] = float(lap);
@@ -254,18 +266,21 @@ TEST_F(BuiltinNodesTest, PoissonSolvesAKnownProblemToTheStatedResidual) {
         graph.connect(rhs, 0, poisson, 1);
         graph.node(poisson).parameters().setValue("cycles", {1});
         ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(poisson).error();
-        const double afterOne = poissonResidual(gl::readbackImage(*graph.node(poisson).outputTexture(0)), f, constraints);
+        const double afterOne = poissonResidual(
+            gl::readbackImage(*graph.node(poisson).outputTexture(0)), f, constraints);
         graph.node(poisson).parameters().setValue("cycles", {20});
         graph.evaluate();
         const Image u = gl::readbackImage(*graph.node(poisson).outputTexture(0));
         const double residual = poissonResidual(u, f, constraints);
         double error = 0;
         for (std::size_t i = 0; i < u.pixels.size(); ++i)
-            if (i % 4 != 3) error = std::max(error, double(std::abs(u.pixels[i] - exact.pixels[i])));
+            if (i % 4 != 3)
+                error = std::max(error, double(std::abs(u.pixels[i] - exact.pixels[i])));
         EXPECT_LT(residual, 1e-5) << size.toString() << " (after one cycle: " << afterOne << ")";
         EXPECT_LT(residual, afterOne / 100) << "the V-cycles converge";
         EXPECT_LT(error, 1e-3) << size.toString();
-        for (int y = 0; y < h; y += 7) EXPECT_EQ(u.pixel(0, y)[0], exact.pixel(0, y)[0]) << "fixed pixels keep their value";
+        for (int y = 0; y < h; y += 7)
+            EXPECT_EQ(u.pixel(0, y)[0], exact.pixel(0, y)[0]) << "fixed pixels keep their value";
     }
 }
 
@@ -293,8 +308,9 @@ Image pattern(int w, int h, float offset, float spread) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             for (int c = 0; c < 4; ++c)
-                image.pixel(x, y)[c] = c == 3 ? 1.f
-                                              : offset + spread * float(((x * 73 + y * 151 + c * 37) % 97)) / 97.f;
+                image.pixel(x, y)[c] =
+                    c == 3 ? 1.f
+                           : offset + spread * float(((x * 73 + y * 151 + c * 37) % 97)) / 97.f;
     return image;
 }
 
@@ -314,12 +330,15 @@ TEST_F(BuiltinNodesTest, ColorTransferMatchesThePalettesMeanAndDeviation) {
     const auto expected = meanAndDeviation(palette);
     const auto actual = meanAndDeviation(gl::readbackImage(*graph.node(transfer).outputTexture(0)));
     for (int c = 0; c < 3; ++c) {
-        EXPECT_NEAR(actual[std::size_t(c)].first, expected[std::size_t(c)].first, 1e-4) << "mean " << c;
-        EXPECT_NEAR(actual[std::size_t(c)].second, expected[std::size_t(c)].second, 1e-4) << "deviation " << c;
+        EXPECT_NEAR(actual[std::size_t(c)].first, expected[std::size_t(c)].first, 1e-4)
+            << "mean " << c;
+        EXPECT_NEAR(actual[std::size_t(c)].second, expected[std::size_t(c)].second, 1e-4)
+            << "deviation " << c;
     }
     graph.node(transfer).parameters().setValue("amount", {0});
     graph.evaluate();
-    EXPECT_EQ(gl::readbackImage(*graph.node(transfer).outputTexture(0)).pixels, image.pixels) << "amount 0";
+    EXPECT_EQ(gl::readbackImage(*graph.node(transfer).outputTexture(0)).pixels, image.pixels)
+        << "amount 0";
 }
 
 TEST_F(BuiltinNodesTest, ColorTransferInLabSpaceOfAnImageOntoItselfChangesNothing) {
@@ -332,6 +351,33 @@ TEST_F(BuiltinNodesTest, ColorTransferInLabSpaceOfAnImageOntoItselfChangesNothin
     ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(transfer).error();
     const Image out = gl::readbackImage(*graph.node(transfer).outputTexture(0));
     double worst = 0;
-    for (std::size_t i = 0; i < out.pixels.size(); ++i) worst = std::max(worst, double(std::abs(out.pixels[i] - image.pixels[i])));
+    for (std::size_t i = 0; i < out.pixels.size(); ++i)
+        worst = std::max(worst, double(std::abs(out.pixels[i] - image.pixels[i])));
     EXPECT_LT(worst, 1e-4) << "l-alpha-beta there and back";
+}
+
+TEST_F(BuiltinNodesTest, SaverWritesEveryFrameEvenOfAStillImage) {
+    Graph graph;
+    graph.setBaseDirectory(m_dir.string());
+    const NodeId source = addImage(graph, Image(2, 2), "still");
+    const NodeId saver = add(graph, nodes::ImageSaverNode::kTypeId, "save");
+    dynamic_cast<nodes::ImageSaverNode&>(graph.node(saver)).setFile("still-#.png");
+    graph.connect(source, 0, saver, 0);
+    for (int frame = 0; frame < 3; ++frame) {
+        graph.setFrame(frame);
+        ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(saver).error();
+    }
+    for (int frame = 0; frame < 3; ++frame)
+        EXPECT_TRUE(fs::exists(m_dir / ("still-" + std::to_string(frame) + ".png"))) << frame;
+}
+
+TEST_F(BuiltinNodesTest, FftOfOnePixelIsThePixel) {
+    Image image(1, 1);
+    image.pixels = {0.25f, -0.5f, 1.f, 2.f};
+    Graph graph;
+    const NodeId source = addImage(graph, image, "one");
+    const NodeId fft = add(graph, "gratin.filter.fft", "fft");
+    graph.connect(source, 0, fft, 0);
+    ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(fft).error();
+    EXPECT_EQ(gl::readbackImage(*graph.node(fft).outputTexture(0)).pixels, image.pixels);
 }

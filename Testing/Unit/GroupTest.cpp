@@ -19,8 +19,8 @@ std::set<std::string> edgesByName(const Graph& graph) {
     for (const Connection& c : graph.connections()) {
         const Node& from = graph.node(c.from.node);
         const Node& to = graph.node(c.to.node);
-        out.insert(from.name() + "." + from.outputNames()[std::size_t(c.from.port)] + "->" + to.name() +
-                   "." + to.inputNames()[std::size_t(c.to.port)]);
+        out.insert(from.name() + "." + from.outputNames()[std::size_t(c.from.port)] + "->" +
+                   to.name() + "." + to.inputNames()[std::size_t(c.to.port)]);
     }
     return out;
 }
@@ -73,7 +73,8 @@ TEST(Group, RefusesASelectionWithAnOutsideNodeBetween) {
         groupNodes(chain.graph, {chain.a, chain.c});
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("'b' is outside the selection but between"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("'b' is outside the selection but between"),
+                  std::string::npos)
             << e.what();
     }
     EXPECT_EQ(chain.graph.nodeCount(), 4u) << "unchanged";
@@ -125,7 +126,8 @@ TEST(Group, SavedInsidePipelinesByteIdentically) {
     Chain chain;
     groupNodes(chain.graph, {chain.b, chain.c}, "middle");
     const std::string text = serializePipeline(chain.graph);
-    EXPECT_NE(text.find("<node type=\"gratin.group\" version=\"1\" name=\"middle\""), std::string::npos);
+    EXPECT_NE(text.find("<node type=\"gratin.group\" version=\"1\" name=\"middle\""),
+              std::string::npos);
     auto reloaded = parsePipeline(text, countingRegistry(), "grouped.gratin");
     EXPECT_EQ(serializePipeline(*reloaded), text);
     auto& group = dynamic_cast<GroupNode&>(*reloaded->findNode("middle"));
@@ -150,8 +152,88 @@ TEST(Group, BadGroupsInFilesNameTheLine) {
         parsePipeline(text, countingRegistry(), "group.gratin");
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("group.gratin:6: <settings>: node 'i': attribute 'port'"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("group.gratin:6: <settings>: node 'i': attribute 'port'"),
+            std::string::npos)
             << e.what();
     }
+}
+
+namespace {
+
+/** Fails while 'broken' is set; records the frame its graph was at when it ran. */
+class FrameNode final : public Node {
+public:
+    using Node::Node;
+    bool readsTime() const override { return true; }
+    void apply() override {
+        seenFrame = graph()->frame();
+        if (broken) throw Error("broken on purpose");
+    }
+    int seenFrame = -1;
+    bool broken = false;
+};
+
+const NodeHandle& frameHandle() {
+    static BasicNodeHandle h(
+        {"test.frame", 1, "Frame", "", "", "", {"in0"}, {"out"}, ""},
+        [](const NodeHandle& handle) { return std::make_unique<FrameNode>(handle); });
+    return h;
+}
+
+}  // namespace
+
+TEST(Group, AnInnerErrorStaysOnTheGroupUntilFixed) {
+    Chain chain;
+    const NodeId f = chain.graph.addNode(frameHandle().createInstance(), "f");
+    chain.graph.connect(chain.a, 0, f, 0);
+    const NodeId g = groupNodes(chain.graph, {chain.b, f}, "g");
+    auto& group = dynamic_cast<GroupNode&>(chain.graph.node(g));
+    auto& failing = dynamic_cast<FrameNode&>(*group.inner().findNode("f"));
+    failing.broken = true;
+    failing.markDirty();
+    EXPECT_EQ(chain.graph.evaluate().failed, 1);
+    EXPECT_NE(group.error().find("node 'f': broken on purpose"), std::string::npos)
+        << group.error();
+    // An edit of another inner node re-runs only that one: the group still reports f.
+    group.inner().findNode("b")->parameters().setValue("k", {4});
+    EXPECT_EQ(chain.graph.evaluate().failed, 1);
+    EXPECT_NE(group.error().find("broken on purpose"), std::string::npos);
+    failing.broken = false;
+    failing.markDirty();
+    EXPECT_EQ(chain.graph.evaluate().failed, 0);
+    EXPECT_EQ(group.error(), "");
+}
+
+TEST(Group, InnerNodesSeeTheOuterFrameAndTimeReadersInsideFollowIt) {
+    Graph graph;
+    const NodeId source = addCounting(graph, 0, "source");
+    const NodeId f = graph.addNode(frameHandle().createInstance(), "f");
+    graph.connect(source, 0, f, 0);
+    graph.setFrame(10);
+    const NodeId g = groupNodes(graph, {f}, "g");
+    graph.evaluate();
+    auto& inner =
+        dynamic_cast<FrameNode&>(*dynamic_cast<GroupNode&>(graph.node(g)).inner().findNode("f"));
+    EXPECT_EQ(inner.seenFrame, 10);
+    graph.setFrame(42);
+    EXPECT_TRUE(graph.isDirty(g)) << "a time reader inside makes the group re-run";
+    graph.evaluate();
+    EXPECT_EQ(inner.seenFrame, 42);
+}
+
+TEST(Group, SelectedResultsStayVisibleAndPortsCannotBeRegrouped) {
+    // a -> b (b feeds nothing), a -> c -> d: grouping {b, c} keeps b's result as an output.
+    Graph graph;
+    const NodeId a = addCounting(graph, 0, "a");
+    const NodeId b = addCounting(graph, 1, "b");
+    const NodeId c = addCounting(graph, 1, "c");
+    const NodeId d = addCounting(graph, 1, "d");
+    graph.connect(a, 0, b, 0);
+    graph.connect(a, 0, c, 0);
+    graph.connect(c, 0, d, 0);
+    auto& group = dynamic_cast<GroupNode&>(graph.node(groupNodes(graph, {b, c}, "g")));
+    EXPECT_EQ(group.outputCount(), 2) << "c's output (feeds d) and b's (the result)";
+    const NodeId proxy = group.inputProxy(0);
+    EXPECT_THROW(groupNodes(group.inner(), {proxy}), Error);
 }

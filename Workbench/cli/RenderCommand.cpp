@@ -36,7 +36,8 @@ const char* kHelp =
     "  --fps F              frame rate (default: the pipeline's); time = frame / F seconds\n"
     "  --set NODE.PARAM=VALUE\n"
     "                       set a parameter before rendering (repeatable); VALUE as in the\n"
-    "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 1';\n"
+    "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 "
+    "1';\n"
     "                       a node inside a group is GROUP/NODE: --set 'blur/x.radius=3'\n"
     "  --help               this text\n";
 
@@ -50,7 +51,14 @@ void applySetting(Graph& graph, const std::string& assignment) {
     Node* node = findNodeByPath(graph, nodeName);
     if (!node) throw Error("--set " + assignment + ": no node named '" + nodeName + "'");
     try {
-        node->parameters().setValueFromText(target.substr(dot + 1), assignment.substr(eq + 1));
+        const std::string name = target.substr(dot + 1);
+        // A constant given on the command line wins over the parameter's keyframes.
+        if (const Parameter* p = node->parameters().find(name); p && p->isAnimated()) {
+            for (int component : p->animatedComponents())
+                node->parameters().setCurve(name, component, Curve());
+            std::cerr << "gratin render: note: --set " << target << " replaces its keyframes\n";
+        }
+        node->parameters().setValueFromText(name, assignment.substr(eq + 1));
     } catch (const Error& e) {
         throw Error(e.message(), ErrorContext{.node = nodeName});
     }

@@ -8,7 +8,8 @@ namespace gratin::gl {
 namespace {
 
 template <class T>
-Buffer attribute(const VertexArray& vao, GLuint location, const std::vector<T>& values, GLint components) {
+Buffer attribute(const VertexArray& vao, GLuint location, const std::vector<T>& values,
+                 GLint components) {
     Buffer buffer(values.size() * sizeof(T), values.data(), 0);
     glVertexArrayVertexBuffer(vao.id(), location, buffer.id(), 0, GLsizei(sizeof(T)));
     glVertexArrayAttribFormat(vao.id(), location, components, GL_FLOAT, GL_FALSE, 0);
@@ -19,25 +20,31 @@ Buffer attribute(const VertexArray& vao, GLuint location, const std::vector<T>& 
 
 }  // namespace
 
-Mesh::Mesh(const MeshData& data) : m_vertexCount(data.positions.size()), m_indexCount(data.indices.size()) {
+Mesh::Mesh(const MeshData& data)
+    : m_vertexCount(data.positions.size()), m_indexCount(data.indices.size()) {
     const std::size_t n = data.positions.size();
     if (n == 0 || data.indices.empty()) throw Error("a mesh needs vertices and triangles");
     if (data.indices.size() % 3 != 0) throw Error("mesh indices must come three per triangle");
-    if ((!data.normals.empty() && data.normals.size() != n) || (!data.texcoords.empty() && data.texcoords.size() != n))
+    if ((!data.normals.empty() && data.normals.size() != n) ||
+        (!data.texcoords.empty() && data.texcoords.size() != n))
         throw Error("a mesh needs one normal and one texture coordinate per vertex, or none");
     if (*std::max_element(data.indices.begin(), data.indices.end()) >= n)
         throw Error("a mesh index refers to a vertex that does not exist");
     m_positions = attribute(m_vao, kPositionLocation, data.positions, 3);
     // Missing attributes read as constants: normal +z, texture coordinates 0.
     if (!data.normals.empty()) m_normals = attribute(m_vao, kNormalLocation, data.normals, 3);
-    else glVertexAttrib3f(kNormalLocation, 0.f, 0.f, 1.f);
-    if (!data.texcoords.empty()) m_texcoords = attribute(m_vao, kTexcoordLocation, data.texcoords, 2);
+    if (!data.texcoords.empty())
+        m_texcoords = attribute(m_vao, kTexcoordLocation, data.texcoords, 2);
     m_indices = Buffer(data.indices.size() * sizeof(std::uint32_t), data.indices.data(), 0);
     glVertexArrayElementBuffer(m_vao.id(), m_indices.id());
 }
 
 void Mesh::draw() const {
     m_vao.bind();
+    // A missing attribute reads the context's current value, which is not part of the vertex
+    // array: set it for every draw.
+    if (!m_normals) glVertexAttrib3f(kNormalLocation, 0.f, 0.f, 1.f);
+    if (!m_texcoords) glVertexAttrib2f(kTexcoordLocation, 0.f, 0.f);
     glDrawElements(GL_TRIANGLES, GLsizei(m_indexCount), GL_UNSIGNED_INT, nullptr);
 }
 

@@ -108,7 +108,10 @@ public:
 
     void markDirty(NodeId id);
     void markAllDirty();
-    /** @brief Called whenever a node becomes dirty (a group hears about edits of its inner graph). */
+    /** @brief Whether node errors go to the log (a group's inner graph leaves it to the group). */
+    void setLogErrors(bool log) { m_logErrors = log; }
+    /** @brief Called whenever a node becomes dirty (a group hears about edits of its inner graph).
+     */
     void setDirtyCallback(std::function<void()> callback) { m_onDirty = std::move(callback); }
     bool isDirty(NodeId id) const;
 
@@ -177,6 +180,7 @@ private:
     std::uint32_t m_epoch = 0;
     Size m_defaultSize{512, 512};
     std::function<void()> m_onDirty;
+    bool m_logErrors = true;
     Timeline m_timeline;
     int m_frame = 0;
     std::string m_baseDirectory;

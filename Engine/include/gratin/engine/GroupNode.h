@@ -52,7 +52,10 @@ public:
     const gl::Texture2D* groupInputTexture(int port) const { return inputTexture(port); }
 
 private:
+    void adoptInner();
+
     std::unique_ptr<Graph> m_inner;
+    bool m_markedWhileApplying = false;
     std::vector<NodeId> m_inputProxies;
     std::vector<NodeId> m_outputProxies;
     bool m_applying = false;

@@ -1,12 +1,11 @@
 #pragma once
 
-#include <memory>
-#include <string>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <memory>
+#include <string>
 
 #include "gratin/engine/Node.h"
 #include "gratin/engine/gl/FullscreenTriangle.h"
@@ -55,14 +54,16 @@ protected:
      *        first to @p clear, with the depth test LESS. The program reads attributes
      *        0 position, 1 normal, 2 texture coordinates (gl::Mesh). @throws Error without depth.
      */
-    void drawMesh(const gl::Program& program, const gl::Mesh& mesh, const gl::RenderTargets& targets,
-                  glm::vec4 clear = glm::vec4(0.f));
+    void drawMesh(const gl::Program& program, const gl::Mesh& mesh,
+                  const gl::RenderTargets& targets, glm::vec4 clear = glm::vec4(0.f));
     /** @brief Links a vertex and a fragment shader (complete sources). @throws Error. */
-    static gl::Program meshProgram(const std::string& vertexSource, const std::string& fragmentSource);
+    static gl::Program meshProgram(const std::string& vertexSource,
+                                   const std::string& fragmentSource);
 
     /** @name Uniforms by name; a name the program does not use is ignored. @{ */
     static void setUniform(const gl::Program& p, const char* name, float v);
     static void setUniform(const gl::Program& p, const char* name, int v);
+    static void setUniform(const gl::Program& p, const char* name, glm::ivec2 v);
     static void setUniform(const gl::Program& p, const char* name, glm::vec2 v);
     static void setUniform(const gl::Program& p, const char* name, glm::vec3 v);
     static void setUniform(const gl::Program& p, const char* name, glm::vec4 v);

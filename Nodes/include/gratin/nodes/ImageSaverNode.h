@@ -28,6 +28,8 @@ public:
     /** @brief The file written by the last run, "" before. */
     const std::string& lastWritten() const { return m_lastWritten; }
 
+    /** @brief A '#' in the path makes a file per frame: every frame change must write. */
+    bool readsTime() const override { return m_file.find('#') != std::string::npos; }
     void apply() override;
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
