@@ -59,7 +59,7 @@ const gl::Texture2D* ImageLoaderNode::outputTexture(int port) const {
 }
 
 Size ImageLoaderNode::outputSize() const {
-    return m_texture ? Size{m_texture.width(), m_texture.height()} : Size{};
+    return m_texture ? m_texture.size() : Size{};
 }
 
 void ImageLoaderNode::writeSettings(pugi::xml_node& settings) const {

@@ -56,8 +56,7 @@ const gl::Texture2D* ImageSaverNode::outputTexture(int port) const {
 }
 
 Size ImageSaverNode::outputSize() const {
-    const gl::Texture2D* t = outputTexture(0);
-    return t ? Size{t->width(), t->height()} : Size{};
+    return gl::Texture2D::sizeOf(outputTexture(0));
 }
 
 void ImageSaverNode::writeSettings(pugi::xml_node& settings) const {

@@ -148,8 +148,7 @@ const gl::Texture2D* GroupNode::outputTexture(int port) const {
 }
 
 Size GroupNode::outputSize() const {
-    const gl::Texture2D* t = outputTexture(0);
-    return t ? Size{t->width(), t->height()} : Size{};
+    return gl::Texture2D::sizeOf(outputTexture(0));
 }
 
 void GroupNode::writeSettings(pugi::xml_node& settings) const {
@@ -194,8 +193,7 @@ const gl::Texture2D* GroupInputNode::outputTexture(int port) const {
 }
 
 Size GroupInputNode::outputSize() const {
-    const gl::Texture2D* t = outputTexture(0);
-    return t ? Size{t->width(), t->height()} : Size{};
+    return gl::Texture2D::sizeOf(outputTexture(0));
 }
 
 void GroupInputNode::writeSettings(pugi::xml_node& settings) const {

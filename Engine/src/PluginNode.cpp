@@ -74,8 +74,7 @@ void PluginNode::bindInput(int port, GLuint unit) const {
 }
 
 Size PluginNode::inputSize(int port) const {
-    const gl::Texture2D* t = inputTexture(port);
-    return t ? Size{t->width(), t->height()} : Size{};
+    return gl::Texture2D::sizeOf(inputTexture(port));
 }
 
 void PluginNode::drawFullscreen(const gl::Program& program, const gl::RenderTargets& targets) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gratin/engine/Size.h"
 #include "gratin/engine/gl/GlObject.h"
 
 namespace gratin::gl {
@@ -28,6 +29,9 @@ public:
     int width() const { return m_width; }
     int height() const { return m_height; }
     int levels() const { return m_levels; }
+    Size size() const { return {m_width, m_height}; }
+    /** @brief The size of @p texture, empty for none (an unconnected input). */
+    static Size sizeOf(const Texture2D* texture) { return texture ? texture->size() : Size{}; }
     GLenum internalFormat() const { return m_format; }
 
     void setFilter(Filter minify, Filter magnify);
