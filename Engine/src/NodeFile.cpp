@@ -46,10 +46,7 @@ private:
 
 std::string serializeNodeFile(const Node& node, const NodeTypeInfo& info) {
     pugi::xml_document doc;
-    pugi::xml_node declaration = doc.append_child(pugi::node_declaration);
-    declaration.append_attribute("version") = "1.0";
-    declaration.append_attribute("encoding") = "UTF-8";
-    pugi::xml_node root = doc.append_child("gratin-node");
+    pugi::xml_node root = startDocument(doc, "gratin-node");
     root.append_attribute("format") = kNodeFileFormatVersion;
     root.append_attribute("id") = info.id.c_str();
     root.append_attribute("version") = info.version;
@@ -58,9 +55,7 @@ std::string serializeNodeFile(const Node& node, const NodeTypeInfo& info) {
     root.append_child("description").text() = info.description.c_str();
     root.append_child("help").text() = info.help.c_str();
     writeNodeElement(node, root);
-    std::ostringstream out;
-    doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
-    return out.str();
+    return documentText(doc);
 }
 
 void saveNodeFile(const Node& node, const NodeTypeInfo& info, const std::string& path) {
@@ -70,18 +65,9 @@ void saveNodeFile(const Node& node, const NodeTypeInfo& info, const std::string&
 std::unique_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegistry& registry) {
     std::string text = readFileText(path, "node file");
     pugi::xml_document doc;
-    const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
-    if (!parsed)
-        throw Error(std::string("malformed XML: ") + parsed.description(),
-                    ErrorContext{.file = path, .line = LineIndex(text).lineAt(parsed.offset)});
+    pugi::xml_node root =
+        openDocument(doc, text, path, "gratin-node", "node file", kNodeFileFormatVersion);
     const XmlReader r(text, path);
-    pugi::xml_node root = doc.document_element();
-    if (std::string(root.name()) != "gratin-node")
-        r.fail(root, std::string("not a Gratin node file: the root element is <") + root.name() +
-                         ">, expected <gratin-node>");
-    const int format = r.requiredInt(root, "format");
-    if (format < 1 || format > kNodeFileFormatVersion)
-        r.fail(root, "node file format " + std::to_string(format) + " is not supported");
     NodeTypeInfo info;
     info.id = r.required(root, "id");
     if (info.id.empty()) r.fail(root, "the node type id is empty");

@@ -17,23 +17,10 @@ namespace gratin {
 
 std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry& registry,
                                      const std::string& fileName) {
-    const std::string shownName = fileName.empty() ? "<pipeline>" : fileName;
     pugi::xml_document doc;
-    const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
-    if (!parsed)
-        throw Error(std::string("malformed XML: ") + parsed.description(),
-                    ErrorContext{.file = shownName, .line = LineIndex(text).lineAt(parsed.offset)});
+    pugi::xml_node root =
+        openDocument(doc, text, fileName, "gratin", "pipeline", kPipelineFormatVersion);
     XmlReader r(text, fileName);
-    pugi::xml_node root = doc.document_element();
-    if (std::string(root.name()) != "gratin")
-        r.fail(root, std::string("not a Gratin pipeline: the root element is <") + root.name() +
-                         ">, expected <gratin>");
-    const int format = r.requiredInt(root, "format");
-    if (format < 1 || format > kPipelineFormatVersion)
-        r.fail(root, "format version " + std::to_string(format) +
-                         " is not supported (this Gratin "
-                         "reads versions 1 to " +
-                         std::to_string(kPipelineFormatVersion) + ")");
 
     auto graph = std::make_unique<Graph>();
     if (!fileName.empty())
@@ -72,10 +59,7 @@ std::unique_ptr<Graph> loadPipeline(const std::string& path, const NodeRegistry&
 
 std::string serializePipeline(const Graph& graph) {
     pugi::xml_document doc;
-    pugi::xml_node declaration = doc.append_child(pugi::node_declaration);
-    declaration.append_attribute("version") = "1.0";
-    declaration.append_attribute("encoding") = "UTF-8";
-    pugi::xml_node root = doc.append_child("gratin");
+    pugi::xml_node root = startDocument(doc, "gratin");
     root.append_attribute("format") = kPipelineFormatVersion;
     root.append_attribute("width") = graph.defaultOutputSize().width;
     root.append_attribute("height") = graph.defaultOutputSize().height;
@@ -85,9 +69,7 @@ std::string serializePipeline(const Graph& graph) {
     timeline.append_attribute("fps") = formatDouble(graph.timeline().fps).c_str();
     timeline.append_attribute("frame") = graph.frame();
     writeGraphElements(graph, root);
-    std::ostringstream out;
-    doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
-    return out.str();
+    return documentText(doc);
 }
 
 void savePipeline(const Graph& graph, const std::string& path) {

@@ -264,6 +264,40 @@ void readGraphElements(const XmlReader& r, const pugi::xml_node& parent,
     }
 }
 
+pugi::xml_node startDocument(pugi::xml_document& doc, const char* root) {
+    pugi::xml_node declaration = doc.append_child(pugi::node_declaration);
+    declaration.append_attribute("version") = "1.0";
+    declaration.append_attribute("encoding") = "UTF-8";
+    return doc.append_child(root);
+}
+
+std::string documentText(const pugi::xml_document& doc) {
+    std::ostringstream out;
+    doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
+    return out.str();
+}
+
+pugi::xml_node openDocument(pugi::xml_document& doc, const std::string& text,
+                            const std::string& fileName, const char* root, const char* what,
+                            int newestFormat) {
+    const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
+    if (!parsed)
+        throw Error(std::string("malformed XML: ") + parsed.description(),
+                    ErrorContext{.file = fileName.empty() ? "<pipeline>" : fileName,
+                                 .line = LineIndex(text).lineAt(parsed.offset)});
+    const XmlReader r(text, fileName);
+    pugi::xml_node element = doc.document_element();
+    if (std::string(element.name()) != root)
+        r.fail(element, std::string("not a Gratin ") + what + ": the root element is <" +
+                            element.name() + ">, expected <" + root + ">");
+    const int format = r.requiredInt(element, "format");
+    if (format < 1 || format > newestFormat)
+        r.fail(element, "format version " + std::to_string(format) +
+                            " is not supported (this Gratin reads versions 1 to " +
+                            std::to_string(newestFormat) + ")");
+    return element;
+}
+
 void writeNodeElement(const Node& n, pugi::xml_node& parent) {
     pugi::xml_node e = parent.append_child("node");
     e.append_attribute("type") = n.typeInfo().id.c_str();

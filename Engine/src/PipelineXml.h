@@ -97,6 +97,19 @@ private:
     std::string m_file;
 };
 
+/** @brief A document holding the XML declaration and a root element named @p root. */
+pugi::xml_node startDocument(pugi::xml_document& doc, const char* root);
+/** @brief The canonical text of @p doc (two-space indents, UTF-8). */
+std::string documentText(const pugi::xml_document& doc);
+/**
+ * @brief Parses @p text into @p doc and returns its root element, checking that it is named
+ *        @p root with a `format` between 1 and @p newestFormat.
+ * @throws Error naming @p fileName and the line: malformed XML, another root, another format.
+ */
+pugi::xml_node openDocument(pugi::xml_document& doc, const std::string& text,
+                            const std::string& fileName, const char* root, const char* what,
+                            int newestFormat);
+
 /** @brief Reads position, size, settings and parameters of element @p e into node @p n. */
 void readNodeContents(const XmlReader& r, const pugi::xml_node& e, Node& n,
                       const NodeRegistry& registry, const std::string& baseDirectory);
