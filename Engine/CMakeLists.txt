@@ -32,6 +32,7 @@ add_library(GratinEngine SHARED
     src/GenericImageNode.cpp
     src/GenericPingPongNode.cpp
     src/GenericPyramidNode.cpp
+    src/GenericSplatNode.cpp
     src/PipelineFile.cpp
     src/PluginNode.cpp
     src/PipelineXml.cpp

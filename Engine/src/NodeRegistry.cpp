@@ -5,6 +5,7 @@
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/GenericPingPongNode.h"
 #include "gratin/engine/GenericPyramidNode.h"
+#include "gratin/engine/GenericSplatNode.h"
 #include "gratin/engine/GroupNode.h"
 #include "gratin/engine/GroupNode.h"
 #include "gratin/engine/Node.h"
@@ -73,6 +74,7 @@ void registerEngineNodes(NodeRegistry& registry) {
     registry.add(GenericImageNode::makeHandle());
     registry.add(GenericPingPongNode::makeHandle());
     registry.add(GenericGridNode::makeHandle());
+    registry.add(GenericSplatNode::makeHandle());
     registry.add(GenericPyramidNode::makeHandle());
     for (const NodeHandle* group :
          {&GroupNode::handle(), &GroupInputNode::handle(), &GroupOutputNode::handle()})

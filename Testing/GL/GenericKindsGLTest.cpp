@@ -9,6 +9,7 @@
 #include "gratin/engine/GenericGridNode.h"
 #include "gratin/engine/GenericPingPongNode.h"
 #include "gratin/engine/GenericPyramidNode.h"
+#include "gratin/engine/GenericSplatNode.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/ImageFile.h"
 #include "gratin/engine/PipelineFile.h"
@@ -252,4 +253,56 @@ TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
     object.setMeshFile((m_dir / "nothing.ply").string());
     EXPECT_EQ(graph.evaluate().failed, 1);
     EXPECT_NE(object.error().find("nothing.ply"), std::string::npos) << object.error();
+}
+
+TEST_F(GenericKindsTest, Figure8SplatsMakeAJointHistogramWhoseCountsAddUp) {
+    const Image image = noise(16, 8);
+    Graph graph;
+    const NodeId input = addImage(graph, image);
+    auto node = gratin::testing::builtinRegistry().create(GenericSplatNode::kTypeId, 1);
+    auto& splat = dynamic_cast<GenericSplatNode&>(*node);
+    splat.setPortNames({"img1", "img2"}, {"counts"});
+    splat.setSizeOverride(Size{32, 32});
+    splat.setSource(gl::ShaderStage::Vertex,
+                    "out vec4 c1;\nout vec4 c2;\n"
+                    "void main() { c1 = texture(img1, inVertex); c2 = texture(img2, inVertex); gl_Position = vec4(0, 0, 0, 1); }\n");
+    splat.setSource(gl::ShaderStage::Geometry,
+                    "layout(points) in;\nlayout(points, max_vertices = 3) out;\nin vec4 c1[];\nin vec4 c2[];\nout vec4 colour;\n"
+                    "void main() {\n"
+                    "    for (int i = 0; i < 3; ++i) {\n"
+                    "        vec2 p = clamp(vec2(c1[0][i], c2[0][i]) * 0.25 + 0.5, 0.0, 1.0);\n"
+                    "        vec2 bin = min(floor(p * vec2(outputSize)), vec2(outputSize) - 1.0);\n"
+                    "        gl_Position = vec4(2.0 * (bin + 0.5) / vec2(outputSize) - 1.0, 0.0, 1.0);\n"
+                    "        gl_PointSize = 1.0;\n"
+                    "        colour = vec4(0.0);\n"
+                    "        colour[i] = 1.0;\n"
+                    "        EmitVertex();\n"
+                    "        EndPrimitive();\n"
+                    "    }\n"
+                    "}\n");
+    splat.setSource(gl::ShaderStage::Fragment, "in vec4 colour;\nvoid main() { counts = colour; }\n");
+    graph.addNode(std::move(node), "histogram");
+    graph.connect(input, 0, splat.id(), 0);
+    graph.connect(input, 0, splat.id(), 1);  // an image against itself: all on the diagonal
+    ASSERT_EQ(graph.evaluate().failed, 0) << splat.error();
+    const Image counts = gl::readbackImage(*splat.outputTexture(0));
+    double total[3] = {0, 0, 0};
+    double offDiagonal = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c) {
+                total[c] += counts.pixel(x, y)[c];
+                if (x != 31 - y) offDiagonal += counts.pixel(x, y)[c];  // row 0 is the top
+            }
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(total[c], 32.0 * 32.0) << "one count per splat, channel " << c;
+    EXPECT_EQ(offDiagonal, 0.0);
+
+    // Without blending the counts no longer add up: the test above can fail.
+    splat.setBlend(GenericSplatNode::Blend::None);
+    graph.evaluate();
+    const Image overwritten = gl::readbackImage(*splat.outputTexture(0));
+    double sum = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) sum += overwritten.pixel(x, y)[0];
+    EXPECT_LT(sum, 32.0 * 32.0);
 }
