@@ -34,6 +34,7 @@ add_library(GratinEngine SHARED
     src/GenericPyramidNode.cpp
     src/GenericSplatNode.cpp
     src/PipelineFile.cpp
+    src/RenderSettings.cpp
     src/PluginNode.cpp
     src/PipelineXml.cpp
     src/XmlValues.cpp

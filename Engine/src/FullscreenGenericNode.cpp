@@ -34,10 +34,11 @@ void FullscreenGenericNode::clean() {
 void FullscreenGenericNode::drawPass(const gl::Program& program, const gl::Framebuffer& target) const {
     target.bindForDrawing();
     glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
+    gl::applyBlend(renderSettings().blend);
     program.use();
     bindInputsAndParameters(program);
     m_triangle->draw();
+    glDisable(GL_BLEND);
 }
 
 }  // namespace gratin

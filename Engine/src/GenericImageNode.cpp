@@ -26,6 +26,8 @@ GenericImageNode::GenericImageNode(const NodeHandle& handle) : FullscreenGeneric
 
 void GenericImageNode::apply() {
     ensureOutputs(resolveOutputSize());
+    // A blending node draws over its clear colour; otherwise every pixel is written anyway.
+    prepareTargets(targets(), renderSettings().blend != Blend::None);
     const gl::Program* program = ensureProgram();
     if (!program) {
         clearOutputs();

@@ -55,7 +55,7 @@ void GenericMeshNode::setCamera(const Camera& camera) {
 void GenericMeshNode::apply() {
     const Size size = resolveOutputSize();
     m_targets.ensure(size, outputCount(), true);
-    m_targets.clear();
+    prepareTargets(m_targets, true);
     const gl::Mesh& shape = mesh();
     const gl::Program* program = ensureProgram();
     if (!program) return;
@@ -73,13 +73,13 @@ void GenericMeshNode::apply() {
     if (GLint l = program->uniformLocation("normalMatrix"); l >= 0)
         glProgramUniformMatrix3fv(program->id(), l, 1, GL_FALSE, glm::value_ptr(normalMatrix));
     m_targets.bind();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_BLEND);
+    gl::applyDepthTest(renderSettings().depth);
+    gl::applyBlend(renderSettings().blend);
     program->use();
     bindInputsAndParameters(*program);
     shape.draw();
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
 }
 
 void GenericMeshNode::clean() {

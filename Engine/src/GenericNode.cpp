@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 
+#include "XmlValues.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/ShaderHeader.h"
@@ -83,6 +85,18 @@ void GenericNode::addUserParameter(Parameter parameter) {
 void GenericNode::removeUserParameter(const std::string& name) {
     parameters().at(name);  // throws when there is no such parameter
     parameters().remove(name);
+}
+
+void GenericNode::setRenderSettings(const RenderSettings& settings) {
+    if (settings == m_render) return;
+    m_render = settings;
+    markDirty();
+}
+
+void GenericNode::prepareTargets(const gl::RenderTargets& targets, bool clear) const {
+    for (int i = 0; i < targets.count(); ++i)
+        gl::applySampling(*targets.texture(i), m_render.filter, m_render.wrap);
+    if (clear) targets.clear(m_render.clear.r, m_render.clear.g, m_render.clear.b, m_render.clear.a);
 }
 
 void GenericNode::setGlslVersion(const std::string& version) {
@@ -208,6 +222,15 @@ void GenericNode::clean() {
 
 void GenericNode::writeSettings(pugi::xml_node& settings) const {
     settings.append_attribute("glsl") = m_glslVersion.c_str();
+    // Only what differs from the kind's defaults, so simple nodes stay short.
+    const RenderSettings defaults = defaultRenderSettings();
+    if (m_render.clear != defaults.clear)
+        settings.append_attribute("clear") = (formatFloat(m_render.clear.r) + " " + formatFloat(m_render.clear.g) + " " +
+                                              formatFloat(m_render.clear.b) + " " + formatFloat(m_render.clear.a)).c_str();
+    if (m_render.blend != defaults.blend) settings.append_attribute("blend") = toString(m_render.blend);
+    if (m_render.depth != defaults.depth) settings.append_attribute("depth") = toString(m_render.depth);
+    if (m_render.filter != defaults.filter) settings.append_attribute("filter") = toString(m_render.filter);
+    if (m_render.wrap != defaults.wrap) settings.append_attribute("wrap") = toString(m_render.wrap);
     writeKindSettings(settings);
     for (const std::string& name : inputNames())
         settings.append_child("input").append_attribute("name") = name.c_str();
@@ -220,11 +243,38 @@ void GenericNode::writeSettings(pugi::xml_node& settings) const {
     }
 }
 
+void GenericNode::readRenderSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+    RenderSettings r = defaultRenderSettings();
+    auto choice = [&](const char* name, auto parse, auto& field, const char* choices) {
+        pugi::xml_attribute a = settings.attribute(name);
+        if (!a) return;
+        const auto value = parse(a.value());
+        if (!value)
+            context.fail(settings, std::string("attribute '") + name + "' must be one of " + choices + ", got '" +
+                                       a.value() + "'");
+        field = *value;
+    };
+    choice("blend", blendFromString, r.blend, "none, add, alpha");
+    choice("depth", depthTestFromString, r.depth, "less, lequal, greater, always, off");
+    choice("filter", filterFromString, r.filter, "nearest, linear");
+    choice("wrap", wrapFromString, r.wrap, "clamp, repeat, mirror, border");
+    if (pugi::xml_attribute a = settings.attribute("clear")) {
+        std::istringstream in(a.value());
+        std::string token, extra;
+        for (int i = 0; i < 4; ++i)
+            if (!(in >> token) || !parseFloat(token.c_str(), r.clear[i]))
+                context.fail(settings, std::string("attribute 'clear' must be 4 numbers (r g b a), got '") + a.value() + "'");
+        if (in >> extra) context.fail(settings, std::string("attribute 'clear' must be 4 numbers (r g b a), got '") + a.value() + "'");
+    }
+    setRenderSettings(r);
+}
+
 void GenericNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
     const auto& fail = context.fail;
     std::vector<std::string> attributes = kindSettingAttributes();
-    attributes.push_back("glsl");
+    for (const char* a : {"glsl", "clear", "blend", "depth", "filter", "wrap"}) attributes.push_back(a);
     context.expectOnly(settings, attributes, {"input", "output", "shader"});
+    readRenderSettings(settings, context);
     readKindSettings(settings, context);
     if (pugi::xml_attribute glsl = settings.attribute("glsl")) setGlslVersion(glsl.value());
     std::vector<std::string> inputs, outputs;

@@ -54,6 +54,7 @@ void GenericPingPongNode::apply() {
     const Size size = resolveOutputSize();
     m_targets[0].ensure(size, outputCount());
     m_targets[1].ensure(size, outputCount());
+    for (const gl::RenderTargets& t : m_targets) prepareTargets(t, renderSettings().blend != Blend::None);
     const gl::Program* program = ensureProgram();
     if (!program) {
         m_targets[0].clear();

@@ -71,6 +71,7 @@ void GenericPyramidNode::allocate(Size size) {
 
 void GenericPyramidNode::apply() {
     allocate(resolveOutputSize());
+    for (const gl::Texture2D& t : m_outputs) gl::applySampling(t, renderSettings().filter, renderSettings().wrap);
     const gl::Program* program = ensureProgram();
     const int levels = int(m_levels.size());
     if (!program) {

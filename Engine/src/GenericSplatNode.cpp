@@ -9,14 +9,6 @@
 namespace gratin {
 namespace {
 
-const char* toString(GenericSplatNode::Blend b) {
-    switch (b) {
-        case GenericSplatNode::Blend::None: return "none";
-        case GenericSplatNode::Blend::Add: return "add";
-        case GenericSplatNode::Blend::Alpha: return "alpha";
-    }
-    return "add";
-}
 
 }  // namespace
 
@@ -39,6 +31,7 @@ std::unique_ptr<NodeHandle> GenericSplatNode::makeHandle() {
 }
 
 GenericSplatNode::GenericSplatNode(const NodeHandle& handle) : GenericNode(handle) {
+    setRenderSettings(defaultRenderSettings());
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 
@@ -97,16 +90,16 @@ void GenericSplatNode::setCount(int count) {
     markDirty();
 }
 
-void GenericSplatNode::setBlend(Blend blend) {
-    if (blend == m_blend) return;
-    m_blend = blend;
-    markDirty();
+RenderSettings GenericSplatNode::defaultRenderSettings() const {
+    RenderSettings settings;
+    settings.blend = Blend::Add;  // splats add up: counts, histograms, densities
+    return settings;
 }
 
 void GenericSplatNode::apply() {
     const Size size = resolveOutputSize();
     m_targets.ensure(size, outputCount());
-    m_targets.clear();
+    prepareTargets(m_targets, true);
     const int splats = m_count > 0 ? m_count : size.width * size.height;
     if (!m_vao || splats != m_splats || size != m_splatGrid) {
         // Splat i sits at the centre of pixel i of the output, row by row (wrapping when there
@@ -132,14 +125,7 @@ void GenericSplatNode::apply() {
     if (GLint l = program->uniformLocation("splatCount"); l >= 0) glProgramUniform1i(program->id(), l, splats);
     m_targets.bind();
     glDisable(GL_DEPTH_TEST);
-    if (m_blend == Blend::None) {
-        glDisable(GL_BLEND);
-    } else {
-        glEnable(GL_BLEND);
-        glBlendEquation(GL_FUNC_ADD);
-        if (m_blend == Blend::Add) glBlendFunc(GL_ONE, GL_ONE);
-        else glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    }
+    gl::applyBlend(renderSettings().blend);
     glEnable(GL_PROGRAM_POINT_SIZE);
     program->use();
     bindInputsAndParameters(*program);
@@ -160,7 +146,6 @@ void GenericSplatNode::clean() {
 
 void GenericSplatNode::writeKindSettings(pugi::xml_node& settings) const {
     settings.append_attribute("count") = m_count;
-    settings.append_attribute("blend") = toString(m_blend);
 }
 
 void GenericSplatNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
@@ -173,11 +158,6 @@ void GenericSplatNode::readKindSettings(const pugi::xml_node& settings, const Se
             context.fail(settings, e.message());
         }
     }
-    const std::string blend = settings.attribute("blend").as_string("add");
-    if (blend == "none") setBlend(Blend::None);
-    else if (blend == "add") setBlend(Blend::Add);
-    else if (blend == "alpha") setBlend(Blend::Alpha);
-    else context.fail(settings, "attribute 'blend' must be none, add or alpha, got '" + blend + "'");
 }
 
 }  // namespace gratin

@@ -7,6 +7,7 @@
 #include "GlTestContext.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericGridNode.h"
+#include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/GenericPingPongNode.h"
 #include "gratin/engine/GenericPyramidNode.h"
 #include "gratin/engine/GenericSplatNode.h"
@@ -298,11 +299,41 @@ TEST_F(GenericKindsTest, Figure8SplatsMakeAJointHistogramWhoseCountsAddUp) {
     EXPECT_EQ(offDiagonal, 0.0);
 
     // Without blending the counts no longer add up: the test above can fail.
-    splat.setBlend(GenericSplatNode::Blend::None);
+    RenderSettings overwrite = splat.renderSettings();
+    overwrite.blend = Blend::None;
+    splat.setRenderSettings(overwrite);
     graph.evaluate();
     const Image overwritten = gl::readbackImage(*splat.outputTexture(0));
     double sum = 0;
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) sum += overwritten.pixel(x, y)[0];
     EXPECT_LT(sum, 32.0 * 32.0);
+}
+
+TEST_F(GenericKindsTest, RenderSettingsBlendOverTheClearColourAndRoundTrip) {
+    Graph graph;
+    graph.setDefaultOutputSize({4, 4});
+    auto node = gratin::testing::builtinRegistry().create(GenericImageNode::kTypeId, 1);
+    auto& image = dynamic_cast<GenericImageNode&>(*node);
+    image.setPortNames({}, {"o"});
+    image.setSource(gl::ShaderStage::Fragment, "void main() { o = vec4(0.5); }\n");
+    graph.addNode(std::move(node), "n");
+    RenderSettings settings;
+    settings.clear = {0.25f, 0.f, 0.f, 0.f};
+    settings.blend = Blend::Add;
+    settings.filter = gl::Filter::Nearest;
+    settings.wrap = gl::Wrap::Repeat;
+    image.setRenderSettings(settings);
+    ASSERT_EQ(graph.evaluate().failed, 0) << image.error();
+    EXPECT_FLOAT_EQ(gl::readbackImage(*image.outputTexture(0)).pixel(1, 1)[0], 0.75f) << "0.25 cleared + 0.5 added";
+    GLint wrap = 0;
+    glGetTextureParameteriv(image.outputTexture(0)->id(), GL_TEXTURE_WRAP_S, &wrap);
+    EXPECT_EQ(wrap, GL_REPEAT);
+    const std::string text = serializePipeline(graph);
+    EXPECT_NE(text.find("clear=\"0.25 0 0 0\" blend=\"add\" filter=\"nearest\" wrap=\"repeat\""), std::string::npos) << text;
+    auto reloaded = parsePipeline(text, gratin::testing::builtinRegistry());
+    EXPECT_EQ(dynamic_cast<GenericNode&>(*reloaded->findNode("n")).renderSettings(), settings);
+    std::string bad = text;
+    bad.replace(bad.find("blend=\"add\""), 11, "blend=\"mul\"");
+    EXPECT_THROW(parsePipeline(bad, gratin::testing::builtinRegistry()), Error);
 }

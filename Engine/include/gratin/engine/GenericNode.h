@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gratin/engine/Node.h"
+#include "gratin/engine/RenderSettings.h"
 #include "gratin/engine/gl/Framebuffer.h"
 #include "gratin/engine/gl/Program.h"
 #include "gratin/engine/gl/RenderTargets.h"
@@ -56,6 +57,10 @@ public:
     /** @brief True when the compiled code reads `time` or `frame` (or nothing compiled yet). */
     bool readsTime() const override { return !m_program || m_usesTime; }
 
+    /** @brief Clear colour, blending, depth test, output filtering and wrapping. */
+    const RenderSettings& renderSettings() const { return m_render; }
+    void setRenderSettings(const RenderSettings& settings);
+
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override { return m_targets.size(); }
 
@@ -65,11 +70,22 @@ public:
     void clean() override;
 
 protected:
+    /** @brief The kind's defaults (the splat kind adds by default; others do not blend). */
+    virtual RenderSettings defaultRenderSettings() const { return {}; }
+    /** @brief Gives @p targets the output filtering and wrapping, and clears them to the clear
+     *         colour when @p clear (kinds that do not overwrite every pixel, or that blend). */
+    void prepareTargets(const gl::RenderTargets& targets, bool clear) const;
+
     /** @brief Attributes of <settings> a kind adds (its own settings), read and written by
      *         readKindSettings() and writeKindSettings(). */
     virtual std::vector<std::string> kindSettingAttributes() const { return {}; }
     virtual void writeKindSettings(pugi::xml_node&) const {}
     virtual void readKindSettings(const pugi::xml_node&, const SettingsContext&) {}
+
+private:
+    void readRenderSettings(const pugi::xml_node& settings, const SettingsContext& context);
+
+protected:
 
     /** @brief Every stage of the program: generated ones (e.g. the full-screen vertex shader)
      *         and the user's, each with its header. */
@@ -84,6 +100,7 @@ protected:
      *         An unconnected input samples as (0, 0, 0, 1), GL's value for no texture. */
     void bindInputsAndParameters(const gl::Program& program) const;
     const gl::Framebuffer& framebuffer() const { return m_targets.framebuffer(); }
+    const gl::RenderTargets& targets() const { return m_targets; }
     /** @brief Clears every output to transparent black (no program to draw with). */
     void clearOutputs() const;
 
@@ -95,6 +112,7 @@ private:
     std::map<gl::ShaderStage, std::string> m_sources;
     gl::Program m_program{gl::NoCreate};
     bool m_programOutOfDate = true;
+    RenderSettings m_render;
     bool m_usesTime = false;
     std::string m_buildError;
     std::vector<gl::ShaderMessage> m_messages;

@@ -18,8 +18,8 @@ namespace gratin {
  * of the output, row by row), `uniform ivec2 outputSize`, `uniform int splatCount`, the input
  * samplers, parameters and time; the vertex shader sets gl_Position (and gl_PointSize). A
  * geometry stage is used when its code is not empty (declare its layouts yourself). Fragment
- * header: the outputs, samplers, parameters, time. Outputs are cleared to 0, then splats are
- * blended: `add` (default: counts, histograms), `alpha` (over), or `none`.
+ * header: the outputs, samplers, parameters, time. Outputs are cleared to the clear colour, then
+ * splats are blended: `add` by default (counts, histograms), else as RenderSettings says.
  */
 class GenericSplatNode final : public GenericNode {
 public:
@@ -27,8 +27,6 @@ public:
     static constexpr int kVersion = 1;
     static constexpr int kMaxSplats = 1 << 26;
     static std::unique_ptr<NodeHandle> makeHandle();
-
-    enum class Blend { None, Add, Alpha };
 
     explicit GenericSplatNode(const NodeHandle& handle);
 
@@ -39,8 +37,6 @@ public:
     /** @brief Number of splats; 0 (the default) = one per output pixel. */
     int count() const { return m_count; }
     void setCount(int count);
-    Blend blend() const { return m_blend; }
-    void setBlend(Blend blend);
 
     void apply() override;
     void clean() override;
@@ -49,13 +45,13 @@ public:
 
 protected:
     std::vector<gl::ShaderSource> programSources() const override;
-    std::vector<std::string> kindSettingAttributes() const override { return {"count", "blend"}; }
+    RenderSettings defaultRenderSettings() const override;
+    std::vector<std::string> kindSettingAttributes() const override { return {"count"}; }
     void writeKindSettings(pugi::xml_node& settings) const override;
     void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     int m_count = 0;
-    Blend m_blend = Blend::Add;
     gl::RenderTargets m_targets;
     gl::VertexArray m_vao{gl::NoCreate};
     gl::Buffer m_positions{gl::NoCreate};

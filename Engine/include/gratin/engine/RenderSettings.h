@@ -1,0 +1,49 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <glm/vec4.hpp>
+
+#include "gratin/engine/gl/Texture.h"
+
+namespace gratin {
+
+/** @brief How a generic node's draws combine with what the outputs hold. */
+enum class Blend { None, Add, Alpha };
+/** @brief The depth test of the kinds that draw meshes (Off draws in submission order). */
+enum class DepthTest { Less, LessEqual, Greater, Always, Off };
+
+/**
+ * @brief The OpenGL settings every generic node carries (paper Figure 5): clear colour,
+ *        blending, depth test, and how its outputs are filtered and wrapped when sampled.
+ *        Saved as <settings> attributes when they differ from the kind's defaults.
+ */
+struct RenderSettings {
+    glm::vec4 clear{0.f};
+    Blend blend = Blend::None;
+    DepthTest depth = DepthTest::Less;
+    gl::Filter filter = gl::Filter::Linear;
+    gl::Wrap wrap = gl::Wrap::ClampToEdge;
+    bool operator==(const RenderSettings&) const = default;
+};
+
+const char* toString(Blend blend);
+const char* toString(DepthTest depth);
+const char* toString(gl::Filter filter);
+const char* toString(gl::Wrap wrap);
+std::optional<Blend> blendFromString(const std::string& text);
+std::optional<DepthTest> depthTestFromString(const std::string& text);
+std::optional<gl::Filter> filterFromString(const std::string& text);
+std::optional<gl::Wrap> wrapFromString(const std::string& text);
+
+namespace gl {
+/** @brief Sets the blend state of the current context for @p blend. */
+void applyBlend(Blend blend);
+/** @brief Sets the depth test of the current context for @p depth. */
+void applyDepthTest(DepthTest depth);
+/** @brief Sets filtering and wrapping of texture @p id (mipmapped when it has levels). */
+void applySampling(const Texture2D& texture, Filter filter, Wrap wrap);
+}  // namespace gl
+
+}  // namespace gratin
