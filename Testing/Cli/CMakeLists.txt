@@ -172,3 +172,4 @@ gratin_cli_test(render-set-animated-parameter 1
         -DTHRESHOLD=0.005 "-DARGS=--frame%%40%%--set%%flame.intensity=0.2" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
     STDERR "replaces its keyframes.*differs from")
 gratin_regression_test(figure8-histogram ${pipelines}/figure8-histogram.gratin ${baselines}/figure8-histogram.png)
+gratin_regression_test(deferred-shading ${pipelines}/deferred-shading.gratin ${baselines}/deferred-shading.png)
