@@ -25,6 +25,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# VTK is found once, here, so that its imported targets (and their own dependencies, such as
+# jsoncpp) are visible to Readers/ and to the tests alike. Only Readers/ and tests link it.
+set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES})
+
 add_subdirectory(Engine)
 add_subdirectory(Readers)
 add_subdirectory(Nodes)

@@ -1,8 +1,6 @@
 # Gratin::Readers — files to engine data through VTK's readers (no GL here): images (JPEG,
 # TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK). Volumes and terrain to come.
-set(gratin_vtk_modules CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${gratin_vtk_modules})
-list(TRANSFORM gratin_vtk_modules PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_targets)
+list(TRANSFORM GRATIN_VTK_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_targets)
 
 add_library(GratinReaders SHARED
     src/ImageReader.cpp

@@ -23,7 +23,6 @@ add_executable(gratin-unit-tests
     Unit/ImageReaderTest.cpp
     Unit/MeshReaderTest.cpp
 )
-find_package(VTK 9.1 REQUIRED COMPONENTS IOImage CommonDataModel)
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
                       VTK::CommonDataModel GTest::gtest_main)
 vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDataModel)

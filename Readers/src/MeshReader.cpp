@@ -8,7 +8,6 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkAlgorithm.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -16,6 +15,8 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
+
+#include <glm/geometric.hpp>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -122,6 +123,27 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
                    " (supported: " + supportedMeshExtensions() + ")");
 }
 
+/**
+ * Vertex normals of a mesh without them: the sum of the normals of the triangles around each
+ * vertex, weighted by their areas (the cross product's length), normalised. The files' triangle
+ * orientation is trusted (scans and CAD exports keep it consistent); a vertex of no triangle
+ * gets +z.
+ */
+void computeNormals(MeshData& mesh) {
+    mesh.normals.assign(mesh.positions.size(), glm::vec3(0.f));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        mesh.normals[a] += n;
+        mesh.normals[b] += n;
+        mesh.normals[c] += n;
+    }
+    for (glm::vec3& n : mesh.normals) {
+        const float length = glm::length(n);
+        n = length > 0.f ? n / length : glm::vec3(0.f, 0.f, 1.f);
+    }
+}
+
 }  // namespace
 
 const char* supportedMeshExtensions() { return ".obj, .ply, .stl, .vtp, .vtk"; }
@@ -143,16 +165,7 @@ MeshData readMesh(const std::string& path) {
     vtkPolyData* poly = triangles->GetOutput();
     if (!poly || poly->GetNumberOfPolys() == 0) fail(path, "the mesh has no triangles");
 
-    vtkSmartPointer<vtkPolyData> withNormals = poly;
-    if (!poly->GetPointData()->GetNormals()) {
-        vtkNew<vtkPolyDataNormals> normals;
-        normals->SetInputData(poly);
-        normals->ComputePointNormalsOn();
-        normals->SplittingOff();  // keep vertices shared: one normal each
-        normals->ConsistencyOn();
-        normals->Update();
-        withNormals = normals->GetOutput();
-    }
+    vtkPolyData* withNormals = poly;
     MeshData mesh;
     const vtkIdType n = withNormals->GetNumberOfPoints();
     vtkDataArray* normals = withNormals->GetPointData()->GetNormals();
@@ -180,6 +193,7 @@ MeshData readMesh(const std::string& path) {
         for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(ids[k]));
     }
     if (mesh.indices.empty()) fail(path, "the mesh has no triangles");
+    if (mesh.normals.empty()) computeNormals(mesh);
     return mesh;
 }
 

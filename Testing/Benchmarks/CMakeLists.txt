@@ -12,6 +12,12 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_executable(gratin-bench-solvers SolverBenchmark.cpp GlBenchmarkMain.cpp)
 target_link_libraries(gratin-bench-solvers PRIVATE gratin-test-support benchmark::benchmark Eigen3::Eigen)
 
+add_executable(gratin-bench-meshes MeshLoadBenchmark.cpp GlBenchmarkMain.cpp)
+target_link_libraries(gratin-bench-meshes PRIVATE gratin-test-support Gratin::Readers VTK::IOGeometry VTK::IOPLY
+                      benchmark::benchmark)
+vtk_module_autoinit(TARGETS gratin-bench-meshes MODULES VTK::IOGeometry VTK::IOPLY)
+target_compile_definitions(gratin-bench-meshes PRIVATE GRATIN_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+
 add_test(NAME benchmark.solvers.smoke
          COMMAND gratin-bench-solvers --benchmark_min_time=0 --benchmark_filter=/64)
 add_test(NAME benchmark.scheduling.smoke

@@ -9,8 +9,8 @@ namespace gratin::readers {
 /**
  * @brief Reads a triangle mesh through VTK's readers, by extension: .obj, .ply, .stl, .vtp
  *        (VTK XML poly data) and .vtk (legacy). Polygons are triangulated; normals the file
- *        lacks are computed (vtkPolyDataNormals: averaged over the faces around each vertex,
- *        orientation made consistent, no splitting, so vertices stay shared); texture
+ *        lacks are computed (the area-weighted sum of the normals of the triangles around each
+ *        vertex; the file's triangle orientation is trusted, vertices stay shared); texture
  *        coordinates are kept when the file has them.
  * @throws Error naming the file when it is missing, unreadable, corrupt, of an unknown type, or
  *         holds no triangle.
