@@ -17,6 +17,7 @@ add_library(GratinEngine SHARED
     src/Curve.cpp
     src/Parameter.cpp
     src/Node.cpp
+    src/MeshData.cpp
     src/NodeFile.cpp
     src/NodeLibrary.cpp
     src/NodeRegistry.cpp

@@ -13,6 +13,7 @@ gl::MeshData makeGrid(int n) {
             grid.positions.emplace_back(2.f * uv - 1.f, 0.f);
             grid.normals.emplace_back(0.f, 0.f, 1.f);
             grid.texcoords.push_back(uv);
+            grid.tangents.emplace_back(1.f, 0.f, 0.f);
         }
     auto at = [n](int i, int j) { return std::uint32_t(j * (n + 1) + i); };
     for (int j = 0; j < n; ++j)

@@ -21,6 +21,7 @@ std::string GenericMeshNode::header(gl::ShaderStage stage) const {
                "layout(location = 0) in vec3 inVertex;\n"
                "layout(location = 1) in vec3 inNormal;\n"
                "layout(location = 2) in vec2 inTexcoord;\n"
+               "layout(location = 3) in vec3 inTangent;\n"
                "uniform mat4 model;\nuniform mat4 view;\nuniform mat4 proj;\nuniform mat3 normalMatrix;\n" + common;
     if (stage == gl::ShaderStage::Fragment) return versionDirective(glslVersion()) + fragmentOutputs(outputNames()) + common;
     return {};

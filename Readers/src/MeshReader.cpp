@@ -194,6 +194,7 @@ MeshData readMesh(const std::string& path) {
     }
     if (mesh.indices.empty()) fail(path, "the mesh has no triangles");
     if (mesh.normals.empty()) computeNormals(mesh);
+    computeTangents(mesh);
     return mesh;
 }
 

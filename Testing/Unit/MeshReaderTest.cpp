@@ -81,3 +81,27 @@ TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
         }
     }
 }
+
+TEST(MeshData, TangentsFollowIncreasingUAndStayOrthogonalToTheNormals) {
+    // A quad in the xy plane whose u runs along +y: the tangent is +y.
+    MeshData quad;
+    quad.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    quad.normals.assign(4, glm::vec3(0, 0, 1));
+    quad.texcoords = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    computeTangents(quad);
+    for (const glm::vec3& t : quad.tangents) {
+        EXPECT_NEAR(t.y, 1.f, 1e-6f);
+        EXPECT_NEAR(t.x, 0.f, 1e-6f);
+    }
+    // Without texture coordinates (the statue): unit vectors orthogonal to the normals.
+    const MeshData angel = readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    ASSERT_EQ(angel.tangents.size(), angel.positions.size());
+    for (std::size_t i = 0; i < angel.tangents.size(); i += 101) {
+        EXPECT_NEAR(glm::length(angel.tangents[i]), 1.f, 1e-4f);
+        EXPECT_NEAR(glm::dot(angel.tangents[i], angel.normals[i]), 0.f, 1e-4f);
+    }
+    MeshData noNormals = quad;
+    noNormals.normals.clear();
+    EXPECT_THROW(computeTangents(noNormals), Error);
+}

@@ -26,7 +26,8 @@ Mesh::Mesh(const MeshData& data)
     if (n == 0 || data.indices.empty()) throw Error("a mesh needs vertices and triangles");
     if (data.indices.size() % 3 != 0) throw Error("mesh indices must come three per triangle");
     if ((!data.normals.empty() && data.normals.size() != n) ||
-        (!data.texcoords.empty() && data.texcoords.size() != n))
+        (!data.texcoords.empty() && data.texcoords.size() != n) ||
+        (!data.tangents.empty() && data.tangents.size() != n))
         throw Error("a mesh needs one normal and one texture coordinate per vertex, or none");
     if (*std::max_element(data.indices.begin(), data.indices.end()) >= n)
         throw Error("a mesh index refers to a vertex that does not exist");
@@ -35,6 +36,7 @@ Mesh::Mesh(const MeshData& data)
     if (!data.normals.empty()) m_normals = attribute(m_vao, kNormalLocation, data.normals, 3);
     if (!data.texcoords.empty())
         m_texcoords = attribute(m_vao, kTexcoordLocation, data.texcoords, 2);
+    if (!data.tangents.empty()) m_tangents = attribute(m_vao, kTangentLocation, data.tangents, 3);
     m_indices = Buffer(data.indices.size() * sizeof(std::uint32_t), data.indices.data(), 0);
     glVertexArrayElementBuffer(m_vao.id(), m_indices.id());
 }
@@ -45,6 +47,7 @@ void Mesh::draw() const {
     // array: set it for every draw.
     if (!m_normals) glVertexAttrib3f(kNormalLocation, 0.f, 0.f, 1.f);
     if (!m_texcoords) glVertexAttrib2f(kTexcoordLocation, 0.f, 0.f);
+    if (!m_tangents) glVertexAttrib3f(kTangentLocation, 1.f, 0.f, 0.f);
     glDrawElements(GL_TRIANGLES, GLsizei(m_indexCount), GL_UNSIGNED_INT, nullptr);
 }
 

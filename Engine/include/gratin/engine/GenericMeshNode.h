@@ -15,7 +15,8 @@ namespace gratin {
  *        form a g-buffer. Each kind supplies its mesh.
  *
  * Vertex header: `layout(location = 0) in vec3 inVertex`, `layout(location = 1) in vec3
- * inNormal`, `layout(location = 2) in vec2 inTexcoord`, `uniform mat4 model, view, proj`,
+ * inNormal`, `layout(location = 2) in vec2 inTexcoord`, `layout(location = 3) in vec3
+ * inTangent`, `uniform mat4 model, view, proj`,
  * `uniform mat3 normalMatrix`, the input samplers, parameters, time. Fragment header: the
  * outputs, samplers, parameters, time. Varyings between the stages are the user's.
  */

@@ -15,8 +15,17 @@ struct MeshData {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      ///< empty or one per position
     std::vector<glm::vec2> texcoords;    ///< empty or one per position
+    std::vector<glm::vec3> tangents;     ///< empty or one per position (unit, orthogonal to the normal)
     std::vector<std::uint32_t> indices;  ///< three per triangle
 };
+
+/**
+ * @brief Fills @p mesh.tangents (normals needed): with texture coordinates, the direction of
+ *        increasing u on the surface (per triangle from its uv derivatives, summed at the
+ *        vertices, made orthogonal to the normal); without them, or where uv is degenerate,
+ *        any unit vector orthogonal to the normal.
+ */
+void computeTangents(MeshData& mesh);
 
 /** @brief The axis-aligned bounds of the positions; {0, 0} for an empty mesh. */
 inline std::pair<glm::vec3, glm::vec3> bounds(const MeshData& mesh) {

@@ -15,7 +15,7 @@ using gratin::MeshData;
 /**
  * @brief A triangle mesh on the GPU: one vertex buffer per attribute and an index buffer in a
  *        vertex array, with the attribute locations generic object nodes declare:
- *        0 position (vec3), 1 normal (vec3), 2 texture coordinates (vec2).
+ *        0 position (vec3), 1 normal (vec3), 2 texture coordinates (vec2), 3 tangent (vec3).
  */
 class Mesh {
 public:
@@ -25,6 +25,7 @@ public:
     static constexpr GLuint kPositionLocation = 0;
     static constexpr GLuint kNormalLocation = 1;
     static constexpr GLuint kTexcoordLocation = 2;
+    static constexpr GLuint kTangentLocation = 3;
 
     std::size_t vertexCount() const { return m_vertexCount; }
     std::size_t triangleCount() const { return m_indexCount / 3; }
@@ -33,7 +34,8 @@ public:
 
 private:
     VertexArray m_vao;
-    Buffer m_positions{NoCreate}, m_normals{NoCreate}, m_texcoords{NoCreate}, m_indices{NoCreate};
+    Buffer m_positions{NoCreate}, m_normals{NoCreate}, m_texcoords{NoCreate}, m_tangents{NoCreate},
+        m_indices{NoCreate};
     std::size_t m_vertexCount = 0;
     std::size_t m_indexCount = 0;
 };
