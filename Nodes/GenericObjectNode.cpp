@@ -1,7 +1,5 @@
 #include "gratin/nodes/GenericObjectNode.h"
 
-#include <filesystem>
-
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/readers/MeshReader.h"
@@ -37,10 +35,7 @@ void GenericObjectNode::setMeshFile(std::string path) {
 
 const gl::Mesh& GenericObjectNode::mesh() {
     if (m_file.empty()) throw Error("no mesh file set");
-    std::filesystem::path path(m_file);
-    if (path.is_relative() && graph() && !graph()->baseDirectory().empty())
-        path = std::filesystem::path(graph()->baseDirectory()) / path;
-    const std::string resolved = path.lexically_normal().string();
+    const std::string resolved = resolvePath(m_file);
     if (!m_mesh || resolved != m_loaded) {
         const MeshData data = readers::readMesh(resolved);
         m_mesh = std::make_unique<gl::Mesh>(data);
@@ -72,7 +67,8 @@ void GenericObjectNode::writeKindSettings(pugi::xml_node& settings) const {
     GenericMeshNode::writeKindSettings(settings);
 }
 
-void GenericObjectNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
+void GenericObjectNode::readKindSettings(const pugi::xml_node& settings,
+                                         const SettingsContext& context) {
     setMeshFile(settings.attribute("mesh").value());
     m_cameraFromFile = bool(settings.attribute("camera"));
     GenericMeshNode::readKindSettings(settings, context);

@@ -1,7 +1,5 @@
 #include "gratin/nodes/ImageLoaderNode.h"
 
-#include <filesystem>
-
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/ImageFile.h"
@@ -35,10 +33,7 @@ void ImageLoaderNode::setFile(std::string path) {
 }
 
 std::string ImageLoaderNode::resolvedFile() const {
-    std::filesystem::path path(m_file);
-    if (path.is_relative() && graph() && !graph()->baseDirectory().empty())
-        path = std::filesystem::path(graph()->baseDirectory()) / path;
-    return path.lexically_normal().string();
+    return resolvePath(m_file);
 }
 
 void ImageLoaderNode::apply() {

@@ -1,7 +1,5 @@
 #include "gratin/nodes/ImageSaverNode.h"
 
-#include <filesystem>
-
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/ImageFile.h"
@@ -36,10 +34,7 @@ void ImageSaverNode::setFile(std::string path) {
 }
 
 std::string ImageSaverNode::resolvedFile(int frame) const {
-    std::filesystem::path path(m_file.find('#') == std::string::npos ? m_file : framePath(m_file, frame));
-    if (path.is_relative() && graph() && !graph()->baseDirectory().empty())
-        path = std::filesystem::path(graph()->baseDirectory()) / path;
-    return path.lexically_normal().string();
+    return resolvePath(m_file.find('#') == std::string::npos ? m_file : framePath(m_file, frame));
 }
 
 void ImageSaverNode::apply() {

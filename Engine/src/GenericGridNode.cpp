@@ -1,6 +1,5 @@
 #include "gratin/engine/GenericGridNode.h"
 
-#include "XmlValues.h"
 #include "gratin/engine/Error.h"
 
 namespace gratin {
@@ -18,7 +17,8 @@ gl::MeshData makeGrid(int n) {
     auto at = [n](int i, int j) { return std::uint32_t(j * (n + 1) + i); };
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-            for (std::uint32_t v : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)})
+            for (std::uint32_t v : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j),
+                                    at(i + 1, j + 1), at(i, j + 1)})
                 grid.indices.push_back(v);
     return grid;
 }
@@ -46,8 +46,8 @@ GenericGridNode::GenericGridNode(const NodeHandle& handle) : GenericMeshNode(han
 
 void GenericGridNode::setResolution(int quadsPerSide) {
     if (quadsPerSide < 1 || quadsPerSide > kMaxResolution)
-        throw Error("resolution must be between 1 and " + std::to_string(kMaxResolution) + ", got " +
-                    std::to_string(quadsPerSide));
+        throw Error("resolution must be between 1 and " + std::to_string(kMaxResolution) +
+                    ", got " + std::to_string(quadsPerSide));
     if (quadsPerSide == m_resolution) return;
     m_resolution = quadsPerSide;
     markDirty();
@@ -72,17 +72,9 @@ void GenericGridNode::writeKindSettings(pugi::xml_node& settings) const {
     GenericMeshNode::writeKindSettings(settings);
 }
 
-void GenericGridNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    if (pugi::xml_attribute a = settings.attribute("resolution")) {
-        int n = 0;
-        if (!parseInt(a.value(), n))
-            context.fail(settings, std::string("attribute 'resolution' must be an integer, got '") + a.value() + "'");
-        try {
-            setResolution(n);
-        } catch (const Error& e) {
-            context.fail(settings, e.message());
-        }
-    }
+void GenericGridNode::readKindSettings(const pugi::xml_node& settings,
+                                       const SettingsContext& context) {
+    context.readInteger(settings, "resolution", [this](int n) { setResolution(n); });
     GenericMeshNode::readKindSettings(settings, context);
 }
 

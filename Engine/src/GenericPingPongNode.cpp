@@ -1,6 +1,5 @@
 #include "gratin/engine/GenericPingPongNode.h"
 
-#include "XmlValues.h"
 #include "gratin/engine/Error.h"
 
 namespace gratin {
@@ -30,15 +29,18 @@ GenericPingPongNode::GenericPingPongNode(const NodeHandle& handle) : FullscreenG
               "        result = texture(image, texcoord);\n"
               "    } else {\n"
               "        vec2 d = 1.0 / vec2(textureSize(pingpong0, 0));\n"
-              "        result = 0.25 * (texture(pingpong0, texcoord + vec2(d.x, 0)) + texture(pingpong0, texcoord - vec2(d.x, 0)) +\n"
-              "                         texture(pingpong0, texcoord + vec2(0, d.y)) + texture(pingpong0, texcoord - vec2(0, d.y)));\n"
+              "        result = 0.25 * (texture(pingpong0, texcoord + vec2(d.x, 0)) + "
+              "texture(pingpong0, texcoord - vec2(d.x, 0)) +\n"
+              "                         texture(pingpong0, texcoord + vec2(0, d.y)) + "
+              "texture(pingpong0, texcoord - vec2(0, d.y)));\n"
               "    }\n"
               "}\n");
 }
 
 void GenericPingPongNode::setPasses(int passes) {
     if (passes < 1 || passes > kMaxPasses)
-        throw Error("passes must be between 1 and " + std::to_string(kMaxPasses) + ", got " + std::to_string(passes));
+        throw Error("passes must be between 1 and " + std::to_string(kMaxPasses) + ", got " +
+                    std::to_string(passes));
     if (passes == m_passes) return;
     m_passes = passes;
     markDirty();
@@ -46,7 +48,8 @@ void GenericPingPongNode::setPasses(int passes) {
 
 std::string GenericPingPongNode::kindDeclarations() const {
     std::string out;
-    for (int i = 0; i < outputCount(); ++i) out += "uniform sampler2D pingpong" + std::to_string(i) + ";\n";
+    for (int i = 0; i < outputCount(); ++i)
+        out += "uniform sampler2D pingpong" + std::to_string(i) + ";\n";
     return out + "uniform int numPass;\n";
 }
 
@@ -54,7 +57,8 @@ void GenericPingPongNode::apply() {
     const Size size = resolveOutputSize();
     m_targets[0].ensure(size, outputCount());
     m_targets[1].ensure(size, outputCount());
-    for (const gl::RenderTargets& t : m_targets) prepareTargets(t, renderSettings().blend != Blend::None);
+    for (const gl::RenderTargets& t : m_targets)
+        prepareTargets(t, renderSettings().blend != Blend::None);
     const gl::Program* program = ensureProgram();
     if (!program) {
         m_targets[0].clear();
@@ -67,8 +71,10 @@ void GenericPingPongNode::apply() {
         // Units after the inputs' hold the previous pass (none before the first).
         for (int i = 0; i < outputCount(); ++i) {
             const GLuint unit = GLuint(inputCount() + i);
-            if (pass == 0) glBindTextureUnit(unit, 0);
-            else m_targets[1 - write].texture(i)->bind(unit);
+            if (pass == 0)
+                glBindTextureUnit(unit, 0);
+            else
+                m_targets[1 - write].texture(i)->bind(unit);
             if (GLint l = program->uniformLocation("pingpong" + std::to_string(i)); l >= 0)
                 glProgramUniform1i(program->id(), l, GLint(unit));
         }
@@ -84,24 +90,21 @@ void GenericPingPongNode::clean() {
     FullscreenGenericNode::clean();
 }
 
-const gl::Texture2D* GenericPingPongNode::outputTexture(int port) const { return m_targets[m_last].texture(port); }
+const gl::Texture2D* GenericPingPongNode::outputTexture(int port) const {
+    return m_targets[m_last].texture(port);
+}
 
-Size GenericPingPongNode::outputSize() const { return m_targets[m_last].size(); }
+Size GenericPingPongNode::outputSize() const {
+    return m_targets[m_last].size();
+}
 
 void GenericPingPongNode::writeKindSettings(pugi::xml_node& settings) const {
     settings.append_attribute("passes") = m_passes;
 }
 
-void GenericPingPongNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    if (pugi::xml_attribute a = settings.attribute("passes")) {
-        int passes = 0;
-        if (!parseInt(a.value(), passes)) context.fail(settings, std::string("attribute 'passes' must be an integer, got '") + a.value() + "'");
-        try {
-            setPasses(passes);
-        } catch (const Error& e) {
-            context.fail(settings, e.message());
-        }
-    }
+void GenericPingPongNode::readKindSettings(const pugi::xml_node& settings,
+                                           const SettingsContext& context) {
+    context.readInteger(settings, "passes", [this](int n) { setPasses(n); });
 }
 
 }  // namespace gratin

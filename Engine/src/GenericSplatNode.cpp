@@ -2,15 +2,11 @@
 
 #include <glm/vec2.hpp>
 
-#include "XmlValues.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/ShaderHeader.h"
 
 namespace gratin {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 std::unique_ptr<NodeHandle> GenericSplatNode::makeHandle() {
     NodeTypeInfo info;
@@ -40,13 +36,17 @@ std::vector<gl::ShaderStage> GenericSplatNode::editableStages() const {
 }
 
 std::string GenericSplatNode::header(gl::ShaderStage stage) const {
-    const std::string common = samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
+    const std::string common =
+        samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
     switch (stage) {
         case gl::ShaderStage::Vertex:
-            return versionDirective(glslVersion()) + "layout(location = 0) in vec2 inVertex;\n"
-                   "uniform ivec2 outputSize;\nuniform int splatCount;\n" + common;
+            return versionDirective(glslVersion()) +
+                   "layout(location = 0) in vec2 inVertex;\n"
+                   "uniform ivec2 outputSize;\nuniform int splatCount;\n" +
+                   common;
         case gl::ShaderStage::Geometry:
-            return versionDirective(glslVersion()) + "uniform ivec2 outputSize;\nuniform int splatCount;\n" + common;
+            return versionDirective(glslVersion()) +
+                   "uniform ivec2 outputSize;\nuniform int splatCount;\n" + common;
         case gl::ShaderStage::Fragment:
             return versionDirective(glslVersion()) + fragmentOutputs(outputNames()) + common;
         default:
@@ -59,8 +59,9 @@ std::string GenericSplatNode::defaultSource(gl::ShaderStage stage) const {
         return "out vec4 colour;\n"
                "void main() {\n"
                "    // One splat per pixel, where it comes from, with that pixel's colour.\n" +
-               std::string(inputNames().empty() ? "    colour = vec4(inVertex, 0.0, 1.0);\n"
-                                                : "    colour = texture(" + inputNames()[0] + ", inVertex);\n") +
+               std::string(inputNames().empty()
+                               ? "    colour = vec4(inVertex, 0.0, 1.0);\n"
+                               : "    colour = texture(" + inputNames()[0] + ", inVertex);\n") +
                "    gl_PointSize = 1.0;\n"
                "    gl_Position = vec4(2.0 * inVertex - 1.0, 0.0, 1.0);\n"
                "}\n";
@@ -74,17 +75,20 @@ std::string GenericSplatNode::defaultSource(gl::ShaderStage stage) const {
 
 std::vector<gl::ShaderSource> GenericSplatNode::programSources() const {
     std::vector<gl::ShaderSource> sources{
-        {gl::ShaderStage::Vertex, header(gl::ShaderStage::Vertex) + source(gl::ShaderStage::Vertex)}};
+        {gl::ShaderStage::Vertex,
+         header(gl::ShaderStage::Vertex) + source(gl::ShaderStage::Vertex)}};
     if (source(gl::ShaderStage::Geometry).find_first_not_of(" \t\r\n") != std::string::npos)
-        sources.push_back({gl::ShaderStage::Geometry, header(gl::ShaderStage::Geometry) + source(gl::ShaderStage::Geometry)});
-    sources.push_back({gl::ShaderStage::Fragment, header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)});
+        sources.push_back({gl::ShaderStage::Geometry,
+                           header(gl::ShaderStage::Geometry) + source(gl::ShaderStage::Geometry)});
+    sources.push_back({gl::ShaderStage::Fragment,
+                       header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)});
     return sources;
 }
 
 void GenericSplatNode::setCount(int count) {
     if (count < 0 || count > kMaxSplats)
-        throw Error("count must be between 0 (one per pixel) and " + std::to_string(kMaxSplats) + ", got " +
-                    std::to_string(count));
+        throw Error("count must be between 0 (one per pixel) and " + std::to_string(kMaxSplats) +
+                    ", got " + std::to_string(count));
     if (count == m_count) return;
     m_count = count;
     markDirty();
@@ -121,8 +125,10 @@ void GenericSplatNode::apply() {
     }
     const gl::Program* program = ensureProgram();
     if (!program) return;
-    if (GLint l = program->uniformLocation("outputSize"); l >= 0) glProgramUniform2i(program->id(), l, size.width, size.height);
-    if (GLint l = program->uniformLocation("splatCount"); l >= 0) glProgramUniform1i(program->id(), l, splats);
+    if (GLint l = program->uniformLocation("outputSize"); l >= 0)
+        glProgramUniform2i(program->id(), l, size.width, size.height);
+    if (GLint l = program->uniformLocation("splatCount"); l >= 0)
+        glProgramUniform1i(program->id(), l, splats);
     m_targets.bind();
     glDisable(GL_DEPTH_TEST);
     gl::applyBlend(renderSettings().blend);
@@ -148,16 +154,9 @@ void GenericSplatNode::writeKindSettings(pugi::xml_node& settings) const {
     settings.append_attribute("count") = m_count;
 }
 
-void GenericSplatNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    if (pugi::xml_attribute a = settings.attribute("count")) {
-        int n = 0;
-        if (!parseInt(a.value(), n)) context.fail(settings, std::string("attribute 'count' must be an integer, got '") + a.value() + "'");
-        try {
-            setCount(n);
-        } catch (const Error& e) {
-            context.fail(settings, e.message());
-        }
-    }
+void GenericSplatNode::readKindSettings(const pugi::xml_node& settings,
+                                        const SettingsContext& context) {
+    context.readInteger(settings, "count", [this](int n) { setCount(n); });
 }
 
 }  // namespace gratin

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <utility>
 
+#include "XmlValues.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 
@@ -17,7 +19,8 @@ std::unique_ptr<Node> BasicNodeHandle::createInstanceAs(const NodeHandle& report
     return m_factory(reported);
 }
 
-void SettingsContext::expectOnly(const pugi::xml_node& at, const std::vector<std::string>& attributes,
+void SettingsContext::expectOnly(const pugi::xml_node& at,
+                                 const std::vector<std::string>& attributes,
                                  const std::vector<std::string>& children) const {
     auto listed = [](const std::vector<std::string>& names, const char* name) {
         return std::find(names.begin(), names.end(), name) != names.end();
@@ -28,6 +31,21 @@ void SettingsContext::expectOnly(const pugi::xml_node& at, const std::vector<std
     for (pugi::xml_node child : at.children())
         if (child.type() == pugi::node_element && !listed(children, child.name()))
             fail(child, std::string("unknown element <") + child.name() + ">");
+}
+
+void SettingsContext::readInteger(const pugi::xml_node& at, const char* name,
+                                  const std::function<void(int)>& set) const {
+    pugi::xml_attribute a = at.attribute(name);
+    if (!a) return;
+    int value = 0;
+    if (!parseInt(a.value(), value))
+        fail(at,
+             std::string("attribute '") + name + "' must be an integer, got '" + a.value() + "'");
+    try {
+        set(value);
+    } catch (const Error& e) {
+        fail(at, e.message());
+    }
 }
 
 Node::Node(const NodeHandle& handle)
@@ -74,6 +92,13 @@ const gl::Texture2D* Node::outputTexture(int) const {
 void Node::writeSettings(pugi::xml_node&) const {}
 
 void Node::readSettings(const pugi::xml_node&, const SettingsContext&) {}
+
+std::string Node::resolvePath(const std::string& path) const {
+    std::filesystem::path p(path);
+    if (p.is_relative() && m_graph && !m_graph->baseDirectory().empty())
+        p = std::filesystem::path(m_graph->baseDirectory()) / p;
+    return p.lexically_normal().string();
+}
 
 void Node::markDirty() {
     if (m_graph) m_graph->markDirty(m_id);

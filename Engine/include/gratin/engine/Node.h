@@ -32,6 +32,13 @@ struct SettingsContext {
     /** @brief Reads <node> and <connection> children of an element into a graph (groups),
      *         with errors naming the same file and lines. */
     std::function<void(const pugi::xml_node& at, Graph& graph)> readGraph;
+    /**
+     * @brief When @p at has the integer attribute @p name, passes it to @p set; fails naming the
+     *        attribute when it is not an integer, and with the message of an Error @p set throws
+     *        (a value out of range).
+     */
+    void readInteger(const pugi::xml_node& at, const char* name,
+                     const std::function<void(int)>& set) const;
     /** @brief Fails unless @p at has only the attributes and child elements listed. */
     void expectOnly(const pugi::xml_node& at, const std::vector<std::string>& attributes,
                     const std::vector<std::string>& children) const;
@@ -114,6 +121,9 @@ public:
     void clearError() { m_error.clear(); }
 
     Graph* graph() const { return m_graph; }
+    /** @brief @p path as given when absolute, else relative to the graph's base directory
+     *         (the pipeline file's folder); normalised. */
+    std::string resolvePath(const std::string& path) const;
 
 protected:
     /**
