@@ -26,6 +26,7 @@ gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonResidual.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonRestrict.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonProlong.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/labSpace.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/colorStatistics.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/colorTransfer.glsl)
 add_library(gratin-filters MODULE

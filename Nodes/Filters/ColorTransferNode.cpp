@@ -28,8 +28,10 @@ ColorTransferNode::ColorTransferNode(const NodeHandle& handle) : PluginNode(hand
 }
 
 void ColorTransferNode::init() {
-    m_statistics = fullscreenProgram(kColorStatisticsGlsl);
-    m_transfer = fullscreenProgram(kColorTransferGlsl);
+    // Both shaders share the colour space code; #version must stay the first line.
+    const std::string version = "#version 450 core\n";
+    m_statistics = fullscreenProgram(version + kLabSpaceGlsl + kColorStatisticsGlsl);
+    m_transfer = fullscreenProgram(version + kLabSpaceGlsl + kColorTransferGlsl);
 }
 
 const gl::RenderTargets& ColorTransferNode::reduce(int port, std::vector<gl::RenderTargets>& steps, bool lab) {

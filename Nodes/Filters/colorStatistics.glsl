@@ -1,4 +1,3 @@
-#version 450 core
 // One step of a GPU reduction to the mean and variance of an image: each output texel sums a
 // 4x4 block of the level below. The first step reads the image (in RGB or in Reinhard's
 // l-alpha-beta space), later steps read the sums of the previous one.
@@ -10,13 +9,7 @@ uniform bool firstStep;
 uniform bool lab;
 in vec2 texcoord;
 
-vec3 toLab(vec3 rgb) {
-    const mat3 rgbToLms = transpose(mat3(0.3811, 0.5783, 0.0402, 0.1967, 0.7244, 0.0782,
-                                         0.0241, 0.1288, 0.8444));
-    vec3 lms = log(max(rgbToLms * rgb, vec3(1e-4))) / log(10.0);
-    const mat3 mix = transpose(mat3(1.0, 1.0, 1.0, 1.0, 1.0, -2.0, 1.0, -1.0, 0.0));
-    return vec3(1.0 / sqrt(3.0), 1.0 / sqrt(6.0), 1.0 / sqrt(2.0)) * (mix * lms);
-}
+// toLab() comes from labSpace.glsl, which ColorTransferNode puts before this file.
 
 void main() {
     ivec2 size = textureSize(values, 0);
