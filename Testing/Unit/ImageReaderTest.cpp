@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "TempDir.h"
+
 #include <vtkImageData.h>
 #include <vtkJPEGWriter.h>
 #include <vtkNew.h>
@@ -17,12 +19,6 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path sharedData() { return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data"; }
-
-struct TempDir {
-    fs::path path = fs::temp_directory_path() / ("gratin-readers-" + std::to_string(::getpid()));
-    TempDir() { fs::create_directories(path); }
-    ~TempDir() { fs::remove_all(path); }
-};
 
 /** A 4x2 VTK image whose top row (VTK's y = 1) is bright and bottom row dark. */
 vtkNew<vtkImageData> topBright(int type, int components) {
@@ -49,7 +45,7 @@ void expectError(const std::string& path, const std::string& fragment) {
 }  // namespace
 
 TEST(ImageReader, JpegIsDecodedFromSrgbTopRowFirst) {
-    TempDir dir;
+    gratin::testing::TempDir dir("readers");
     const std::string file = (dir.path / "rows.jpg").string();
     vtkNew<vtkJPEGWriter> writer;
     writer->SetInputData(topBright(VTK_UNSIGNED_CHAR, 3));
@@ -74,7 +70,7 @@ TEST(ImageReader, TiffRowsAreInTheRightOrder) {
 }
 
 TEST(ImageReader, FloatTiffKeepsItsValues) {
-    TempDir dir;
+    gratin::testing::TempDir dir("readers");
     const std::string file = (dir.path / "data.tif").string();
     vtkNew<vtkTIFFWriter> writer;
     writer->SetInputData(topBright(VTK_FLOAT, 1));
@@ -109,7 +105,7 @@ TEST(ImageReader, RealFilesFromTheSharedData) {
 }
 
 TEST(ImageReader, BadFilesAreErrorsNamingTheFile) {
-    TempDir dir;
+    gratin::testing::TempDir dir("readers");
     expectError((dir.path / "missing.jpg").string(), "no such file");
     const std::string text = (dir.path / "text.jpg").string();
     std::ofstream(text) << "this is not a JPEG";

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "TempDir.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -14,12 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path sharedMeshes() { return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data" / "meshes"; }
-
-struct TempDir {
-    fs::path path = fs::temp_directory_path() / ("gratin-meshes-" + std::to_string(::getpid()));
-    TempDir() { fs::create_directories(path); }
-    ~TempDir() { fs::remove_all(path); }
-};
 
 void expectError(const std::string& path, const std::string& fragment) {
     try {
@@ -57,7 +53,7 @@ TEST(MeshReader, EveryFormatOfTheSharedMeshes) {
 }
 
 TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
-    TempDir dir;
+    gratin::testing::TempDir dir("meshes");
     expectError((dir.path / "missing.obj").string(), "no such file");
     expectError((dir.path / "mesh.fbx").string(), "unsupported mesh file type '.fbx' (supported: .obj");
     const std::string magic = (dir.path / "magic.ply").string();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "TempDir.h"
 #include "TestNodes.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GroupNode.h"
@@ -38,16 +39,6 @@ void expectError(const std::function<void()>& f, const std::string& fragment) {
     }
 }
 
-/** A temporary folder, removed at the end of the test. */
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("gratin-" + name + "-" + std::to_string(::getpid()))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
 
 /** The node type "user.twice": a group of two counting nodes in a chain. */
 NodeTypeInfo twiceInfo() {
