@@ -48,6 +48,7 @@ add_library(GratinEngine SHARED
     src/gl/FullscreenTriangle.cpp
     src/gl/RenderTargets.cpp
     src/gl/Mesh.cpp
+    src/gl/NodeTimer.cpp
 )
 add_library(Gratin::Engine ALIAS GratinEngine)
 set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine EXPORT_NAME Engine)

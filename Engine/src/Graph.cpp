@@ -367,6 +367,7 @@ void Graph::run(NodeId id, EvaluationStats& stats, bool inputsRan) {
     n.clearError();
     n.m_inputsChanged = inputsRan || e.inputsTouched;
     e.inputsTouched = false;
+    bool observed = false;
     try {
         // New nodes (and nodes whose init failed) get their GPU resources on their first run,
         // which follows the structural rebuild that added them.
@@ -374,10 +375,15 @@ void Graph::run(NodeId id, EvaluationStats& stats, bool inputsRan) {
             n.init();
             e.initialized = true;
         }
+        if (m_observer) {
+            m_observer->beforeApply(n);
+            observed = true;
+        }
         n.apply();
     } catch (const std::exception& ex) {
         n.setError(ex.what());
     }
+    if (observed) m_observer->afterApply(n);
     n.m_inputsChanged = false;
     ++stats.executed;
     if (n.error().empty()) {

@@ -23,6 +23,20 @@ TEST(GpuTransfer, UploadThenReadbackIsExactAndCounted) {
     EXPECT_EQ(gl::transferStats().bytes, 2u * 3 * 2 * 4 * sizeof(float));
 }
 
+TEST(GpuTransfer, TexelReadbackCountsFromTheBottomRowAndIsCounted) {
+    GRATIN_REQUIRE_CONTEXT();
+    Image image(3, 2);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i);
+    gl::Texture2D texture = gl::uploadImage(image);
+    gl::resetTransferStats();
+    // Texel (2, 0) is the last pixel of the image's bottom row (row 1, top row first).
+    const std::array<float, 4> texel = gl::readbackTexel(texture, 2, 0);
+    const std::size_t first = (1 * 3 + 2) * 4;
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(texel[std::size_t(c)], image.pixels[first + std::size_t(c)]);
+    EXPECT_EQ(gl::transferStats().readbacks, 1u);
+    EXPECT_EQ(gl::transferStats().bytes, 4 * sizeof(float));
+}
+
 TEST(GpuTransfer, SteadyStateEvaluationTransfersNothing) {
     GRATIN_REQUIRE_CONTEXT();
     auto graph = loadPipeline(std::string(GRATIN_EXAMPLES_DIR) + "/pipelines/figure6-max.gratin",

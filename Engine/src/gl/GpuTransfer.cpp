@@ -61,6 +61,15 @@ Image readbackImage(const Texture2D& texture, int level) {
     return image;
 }
 
+std::array<float, 4> readbackTexel(const Texture2D& texture, int x, int y, int level) {
+    std::array<float, 4> texel{};
+    glGetTextureSubImage(texture.id(), level, x, y, 0, 1, 1, 1, GL_RGBA, GL_FLOAT,
+                         GLsizei(sizeof texel), texel.data());
+    ++g_readbacks;
+    g_bytes += sizeof texel;
+    return texel;
+}
+
 TransferStats transferStats() {
     return {g_uploads.load(), g_readbacks.load(), g_bytes.load()};
 }

@@ -35,6 +35,14 @@ struct Timeline {
     bool operator==(const Timeline&) const = default;
 };
 
+/** @brief Hears each node's apply() (per-node timings in the workbench and benchmarks). */
+class ApplyObserver {
+public:
+    virtual ~ApplyObserver() = default;
+    virtual void beforeApply(const Node& node) = 0;
+    virtual void afterApply(const Node& node) = 0;
+};
+
 /** @brief What one evaluation did. */
 struct EvaluationStats {
     int executed = 0;  ///< nodes whose apply() ran
@@ -114,6 +122,9 @@ public:
      */
     void setDirtyCallback(std::function<void()> callback) { m_onDirty = std::move(callback); }
     bool isDirty(NodeId id) const;
+    /** @brief Told around every apply() of this graph's nodes (not of a group's inner nodes,
+     *         which run inside their group's apply); nullptr for none. Not owned. */
+    void setApplyObserver(ApplyObserver* observer) { m_observer = observer; }
 
     /**
      * @brief Rebuilds lists and initialises new nodes if the structure changed, then runs dirty
@@ -181,6 +192,7 @@ private:
     Size m_defaultSize{512, 512};
     std::function<void()> m_onDirty;
     bool m_logErrors = true;
+    ApplyObserver* m_observer = nullptr;
     Timeline m_timeline;
     int m_frame = 0;
     std::string m_baseDirectory;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "gratin/engine/Image.h"
@@ -28,6 +29,9 @@ Texture2D uploadImage(const Image& image);
 void uploadImage(Texture2D& texture, const Image& image);
 /** @brief Reads level @p level of an RGBA32F texture back to the CPU. */
 Image readbackImage(const Texture2D& texture, int level = 0);
+/** @brief Reads one texel of level @p level (texel (0, 0) is the bottom-left one, GL's
+ *         convention): what a pixel probe shows. Coordinates must be inside the level. */
+std::array<float, 4> readbackTexel(const Texture2D& texture, int x, int y, int level = 0);
 
 TransferStats transferStats();
 void resetTransferStats();

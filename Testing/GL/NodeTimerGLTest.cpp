@@ -1,0 +1,64 @@
+#include <gtest/gtest.h>
+
+#include "BuiltinRegistry.h"
+#include "GlTestContext.h"
+#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/gl/NodeTimer.h"
+
+using namespace gratin;
+
+namespace {
+
+std::unique_ptr<Graph> figure6() {
+    return loadPipeline(std::string(GRATIN_EXAMPLES_DIR) + "/pipelines/figure6-max.gratin",
+                        gratin::testing::builtinRegistry());
+}
+
+}  // namespace
+
+TEST(NodeTimer, TimesEveryNodeThatRanOnceResultsAreAvailable) {
+    GRATIN_REQUIRE_CONTEXT();
+    auto graph = figure6();
+    gl::NodeTimer timer;
+    graph->setApplyObserver(&timer);
+    const EvaluationStats stats = graph->evaluate();
+    EXPECT_EQ(timer.pending(), std::size_t(stats.executed));
+    glFinish();  // only so that every result is available now; the workbench never waits
+    EXPECT_EQ(timer.collect(), stats.executed);
+    EXPECT_EQ(timer.pending(), 0u);
+    for (NodeId id : graph->nodeIds()) {
+        const auto timing = timer.timing(id);
+        ASSERT_TRUE(timing) << graph->node(id).name();
+        EXPECT_EQ(timing->samples, 1u);
+        EXPECT_GT(timing->gpuMilliseconds, 0.0) << graph->node(id).name();
+        EXPECT_GE(timing->cpuMilliseconds, 0.0);
+    }
+}
+
+TEST(NodeTimer, OnlyNodesThatRanAgainGetNewSamples) {
+    GRATIN_REQUIRE_CONTEXT();
+    auto graph = figure6();
+    gl::NodeTimer timer;
+    graph->setApplyObserver(&timer);
+    graph->evaluate();
+    const std::vector<NodeId> order = graph->topologicalOrder();
+    const NodeId last = order.back();
+    graph->markDirty(last);
+    EXPECT_EQ(graph->evaluate().executed, 1);
+    glFinish();
+    timer.collect();
+    EXPECT_EQ(timer.timing(last)->samples, 2u);
+    EXPECT_EQ(timer.timing(order.front())->samples, 1u);
+    timer.reset();
+    EXPECT_FALSE(timer.timing(last));
+}
+
+TEST(NodeTimer, NothingIsTimedWithoutObserver) {
+    GRATIN_REQUIRE_CONTEXT();
+    auto graph = figure6();
+    gl::NodeTimer timer;
+    graph->setApplyObserver(&timer);
+    graph->setApplyObserver(nullptr);
+    graph->evaluate();
+    EXPECT_EQ(timer.pending(), 0u);
+}
