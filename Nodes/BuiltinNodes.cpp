@@ -13,4 +13,11 @@ void registerBuiltinNodes(NodeRegistry& registry) {
     registry.add(GenericObjectNode::makeHandle());
 }
 
+std::unique_ptr<NodeRegistry> loadNodeTypes(LibraryReport& report) {
+    auto registry = std::make_unique<NodeRegistry>();
+    registerBuiltinNodes(*registry);
+    report = NodeLibrary::load(*registry, NodeLibrary::searchPath());
+    return registry;
+}
+
 }  // namespace gratin::nodes

@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "AtomicFile.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/NodeFile.h"
 #include "gratin/engine/Plugin.h"
@@ -35,7 +36,7 @@ std::string executableDirectory() {
     return fs::path(std::string(buffer, std::size_t(n))).parent_path().string();
 }
 
-std::string settingsFile() {
+std::string settingsFilePath() {
     if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
         return (fs::path(xdg) / "gratin" / "settings.ini").string();
     if (const char* home = std::getenv("HOME"); home && *home)
@@ -85,16 +86,41 @@ std::vector<std::string> adopt(NodeRegistry& registry, NodeRegistry& staging, co
 
 }  // namespace
 
-std::vector<std::string> NodeLibrary::searchPath() {
+std::string NodeLibrary::settingsFile() {
+    return settingsFilePath();
+}
+
+std::vector<std::string> NodeLibrary::settingsNodePath() {
     std::vector<std::string> dirs;
-    if (const std::string exe = executableDirectory(); !exe.empty())
-        dirs.push_back((fs::path(exe).parent_path() / "lib" / "gratin" / "nodes").lexically_normal().string());
     if (const std::string file = settingsFile(); !file.empty()) {
         std::ifstream in(file);
         for (std::string line; std::getline(in, line);)
             if (line.rfind("node-path=", 0) == 0)
                 for (const std::string& dir : splitPath(line.substr(10))) dirs.push_back(dir);
     }
+    return dirs;
+}
+
+void NodeLibrary::setSettingsNodePath(const std::vector<std::string>& directories) {
+    const std::string file = settingsFile();
+    if (file.empty()) throw Error("no settings file: neither XDG_CONFIG_HOME nor HOME is set");
+    // The file's other lines stay as they are.
+    std::string text;
+    {
+        std::ifstream in(file);
+        for (std::string line; std::getline(in, line);)
+            if (line.rfind("node-path=", 0) != 0) text += line + "\n";
+    }
+    if (!directories.empty()) text += "node-path=" + join(directories, ":") + "\n";
+    fs::create_directories(fs::path(file).parent_path());
+    writeFileAtomically(file, text);
+}
+
+std::vector<std::string> NodeLibrary::searchPath() {
+    std::vector<std::string> dirs;
+    if (const std::string exe = executableDirectory(); !exe.empty())
+        dirs.push_back((fs::path(exe).parent_path() / "lib" / "gratin" / "nodes").lexically_normal().string());
+    for (const std::string& dir : settingsNodePath()) dirs.push_back(dir);
     if (const char* env = std::getenv("GRATIN_NODE_PATH"))
         for (const std::string& dir : splitPath(env)) dirs.push_back(dir);
     return dirs;

@@ -31,6 +31,8 @@ TEST(NodeTimer, TimesEveryNodeThatRanOnceResultsAreAvailable) {
         ASSERT_TRUE(timing) << graph->node(id).name();
         EXPECT_EQ(timing->samples, 1u);
         EXPECT_GT(timing->gpuMilliseconds, 0.0) << graph->node(id).name();
+        // Not a performance bound: a garbage result (a timestamp, not an interval) is hours.
+        EXPECT_LT(timing->gpuMilliseconds, 60'000.0) << graph->node(id).name();
         EXPECT_GE(timing->cpuMilliseconds, 0.0);
     }
 }

@@ -5,7 +5,6 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "gratin/engine/NodeLibrary.h"
 #include "gratin/nodes/BuiltinNodes.h"
 
 namespace gratin::cli {
@@ -78,9 +77,8 @@ int runCommand(const CommandSpec& spec, const std::vector<std::string>& rawArgs,
 }
 
 std::unique_ptr<NodeRegistry> loadNodeTypes() {
-    auto registry = std::make_unique<NodeRegistry>();
-    nodes::registerBuiltinNodes(*registry);
-    const LibraryReport report = NodeLibrary::load(*registry, NodeLibrary::searchPath());
+    LibraryReport report;
+    auto registry = nodes::loadNodeTypes(report);
     for (const std::string& error : report.errors) std::cerr << "gratin: warning: " << error << '\n';
     return registry;
 }

@@ -21,17 +21,20 @@ GLuint NodeTimer::takeQuery() {
 void NodeTimer::beforeApply(const Node& node) {
     m_running = node.id();
     m_runningQuery = takeQuery();
-    glBeginQuery(GL_TIME_ELAPSED, m_runningQuery);
+    // Two timestamps rather than a GL_TIME_ELAPSED query: llvmpipe answers the latter with a
+    // raw timestamp when the node issued no draw, and timestamps also allow nesting.
+    glQueryCounter(m_runningQuery, GL_TIMESTAMP);
     m_cpuStart = std::chrono::steady_clock::now();
 }
 
 void NodeTimer::afterApply(const Node& node) {
     if (m_running != node.id()) return;
     const auto cpu = std::chrono::steady_clock::now() - m_cpuStart;
-    glEndQuery(GL_TIME_ELAPSED);
+    const GLuint end = takeQuery();
+    glQueryCounter(end, GL_TIMESTAMP);
     m_timings[node.id()].cpuMilliseconds =
         std::chrono::duration<double, std::milli>(cpu).count();
-    m_pending.push_back({node.id(), m_runningQuery});
+    m_pending.push_back({node.id(), m_runningQuery, end});
     m_running.reset();
 }
 
@@ -41,14 +44,16 @@ int NodeTimer::collect() {
     while (!m_pending.empty()) {
         const Pending p = m_pending.front();
         GLint available = GL_FALSE;
-        glGetQueryObjectiv(p.query, GL_QUERY_RESULT_AVAILABLE, &available);
+        glGetQueryObjectiv(p.end, GL_QUERY_RESULT_AVAILABLE, &available);
         if (!available) break;
-        GLuint64 nanoseconds = 0;
-        glGetQueryObjectui64v(p.query, GL_QUERY_RESULT, &nanoseconds);
+        GLuint64 start = 0, end = 0;
+        glGetQueryObjectui64v(p.start, GL_QUERY_RESULT, &start);
+        glGetQueryObjectui64v(p.end, GL_QUERY_RESULT, &end);
         NodeTiming& t = m_timings[p.node];
-        t.gpuMilliseconds = double(nanoseconds) * 1e-6;
+        t.gpuMilliseconds = end > start ? double(end - start) * 1e-6 : 0.0;
         ++t.samples;
-        m_free.push_back(p.query);
+        m_free.push_back(p.start);
+        m_free.push_back(p.end);
         m_pending.pop_front();
         ++arrived;
     }
@@ -62,7 +67,10 @@ std::optional<NodeTiming> NodeTimer::timing(NodeId node) const {
 }
 
 void NodeTimer::reset() {
-    for (const Pending& p : m_pending) m_free.push_back(p.query);
+    for (const Pending& p : m_pending) {
+        m_free.push_back(p.start);
+        m_free.push_back(p.end);
+    }
     m_pending.clear();
     m_timings.clear();
     m_running.reset();

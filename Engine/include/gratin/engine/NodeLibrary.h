@@ -29,6 +29,14 @@ public:
     /** @brief The directories above, in order, existing or not. */
     static std::vector<std::string> searchPath();
 
+    /** @brief $XDG_CONFIG_HOME/gratin/settings.ini, else ~/.config/gratin/settings.ini ("" when
+     *         neither variable is set). */
+    static std::string settingsFile();
+    /** @brief The directories of the settings file's "node-path" line. */
+    static std::vector<std::string> settingsNodePath();
+    /** @brief Rewrites the "node-path" line (other lines stay); throws Error when it cannot. */
+    static void setSettingsNodePath(const std::vector<std::string>& directories);
+
     /** @brief Loads every node file and plugin of @p directories into @p registry. */
     static LibraryReport load(NodeRegistry& registry, const std::vector<std::string>& directories);
 

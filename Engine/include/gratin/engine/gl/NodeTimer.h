@@ -14,13 +14,13 @@ namespace gratin::gl {
 
 /** @brief Last measured cost of one node's apply(). */
 struct NodeTiming {
-    double gpuMilliseconds = 0.0;  ///< GPU time of the commands apply() issued (timer query)
+    double gpuMilliseconds = 0.0;  ///< GPU time between the start and end of apply() (timestamps)
     double cpuMilliseconds = 0.0;  ///< wall time apply() took on the calling thread
     std::uint64_t samples = 0;     ///< GPU measurements received so far
 };
 
 /**
- * @brief Times each node of a graph (Graph::setApplyObserver): a GL_TIME_ELAPSED query around
+ * @brief Times each node of a graph (Graph::setApplyObserver): GPU timestamps before and after
  *        every apply(), read back later without stalling — collect() takes only the results the
  *        GPU has already made available, so a frame never waits for the GPU. Queries belong to
  *        the context current at evaluation; call collect() with that context current.
@@ -48,7 +48,7 @@ public:
 private:
     struct Pending {
         NodeId node;
-        GLuint query;
+        GLuint start, end;  // GL_TIMESTAMP queries around apply()
     };
     GLuint takeQuery();
 

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <QTimer>
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QSlider;
+class QSpinBox;
+class QToolButton;
+
+namespace gratin::workbench {
+
+class CurveEditor;
+class Document;
+
+/** @brief The animation panel: timeline (play, pause, loop, frame range and rate) and the curve
+ *         editor of the selected node's parameters. */
+class AnimationPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit AnimationPanel(Document& doc, QWidget* parent = nullptr);
+    void setNode(const QString& path);
+    bool isPlaying() const { return m_playTimer.isActive(); }
+    void setPlaying(bool play);
+    CurveEditor* curveEditor() const { return m_curve; }
+    QSlider* frameSlider() const { return m_slider; }
+
+private:
+    void showTimeline();
+    void fillParameters();
+    void showCurve();
+    void step();
+
+    Document& m_doc;
+    QString m_node;
+    QToolButton* m_play;
+    QCheckBox* m_loop;
+    QSpinBox* m_first;
+    QSpinBox* m_last;
+    QDoubleSpinBox* m_fps;
+    QSlider* m_slider;
+    QSpinBox* m_frame;
+    QComboBox* m_parameter;
+    QComboBox* m_interpolation;
+    CurveEditor* m_curve;
+    QTimer m_playTimer;
+    bool m_updating = false;
+};
+
+}  // namespace gratin::workbench

@@ -1,0 +1,100 @@
+#include "Autosave.h"
+
+#include <unistd.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QStandardPaths>
+#include <algorithm>
+
+#include "Document.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/Log.h"
+
+namespace gratin::workbench {
+
+namespace {
+
+// <pid>.gratin holds the text; <pid>.origin the path of the file it belongs to.
+QString originFile(const QString& autosaveFile) {
+    return autosaveFile.chopped(int(QString(".gratin").size())) + ".origin";
+}
+
+bool processRuns(qint64 pid) {
+    return pid > 0 && (pid == QCoreApplication::applicationPid() || QFileInfo::exists(QString("/proc/%1").arg(pid)));
+}
+
+void writeText(const QString& path, const QByteArray& text) {
+    const QString temporary = path + ".tmp";
+    QFile out(temporary);
+    if (!out.open(QIODevice::WriteOnly) || out.write(text) != text.size() || !out.flush())
+        throw Error("cannot write " + temporary.toStdString() + ": " + out.errorString().toStdString());
+    out.close();
+    QFile::remove(path);
+    if (!QFile::rename(temporary, path))
+        throw Error("cannot rename " + temporary.toStdString() + " to " + path.toStdString());
+}
+
+}  // namespace
+
+Autosave::Autosave(Document& doc, int intervalMs, QObject* parent)
+    : QObject(parent),
+      m_doc(doc),
+      m_file(directory() + QString("/%1.gratin").arg(QCoreApplication::applicationPid())) {
+    m_timer.setInterval(intervalMs);
+    connect(&m_timer, &QTimer::timeout, this, &Autosave::saveNow);
+    connect(&doc, &Document::modifiedChanged, this, [this](bool modified) {
+        if (!modified) saveNow();  // saved: the autosave is no longer needed
+    });
+    m_timer.start();
+}
+
+Autosave::~Autosave() {
+    QFile::remove(m_file);
+    QFile::remove(originFile(m_file));
+}
+
+QString Autosave::directory() {
+    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + "/gratin/autosave";
+}
+
+void Autosave::saveNow() {
+    if (!m_doc.isModified()) {
+        QFile::remove(m_file);
+        QFile::remove(originFile(m_file));
+        return;
+    }
+    try {
+        QDir().mkpath(directory());
+        writeText(originFile(m_file), m_doc.filePath().toUtf8());
+        writeText(m_file, QByteArray::fromStdString(m_doc.text()));
+    } catch (const Error& e) {
+        logWarning(std::string("autosave failed: ") + e.what());
+    }
+}
+
+QList<Recovery> Autosave::pending() {
+    QList<Recovery> out;
+    const QDir dir(directory());
+    for (const QFileInfo& info : dir.entryInfoList({"*.gratin"}, QDir::Files)) {
+        bool isNumber = false;
+        const qint64 pid = info.completeBaseName().toLongLong(&isNumber);
+        if (!isNumber || processRuns(pid)) continue;
+        QFile origin(originFile(info.absoluteFilePath()));
+        QString originalPath;
+        if (origin.open(QIODevice::ReadOnly)) originalPath = QString::fromUtf8(origin.readAll());
+        out.append({info.absoluteFilePath(), originalPath, info.lastModified()});
+    }
+    std::sort(out.begin(), out.end(),
+              [](const Recovery& a, const Recovery& b) { return a.savedAt > b.savedAt; });
+    return out;
+}
+
+void Autosave::discard(const Recovery& recovery) {
+    QFile::remove(recovery.autosaveFile);
+    QFile::remove(originFile(recovery.autosaveFile));
+}
+
+}  // namespace gratin::workbench

@@ -1,0 +1,153 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QHash>
+#include <QObject>
+#include <QPointF>
+#include <QStringList>
+#include <QTimer>
+#include <QUndoStack>
+#include <deque>
+#include <memory>
+
+#include "GpuContext.h"
+#include "gratin/engine/Camera.h"
+#include "gratin/engine/Curve.h"
+#include "gratin/engine/Graph.h"
+#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/gl/NodeTimer.h"
+#include "gratin/engine/gl/Program.h"
+
+namespace gratin::workbench {
+
+/**
+ * @brief The open pipeline: its graph, file and undo history, and its evaluation in the
+ *        application's GPU context. Every edit goes through here as an undoable command and
+ *        every engine call runs with the GPU context current. Nodes are named by path
+ *        ("group/inner"): names survive undo, which rebuilds graphs (ids do not).
+ *
+ * Edits throw gratin::Error with the reason when refused (a cycle, a missing port) and then
+ * leave the pipeline unchanged.
+ */
+class Document : public QObject {
+    Q_OBJECT
+
+public:
+    Document(GpuContext& gpu, const NodeRegistry& registry, QObject* parent = nullptr);
+    ~Document() override;
+
+    GpuContext& gpu() { return m_gpu; }
+    const NodeRegistry& registry() const { return *m_registry; }
+    /** @brief Replaces the node types (library reloaded): the pipeline is rebuilt with them. */
+    void setRegistry(const NodeRegistry& registry);
+    Graph& graph() { return *m_graph; }
+    QUndoStack& undoStack() { return m_undo; }
+
+    /** @name Files
+     *  @{ */
+    const QString& filePath() const { return m_filePath; }
+    bool isModified() const { return !m_undo.isClean(); }
+    void newPipeline();
+    /** @brief Loads a .gratin file; on error the current pipeline stays and Error is thrown. */
+    void open(const QString& path);
+    /** @brief A pipeline from text (autosave recovery), marked modified, saved as @p path. */
+    void openText(const std::string& text, const QString& path);
+    /** @brief Saves atomically; the file path becomes @p path. Throws Error. */
+    void save(const QString& path);
+    std::string text() const;
+    /** @} */
+
+    /** @brief The node at @p path, nullptr when none. */
+    Node* node(const QString& path);
+    /** @brief Texture of output @p port of node @p path, nullptr when none (yet). */
+    const gl::Texture2D* texture(const QString& path, int port);
+
+    /** @name Undoable edits
+     *  @{ */
+    QString addNode(const std::string& typeId, int version, QPointF position);
+    /** @brief Adds a node made elsewhere (the generic node dialog). */
+    QString addNode(std::unique_ptr<Node> node, QPointF position);
+    void removeNodes(const QStringList& names);
+    void renameNode(const QString& name, const QString& newName);
+    void connectPorts(const QString& from, int output, const QString& to, int input);
+    void disconnectInput(const QString& to, int input);
+    void moveNodes(const QHash<QString, QPointF>& positions);
+    void setParameter(const QString& node, const QString& parameter, std::vector<double> value);
+    /** @brief Sets or removes (empty curve) the keyframes of one component. */
+    void setCurve(const QString& node, const QString& parameter, int component, const Curve& curve);
+    void setSource(const QString& node, gl::ShaderStage stage, const QString& code);
+    void setCamera(const QString& node, const Camera& camera);
+    void setTimeline(const Timeline& timeline);
+    QString groupNodes(const QStringList& names);
+    QStringList ungroupNode(const QString& name);
+    /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when
+     *         their names are taken. Returns the new names. */
+    QStringList paste(const std::string& text, QPointF offset);
+    /** @} */
+    /** @brief Pipeline text holding @p names and the edges between them (for the clipboard). */
+    std::string copy(const QStringList& names) const;
+
+    /** @name Time (not an edit: the current frame is not part of the undo history) */
+    void setFrame(int frame);
+
+    /** @name Evaluation
+     *  @{ */
+    /** @brief When off, edits wait for evaluateNow() (the "apply" button). */
+    bool autoUpdate() const { return m_autoUpdate; }
+    void setAutoUpdate(bool on);
+    bool needsApply() const { return m_needsApply; }
+    /** @brief Evaluates at the next turn of the event loop (several edits, one evaluation). */
+    void requestEvaluation();
+    void evaluateNow();
+    const gl::NodeTimer& timer() const { return m_timer; }
+    /** @brief Evaluations during the last second. */
+    double framesPerSecond() const;
+    /** @brief CPU time of the last evaluate() (issuing the GPU work). */
+    double lastEvaluationMilliseconds() const { return m_lastEvaluationMs; }
+    /** @} */
+
+signals:
+    /** Nodes or edges were added or removed, or the whole graph was replaced. */
+    void structureChanged();
+    /** A node's parameters, code, camera or position changed. */
+    void nodeChanged(const QString& name);
+    void evaluated();
+    void timingsUpdated();
+    void frameChanged(int frame);
+    void filePathChanged(const QString& path);
+    void modifiedChanged(bool modified);
+
+private:
+    friend class SnapshotCommand;
+    friend class ParameterCommand;
+    friend class CurveCommand;
+    friend class SourceCommand;
+    friend class CameraCommand;
+    friend class MoveCommand;
+
+    /** @brief Runs a structural edit and records it: text before and after, restored by undo. */
+    template <class Edit>
+    auto editStructure(const QString& label, Edit&& edit);
+    /** @brief Replaces the graph by the pipeline of @p text (undo / redo of a structural edit). */
+    void restore(const std::string& text);
+    void replaceGraph(std::unique_ptr<Graph> graph);
+    Node& requireNode(const QString& path);
+    void nodeEdited(const QString& name);
+    void collectTimings();
+
+    GpuContext& m_gpu;
+    const NodeRegistry* m_registry;
+    std::unique_ptr<Graph> m_graph;
+    QUndoStack m_undo;
+    QString m_filePath;
+    gl::NodeTimer m_timer;
+    bool m_autoUpdate = true;
+    bool m_needsApply = false;
+    bool m_evaluationQueued = false;
+    QTimer m_timingPoll;
+    std::deque<qint64> m_evaluationTimes;  // ms since m_clock started, of the last second
+    QElapsedTimer m_clock;
+    double m_lastEvaluationMs = 0.0;
+};
+
+}  // namespace gratin::workbench

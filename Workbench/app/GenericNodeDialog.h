@@ -1,0 +1,71 @@
+#pragma once
+
+#include <QDialog>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gratin/engine/Node.h"
+#include "gratin/engine/RenderSettings.h"
+
+class QComboBox;
+class QLineEdit;
+class QTableWidget;
+
+namespace gratin {
+class NodeRegistry;
+}
+
+namespace gratin::workbench {
+
+/** @brief What the generic node dialog asks for (paper Figure 5). */
+struct GenericNodeSpec {
+    std::string kind = "gratin.generic.image";  ///< type id of the generic kind
+    std::vector<std::string> inputs;
+    std::vector<std::string> outputs{"result"};
+    std::string glslVersion = "450 core";
+    RenderSettings render;
+    struct ParameterSpec {
+        std::string name, type, defaultValue;
+        double min = 0, max = 1;
+    };
+    std::vector<ParameterSpec> parameters;
+};
+
+/**
+ * @brief A new generic node of @p spec, its code the kind's default for its ports.
+ * @throws Error naming the field at fault (a port that is not a GLSL identifier, an unknown
+ *         parameter type, a default value that does not parse).
+ */
+std::unique_ptr<Node> makeGenericNode(const NodeRegistry& registry, const GenericNodeSpec& spec);
+
+/** @brief The dialog creating any kind of generic node with its settings, inputs, outputs and
+ *         parameters. */
+class GenericNodeDialog : public QDialog {
+    Q_OBJECT
+
+public:
+    GenericNodeDialog(const NodeRegistry& registry, const std::string& glslVersion,
+                      QWidget* parent = nullptr);
+    GenericNodeSpec spec() const;
+    /** @brief The node made on "Create" (nullptr before, or when it was refused). */
+    std::unique_ptr<Node> takeNode() { return std::move(m_node); }
+
+private:
+    void accept() override;
+
+    const NodeRegistry& m_registry;
+    QComboBox* m_kind;
+    QLineEdit* m_inputs;
+    QLineEdit* m_outputs;
+    QLineEdit* m_glsl;
+    QComboBox* m_blend;
+    QComboBox* m_depth;
+    QComboBox* m_filter;
+    QComboBox* m_wrap;
+    QLineEdit* m_clear;
+    QTableWidget* m_parameters;
+    std::unique_ptr<Node> m_node;
+};
+
+}  // namespace gratin::workbench

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <QPlainTextEdit>
+
+#include "gratin/engine/Log.h"
+
+namespace gratin::workbench {
+
+/** @brief The log dock: every engine message (node errors, shader warnings, loading reports)
+ *         and the workbench's own, coloured by level. Routes the engine log here while alive. */
+class LogPanel : public QPlainTextEdit {
+    Q_OBJECT
+
+public:
+    explicit LogPanel(QWidget* parent = nullptr);
+    ~LogPanel() override;
+    void append(LogLevel level, const QString& message);
+    int errorCount() const { return m_errors; }
+
+signals:
+    void errorLogged(const QString& message);
+
+private:
+    LogSink m_previous;
+    int m_errors = 0;
+};
+
+}  // namespace gratin::workbench

@@ -1,0 +1,395 @@
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+
+#include "AnimationPanel.h"
+#include "Autosave.h"
+#include "ComparisonPanel.h"
+#include "Document.h"
+#include "GenericNodeDialog.h"
+#include "GraphItems.h"
+#include "GraphScene.h"
+#include "GraphView.h"
+#include "LogPanel.h"
+#include "NodeLibraryPanel.h"
+#include "ParameterPanel.h"
+#include "ShaderPanel.h"
+#include "TimingsPanel.h"
+#include "ViewerPanel.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/GroupNode.h"
+
+namespace gratin::workbench {
+
+namespace {
+constexpr int kMaxRecent = 8;
+const char* kFileFilter = "Gratin pipelines (*.gratin);;All files (*)";
+}  // namespace
+
+MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegistry>()> loadTypes,
+                       QWidget* parent)
+    : QMainWindow(parent),
+      m_gpu(gpu),
+      m_loadTypes(std::move(loadTypes)),
+      m_registry(m_loadTypes()),
+      m_settings(WorkbenchSettings::load()) {
+    m_log = new LogPanel;  // first: it receives the messages of everything made after it
+    m_doc = new Document(gpu, *m_registry, this);
+    m_doc->graph().setDefaultOutputSize({m_settings.defaultOutputSize.width(),
+                                         m_settings.defaultOutputSize.height()});
+    m_scene = new GraphScene(*m_doc, this);
+    m_view = new GraphView(*m_doc, *m_scene);
+    m_library = new NodeLibraryPanel;
+    m_library->setRegistry(*m_registry);
+    m_viewer = new ViewerPanel(*m_doc);
+    m_comparison = new ComparisonPanel(*m_doc);
+    m_parameters = new ParameterPanel(*m_doc);
+    m_shaders = new ShaderPanel(*m_doc);
+    m_animation = new AnimationPanel(*m_doc);
+    m_timings = new TimingsPanel(*m_doc);
+    m_autosave = new Autosave(*m_doc, 30000, this);
+    setCentralWidget(m_view);
+    createDocks();
+    createMenus();
+
+    connect(m_scene, &GraphScene::nodeSelectionChanged, this, &MainWindow::selectionChanged);
+    connect(m_view, &GraphView::message, this, &MainWindow::report);
+    connect(m_view, &GraphView::nodeActivated, this, [this](const QString& name) {
+        m_viewerDock->raise();
+        m_viewer->followSelection(name);
+    });
+    connect(m_parameters, &ParameterPanel::message, this, &MainWindow::report);
+    connect(m_library, &NodeLibraryPanel::addRequested, this, [this](const std::string& id, int version) {
+        tryEdit([&] { m_scene->selectNodes({m_doc->addNode(id, version, m_view->placementPoint())}); });
+    });
+    connect(m_library, &NodeLibraryPanel::reloadRequested, this, &MainWindow::reloadLibrary);
+    connect(m_doc, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_log, &LogPanel::errorLogged, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    statusBar()->showMessage(tr("OpenGL %1").arg(gpu.description()), 5000);
+    resize(1500, 900);
+    updateTitle();
+}
+
+MainWindow::~MainWindow() {
+    // The document's nodes may come from plugins of the registry: they go first.
+    delete m_autosave;
+    delete m_doc;
+}
+
+template <class Edit>
+void MainWindow::tryEdit(Edit&& edit) {
+    try {
+        edit();
+    } catch (const Error& e) {
+        report(QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::report(const QString& text) {
+    statusBar()->showMessage(text, 6000);
+    m_log->append(LogLevel::Info, text);
+}
+
+void MainWindow::createDocks() {
+    setDockNestingEnabled(true);
+    auto dock = [this](const QString& title, QWidget* widget, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(title);
+        d->setWidget(widget);
+        addDockWidget(area, d);
+        return d;
+    };
+    QDockWidget* library = dock(tr("Node library"), m_library, Qt::LeftDockWidgetArea);
+    m_viewerDock = dock(tr("Viewer"), m_viewer, Qt::RightDockWidgetArea);
+    QDockWidget* parameters = dock(tr("Parameters"), m_parameters, Qt::RightDockWidgetArea);
+    splitDockWidget(m_viewerDock, parameters, Qt::Vertical);
+    m_comparisonDock = dock(tr("Compare"), m_comparison, Qt::RightDockWidgetArea);
+    tabifyDockWidget(m_viewerDock, m_comparisonDock);
+    QDockWidget* shaders = dock(tr("GLSL"), m_shaders, Qt::RightDockWidgetArea);
+    tabifyDockWidget(parameters, shaders);
+    QDockWidget* animation = dock(tr("Animation"), m_animation, Qt::BottomDockWidgetArea);
+    QDockWidget* log = dock(tr("Log"), m_log, Qt::BottomDockWidgetArea);
+    QDockWidget* timings = dock(tr("Timings"), m_timings, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(animation, log);
+    tabifyDockWidget(log, timings);
+    animation->raise();
+    parameters->raise();
+    m_viewerDock->raise();
+    m_arrangeDocks = [=, this] {
+        resizeDocks({library, m_viewerDock}, {190, width() * 2 / 5}, Qt::Horizontal);
+        resizeDocks({m_viewerDock, parameters}, {height() / 2, height() / 4}, Qt::Vertical);
+        resizeDocks({animation}, {height() / 5}, Qt::Vertical);
+    };
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    // Dock sizes are relative to the window, known once it is shown.
+    if (m_arrangeDocks)
+        QTimer::singleShot(0, this, [this] {
+            std::exchange(m_arrangeDocks, nullptr)();
+            m_view->frameAll();
+        });
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newFile);
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::open);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    fillRecentMenu();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addSeparator();
+    file->addAction(tr("&Preferences…"), this, &MainWindow::editSettings);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_doc->undoStack().createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_doc->undoStack().createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    // Shortcuts act where the pipeline has focus, so typing in the GLSL editor keeps its own.
+    auto graphAction = [this, edit](const QString& text, QKeySequence key, void (MainWindow::*slot)()) {
+        QAction* a = edit->addAction(text, this, slot);
+        a->setShortcut(key);
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        m_view->addAction(a);
+        return a;
+    };
+    graphAction(tr("Cu&t"), QKeySequence::Cut, &MainWindow::cutSelection);
+    graphAction(tr("&Copy"), QKeySequence::Copy, &MainWindow::copySelection);
+    graphAction(tr("&Paste"), QKeySequence::Paste, &MainWindow::pasteClipboard);
+    graphAction(tr("&Delete"), QKeySequence::Delete, &MainWindow::deleteSelection);
+    edit->addSeparator();
+    graphAction(tr("&Group"), QKeySequence(tr("Ctrl+G")), &MainWindow::groupSelection);
+    graphAction(tr("U&ngroup"), QKeySequence(tr("Ctrl+Shift+G")), &MainWindow::ungroupSelection);
+    edit->addSeparator();
+    edit->addAction(tr("New &generic node…"), QKeySequence(tr("Ctrl+Shift+N")), this,
+                    &MainWindow::newGenericNode);
+    edit->addAction(tr("Add node by &name…"), QKeySequence(tr("Ctrl+Space")), m_view,
+                    &GraphView::showQuickAdd);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(tr("&Compare outputs"), this, &MainWindow::showComparison);
+    view->addAction(tr("&Fit image"), m_viewer->viewer(), [this] { m_viewer->viewer()->fit(); });
+    view->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+    QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
+    pipeline->addAction(tr("&Apply now"), QKeySequence(tr("Ctrl+Return")), m_doc, &Document::evaluateNow);
+    pipeline->addAction(tr("&Play / pause"), QKeySequence(tr("Ctrl+P")), this,
+                        [this] { m_animation->setPlaying(!m_animation->isPlaying()); });
+}
+
+void MainWindow::selectionChanged(const QStringList& names) {
+    const QString node = names.size() == 1 ? names.front() : QString();
+    m_parameters->setNode(node);
+    m_shaders->setNode(node);
+    m_animation->setNode(node);
+    m_viewer->followSelection(node);
+}
+
+void MainWindow::updateTitle() {
+    const QString name = m_doc->filePath().isEmpty() ? tr("untitled") : QFileInfo(m_doc->filePath()).fileName();
+    setWindowTitle(QString("%1[*] — Gratin").arg(name));
+    setWindowModified(m_doc->isModified());
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_doc->isModified()) return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("The pipeline has unsaved changes. Save them?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (maybeSave()) event->accept();
+    else event->ignore();
+}
+
+void MainWindow::newFile() {
+    if (!maybeSave()) return;
+    m_doc->newPipeline();
+    m_doc->graph().setDefaultOutputSize({m_settings.defaultOutputSize.width(),
+                                         m_settings.defaultOutputSize.height()});
+}
+
+void MainWindow::open() {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open pipeline"), QString(), kFileFilter);
+    if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path) {
+    try {
+        m_doc->open(path);
+        addRecent(m_doc->filePath());
+        m_view->frameAll();
+        report(tr("opened %1").arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        const QString message = tr("cannot open %1: %2").arg(path, QString::fromUtf8(e.what()));
+        m_log->append(LogLevel::Error, message);
+        return false;
+    }
+}
+
+bool MainWindow::saveFile(const QString& path) {
+    try {
+        m_doc->save(path);
+        addRecent(m_doc->filePath());
+        report(tr("saved %1").arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        const QString message = tr("cannot save %1: %2").arg(path, QString::fromUtf8(e.what()));
+        m_log->append(LogLevel::Error, message);
+        QMessageBox::critical(this, tr("Save failed"), message);
+        return false;
+    }
+}
+
+bool MainWindow::save() {
+    return m_doc->filePath().isEmpty() ? saveAs() : saveFile(m_doc->filePath());
+}
+
+bool MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save pipeline"), m_doc->filePath(), kFileFilter);
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".gratin";
+    return saveFile(path);
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value("recentFiles").toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecent) recent.removeLast();
+    settings.setValue("recentFiles", recent);
+    fillRecentMenu();
+}
+
+void MainWindow::fillRecentMenu() {
+    if (!m_recentMenu) return;
+    m_recentMenu->clear();
+    const QStringList recent = QSettings().value("recentFiles").toStringList();
+    for (const QString& path : recent)
+        m_recentMenu->addAction(path, this, [this, path] {
+            if (maybeSave()) openFile(path);
+        });
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::offerRecovery() {
+    for (const Recovery& r : Autosave::pending()) {
+        const QString what = r.originalPath.isEmpty() ? tr("an unsaved pipeline") : r.originalPath;
+        const auto answer = QMessageBox::question(
+            this, tr("Recover unsaved work"),
+            tr("Gratin did not close properly. Recover the changes to %1 autosaved at %2?")
+                .arg(what, r.savedAt.toString()),
+            QMessageBox::Yes | QMessageBox::No);
+        if (answer == QMessageBox::Yes) {
+            QFile file(r.autosaveFile);
+            if (file.open(QIODevice::ReadOnly)) {
+                tryEdit([&] {
+                    m_doc->openText(file.readAll().toStdString(), r.originalPath);
+                    report(tr("recovered %1").arg(what));
+                });
+            }
+        }
+        Autosave::discard(r);
+        if (answer == QMessageBox::Yes) break;  // one pipeline per window
+    }
+}
+
+void MainWindow::showComparison() {
+    m_comparisonDock->show();
+    m_comparisonDock->raise();
+}
+
+void MainWindow::copySelection() {
+    const QStringList names = m_scene->selectedNodes();
+    if (names.isEmpty()) return;
+    tryEdit([&] { QApplication::clipboard()->setText(QString::fromStdString(m_doc->copy(names))); });
+}
+
+void MainWindow::cutSelection() {
+    copySelection();
+    deleteSelection();
+}
+
+void MainWindow::pasteClipboard() {
+    tryEdit([&] {
+        const QStringList pasted =
+            m_doc->paste(QApplication::clipboard()->text().toStdString(), QPointF(40, 40));
+        m_scene->selectNodes(pasted);
+    });
+}
+
+void MainWindow::deleteSelection() {
+    tryEdit([&] { m_doc->removeNodes(m_scene->selectedNodes()); });
+}
+
+void MainWindow::groupSelection() {
+    tryEdit([&] { m_scene->selectNodes({m_doc->groupNodes(m_scene->selectedNodes())}); });
+}
+
+void MainWindow::ungroupSelection() {
+    tryEdit([&] {
+        QStringList restored;
+        for (const QString& name : m_scene->selectedNodes())
+            if (dynamic_cast<GroupNode*>(m_doc->node(name))) restored << m_doc->ungroupNode(name);
+        m_scene->selectNodes(restored);
+    });
+}
+
+void MainWindow::newGenericNode() {
+    GenericNodeDialog dialog(*m_registry, m_settings.glslVersion.toStdString(), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    std::unique_ptr<Node> node = dialog.takeNode();
+    if (!node) return;
+    tryEdit([&] { m_scene->selectNodes({m_doc->addNode(std::move(node), m_view->placementPoint())}); });
+}
+
+void MainWindow::reloadLibrary() {
+    std::unique_ptr<NodeRegistry> fresh = m_loadTypes();
+    try {
+        m_doc->setRegistry(*fresh);
+    } catch (const Error& e) {
+        report(tr("the pipeline does not load with the reloaded library (%1); kept the old one")
+                   .arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    m_library->setRegistry(*fresh);
+    m_registry = std::move(fresh);  // the old types die after the nodes made from them
+    report(tr("node library reloaded: %1 types").arg(m_registry->handles().size()));
+}
+
+void MainWindow::editSettings() {
+    SettingsDialog dialog(m_settings, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    m_settings = dialog.settings();
+    m_settings.save();
+}
+
+}  // namespace gratin::workbench

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <QMainWindow>
+#include <memory>
+
+#include "SettingsDialog.h"
+#include "gratin/engine/NodeRegistry.h"
+
+class QDockWidget;
+class QMenu;
+
+namespace gratin::workbench {
+
+class AnimationPanel;
+class Autosave;
+class ComparisonPanel;
+class Document;
+class GpuContext;
+class GraphScene;
+class GraphView;
+class LogPanel;
+class NodeLibraryPanel;
+class ParameterPanel;
+class ShaderPanel;
+class TimingsPanel;
+class ViewerPanel;
+
+/**
+ * @brief The workbench window (paper section 2): the pipeline in the centre, the node library on
+ *        the left, the viewer / comparison and the node's parameters and GLSL on the right, the
+ *        animation, log and timings below. Files, undo and the clipboard live in its menus.
+ */
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    /** @param loadTypes makes the node types (again on "Reload library") */
+    MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegistry>()> loadTypes,
+               QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Document& document() { return *m_doc; }
+    GraphScene& scene() { return *m_scene; }
+    GraphView& graphView() { return *m_view; }
+    NodeLibraryPanel& library() { return *m_library; }
+    ViewerPanel& viewer() { return *m_viewer; }
+    ComparisonPanel& comparison() { return *m_comparison; }
+    ParameterPanel& parameters() { return *m_parameters; }
+    ShaderPanel& shaders() { return *m_shaders; }
+    AnimationPanel& animation() { return *m_animation; }
+    LogPanel& log() { return *m_log; }
+    Autosave& autosave() { return *m_autosave; }
+
+    /** @brief Opens @p path; on error shows it (log, status bar) and keeps the current pipeline. */
+    bool openFile(const QString& path);
+    bool saveFile(const QString& path);
+    /** @brief Offers the unsaved work of sessions that crashed. */
+    void offerRecovery();
+    /** @brief Shows the comparison view in front. */
+    void showComparison();
+
+    /** @name Edit actions (menus, shortcuts and tests) */
+    void copySelection();
+    void cutSelection();
+    void pasteClipboard();
+    void deleteSelection();
+    void groupSelection();
+    void ungroupSelection();
+    void newGenericNode();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+
+private:
+    void createMenus();
+    void createDocks();
+    bool maybeSave();
+    void newFile();
+    void open();
+    bool save();
+    bool saveAs();
+    void reloadLibrary();
+    void editSettings();
+    void updateTitle();
+    void addRecent(const QString& path);
+    void fillRecentMenu();
+    void selectionChanged(const QStringList& names);
+    void report(const QString& text);
+    template <class Edit>
+    void tryEdit(Edit&& edit);
+
+    GpuContext& m_gpu;
+    std::function<std::unique_ptr<NodeRegistry>()> m_loadTypes;
+    std::unique_ptr<NodeRegistry> m_registry;
+    WorkbenchSettings m_settings;
+    Document* m_doc;
+    GraphScene* m_scene;
+    GraphView* m_view;
+    NodeLibraryPanel* m_library;
+    ViewerPanel* m_viewer;
+    ComparisonPanel* m_comparison;
+    ParameterPanel* m_parameters;
+    ShaderPanel* m_shaders;
+    AnimationPanel* m_animation;
+    LogPanel* m_log;
+    TimingsPanel* m_timings;
+    Autosave* m_autosave;
+    QMenu* m_recentMenu = nullptr;
+    QDockWidget* m_viewerDock = nullptr;
+    QDockWidget* m_comparisonDock = nullptr;
+    std::function<void()> m_arrangeDocks;
+};
+
+}  // namespace gratin::workbench
