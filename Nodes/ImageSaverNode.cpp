@@ -60,9 +60,10 @@ void ImageSaverNode::writeSettings(pugi::xml_node& settings) const {
 
 void ImageSaverNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
     context.expectOnly(settings, {"file"}, {});
-    const std::string file = settings.attribute("file").value();
-    if (file.empty()) context.fail(settings, "missing attribute 'file' (where to save)");
-    setFile(file);
+    // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
+    // reports at its first run.
+    if (!settings.attribute("file")) context.fail(settings, "missing attribute 'file' (where to save)");
+    setFile(settings.attribute("file").value());
 }
 
 }  // namespace gratin::nodes

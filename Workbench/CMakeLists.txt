@@ -32,6 +32,7 @@ add_library(gratin-workbench-ui STATIC
     app/ViewerPanel.cpp
     app/ComparisonPanel.cpp
     app/ParameterPanel.cpp
+    app/NodeSettingsEditor.cpp
     app/CodeEditor.cpp
     app/GlslHighlighter.cpp
     app/ShaderPanel.cpp

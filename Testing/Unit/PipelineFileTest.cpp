@@ -284,4 +284,8 @@ TEST(PipelineFile, ImageLoaderSettingsAreChecked) {
     expectLoadError(with(""), 3, "settings", "missing attribute 'file'");
     expectLoadError(with("fiel=\"x.png\""), 3, "settings", "unknown attribute 'fiel'");
     EXPECT_NO_THROW(parsePipeline(with("file=\"x.png\""), registry()));
+    // A loader whose file is not chosen yet round-trips (the workbench's undo needs it).
+    const std::string once = serializePipeline(*parsePipeline(with("file=\"\""), registry()));
+    EXPECT_NE(once.find("file=\"\""), std::string::npos);
+    EXPECT_EQ(serializePipeline(*parsePipeline(once, registry())), once);
 }

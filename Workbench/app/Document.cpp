@@ -244,6 +244,17 @@ void Document::setTimeline(const Timeline& timeline) {
     emit frameChanged(m_graph->frame());
 }
 
+void Document::editSettings(const QString& name, const QString& label,
+                            const std::function<void(Node&)>& change) {
+    editStructure(label, [&] {
+        Node& n = requireNode(name);
+        change(n);
+        n.markDirty();
+        return 0;
+    });
+    emit nodeChanged(name);
+}
+
 QString Document::groupNodes(const QStringList& names) {
     return editStructure(tr("Group"), [&] {
         std::vector<NodeId> ids;

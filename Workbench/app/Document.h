@@ -78,6 +78,10 @@ public:
     void setSource(const QString& node, gl::ShaderStage stage, const QString& code);
     void setCamera(const QString& node, const Camera& camera);
     void setTimeline(const Timeline& timeline);
+    /** @brief Changes settings of node @p name with @p change (a file, the output size): undone
+     *         as a whole. */
+    void editSettings(const QString& name, const QString& label,
+                      const std::function<void(Node&)>& change);
     QString groupNodes(const QStringList& names);
     QStringList ungroupNode(const QString& name);
     /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when

@@ -68,12 +68,15 @@ bool GraphView::tryConnect(PortItem* a, PortItem* b) {
                     at);
         return false;
     }
-    PortItem* out = a->isInput() ? b : a;
-    PortItem* in = a->isInput() ? a : b;
+    // The edit rebuilds the scene, deleting the port items: keep what is needed of them.
+    const PortItem* out = a->isInput() ? b : a;
+    const PortItem* in = a->isInput() ? a : b;
+    const QString from = out->nodeName(), to = in->nodeName();
+    const QString fromPort = out->portName(), toPort = in->portName();
+    const int output = out->index(), input = in->index();
     try {
-        m_doc.connectPorts(out->nodeName(), out->index(), in->nodeName(), in->index());
-        emit message(tr("connected %1.%2 to %3.%4")
-                         .arg(out->nodeName(), out->portName(), in->nodeName(), in->portName()));
+        m_doc.connectPorts(from, output, to, input);
+        emit message(tr("connected %1.%2 to %3.%4").arg(from, fromPort, to, toPort));
         return true;
     } catch (const Error& e) {
         showRefusal(tr("refused: %1").arg(QString::fromUtf8(e.what())), at);

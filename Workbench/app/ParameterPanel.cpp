@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "Document.h"
+#include "NodeSettingsEditor.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Parameter.h"
 
@@ -236,6 +237,7 @@ ParameterEditor* ParameterPanel::editor(const QString& parameter) const {
 void ParameterPanel::rebuild() {
     while (m_form->rowCount() > 0) m_form->removeRow(0);
     m_editors.clear();
+    m_settings = nullptr;
     Node* n = m_doc.node(m_node);
     if (!n) {
         m_title->setText(tr("Select a node to edit its parameters"));
@@ -243,6 +245,10 @@ void ParameterPanel::rebuild() {
     }
     m_title->setText(QString("<b>%1</b> — %2").arg(m_node.toHtmlEscaped(),
                                                   QString::fromStdString(n->typeInfo().name)));
+    auto* settings = new NodeSettingsEditor(m_doc, m_node);
+    connect(settings, &NodeSettingsEditor::message, this, &ParameterPanel::message);
+    m_settings = settings;
+    m_form->addRow(settings);
     if (n->parameters().empty()) m_form->addRow(new QLabel(tr("This node has no parameters.")));
     for (const Parameter& p : n->parameters()) {
         auto* editor = new ParameterEditor(p);

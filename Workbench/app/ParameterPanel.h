@@ -17,6 +17,7 @@ class Parameter;
 namespace gratin::workbench {
 
 class Document;
+class NodeSettingsEditor;
 
 /**
  * @brief A widget for one parameter, by type: slider + number for float and int (over the
@@ -61,6 +62,8 @@ public:
     void setNode(const QString& path);
     const QString& node() const { return m_node; }
     ParameterEditor* editor(const QString& parameter) const;
+    /** @brief The node's file and size settings (nullptr without node). */
+    NodeSettingsEditor* settings() const { return m_settings; }
 
 signals:
     void message(const QString& text);
@@ -77,6 +80,7 @@ private:
     QCheckBox* m_auto;
     QPushButton* m_apply;
     QList<ParameterEditor*> m_editors;
+    NodeSettingsEditor* m_settings = nullptr;
 };
 
 }  // namespace gratin::workbench

@@ -1,0 +1,474 @@
+// Qt Test suite of the workbench: drives the real widgets under a display (Xvfb in ctest).
+#include <QAbstractButton>
+#include <QApplication>
+#include <QClipboard>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+#include <QTreeWidget>
+
+#include "AnimationPanel.h"
+#include "Autosave.h"
+#include "CodeEditor.h"
+#include "ComparisonPanel.h"
+#include "CurveEditor.h"
+#include "Document.h"
+#include "GenericNodeDialog.h"
+#include "GpuContext.h"
+#include "GraphItems.h"
+#include "GraphScene.h"
+#include "GraphView.h"
+#include "LogPanel.h"
+#include "MainWindow.h"
+#include "NodeLibraryPanel.h"
+#include "NodeSettingsEditor.h"
+#include "ParameterPanel.h"
+#include "ShaderPanel.h"
+#include "ViewControls.h"
+#include "ViewerPanel.h"
+#include "gratin/engine/Error.h"
+#include "gratin/engine/GenericNode.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/nodes/BuiltinNodes.h"
+
+using namespace gratin;
+using namespace gratin::workbench;
+
+namespace {
+
+const QString kExamples = GRATIN_EXAMPLES_DIR "/pipelines/";
+
+std::unique_ptr<NodeRegistry> loadTypes() {
+    LibraryReport report;
+    return nodes::loadNodeTypes(report);
+}
+
+/** Clicks @p button of the next message box that opens. */
+void answerNextMessageBox(QMessageBox::StandardButton button) {
+    QTimer::singleShot(100, [button] {
+        for (QWidget* w : QApplication::topLevelWidgets())
+            if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
+                box->button(button)->click();
+    });
+}
+
+}  // namespace
+
+class WorkbenchTest : public QObject {
+    Q_OBJECT
+
+public:
+    explicit WorkbenchTest(GpuContext& gpu) : m_gpu(gpu) {}
+
+private:
+    std::unique_ptr<MainWindow> window(const QString& pipeline = {}) {
+        auto w = std::make_unique<MainWindow>(m_gpu, loadTypes);
+        w->resize(1400, 900);
+        if (!pipeline.isEmpty()) {
+            if (!w->openFile(pipeline)) qFatal("cannot open %s", qPrintable(pipeline));
+        }
+        w->show();
+        if (!QTest::qWaitForWindowExposed(w.get())) qFatal("window not exposed");
+        settle();
+        return w;
+    }
+
+    /** Lets queued evaluations, repaints and timers run. */
+    static void settle(int ms = 150) { QTest::qWait(ms); }
+
+    static QImage viewerImage(MainWindow& w) { return w.viewer().viewer()->grabFramebuffer(); }
+
+    static QPoint viewPoint(MainWindow& w, QGraphicsItem* item) {
+        return w.graphView().mapFromScene(item->scenePos());
+    }
+
+    /** Drags from one port to another in the pipeline view, as a user does. */
+    static void dragBetween(MainWindow& w, PortItem* from, PortItem* to) {
+        QWidget* viewport = w.graphView().viewport();
+        const QPoint a = viewPoint(w, from), b = viewPoint(w, to);
+        QTest::mousePress(viewport, Qt::LeftButton, {}, a);
+        QTest::mouseMove(viewport, (a + b) / 2);
+        QTest::mouseMove(viewport, b);
+        QTest::mouseRelease(viewport, Qt::LeftButton, {}, b);
+        settle();
+    }
+
+    static void addFromLibrary(MainWindow& w, const char* id) {
+        QTreeWidget* tree = w.library().tree();
+        QTreeWidgetItem* item = w.library().itemOf(id, 1);
+        QVERIFY2(item, id);
+        tree->scrollToItem(item);
+        const QPoint at = tree->visualItemRect(item).center();
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, at);
+        QTest::mouseDClick(tree->viewport(), Qt::LeftButton, {}, at);
+        settle();
+    }
+
+    GpuContext& m_gpu;
+
+private slots:
+    void initTestCase() {
+        // Autosaves, recent files and preferences of the tests stay in the build tree.
+        QVERIFY(qEnvironmentVariableIsSet("XDG_DATA_HOME"));
+        QVERIFY(qEnvironmentVariableIsSet("XDG_CONFIG_HOME"));
+        for (const Recovery& r : Autosave::pending()) Autosave::discard(r);
+    }
+
+    void addNodesFromTheLibraryAndConnectByDragging() {
+        auto w = window();
+        addFromLibrary(*w, "gratin.image.load");
+        addFromLibrary(*w, "gratin.filter.gaussian-blur");
+        addFromLibrary(*w, "gratin.filter.gaussian-blur");
+        Graph& graph = w->document().graph();
+        QCOMPARE(int(graph.nodeCount()), 3);
+        const QStringList names = [&] {
+            QStringList out;
+            for (NodeId id : graph.nodeIds()) out << QString::fromStdString(graph.node(id).name());
+            return out;
+        }();
+        // Spread them out so ports do not overlap.
+        QHash<QString, QPointF> positions{{names[0], {0, 0}}, {names[1], {300, 0}}, {names[2], {600, 0}}};
+        w->document().moveNodes(positions);
+        w->graphView().frameAll();
+        settle();
+        // Every edit rebuilds the scene: items are looked up again after each.
+        auto item = [&](int i) { return w->scene().nodeItem(names[i]); };
+        dragBetween(*w, item(0)->output(0), item(1)->input(0));
+        dragBetween(*w, item(1)->output(0), item(2)->input(0));
+        QCOMPARE(int(graph.connections().size()), 2);
+
+        // Two inputs: refused, with the reason shown over the view.
+        dragBetween(*w, item(1)->input(0), item(2)->input(0));
+        QCOMPARE(int(graph.connections().size()), 2);
+        QVERIFY(w->graphView().refusal()->isVisible());
+        QVERIFY(w->graphView().refusal()->text().contains("two inputs"));
+        // A cycle: refused, naming it; the pipeline is unchanged.
+        const std::string before = w->document().text();
+        dragBetween(*w, item(2)->output(0), item(1)->input(0));
+        QVERIFY2(w->graphView().refusal()->text().contains("cycle"),
+                 qPrintable(w->graphView().refusal()->text()));
+        QCOMPARE(w->document().text(), before);
+
+        // Undo takes back the edges, then the nodes.
+        w->document().undoStack().undo();  // the second edge
+        QCOMPARE(int(w->document().graph().connections().size()), 1);
+        while (w->document().undoStack().canUndo()) w->document().undoStack().undo();
+        QCOMPARE(int(w->document().graph().nodeCount()), 0);
+        w->document().undoStack().setClean();
+    }
+
+    void parameterChangeUpdatesTheViewerAndUndoRestoresIt() {
+        auto w = window(kExamples + "blend.gratin");
+        w->scene().selectNodes({"blend"});
+        settle();
+        const QImage before = viewerImage(*w);
+        ParameterEditor* editor = w->parameters().editor("amount");
+        QVERIFY(editor);
+        auto* spin = editor->findChild<QDoubleSpinBox*>();
+        QVERIFY(spin);
+        spin->setValue(0.9);
+        settle();
+        QCOMPARE(w->document().node("blend")->parameters().at("amount").component(0), 0.9f);
+        const QImage after = viewerImage(*w);
+        QVERIFY(after != before);
+        w->document().undoStack().undo();
+        settle();
+        QCOMPARE(spin->value(), 0.5);
+        QCOMPARE(viewerImage(*w), before);
+        w->document().undoStack().setClean();
+    }
+
+    void savedPipelineReopensIdentical() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("blend-edited.gratin");
+        std::string saved;
+        QImage shown;
+        {
+            auto w = window(kExamples + "blend.gratin");
+            w->scene().selectNodes({"blend"});
+            w->document().setParameter("blend", "amount", {0.25});
+            // Relative image paths must still work from the new folder: use absolute ones.
+            for (const char* loader : {"cat", "coffee"}) {
+                NodeSettingsEditor editor(w->document(), loader);
+                editor.setFile(QString(GRATIN_SOURCE_DIR "/Testing/Data/") +
+                               (loader == std::string("cat") ? "chelsea-240.png" : "coffee-240.png"));
+            }
+            settle();
+            QVERIFY(w->document().isModified());
+            QVERIFY(w->saveFile(path));
+            QVERIFY(!w->document().isModified());
+            saved = w->document().text();
+            shown = viewerImage(*w);
+        }
+        auto w = window(path);
+        w->scene().selectNodes({"blend"});
+        settle();
+        QCOMPARE(w->document().text(), saved);
+        QCOMPARE(viewerImage(*w), shown);
+    }
+
+    void compileErrorIsMarkedOnTheRightLineAndTheLastProgramStays() {
+        auto w = window(kExamples + "figure6-max.gratin");
+        w->scene().selectNodes({"max"});
+        settle();
+        const QImage before = viewerImage(*w);
+        CodeEditor* code = w->shaders().editor(gl::ShaderStage::Fragment);
+        QVERIFY(code);
+        code->setPlainText("void main() {\n    vec4 a = texture(img1, texcoord);\n    maxColor = a + undefinedThing;\n}\n");
+        QTest::qWait(ShaderPanel::kRecompileDelayMs + 100);
+        settle();
+        QVERIFY2(code->lineMessages().contains(3), "no mark on line 3");
+        QCOMPARE(code->lineMessages().size(), 1);
+        auto* messages = w->shaders().findChild<QListWidget*>("shaderMessages");
+        QVERIFY(messages->count() > 0);
+        QVERIFY(messages->item(0)->text().contains("line 3"));
+        auto* generic = dynamic_cast<GenericNode*>(w->document().node("max"));
+        QVERIFY(generic->hasProgram());
+        QCOMPARE(viewerImage(*w), before);  // the last good program still draws
+        // The header above is the generated one, read-only.
+        QVERIFY(w->shaders().header(gl::ShaderStage::Fragment)->isReadOnly());
+        QVERIFY(w->shaders().header(gl::ShaderStage::Fragment)->toPlainText().contains("img1"));
+        w->document().undoStack().undo();
+        settle();
+        QVERIFY(code->lineMessages().isEmpty());
+        w->document().undoStack().setClean();
+    }
+
+    void probeShowsTheExactTexelAndTheViewerDrawsItsToneMappedValue() {
+        auto w = window(kExamples + "figure6-max.gratin");
+        w->scene().selectNodes({"max"});
+        settle();
+        ViewerWidget* viewer = w->viewer().viewer();
+        ViewSettings settings;
+        settings.exposure = 1.f;
+        settings.toneOperator = ToneOperator::Reinhard;
+        w->viewer().settingsBar()->setSettings(settings);
+        viewer->setView(QPointF(64, 48), 4.0);  // 4 screen pixels per texel
+        const QPointF texel(70.5, 50.5);
+        viewer->probeAt(texel);
+        settle();
+        QVERIFY(viewer->probe());
+        const ProbeSample probe = *viewer->probe();
+        QCOMPARE(probe.x, 70);
+        QCOMPARE(probe.y, 50);
+        // The probe's value is the texture's, read the slow way for comparison.
+        w->document().gpu().makeCurrent();
+        const Image image = gl::readbackImage(*w->document().texture("max", 0));
+        const std::size_t at = (std::size_t(image.height - 1 - 50) * std::size_t(image.width) + 70) * 4;
+        for (int c = 0; c < 4; ++c) QCOMPARE(probe.value[std::size_t(c)], image.pixels[at + std::size_t(c)]);
+        QVERIFY(w->viewer().probeLabel()->text().contains(QString::number(double(probe.value[0]), 'g', 7)));
+        // What the shader draws there is what toneMap() computes for the probe.
+        const QImage shown = viewer->grabFramebuffer();
+        const double ratio = viewer->devicePixelRatioF();
+        const QPointF widget(viewer->width() / 2.0 + (texel.x() - 64) * 4, viewer->height() / 2.0 - (texel.y() - 48) * 4);
+        const QColor pixel = shown.pixelColor((widget * ratio).toPoint());
+        const Rgba expected = toneMap(probe.value, settings);
+        QVERIFY(std::abs(pixel.redF() - expected[0]) < 2.0 / 255);
+        QVERIFY(std::abs(pixel.greenF() - expected[1]) < 2.0 / 255);
+        QVERIFY(std::abs(pixel.blueF() - expected[2]) < 2.0 / 255);
+    }
+
+    void comparisonViewsShareViewAndProbeAndWipeBetweenTwoOutputs() {
+        auto w = window(kExamples + "figure6-max.gratin");
+        w->showComparison();
+        ComparisonPanel& compare = w->comparison();
+        compare.selectors()[0]->setSource({"img1", 0});
+        compare.selectors()[1]->setSource({"img2", 0});
+        settle();
+        QList<ViewerWidget*> views = compare.views();
+        QCOMPARE(views.size(), 2);
+        views[0]->setView(QPointF(30, 40), 2.5);
+        QCOMPARE(views[1]->centre(), QPointF(30, 40));
+        QCOMPARE(views[1]->zoom(), 2.5);
+        emit views[0]->probeMoved(QPointF(12.5, 7.5));
+        QVERIFY(views[1]->probe());
+        QCOMPARE(views[1]->probe()->x, 12);
+        QCOMPARE(views[1]->probe()->y, 7);
+        QVERIFY(compare.probeLabel()->text().contains("img1:"));
+        QVERIFY(compare.probeLabel()->text().contains("img2:"));
+
+        compare.setMode(ComparisonPanel::Mode::Wipe);
+        settle();
+        ViewerWidget* wipe = compare.views().front();
+        wipe->setWipePosition(1.0);
+        const QImage onlyA = wipe->grabFramebuffer();
+        wipe->setWipePosition(0.0);
+        const QImage onlyB = wipe->grabFramebuffer();
+        QVERIFY(onlyA != onlyB);
+        wipe->setWipeSource({});
+        wipe->setSource({"img2", 0});
+        const QImage b = wipe->grabFramebuffer();
+        // Same texels; the wipe line and labels are drawn over, so compare away from them.
+        const QRect inside(wipe->width() / 4, wipe->height() / 4, wipe->width() / 2, wipe->height() / 2);
+        QCOMPARE(onlyB.copy(inside), b.copy(inside));
+    }
+
+    void copyPasteGroupUngroupAndUndo() {
+        auto w = window(kExamples + "figure6-max.gratin");
+        Document& doc = w->document();
+        w->document().gpu().makeCurrent();
+        const Image result = gl::readbackImage(*doc.texture("max", 0));
+        w->scene().selectNodes({"img1", "img2"});
+        w->copySelection();
+        QVERIFY(QApplication::clipboard()->text().contains("gratin.image.load"));
+        w->pasteClipboard();
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 5);
+        QCOMPARE(w->scene().selectedNodes().size(), 2);
+        doc.undoStack().undo();
+        QCOMPARE(int(doc.graph().nodeCount()), 3);
+        // Paste of something that is not a pipeline: a message, nothing changes.
+        QApplication::clipboard()->setText("not a pipeline");
+        w->pasteClipboard();
+        QCOMPARE(int(doc.graph().nodeCount()), 3);
+
+        w->scene().selectNodes({"img1", "img2", "max"});
+        w->groupSelection();
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 1);
+        const QString group = w->scene().selectedNodes().front();
+        doc.gpu().makeCurrent();
+        QVERIFY(doc.node(group + "/max"));
+        const Image grouped = gl::readbackImage(*doc.texture(group, 0));
+        QCOMPARE(grouped.pixels, result.pixels);
+        w->ungroupSelection();
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 3);
+        doc.undoStack().undo();
+        doc.undoStack().undo();
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 3);
+        QVERIFY(doc.node("max"));
+        doc.undoStack().setClean();
+    }
+
+    void timingsArriveForEveryNode() {
+        auto w = window(kExamples + "figure6-max.gratin");
+        Document& doc = w->document();
+        QTRY_VERIFY_WITH_TIMEOUT(doc.timer().pending() == 0, 3000);
+        for (NodeId id : doc.graph().nodeIds()) QVERIFY(doc.timer().timing(id));
+        auto* table = w->findChild<QTableWidget*>("timings");
+        QCOMPARE(table->rowCount(), int(doc.graph().nodeCount()));
+    }
+
+    void keyframeToggleAnimatesAParameter() {
+        auto w = window(kExamples + "blend.gratin");
+        Document& doc = w->document();
+        w->scene().selectNodes({"blend"});
+        settle();
+        ParameterEditor* editor = w->parameters().editor("amount");
+        auto* key = editor->findChild<QToolButton*>("key");
+        key->click();  // key at frame 0 with 0.5
+        doc.setFrame(50);
+        settle();
+        editor->findChild<QDoubleSpinBox*>()->setValue(1.0);  // an animated parameter: a key at 50
+        settle();
+        const Parameter& amount = doc.node("blend")->parameters().at("amount");
+        QVERIFY(amount.isAnimated());
+        QCOMPARE(int(amount.curve(0)->keys().size()), 2);
+        doc.setFrame(25);
+        settle();
+        QCOMPARE(doc.node("blend")->parameters().at("amount").component(0), 0.75);
+        QCOMPARE(w->animation().curveEditor()->curve().keys().size(), std::size_t(2));
+        QCOMPARE(w->animation().frameSlider()->value(), 25);
+        doc.undoStack().setClean();
+    }
+
+    void closingAsksBeforeLosingChanges() {
+        auto w = window(kExamples + "blend.gratin");
+        w->document().setParameter("blend", "amount", {0.1});
+        answerNextMessageBox(QMessageBox::Cancel);
+        QVERIFY(!w->close());
+        QVERIFY(w->isVisible());
+        answerNextMessageBox(QMessageBox::Discard);
+        QVERIFY(w->close());
+    }
+
+    void autosaveIsOfferedForRecoveryAfterACrash() {
+        QString autosaved;
+        {
+            auto w = window(kExamples + "blend.gratin");
+            w->document().setParameter("blend", "amount", {0.125});
+            w->autosave().saveNow();
+            autosaved = w->autosave().file();
+            QVERIFY(QFile::exists(autosaved));
+            // A crash leaves the file of a process that no longer runs.
+            const QString crashed = Autosave::directory() + "/999999999.gratin";
+            QFile::remove(crashed);
+            QVERIFY(QFile::copy(autosaved, crashed));
+            QFile::copy(autosaved.chopped(7) + ".origin", Autosave::directory() + "/999999999.origin");
+            w->document().undoStack().setClean();
+        }
+        QVERIFY(!QFile::exists(autosaved));  // a clean exit removes its own autosave
+        QCOMPARE(Autosave::pending().size(), 1);
+        auto w = window();
+        answerNextMessageBox(QMessageBox::Yes);
+        w->offerRecovery();
+        settle();
+        QCOMPARE(w->document().node("blend")->parameters().at("amount").component(0), 0.125);
+        QVERIFY(w->document().isModified());
+        QVERIFY(w->document().filePath().endsWith("blend.gratin"));
+        QVERIFY(Autosave::pending().isEmpty());
+        w->document().undoStack().setClean();
+    }
+
+    void aBadFileIsReportedAndTheOpenPipelineKept() {
+        auto w = window(kExamples + "blend.gratin");
+        const std::string before = w->document().text();
+        QVERIFY(!w->openFile(GRATIN_SOURCE_DIR "/Testing/Data/Bad/unknown-type.gratin"));
+        QCOMPARE(w->document().text(), before);
+        QVERIFY(w->log().toPlainText().contains("unknown-type.gratin:"));
+        QVERIFY(w->log().errorCount() > 0);
+    }
+
+    void genericNodeSpecMakesANodeAndNamesWhatIsWrong() {
+        auto w = window();
+        GenericNodeSpec spec;
+        spec.inputs = {"src"};
+        spec.parameters.push_back({"gain", "float", "2", 0, 4});
+        std::unique_ptr<Node> node = makeGenericNode(w->document().registry(), spec);
+        QCOMPARE(node->inputCount(), 1);
+        QCOMPARE(node->parameters().at("gain").component(0), 2.0);
+        const QString name = w->document().addNode(std::move(node), QPointF(0, 0));
+        settle();
+        QVERIFY(w->document().node(name)->error().empty());
+        spec.inputs = {"gl_bad"};
+        try {
+            makeGenericNode(w->document().registry(), spec);
+            QFAIL("a port named gl_bad was accepted");
+        } catch (const Error& e) {
+            QVERIFY(std::string(e.what()).find("inputs / outputs") != std::string::npos);
+        }
+        spec.inputs = {"src"};
+        spec.parameters = {{"gain", "float", "not a number", 0, 1}};
+        try {
+            makeGenericNode(w->document().registry(), spec);
+            QFAIL("a bad default was accepted");
+        } catch (const Error& e) {
+            QVERIFY(std::string(e.what()).find("parameter 'gain'") != std::string::npos);
+        }
+        w->document().undoStack().setClean();
+    }
+};
+
+int main(int argc, char** argv) {
+    configureOpenGL();
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("gratin-tests");
+    QApplication::setApplicationName("workbench");
+    GpuContext gpu;
+    WorkbenchTest test(gpu);
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "WorkbenchTest.moc"
