@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Gratin set-up on Debian 12: installs the missing Debian packages, configures and builds, then
-#   ./setup.sh run    renders the bundled default pipeline headless and prints the image's path
+#   ./setup.sh run    renders the bundled default pipeline headless and prints the image's path,
+#                     then opens it in the workbench when a display is present
 #   ./setup.sh test   runs every test through ctest (headless; X tests under Xvfb)
 # Both are idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
@@ -10,7 +11,7 @@ PACKAGES=(
     cmake ninja-build g++ pkg-config
     libepoxy-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 mesa-utils
     libglm-dev libeigen3-dev libpugixml-dev libopenexr-dev libpng-dev
-    libvtk9-dev libopenmesh-dev qt6-base-dev libqt6opengl6-dev
+    libvtk9-dev libopenmesh-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
     libgtest-dev libbenchmark-dev xvfb xauth ffmpeg
 )
 BUILD_DIR=${GRATIN_BUILD_DIR:-build}
@@ -42,6 +43,12 @@ case "${1:-}" in
         install_missing_packages
         build
         "$BUILD_DIR/bin/gratin" render "$DEFAULT_PIPELINE" --output "$BUILD_DIR/default.png"
+        # The workbench needs a display; without one the headless render above is the result.
+        if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+            "$BUILD_DIR/bin/gratin-workbench" "$DEFAULT_PIPELINE" ||
+                echo "setup: the workbench did not start on display '${DISPLAY:-$WAYLAND_DISPLAY}';" \
+                    "the headless render is $BUILD_DIR/default.png" >&2
+        fi
         ;;
     test)
         install_missing_packages

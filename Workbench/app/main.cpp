@@ -1,6 +1,7 @@
 // gratin-workbench: the Qt6 workbench. Usage:
-//   gratin-workbench [PIPELINE] [--screenshot FILE [--compare] [--select NODE] [--probe X,Y]
-//                    [--size WxH]]
+//   gratin-workbench [PIPELINE] [--select NODE] [--compare A,B[,C,D]] [--probe X,Y] [--size WxH]
+//                    [--exposure EV] [--tone clamp|reinhard|aces] [--false-colour MIN,MAX]
+//                    [--screenshot FILE [--screenshot-width W]]
 // --screenshot renders the window once the pipeline has been evaluated, writes it as PNG and
 // quits (pictures for the documentation, smoke tests).
 #include <QApplication>
@@ -17,6 +18,7 @@
 #include "GpuContext.h"
 #include "GraphScene.h"
 #include "MainWindow.h"
+#include "ViewControls.h"
 #include "ViewerPanel.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Log.h"
@@ -46,7 +48,11 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addPositionalArgument("pipeline", "A .gratin file to open");
     parser.addOptions({{"screenshot", "Write the window to FILE (PNG) and quit.", "FILE"},
-                       {"compare", "With --screenshot: show the comparison of the pipeline's results."},
+                       {"compare", "Compare the outputs of nodes A,B (NODE or NODE:PORT).", "A,B"},
+                       {"screenshot-width", "Scale the screenshot to W pixels wide.", "W"},
+                       {"exposure", "Viewer exposure in stops.", "EV"},
+                       {"tone", "Viewer tone operator: clamp, reinhard or aces.", "OP"},
+                       {"false-colour", "Viewer false colour over MIN,MAX.", "MIN,MAX"},
                        {"select", "Select NODE (its parameters, GLSL and output are shown).", "NODE"},
                        {"probe", "Probe the viewer's texel X,Y.", "X,Y"},
                        {"size", "Window size WxH.", "WxH"}});
@@ -72,7 +78,28 @@ int main(int argc, char** argv) {
             if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
         }
         if (parser.isSet("select")) window.scene().selectNodes({parser.value("select")});
-        if (parser.isSet("compare")) window.showComparison();
+        if (parser.isSet("compare")) {
+            const QStringList outputs = parser.value("compare").split(',');
+            window.comparison().setViewCount(int(outputs.size()));
+            for (int i = 0; i < outputs.size() && i < window.comparison().selectors().size(); ++i) {
+                const QStringList nodePort = outputs[i].split(':');
+                window.comparison().selectors()[i]->setSource(
+                    {nodePort[0], nodePort.size() > 1 ? nodePort[1].toInt() : 0});
+            }
+            window.showComparison();
+        }
+        ViewSettings view = window.viewer().settingsBar()->settings();
+        view.exposure = parser.value("exposure").toFloat();
+        const QString tone = parser.value("tone");
+        view.toneOperator = tone == "aces"       ? ToneOperator::Aces
+                            : tone == "reinhard" ? ToneOperator::Reinhard
+                                                 : ToneOperator::Clamp;
+        if (const QStringList range = parser.value("false-colour").split(','); range.size() == 2) {
+            view.falseColour = true;
+            view.rangeMin = range[0].toFloat();
+            view.rangeMax = range[1].toFloat();
+        }
+        window.viewer().settingsBar()->setSettings(view);
         window.show();
         if (parser.isSet("probe")) {
             const QStringList xy = parser.value("probe").split(',');
@@ -83,9 +110,11 @@ int main(int argc, char** argv) {
         }
         if (parser.isSet("screenshot")) {
             const QString file = parser.value("screenshot");
-            QTimer::singleShot(1500, &window, [&window, &status, file] {
+            const int width = parser.value("screenshot-width").toInt();
+            QTimer::singleShot(1500, &window, [&window, &status, file, width] {
                 // The screen's pixels, as the user sees them (OpenGL widgets included).
-                const QPixmap shot = window.screen()->grabWindow(window.winId());
+                QPixmap shot = window.screen()->grabWindow(window.winId());
+                if (width > 0) shot = shot.scaledToWidth(width, Qt::SmoothTransformation);
                 if (!shot.save(file, "PNG")) {
                     std::cerr << "gratin-workbench: cannot write " << file.toStdString() << '\n';
                     status = 1;
