@@ -26,3 +26,10 @@ add_test(NAME benchmark.pipeline.smoke
          COMMAND gratin-bench-pipeline --benchmark_min_time=0 --benchmark_filter=/64/)
 set_tests_properties(benchmark.scheduling.smoke benchmark.pipeline.smoke benchmark.solvers.smoke
                      PROPERTIES LABELS benchmark)
+
+add_executable(gratin-bench-workbench WorkbenchBenchmark.cpp)
+target_link_libraries(gratin-bench-workbench PRIVATE gratin-workbench-ui benchmark::benchmark)
+add_test(NAME benchmark.workbench.smoke
+         COMMAND gratin-bench-workbench --benchmark_min_time=0 --benchmark_filter=/64/)
+set_tests_properties(benchmark.workbench.smoke PROPERTIES LABELS "benchmark;x11"
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
