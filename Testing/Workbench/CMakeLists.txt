@@ -12,6 +12,7 @@ add_dependencies(gratin-workbench-tests gratin-filters)
 set(workbench_test_home ${CMAKE_CURRENT_BINARY_DIR}/home)
 foreach(test_function
         addNodesFromTheLibraryAndConnectByDragging
+        buildFigure6FromScratchCompareProbeSaveAndReopen
         parameterChangeUpdatesTheViewerAndUndoRestoresIt
         savedPipelineReopensIdentical
         compileErrorIsMarkedOnTheRightLineAndTheLastProgramStays

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMouseEvent>
 #include <QMessageBox>
 #include <QSignalSpy>
 #include <QSlider>
@@ -38,6 +39,7 @@
 #include "ViewerPanel.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericNode.h"
+#include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/BuiltinNodes.h"
 
@@ -165,6 +167,106 @@ private slots:
         while (w->document().undoStack().canUndo()) w->document().undoStack().undo();
         QCOMPARE(int(w->document().graph().nodeCount()), 0);
         w->document().undoStack().setClean();
+    }
+
+    /** Issue 6's "done when": Figure 6 from scratch, each step through the widgets a user uses. */
+    void buildFigure6FromScratchCompareProbeSaveAndReopen() {
+        auto w = window();
+        Document& doc = w->document();
+        // Two image loaders from the library, their files chosen in the parameter panel.
+        addFromLibrary(*w, "gratin.image.load");
+        addFromLibrary(*w, "gratin.image.load");
+        const QStringList loaders = w->scene().selectedNodes();
+        QCOMPARE(int(doc.graph().nodeCount()), 2);
+        const char* files[] = {"chelsea-240.png", "coffee-240.png"};
+        int i = 0;
+        for (NodeId id : doc.graph().nodeIds()) {
+            const QString name = QString::fromStdString(doc.graph().node(id).name());
+            w->scene().selectNodes({name});
+            settle();
+            QLineEdit* file = w->parameters().settings()->fileField();
+            QVERIFY(file);
+            file->setText(QString(GRATIN_SOURCE_DIR "/Testing/Data/") + files[i++]);
+            emit file->editingFinished();
+            settle();
+            QVERIFY2(doc.node(name)->error().empty(), doc.node(name)->error().c_str());
+        }
+        // The generic node of the dialog, with the ports of Figure 6.
+        GenericNodeSpec spec;
+        spec.inputs = {"img1", "img2"};
+        spec.outputs = {"maxColor"};
+        const QString max = doc.addNode(makeGenericNode(doc.registry(), spec), QPointF(300, 60));
+        QHash<QString, QPointF> positions;
+        const std::vector<NodeId> ids = doc.graph().nodeIds();
+        const QString img1 = QString::fromStdString(doc.graph().node(ids[0]).name());
+        const QString img2 = QString::fromStdString(doc.graph().node(ids[1]).name());
+        positions.insert(img1, {0, 0});
+        positions.insert(img2, {0, 240});
+        doc.moveNodes(positions);
+        w->graphView().frameAll();
+        settle();
+        // Connect by dragging.
+        dragBetween(*w, w->scene().nodeItem(img1)->output(0), w->scene().nodeItem(max)->input(0));
+        dragBetween(*w, w->scene().nodeItem(img2)->output(0), w->scene().nodeItem(max)->input(1));
+        QCOMPARE(int(doc.graph().connections().size()), 2);
+        // Write the shader in the GLSL editor.
+        w->scene().selectNodes({max});
+        settle();
+        CodeEditor* code = w->shaders().editor(gl::ShaderStage::Fragment);
+        code->selectAll();
+        for (const char* line : {"void main() {", "    maxColor = max(texture(img1, texcoord), texture(img2, texcoord));", "}"}) {
+            QTest::keyClicks(code, line);
+            QTest::keyClick(code, Qt::Key_Return);
+        }
+        QTest::qWait(ShaderPanel::kRecompileDelayMs + 100);
+        settle();
+        QVERIFY(dynamic_cast<GenericNode*>(doc.node(max))->hasProgram());
+        QVERIFY(code->lineMessages().isEmpty());
+        // The same pixels as the bundled Figure 6.
+        doc.gpu().makeCurrent();
+        const Image built = gl::readbackImage(*doc.texture(max, 0));
+        {
+            std::unique_ptr<Graph> reference = loadPipeline((kExamples + "figure6-max.gratin").toStdString(), doc.registry());
+            reference->evaluate();
+            const Image expected = gl::readbackImage(*reference->findNode("max")->outputTexture(0));
+            QCOMPARE(built.pixels, expected.pixels);
+        }
+        // A variant: the minimum, pasted beside and edited, compared side by side and probed.
+        w->copySelection();
+        w->pasteClipboard();
+        settle();
+        const QString variant = w->scene().selectedNodes().front();
+        doc.connectPorts(img1, 0, variant, 0);
+        doc.connectPorts(img2, 0, variant, 1);
+        doc.setSource(variant, gl::ShaderStage::Fragment,
+                      "void main() {\n    maxColor = min(texture(img1, texcoord), texture(img2, texcoord));\n}\n");
+        settle();
+        w->showComparison();
+        w->comparison().selectors()[0]->setSource({max, 0});
+        w->comparison().selectors()[1]->setSource({variant, 0});
+        settle();
+        const QList<ViewerWidget*> views = w->comparison().views();
+        {  // hover the first view
+            const QPointF at = views[0]->rect().center();
+            QMouseEvent move(QEvent::MouseMove, at, views[0]->mapToGlobal(at), Qt::NoButton,
+                             Qt::NoButton, Qt::NoModifier);
+            QApplication::sendEvent(views[0], &move);
+        }
+        QVERIFY(views[0]->probe() && views[1]->probe());
+        QCOMPARE(views[1]->probe()->x, views[0]->probe()->x);
+        QCOMPARE(views[1]->probe()->y, views[0]->probe()->y);
+        for (int c = 0; c < 3; ++c)
+            QVERIFY(views[0]->probe()->value[std::size_t(c)] >= views[1]->probe()->value[std::size_t(c)]);
+        QVERIFY(views[0]->grabFramebuffer() != views[1]->grabFramebuffer());
+        // Save, reopen: the same pipeline.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("my-figure6.gratin");
+        QVERIFY(w->saveFile(path));
+        const std::string saved = doc.text();
+        auto reopened = window(path);
+        QCOMPARE(reopened->document().text(), saved);
+        reopened->document().gpu().makeCurrent();
+        QCOMPARE(gl::readbackImage(*reopened->document().texture(max, 0)).pixels, built.pixels);
     }
 
     void parameterChangeUpdatesTheViewerAndUndoRestoresIt() {

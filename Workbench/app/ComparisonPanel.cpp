@@ -10,6 +10,7 @@
 #include "Document.h"
 #include "ViewControls.h"
 #include "ViewerWidget.h"
+#include "gratin/engine/GenericMeshNode.h"
 
 namespace gratin::workbench {
 
@@ -134,6 +135,14 @@ void ComparisonPanel::rebuild() {
             updateProbeText();
         });
         connect(view, &ViewerWidget::probed, this, &ComparisonPanel::updateProbeText);
+        connect(view, &ViewerWidget::cameraMoved, this, [this, view](const Camera& camera) {
+            // 3D views are linked by giving the other mesh nodes the same camera.
+            for (ViewerWidget* other : m_views) {
+                const QString node = other->source().node;
+                if (other == view || node == view->source().node) continue;
+                if (dynamic_cast<GenericMeshNode*>(m_doc.node(node))) m_doc.setCamera(node, camera);
+            }
+        });
     }
     updateProbeText();
 }

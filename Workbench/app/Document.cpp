@@ -174,9 +174,10 @@ void Document::connectPorts(const QString& from, int output, const QString& to, 
     });
 }
 
-void Document::disconnectInput(const QString& to, int input) {
-    editStructure(tr("Disconnect %1").arg(to), [&] {
-        m_graph->disconnect({requireNode(to).id(), input});
+void Document::disconnectInputs(const QList<QPair<QString, int>>& inputs) {
+    if (inputs.isEmpty()) return;
+    editStructure(tr("Disconnect"), [&] {
+        for (const auto& [to, input] : inputs) m_graph->disconnect({requireNode(to).id(), input});
         return 0;
     });
 }

@@ -70,7 +70,9 @@ public:
     void removeNodes(const QStringList& names);
     void renameNode(const QString& name, const QString& newName);
     void connectPorts(const QString& from, int output, const QString& to, int input);
-    void disconnectInput(const QString& to, int input);
+    void disconnectInput(const QString& to, int input) { disconnectInputs({{to, input}}); }
+    /** @brief Removes the edges into these inputs, as one edit. */
+    void disconnectInputs(const QList<QPair<QString, int>>& inputs);
     void moveNodes(const QHash<QString, QPointF>& positions);
     void setParameter(const QString& node, const QString& parameter, std::vector<double> value);
     /** @brief Sets or removes (empty curve) the keyframes of one component. */

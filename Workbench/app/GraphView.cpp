@@ -156,17 +156,6 @@ void GraphView::keyPressEvent(QKeyEvent* event) {
         showQuickAdd();
         return;
     }
-    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) &&
-        !m_scene.selectedEdges().isEmpty()) {
-        // Edges here; nodes through the Edit menu's Delete, which also handles the keys.
-        for (EdgeItem* e : m_scene.selectedEdges()) {
-            const QString to = e->to()->nodeName();
-            const int input = e->to()->index();
-            m_doc.disconnectInput(to, input);
-            break;  // the scene is rebuilt by the edit
-        }
-        return;
-    }
     QGraphicsView::keyPressEvent(event);
 }
 

@@ -347,7 +347,15 @@ void MainWindow::pasteClipboard() {
 }
 
 void MainWindow::deleteSelection() {
-    tryEdit([&] { m_doc->removeNodes(m_scene->selectedNodes()); });
+    tryEdit([&] {
+        if (!m_scene->selectedNodes().isEmpty()) {
+            m_doc->removeNodes(m_scene->selectedNodes());
+            return;
+        }
+        QList<QPair<QString, int>> inputs;
+        for (EdgeItem* e : m_scene->selectedEdges()) inputs.append({e->to()->nodeName(), e->to()->index()});
+        m_doc->disconnectInputs(inputs);
+    });
 }
 
 void MainWindow::groupSelection() {

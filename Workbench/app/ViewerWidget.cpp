@@ -169,6 +169,7 @@ void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change) {
     Camera camera = mesh->camera();
     change(camera);
     m_doc.setCamera(m_source.node, camera);
+    emit cameraMoved(camera);
 }
 
 void ViewerWidget::mousePressEvent(QMouseEvent* event) {

@@ -7,10 +7,7 @@
 #include <optional>
 
 #include "ViewSettings.h"
-
-namespace gratin {
-class Camera;
-}
+#include "gratin/engine/Camera.h"
 
 namespace gratin::workbench {
 
@@ -77,6 +74,8 @@ signals:
     /** The probe moved to @p texel (level-0 texel coordinates). */
     void probeMoved(QPointF texel);
     void probed(const std::optional<ProbeSample>& sample);
+    /** The user moved the camera of the shown mesh node (linked views follow). */
+    void cameraMoved(const gratin::Camera& camera);
 
 protected:
     void initializeGL() override;
