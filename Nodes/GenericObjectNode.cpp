@@ -17,8 +17,9 @@ std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
         "Reads the 'mesh' file (.obj, .ply, .stl, .vtp, .vtk; relative to the pipeline's\n"
         "folder), triangulated, with normals computed when the file has none. The vertex shader\n"
         "gets inVertex, inNormal, inTexcoord and the camera's model, view, proj, normalMatrix;\n"
-        "several outputs make a g-buffer (normals, depth, positions...). A new node frames the\n"
-        "mesh; the camera is saved with the node.";
+        "several outputs make a g-buffer (normals, depth, positions...). Optional tessellation\n"
+        "control and evaluation stages (patches of 3 vertices) and geometry stage are used when\n"
+        "they hold code. A new node frames the mesh; the camera is saved with the node.";
     info.outputs = {"color"};
     return makeNodeHandle<GenericObjectNode>(std::move(info));
 }

@@ -1,5 +1,6 @@
 #include "gratin/engine/GenericMeshNode.h"
 
+#include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -11,19 +12,35 @@ namespace gratin {
 GenericMeshNode::GenericMeshNode(const NodeHandle& handle) : GenericNode(handle) {}
 
 std::vector<gl::ShaderStage> GenericMeshNode::editableStages() const {
-    return {gl::ShaderStage::Vertex, gl::ShaderStage::Fragment};
+    return {gl::ShaderStage::Vertex, gl::ShaderStage::TessControl, gl::ShaderStage::TessEvaluation,
+            gl::ShaderStage::Geometry, gl::ShaderStage::Fragment};
+}
+
+bool GenericMeshNode::isOptionalStage(gl::ShaderStage stage) const {
+    return stage != gl::ShaderStage::Vertex && stage != gl::ShaderStage::Fragment;
 }
 
 std::string GenericMeshNode::header(gl::ShaderStage stage) const {
-    const std::string common = samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
-    if (stage == gl::ShaderStage::Vertex)
-        return versionDirective(glslVersion()) +
-               "layout(location = 0) in vec3 inVertex;\n"
-               "layout(location = 1) in vec3 inNormal;\n"
-               "layout(location = 2) in vec2 inTexcoord;\n"
-               "layout(location = 3) in vec3 inTangent;\n"
-               "uniform mat4 model;\nuniform mat4 view;\nuniform mat4 proj;\nuniform mat3 normalMatrix;\n" + common;
-    if (stage == gl::ShaderStage::Fragment) return versionDirective(glslVersion()) + fragmentOutputs(outputNames()) + common;
+    const std::string common =
+        samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
+    // Any stage before the fragment one may do the final projection: all see the camera.
+    const std::string camera =
+        "uniform mat4 model;\nuniform mat4 view;\nuniform mat4 proj;\nuniform mat3 normalMatrix;\n";
+    switch (stage) {
+        case gl::ShaderStage::Vertex:
+            return versionDirective(glslVersion()) +
+                   "layout(location = 0) in vec3 inVertex;\n"
+                   "layout(location = 1) in vec3 inNormal;\n"
+                   "layout(location = 2) in vec2 inTexcoord;\n"
+                   "layout(location = 3) in vec3 inTangent;\n" +
+                   camera + common;
+        case gl::ShaderStage::TessControl:
+        case gl::ShaderStage::TessEvaluation:
+        case gl::ShaderStage::Geometry:
+            return versionDirective(glslVersion()) + camera + common;
+        case gl::ShaderStage::Fragment:
+            return versionDirective(glslVersion()) + fragmentOutputs(outputNames()) + common;
+    }
     return {};
 }
 
@@ -43,8 +60,22 @@ std::string GenericMeshNode::defaultSource(gl::ShaderStage stage) const {
 }
 
 std::vector<gl::ShaderSource> GenericMeshNode::programSources() const {
-    return {{gl::ShaderStage::Vertex, header(gl::ShaderStage::Vertex) + source(gl::ShaderStage::Vertex)},
-            {gl::ShaderStage::Fragment, header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)}};
+    std::vector<gl::ShaderSource> sources;
+    for (gl::ShaderStage stage : editableStages())
+        if (!isOptionalStage(stage) || hasCode(stage))
+            sources.push_back({stage, header(stage) + source(stage)});
+    return sources;
+}
+
+std::optional<gl::ShaderMessage> GenericMeshNode::stageSetError() const {
+    // Drivers differ here (some link, some do not): say it the same way everywhere.
+    if (hasCode(gl::ShaderStage::TessControl) && !hasCode(gl::ShaderStage::TessEvaluation))
+        return gl::ShaderMessage{
+            .stage = gl::ShaderStage::TessControl,
+            .text =
+                "a tess-control shader needs a tess-evaluation shader: write one, or empty "
+                "the tess-control stage"};
+    return std::nullopt;
 }
 
 void GenericMeshNode::setCamera(const Camera& camera) {
@@ -78,7 +109,12 @@ void GenericMeshNode::apply() {
     gl::applyBlend(renderSettings().blend);
     program->use();
     bindInputsAndParameters(*program);
-    shape.draw();
+    // The program in use decides, not the current code: it may be the last one that compiled.
+    const auto& stages = programStages();
+    if (std::find(stages.begin(), stages.end(), gl::ShaderStage::TessEvaluation) != stages.end())
+        shape.drawPatches();
+    else
+        shape.draw();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
 }

@@ -136,6 +136,10 @@ const std::string& GenericNode::source(gl::ShaderStage stage) const {
     return it == m_sources.end() ? empty : it->second;
 }
 
+bool GenericNode::hasCode(gl::ShaderStage stage) const {
+    return source(stage).find_first_not_of(" \t\r\n") != std::string::npos;
+}
+
 void GenericNode::setSource(gl::ShaderStage stage, std::string code) {
     auto stages = editableStages();
     if (std::find(stages.begin(), stages.end(), stage) == stages.end())
@@ -153,7 +157,12 @@ void GenericNode::invalidateProgram() {
 const gl::Program* GenericNode::ensureProgram() {
     if (m_programOutOfDate) {
         m_programOutOfDate = false;
-        gl::ProgramBuildResult build = gl::Program::build(programSources());
+        const std::vector<gl::ShaderSource> sources = programSources();
+        gl::ProgramBuildResult build;
+        if (std::optional<gl::ShaderMessage> mistake = stageSetError())
+            build.messages.push_back(std::move(*mistake));
+        else
+            build = gl::Program::build(sources);
         // Report lines of the user's code, not of the generated source.
         m_messages.clear();
         m_buildError.clear();
@@ -180,6 +189,8 @@ const gl::Program* GenericNode::ensureProgram() {
         }
         if (build.ok()) {
             m_program = std::move(build.program);
+            m_programStages.clear();
+            for (const gl::ShaderSource& s : sources) m_programStages.push_back(s.stage);
             m_usesTime =
                 m_program.uniformLocation("time") >= 0 || m_program.uniformLocation("frame") >= 0;
         }
@@ -217,6 +228,7 @@ const gl::Texture2D* GenericNode::outputTexture(int port) const { return m_targe
 void GenericNode::clean() {
     m_targets.release();
     m_program = gl::Program(gl::NoCreate);
+    m_programStages.clear();
     m_programOutOfDate = true;
 }
 
@@ -237,6 +249,7 @@ void GenericNode::writeSettings(pugi::xml_node& settings) const {
     for (const std::string& name : outputNames())
         settings.append_child("output").append_attribute("name") = name.c_str();
     for (gl::ShaderStage stage : editableStages()) {
+        if (isOptionalStage(stage) && !hasCode(stage)) continue;  // absent stays absent
         pugi::xml_node shader = settings.append_child("shader");
         shader.append_attribute("stage") = gl::toString(stage);
         shader.append_child(pugi::node_cdata).set_value(source(stage).c_str());

@@ -77,7 +77,7 @@ std::vector<gl::ShaderSource> GenericSplatNode::programSources() const {
     std::vector<gl::ShaderSource> sources{
         {gl::ShaderStage::Vertex,
          header(gl::ShaderStage::Vertex) + source(gl::ShaderStage::Vertex)}};
-    if (source(gl::ShaderStage::Geometry).find_first_not_of(" \t\r\n") != std::string::npos)
+    if (hasCode(gl::ShaderStage::Geometry))
         sources.push_back({gl::ShaderStage::Geometry,
                            header(gl::ShaderStage::Geometry) + source(gl::ShaderStage::Geometry)});
     sources.push_back({gl::ShaderStage::Fragment,

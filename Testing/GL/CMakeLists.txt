@@ -8,6 +8,7 @@ add_executable(gratin-gl-tests
     BuiltinNodesGLTest.cpp
     PluginNodeGLTest.cpp
     GenericKindsGLTest.cpp
+    MeshStagesGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE

@@ -42,13 +42,22 @@ Mesh::Mesh(const MeshData& data)
 }
 
 void Mesh::draw() const {
+    drawElements(GL_TRIANGLES);
+}
+
+void Mesh::drawPatches() const {
+    glPatchParameteri(GL_PATCH_VERTICES, 3);
+    drawElements(GL_PATCHES);
+}
+
+void Mesh::drawElements(GLenum mode) const {
     m_vao.bind();
     // A missing attribute reads the context's current value, which is not part of the vertex
     // array: set it for every draw.
     if (!m_normals) glVertexAttrib3f(kNormalLocation, 0.f, 0.f, 1.f);
     if (!m_texcoords) glVertexAttrib2f(kTexcoordLocation, 0.f, 0.f);
     if (!m_tangents) glVertexAttrib3f(kTangentLocation, 1.f, 0.f, 0.f);
-    glDrawElements(GL_TRIANGLES, GLsizei(m_indexCount), GL_UNSIGNED_INT, nullptr);
+    glDrawElements(mode, GLsizei(m_indexCount), GL_UNSIGNED_INT, nullptr);
 }
 
 }  // namespace gratin::gl

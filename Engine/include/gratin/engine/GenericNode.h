@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,17 @@ public:
 
     /** @brief Stages whose code the user writes. */
     virtual std::vector<gl::ShaderStage> editableStages() const = 0;
+    /** @brief True for an editable stage that is used, and saved, only when its code is not
+     *         blank (the mesh kinds' tessellation and geometry stages). */
+    virtual bool isOptionalStage(gl::ShaderStage) const { return false; }
     /** @brief The generated header of @p stage (what comes before the user's code). */
     virtual std::string header(gl::ShaderStage stage) const = 0;
     /** @brief The code a new node of this kind starts with, for the current ports. */
     virtual std::string defaultSource(gl::ShaderStage stage) const = 0;
 
     const std::string& source(gl::ShaderStage stage) const;
+    /** @brief True when the code of @p stage holds more than white space. */
+    bool hasCode(gl::ShaderStage stage) const;
     /** @brief Replaces the user's code of @p stage; it is compiled at the next apply(). */
     void setSource(gl::ShaderStage stage, std::string code);
 
@@ -53,6 +59,8 @@ public:
     const std::vector<gl::ShaderMessage>& shaderMessages() const { return m_messages; }
     /** @brief True once a program has compiled (it stays in use when a later edit fails). */
     bool hasProgram() const { return bool(m_program); }
+    /** @brief The stages of the program in use, which may be older than the current code. */
+    const std::vector<gl::ShaderStage>& programStages() const { return m_programStages; }
 
     /** @brief True when the compiled code reads `time` or `frame` (or nothing compiled yet). */
     bool readsTime() const override { return !m_program || m_usesTime; }
@@ -90,6 +98,10 @@ protected:
     /** @brief Every stage of the program: generated ones (e.g. the full-screen vertex shader)
      *         and the user's, each with its header. */
     virtual std::vector<gl::ShaderSource> programSources() const = 0;
+    /** @brief A mistake in which stages have code (a tess-control stage without a
+     *         tess-evaluation one), reported like a compile error of that stage instead of
+     *         building; none by default. */
+    virtual std::optional<gl::ShaderMessage> stageSetError() const { return std::nullopt; }
 
     /** @brief Rebuilds the program if code or settings changed. Returns the program to draw with
      *         (the last good one when the new one failed), nullptr when none ever compiled. */
@@ -111,6 +123,7 @@ private:
     std::string m_glslVersion = "450 core";
     std::map<gl::ShaderStage, std::string> m_sources;
     gl::Program m_program{gl::NoCreate};
+    std::vector<gl::ShaderStage> m_programStages;
     bool m_programOutOfDate = true;
     RenderSettings m_render;
     bool m_usesTime = false;

@@ -11,7 +11,6 @@ namespace gratin::gl {
 
 using gratin::MeshData;
 
-
 /**
  * @brief A triangle mesh on the GPU: one vertex buffer per attribute and an index buffer in a
  *        vertex array, with the attribute locations generic object nodes declare:
@@ -31,8 +30,13 @@ public:
     std::size_t triangleCount() const { return m_indexCount / 3; }
     /** @brief Draws every triangle with the program and framebuffer currently bound. */
     void draw() const;
+    /** @brief Draws every triangle as a patch of 3 vertices, for a program with tessellation
+     *         stages. */
+    void drawPatches() const;
 
 private:
+    void drawElements(GLenum mode) const;
+
     VertexArray m_vao;
     Buffer m_positions{NoCreate}, m_normals{NoCreate}, m_texcoords{NoCreate}, m_tangents{NoCreate},
         m_indices{NoCreate};
