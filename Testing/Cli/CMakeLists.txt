@@ -174,3 +174,4 @@ gratin_cli_test(render-set-animated-parameter 1
 gratin_regression_test(figure8-histogram ${pipelines}/figure8-histogram.gratin ${baselines}/figure8-histogram.png)
 gratin_regression_test(deferred-shading ${pipelines}/deferred-shading.gratin ${baselines}/deferred-shading.png)
 gratin_regression_test(figure1-curvature ${pipelines}/figure1-curvature.gratin ${baselines}/figure1-curvature.png)
+gratin_regression_test(figure1-color-transfer ${pipelines}/figure1-color-transfer.gratin ${baselines}/figure1-color-transfer.png)

@@ -9,6 +9,7 @@ add_executable(gratin-gl-tests
     PluginNodeGLTest.cpp
     GenericKindsGLTest.cpp
     MeshStagesGLTest.cpp
+    ColorTransferPyramidGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE
