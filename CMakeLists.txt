@@ -27,7 +27,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # VTK is found once, here, so that its imported targets (and their own dependencies, such as
 # jsoncpp) are visible to Readers/ and to the tests alike. Only Readers/ and tests link it.
-set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore)
+# FiltersGeometry merges the blocks of a glTF scene; jsoncpp (VTK's, the one its glTF reader
+# uses) lets Readers/ check glTF files before VTK reads them.
+set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore
+                       FiltersGeometry jsoncpp)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES})
 
 add_subdirectory(Engine)

@@ -14,8 +14,9 @@ std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
     info.path = "Generic/";
     info.description = "A mesh file drawn with your vertex and fragment shaders.";
     info.help =
-        "Reads the 'mesh' file (.obj, .ply, .stl, .vtp, .vtk; relative to the pipeline's\n"
-        "folder), triangulated, with normals computed when the file has none. The vertex shader\n"
+        "Reads the 'mesh' file (.obj, .ply, .stl, .vtp, .vtk, .gltf, .glb; relative to the\n"
+        "pipeline's folder), triangulated, with normals computed when the file has none (a glTF\n"
+        "scene's meshes are merged, placed by their nodes). The vertex shader\n"
         "gets inVertex, inNormal, inTexcoord and the camera's model, view, proj, normalMatrix;\n"
         "several outputs make a g-buffer (normals, depth, positions...). Optional tessellation\n"
         "control and evaluation stages (patches of 3 vertices) and geometry stage are used when\n"

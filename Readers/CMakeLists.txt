@@ -1,8 +1,9 @@
 # Gratin::Readers — files to engine data through VTK's readers (no GL here): images (JPEG,
-# TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK). Volumes and terrain to come.
+# TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK, glTF). Volumes and terrain to come.
 list(TRANSFORM GRATIN_VTK_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_targets)
 
 add_library(GratinReaders SHARED
+    src/GltfCheck.cpp
     src/ImageReader.cpp
     src/MeshReader.cpp
     src/VtkMessages.cpp

@@ -22,6 +22,7 @@ add_executable(gratin-unit-tests
     Unit/NodeLibraryTest.cpp
     Unit/ImageReaderTest.cpp
     Unit/MeshReaderTest.cpp
+    Unit/GltfReaderTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
                       VTK::CommonDataModel GTest::gtest_main)

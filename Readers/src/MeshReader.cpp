@@ -1,13 +1,15 @@
 #include "gratin/readers/MeshReader.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
+#include <vtkCompositeDataGeometryFilter.h>
 #include <vtkDataArray.h>
+#include <vtkGLTFReader.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkAlgorithm.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -15,12 +17,12 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
-
-#include <glm/geometric.hpp>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <map>
 #include <sstream>
 
+#include "GltfCheck.h"
 #include "VtkMessages.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Text.h"
@@ -119,6 +121,16 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
         r->SetFileName(path.c_str());
         return r;
     }
+    if (ext == ".gltf" || ext == ".glb") {
+        checkGltf(path);  // VTK's loader crashes or reads zeros on some broken files
+        // One block per mesh primitive of the scene, node transforms already applied to the
+        // points and normals: merged into one poly data.
+        auto r = vtkSmartPointer<vtkGLTFReader>::New();
+        r->SetFileName(path.c_str());
+        auto merged = vtkSmartPointer<vtkCompositeDataGeometryFilter>::New();
+        merged->SetInputConnection(r->GetOutputPort());
+        return merged;
+    }
     fail(path, (ext.empty() ? std::string("no file extension") : "unsupported mesh file type '" + ext + "'") +
                    " (supported: " + supportedMeshExtensions() + ")");
 }
@@ -146,11 +158,15 @@ void computeNormals(MeshData& mesh) {
 
 }  // namespace
 
-const char* supportedMeshExtensions() { return ".obj, .ply, .stl, .vtp, .vtk"; }
+const char* supportedMeshExtensions() {
+    return ".obj, .ply, .stl, .vtp, .vtk, .gltf, .glb";
+}
 
 MeshData readMesh(const std::string& path) {
     const std::string ext = lowercaseExtension(path);
-    if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".vtp" && ext != ".vtk") readerFor(ext, path);  // fails
+    const bool gltf = ext == ".gltf" || ext == ".glb";
+    if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".vtp" && ext != ".vtk" && !gltf)
+        readerFor(ext, path);  // fails
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open the mesh file: no such file");
     auto reader = readerFor(ext, path);
@@ -193,6 +209,10 @@ MeshData readMesh(const std::string& path) {
         for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(ids[k]));
     }
     if (mesh.indices.empty()) fail(path, "the mesh has no triangles");
+    // glTF's texture coordinates start at the top-left of the image, Gratin's (and OpenGL's, and
+    // OBJ's) at the bottom-left; VTK passes them on unchanged.
+    if (gltf)
+        for (glm::vec2& t : mesh.texcoords) t.y = 1.f - t.y;
     if (mesh.normals.empty()) computeNormals(mesh);
     computeTangents(mesh);
     return mesh;

@@ -9,7 +9,7 @@ namespace gratin::nodes {
 
 /**
  * @brief The generic object node (paper 4.2): a triangle mesh read from a file (OBJ, PLY, STL,
- *        VTP, legacy VTK, through Readers/) drawn with the user's shaders by GenericMeshNode.
+ *        VTP, legacy VTK, glTF, through Readers/) drawn with the user's shaders by GenericMeshNode.
  *        It lives in Nodes/ because reading the file needs Readers/ (VTK), which the engine
  *        does not depend on. The file is read again only when its path changes; a new node
  *        frames the mesh with its camera.
