@@ -31,7 +31,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # uses) lets Readers/ check glTF files before VTK reads them.
 set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore
                        FiltersGeometry jsoncpp)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES})
+# VTK's rendering, linked by the g-buffer benchmark only (it draws the baseline with VTK's mapper).
+set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
 
 add_subdirectory(Engine)
 add_subdirectory(Readers)

@@ -1,19 +1,10 @@
 // main() of the GPU benchmarks: a headless context first, its renderer in the report's context.
-#include "GlBenchmarkMain.h"
-
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <exception>
 
-namespace gratin::testing {
-
-gl::HeadlessContext& benchmarkContext() {
-    static auto* context = gl::HeadlessContext::create().release();  // GL objects outlive main()
-    return *context;
-}
-
-}  // namespace gratin::testing
+#include "BenchmarkContext.h"
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

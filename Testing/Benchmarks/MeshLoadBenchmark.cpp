@@ -9,7 +9,7 @@
 
 #include <filesystem>
 
-#include "GlBenchmarkMain.h"
+#include "BenchmarkContext.h"
 #include "gratin/engine/gl/Mesh.h"
 #include "gratin/readers/MeshReader.h"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "GlBenchmarkMain.h"
+#include "BenchmarkContext.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/NodeRegistry.h"

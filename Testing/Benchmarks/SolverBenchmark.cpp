@@ -10,8 +10,8 @@
 #include <memory>
 #include <unsupported/Eigen/FFT>
 
+#include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
-#include "GlBenchmarkMain.h"
 #include "gratin/engine/GenericImageNode.h"
 #include "gratin/engine/Graph.h"
 #include "gratin/engine/gl/GpuTransfer.h"

@@ -10,6 +10,7 @@ add_executable(gratin-gl-tests
     GenericKindsGLTest.cpp
     MeshStagesGLTest.cpp
     ColorTransferPyramidGLTest.cpp
+    HeadlessContextGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE

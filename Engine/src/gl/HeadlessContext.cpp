@@ -201,4 +201,8 @@ void HeadlessContext::makeCurrent() {
     eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_egl->context);
 }
 
+void HeadlessContext::releaseCurrent() {
+    eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 }  // namespace gratin::gl

@@ -31,6 +31,10 @@ public:
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
     void makeCurrent();
+    /** @brief Leaves the calling thread with no current context. With libglvnd a thread holding
+     *         a current EGL context cannot make a GLX one current (BadAccess): release this one
+     *         before another API draws (VTK's GLX windows), and makeCurrent() again after. */
+    void releaseCurrent();
     /** @brief e.g. "EGL surfaceless, 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15...)". */
     const std::string& description() const { return m_description; }
     const std::string& renderer() const { return m_renderer; }

@@ -1,0 +1,122 @@
+#include "VtkMeshWindow.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace gratin::testing {
+
+struct VtkMeshWindow::Vtk {
+    vtkNew<vtkPolyData> poly;
+    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<vtkActor> actor;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkRenderWindow> window;
+};
+
+namespace {
+
+void fill(vtkPolyData* poly, const MeshData& mesh) {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(vtkIdType(mesh.positions.size()));
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        points->SetPoint(vtkIdType(i), mesh.positions[i].x, mesh.positions[i].y,
+                         mesh.positions[i].z);
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(vtkIdType(mesh.normals.size()));
+    for (std::size_t i = 0; i < mesh.normals.size(); ++i)
+        normals->SetTuple3(vtkIdType(i), mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z);
+    vtkNew<vtkCellArray> triangles;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const vtkIdType ids[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        triangles->InsertNextCell(3, ids);
+    }
+    poly->SetPoints(points);
+    poly->SetPolys(triangles);
+    if (!mesh.normals.empty()) poly->GetPointData()->SetNormals(normals);
+}
+
+}  // namespace
+
+VtkMeshWindow::VtkMeshWindow(const MeshData& mesh, Size size, const Camera& camera)
+    : m_vtk(std::make_unique<Vtk>()), m_size(size) {
+    // Without a display VTK's X window aborts the process: say why instead.
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display)
+        throw std::runtime_error(
+            "VTK renders through GLX and needs an X display: DISPLAY is not set "
+            "(run under xvfb-run -a)");
+    fill(m_vtk->poly, mesh);
+    m_vtk->mapper->SetInputData(m_vtk->poly);
+    m_vtk->mapper->StaticOn();  // the data never changes: no pipeline check per frame
+    m_vtk->actor->SetMapper(m_vtk->mapper);
+    m_vtk->renderer->AddActor(m_vtk->actor);
+    m_vtk->renderer->SetBackground(0, 0, 0);
+    vtkCamera* view = m_vtk->renderer->GetActiveCamera();
+    const glm::vec3 eye = camera.eye();
+    view->SetPosition(eye.x, eye.y, eye.z);
+    view->SetFocalPoint(camera.target.x, camera.target.y, camera.target.z);
+    view->SetViewUp(0, 0, 1);  // Gratin's trackball is z up
+    view->SetViewAngle(camera.fovY);
+    m_vtk->renderer->ResetCameraClippingRange();
+    m_vtk->window->SetOffScreenRendering(1);
+    m_vtk->window->SetMultiSamples(0);  // Gratin's targets are not multisampled either
+    m_vtk->window->SetSize(size.width, size.height);
+    m_vtk->window->AddRenderer(m_vtk->renderer);
+    m_vtk->window->Render();
+}
+
+VtkMeshWindow::~VtkMeshWindow() {
+    m_vtk->window->Finalize();  // releases and destroys VTK's context: another can go current
+}
+
+void VtkMeshWindow::renderAndFinish() {
+    m_vtk->window->Render();
+    m_vtk->window->WaitForCompletion();  // glFinish() in VTK's context
+}
+
+void VtkMeshWindow::setMeshVisible(bool visible) {
+    m_vtk->actor->SetVisibility(visible);
+}
+
+int VtkMeshWindow::coveredPixels() {
+    vtkNew<vtkFloatArray> depth;
+    m_vtk->window->GetZbufferData(0, 0, m_size.width - 1, m_size.height - 1, depth);
+    int covered = 0;
+    for (vtkIdType i = 0; i < depth->GetNumberOfTuples(); ++i) covered += depth->GetValue(i) < 1.f;
+    return covered;
+}
+
+std::string VtkMeshWindow::renderer() {
+    // ReportCapabilities() lists "OpenGL vendor/version/renderer string:  ..." lines.
+    std::istringstream lines(m_vtk->window->ReportCapabilities());
+    std::string line, out;
+    for (const char* key : {"OpenGL renderer string:", "OpenGL version string:"}) {
+        lines.clear();
+        lines.seekg(0);
+        while (std::getline(lines, line))
+            if (line.rfind(key, 0) == 0) {
+                const std::string value =
+                    line.substr(line.find_first_not_of(' ', std::string(key).size()));
+                out += (out.empty() ? "" : ", ") + value;
+            }
+    }
+    return out;
+}
+
+}  // namespace gratin::testing

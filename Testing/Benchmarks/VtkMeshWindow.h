@@ -1,0 +1,41 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gratin/engine/Camera.h"
+#include "gratin/engine/MeshData.h"
+#include "gratin/engine/Size.h"
+
+namespace gratin::testing {
+
+/**
+ * @brief VTK's own way of drawing a mesh, as the baseline of the g-buffer benchmark: a
+ *        vtkPolyDataMapper with the same points, normals and triangles, in an offscreen
+ *        vtkRenderWindow of the same size, seen through the same camera. VTK 9.1 as Debian
+ *        builds it renders through GLX only, so this needs an X display (Xvfb in ctest).
+ */
+class VtkMeshWindow {
+public:
+    /** @throws std::runtime_error when there is no X display to render with. */
+    VtkMeshWindow(const MeshData& mesh, Size size, const Camera& camera);
+    ~VtkMeshWindow();
+    VtkMeshWindow(const VtkMeshWindow&) = delete;
+    VtkMeshWindow& operator=(const VtkMeshWindow&) = delete;
+
+    /** @brief One frame: vtkRenderWindow::Render(), then glFinish() in VTK's context. */
+    void renderAndFinish();
+    /** @brief Hides or shows the mesh (a hidden one leaves VTK's cost of a frame itself). */
+    void setMeshVisible(bool visible);
+    /** @brief Pixels the mesh covers in the last frame (depth below the far plane). */
+    int coveredPixels();
+    /** @brief VTK's context's GL_RENDERER and GL_VERSION. */
+    std::string renderer();
+
+private:
+    struct Vtk;
+    std::unique_ptr<Vtk> m_vtk;
+    Size m_size;
+};
+
+}  // namespace gratin::testing
