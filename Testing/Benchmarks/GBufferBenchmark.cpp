@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -132,6 +133,73 @@ void runVtk(benchmark::State& state, const Options& options, bool meshVisible) t
     state.SkipWithError(e.what());
 }
 
+double median(std::vector<double> values) {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+}
+
+/**
+ * @brief Frames of both Gratin variants and of VTK taken in turns, each timed alone (draw and
+ *        glFinish(), context switches left out), so that all three see the same load when the
+ *        machine is shared: the medians of their frame times, and the ratios to VTK's. The
+ *        order rotates at every iteration, so none always comes first after a switch.
+ */
+void BM_GratinAndVtkInTurns(benchmark::State& state, const Options& options) try {
+    using Clock = std::chrono::steady_clock;
+    testing::benchmarkContext().makeCurrent();
+    ObjectScene colour(options, false), gbuffer(options, true);
+    const MeshData mesh = readers::readMesh(options.mesh);
+    const EngineContextBack back;
+    testing::benchmarkContext().releaseCurrent();
+    testing::VtkMeshWindow window(mesh, options.size, colour.object->camera());
+    enum { kColour, kGBuffer, kVtk };
+    std::vector<double> times[3];
+    bool engineCurrent = false;
+    auto frame = [&](int which) {
+        if ((which != kVtk) != engineCurrent) {  // switch contexts, outside the timing
+            if (engineCurrent) {
+                testing::benchmarkContext().releaseCurrent();
+            } else {
+                window.releaseCurrent();
+                testing::benchmarkContext().makeCurrent();
+            }
+            engineCurrent = !engineCurrent;
+        }
+        const auto start = Clock::now();
+        if (which == kVtk) {
+            window.renderAndFinish();
+        } else {
+            ObjectScene& scene = which == kColour ? colour : gbuffer;
+            scene.graph.markDirty(scene.object->id());
+            if (scene.graph.evaluate().executed != 1) state.SkipWithError("the node did not run");
+            glFinish();
+        }
+        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        times[which].push_back(seconds);
+        return seconds;
+    };
+    int iteration = 0;
+    for (auto _ : state) {
+        double total = 0.0;
+        for (int k = 0; k < 3; ++k) total += frame((k + iteration) % 3);
+        ++iteration;
+        state.SetIterationTime(total);
+    }
+    // VTK's window deletes its resources in its own context: leave the thread to it.
+    if (engineCurrent) testing::benchmarkContext().releaseCurrent();
+    const std::vector<double>& colourTimes = times[kColour];
+    const std::vector<double>& gbufferTimes = times[kGBuffer];
+    const std::vector<double>& vtkTimes = times[kVtk];
+    const double vtk = median(vtkTimes);
+    state.counters["vtk_ms"] = 1e3 * vtk;
+    state.counters["gratin_1_target_ms"] = 1e3 * median(colourTimes);
+    state.counters["gratin_gbuffer_ms"] = 1e3 * median(gbufferTimes);
+    state.counters["gbuffer_to_vtk"] = median(gbufferTimes) / vtk;
+    state.counters["1_target_to_vtk"] = median(colourTimes) / vtk;
+} catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+}
+
 void BM_VtkPolyDataMapper(benchmark::State& state, const Options& options) {
     runVtk(state, options, true);
 }
@@ -195,6 +263,10 @@ int main(int argc, char** argv) {
                                      BM_VtkPolyDataMapper, options)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
+        benchmark::RegisterBenchmark(("BM_GratinAndVtkInTurns/" + name + "/" + size).c_str(),
+                                     BM_GratinAndVtkInTurns, options)
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime();
         benchmark::RegisterBenchmark(("BM_VtkFrameWithoutMesh/" + name + "/" + size).c_str(),
                                      BM_VtkFrameWithoutMesh, options)
             ->Unit(benchmark::kMillisecond)

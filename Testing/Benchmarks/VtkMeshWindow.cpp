@@ -90,6 +90,10 @@ void VtkMeshWindow::renderAndFinish() {
     m_vtk->window->WaitForCompletion();  // glFinish() in VTK's context
 }
 
+void VtkMeshWindow::releaseCurrent() {
+    m_vtk->window->ReleaseCurrent();
+}
+
 void VtkMeshWindow::setMeshVisible(bool visible) {
     m_vtk->actor->SetVisibility(visible);
 }

@@ -25,6 +25,9 @@ public:
 
     /** @brief One frame: vtkRenderWindow::Render(), then glFinish() in VTK's context. */
     void renderAndFinish();
+    /** @brief Leaves the thread with no current context (VTK makes its own current again at the
+     *         next frame), so that the engine's EGL context can go current. */
+    void releaseCurrent();
     /** @brief Hides or shows the mesh (a hidden one leaves VTK's cost of a frame itself). */
     void setMeshVisible(bool visible);
     /** @brief Pixels the mesh covers in the last frame (depth below the far plane). */
