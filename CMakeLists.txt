@@ -27,8 +27,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # VTK is found once, here, so that its imported targets (and their own dependencies, such as
 # jsoncpp) are visible to Readers/ and to the tests alike. Only Readers/ and tests link it.
-set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES})
+# FiltersGeometry merges the blocks of a glTF scene; jsoncpp (VTK's, the one its glTF reader
+# uses) lets Readers/ check glTF files before VTK reads them.
+set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore
+                       FiltersGeometry jsoncpp)
+# VTK's rendering, linked by the g-buffer benchmark only (it draws the baseline with VTK's mapper).
+set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
 
 add_subdirectory(Engine)
 add_subdirectory(Readers)
