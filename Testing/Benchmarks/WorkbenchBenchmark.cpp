@@ -39,13 +39,15 @@ std::string chainPipeline(int size) {
         auto node = registry().create(GenericImageNode::kTypeId, GenericImageNode::kVersion);
         auto& image = dynamic_cast<GenericImageNode&>(*node);
         const bool first = i == 0;
-        image.setPortNames(first ? std::vector<std::string>{} : std::vector<std::string>{"src"}, {"o"});
+        image.setPortNames(first ? std::vector<std::string>{} : std::vector<std::string>{"src"},
+                           {"o"});
         Parameter gain("gain", ParameterType::Float);
         gain.setDefault({1.0});
         image.addUserParameter(gain);
-        image.setSource(gl::ShaderStage::Fragment,
-                        first ? "void main() { o = gain * vec4(texcoord, 0.5, 1.0); }\n"
-                              : "void main() { o = gain * texture(src, texcoord) * 0.99 + vec4(0.01); }\n");
+        image.setSource(
+            gl::ShaderStage::Fragment,
+            first ? "void main() { o = gain * vec4(texcoord, 0.5, 1.0); }\n"
+                  : "void main() { o = gain * texture(src, texcoord) * 0.99 + vec4(0.01); }\n");
         const NodeId id = graph.addNode(std::move(node), "pass " + std::to_string(i));
         if (!first) graph.connect(previous, 0, id, 0);
         previous = id;
@@ -103,8 +105,16 @@ void BM_EngineOnly(benchmark::State& state) {
 }  // namespace
 
 // Arguments: output size, then 0 (the first node changes: 50 re-run) or 1 (the last: 1 re-runs).
-BENCHMARK(BM_ParameterToViewer)->Args({1024, 0})->Args({1024, 1})->Args({64, 0})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EngineOnly)->Args({1024, 0})->Args({1024, 1})->Args({64, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParameterToViewer)
+    ->Args({1024, 0})
+    ->Args({1024, 1})
+    ->Args({64, 0})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EngineOnly)
+    ->Args({1024, 0})
+    ->Args({1024, 1})
+    ->Args({64, 0})
+    ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
     configureOpenGL();

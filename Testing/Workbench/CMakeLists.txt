@@ -24,6 +24,8 @@ foreach(test_function
         closingAsksBeforeLosingChanges
         autosaveIsOfferedForRecoveryAfterACrash
         aBadFileIsReportedAndTheOpenPipelineKept
+        libraryIsSearchableAndQuickAddAddsByName
+        genericNodeDialogCreatesTheNodeItDescribes
         genericNodeSpecMakesANodeAndNamesWhatIsWrong)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.

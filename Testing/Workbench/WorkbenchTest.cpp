@@ -7,8 +7,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QMouseEvent>
 #include <QMessageBox>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableWidget>
@@ -139,7 +139,8 @@ private slots:
             return out;
         }();
         // Spread them out so ports do not overlap.
-        QHash<QString, QPointF> positions{{names[0], {0, 0}}, {names[1], {300, 0}}, {names[2], {600, 0}}};
+        QHash<QString, QPointF> positions{
+            {names[0], {0, 0}}, {names[1], {300, 0}}, {names[2], {600, 0}}};
         w->document().moveNodes(positions);
         w->graphView().frameAll();
         settle();
@@ -214,7 +215,9 @@ private slots:
         settle();
         CodeEditor* code = w->shaders().editor(gl::ShaderStage::Fragment);
         code->selectAll();
-        for (const char* line : {"void main() {", "    maxColor = max(texture(img1, texcoord), texture(img2, texcoord));", "}"}) {
+        for (const char* line :
+             {"void main() {",
+              "    maxColor = max(texture(img1, texcoord), texture(img2, texcoord));", "}"}) {
             QTest::keyClicks(code, line);
             QTest::keyClick(code, Qt::Key_Return);
         }
@@ -226,7 +229,8 @@ private slots:
         doc.gpu().makeCurrent();
         const Image built = gl::readbackImage(*doc.texture(max, 0));
         {
-            std::unique_ptr<Graph> reference = loadPipeline((kExamples + "figure6-max.gratin").toStdString(), doc.registry());
+            std::unique_ptr<Graph> reference =
+                loadPipeline((kExamples + "figure6-max.gratin").toStdString(), doc.registry());
             reference->evaluate();
             const Image expected = gl::readbackImage(*reference->findNode("max")->outputTexture(0));
             QCOMPARE(built.pixels, expected.pixels);
@@ -239,7 +243,8 @@ private slots:
         doc.connectPorts(img1, 0, variant, 0);
         doc.connectPorts(img2, 0, variant, 1);
         doc.setSource(variant, gl::ShaderStage::Fragment,
-                      "void main() {\n    maxColor = min(texture(img1, texcoord), texture(img2, texcoord));\n}\n");
+                      "void main() {\n    maxColor = min(texture(img1, texcoord), texture(img2, "
+                      "texcoord));\n}\n");
         settle();
         w->showComparison();
         w->comparison().selectors()[0]->setSource({max, 0});
@@ -256,7 +261,8 @@ private slots:
         QCOMPARE(views[1]->probe()->x, views[0]->probe()->x);
         QCOMPARE(views[1]->probe()->y, views[0]->probe()->y);
         for (int c = 0; c < 3; ++c)
-            QVERIFY(views[0]->probe()->value[std::size_t(c)] >= views[1]->probe()->value[std::size_t(c)]);
+            QVERIFY(views[0]->probe()->value[std::size_t(c)] >=
+                    views[1]->probe()->value[std::size_t(c)]);
         QVERIFY(views[0]->grabFramebuffer() != views[1]->grabFramebuffer());
         // Save, reopen: the same pipeline.
         QTemporaryDir dir;
@@ -302,8 +308,9 @@ private slots:
             // Relative image paths must still work from the new folder: use absolute ones.
             for (const char* loader : {"cat", "coffee"}) {
                 NodeSettingsEditor editor(w->document(), loader);
-                editor.setFile(QString(GRATIN_SOURCE_DIR "/Testing/Data/") +
-                               (loader == std::string("cat") ? "chelsea-240.png" : "coffee-240.png"));
+                editor.setFile(
+                    QString(GRATIN_SOURCE_DIR "/Testing/Data/") +
+                    (loader == std::string("cat") ? "chelsea-240.png" : "coffee-240.png"));
             }
             settle();
             QVERIFY(w->document().isModified());
@@ -326,7 +333,9 @@ private slots:
         const QImage before = viewerImage(*w);
         CodeEditor* code = w->shaders().editor(gl::ShaderStage::Fragment);
         QVERIFY(code);
-        code->setPlainText("void main() {\n    vec4 a = texture(img1, texcoord);\n    maxColor = a + undefinedThing;\n}\n");
+        code->setPlainText(
+            "void main() {\n    vec4 a = texture(img1, texcoord);\n    maxColor = a + "
+            "undefinedThing;\n}\n");
         QTest::qWait(ShaderPanel::kRecompileDelayMs + 100);
         settle();
         QVERIFY2(code->lineMessages().contains(3), "no mark on line 3");
@@ -366,13 +375,17 @@ private slots:
         // The probe's value is the texture's, read the slow way for comparison.
         w->document().gpu().makeCurrent();
         const Image image = gl::readbackImage(*w->document().texture("max", 0));
-        const std::size_t at = (std::size_t(image.height - 1 - 50) * std::size_t(image.width) + 70) * 4;
-        for (int c = 0; c < 4; ++c) QCOMPARE(probe.value[std::size_t(c)], image.pixels[at + std::size_t(c)]);
-        QVERIFY(w->viewer().probeLabel()->text().contains(QString::number(double(probe.value[0]), 'g', 7)));
+        const std::size_t at =
+            (std::size_t(image.height - 1 - 50) * std::size_t(image.width) + 70) * 4;
+        for (int c = 0; c < 4; ++c)
+            QCOMPARE(probe.value[std::size_t(c)], image.pixels[at + std::size_t(c)]);
+        QVERIFY(w->viewer().probeLabel()->text().contains(
+            QString::number(double(probe.value[0]), 'g', 7)));
         // What the shader draws there is what toneMap() computes for the probe.
         const QImage shown = viewer->grabFramebuffer();
         const double ratio = viewer->devicePixelRatioF();
-        const QPointF widget(viewer->width() / 2.0 + (texel.x() - 64) * 4, viewer->height() / 2.0 - (texel.y() - 48) * 4);
+        const QPointF widget(viewer->width() / 2.0 + (texel.x() - 64) * 4,
+                             viewer->height() / 2.0 - (texel.y() - 48) * 4);
         const QColor pixel = shown.pixelColor((widget * ratio).toPoint());
         const Rgba expected = toneMap(probe.value, settings);
         QVERIFY(std::abs(pixel.redF() - expected[0]) < 2.0 / 255);
@@ -411,7 +424,8 @@ private slots:
         wipe->setSource({"img2", 0});
         const QImage b = wipe->grabFramebuffer();
         // Same texels; the wipe line and labels are drawn over, so compare away from them.
-        const QRect inside(wipe->width() / 4, wipe->height() / 4, wipe->width() / 2, wipe->height() / 2);
+        const QRect inside(wipe->width() / 4, wipe->height() / 4, wipe->width() / 2,
+                           wipe->height() / 2);
         QCOMPARE(onlyB.copy(inside), b.copy(inside));
     }
 
@@ -508,7 +522,8 @@ private slots:
             const QString crashed = Autosave::directory() + "/999999999.gratin";
             QFile::remove(crashed);
             QVERIFY(QFile::copy(autosaved, crashed));
-            QFile::copy(autosaved.chopped(7) + ".origin", Autosave::directory() + "/999999999.origin");
+            QFile::copy(autosaved.chopped(7) + ".origin",
+                        Autosave::directory() + "/999999999.origin");
             w->document().undoStack().setClean();
         }
         QVERIFY(!QFile::exists(autosaved));  // a clean exit removes its own autosave
@@ -531,6 +546,41 @@ private slots:
         QCOMPARE(w->document().text(), before);
         QVERIFY(w->log().toPlainText().contains("unknown-type.gratin:"));
         QVERIFY(w->log().errorCount() > 0);
+    }
+
+    void libraryIsSearchableAndQuickAddAddsByName() {
+        auto w = window();
+        w->library().setFilter("blur");
+        QVERIFY(!w->library().itemOf("gratin.filter.gaussian-blur", 1)->isHidden());
+        QVERIFY(w->library().itemOf("gratin.generic.image", 1)->isHidden());
+        w->library().setFilter("");
+        QVERIFY(!w->library().itemOf("gratin.generic.image", 1)->isHidden());
+
+        w->graphView().showQuickAdd();
+        auto* box = w->graphView().findChild<QLineEdit*>("quickAdd");
+        QVERIFY(box);
+        box->setText("Generic/Ping-pong");
+        emit box->returnPressed();
+        settle();
+        QCOMPARE(int(w->document().graph().nodeCount()), 1);
+        QCOMPARE(w->document().graph().node(w->document().graph().nodeIds().front()).typeInfo().id,
+                 std::string("gratin.generic.pingpong"));
+        w->document().undoStack().setClean();
+    }
+
+    void genericNodeDialogCreatesTheNodeItDescribes() {
+        auto w = window();
+        GenericNodeDialog dialog(w->document().registry(), "450 core");
+        dialog.findChild<QLineEdit*>("inputs")->setText("a, b");
+        dialog.findChild<QLineEdit*>("outputs")->setText("sum");
+        QVERIFY(dialog.spec().inputs == (std::vector<std::string>{"a", "b"}));
+        dialog.show();
+        QTimer::singleShot(0, &dialog, [&dialog] { dialog.accept(); });
+        QCOMPARE(dialog.exec(), int(QDialog::Accepted));
+        std::unique_ptr<Node> node = dialog.takeNode();
+        QVERIFY(node);
+        QCOMPARE(node->inputNames(), (std::vector<std::string>{"a", "b"}));
+        QCOMPARE(node->outputNames(), std::vector<std::string>{"sum"});
     }
 
     void genericNodeSpecMakesANodeAndNamesWhatIsWrong() {

@@ -100,7 +100,8 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
     connect(m_curve, &CurveEditor::keySelected, this, [this](int key) {
         m_interpolation->setEnabled(key >= 0);
         if (key >= 0)
-            m_interpolation->setCurrentIndex(int(m_curve->curve().keys()[std::size_t(key)].interpolation));
+            m_interpolation->setCurrentIndex(
+                int(m_curve->curve().keys()[std::size_t(key)].interpolation));
     });
     connect(m_interpolation, &QComboBox::activated, this,
             [this](int i) { m_curve->setSelectedInterpolation(Interpolation(i)); });
@@ -115,8 +116,10 @@ void AnimationPanel::setNode(const QString& path) {
 }
 
 void AnimationPanel::setPlaying(bool play) {
-    if (play) m_playTimer.start(int(1000.0 / m_doc.graph().timeline().fps));
-    else m_playTimer.stop();
+    if (play)
+        m_playTimer.start(int(1000.0 / m_doc.graph().timeline().fps));
+    else
+        m_playTimer.stop();
     m_play->setChecked(play);
     m_play->setText(play ? tr("Pause") : tr("Play"));
 }
@@ -159,9 +162,11 @@ void AnimationPanel::fillParameters() {
             for (int c = 0; c < p.size(); ++c) {
                 QString label = QString::fromStdString(p.label());
                 if (p.size() > 1)
-                    label += p.size() <= 4 ? QString(".%1").arg(kComponents[c]) : QString("[%1]").arg(c);
+                    label +=
+                        p.size() <= 4 ? QString(".%1").arg(kComponents[c]) : QString("[%1]").arg(c);
                 if (p.curve(c)) label += QString::fromUtf8(" ◆");
-                m_parameter->addItem(label, QStringList{QString::fromStdString(p.name()), QString::number(c)});
+                m_parameter->addItem(
+                    label, QStringList{QString::fromStdString(p.name()), QString::number(c)});
             }
     }
     const int index = m_parameter->findData(current);
@@ -173,7 +178,8 @@ void AnimationPanel::fillParameters() {
 void AnimationPanel::showCurve() {
     const QStringList target = m_parameter->currentData().toStringList();
     Node* n = m_doc.node(m_node);
-    const Parameter* p = n && target.size() == 2 ? n->parameters().find(target[0].toStdString()) : nullptr;
+    const Parameter* p =
+        n && target.size() == 2 ? n->parameters().find(target[0].toStdString()) : nullptr;
     m_curve->setEnabled(p != nullptr);
     const Curve* curve = p ? p->curve(target[1].toInt()) : nullptr;
     m_curve->setCurve(curve ? *curve : Curve{});

@@ -23,14 +23,16 @@ QString originFile(const QString& autosaveFile) {
 }
 
 bool processRuns(qint64 pid) {
-    return pid > 0 && (pid == QCoreApplication::applicationPid() || QFileInfo::exists(QString("/proc/%1").arg(pid)));
+    return pid > 0 && (pid == QCoreApplication::applicationPid() ||
+                       QFileInfo::exists(QString("/proc/%1").arg(pid)));
 }
 
 void writeText(const QString& path, const QByteArray& text) {
     const QString temporary = path + ".tmp";
     QFile out(temporary);
     if (!out.open(QIODevice::WriteOnly) || out.write(text) != text.size() || !out.flush())
-        throw Error("cannot write " + temporary.toStdString() + ": " + out.errorString().toStdString());
+        throw Error("cannot write " + temporary.toStdString() + ": " +
+                    out.errorString().toStdString());
     out.close();
     QFile::remove(path);
     if (!QFile::rename(temporary, path))
@@ -57,7 +59,8 @@ Autosave::~Autosave() {
 }
 
 QString Autosave::directory() {
-    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + "/gratin/autosave";
+    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) +
+           "/gratin/autosave";
 }
 
 void Autosave::saveNow() {

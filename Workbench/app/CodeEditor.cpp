@@ -24,15 +24,18 @@ private:
 
 }  // namespace
 
-CodeEditor::CodeEditor(QWidget* parent) : QPlainTextEdit(parent), m_lineNumbers(new LineNumberArea(this)) {
+CodeEditor::CodeEditor(QWidget* parent)
+    : QPlainTextEdit(parent), m_lineNumbers(new LineNumberArea(this)) {
     setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     setLineWrapMode(NoWrap);
     setTabStopDistance(fontMetrics().horizontalAdvance(' ') * 4);
     connect(this, &QPlainTextEdit::blockCountChanged, this,
             [this] { setViewportMargins(lineNumberAreaWidth(), 0, 0, 0); });
     connect(this, &QPlainTextEdit::updateRequest, this, [this](const QRect& rect, int dy) {
-        if (dy) m_lineNumbers->scroll(0, dy);
-        else m_lineNumbers->update(0, rect.y(), m_lineNumbers->width(), rect.height());
+        if (dy)
+            m_lineNumbers->scroll(0, dy);
+        else
+            m_lineNumbers->update(0, rect.y(), m_lineNumbers->width(), rect.height());
     });
     setViewportMargins(lineNumberAreaWidth(), 0, 0, 0);
 }
@@ -59,7 +62,8 @@ void CodeEditor::paintLineNumbers(QPaintEvent* event) {
         const int line = block.blockNumber() + 1;
         if (block.isVisible() && top + height >= event->rect().top()) {
             const bool marked = m_messages.contains(line);
-            if (marked) painter.fillRect(0, top, m_lineNumbers->width(), height, QColor(150, 40, 40));
+            if (marked)
+                painter.fillRect(0, top, m_lineNumbers->width(), height, QColor(150, 40, 40));
             painter.setPen(marked ? Qt::white : QColor(140, 145, 155));
             painter.drawText(0, top, m_lineNumbers->width() - 6, height, Qt::AlignRight,
                              QString::number(line));

@@ -49,7 +49,8 @@ ComparisonPanel::ComparisonPanel(Document& doc, QWidget* parent)
         for (ViewerWidget* v : m_views) v->setSettings(s);
     });
     connect(m_wipe, &QSlider::valueChanged, this, [this](int v) {
-        if (m_mode == Mode::Wipe && !m_views.isEmpty()) m_views.front()->setWipePosition(v / 1000.0);
+        if (m_mode == Mode::Wipe && !m_views.isEmpty())
+            m_views.front()->setWipePosition(v / 1000.0);
     });
     rebuild();
 }
@@ -88,7 +89,8 @@ void ComparisonPanel::rebuild() {
             selector->setSource(previous[i]);
         else if (!sinks.empty())
             selector->setSource(
-                {QString::fromStdString(graph.node(sinks[std::size_t(i) % sinks.size()]).name()), 0});
+                {QString::fromStdString(graph.node(sinks[std::size_t(i) % sinks.size()]).name()),
+                 0});
         m_selectors << selector;
     }
     if (m_mode == Mode::Grid) {
@@ -158,7 +160,8 @@ void ComparisonPanel::linkView(ViewerWidget* from) {
 void ComparisonPanel::updateProbeText() {
     QStringList lines;
     for (int i = 0; i < m_views.size(); ++i)
-        lines << QString("%1: %2").arg(m_selectors[i]->source().node, describeProbe(m_views[i]->probe()));
+        lines << QString("%1: %2").arg(m_selectors[i]->source().node,
+                                       describeProbe(m_views[i]->probe()));
     m_probe->setText(lines.join("\n"));
 }
 

@@ -52,7 +52,8 @@ void CurveEditor::fitValues() {
 
 QPointF CurveEditor::toWidget(double t, double v) const {
     const double w = width() - 2 * kMargin, h = height() - 2 * kMargin;
-    return {kMargin + (t - m_t0) / (m_t1 - m_t0) * w, kMargin + (1.0 - (v - m_v0) / (m_v1 - m_v0)) * h};
+    return {kMargin + (t - m_t0) / (m_t1 - m_t0) * w,
+            kMargin + (1.0 - (v - m_v0) / (m_v1 - m_v0)) * h};
 }
 
 std::pair<double, double> CurveEditor::fromWidget(QPointF p) const {
@@ -87,8 +88,10 @@ void CurveEditor::paintEvent(QPaintEvent*) {
         for (int i = 0; i <= samples; ++i) {
             const double t = m_t0 + (m_t1 - m_t0) * i / samples;
             const QPointF p = toWidget(t, m_curve.evaluate(t));
-            if (i == 0) path.moveTo(p);
-            else path.lineTo(p);
+            if (i == 0)
+                path.moveTo(p);
+            else
+                path.lineTo(p);
         }
         painter.setPen(QPen(QColor(120, 200, 250), 1.5));
         painter.drawPath(path);

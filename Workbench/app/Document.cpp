@@ -72,8 +72,7 @@ void Document::open(const QString& path) {
 void Document::openText(const std::string& text, const QString& path) {
     m_gpu.makeCurrent();
     std::unique_ptr<Graph> graph = parsePipeline(text, *m_registry, path.toStdString());
-    if (!path.isEmpty())
-        graph->setBaseDirectory(QFileInfo(path).absolutePath().toStdString());
+    if (!path.isEmpty()) graph->setBaseDirectory(QFileInfo(path).absolutePath().toStdString());
     replaceGraph(std::move(graph));
     m_filePath = path;
     m_undo.clear();
@@ -149,12 +148,10 @@ QString Document::addNode(std::unique_ptr<Node> node, QPointF position) {
 
 void Document::removeNodes(const QStringList& names) {
     if (names.isEmpty()) return;
-    editStructure(names.size() == 1 ? tr("Delete %1").arg(names.front()) : tr("Delete nodes"),
-                  [&] {
-                      for (const QString& name : names)
-                          m_graph->removeNode(requireNode(name).id());
-                      return 0;
-                  });
+    editStructure(names.size() == 1 ? tr("Delete %1").arg(names.front()) : tr("Delete nodes"), [&] {
+        for (const QString& name : names) m_graph->removeNode(requireNode(name).id());
+        return 0;
+    });
 }
 
 void Document::renameNode(const QString& name, const QString& newName) {
@@ -304,7 +301,8 @@ QStringList Document::paste(const std::string& pasted, QPointF offset) {
             names << QString::fromStdString(m_graph->node(added).name());
         }
         for (const Connection& c : edges)
-            m_graph->connect({moved.at(c.from.node), c.from.port}, {moved.at(c.to.node), c.to.port});
+            m_graph->connect({moved.at(c.from.node), c.from.port},
+                             {moved.at(c.to.node), c.to.port});
         return names;
     });
 }

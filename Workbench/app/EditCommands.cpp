@@ -101,8 +101,8 @@ bool CurveCommand::mergeWith(const QUndoCommand* other) {
     return true;
 }
 
-SourceCommand::SourceCommand(Document& doc, QString node, gl::ShaderStage stage,
-                             std::string before, std::string after)
+SourceCommand::SourceCommand(Document& doc, QString node, gl::ShaderStage stage, std::string before,
+                             std::string after)
     : QUndoCommand(QObject::tr("Edit %1 shader of %2").arg(gl::toString(stage), node)),
       m_doc(doc),
       m_node(std::move(node)),
@@ -127,8 +127,7 @@ void SourceCommand::redo() {
 
 bool SourceCommand::mergeWith(const QUndoCommand* other) {
     const auto* o = static_cast<const SourceCommand*>(other);
-    if (!m_merge.follows(o->m_merge) || o->m_node != m_node || o->m_stage != m_stage)
-        return false;
+    if (!m_merge.follows(o->m_merge) || o->m_node != m_node || o->m_stage != m_stage) return false;
     m_after = o->m_after;
     return true;
 }

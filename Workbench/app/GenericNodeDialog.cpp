@@ -79,18 +79,20 @@ GenericNodeDialog::GenericNodeDialog(const NodeRegistry& registry, const std::st
         if (h->info().id.rfind("gratin.generic.", 0) == 0)
             m_kind->addItem(QString::fromStdString(h->info().name + " — " + h->info().description),
                             QString::fromStdString(h->info().id));
+    m_inputs->setObjectName("inputs");
+    m_outputs->setObjectName("outputs");
     m_inputs->setPlaceholderText(tr("comma-separated, e.g. image, mask"));
     for (Blend b : {Blend::None, Blend::Add, Blend::Alpha}) m_blend->addItem(toString(b));
-    for (DepthTest d : {DepthTest::Less, DepthTest::LessEqual, DepthTest::Greater, DepthTest::Always,
-                        DepthTest::Off})
+    for (DepthTest d : {DepthTest::Less, DepthTest::LessEqual, DepthTest::Greater,
+                        DepthTest::Always, DepthTest::Off})
         m_depth->addItem(toString(d));
-    for (gl::Filter f : {gl::Filter::Nearest, gl::Filter::Linear})
-        m_filter->addItem(toString(f));
+    for (gl::Filter f : {gl::Filter::Nearest, gl::Filter::Linear}) m_filter->addItem(toString(f));
     m_filter->setCurrentIndex(1);
     for (gl::Wrap w : {gl::Wrap::ClampToEdge, gl::Wrap::Repeat, gl::Wrap::MirroredRepeat,
                        gl::Wrap::ClampToBorder})
         m_wrap->addItem(toString(w));
-    m_parameters->setHorizontalHeaderLabels({tr("name"), tr("type"), tr("default"), tr("min"), tr("max")});
+    m_parameters->setHorizontalHeaderLabels(
+        {tr("name"), tr("type"), tr("default"), tr("min"), tr("max")});
     m_parameters->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     auto* addParameter = new QPushButton(tr("Add parameter"));
     auto* removeParameter = new QPushButton(tr("Remove parameter"));
@@ -150,11 +152,13 @@ GenericNodeSpec GenericNodeDialog::spec() const {
     for (int i = 0; i < 4 && i < clear.size(); ++i) s.render.clear[i] = clear[i].toFloat();
     for (int row = 0; row < m_parameters->rowCount(); ++row) {
         auto text = [&](int column) {
-            return m_parameters->item(row, column) ? m_parameters->item(row, column)->text() : QString();
+            return m_parameters->item(row, column) ? m_parameters->item(row, column)->text()
+                                                   : QString();
         };
-        s.parameters.push_back({text(0).trimmed().toStdString(),
-                                static_cast<QComboBox*>(m_parameters->cellWidget(row, 1))->currentText().toStdString(),
-                                text(2).trimmed().toStdString(), text(3).toDouble(), text(4).toDouble()});
+        s.parameters.push_back(
+            {text(0).trimmed().toStdString(),
+             static_cast<QComboBox*>(m_parameters->cellWidget(row, 1))->currentText().toStdString(),
+             text(2).trimmed().toStdString(), text(3).toDouble(), text(4).toDouble()});
     }
     return s;
 }

@@ -51,9 +51,10 @@ public:
     /** @brief The node made on "Create" (nullptr before, or when it was refused). */
     std::unique_ptr<Node> takeNode() { return std::move(m_node); }
 
-private:
+    /** @brief Makes the node; on an error shows it and stays open. */
     void accept() override;
 
+private:
     const NodeRegistry& m_registry;
     QComboBox* m_kind;
     QLineEdit* m_inputs;

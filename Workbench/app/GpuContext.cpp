@@ -26,8 +26,7 @@ GpuContext::GpuContext() {
     m_context.setShareContext(QOpenGLContext::globalShareContext());
     if (!m_context.create() || !m_context.makeCurrent(&m_surface))
         throw Error("cannot create an OpenGL context through Qt (platform '" +
-                    QGuiApplication::platformName().toStdString() +
-                    "')");
+                    QGuiApplication::platformName().toStdString() + "')");
     const QSurfaceFormat got = m_context.format();
     if (got.version() < qMakePair(4, 5) || got.profile() != QSurfaceFormat::CoreProfile)
         throw Error("the workbench needs OpenGL 4.5 core; the display offers " +

@@ -1,7 +1,5 @@
 #include "GraphItems.h"
 
-#include <epoxy/gl.h>  // before Qt's GL headers
-
 #include <QGraphicsScene>
 #include <QPaintEngine>
 #include <QPainter>

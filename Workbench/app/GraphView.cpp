@@ -1,8 +1,8 @@
 #include "GraphView.h"
 
 #include <QCompleter>
-#include <QLabel>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QOpenGLWidget>
@@ -94,8 +94,8 @@ void GraphView::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
         if (PortItem* port = portAt(event->pos())) {
             m_dragFrom = port;
-            m_dragLine = m_scene.addPath(QPainterPath(), QPen(QColor(255, 220, 120), 2.0,
-                                                              Qt::DashLine));
+            m_dragLine =
+                m_scene.addPath(QPainterPath(), QPen(QColor(255, 220, 120), 2.0, Qt::DashLine));
             return;
         }
     }
@@ -182,10 +182,10 @@ void GraphView::showQuickAdd() {
     QHash<QString, std::pair<std::string, int>> byLabel;
     for (const NodeHandle* h : m_doc.registry().handles()) {
         const NodeTypeInfo& info = h->info();
-        const QString label = QString::fromStdString(info.path + info.name) +
-                              (m_doc.registry().versions(info.id).size() > 1
-                                   ? QString(" (v%1)").arg(info.version)
-                                   : QString());
+        const QString label =
+            QString::fromStdString(info.path + info.name) +
+            (m_doc.registry().versions(info.id).size() > 1 ? QString(" (v%1)").arg(info.version)
+                                                           : QString());
         types << label;
         byLabel.insert(label, {info.id, info.version});
     }
@@ -224,8 +224,7 @@ void GraphView::dragMoveEvent(QDragMoveEvent* event) {
 }
 
 void GraphView::dropEvent(QDropEvent* event) {
-    const QStringList parts =
-        QString::fromUtf8(event->mimeData()->data(kNodeTypeMime)).split('\n');
+    const QStringList parts = QString::fromUtf8(event->mimeData()->data(kNodeTypeMime)).split('\n');
     if (parts.size() != 2) return;
     try {
         const QString name = m_doc.addNode(parts[0].toStdString(), parts[1].toInt(),

@@ -13,9 +13,8 @@ LogPanel::LogPanel(QWidget* parent) : QPlainTextEdit(parent) {
     setMaximumBlockCount(5000);
     m_previous = setLogSink([this](LogLevel level, const std::string& message) {
         // Messages may come from any thread (driver debug callbacks): hop to the GUI thread.
-        QMetaObject::invokeMethod(this, [this, level, text = QString::fromStdString(message)] {
-            append(level, text);
-        });
+        QMetaObject::invokeMethod(
+            this, [this, level, text = QString::fromStdString(message)] { append(level, text); });
     });
 }
 

@@ -46,8 +46,8 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
       m_settings(WorkbenchSettings::load()) {
     m_log = new LogPanel;  // first: it receives the messages of everything made after it
     m_doc = new Document(gpu, *m_registry, this);
-    m_doc->graph().setDefaultOutputSize({m_settings.defaultOutputSize.width(),
-                                         m_settings.defaultOutputSize.height()});
+    m_doc->graph().setDefaultOutputSize(
+        {m_settings.defaultOutputSize.width(), m_settings.defaultOutputSize.height()});
     m_scene = new GraphScene(*m_doc, this);
     m_view = new GraphView(*m_doc, *m_scene);
     m_library = new NodeLibraryPanel;
@@ -70,9 +70,12 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
         m_viewer->followSelection(name);
     });
     connect(m_parameters, &ParameterPanel::message, this, &MainWindow::report);
-    connect(m_library, &NodeLibraryPanel::addRequested, this, [this](const std::string& id, int version) {
-        tryEdit([&] { m_scene->selectNodes({m_doc->addNode(id, version, m_view->placementPoint())}); });
-    });
+    connect(m_library, &NodeLibraryPanel::addRequested, this,
+            [this](const std::string& id, int version) {
+                tryEdit([&] {
+                    m_scene->selectNodes({m_doc->addNode(id, version, m_view->placementPoint())});
+                });
+            });
     connect(m_library, &NodeLibraryPanel::reloadRequested, this, &MainWindow::reloadLibrary);
     connect(m_doc, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &Document::modifiedChanged, this, &MainWindow::updateTitle);
@@ -167,7 +170,8 @@ void MainWindow::createMenus() {
     edit->addAction(redo);
     edit->addSeparator();
     // Shortcuts act where the pipeline has focus, so typing in the GLSL editor keeps its own.
-    auto graphAction = [this, edit](const QString& text, QKeySequence key, void (MainWindow::*slot)()) {
+    auto graphAction = [this, edit](const QString& text, QKeySequence key,
+                                    void (MainWindow::*slot)()) {
         QAction* a = edit->addAction(text, this, slot);
         a->setShortcut(key);
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
@@ -194,7 +198,8 @@ void MainWindow::createMenus() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
     QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
-    pipeline->addAction(tr("&Apply now"), QKeySequence(tr("Ctrl+Return")), m_doc, &Document::evaluateNow);
+    pipeline->addAction(tr("&Apply now"), QKeySequence(tr("Ctrl+Return")), m_doc,
+                        &Document::evaluateNow);
     pipeline->addAction(tr("&Play / pause"), QKeySequence(tr("Ctrl+P")), this,
                         [this] { m_animation->setPlaying(!m_animation->isPlaying()); });
 }
@@ -208,7 +213,8 @@ void MainWindow::selectionChanged(const QStringList& names) {
 }
 
 void MainWindow::updateTitle() {
-    const QString name = m_doc->filePath().isEmpty() ? tr("untitled") : QFileInfo(m_doc->filePath()).fileName();
+    const QString name =
+        m_doc->filePath().isEmpty() ? tr("untitled") : QFileInfo(m_doc->filePath()).fileName();
     setWindowTitle(QString("%1[*] — Gratin").arg(name));
     setWindowModified(m_doc->isModified());
 }
@@ -223,20 +229,23 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (maybeSave()) event->accept();
-    else event->ignore();
+    if (maybeSave())
+        event->accept();
+    else
+        event->ignore();
 }
 
 void MainWindow::newFile() {
     if (!maybeSave()) return;
     m_doc->newPipeline();
-    m_doc->graph().setDefaultOutputSize({m_settings.defaultOutputSize.width(),
-                                         m_settings.defaultOutputSize.height()});
+    m_doc->graph().setDefaultOutputSize(
+        {m_settings.defaultOutputSize.width(), m_settings.defaultOutputSize.height()});
 }
 
 void MainWindow::open() {
     if (!maybeSave()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open pipeline"), QString(), kFileFilter);
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open pipeline"), QString(), kFileFilter);
     if (!path.isEmpty()) openFile(path);
 }
 
@@ -273,7 +282,8 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save pipeline"), m_doc->filePath(), kFileFilter);
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Save pipeline"), m_doc->filePath(), kFileFilter);
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += ".gratin";
     return saveFile(path);
@@ -330,7 +340,8 @@ void MainWindow::showComparison() {
 void MainWindow::copySelection() {
     const QStringList names = m_scene->selectedNodes();
     if (names.isEmpty()) return;
-    tryEdit([&] { QApplication::clipboard()->setText(QString::fromStdString(m_doc->copy(names))); });
+    tryEdit(
+        [&] { QApplication::clipboard()->setText(QString::fromStdString(m_doc->copy(names))); });
 }
 
 void MainWindow::cutSelection() {
@@ -353,7 +364,8 @@ void MainWindow::deleteSelection() {
             return;
         }
         QList<QPair<QString, int>> inputs;
-        for (EdgeItem* e : m_scene->selectedEdges()) inputs.append({e->to()->nodeName(), e->to()->index()});
+        for (EdgeItem* e : m_scene->selectedEdges())
+            inputs.append({e->to()->nodeName(), e->to()->index()});
         m_doc->disconnectInputs(inputs);
     });
 }
@@ -376,7 +388,8 @@ void MainWindow::newGenericNode() {
     if (dialog.exec() != QDialog::Accepted) return;
     std::unique_ptr<Node> node = dialog.takeNode();
     if (!node) return;
-    tryEdit([&] { m_scene->selectNodes({m_doc->addNode(std::move(node), m_view->placementPoint())}); });
+    tryEdit(
+        [&] { m_scene->selectNodes({m_doc->addNode(std::move(node), m_view->placementPoint())}); });
 }
 
 void MainWindow::reloadLibrary() {

@@ -108,7 +108,8 @@ void NodeLibraryPanel::setRegistry(const NodeRegistry& registry) {
 
 QTreeWidgetItem* NodeLibraryPanel::itemOf(const QString& id, int version) const {
     for (QTreeWidgetItemIterator it(m_tree); *it; ++it)
-        if ((*it)->data(0, kIdRole).toString() == id && (*it)->data(0, kVersionRole).toInt() == version)
+        if ((*it)->data(0, kIdRole).toString() == id &&
+            (*it)->data(0, kVersionRole).toInt() == version)
             return *it;
     return nullptr;
 }
@@ -119,11 +120,12 @@ void NodeLibraryPanel::setFilter(const QString& text) {
     for (QTreeWidgetItemIterator it(m_tree); *it; ++it) {
         QTreeWidgetItem* item = *it;
         if (item->data(0, kIdRole).isNull()) continue;
-        const QString haystack = item->text(0) + " " + item->data(0, kIdRole).toString() + " " +
-                                 item->toolTip(0);
+        const QString haystack =
+            item->text(0) + " " + item->data(0, kIdRole).toString() + " " + item->toolTip(0);
         QString path;
         for (QTreeWidgetItem* p = item->parent(); p; p = p->parent()) path += p->text(0) + " ";
-        item->setHidden(!text.isEmpty() && !(haystack + " " + path).contains(text, Qt::CaseInsensitive));
+        item->setHidden(!text.isEmpty() &&
+                        !(haystack + " " + path).contains(text, Qt::CaseInsensitive));
     }
     std::function<bool(QTreeWidgetItem*)> anyVisible = [&](QTreeWidgetItem* folder) {
         bool visible = false;
@@ -162,9 +164,11 @@ void NodeLibraryPanel::showHelp(QTreeWidgetItem* item) {
     html += tr("<p><i>Inputs:</i> %1<br><i>Outputs:</i> %2</p>")
                 .arg(join(info.inputs).toHtmlEscaped(), join(info.outputs).toHtmlEscaped());
     if (!info.help.empty())
-        html += "<p>" + QString::fromStdString(info.help).toHtmlEscaped().replace("\n", "<br>") + "</p>";
+        html += "<p>" + QString::fromStdString(info.help).toHtmlEscaped().replace("\n", "<br>") +
+                "</p>";
     if (!info.library.empty())
-        html += tr("<p><small>from %1</small></p>").arg(QString::fromStdString(info.library).toHtmlEscaped());
+        html += tr("<p><small>from %1</small></p>")
+                    .arg(QString::fromStdString(info.library).toHtmlEscaped());
     m_help->setHtml(html);
 }
 

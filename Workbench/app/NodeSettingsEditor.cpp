@@ -29,15 +29,21 @@ struct FileSetting {
 std::optional<FileSetting> fileSettingOf(Node& n) {
     if (auto* loader = dynamic_cast<nodes::ImageLoaderNode*>(&n))
         return FileSetting{loader->file(),
-                           [](Node& m, const std::string& f) { static_cast<nodes::ImageLoaderNode&>(m).setFile(f); },
+                           [](Node& m, const std::string& f) {
+                               static_cast<nodes::ImageLoaderNode&>(m).setFile(f);
+                           },
                            "Images (*.exr *.png *.jpg *.jpeg *.tif *.tiff);;All files (*)"};
     if (auto* saver = dynamic_cast<nodes::ImageSaverNode*>(&n))
         return FileSetting{saver->file(),
-                           [](Node& m, const std::string& f) { static_cast<nodes::ImageSaverNode&>(m).setFile(f); },
+                           [](Node& m, const std::string& f) {
+                               static_cast<nodes::ImageSaverNode&>(m).setFile(f);
+                           },
                            "Images (*.exr *.png);;All files (*)"};
     if (auto* object = dynamic_cast<nodes::GenericObjectNode*>(&n))
         return FileSetting{object->meshFile(),
-                           [](Node& m, const std::string& f) { static_cast<nodes::GenericObjectNode&>(m).setMeshFile(f); },
+                           [](Node& m, const std::string& f) {
+                               static_cast<nodes::GenericObjectNode&>(m).setMeshFile(f);
+                           },
                            "Meshes (*.obj *.ply *.stl *.vtp *.vtk);;All files (*)"};
     return std::nullopt;
 }
@@ -68,8 +74,8 @@ NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidg
         connect(m_file, &QLineEdit::editingFinished, this, [this] { setFile(m_file->text()); });
         const QString filter = setting->filter;
         connect(browse, &QToolButton::clicked, this, [this, filter] {
-            const QString path = QFileDialog::getOpenFileName(this, tr("File of %1").arg(m_node),
-                                                              QString(), filter);
+            const QString path =
+                QFileDialog::getOpenFileName(this, tr("File of %1").arg(m_node), QString(), filter);
             if (!path.isEmpty()) setFile(path);
         });
     }

@@ -75,7 +75,8 @@ ParameterEditor::ParameterEditor(const Parameter& p, QWidget* parent)
                 const double v = m_min + (m_max - m_min) * step / kSliderSteps;
                 m_showing = true;
                 if (auto* d = qobject_cast<QDoubleSpinBox*>(m_fields[0])) d->setValue(v);
-                if (auto* i = qobject_cast<QSpinBox*>(m_fields[0])) i->setValue(int(std::lround(v)));
+                if (auto* i = qobject_cast<QSpinBox*>(m_fields[0]))
+                    i->setValue(int(std::lround(v)));
                 m_showing = false;
                 emitEdited();
             });
@@ -91,7 +92,8 @@ ParameterEditor::ParameterEditor(const Parameter& p, QWidget* parent)
         }
         case ParameterType::Enum: {
             auto* box = new QComboBox;
-            for (const std::string& item : p.enumItems()) box->addItem(QString::fromStdString(item));
+            for (const std::string& item : p.enumItems())
+                box->addItem(QString::fromStdString(item));
             connect(box, &QComboBox::currentIndexChanged, this, &ParameterEditor::emitEdited);
             m_fields << box;
             layout->addWidget(box, 1);
@@ -135,10 +137,14 @@ std::vector<double> ParameterEditor::value() const {
     if (m_colour) return m_colourValue;
     std::vector<double> out;
     for (QWidget* w : m_fields) {
-        if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) out.push_back(d->value());
-        else if (auto* i = qobject_cast<QSpinBox*>(w)) out.push_back(i->value());
-        else if (auto* b = qobject_cast<QCheckBox*>(w)) out.push_back(b->isChecked() ? 1 : 0);
-        else if (auto* c = qobject_cast<QComboBox*>(w)) out.push_back(c->currentIndex());
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(w))
+            out.push_back(d->value());
+        else if (auto* i = qobject_cast<QSpinBox*>(w))
+            out.push_back(i->value());
+        else if (auto* b = qobject_cast<QCheckBox*>(w))
+            out.push_back(b->isChecked() ? 1 : 0);
+        else if (auto* c = qobject_cast<QComboBox*>(w))
+            out.push_back(c->currentIndex());
     }
     return out;
 }
@@ -168,10 +174,14 @@ void ParameterEditor::showValue(const Parameter& p, double time) {
     for (int i = 0; i < m_fields.size() && i < n; ++i) {
         QWidget* w = m_fields[i];
         const double v = p.component(i);
-        if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) d->setValue(v);
-        else if (auto* s = qobject_cast<QSpinBox*>(w)) s->setValue(int(v));
-        else if (auto* b = qobject_cast<QCheckBox*>(w)) b->setChecked(v != 0);
-        else if (auto* c = qobject_cast<QComboBox*>(w)) c->setCurrentIndex(int(v));
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(w))
+            d->setValue(v);
+        else if (auto* s = qobject_cast<QSpinBox*>(w))
+            s->setValue(int(v));
+        else if (auto* b = qobject_cast<QCheckBox*>(w))
+            b->setChecked(v != 0);
+        else if (auto* c = qobject_cast<QComboBox*>(w))
+            c->setCurrentIndex(int(v));
     }
     if (m_slider)
         m_slider->setValue(m_max > m_min ? int(std::lround((p.component(0) - m_min) /
@@ -243,8 +253,8 @@ void ParameterPanel::rebuild() {
         m_title->setText(tr("Select a node to edit its parameters"));
         return;
     }
-    m_title->setText(QString("<b>%1</b> — %2").arg(m_node.toHtmlEscaped(),
-                                                  QString::fromStdString(n->typeInfo().name)));
+    m_title->setText(QString("<b>%1</b> — %2")
+                         .arg(m_node.toHtmlEscaped(), QString::fromStdString(n->typeInfo().name)));
     auto* settings = new NodeSettingsEditor(m_doc, m_node);
     connect(settings, &NodeSettingsEditor::message, this, &ParameterPanel::message);
     m_settings = settings;

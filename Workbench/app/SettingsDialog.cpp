@@ -16,7 +16,8 @@ namespace gratin::workbench {
 
 WorkbenchSettings WorkbenchSettings::load() {
     WorkbenchSettings s;
-    for (const std::string& dir : NodeLibrary::settingsNodePath()) s.nodeDirectories << QString::fromStdString(dir);
+    for (const std::string& dir : NodeLibrary::settingsNodePath())
+        s.nodeDirectories << QString::fromStdString(dir);
     QSettings q;
     s.glslVersion = q.value("glslVersion", s.glslVersion).toString();
     s.defaultOutputSize = q.value("defaultOutputSize", s.defaultOutputSize).toSize();

@@ -14,7 +14,7 @@ namespace gratin::workbench {
  *         settings file, which the CLI reads too). */
 struct WorkbenchSettings {
     QStringList nodeDirectories;
-    QString glslVersion = "450 core";  ///< of new generic nodes
+    QString glslVersion = "450 core";   ///< of new generic nodes
     QSize defaultOutputSize{512, 512};  ///< of new pipelines
     static WorkbenchSettings load();
     void save() const;

@@ -22,7 +22,11 @@ constexpr int kLineRole = Qt::UserRole + 1;
 }  // namespace
 
 ShaderPanel::ShaderPanel(Document& doc, QWidget* parent)
-    : QWidget(parent), m_doc(doc), m_title(new QLabel), m_tabs(new QTabWidget), m_messages(new QListWidget) {
+    : QWidget(parent),
+      m_doc(doc),
+      m_title(new QLabel),
+      m_tabs(new QTabWidget),
+      m_messages(new QListWidget) {
     m_messages->setObjectName("shaderMessages");
     m_messages->setMaximumHeight(110);
     auto* layout = new QVBoxLayout(this);
@@ -78,8 +82,9 @@ void ShaderPanel::rebuild() {
                                           : tr("%1 has no GLSL to edit").arg(m_node));
         return;
     }
-    m_title->setText(tr("<b>%1</b> — GLSL %2").arg(m_node.toHtmlEscaped(),
-                                                  QString::fromStdString(generic->glslVersion())));
+    m_title->setText(
+        tr("<b>%1</b> — GLSL %2")
+            .arg(m_node.toHtmlEscaped(), QString::fromStdString(generic->glslVersion())));
     for (gl::ShaderStage stage : generic->editableStages()) {
         auto* header = new CodeEditor;
         header->setReadOnly(true);
@@ -140,7 +145,8 @@ void ShaderPanel::showMessages() {
         QString where = QString::fromLatin1(gl::toString(m.stage));
         if (m.line > 0) where += QString(" line %1").arg(m.line);
         auto* item = new QListWidgetItem(
-            QString("%1 %2: %3").arg(m.isError ? tr("error") : tr("warning"), where, text), m_messages);
+            QString("%1 %2: %3").arg(m.isError ? tr("error") : tr("warning"), where, text),
+            m_messages);
         item->setForeground(m.isError ? QColor(240, 110, 100) : QColor(230, 190, 90));
         item->setData(kStageRole, int(m.stage));
         item->setData(kLineRole, m.line);

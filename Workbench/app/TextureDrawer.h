@@ -17,9 +17,9 @@ namespace gratin::workbench {
 /** @brief Where a texture goes: a rectangle of the current framebuffer (GL convention, origin at
  *         the bottom left) and the texel window shown in it. */
 struct TexturePlacement {
-    QRect viewport;         ///< framebuffer pixels
-    QPointF centre;         ///< level-0 texel shown at the rectangle's centre
-    double zoom = 1.0;      ///< framebuffer pixels per level-0 texel
+    QRect viewport;     ///< framebuffer pixels
+    QPointF centre;     ///< level-0 texel shown at the rectangle's centre
+    double zoom = 1.0;  ///< framebuffer pixels per level-0 texel
 };
 
 /**

@@ -46,14 +46,17 @@ void TimingsPanel::refresh() {
         const int row = rowCount();
         insertRow(row);
         setItem(row, 0, new QTableWidgetItem(QString::fromStdString(graph.node(id).name())));
-        setItem(row, 1, new QTableWidgetItem(QString::fromStdString(graph.node(id).typeInfo().name)));
+        setItem(row, 1,
+                new QTableWidgetItem(QString::fromStdString(graph.node(id).typeInfo().name)));
         setItem(row, 2, new NumberItem(t->gpuMilliseconds));
         setItem(row, 3, new NumberItem(t->cpuMilliseconds));
         gpu += t->gpuMilliseconds;
         cpu += t->cpuMilliseconds;
     }
     setSortingEnabled(true);
-    setToolTip(tr("Last run of each node: %1 ms GPU, %2 ms CPU in all").arg(gpu, 0, 'f', 3).arg(cpu, 0, 'f', 3));
+    setToolTip(tr("Last run of each node: %1 ms GPU, %2 ms CPU in all")
+                   .arg(gpu, 0, 'f', 3)
+                   .arg(cpu, 0, 'f', 3));
 }
 
 }  // namespace gratin::workbench

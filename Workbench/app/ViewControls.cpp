@@ -73,7 +73,8 @@ void SourceSelector::fillOutputs() {
     const bool wasFilling = std::exchange(m_filling, true);
     m_output->clear();
     if (Node* n = m_doc.node(m_node->currentText()))
-        for (const std::string& name : n->outputNames()) m_output->addItem(QString::fromStdString(name));
+        for (const std::string& name : n->outputNames())
+            m_output->addItem(QString::fromStdString(name));
     m_filling = wasFilling;
 }
 
@@ -118,7 +119,8 @@ ViewSettingsBar::ViewSettingsBar(QWidget* parent)
     m_level->setToolTip(tr("Mipmap level shown (pyramid outputs)"));
     // Two short rows, so the viewer can be narrow.
     auto* tone = new QHBoxLayout;
-    for (QWidget* w : std::initializer_list<QWidget*>{m_channel, m_operator, m_exposure, m_srgb, m_gamma})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{m_channel, m_operator, m_exposure, m_srgb, m_gamma})
         tone->addWidget(w);
     tone->addStretch();
     auto* data = new QHBoxLayout;

@@ -46,12 +46,17 @@ std::array<float, 3> colourMap(float t) {
 Rgba toneMap(const Rgba& texel, const ViewSettings& s) {
     const float channelValue = [&] {
         switch (s.channel) {
-            case Channel::Red: return texel[0];
-            case Channel::Green: return texel[1];
-            case Channel::Blue: return texel[2];
-            case Channel::Alpha: return texel[3];
+            case Channel::Red:
+                return texel[0];
+            case Channel::Green:
+                return texel[1];
+            case Channel::Blue:
+                return texel[2];
+            case Channel::Alpha:
+                return texel[3];
             case Channel::Rgb:
-            case Channel::Luminance: return luminance(texel);
+            case Channel::Luminance:
+                return luminance(texel);
         }
         return 0.f;
     }();
@@ -77,21 +82,30 @@ QColor falseColourAt(float t) {
 
 const char* toString(Channel channel) {
     switch (channel) {
-        case Channel::Rgb: return "RGB";
-        case Channel::Red: return "R";
-        case Channel::Green: return "G";
-        case Channel::Blue: return "B";
-        case Channel::Alpha: return "A";
-        case Channel::Luminance: return "Luminance";
+        case Channel::Rgb:
+            return "RGB";
+        case Channel::Red:
+            return "R";
+        case Channel::Green:
+            return "G";
+        case Channel::Blue:
+            return "B";
+        case Channel::Alpha:
+            return "A";
+        case Channel::Luminance:
+            return "Luminance";
     }
     return "?";
 }
 
 const char* toString(ToneOperator op) {
     switch (op) {
-        case ToneOperator::Clamp: return "Clamp";
-        case ToneOperator::Reinhard: return "Reinhard";
-        case ToneOperator::Aces: return "Filmic (ACES fit)";
+        case ToneOperator::Clamp:
+            return "Clamp";
+        case ToneOperator::Reinhard:
+            return "Reinhard";
+        case ToneOperator::Aces:
+            return "Filmic (ACES fit)";
     }
     return "?";
 }

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <array>
 #include <QColor>
+#include <array>
 
 namespace gratin::workbench {
 

@@ -69,7 +69,7 @@ void ViewerWidget::fit() {
     if (size.isEmpty()) return;
     m_fitted = true;
     applyView(QPointF(size.width() / 2.0, size.height() / 2.0),
-            TextureDrawer::fitZoom(size, this->size()));
+              TextureDrawer::fitZoom(size, this->size()));
 }
 
 void ViewerWidget::oneToOne() {
@@ -184,9 +184,8 @@ void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
         if (m_dragButton == Qt::LeftButton)
             changeCamera([&](Camera& c) { c.orbit(float(-d.x() * 0.01), float(d.y() * 0.01)); });
         else
-            changeCamera([&](Camera& c) {
-                c.pan(float(-d.x() / height()), float(d.y() / height()));
-            });
+            changeCamera(
+                [&](Camera& c) { c.pan(float(-d.x() / height()), float(d.y() / height())); });
     } else if (m_dragButton == Qt::LeftButton || m_dragButton == Qt::MiddleButton) {
         setView(m_centre - QPointF(d.x(), -d.y()) / m_zoom, m_zoom);
     }
@@ -213,9 +212,12 @@ void ViewerWidget::wheelEvent(QWheelEvent* event) {
 }
 
 void ViewerWidget::keyPressEvent(QKeyEvent* event) {
-    if (event->key() == Qt::Key_F) fit();
-    else if (event->key() == Qt::Key_1) oneToOne();
-    else QOpenGLWidget::keyPressEvent(event);
+    if (event->key() == Qt::Key_F)
+        fit();
+    else if (event->key() == Qt::Key_1)
+        oneToOne();
+    else
+        QOpenGLWidget::keyPressEvent(event);
 }
 
 void ViewerWidget::leaveEvent(QEvent*) {

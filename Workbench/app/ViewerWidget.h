@@ -25,8 +25,8 @@ struct OutputRef {
 struct ProbeSample {
     int x = 0, y = 0;  ///< texel of the shown level, (0, 0) at the bottom left (GL convention)
     int level = 0;
-    Rgba value{};      ///< as stored in the texture
-    Rgba display{};    ///< after the view settings, in [0, 1]
+    Rgba value{};    ///< as stored in the texture
+    Rgba display{};  ///< after the view settings, in [0, 1]
 };
 
 /**

@@ -47,15 +47,16 @@ int main(int argc, char** argv) {
     parser.setApplicationDescription("Gratin workbench: GPU shading pipelines as node graphs");
     parser.addHelpOption();
     parser.addPositionalArgument("pipeline", "A .gratin file to open");
-    parser.addOptions({{"screenshot", "Write the window to FILE (PNG) and quit.", "FILE"},
-                       {"compare", "Compare the outputs of nodes A,B (NODE or NODE:PORT).", "A,B"},
-                       {"screenshot-width", "Scale the screenshot to W pixels wide.", "W"},
-                       {"exposure", "Viewer exposure in stops.", "EV"},
-                       {"tone", "Viewer tone operator: clamp, reinhard or aces.", "OP"},
-                       {"false-colour", "Viewer false colour over MIN,MAX.", "MIN,MAX"},
-                       {"select", "Select NODE (its parameters, GLSL and output are shown).", "NODE"},
-                       {"probe", "Probe the viewer's texel X,Y.", "X,Y"},
-                       {"size", "Window size WxH.", "WxH"}});
+    parser.addOptions(
+        {{"screenshot", "Write the window to FILE (PNG) and quit.", "FILE"},
+         {"compare", "Compare the outputs of nodes A,B (NODE or NODE:PORT).", "A,B"},
+         {"screenshot-width", "Scale the screenshot to W pixels wide.", "W"},
+         {"exposure", "Viewer exposure in stops.", "EV"},
+         {"tone", "Viewer tone operator: clamp, reinhard or aces.", "OP"},
+         {"false-colour", "Viewer false colour over MIN,MAX.", "MIN,MAX"},
+         {"select", "Select NODE (its parameters, GLSL and output are shown).", "NODE"},
+         {"probe", "Probe the viewer's texel X,Y.", "X,Y"},
+         {"size", "Window size WxH.", "WxH"}});
     parser.process(app);
 
     std::unique_ptr<GpuContext> gpu;
@@ -105,7 +106,8 @@ int main(int argc, char** argv) {
             const QStringList xy = parser.value("probe").split(',');
             QTimer::singleShot(500, &window, [&window, xy] {
                 if (xy.size() == 2)
-                    window.viewer().viewer()->probeAt(QPointF(xy[0].toDouble() + 0.5, xy[1].toDouble() + 0.5));
+                    window.viewer().viewer()->probeAt(
+                        QPointF(xy[0].toDouble() + 0.5, xy[1].toDouble() + 0.5));
             });
         }
         if (parser.isSet("screenshot")) {

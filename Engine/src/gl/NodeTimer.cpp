@@ -32,8 +32,7 @@ void NodeTimer::afterApply(const Node& node) {
     const auto cpu = std::chrono::steady_clock::now() - m_cpuStart;
     const GLuint end = takeQuery();
     glQueryCounter(end, GL_TIMESTAMP);
-    m_timings[node.id()].cpuMilliseconds =
-        std::chrono::duration<double, std::milli>(cpu).count();
+    m_timings[node.id()].cpuMilliseconds = std::chrono::duration<double, std::milli>(cpu).count();
     m_pending.push_back({node.id(), m_runningQuery, end});
     m_running.reset();
 }
