@@ -37,7 +37,7 @@ set_tests_properties(benchmark.scheduling.smoke benchmark.pipeline.smoke benchma
                      PROPERTIES LABELS benchmark)
 
 add_executable(gratin-bench-workbench WorkbenchBenchmark.cpp)
-target_link_libraries(gratin-bench-workbench PRIVATE gratin-workbench-ui benchmark::benchmark)
+target_link_libraries(gratin-bench-workbench PRIVATE gratin-workbench-ui gratin-test-support benchmark::benchmark)
 add_test(NAME benchmark.workbench.smoke
          COMMAND gratin-bench-workbench --benchmark_min_time=0 --benchmark_filter=/64/)
 set_tests_properties(benchmark.workbench.smoke PROPERTIES LABELS "benchmark;x11"

@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <memory>
 
+#include "BuiltinRegistry.h"
 #include "Document.h"
 #include "GpuContext.h"
 #include "ViewerWidget.h"
@@ -22,12 +23,7 @@ constexpr int kNodes = 50;
 GpuContext* g_gpu = nullptr;
 
 const NodeRegistry& registry() {
-    static NodeRegistry r = [] {
-        NodeRegistry out;
-        registerEngineNodes(out);
-        return out;
-    }();
-    return r;
+    return gratin::testing::builtinRegistry();
 }
 
 /** A chain of kNodes image nodes at size², each with a `gain` parameter: node i is "pass i". */

@@ -10,19 +10,9 @@ namespace gratin::workbench {
 
 namespace {
 
-/** Changes of one value merge into one undo step while they follow each other closely (a drag,
- *  typing); a change after a pause is a step of its own. */
 constexpr qint64 kMergeWindowMs = 1000;
 
 }  // namespace
-
-MergeClock::MergeClock() : m_last(QDateTime::currentMSecsSinceEpoch()) {}
-
-bool MergeClock::follows(const MergeClock& later) {
-    if (later.m_last - m_last > kMergeWindowMs) return false;
-    m_last = later.m_last;
-    return true;
-}
 
 SnapshotCommand::SnapshotCommand(Document& doc, const QString& label, std::string before,
                                  std::string after)
@@ -37,45 +27,36 @@ void SnapshotCommand::redo() {
     m_doc.restore(m_after);
 }
 
+MergeClock::MergeClock() : m_last(QDateTime::currentMSecsSinceEpoch()) {}
+
+bool MergeClock::follows(const MergeClock& later) {
+    if (later.m_last - m_last > kMergeWindowMs) return false;
+    m_last = later.m_last;
+    return true;
+}
+
 ParameterCommand::ParameterCommand(Document& doc, QString node, QString parameter,
                                    std::vector<double> before, std::vector<double> after)
-    : QUndoCommand(QObject::tr("Change %1.%2").arg(node, parameter)),
-      m_doc(doc),
-      m_node(std::move(node)),
-      m_parameter(std::move(parameter)),
-      m_before(std::move(before)),
-      m_after(std::move(after)) {}
+    : ValueCommand(doc, QObject::tr("Change %1.%2").arg(node, parameter), node, std::move(before),
+                   std::move(after)),
+      m_parameter(std::move(parameter)) {}
 
 void ParameterCommand::set(const std::vector<double>& value) {
     m_doc.requireNode(m_node).parameters().setValue(m_parameter.toStdString(), value);
     m_doc.nodeEdited(m_node);
 }
 
-void ParameterCommand::undo() {
-    set(m_before);
-}
-
-void ParameterCommand::redo() {
-    set(m_after);
-}
-
-bool ParameterCommand::mergeWith(const QUndoCommand* other) {
-    const auto* o = static_cast<const ParameterCommand*>(other);
-    if (!m_merge.follows(o->m_merge) || o->m_node != m_node || o->m_parameter != m_parameter)
-        return false;
-    m_after = o->m_after;
-    return true;
+bool ParameterCommand::sameTarget(const ValueCommand& other) const {
+    return ValueCommand::sameTarget(other) &&
+           static_cast<const ParameterCommand&>(other).m_parameter == m_parameter;
 }
 
 CurveCommand::CurveCommand(Document& doc, QString node, QString parameter, int component,
                            Curve before, Curve after)
-    : QUndoCommand(QObject::tr("Edit keyframes of %1.%2").arg(node, parameter)),
-      m_doc(doc),
-      m_node(std::move(node)),
+    : ValueCommand(doc, QObject::tr("Edit keyframes of %1.%2").arg(node, parameter), node,
+                   std::move(before), std::move(after)),
       m_parameter(std::move(parameter)),
-      m_component(component),
-      m_before(std::move(before)),
-      m_after(std::move(after)) {}
+      m_component(component) {}
 
 void CurveCommand::set(const Curve& curve) {
     Node& n = m_doc.requireNode(m_node);
@@ -84,31 +65,17 @@ void CurveCommand::set(const Curve& curve) {
     m_doc.nodeEdited(m_node);
 }
 
-void CurveCommand::undo() {
-    set(m_before);
-}
-
-void CurveCommand::redo() {
-    set(m_after);
-}
-
-bool CurveCommand::mergeWith(const QUndoCommand* other) {
-    const auto* o = static_cast<const CurveCommand*>(other);
-    if (!m_merge.follows(o->m_merge) || o->m_node != m_node || o->m_parameter != m_parameter ||
-        o->m_component != m_component)
-        return false;
-    m_after = o->m_after;
-    return true;
+bool CurveCommand::sameTarget(const ValueCommand& other) const {
+    const auto& o = static_cast<const CurveCommand&>(other);
+    return ValueCommand::sameTarget(other) && o.m_parameter == m_parameter &&
+           o.m_component == m_component;
 }
 
 SourceCommand::SourceCommand(Document& doc, QString node, gl::ShaderStage stage, std::string before,
                              std::string after)
-    : QUndoCommand(QObject::tr("Edit %1 shader of %2").arg(gl::toString(stage), node)),
-      m_doc(doc),
-      m_node(std::move(node)),
-      m_stage(stage),
-      m_before(std::move(before)),
-      m_after(std::move(after)) {}
+    : ValueCommand(doc, QObject::tr("Edit %1 shader of %2").arg(gl::toString(stage), node), node,
+                   std::move(before), std::move(after)),
+      m_stage(stage) {}
 
 void SourceCommand::set(const std::string& code) {
     auto* generic = dynamic_cast<GenericNode*>(&m_doc.requireNode(m_node));
@@ -117,48 +84,19 @@ void SourceCommand::set(const std::string& code) {
     m_doc.nodeEdited(m_node);
 }
 
-void SourceCommand::undo() {
-    set(m_before);
-}
-
-void SourceCommand::redo() {
-    set(m_after);
-}
-
-bool SourceCommand::mergeWith(const QUndoCommand* other) {
-    const auto* o = static_cast<const SourceCommand*>(other);
-    if (!m_merge.follows(o->m_merge) || o->m_node != m_node || o->m_stage != m_stage) return false;
-    m_after = o->m_after;
-    return true;
+bool SourceCommand::sameTarget(const ValueCommand& other) const {
+    return ValueCommand::sameTarget(other) &&
+           static_cast<const SourceCommand&>(other).m_stage == m_stage;
 }
 
 CameraCommand::CameraCommand(Document& doc, QString node, Camera before, Camera after)
-    : QUndoCommand(QObject::tr("Move the camera of %1").arg(node)),
-      m_doc(doc),
-      m_node(std::move(node)),
-      m_before(before),
-      m_after(after) {}
+    : ValueCommand(doc, QObject::tr("Move the camera of %1").arg(node), node, before, after) {}
 
 void CameraCommand::set(const Camera& camera) {
     auto* mesh = dynamic_cast<GenericMeshNode*>(&m_doc.requireNode(m_node));
     if (!mesh) return;
     mesh->setCamera(camera);
     m_doc.nodeEdited(m_node);
-}
-
-void CameraCommand::undo() {
-    set(m_before);
-}
-
-void CameraCommand::redo() {
-    set(m_after);
-}
-
-bool CameraCommand::mergeWith(const QUndoCommand* other) {
-    const auto* o = static_cast<const CameraCommand*>(other);
-    if (!m_merge.follows(o->m_merge) || o->m_node != m_node) return false;
-    m_after = o->m_after;
-    return true;
 }
 
 MoveCommand::MoveCommand(Document& doc, QHash<QString, QPointF> before,
@@ -175,14 +113,6 @@ void MoveCommand::set(const QHash<QString, QPointF>& positions) {
             emit m_doc.nodeChanged(it.key());
         }
     }
-}
-
-void MoveCommand::undo() {
-    set(m_before);
-}
-
-void MoveCommand::redo() {
-    set(m_after);
 }
 
 }  // namespace gratin::workbench

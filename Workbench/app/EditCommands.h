@@ -20,18 +20,6 @@ class Document;
  * moving) record only the values and merge while they continue.
  */
 
-/** @brief When a mergeable command was last extended: edits merge only while they follow each
- *         other within a second (one drag, one burst of typing). */
-class MergeClock {
-public:
-    MergeClock();
-    /** @brief True (and takes its time) when @p later comes soon enough to merge. */
-    bool follows(const MergeClock& later);
-
-private:
-    qint64 m_last;
-};
-
 /** @brief A structural edit, already done when pushed: undo restores @p before, redo @p after. */
 class SnapshotCommand : public QUndoCommand {
 public:
@@ -45,85 +33,105 @@ private:
     bool m_done = true;
 };
 
-/** @brief A parameter's value; consecutive changes of one parameter merge (a slider drag). */
-class ParameterCommand : public QUndoCommand {
+/** @brief Whether a command continues the previous one: edits merge only while they follow each
+ *         other within a second (one drag, one burst of typing). */
+class MergeClock {
+public:
+    MergeClock();
+    /** @brief True (and takes its time) when @p later comes soon enough to merge. */
+    bool follows(const MergeClock& later);
+
+private:
+    qint64 m_last;
+};
+
+/**
+ * @brief An edit of one value of one node: undo sets the value before, redo the value after.
+ *        @p id (QUndoCommand::id) lets a following edit of the same target merge into it.
+ */
+template <class Value, int kId>
+class ValueCommand : public QUndoCommand {
+public:
+    ValueCommand(Document& doc, const QString& label, QString node, Value before, Value after)
+        : QUndoCommand(label),
+          m_doc(doc),
+          m_node(std::move(node)),
+          m_before(std::move(before)),
+          m_after(std::move(after)) {}
+    void undo() override { set(m_before); }
+    void redo() override { set(m_after); }
+    int id() const override { return kId; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = static_cast<const ValueCommand*>(other);
+        if (!sameTarget(*o) || !m_merge.follows(o->m_merge)) return false;
+        m_after = o->m_after;
+        return true;
+    }
+
+protected:
+    virtual void set(const Value& value) = 0;
+    virtual bool sameTarget(const ValueCommand& other) const { return other.m_node == m_node; }
+
+    Document& m_doc;
+    QString m_node;
+
+private:
+    Value m_before, m_after;
+    MergeClock m_merge;
+};
+
+/** @brief A parameter's value. */
+class ParameterCommand : public ValueCommand<std::vector<double>, 1> {
 public:
     ParameterCommand(Document& doc, QString node, QString parameter, std::vector<double> before,
                      std::vector<double> after);
-    void undo() override;
-    void redo() override;
-    int id() const override { return 1; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    void set(const std::vector<double>& value);
-    MergeClock m_merge;
-    Document& m_doc;
-    QString m_node, m_parameter;
-    std::vector<double> m_before, m_after;
+    void set(const std::vector<double>& value) override;
+    bool sameTarget(const ValueCommand& other) const override;
+    QString m_parameter;
 };
 
-/** @brief The keyframes of one parameter component; a drag of a key merges. */
-class CurveCommand : public QUndoCommand {
+/** @brief The keyframes of one parameter component. */
+class CurveCommand : public ValueCommand<Curve, 2> {
 public:
     CurveCommand(Document& doc, QString node, QString parameter, int component, Curve before,
                  Curve after);
-    void undo() override;
-    void redo() override;
-    int id() const override { return 2; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    void set(const Curve& curve);
-    MergeClock m_merge;
-    Document& m_doc;
-    QString m_node, m_parameter;
+    void set(const Curve& curve) override;
+    bool sameTarget(const ValueCommand& other) const override;
+    QString m_parameter;
     int m_component;
-    Curve m_before, m_after;
 };
 
-/** @brief A shader stage's code; typing merges into one command per stage. */
-class SourceCommand : public QUndoCommand {
+/** @brief A shader stage's code. */
+class SourceCommand : public ValueCommand<std::string, 3> {
 public:
     SourceCommand(Document& doc, QString node, gl::ShaderStage stage, std::string before,
                   std::string after);
-    void undo() override;
-    void redo() override;
-    int id() const override { return 3; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    void set(const std::string& code);
-    MergeClock m_merge;
-    Document& m_doc;
-    QString m_node;
+    void set(const std::string& code) override;
+    bool sameTarget(const ValueCommand& other) const override;
     gl::ShaderStage m_stage;
-    std::string m_before, m_after;
 };
 
-/** @brief A mesh node's camera; one orbit/pan/zoom gesture merges. */
-class CameraCommand : public QUndoCommand {
+/** @brief A mesh node's camera. */
+class CameraCommand : public ValueCommand<Camera, 4> {
 public:
     CameraCommand(Document& doc, QString node, Camera before, Camera after);
-    void undo() override;
-    void redo() override;
-    int id() const override { return 4; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    void set(const Camera& camera);
-    MergeClock m_merge;
-    Document& m_doc;
-    QString m_node;
-    Camera m_before, m_after;
+    void set(const Camera& camera) override;
 };
 
-/** @brief Positions of moved nodes in the graph editor. */
+/** @brief Positions of moved nodes in the graph editor (one drag; never merged). */
 class MoveCommand : public QUndoCommand {
 public:
     MoveCommand(Document& doc, QHash<QString, QPointF> before, QHash<QString, QPointF> after);
-    void undo() override;
-    void redo() override;
+    void undo() override { set(m_before); }
+    void redo() override { set(m_after); }
 
 private:
     void set(const QHash<QString, QPointF>& positions);
