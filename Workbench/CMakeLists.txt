@@ -41,6 +41,7 @@ add_library(gratin-workbench-ui STATIC
     app/LogPanel.cpp
     app/TimingsPanel.cpp
     app/GenericNodeDialog.cpp
+    app/NodeExportDialog.cpp
     app/SettingsDialog.cpp
     app/Autosave.cpp
     app/MainWindow.cpp

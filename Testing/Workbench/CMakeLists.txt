@@ -26,6 +26,8 @@ foreach(test_function
         aBadFileIsReportedAndTheOpenPipelineKept
         libraryIsSearchableAndQuickAddAddsByName
         genericNodeDialogCreatesTheNodeItDescribes
+        genericSettingsAreEditedUndoablyAndBadPortNamesRefused
+        aNodeExportedAsANodeTypeIsInTheLibraryAfterReload
         genericNodeSpecMakesANodeAndNamesWhatIsWrong)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.

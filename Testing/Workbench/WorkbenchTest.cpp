@@ -583,6 +583,53 @@ private slots:
         QCOMPARE(node->outputNames(), std::vector<std::string>{"sum"});
     }
 
+    void genericSettingsAreEditedUndoablyAndBadPortNamesRefused() {
+        auto w = window(kExamples + "figure6-max.gratin");
+        Document& doc = w->document();
+        w->scene().selectNodes({"max"});
+        settle();
+        auto* inputs = w->parameters().settings()->findChild<QLineEdit*>("inputs");
+        QVERIFY(inputs);
+        QSignalSpy messages(w->parameters().settings(), &NodeSettingsEditor::message);
+        inputs->setText("img1, gl_Position");
+        emit inputs->editingFinished();
+        QCOMPARE(messages.count(), 1);
+        QCOMPARE(doc.node("max")->inputNames(), (std::vector<std::string>{"img1", "img2"}));
+        QCOMPARE(inputs->text(), QString("img1, img2"));
+        // A third input: the edges of the other two stay.
+        inputs = w->parameters().settings()->findChild<QLineEdit*>("inputs");
+        inputs->setText("img1, img2, img3");
+        emit inputs->editingFinished();
+        settle();
+        QCOMPARE(doc.node("max")->inputCount(), 3);
+        QCOMPARE(int(doc.graph().connections().size()), 2);
+        doc.undoStack().undo();
+        QCOMPARE(doc.node("max")->inputCount(), 2);
+        doc.undoStack().setClean();
+    }
+
+    void aNodeExportedAsANodeTypeIsInTheLibraryAfterReload() {
+        QTemporaryDir dir;
+        qputenv("GRATIN_NODE_PATH", dir.path().toUtf8());
+        auto w = window(kExamples + "figure6-max.gratin");
+        NodeTypeInfo info;
+        info.id = "test.maximum";
+        info.name = "Maximum";
+        info.path = "Test/";
+        QVERIFY(w->exportNode("max", info, dir.filePath("maximum.gratin-node")));
+        QVERIFY(w->document().registry().find("test.maximum", 1));
+        QVERIFY(w->library().itemOf("test.maximum", 1));
+        const QString added = w->document().addNode("test.maximum", 1, QPointF(0, 400));
+        w->document().connectPorts("img1", 0, added, 0);
+        w->document().connectPorts("img2", 0, added, 1);
+        settle();
+        w->document().gpu().makeCurrent();
+        QCOMPARE(gl::readbackImage(*w->document().texture(added, 0)).pixels,
+                 gl::readbackImage(*w->document().texture("max", 0)).pixels);
+        qunsetenv("GRATIN_NODE_PATH");
+        w->document().undoStack().setClean();
+    }
+
     void genericNodeSpecMakesANodeAndNamesWhatIsWrong() {
         auto w = window();
         GenericNodeSpec spec;

@@ -11,22 +11,12 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "PortNames.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericNode.h"
 #include "gratin/engine/NodeRegistry.h"
 
 namespace gratin::workbench {
-
-namespace {
-
-std::vector<std::string> splitNames(const QString& text) {
-    std::vector<std::string> out;
-    for (const QString& part : text.split(',', Qt::SkipEmptyParts))
-        if (!part.trimmed().isEmpty()) out.push_back(part.trimmed().toStdString());
-    return out;
-}
-
-}  // namespace
 
 std::unique_ptr<Node> makeGenericNode(const NodeRegistry& registry, const GenericNodeSpec& spec) {
     std::unique_ptr<Node> node = registry.create(spec.kind, 1);
@@ -141,8 +131,8 @@ GenericNodeDialog::GenericNodeDialog(const NodeRegistry& registry, const std::st
 GenericNodeSpec GenericNodeDialog::spec() const {
     GenericNodeSpec s;
     s.kind = m_kind->currentData().toString().toStdString();
-    s.inputs = splitNames(m_inputs->text());
-    s.outputs = splitNames(m_outputs->text());
+    s.inputs = splitPortNames(m_inputs->text());
+    s.outputs = splitPortNames(m_outputs->text());
     s.glslVersion = m_glsl->text().trimmed().toStdString();
     s.render.blend = *blendFromString(m_blend->currentText().toStdString());
     s.render.depth = *depthTestFromString(m_depth->currentText().toStdString());

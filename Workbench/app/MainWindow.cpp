@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
@@ -22,6 +23,7 @@
 #include "GraphScene.h"
 #include "GraphView.h"
 #include "LogPanel.h"
+#include "NodeExportDialog.h"
 #include "NodeLibraryPanel.h"
 #include "ParameterPanel.h"
 #include "ShaderPanel.h"
@@ -29,6 +31,8 @@
 #include "ViewerPanel.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GroupNode.h"
+#include "gratin/engine/NodeFile.h"
+#include "gratin/engine/NodeLibrary.h"
 
 namespace gratin::workbench {
 
@@ -188,6 +192,7 @@ void MainWindow::createMenus() {
     edit->addSeparator();
     edit->addAction(tr("New &generic node…"), QKeySequence(tr("Ctrl+Shift+N")), this,
                     &MainWindow::newGenericNode);
+    edit->addAction(tr("&Export as node type…"), this, &MainWindow::exportSelection);
     edit->addAction(tr("Add node by &name…"), QKeySequence(tr("Ctrl+Space")), m_view,
                     &GraphView::showQuickAdd);
 
@@ -390,6 +395,49 @@ void MainWindow::newGenericNode() {
     if (!node) return;
     tryEdit(
         [&] { m_scene->selectNodes({m_doc->addNode(std::move(node), m_view->placementPoint())}); });
+}
+
+void MainWindow::exportSelection() {
+    const QStringList selected = m_scene->selectedNodes();
+    if (selected.size() != 1) {
+        report(tr("select one group or generic node to export it as a node type"));
+        return;
+    }
+    const QStringList dirs = m_settings.nodeDirectories;
+    const QString directory =
+        dirs.isEmpty()
+            ? QFileInfo(QString::fromStdString(NodeLibrary::settingsFile())).absolutePath() +
+                  "/nodes"
+            : dirs.front();
+    NodeExportDialog dialog(selected.front(), directory, this);
+    if (dialog.exec() == QDialog::Accepted)
+        exportNode(selected.front(), dialog.info(), dialog.path());
+}
+
+bool MainWindow::exportNode(const QString& node, const NodeTypeInfo& info, const QString& path) {
+    Node* n = m_doc->node(node);
+    if (!n) return false;
+    try {
+        QDir().mkpath(QFileInfo(path).absolutePath());
+        saveNodeFile(*n, info, path.toStdString());
+    } catch (const std::exception& e) {
+        report(tr("cannot export %1: %2").arg(node, QString::fromUtf8(e.what())));
+        return false;
+    }
+    report(tr("exported %1 as %2 v%3 to %4")
+               .arg(node, QString::fromStdString(info.id))
+               .arg(info.version)
+               .arg(path));
+    const QString dir = QFileInfo(path).absolutePath();
+    bool inLibrary = false;
+    for (const std::string& d : NodeLibrary::searchPath())
+        inLibrary = inLibrary || QFileInfo(QString::fromStdString(d)).absoluteFilePath() == dir;
+    if (inLibrary)
+        reloadLibrary();
+    else
+        report(
+            tr("%1 is not a node directory: add it in Preferences to use the new type").arg(dir));
+    return true;
 }
 
 void MainWindow::reloadLibrary() {

@@ -67,6 +67,9 @@ public:
     void groupSelection();
     void ungroupSelection();
     void newGenericNode();
+    /** @brief Saves the selected group or generic node as a node file at @p path (the dialog's
+     *         choices), then reloads the library. Errors are reported; returns success. */
+    bool exportNode(const QString& node, const NodeTypeInfo& info, const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -81,6 +84,7 @@ private:
     bool save();
     bool saveAs();
     void reloadLibrary();
+    void exportSelection();
     void editSettings();
     void updateTitle();
     void addRecent(const QString& path);

@@ -1,6 +1,7 @@
 #include "NodeSettingsEditor.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -10,7 +11,9 @@
 #include <QToolButton>
 
 #include "Document.h"
+#include "PortNames.h"
 #include "gratin/engine/Error.h"
+#include "gratin/engine/GenericNode.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
@@ -94,6 +97,101 @@ NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidg
     connect(m_fixedSize, &QCheckBox::toggled, this, &NodeSettingsEditor::applySize);
     connect(m_width, &QSpinBox::editingFinished, this, &NodeSettingsEditor::applySize);
     connect(m_height, &QSpinBox::editingFinished, this, &NodeSettingsEditor::applySize);
+    if (auto* generic = dynamic_cast<GenericNode*>(n)) addGenericSettings(form, *generic);
+}
+
+namespace {
+
+/** A combo box of the named values of an enum, set to @p current. */
+template <class E>
+QComboBox* enumBox(std::initializer_list<E> values, E current) {
+    using gratin::toString;  // Filter and Wrap live in gl::, their names in gratin::
+    auto* box = new QComboBox;
+    for (E v : values) {
+        box->addItem(toString(v), int(v));
+        if (v == current) box->setCurrentIndex(box->count() - 1);
+    }
+    return box;
+}
+
+}  // namespace
+
+void NodeSettingsEditor::editGeneric(const QString& what,
+                                     const std::function<void(GenericNode&)>& change) {
+    try {
+        m_doc.editSettings(m_node, tr("Change the %1 of %2").arg(what, m_node),
+                           [&](Node& n) { change(dynamic_cast<GenericNode&>(n)); });
+    } catch (const Error& e) {
+        emit message(QString::fromUtf8(e.what()));
+    }
+}
+
+void NodeSettingsEditor::addGenericSettings(QFormLayout* form, GenericNode& generic) {
+    auto* inputs = new QLineEdit(joinPortNames(generic.inputNames()));
+    auto* outputs = new QLineEdit(joinPortNames(generic.outputNames()));
+    auto* glsl = new QLineEdit(QString::fromStdString(generic.glslVersion()));
+    inputs->setObjectName("inputs");
+    outputs->setObjectName("outputs");
+    inputs->setToolTip(tr("Comma-separated; each becomes a sampler of the header"));
+    outputs->setToolTip(tr("Comma-separated; each becomes an output of the header"));
+    form->addRow(tr("Inputs"), inputs);
+    form->addRow(tr("Outputs"), outputs);
+    form->addRow(tr("GLSL"), glsl);
+    const auto editPorts = [this, inputs, outputs] {
+        Node* n = m_doc.node(m_node);
+        if (!n) return;
+        const auto in = splitPortNames(inputs->text()), out = splitPortNames(outputs->text());
+        if (in == n->inputNames() && out == n->outputNames()) return;
+        editGeneric(tr("ports"), [&](GenericNode& g) { g.setPortNames(in, out); });
+        if (Node* now = m_doc.node(m_node)) {  // refused: show what the node has
+            inputs->setText(joinPortNames(now->inputNames()));
+            outputs->setText(joinPortNames(now->outputNames()));
+        }
+    };
+    connect(inputs, &QLineEdit::editingFinished, this, editPorts);
+    connect(outputs, &QLineEdit::editingFinished, this, editPorts);
+    connect(glsl, &QLineEdit::editingFinished, this, [this, glsl] {
+        auto* g = dynamic_cast<GenericNode*>(m_doc.node(m_node));
+        if (!g || g->glslVersion() == glsl->text().trimmed().toStdString()) return;
+        const std::string version = glsl->text().trimmed().toStdString();
+        editGeneric(tr("GLSL version"), [&](GenericNode& n) { n.setGlslVersion(version); });
+        if (auto* now = dynamic_cast<GenericNode*>(m_doc.node(m_node)))
+            glsl->setText(QString::fromStdString(now->glslVersion()));
+    });
+
+    const RenderSettings r = generic.renderSettings();
+    QComboBox* blend = enumBox({Blend::None, Blend::Add, Blend::Alpha}, r.blend);
+    QComboBox* depth = enumBox({DepthTest::Less, DepthTest::LessEqual, DepthTest::Greater,
+                                DepthTest::Always, DepthTest::Off},
+                               r.depth);
+    QComboBox* filter = enumBox({gl::Filter::Nearest, gl::Filter::Linear}, r.filter);
+    QComboBox* wrap = enumBox({gl::Wrap::ClampToEdge, gl::Wrap::Repeat, gl::Wrap::MirroredRepeat,
+                               gl::Wrap::ClampToBorder},
+                              r.wrap);
+    auto* clear = new QLineEdit(
+        QString("%1 %2 %3 %4").arg(r.clear.r).arg(r.clear.g).arg(r.clear.b).arg(r.clear.a));
+    clear->setToolTip(tr("Clear colour, RGBA"));
+    form->addRow(tr("Blending"), blend);
+    form->addRow(tr("Depth test"), depth);
+    form->addRow(tr("Filtering"), filter);
+    form->addRow(tr("Wrapping"), wrap);
+    form->addRow(tr("Clear colour"), clear);
+    const auto editRender = [this, blend, depth, filter, wrap, clear] {
+        auto* g = dynamic_cast<GenericNode*>(m_doc.node(m_node));
+        if (!g) return;
+        RenderSettings s = g->renderSettings();
+        s.blend = Blend(blend->currentData().toInt());
+        s.depth = DepthTest(depth->currentData().toInt());
+        s.filter = gl::Filter(filter->currentData().toInt());
+        s.wrap = gl::Wrap(wrap->currentData().toInt());
+        const QStringList c = clear->text().split(' ', Qt::SkipEmptyParts);
+        for (int i = 0; i < 4 && i < c.size(); ++i) s.clear[i] = c[i].toFloat();
+        if (s == g->renderSettings()) return;
+        editGeneric(tr("OpenGL settings"), [&](GenericNode& n) { n.setRenderSettings(s); });
+    };
+    for (QComboBox* box : {blend, depth, filter, wrap})
+        connect(box, &QComboBox::activated, this, editRender);
+    connect(clear, &QLineEdit::editingFinished, this, editRender);
 }
 
 void NodeSettingsEditor::setFile(const QString& path) {

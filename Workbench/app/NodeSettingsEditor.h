@@ -1,10 +1,16 @@
 #pragma once
 
 #include <QWidget>
+#include <functional>
 
 class QCheckBox;
+class QFormLayout;
 class QLineEdit;
 class QSpinBox;
+
+namespace gratin {
+class GenericNode;
+}
 
 namespace gratin::workbench {
 
@@ -12,7 +18,10 @@ class Document;
 
 /**
  * @brief The settings of a node that are not parameters: the file of an image loader, an image
- *        saver or an object node (with a file browser), and the output size override.
+ *        saver or an object node (with a file browser), the output size override, and for
+ *        generic nodes their ports, GLSL version and OpenGL settings (paper Figure 5). Each
+ *        change is one undoable edit; a refused one (a port name that is no GLSL identifier)
+ *        says why and shows the node's setting again.
  */
 class NodeSettingsEditor : public QWidget {
     Q_OBJECT
@@ -29,6 +38,9 @@ signals:
 
 private:
     void applySize();
+    void addGenericSettings(QFormLayout* form, GenericNode& generic);
+    /** Applies @p change to the generic node as an undoable edit labelled @p what. */
+    void editGeneric(const QString& what, const std::function<void(GenericNode&)>& change);
 
     Document& m_doc;
     QString m_node;

@@ -245,7 +245,19 @@ ParameterEditor* ParameterPanel::editor(const QString& parameter) const {
 }
 
 void ParameterPanel::rebuild() {
-    while (m_form->rowCount() > 0) m_form->removeRow(0);
+    // Later, not now: rebuild() may run inside a slot of one of these widgets (an edit of the
+    // node's settings rebuilds the pipeline).
+    while (m_form->rowCount() > 0) {
+        const QFormLayout::TakeRowResult row = m_form->takeRow(0);
+        for (QLayoutItem* item : {row.labelItem, row.fieldItem}) {
+            if (!item) continue;
+            if (QWidget* widget = item->widget()) {
+                widget->hide();
+                widget->deleteLater();
+            }
+            delete item;
+        }
+    }
     m_editors.clear();
     m_settings = nullptr;
     Node* n = m_doc.node(m_node);
