@@ -305,13 +305,6 @@ private slots:
             auto w = window(kExamples + "blend.gratin");
             w->scene().selectNodes({"blend"});
             w->document().setParameter("blend", "amount", {0.25});
-            // Relative image paths must still work from the new folder: use absolute ones.
-            for (const char* loader : {"cat", "coffee"}) {
-                NodeSettingsEditor editor(w->document(), loader);
-                editor.setFile(
-                    QString(GRATIN_SOURCE_DIR "/Testing/Data/") +
-                    (loader == std::string("cat") ? "chelsea-240.png" : "coffee-240.png"));
-            }
             settle();
             QVERIFY(w->document().isModified());
             QVERIFY(w->saveFile(path));
@@ -319,10 +312,13 @@ private slots:
             saved = w->document().text();
             shown = viewerImage(*w);
         }
+        // The images' relative paths were rewritten from the new folder.
+        QVERIFY(saved.find("../../Testing") == std::string::npos);
         auto w = window(path);
         w->scene().selectNodes({"blend"});
         settle();
         QCOMPARE(w->document().text(), saved);
+        QVERIFY(w->document().node("cat")->error().empty());
         QCOMPARE(viewerImage(*w), shown);
     }
 

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include "EditCommands.h"
+#include "FileSettings.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericMeshNode.h"
 #include "gratin/engine/GenericNode.h"
@@ -82,9 +83,21 @@ void Document::openText(const std::string& text, const QString& path) {
 }
 
 void Document::save(const QString& path) {
-    savePipeline(*m_graph, path.toStdString());
+    // Relative files are relative to the pipeline's folder: saved elsewhere, they are rewritten
+    // to name the same files from there.
+    const std::string oldBase = m_graph->baseDirectory();
+    const std::string newBase = QFileInfo(path).absolutePath().toStdString();
+    m_gpu.makeCurrent();
+    rebaseFileSettings(*m_graph, oldBase, newBase);
+    m_graph->setBaseDirectory(newBase);
+    try {
+        savePipeline(*m_graph, path.toStdString());
+    } catch (...) {
+        rebaseFileSettings(*m_graph, newBase, oldBase);
+        m_graph->setBaseDirectory(oldBase);
+        throw;
+    }
     m_filePath = QFileInfo(path).absoluteFilePath();
-    m_graph->setBaseDirectory(QFileInfo(path).absolutePath().toStdString());
     m_undo.setClean();
     emit filePathChanged(m_filePath);
 }
@@ -115,20 +128,20 @@ auto Document::editStructure(const QString& label, Edit&& edit) {
     const std::string before = text();
     try {
         auto result = edit();
-        m_undo.push(new SnapshotCommand(*this, label, before, text()));
+        m_undo.push(new SnapshotCommand(*this, label, before, text(), m_graph->baseDirectory()));
         emit structureChanged();
         requestEvaluation();
         return result;
     } catch (...) {
-        if (text() != before) restore(before);  // a refused edit leaves nothing behind
+        if (text() != before) restore(before, m_graph->baseDirectory());  // nothing left behind
         throw;
     }
 }
 
-void Document::restore(const std::string& text) {
+void Document::restore(const std::string& text, const std::string& baseDirectory) {
     m_gpu.makeCurrent();
     auto graph = parsePipeline(text, *m_registry, m_filePath.toStdString());
-    graph->setBaseDirectory(m_graph->baseDirectory());
+    graph->setBaseDirectory(baseDirectory);
     replaceGraph(std::move(graph));
 }
 

@@ -134,8 +134,9 @@ private:
     /** @brief Runs a structural edit and records it: text before and after, restored by undo. */
     template <class Edit>
     auto editStructure(const QString& label, Edit&& edit);
-    /** @brief Replaces the graph by the pipeline of @p text (undo / redo of a structural edit). */
-    void restore(const std::string& text);
+    /** @brief Replaces the graph by the pipeline of @p text, its relative paths starting at
+     *         @p baseDirectory (undo / redo of a structural edit). */
+    void restore(const std::string& text, const std::string& baseDirectory);
     void replaceGraph(std::unique_ptr<Graph> graph);
     Node& requireNode(const QString& path);
     void nodeEdited(const QString& name);

@@ -15,16 +15,20 @@ constexpr qint64 kMergeWindowMs = 1000;
 }  // namespace
 
 SnapshotCommand::SnapshotCommand(Document& doc, const QString& label, std::string before,
-                                 std::string after)
-    : QUndoCommand(label), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)) {}
+                                 std::string after, std::string baseDirectory)
+    : QUndoCommand(label),
+      m_doc(doc),
+      m_before(std::move(before)),
+      m_after(std::move(after)),
+      m_baseDirectory(std::move(baseDirectory)) {}
 
 void SnapshotCommand::undo() {
-    m_doc.restore(m_before);
+    m_doc.restore(m_before, m_baseDirectory);
 }
 
 void SnapshotCommand::redo() {
     if (std::exchange(m_done, false)) return;  // pushed after the edit was made
-    m_doc.restore(m_after);
+    m_doc.restore(m_after, m_baseDirectory);
 }
 
 MergeClock::MergeClock() : m_last(QDateTime::currentMSecsSinceEpoch()) {}

@@ -20,16 +20,18 @@ class Document;
  * moving) record only the values and merge while they continue.
  */
 
-/** @brief A structural edit, already done when pushed: undo restores @p before, redo @p after. */
+/** @brief A structural edit, already done when pushed: undo restores @p before, redo @p after.
+ *         The pipeline's folder goes with the text: its relative file paths start there. */
 class SnapshotCommand : public QUndoCommand {
 public:
-    SnapshotCommand(Document& doc, const QString& label, std::string before, std::string after);
+    SnapshotCommand(Document& doc, const QString& label, std::string before, std::string after,
+                    std::string baseDirectory);
     void undo() override;
     void redo() override;
 
 private:
     Document& m_doc;
-    std::string m_before, m_after;
+    std::string m_before, m_after, m_baseDirectory;
     bool m_done = true;
 };
 

@@ -11,47 +11,12 @@
 #include <QToolButton>
 
 #include "Document.h"
+#include "FileSettings.h"
 #include "PortNames.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericNode.h"
-#include "gratin/nodes/GenericObjectNode.h"
-#include "gratin/nodes/ImageLoaderNode.h"
-#include "gratin/nodes/ImageSaverNode.h"
 
 namespace gratin::workbench {
-
-namespace {
-
-/** The file setting of the node types that have one: its text and how to set it. */
-struct FileSetting {
-    std::string file;
-    std::function<void(Node&, const std::string&)> set;
-    const char* filter;
-};
-
-std::optional<FileSetting> fileSettingOf(Node& n) {
-    if (auto* loader = dynamic_cast<nodes::ImageLoaderNode*>(&n))
-        return FileSetting{loader->file(),
-                           [](Node& m, const std::string& f) {
-                               static_cast<nodes::ImageLoaderNode&>(m).setFile(f);
-                           },
-                           "Images (*.exr *.png *.jpg *.jpeg *.tif *.tiff);;All files (*)"};
-    if (auto* saver = dynamic_cast<nodes::ImageSaverNode*>(&n))
-        return FileSetting{saver->file(),
-                           [](Node& m, const std::string& f) {
-                               static_cast<nodes::ImageSaverNode&>(m).setFile(f);
-                           },
-                           "Images (*.exr *.png);;All files (*)"};
-    if (auto* object = dynamic_cast<nodes::GenericObjectNode*>(&n))
-        return FileSetting{object->meshFile(),
-                           [](Node& m, const std::string& f) {
-                               static_cast<nodes::GenericObjectNode&>(m).setMeshFile(f);
-                           },
-                           "Meshes (*.obj *.ply *.stl *.vtp *.vtk);;All files (*)"};
-    return std::nullopt;
-}
-
-}  // namespace
 
 NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidget* parent)
     : QWidget(parent),

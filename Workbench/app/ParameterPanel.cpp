@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -267,10 +268,6 @@ void ParameterPanel::rebuild() {
     }
     m_title->setText(QString("<b>%1</b> — %2")
                          .arg(m_node.toHtmlEscaped(), QString::fromStdString(n->typeInfo().name)));
-    auto* settings = new NodeSettingsEditor(m_doc, m_node);
-    connect(settings, &NodeSettingsEditor::message, this, &ParameterPanel::message);
-    m_settings = settings;
-    m_form->addRow(settings);
     if (n->parameters().empty()) m_form->addRow(new QLabel(tr("This node has no parameters.")));
     for (const Parameter& p : n->parameters()) {
         auto* editor = new ParameterEditor(p);
@@ -306,6 +303,13 @@ void ParameterPanel::rebuild() {
             m_doc.undoStack().endMacro();
         });
     }
+    // The node's settings after its parameters, which are what one tweaks most.
+    auto* group = new QGroupBox(tr("Settings"));
+    auto* groupLayout = new QVBoxLayout(group);
+    m_settings = new NodeSettingsEditor(m_doc, m_node);
+    connect(m_settings, &NodeSettingsEditor::message, this, &ParameterPanel::message);
+    groupLayout->addWidget(m_settings);
+    m_form->addRow(group);
     refreshValues();
 }
 

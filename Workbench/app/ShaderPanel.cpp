@@ -29,6 +29,7 @@ ShaderPanel::ShaderPanel(Document& doc, QWidget* parent)
       m_messages(new QListWidget) {
     m_messages->setObjectName("shaderMessages");
     m_messages->setMaximumHeight(110);
+    m_messages->setMinimumHeight(24);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_title);
@@ -96,6 +97,9 @@ void ShaderPanel::rebuild() {
         code->setPlainText(QString::fromStdString(generic->source(stage)));
         new GlslHighlighter(code->document());
         connect(code, &QPlainTextEdit::textChanged, &m_recompile, qOverload<>(&QTimer::start));
+        // Small minimums: the panel shares its dock area with the viewer, which must not shrink.
+        header->setMinimumHeight(24);
+        code->setMinimumHeight(48);
         auto* splitter = new QSplitter(Qt::Vertical);
         splitter->addWidget(header);
         splitter->addWidget(code);
