@@ -2,12 +2,14 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QClipboard>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSlider>
@@ -453,6 +455,11 @@ private slots:
         QVERIFY(doc.node(group + "/max"));
         const Image grouped = gl::readbackImage(*doc.texture(group, 0));
         QCOMPARE(grouped.pixels, result.pixels);
+        // Nodes inside the group can be viewed by path.
+        auto* sourceNode = w->viewer().selector()->findChild<QComboBox*>("sourceNode");
+        QVERIFY(sourceNode->findText(group + "/max") >= 0);
+        w->viewer().selector()->setSource({group + "/max", 0});
+        QVERIFY(doc.texture(group + "/max", 0));
         w->ungroupSelection();
         settle();
         QCOMPARE(int(doc.graph().nodeCount()), 3);
@@ -561,6 +568,19 @@ private slots:
         QCOMPARE(int(w->document().graph().nodeCount()), 1);
         QCOMPARE(w->document().graph().node(w->document().graph().nodeIds().front()).typeInfo().id,
                  std::string("gratin.generic.pingpong"));
+
+        // A type dragged from the library and dropped on the pipeline.
+        QMimeData mime;
+        mime.setData(kNodeTypeMime, "gratin.filter.fft\n1");
+        const QPoint at = w->graphView().viewport()->rect().center();
+        QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(w->graphView().viewport(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(w->graphView().viewport(), &drop);
+        settle();
+        QCOMPARE(int(w->document().graph().nodeCount()), 2);
+        QCOMPARE(w->scene().selectedNodes().size(), 1);
         w->document().undoStack().setClean();
     }
 
@@ -601,6 +621,22 @@ private slots:
         QCOMPARE(int(doc.graph().connections().size()), 2);
         doc.undoStack().undo();
         QCOMPARE(doc.node("max")->inputCount(), 2);
+        // A new parameter becomes a uniform the code can use; a bad name is refused.
+        settle();
+        NodeSettingsEditor* settings = w->parameters().settings();
+        settings->findChild<QLineEdit*>("newParameterName")->setText("gain");
+        settings->findChild<QToolButton*>("addParameter")->click();
+        settle();
+        QVERIFY(doc.node("max")->parameters().find("gain"));
+        QVERIFY(w->parameters().editor("gain"));
+        auto* generic = dynamic_cast<GenericNode*>(doc.node("max"));
+        QVERIFY(generic->header(gl::ShaderStage::Fragment).find("uniform float gain") !=
+                std::string::npos);
+        settings = w->parameters().settings();
+        QSignalSpy refused(settings, &NodeSettingsEditor::message);
+        settings->findChild<QLineEdit*>("newParameterName")->setText("not an identifier");
+        settings->findChild<QToolButton*>("addParameter")->click();
+        QCOMPARE(refused.count(), 1);
         doc.undoStack().setClean();
     }
 

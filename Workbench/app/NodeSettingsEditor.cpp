@@ -157,6 +157,46 @@ void NodeSettingsEditor::addGenericSettings(QFormLayout* form, GenericNode& gene
     for (QComboBox* box : {blend, depth, filter, wrap})
         connect(box, &QComboBox::activated, this, editRender);
     connect(clear, &QLineEdit::editingFinished, this, editRender);
+
+    // User parameters: each is a uniform of the header.
+    auto* name = new QLineEdit;
+    name->setObjectName("newParameterName");
+    name->setPlaceholderText(tr("name"));
+    auto* type = new QComboBox;
+    type->setObjectName("newParameterType");
+    for (const char* t : {"float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4",
+                          "color", "mat4"})
+        type->addItem(t);
+    auto* add = new QToolButton;
+    add->setText(tr("Add"));
+    add->setObjectName("addParameter");
+    auto* addRow = new QHBoxLayout;
+    addRow->addWidget(name, 1);
+    addRow->addWidget(type);
+    addRow->addWidget(add);
+    form->addRow(tr("New parameter"), addRow);
+    connect(add, &QToolButton::clicked, this, [this, name, type] {
+        const std::string parameterName = name->text().trimmed().toStdString();
+        const auto parameterType = parameterTypeFromString(type->currentText().toStdString());
+        editGeneric(tr("parameters"), [&](GenericNode& g) {
+            g.addUserParameter(Parameter(parameterName, *parameterType));
+        });
+    });
+    if (generic.parameters().empty()) return;
+    auto* existing = new QComboBox;
+    for (const Parameter& p : generic.parameters())
+        existing->addItem(QString::fromStdString(p.name()));
+    auto* remove = new QToolButton;
+    remove->setText(tr("Remove"));
+    auto* removeRow = new QHBoxLayout;
+    removeRow->addWidget(existing, 1);
+    removeRow->addWidget(remove);
+    form->addRow(tr("Parameter"), removeRow);
+    connect(remove, &QToolButton::clicked, this, [this, existing] {
+        const std::string parameterName = existing->currentText().toStdString();
+        editGeneric(tr("parameters"),
+                    [&](GenericNode& g) { g.removeUserParameter(parameterName); });
+    });
 }
 
 void NodeSettingsEditor::setFile(const QString& path) {

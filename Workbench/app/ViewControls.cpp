@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "Document.h"
+#include "gratin/engine/GroupNode.h"
 
 namespace gratin::workbench {
 
@@ -57,10 +58,19 @@ void SourceSelector::refill() {
     const OutputRef current = source();
     m_filling = true;
     m_node->clear();
-    Graph& graph = m_doc.graph();
-    for (NodeId id : graph.nodeIds())
-        if (graph.node(id).outputCount() > 0)
-            m_node->addItem(QString::fromStdString(graph.node(id).name()));
+    // Nodes inside groups too, by path ("group/inner"); not the groups' port proxies.
+    const std::function<void(Graph&, const QString&)> add = [&](Graph& graph,
+                                                                const QString& prefix) {
+        for (NodeId id : graph.nodeIds()) {
+            Node& n = graph.node(id);
+            const QString path = prefix + QString::fromStdString(n.name());
+            if (n.outputCount() > 0 && !dynamic_cast<GroupInputNode*>(&n) &&
+                !dynamic_cast<GroupOutputNode*>(&n))
+                m_node->addItem(path);
+            if (auto* group = dynamic_cast<GroupNode*>(&n)) add(group->inner(), path + "/");
+        }
+    };
+    add(m_doc.graph(), "");
     const int index = m_node->findText(current.node);
     m_node->setCurrentIndex(index >= 0 ? index : (m_node->count() ? 0 : -1));
     fillOutputs();
