@@ -67,19 +67,22 @@ void BM_ParameterToViewer(benchmark::State& state) {
     viewer.repaint();
     const QString node = changedNode(state);
     double gain = 1.0;
-    double uiMs = 0.0;
+    double uiMs = 0.0, evaluateMs = 0.0;
     for (auto _ : state) {
         gain = gain == 1.0 ? 0.999 : 1.0;
         QElapsedTimer ui;
         ui.start();
         doc.setParameter(node, "gain", {gain});  // the edit, as the parameter panel makes it
         doc.evaluateNow();                       // what the event loop runs next
-        viewer.repaint();                        // the viewer draws the new texture
+        evaluateMs += double(ui.nsecsElapsed()) * 1e-6;
+        viewer.repaint();  // the viewer draws the new texture
         uiMs += double(ui.nsecsElapsed()) * 1e-6;
         viewer.makeCurrent();
         glFinish();  // the pixels are on screen once the GPU is done
     }
     state.counters["ui_thread_ms"] = benchmark::Counter(uiMs, benchmark::Counter::kAvgIterations);
+    state.counters["evaluate_ms"] =
+        benchmark::Counter(evaluateMs, benchmark::Counter::kAvgIterations);
     doc.undoStack().setClean();
 }
 
