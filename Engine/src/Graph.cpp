@@ -244,7 +244,8 @@ void Graph::rebuild() {
             Frame& f = stack.back();
             Entry& e = *m_entries[index(f.id)];
             bool descended = false;
-            while (f.port < e.outputs.size() && !descended) {
+            // descended first: after a push_back, f may refer to freed storage.
+            while (!descended && f.port < e.outputs.size()) {
                 const auto& targets = e.outputs[f.port];
                 if (f.target >= targets.size()) {
                     ++f.port;

@@ -23,6 +23,9 @@ foreach(test_function
         keyframeToggleAnimatesAParameter
         closingAsksBeforeLosingChanges
         autosaveIsOfferedForRecoveryAfterACrash
+        reloadUndoAndTimelineKeepWorkTimeAndSavedState
+        aRecoveryThatFailsKeepsTheAutosave
+        probeReadsTheShownTexelOfAMipLevel
         aBadFileIsReportedAndTheOpenPipelineKept
         libraryIsSearchableAndQuickAddAddsByName
         genericNodeDialogCreatesTheNodeItDescribes

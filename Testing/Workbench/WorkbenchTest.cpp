@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -540,6 +541,68 @@ private slots:
         QVERIFY(w->document().filePath().endsWith("blend.gratin"));
         QVERIFY(Autosave::pending().isEmpty());
         w->document().undoStack().setClean();
+    }
+
+    void reloadUndoAndTimelineKeepWorkTimeAndSavedState() {
+        auto w = window(kExamples + "blend.gratin");
+        Document& doc = w->document();
+        // A library reload keeps unsaved work unsaved.
+        doc.setParameter("blend", "amount", {0.3});
+        w->library().reloadRequested();
+        QVERIFY(doc.isModified());
+        QCOMPARE(doc.node("blend")->parameters().at("amount").component(0), 0.3f);
+        // Undoing a structural edit does not move the current frame.
+        doc.setFrame(30);
+        doc.addNode("gratin.generic.image", 1, QPointF(0, 400));
+        doc.setFrame(40);
+        doc.undoStack().undo();
+        QCOMPARE(doc.graph().frame(), 40);
+        // Setting the timeline it already has is no edit.
+        doc.undoStack().setClean();
+        doc.setTimeline(doc.graph().timeline());
+        QVERIFY(!doc.isModified());
+    }
+
+    void aRecoveryThatFailsKeepsTheAutosave() {
+        QDir().mkpath(Autosave::directory());
+        const QString crashed = Autosave::directory() + "/999999998.gratin";
+        QFile file(crashed);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(
+            "<?xml version=\"1.0\"?>\n<gratin format=\"1\">\n  <node type=\"no.such.type\" "
+            "version=\"1\" name=\"x\" />\n</gratin>\n");
+        file.close();
+        auto w = window();
+        answerNextMessageBox(QMessageBox::Yes);
+        w->offerRecovery();
+        settle();
+        QVERIFY(QFile::exists(crashed));
+        QVERIFY(w->log().toPlainText().contains("cannot recover"));
+        QCOMPARE(int(w->document().graph().nodeCount()), 0);
+        Autosave::discard(Autosave::pending().front());
+    }
+
+    void probeReadsTheShownTexelOfAMipLevel() {
+        auto w = window(kExamples + "figure9-minmax.gratin");
+        w->viewer().selector()->setSource({"minmax", 1});
+        ViewSettings settings = w->viewer().settingsBar()->settings();
+        settings.level = 2;
+        w->viewer().settingsBar()->setSettings(settings);
+        settle();
+        ViewerWidget* viewer = w->viewer().viewer();
+        const gl::Texture2D* texture = w->document().texture("minmax", 1);
+        QVERIFY(texture && texture->levels() > 2);
+        const QPointF texel(texture->width() - 0.5, texture->height() - 0.5);  // the top right
+        viewer->probeAt(texel);
+        QVERIFY(viewer->probe());
+        const int w2 = std::max(1, texture->width() >> 2), h2 = std::max(1, texture->height() >> 2);
+        QCOMPARE(viewer->probe()->x, w2 - 1);
+        QCOMPARE(viewer->probe()->y, h2 - 1);
+        w->document().gpu().makeCurrent();
+        const Image level = gl::readbackImage(*texture, 2);
+        const std::size_t at = std::size_t(w2 - 1) * 4;  // top row of the image = last texel row
+        for (int c = 0; c < 4; ++c)
+            QCOMPARE(viewer->probe()->value[std::size_t(c)], level.pixels[at + std::size_t(c)]);
     }
 
     void aBadFileIsReportedAndTheOpenPipelineKept() {

@@ -95,7 +95,11 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
     connect(m_curve, &CurveEditor::curveEdited, this, [this](const Curve& curve) {
         const QStringList target = m_parameter->currentData().toStringList();
         if (target.size() != 2) return;
-        m_doc.setCurve(m_node, target[0], target[1].toInt(), curve);
+        try {
+            m_doc.setCurve(m_node, target[0], target[1].toInt(), curve);
+        } catch (const Error&) {
+            showCurve();  // the parameter went away: show what there is
+        }
     });
     connect(m_curve, &CurveEditor::keySelected, this, [this](int key) {
         m_interpolation->setEnabled(key >= 0);

@@ -137,13 +137,19 @@ void ComparisonPanel::rebuild() {
             updateProbeText();
         });
         connect(view, &ViewerWidget::probed, this, &ComparisonPanel::updateProbeText);
-        connect(view, &ViewerWidget::cameraMoved, this, [this, view](const Camera& camera) {
-            // 3D views are linked by giving the other mesh nodes the same camera.
+        connect(view, &ViewerWidget::probeLeft, this, [this] {
+            for (ViewerWidget* other : m_views) other->clearProbe();
+        });
+        // 3D views are linked: the other mesh nodes shown take the same camera, in one edit.
+        view->setCameraLinks([this, view] {
+            QStringList linked;
             for (ViewerWidget* other : m_views) {
                 const QString node = other->source().node;
-                if (other == view || node == view->source().node) continue;
-                if (dynamic_cast<GenericMeshNode*>(m_doc.node(node))) m_doc.setCamera(node, camera);
+                if (node != view->source().node && !linked.contains(node) &&
+                    dynamic_cast<GenericMeshNode*>(m_doc.node(node)))
+                    linked << node;
             }
+            return linked;
         });
     }
     updateProbeText();

@@ -37,9 +37,13 @@ void Document::setRegistry(const NodeRegistry& registry) {
     const std::string current = text();
     m_gpu.makeCurrent();
     std::unique_ptr<Graph> rebuilt = parsePipeline(current, registry, m_filePath.toStdString());
+    rebuilt->setBaseDirectory(m_graph->baseDirectory());
     m_registry = &registry;
     replaceGraph(std::move(rebuilt));
-    m_undo.clear();  // the history's texts may name types of the old library
+    // The history's texts may name types of the old library; unsaved work stays unsaved.
+    const bool modified = isModified();
+    m_undo.clear();
+    if (modified) m_undo.resetClean();
 }
 
 void Document::replaceGraph(std::unique_ptr<Graph> graph) {
@@ -128,7 +132,9 @@ auto Document::editStructure(const QString& label, Edit&& edit) {
     const std::string before = text();
     try {
         auto result = edit();
-        m_undo.push(new SnapshotCommand(*this, label, before, text(), m_graph->baseDirectory()));
+        const std::string after = text();
+        if (after == before) return result;  // nothing changed: no undo step, not modified
+        m_undo.push(new SnapshotCommand(*this, label, before, after, m_graph->baseDirectory()));
         emit structureChanged();
         requestEvaluation();
         return result;
@@ -142,7 +148,11 @@ void Document::restore(const std::string& text, const std::string& baseDirectory
     m_gpu.makeCurrent();
     auto graph = parsePipeline(text, *m_registry, m_filePath.toStdString());
     graph->setBaseDirectory(baseDirectory);
+    // The text holds the frame of its time; undo does not move the current frame.
+    const int frame = m_graph->frame();
+    graph->setFrame(frame);
     replaceGraph(std::move(graph));
+    emit frameChanged(frame);
 }
 
 QString Document::addNode(const std::string& typeId, int version, QPointF position) {
@@ -177,9 +187,16 @@ void Document::renameNode(const QString& name, const QString& newName) {
 void Document::connectPorts(const QString& from, int output, const QString& to, int input) {
     editStructure(tr("Connect %1 to %2").arg(from, to), [&] {
         const Endpoint target{requireNode(to).id(), input};
-        // Dropping on a connected input replaces its edge, as in every node editor.
-        if (m_graph->source(target.node, input)) m_graph->disconnect(target);
-        m_graph->connect({requireNode(from).id(), output}, target);
+        // Dropping on a connected input replaces its edge, as in every node editor; a refused
+        // connection puts the old edge back.
+        const std::optional<Endpoint> old = m_graph->source(target.node, input);
+        if (old) m_graph->disconnect(target);
+        try {
+            m_graph->connect({requireNode(from).id(), output}, target);
+        } catch (const Error&) {
+            if (old) m_graph->connect(*old, target);
+            throw;
+        }
         return 0;
     });
 }
@@ -204,24 +221,21 @@ void Document::moveNodes(const QHash<QString, QPointF>& positions) {
 void Document::setParameter(const QString& nodeName, const QString& parameter,
                             std::vector<double> value) {
     const Parameter& p = requireNode(nodeName).parameters().at(parameter.toStdString());
-    const std::vector<double> before(p.value().begin(), p.value().begin() + p.size());
-    if (!p.isAnimated()) {
-        m_undo.push(new ParameterCommand(*this, nodeName, parameter, before, std::move(value)));
-        return;
-    }
+    ParameterState before{std::vector<double>(p.value().begin(), p.value().begin() + p.size()), {}};
+    ParameterState after{std::move(value), {}};
     // Editing an animated parameter sets keys at the current time, so the edit survives the
     // next frame change.
-    m_undo.beginMacro(tr("Key %1.%2").arg(nodeName, parameter));
     for (int component : p.animatedComponents()) {
+        if (component >= int(after.value.size())) break;
         Curve curve = *p.curve(component);
+        before.curves[component] = curve;
         Keyframe key = {};
         key.time = m_graph->time();
-        key.value = value[std::size_t(component)];
+        key.value = after.value[std::size_t(component)];
         curve.setKey(key);
-        setCurve(nodeName, parameter, component, curve);
+        after.curves[component] = curve;
     }
-    m_undo.push(new ParameterCommand(*this, nodeName, parameter, before, std::move(value)));
-    m_undo.endMacro();
+    m_undo.push(new ParameterCommand(*this, nodeName, parameter, before, after));
 }
 
 void Document::setCurve(const QString& nodeName, const QString& parameter, int component,
@@ -241,13 +255,19 @@ void Document::setSource(const QString& nodeName, gl::ShaderStage stage, const Q
         new SourceCommand(*this, nodeName, stage, generic->source(stage), code.toStdString()));
 }
 
-void Document::setCamera(const QString& nodeName, const Camera& camera) {
-    auto* mesh = dynamic_cast<GenericMeshNode*>(&requireNode(nodeName));
-    if (!mesh) throw Error("node '" + nodeName.toStdString() + "' has no camera");
-    m_undo.push(new CameraCommand(*this, nodeName, mesh->camera(), camera));
+void Document::setCamera(const QString& nodeName, const Camera& camera, const QStringList& linked) {
+    Cameras before, after;
+    for (const QString& name : QStringList{nodeName} + linked) {
+        auto* mesh = dynamic_cast<GenericMeshNode*>(&requireNode(name));
+        if (!mesh) throw Error("node '" + name.toStdString() + "' has no camera");
+        before.insert(name, mesh->camera());
+        after.insert(name, camera);
+    }
+    m_undo.push(new CameraCommand(*this, nodeName, before, after));
 }
 
 void Document::setTimeline(const Timeline& timeline) {
+    if (timeline == m_graph->timeline()) return;
     editStructure(tr("Change the timeline"), [&] {
         m_graph->setTimeline(timeline);
         return 0;
@@ -286,6 +306,8 @@ QStringList Document::ungroupNode(const QString& name) {
 std::string Document::copy(const QStringList& names) const {
     m_gpu.makeCurrent();
     std::unique_ptr<Graph> scratch = parsePipeline(text(), *m_registry, "copy");
+    // Absolute file paths: the nodes may be pasted into a pipeline in another folder.
+    makeFileSettingsAbsolute(*scratch, m_graph->baseDirectory());
     for (NodeId id : scratch->nodeIds())
         if (!names.contains(QString::fromStdString(scratch->node(id).name())))
             scratch->removeNode(id);

@@ -78,7 +78,9 @@ public:
     /** @brief Sets or removes (empty curve) the keyframes of one component. */
     void setCurve(const QString& node, const QString& parameter, int component, const Curve& curve);
     void setSource(const QString& node, gl::ShaderStage stage, const QString& code);
-    void setCamera(const QString& node, const Camera& camera);
+    /** @brief Sets the camera of mesh node @p node, and of the mesh nodes @p linked (views of a
+     *         comparison), as one edit. */
+    void setCamera(const QString& node, const Camera& camera, const QStringList& linked = {});
     void setTimeline(const Timeline& timeline);
     /** @brief Changes settings of node @p name with @p change (a file, the output size): undone
      *         as a whole. */

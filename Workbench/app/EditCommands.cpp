@@ -40,13 +40,16 @@ bool MergeClock::follows(const MergeClock& later) {
 }
 
 ParameterCommand::ParameterCommand(Document& doc, QString node, QString parameter,
-                                   std::vector<double> before, std::vector<double> after)
+                                   ParameterState before, ParameterState after)
     : ValueCommand(doc, QObject::tr("Change %1.%2").arg(node, parameter), node, std::move(before),
                    std::move(after)),
       m_parameter(std::move(parameter)) {}
 
-void ParameterCommand::set(const std::vector<double>& value) {
-    m_doc.requireNode(m_node).parameters().setValue(m_parameter.toStdString(), value);
+void ParameterCommand::set(const ParameterState& state) {
+    ParameterSet& parameters = m_doc.requireNode(m_node).parameters();
+    for (const auto& [component, curve] : state.curves)
+        parameters.setCurve(m_parameter.toStdString(), component, curve);
+    parameters.setValue(m_parameter.toStdString(), state.value);
     m_doc.nodeEdited(m_node);
 }
 
@@ -93,14 +96,17 @@ bool SourceCommand::sameTarget(const ValueCommand& other) const {
            static_cast<const SourceCommand&>(other).m_stage == m_stage;
 }
 
-CameraCommand::CameraCommand(Document& doc, QString node, Camera before, Camera after)
-    : ValueCommand(doc, QObject::tr("Move the camera of %1").arg(node), node, before, after) {}
+CameraCommand::CameraCommand(Document& doc, QString node, Cameras before, Cameras after)
+    : ValueCommand(doc, QObject::tr("Move the camera of %1").arg(node), node, std::move(before),
+                   std::move(after)) {}
 
-void CameraCommand::set(const Camera& camera) {
-    auto* mesh = dynamic_cast<GenericMeshNode*>(&m_doc.requireNode(m_node));
-    if (!mesh) return;
-    mesh->setCamera(camera);
-    m_doc.nodeEdited(m_node);
+void CameraCommand::set(const Cameras& cameras) {
+    for (auto it = cameras.begin(); it != cameras.end(); ++it) {
+        auto* mesh = dynamic_cast<GenericMeshNode*>(&m_doc.requireNode(it.key()));
+        if (!mesh) continue;
+        mesh->setCamera(it.value());
+        m_doc.nodeEdited(it.key());
+    }
 }
 
 MoveCommand::MoveCommand(Document& doc, QHash<QString, QPointF> before,

@@ -3,6 +3,7 @@
 #include <QHash>
 #include <QPointF>
 #include <QUndoCommand>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -82,14 +83,21 @@ private:
     MergeClock m_merge;
 };
 
-/** @brief A parameter's value. */
-class ParameterCommand : public ValueCommand<std::vector<double>, 1> {
+/** @brief A parameter's value and the curves of its animated components (editing an animated
+ *         parameter sets keys at the current time). */
+struct ParameterState {
+    std::vector<double> value;
+    std::map<int, Curve> curves;
+};
+
+/** @brief A parameter's value (and keys). */
+class ParameterCommand : public ValueCommand<ParameterState, 1> {
 public:
-    ParameterCommand(Document& doc, QString node, QString parameter, std::vector<double> before,
-                     std::vector<double> after);
+    ParameterCommand(Document& doc, QString node, QString parameter, ParameterState before,
+                     ParameterState after);
 
 private:
-    void set(const std::vector<double>& value) override;
+    void set(const ParameterState& state) override;
     bool sameTarget(const ValueCommand& other) const override;
     QString m_parameter;
 };
@@ -119,13 +127,15 @@ private:
     gl::ShaderStage m_stage;
 };
 
-/** @brief A mesh node's camera. */
-class CameraCommand : public ValueCommand<Camera, 4> {
+/** @brief The camera of a mesh node, and of the nodes linked to it in a comparison: node name to
+ *         camera. */
+using Cameras = QHash<QString, Camera>;
+class CameraCommand : public ValueCommand<Cameras, 4> {
 public:
-    CameraCommand(Document& doc, QString node, Camera before, Camera after);
+    CameraCommand(Document& doc, QString node, Cameras before, Cameras after);
 
 private:
-    void set(const Camera& camera) override;
+    void set(const Cameras& cameras) override;
 };
 
 /** @brief Positions of moved nodes in the graph editor (one drag; never merged). */

@@ -33,20 +33,38 @@ std::optional<FileSetting> fileSettingOf(Node& n) {
     return std::nullopt;
 }
 
+namespace {
+
+/** Calls @p change with each relative file setting of the graph (groups too) and its node. */
+void forEachRelativeFile(Graph& graph,
+                         const std::function<void(Node&, const FileSetting&)>& change) {
+    for (NodeId id : graph.nodeIds()) {
+        Node& n = graph.node(id);
+        if (auto* group = dynamic_cast<GroupNode*>(&n)) forEachRelativeFile(group->inner(), change);
+        const auto setting = fileSettingOf(n);
+        if (setting && !setting->file.empty() && !fs::path(setting->file).is_absolute())
+            change(n, *setting);
+    }
+}
+
+}  // namespace
+
 void rebaseFileSettings(Graph& graph, const std::string& oldBaseText,
                         const std::string& newBaseText) {
     const fs::path oldBase = fs::absolute(oldBaseText).lexically_normal();
     const fs::path newBase = fs::absolute(newBaseText).lexically_normal();
     if (oldBase == newBase) return;
-    for (NodeId id : graph.nodeIds()) {
-        Node& n = graph.node(id);
-        if (auto* group = dynamic_cast<GroupNode*>(&n))
-            rebaseFileSettings(group->inner(), oldBaseText, newBaseText);
-        const auto setting = fileSettingOf(n);
-        if (!setting || setting->file.empty() || fs::path(setting->file).is_absolute()) continue;
-        const fs::path target = (oldBase / setting->file).lexically_normal();
-        setting->set(n, target.lexically_relative(newBase).string());
-    }
+    forEachRelativeFile(graph, [&](Node& n, const FileSetting& s) {
+        const fs::path target = (oldBase / s.file).lexically_normal();
+        s.set(n, target.lexically_relative(newBase).string());
+    });
+}
+
+void makeFileSettingsAbsolute(Graph& graph, const std::string& baseText) {
+    const fs::path base = fs::absolute(baseText).lexically_normal();
+    forEachRelativeFile(graph, [&](Node& n, const FileSetting& s) {
+        s.set(n, (base / s.file).lexically_normal().string());
+    });
 }
 
 }  // namespace gratin::workbench

@@ -28,4 +28,7 @@ std::optional<FileSetting> fileSettingOf(Node& node);
  */
 void rebaseFileSettings(Graph& graph, const std::string& oldBase, const std::string& newBase);
 
+/** @brief Makes the relative file settings of @p graph's nodes absolute, from @p base. */
+void makeFileSettingsAbsolute(Graph& graph, const std::string& base);
+
 }  // namespace gratin::workbench

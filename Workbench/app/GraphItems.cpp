@@ -52,6 +52,7 @@ NodeItem::NodeItem(Document& doc, const QString& name) : m_doc(doc), m_name(name
         port->setPos(kWidth, kHeader + (i + 0.5) * kPortRow);
         m_outputs << port;
     }
+    syncPosition();
     refresh();
 }
 
@@ -63,10 +64,15 @@ PortItem* NodeItem::output(int index) const {
     return index >= 0 && index < m_outputs.size() ? m_outputs[index] : nullptr;
 }
 
+void NodeItem::syncPosition() {
+    const Node* n = m_doc.node(m_name);
+    if (!n || (scene() && scene()->mouseGrabberItem() == this)) return;
+    setPos(n->position().x, n->position().y);
+}
+
 void NodeItem::refresh() {
     const Node* n = m_doc.node(m_name);
     if (!n) return;
-    setPos(n->position().x, n->position().y);
     QString tip = QString::fromStdString(n->typeInfo().name + " — " + n->typeInfo().description);
     if (!n->error().empty()) tip += "\n\n" + QString::fromStdString(n->error());
     setToolTip(tip);
@@ -91,7 +97,9 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
     painter->setPen(QPen(border, isSelected() || failed ? 2.0 : 1.0));
     painter->setBrush(QColor(58, 60, 66));
     painter->drawRoundedRect(QRectF(0, 0, kWidth, m_height), 6, 6);
-    QColor header = m_doc.needsApply() ? QColor(150, 110, 40) : QColor(80, 90, 110);
+    // Amber: edited, waiting for "Apply" (automatic updates off).
+    const bool waiting = m_doc.needsApply() && m_doc.graph().isDirty(n->id());
+    QColor header = waiting ? QColor(150, 110, 40) : QColor(80, 90, 110);
     if (failed) header = QColor(140, 45, 40);
     painter->setPen(Qt::NoPen);
     painter->setBrush(header);

@@ -44,8 +44,10 @@ public:
 
     PortItem* input(int index) const;
     PortItem* output(int index) const;
-    /** @brief Re-reads position and tooltip from the node. */
+    /** @brief Re-reads the tooltip and repaints (state, thumbnail, timing). */
     void refresh();
+    /** @brief Takes the node's position (after a move command); not while being dragged. */
+    void syncPosition();
 
 protected:
     QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;

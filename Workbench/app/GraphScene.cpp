@@ -11,7 +11,10 @@ GraphScene::GraphScene(Document& doc, QObject* parent) : QGraphicsScene(parent),
     connect(&doc, &Document::nodeChanged, this, [this](const QString& name) {
         // An inner node of a group changes its group's picture.
         const QString top = name.section('/', 0, 0);
-        if (NodeItem* item = m_nodes.value(top)) item->refresh();
+        if (NodeItem* item = m_nodes.value(top)) {
+            item->syncPosition();
+            item->refresh();
+        }
     });
     const auto repaintAll = [this] {
         for (NodeItem* item : m_nodes) item->refresh();
@@ -35,6 +38,7 @@ GraphScene::~GraphScene() {
 
 void GraphScene::rebuild() {
     const QStringList selected = selectedNodes();
+    emit aboutToRebuild();
     m_rebuilding = true;
     m_nodes.clear();
     m_edges.clear();
@@ -57,7 +61,8 @@ void GraphScene::rebuild() {
         if (NodeItem* item = m_nodes.value(name)) item->setSelected(true);
     m_rebuilding = false;
     for (EdgeItem* e : m_edges) e->updatePath();
-    emit nodeSelectionChanged(selectedNodes());
+    // Panels follow the selection; a rebuild that keeps it changes nothing for them.
+    if (selectedNodes() != selected) emit nodeSelectionChanged(selectedNodes());
 }
 
 QStringList GraphScene::selectedNodes() const {

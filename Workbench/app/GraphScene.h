@@ -30,6 +30,8 @@ public:
 signals:
     /** The node selection changed (names of the selected nodes). */
     void nodeSelectionChanged(const QStringList& names);
+    /** Every item is about to be deleted (an edit rebuilds the scene): drop pointers to them. */
+    void aboutToRebuild();
 
 private:
     void rebuild();

@@ -26,6 +26,11 @@ GraphView::GraphView(Document& doc, GraphScene& scene, QWidget* parent)
     setAcceptDrops(true);
     setTransformationAnchor(AnchorUnderMouse);
     setSceneRect(-5000, -5000, 10000, 10000);
+    // The scene deletes the dragged port and the rubber line when an edit rebuilds it.
+    connect(&scene, &GraphScene::aboutToRebuild, this, [this] {
+        m_dragFrom = nullptr;
+        m_dragLine = nullptr;
+    });
     centerOn(300, 150);
 }
 
@@ -110,7 +115,7 @@ void GraphView::mouseMoveEvent(QMouseEvent* event) {
         verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
         return;
     }
-    if (m_dragFrom) {
+    if (m_dragFrom && m_dragLine) {
         const QPointF a = m_dragFrom->scenePos(), b = mapToScene(event->pos());
         m_dragLine->setPath(m_dragFrom->isInput() ? EdgeItem::curve(b, a) : EdgeItem::curve(a, b));
         return;
@@ -124,7 +129,7 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event) {
         unsetCursor();
         return;
     }
-    if (m_dragFrom && event->button() == Qt::LeftButton) {
+    if (m_dragLine && event->button() == Qt::LeftButton) {
         PortItem* from = std::exchange(m_dragFrom, nullptr);
         delete std::exchange(m_dragLine, nullptr);
         if (PortItem* to = portAt(event->pos()); to && to != from) tryConnect(from, to);

@@ -323,17 +323,26 @@ void MainWindow::offerRecovery() {
             tr("Gratin did not close properly. Recover the changes to %1 autosaved at %2?")
                 .arg(what, r.savedAt.toString()),
             QMessageBox::Yes | QMessageBox::No);
-        if (answer == QMessageBox::Yes) {
-            QFile file(r.autosaveFile);
-            if (file.open(QIODevice::ReadOnly)) {
-                tryEdit([&] {
-                    m_doc->openText(file.readAll().toStdString(), r.originalPath);
-                    report(tr("recovered %1").arg(what));
-                });
-            }
+        if (answer != QMessageBox::Yes) {
+            Autosave::discard(r);
+            continue;
         }
+        QFile file(r.autosaveFile);
+        try {
+            if (!file.open(QIODevice::ReadOnly))
+                throw Error("cannot read " + r.autosaveFile.toStdString());
+            m_doc->openText(file.readAll().toStdString(), r.originalPath);
+        } catch (const Error& e) {
+            // The autosave stays for another try (a plugin that is missing now, say).
+            m_log->append(LogLevel::Error,
+                          tr("cannot recover %1: %2").arg(what, QString::fromUtf8(e.what())));
+            continue;
+        }
+        // This session's autosave holds the work before the old file goes.
+        m_autosave->saveNow();
         Autosave::discard(r);
-        if (answer == QMessageBox::Yes) break;  // one pipeline per window
+        report(tr("recovered %1").arg(what));
+        return;  // one pipeline per window; the others are offered at the next start
     }
 }
 
@@ -350,8 +359,10 @@ void MainWindow::copySelection() {
 }
 
 void MainWindow::cutSelection() {
+    const QString before = QApplication::clipboard()->text();
     copySelection();
-    deleteSelection();
+    if (QApplication::clipboard()->text() != before || m_scene->selectedNodes().isEmpty())
+        deleteSelection();  // only what reached the clipboard
 }
 
 void MainWindow::pasteClipboard() {

@@ -85,6 +85,7 @@ private:
     bool saveAs();
     void reloadLibrary();
     void exportSelection();
+    bool copyToClipboard();
     void editSettings();
     void updateTitle();
     void addRecent(const QString& path);

@@ -288,17 +288,21 @@ void ParameterPanel::rebuild() {
             const Parameter& param = node->parameters().at(name.toStdString());
             const double time = m_doc.graph().time();
             m_doc.undoStack().beginMacro(on ? tr("Set key") : tr("Remove key"));
-            for (int c = 0; c < param.size(); ++c) {
-                Curve curve = param.curve(c) ? *param.curve(c) : Curve{};
-                if (on) {
-                    Keyframe key;
-                    key.time = time;
-                    key.value = param.component(c);
-                    curve.setKey(key);
-                } else {
-                    curve.removeKey(time);
+            try {
+                for (int c = 0; c < param.size(); ++c) {
+                    Curve curve = param.curve(c) ? *param.curve(c) : Curve{};
+                    if (on) {
+                        Keyframe key;
+                        key.time = time;
+                        key.value = param.component(c);
+                        curve.setKey(key);
+                    } else {
+                        curve.removeKey(time);
+                    }
+                    m_doc.setCurve(m_node, name, c, curve);
                 }
-                m_doc.setCurve(m_node, name, c, curve);
+            } catch (const Error& e) {
+                emit message(QString::fromUtf8(e.what()));
             }
             m_doc.undoStack().endMacro();
         });

@@ -43,7 +43,7 @@ ShaderPanel::ShaderPanel(Document& doc, QWidget* parent)
     connect(&doc, &Document::nodeChanged, this, [this](const QString& name) {
         if (name == m_node) refreshSources();
     });
-    connect(m_messages, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    connect(m_messages, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
         const int stage = item->data(kStageRole).toInt();
         for (int i = 0; i < m_stages.size(); ++i)
             if (int(m_stages[i].stage) == stage) {
@@ -54,9 +54,28 @@ ShaderPanel::ShaderPanel(Document& doc, QWidget* parent)
     rebuild();
 }
 
+QList<QPair<gl::ShaderStage, QString>> ShaderPanel::pendingEdits() const {
+    QList<QPair<gl::ShaderStage, QString>> out;
+    if (!m_recompile.isActive()) return out;
+    for (const Stage& s : m_stages) out.append({s.stage, s.code->toPlainText()});
+    return out;
+}
+
 void ShaderPanel::setNode(const QString& path) {
     if (path == m_node) return;
-    commitEdits();
+    // Typing not yet compiled goes to its node, after whatever edit changed the selection (an
+    // undo, maybe: no command may be pushed while one is undone).
+    const auto pending = pendingEdits();
+    m_recompile.stop();
+    if (!pending.isEmpty())
+        QTimer::singleShot(0, this, [this, node = m_node, pending] {
+            for (const auto& [stage, code] : pending) {
+                try {
+                    m_doc.setSource(node, stage, code);
+                } catch (const Error&) {  // the node went away
+                }
+            }
+        });
     m_node = path;
     rebuild();
 }
@@ -74,9 +93,16 @@ CodeEditor* ShaderPanel::header(gl::ShaderStage stage) const {
 }
 
 void ShaderPanel::rebuild() {
-    m_tabs->clear();
+    // Typing not yet compiled survives the rebuild (the recompile timer starts again).
+    const auto pending = pendingEdits();
+    while (m_tabs->count() > 0) {
+        QWidget* page = m_tabs->widget(0);
+        m_tabs->removeTab(0);
+        page->deleteLater();
+    }
     m_stages.clear();
     m_messages->clear();
+    m_shownMessages.clear();
     auto* generic = dynamic_cast<GenericNode*>(m_doc.node(m_node));
     if (!generic) {
         m_title->setText(m_node.isEmpty() ? tr("Select a generic node to edit its GLSL")
@@ -107,6 +133,8 @@ void ShaderPanel::rebuild() {
         m_tabs->addTab(splitter, QString::fromLatin1(gl::toString(stage)));
         m_stages.append({stage, header, code});
     }
+    for (const auto& [stage, code] : pending)
+        if (CodeEditor* e = editor(stage); e && e->toPlainText() != code) e->setPlainText(code);
     showMessages();
 }
 
@@ -128,8 +156,9 @@ void ShaderPanel::refreshSources() {
     for (const Stage& s : m_stages) {
         s.header->setPlainText(QString::fromStdString(generic->header(s.stage)));
         const QString code = QString::fromStdString(generic->source(s.stage));
-        if (s.code->toPlainText() == code) continue;
-        // Undo or redo changed the code: show it, keeping the cursor's line.
+        // Typing not yet compiled wins; otherwise undo or redo changed the code.
+        if (s.code->toPlainText() == code || m_recompile.isActive()) continue;
+        // Show it, keeping the cursor's line.
         const int line = s.code->textCursor().blockNumber() + 1;
         const bool blocked = s.code->blockSignals(true);
         s.code->setPlainText(code);
@@ -140,8 +169,22 @@ void ShaderPanel::refreshSources() {
 
 void ShaderPanel::showMessages() {
     auto* generic = dynamic_cast<GenericNode*>(m_doc.node(m_node));
+    if (!generic) {
+        m_messages->clear();
+        return;
+    }
+    // Refilled only when they change: a list rebuilt at every frame of playback cannot be
+    // clicked.
+    QStringList shown;
+    for (const gl::ShaderMessage& m : generic->shaderMessages())
+        shown << QString("%1:%2:%3")
+                     .arg(int(m.stage))
+                     .arg(m.line)
+                     .arg(QString::fromStdString(m.text));
+    shown << (generic->hasProgram() ? "program" : "none");
+    if (shown == m_shownMessages) return;
+    m_shownMessages = shown;
     m_messages->clear();
-    if (!generic) return;
     QMap<gl::ShaderStage, QMap<int, QString>> marks;
     int errors = 0;
     for (const gl::ShaderMessage& m : generic->shaderMessages()) {

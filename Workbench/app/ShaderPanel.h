@@ -36,6 +36,8 @@ private:
     void commitEdits();
     void showMessages();
     void refreshSources();
+    /** The code of each stage while typing waits for its recompile, else nothing. */
+    QList<QPair<gl::ShaderStage, QString>> pendingEdits() const;
 
     struct Stage {
         gl::ShaderStage stage;
@@ -49,6 +51,7 @@ private:
     QListWidget* m_messages;
     QList<Stage> m_stages;
     QTimer m_recompile;
+    QStringList m_shownMessages;
 };
 
 }  // namespace gratin::workbench

@@ -63,7 +63,7 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
 }
 
 void ViewerPanel::followSelection(const QString& node) {
-    if (m_pin->isChecked() || node.isEmpty()) return;
+    if (m_pin->isChecked() || node.isEmpty() || m_selector->source().node == node) return;
     if (Node* n = m_doc.node(node); n && n->outputCount() > 0) m_selector->setSource({node, 0});
 }
 

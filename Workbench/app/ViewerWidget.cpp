@@ -94,11 +94,12 @@ void ViewerWidget::updateProbe() {
     if (t && m_probeTexel) {
         const int level = std::clamp(m_settings.level, 0, t->levels() - 1);
         const int w = std::max(1, t->width() >> level), h = std::max(1, t->height() >> level);
-        const int x = int(std::floor(m_probeTexel->x() / (1 << level)));
-        const int y = int(std::floor(m_probeTexel->y() / (1 << level)));
-        if (x >= 0 && y >= 0 && x < w && y < h) {
-            makeCurrent();
-            m_doc.gpu().waitForFrame();
+        // The texel the shader shows there: level coordinates scaled from level 0's, as
+        // textureDisplay.glsl does (not halved: odd sizes round down at each level).
+        const int x = int(std::floor(m_probeTexel->x() * w / t->width()));
+        const int y = int(std::floor(m_probeTexel->y() * h / t->height()));
+        if (m_probeTexel->x() >= 0 && m_probeTexel->y() >= 0 && x < w && y < h) {
+            m_doc.gpu().makeCurrent();  // the engine's context: it made the texture
             ProbeSample s;
             s.x = x;
             s.y = y;
@@ -147,15 +148,16 @@ void ViewerWidget::paintGL() {
         painter.drawText(QRect(x + 6, 6, width() - x - 12, 20), Qt::AlignLeft, m_wipeSource.node);
     }
     if (m_probe) {
-        // A square around the probed texel.
-        const double scale = double(1 << m_probe->level);
-        const QPointF texel((m_probe->x + 0.5) * scale, (m_probe->y + 0.5) * scale);
+        // A rectangle around the probed texel (level texels span several level-0 ones).
+        const double sx = double(a->width()) / std::max(1, a->width() >> m_probe->level);
+        const double sy = double(a->height()) / std::max(1, a->height() >> m_probe->level);
+        const QPointF texel((m_probe->x + 0.5) * sx, (m_probe->y + 0.5) * sy);
         const QPointF at = (texel - m_centre) * m_zoom;
         const QPointF widget(width() / 2.0 + at.x(), height() / 2.0 - at.y());
-        const double half = std::max(4.0, m_zoom * scale / 2.0);
+        const QPointF half(std::max(4.0, m_zoom * sx / 2.0), std::max(4.0, m_zoom * sy / 2.0));
         painter.setPen(QPen(QColor(255, 255, 255), 1.0));
         painter.setBrush(Qt::NoBrush);
-        painter.drawRect(QRectF(widget - QPointF(half, half), QSizeF(2 * half, 2 * half)));
+        painter.drawRect(QRectF(widget - half, widget + half));
     }
 }
 
@@ -168,8 +170,7 @@ void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change) {
     if (!mesh) return;
     Camera camera = mesh->camera();
     change(camera);
-    m_doc.setCamera(m_source.node, camera);
-    emit cameraMoved(camera);
+    m_doc.setCamera(m_source.node, camera, m_cameraLinks ? m_cameraLinks() : QStringList());
 }
 
 void ViewerWidget::mousePressEvent(QMouseEvent* event) {
@@ -220,10 +221,16 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
         QOpenGLWidget::keyPressEvent(event);
 }
 
-void ViewerWidget::leaveEvent(QEvent*) {
+void ViewerWidget::clearProbe() {
+    if (!m_probeTexel) return;
     m_probeTexel.reset();
     updateProbe();
     update();
+}
+
+void ViewerWidget::leaveEvent(QEvent*) {
+    clearProbe();
+    emit probeLeft();
 }
 
 }  // namespace gratin::workbench

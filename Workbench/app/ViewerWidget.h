@@ -4,6 +4,7 @@
 
 #include <QOpenGLWidget>
 #include <QPointF>
+#include <functional>
 #include <optional>
 
 #include "ViewSettings.h"
@@ -64,7 +65,11 @@ public:
 
     /** @brief Probes level-0 texel coordinates @p texel (views of a comparison share it). */
     void probeAt(QPointF texel);
+    void clearProbe();
     const std::optional<ProbeSample>& probe() const { return m_probe; }
+
+    /** @brief Mesh nodes whose cameras follow this view's (the other views of a comparison). */
+    void setCameraLinks(std::function<QStringList()> links) { m_cameraLinks = std::move(links); }
 
     /** @brief Texture size of the source, empty when it has no texture. */
     QSize sourceSize();
@@ -73,9 +78,9 @@ signals:
     void viewChanged(QPointF centre, double zoom);
     /** The probe moved to @p texel (level-0 texel coordinates). */
     void probeMoved(QPointF texel);
+    /** The mouse left the view: linked views clear their probe too. */
+    void probeLeft();
     void probed(const std::optional<ProbeSample>& sample);
-    /** The user moved the camera of the shown mesh node (linked views follow). */
-    void cameraMoved(const gratin::Camera& camera);
 
 protected:
     void initializeGL() override;
@@ -107,6 +112,7 @@ private:
     std::optional<ProbeSample> m_probe;
     QPointF m_lastMouse;
     Qt::MouseButton m_dragButton = Qt::NoButton;
+    std::function<QStringList()> m_cameraLinks;
 };
 
 }  // namespace gratin::workbench

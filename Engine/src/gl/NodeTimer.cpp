@@ -22,7 +22,7 @@ void NodeTimer::beforeApply(const Node& node) {
     m_running = node.id();
     m_runningQuery = takeQuery();
     // Two timestamps rather than a GL_TIME_ELAPSED query: llvmpipe answers the latter with a
-    // raw timestamp when the node issued no draw, and timestamps also allow nesting.
+    // raw timestamp when the node issued no draw.
     glQueryCounter(m_runningQuery, GL_TIMESTAMP);
     m_cpuStart = std::chrono::steady_clock::now();
 }
