@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -88,8 +89,22 @@ private:
         return w;
     }
 
-    /** Lets queued evaluations, repaints and timers run. */
-    static void settle(int ms = 150) { QTest::qWait(ms); }
+    /** Lets queued evaluations, repaints and timers run: waits @p ms, then until no window's
+     *  pipeline has an evaluation pending (a loaded machine may need longer than @p ms). */
+    static void settle(int ms = 150) {
+        QTest::qWait(ms);
+        const auto pending = [] {
+            for (QWidget* w : QApplication::topLevelWidgets())
+                if (auto* main = qobject_cast<MainWindow*>(w);
+                    main && main->document().evaluationPending())
+                    return true;
+            return false;
+        };
+        QElapsedTimer clock;
+        clock.start();
+        while (pending() && clock.elapsed() < 10000) QTest::qWait(20);
+        QTest::qWait(20);  // the repaints that follow an evaluation
+    }
 
     static QImage viewerImage(MainWindow& w) { return w.viewer().viewer()->grabFramebuffer(); }
 
@@ -224,9 +239,12 @@ private slots:
             QTest::keyClicks(code, line);
             QTest::keyClick(code, Qt::Key_Return);
         }
-        QTest::qWait(ShaderPanel::kRecompileDelayMs + 100);
+        auto* generic = dynamic_cast<GenericNode*>(doc.node(max));
+        QTRY_COMPARE_WITH_TIMEOUT(
+            QString::fromStdString(generic->source(gl::ShaderStage::Fragment)), code->toPlainText(),
+            10000);
         settle();
-        QVERIFY(dynamic_cast<GenericNode*>(doc.node(max))->hasProgram());
+        QVERIFY(generic->hasProgram());
         QVERIFY(code->lineMessages().isEmpty());
         // The same pixels as the bundled Figure 6.
         doc.gpu().makeCurrent();
@@ -335,7 +353,7 @@ private slots:
         code->setPlainText(
             "void main() {\n    vec4 a = texture(img1, texcoord);\n    maxColor = a + "
             "undefinedThing;\n}\n");
-        QTest::qWait(ShaderPanel::kRecompileDelayMs + 100);
+        QTRY_VERIFY_WITH_TIMEOUT(code->lineMessages().contains(3), 10000);
         settle();
         QVERIFY2(code->lineMessages().contains(3), "no mark on line 3");
         QCOMPARE(code->lineMessages().size(), 1);

@@ -177,13 +177,6 @@ void Document::removeNodes(const QStringList& names) {
     });
 }
 
-void Document::renameNode(const QString& name, const QString& newName) {
-    editStructure(tr("Rename %1").arg(name), [&] {
-        m_graph->renameNode(requireNode(name).id(), newName.toStdString());
-        return 0;
-    });
-}
-
 void Document::connectPorts(const QString& from, int output, const QString& to, int input) {
     editStructure(tr("Connect %1 to %2").arg(from, to), [&] {
         const Endpoint target{requireNode(to).id(), input};

@@ -68,7 +68,6 @@ public:
     /** @brief Adds a node made elsewhere (the generic node dialog). */
     QString addNode(std::unique_ptr<Node> node, QPointF position);
     void removeNodes(const QStringList& names);
-    void renameNode(const QString& name, const QString& newName);
     void connectPorts(const QString& from, int output, const QString& to, int input);
     void disconnectInput(const QString& to, int input) { disconnectInputs({{to, input}}); }
     /** @brief Removes the edges into these inputs, as one edit. */
@@ -106,6 +105,8 @@ public:
     bool needsApply() const { return m_needsApply; }
     /** @brief Evaluates at the next turn of the event loop (several edits, one evaluation). */
     void requestEvaluation();
+    /** @brief True while an evaluation is requested and has not run yet. */
+    bool evaluationPending() const { return m_evaluationQueued; }
     void evaluateNow();
     const gl::NodeTimer& timer() const { return m_timer; }
     /** @brief Evaluations during the last second. */

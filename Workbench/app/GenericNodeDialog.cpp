@@ -90,9 +90,7 @@ GenericNodeDialog::GenericNodeDialog(const NodeRegistry& registry, const std::st
         const int row = m_parameters->rowCount();
         m_parameters->insertRow(row);
         auto* type = new QComboBox;
-        for (const char* t : {"float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3",
-                              "ivec4", "color", "mat4"})
-            type->addItem(t);
+        for (const char* t : kUserParameterTypes) type->addItem(t);
         m_parameters->setItem(row, 0, new QTableWidgetItem(QString("param%1").arg(row + 1)));
         m_parameters->setCellWidget(row, 1, type);
         m_parameters->setItem(row, 2, new QTableWidgetItem("0"));

@@ -18,6 +18,10 @@ class NodeRegistry;
 
 namespace gratin::workbench {
 
+/** @brief The types a user parameter can have, as written in files. */
+inline constexpr const char* kUserParameterTypes[] = {
+    "float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "color", "mat4"};
+
 /** @brief What the generic node dialog asks for (paper Figure 5). */
 struct GenericNodeSpec {
     std::string kind = "gratin.generic.image";  ///< type id of the generic kind

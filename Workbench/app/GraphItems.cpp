@@ -146,7 +146,8 @@ void NodeItem::paintThumbnail(QPainter* painter, const QRectF& rect) {
     // The engine texture is drawn directly only where the painter draws with OpenGL (the
     // editor's viewport); elsewhere (printing, a raster grab) the frame stays empty.
     if (!texture || painter->paintEngine()->type() != QPaintEngine::OpenGL2) return;
-    const QRectF device = painter->deviceTransform().mapRect(rect);
+    // Logical viewport coordinates (the painter's transform), then device pixels.
+    const QRectF device = painter->transform().mapRect(rect);
     const double ratio = painter->device()->devicePixelRatioF();
     const int deviceHeight = int(painter->device()->height() * ratio);
     const QSize size(texture->width(), texture->height());

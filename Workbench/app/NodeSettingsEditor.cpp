@@ -12,6 +12,7 @@
 
 #include "Document.h"
 #include "FileSettings.h"
+#include "GenericNodeDialog.h"
 #include "PortNames.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericNode.h"
@@ -164,9 +165,7 @@ void NodeSettingsEditor::addGenericSettings(QFormLayout* form, GenericNode& gene
     name->setPlaceholderText(tr("name"));
     auto* type = new QComboBox;
     type->setObjectName("newParameterType");
-    for (const char* t : {"float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4",
-                          "color", "mat4"})
-        type->addItem(t);
+    for (const char* t : kUserParameterTypes) type->addItem(t);
     auto* add = new QToolButton;
     add->setText(tr("Add"));
     add->setObjectName("addParameter");

@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -58,6 +59,10 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
     connect(m_viewer, &ViewerWidget::probed, this,
             [this](const std::optional<ProbeSample>& s) { m_probe->setText(describeProbe(s)); });
     connect(&doc, &Document::evaluated, this, &ViewerPanel::updateStatus);
+    // Also between evaluations, so the rate falls to 0 when nothing runs.
+    auto* status = new QTimer(this);
+    connect(status, &QTimer::timeout, this, &ViewerPanel::updateStatus);
+    status->start(1000);
     m_viewer->setSource(m_selector->source());
     m_probe->setText(describeProbe(std::nullopt));
 }
