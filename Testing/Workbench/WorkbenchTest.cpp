@@ -13,6 +13,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableWidget>
@@ -530,6 +531,10 @@ private slots:
         QVERIFY(w->isVisible());
         answerNextMessageBox(QMessageBox::Discard);
         QVERIFY(w->close());
+        // Closing keeps the panel layout for the next window.
+        QVERIFY(!QSettings().value("window/state").toByteArray().isEmpty());
+        auto next = window();
+        QVERIFY(next->isVisible());
     }
 
     void autosaveIsOfferedForRecoveryAfterACrash() {

@@ -87,6 +87,7 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
             [this](const QString& m) { statusBar()->showMessage(m, 6000); });
     statusBar()->showMessage(tr("OpenGL %1").arg(gpu.description()), 5000);
     resize(1500, 900);
+    restoreGeometry(QSettings().value("window/geometry").toByteArray());
     updateTitle();
 }
 
@@ -145,11 +146,14 @@ void MainWindow::createDocks() {
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
     // Dock sizes are relative to the window, known once it is shown.
-    if (m_arrangeDocks)
-        QTimer::singleShot(0, this, [this] {
-            std::exchange(m_arrangeDocks, nullptr)();
-            m_view->frameAll();
-        });
+    if (!m_arrangeDocks) return;
+    QTimer::singleShot(0, this, [this] {
+        // The layout the user left, else the default one.
+        const QSettings settings;
+        if (!restoreState(settings.value("window/state").toByteArray())) m_arrangeDocks();
+        m_arrangeDocks = nullptr;
+        m_view->frameAll();
+    });
 }
 
 void MainWindow::createMenus() {
@@ -234,10 +238,15 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (maybeSave())
-        event->accept();
-    else
+    if (!maybeSave()) {
         event->ignore();
+        return;
+    }
+    // The next session opens with the panels where the user left them.
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    event->accept();
 }
 
 void MainWindow::newFile() {
