@@ -65,8 +65,7 @@ void ImageLoaderNode::readSettings(const pugi::xml_node& settings, const Setting
     context.expectOnly(settings, {"file"}, {});
     // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
     // reports at its first run.
-    if (!settings.attribute("file")) context.fail(settings, "missing attribute 'file' (the image to load)");
-    setFile(settings.attribute("file").value());
+    setFile(context.requiredAttribute(settings, "file", "the image to load"));
 }
 
 }  // namespace gratin::nodes

@@ -62,8 +62,7 @@ void ImageSaverNode::readSettings(const pugi::xml_node& settings, const Settings
     context.expectOnly(settings, {"file"}, {});
     // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
     // reports at its first run.
-    if (!settings.attribute("file")) context.fail(settings, "missing attribute 'file' (where to save)");
-    setFile(settings.attribute("file").value());
+    setFile(context.requiredAttribute(settings, "file", "where to save"));
 }
 
 }  // namespace gratin::nodes

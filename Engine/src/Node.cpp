@@ -33,6 +33,13 @@ void SettingsContext::expectOnly(const pugi::xml_node& at,
             fail(child, std::string("unknown element <") + child.name() + ">");
 }
 
+std::string SettingsContext::requiredAttribute(const pugi::xml_node& at, const char* name,
+                                               const char* meaning) const {
+    const pugi::xml_attribute a = at.attribute(name);
+    if (!a) fail(at, std::string("missing attribute '") + name + "' (" + meaning + ")");
+    return a.value();
+}
+
 void SettingsContext::readInteger(const pugi::xml_node& at, const char* name,
                                   const std::function<void(int)>& set) const {
     pugi::xml_attribute a = at.attribute(name);

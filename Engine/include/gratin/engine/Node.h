@@ -39,6 +39,10 @@ struct SettingsContext {
      */
     void readInteger(const pugi::xml_node& at, const char* name,
                      const std::function<void(int)>& set) const;
+    /** @brief The value of attribute @p name of @p at ("" allowed); fails naming the attribute
+     *         and @p meaning when it is missing. */
+    std::string requiredAttribute(const pugi::xml_node& at, const char* name,
+                                  const char* meaning) const;
     /** @brief Fails unless @p at has only the attributes and child elements listed. */
     void expectOnly(const pugi::xml_node& at, const std::vector<std::string>& attributes,
                     const std::vector<std::string>& children) const;
