@@ -1,4 +1,4 @@
-#include "AtomicFile.h"
+#include "gratin/engine/AtomicFile.h"
 
 #include <unistd.h>
 

@@ -26,7 +26,7 @@
 #include <system_error>
 #include <utility>
 
-#include "AtomicFile.h"
+#include "gratin/engine/AtomicFile.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Text.h"
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "AtomicFile.h"
+#include "gratin/engine/AtomicFile.h"
 #include "PipelineXml.h"
 #include "gratin/engine/Text.h"
 

@@ -11,7 +11,7 @@
 #include <memory>
 #include <sstream>
 
-#include "AtomicFile.h"
+#include "gratin/engine/AtomicFile.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/NodeFile.h"
 #include "gratin/engine/Plugin.h"
@@ -34,14 +34,6 @@ std::string executableDirectory() {
     const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof buffer - 1);
     if (n <= 0) return {};
     return fs::path(std::string(buffer, std::size_t(n))).parent_path().string();
-}
-
-std::string settingsFilePath() {
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
-        return (fs::path(xdg) / "gratin" / "settings.ini").string();
-    if (const char* home = std::getenv("HOME"); home && *home)
-        return (fs::path(home) / ".config" / "gratin" / "settings.ini").string();
-    return {};
 }
 
 std::string describe(const std::vector<const NodeHandle*>& handles) {
@@ -87,7 +79,11 @@ std::vector<std::string> adopt(NodeRegistry& registry, NodeRegistry& staging, co
 }  // namespace
 
 std::string NodeLibrary::settingsFile() {
-    return settingsFilePath();
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+        return (fs::path(xdg) / "gratin" / "settings.ini").string();
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return (fs::path(home) / ".config" / "gratin" / "settings.ini").string();
+    return {};
 }
 
 std::vector<std::string> NodeLibrary::settingsNodePath() {

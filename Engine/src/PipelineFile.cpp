@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "AtomicFile.h"
+#include "gratin/engine/AtomicFile.h"
 #include "PipelineXml.h"
 #include "XmlValues.h"
 #include "gratin/engine/Error.h"

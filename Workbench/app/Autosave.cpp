@@ -1,7 +1,5 @@
 #include "Autosave.h"
 
-#include <unistd.h>
-
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -10,6 +8,7 @@
 #include <algorithm>
 
 #include "Document.h"
+#include "gratin/engine/AtomicFile.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Log.h"
 
@@ -27,16 +26,10 @@ bool processRuns(qint64 pid) {
                        QFileInfo::exists(QString("/proc/%1").arg(pid)));
 }
 
-void writeText(const QString& path, const QByteArray& text) {
-    const QString temporary = path + ".tmp";
-    QFile out(temporary);
-    if (!out.open(QIODevice::WriteOnly) || out.write(text) != text.size() || !out.flush())
-        throw Error("cannot write " + temporary.toStdString() + ": " +
-                    out.errorString().toStdString());
-    out.close();
-    QFile::remove(path);
-    if (!QFile::rename(temporary, path))
-        throw Error("cannot rename " + temporary.toStdString() + " to " + path.toStdString());
+/** Removes an autosave and its origin file. */
+void removeFiles(const QString& autosaveFile) {
+    QFile::remove(autosaveFile);
+    QFile::remove(originFile(autosaveFile));
 }
 
 }  // namespace
@@ -54,8 +47,7 @@ Autosave::Autosave(Document& doc, int intervalMs, QObject* parent)
 }
 
 Autosave::~Autosave() {
-    QFile::remove(m_file);
-    QFile::remove(originFile(m_file));
+    removeFiles(m_file);
 }
 
 QString Autosave::directory() {
@@ -65,14 +57,13 @@ QString Autosave::directory() {
 
 void Autosave::saveNow() {
     if (!m_doc.isModified()) {
-        QFile::remove(m_file);
-        QFile::remove(originFile(m_file));
+        removeFiles(m_file);
         return;
     }
     try {
         QDir().mkpath(directory());
-        writeText(originFile(m_file), m_doc.filePath().toUtf8());
-        writeText(m_file, QByteArray::fromStdString(m_doc.text()));
+        writeFileAtomically(originFile(m_file).toStdString(), m_doc.filePath().toStdString());
+        writeFileAtomically(m_file.toStdString(), m_doc.text());
     } catch (const Error& e) {
         logWarning(std::string("autosave failed: ") + e.what());
     }
@@ -96,8 +87,7 @@ QList<Recovery> Autosave::pending() {
 }
 
 void Autosave::discard(const Recovery& recovery) {
-    QFile::remove(recovery.autosaveFile);
-    QFile::remove(originFile(recovery.autosaveFile));
+    removeFiles(recovery.autosaveFile);
 }
 
 }  // namespace gratin::workbench
