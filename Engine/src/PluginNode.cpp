@@ -15,33 +15,22 @@ void PluginNode::clean() {
     m_triangle.reset();
 }
 
-namespace {
-
-gl::Program buildOrThrow(const std::vector<gl::ShaderSource>& sources) {
-    gl::ProgramBuildResult build = gl::Program::build(sources);
-    if (build.ok()) return std::move(build.program);
-    std::string messages;
-    for (const gl::ShaderMessage& m : build.messages)
-        messages += std::string("\n  ") + gl::toString(m.stage) +
-                    (m.line > 0 ? " line " + std::to_string(m.line) : "") + ": " + m.text;
-    throw Error("a plugin's shader does not compile:" + messages);
-}
-
-}  // namespace
-
 gl::Program PluginNode::fullscreenProgram(const std::string& fragmentSource) {
     // The vertex shader follows the fragment shader's #version line.
     std::string version = "450 core";
     if (fragmentSource.rfind("#version ", 0) == 0)
         version = fragmentSource.substr(9, fragmentSource.find('\n') - 9);
-    return buildOrThrow({{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
-                         {gl::ShaderStage::Fragment, fragmentSource}});
+    return gl::Program::buildOrThrow(
+        {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(version)},
+         {gl::ShaderStage::Fragment, fragmentSource}},
+        "a plugin's shader");
 }
 
 gl::Program PluginNode::meshProgram(const std::string& vertexSource,
                                     const std::string& fragmentSource) {
-    return buildOrThrow(
-        {{gl::ShaderStage::Vertex, vertexSource}, {gl::ShaderStage::Fragment, fragmentSource}});
+    return gl::Program::buildOrThrow(
+        {{gl::ShaderStage::Vertex, vertexSource}, {gl::ShaderStage::Fragment, fragmentSource}},
+        "a plugin's shader");
 }
 
 void PluginNode::drawMesh(const gl::Program& program, const gl::Mesh& mesh,

@@ -4,24 +4,15 @@
 #include <algorithm>
 
 #include "WorkbenchShaders.h"
-#include "gratin/engine/Error.h"
 #include "gratin/engine/gl/FullscreenTriangle.h"
 
 namespace gratin::workbench {
 
-TextureDrawer::TextureDrawer() {
-    gl::ProgramBuildResult built = gl::Program::build(
-        {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader("450 core")},
-         {gl::ShaderStage::Fragment, kTextureDisplayGlsl}});
-    if (!built.ok()) {
-        std::string log;
-        for (const auto& m : built.messages)
-            log += std::string(gl::toString(m.stage)) + ":" + std::to_string(m.line) + ": " +
-                   m.text + "\n";
-        throw Error("the viewer's display shader does not compile:\n" + log);
-    }
-    m_program = std::move(built.program);
-}
+TextureDrawer::TextureDrawer()
+    : m_program(gl::Program::buildOrThrow(
+          {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader("450 core")},
+           {gl::ShaderStage::Fragment, kTextureDisplayGlsl}},
+          "the viewer's display shader")) {}
 
 GLuint TextureDrawer::vertexArrayOfCurrentContext() {
     QOpenGLContext* context = QOpenGLContext::currentContext();

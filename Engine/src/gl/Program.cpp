@@ -3,6 +3,8 @@
 #include <regex>
 #include <sstream>
 
+#include "gratin/engine/Error.h"
+
 namespace gratin::gl {
 namespace {
 
@@ -92,6 +94,16 @@ std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& 
         messages.push_back(std::move(msg));
     }
     return messages;
+}
+
+Program Program::buildOrThrow(const std::vector<ShaderSource>& sources, const std::string& what) {
+    ProgramBuildResult built = build(sources);
+    if (built.ok()) return std::move(built.program);
+    std::string messages;
+    for (const ShaderMessage& m : built.messages)
+        messages += std::string("\n  ") + toString(m.stage) +
+                    (m.line > 0 ? " line " + std::to_string(m.line) : "") + ": " + m.text;
+    throw Error(what + " does not compile:" + messages);
 }
 
 ProgramBuildResult Program::build(const std::vector<ShaderSource>& sources) {

@@ -48,6 +48,10 @@ public:
 
     /** @brief Compiles and links; failure is an expected outcome, reported in the result. */
     static ProgramBuildResult build(const std::vector<ShaderSource>& sources);
+    /** @brief For programs that must compile (built into a plugin or the application): throws
+     *         Error "@p what does not compile:" followed by every message with its stage and line.
+     */
+    static Program buildOrThrow(const std::vector<ShaderSource>& sources, const std::string& what);
 
     /** @brief Location of a uniform, -1 when the program has no such active uniform. */
     GLint uniformLocation(const std::string& name) const;
