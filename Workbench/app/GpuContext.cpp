@@ -55,8 +55,9 @@ void GpuContext::publishFrame() {
     glFlush();  // the fence must reach the GPU before another context waits on it
 }
 
-void GpuContext::waitForFrame() const {
+void GpuContext::drawTexture(const gl::Texture2D& texture, const TexturePlacement& placement,
+                             const ViewSettings& settings, const gl::Texture2D* b, float wipeX) {
     if (m_fence) glWaitSync(m_fence, 0, GL_TIMEOUT_IGNORED);
+    m_drawer->draw(texture, placement, settings, b, wipeX);
 }
-
 }  // namespace gratin::workbench

@@ -39,11 +39,14 @@ public:
     /** @brief After an evaluation: a fence other contexts wait on before sampling its results
      *         (on the GPU: the CPU does not block). */
     void publishFrame();
-    /** @brief In a drawing context: makes its GPU commands wait for the last published frame. */
-    void waitForFrame() const;
-
-    /** @brief Draws engine textures in any context of the share group. */
-    TextureDrawer& drawer() { return *m_drawer; }
+    /**
+     * @brief Draws an engine texture in the current context (any of the share group; see
+     *        TextureDrawer::draw), after making its GPU commands wait for the last published
+     *        frame — so no widget samples a texture the engine is still rendering.
+     */
+    void drawTexture(const gl::Texture2D& texture, const TexturePlacement& placement,
+                     const ViewSettings& settings, const gl::Texture2D* b = nullptr,
+                     float wipeX = 0.f);
 
 private:
     QOffscreenSurface m_surface;

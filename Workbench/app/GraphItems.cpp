@@ -159,12 +159,10 @@ void NodeItem::paintThumbnail(QPainter* painter, const QRectF& rect) {
     const QRect viewport(int(fitted.x() * ratio), deviceHeight - int(fitted.bottom() * ratio),
                          int(fitted.width() * ratio), int(fitted.height() * ratio));
     painter->beginNativePainting();
-    m_doc.gpu().waitForFrame();
-    ViewSettings settings;
-    m_doc.gpu().drawer().draw(*texture,
-                              {viewport, QPointF(size.width() / 2.0, size.height() / 2.0),
-                               double(viewport.width()) / size.width()},
-                              settings);
+    m_doc.gpu().drawTexture(*texture,
+                            {viewport, QPointF(size.width() / 2.0, size.height() / 2.0),
+                             double(viewport.width()) / size.width()},
+                            ViewSettings{});
     painter->endNativePainting();
 }
 

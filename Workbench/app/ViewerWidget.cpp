@@ -127,10 +127,9 @@ void ViewerWidget::paintGL() {
         m_wipeSource.isNull() ? nullptr : m_doc.texture(m_wipeSource.node, m_wipeSource.port);
     const double ratio = devicePixelRatioF();
     if (a) {
-        m_doc.gpu().waitForFrame();
         const QRect viewport(0, 0, int(width() * ratio), int(height() * ratio));
-        m_doc.gpu().drawer().draw(*a, {viewport, m_centre, m_zoom * ratio}, m_settings, b,
-                                  float(m_wipe * width() * ratio));
+        m_doc.gpu().drawTexture(*a, {viewport, m_centre, m_zoom * ratio}, m_settings, b,
+                                float(m_wipe * width() * ratio));
     }
     QPainter painter(this);
     painter.setPen(QColor(230, 230, 230));
