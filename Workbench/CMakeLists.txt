@@ -33,6 +33,7 @@ add_library(gratin-workbench-ui STATIC
     app/ComparisonPanel.cpp
     app/ParameterPanel.cpp
     app/NodeSettingsEditor.cpp
+    app/RenderSettingsFields.cpp
     app/FileSettings.cpp
     app/CodeEditor.cpp
     app/GlslHighlighter.cpp

@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 
 #include "PortNames.h"
+#include "RenderSettingsFields.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericNode.h"
 #include "gratin/engine/NodeRegistry.h"
@@ -58,11 +59,6 @@ GenericNodeDialog::GenericNodeDialog(const NodeRegistry& registry, const std::st
       m_inputs(new QLineEdit),
       m_outputs(new QLineEdit("result")),
       m_glsl(new QLineEdit(QString::fromStdString(glslVersion))),
-      m_blend(new QComboBox),
-      m_depth(new QComboBox),
-      m_filter(new QComboBox),
-      m_wrap(new QComboBox),
-      m_clear(new QLineEdit("0 0 0 0")),
       m_parameters(new QTableWidget(0, 5)) {
     setWindowTitle(tr("New generic node"));
     for (const NodeHandle* h : registry.handles())
@@ -72,15 +68,6 @@ GenericNodeDialog::GenericNodeDialog(const NodeRegistry& registry, const std::st
     m_inputs->setObjectName("inputs");
     m_outputs->setObjectName("outputs");
     m_inputs->setPlaceholderText(tr("comma-separated, e.g. image, mask"));
-    for (Blend b : {Blend::None, Blend::Add, Blend::Alpha}) m_blend->addItem(toString(b));
-    for (DepthTest d : {DepthTest::Less, DepthTest::LessEqual, DepthTest::Greater,
-                        DepthTest::Always, DepthTest::Off})
-        m_depth->addItem(toString(d));
-    for (gl::Filter f : {gl::Filter::Nearest, gl::Filter::Linear}) m_filter->addItem(toString(f));
-    m_filter->setCurrentIndex(1);
-    for (gl::Wrap w : {gl::Wrap::ClampToEdge, gl::Wrap::Repeat, gl::Wrap::MirroredRepeat,
-                       gl::Wrap::ClampToBorder})
-        m_wrap->addItem(toString(w));
     m_parameters->setHorizontalHeaderLabels(
         {tr("name"), tr("type"), tr("default"), tr("min"), tr("max")});
     m_parameters->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -105,11 +92,7 @@ GenericNodeDialog::GenericNodeDialog(const NodeRegistry& registry, const std::st
     form->addRow(tr("Inputs"), m_inputs);
     form->addRow(tr("Outputs"), m_outputs);
     form->addRow(tr("GLSL version"), m_glsl);
-    form->addRow(tr("Blending"), m_blend);
-    form->addRow(tr("Depth test (mesh kinds)"), m_depth);
-    form->addRow(tr("Output filtering"), m_filter);
-    form->addRow(tr("Output wrapping"), m_wrap);
-    form->addRow(tr("Clear colour (RGBA)"), m_clear);
+    m_render = new RenderSettingsFields(form, RenderSettings{}, this);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Create"));
     connect(buttons, &QDialogButtonBox::accepted, this, &GenericNodeDialog::accept);
@@ -132,12 +115,7 @@ GenericNodeSpec GenericNodeDialog::spec() const {
     s.inputs = splitPortNames(m_inputs->text());
     s.outputs = splitPortNames(m_outputs->text());
     s.glslVersion = m_glsl->text().trimmed().toStdString();
-    s.render.blend = *blendFromString(m_blend->currentText().toStdString());
-    s.render.depth = *depthTestFromString(m_depth->currentText().toStdString());
-    s.render.filter = *filterFromString(m_filter->currentText().toStdString());
-    s.render.wrap = *wrapFromString(m_wrap->currentText().toStdString());
-    const QStringList clear = m_clear->text().split(' ', Qt::SkipEmptyParts);
-    for (int i = 0; i < 4 && i < clear.size(); ++i) s.render.clear[i] = clear[i].toFloat();
+    s.render = m_render->settings();
     for (int row = 0; row < m_parameters->rowCount(); ++row) {
         auto text = [&](int column) {
             return m_parameters->item(row, column) ? m_parameters->item(row, column)->text()

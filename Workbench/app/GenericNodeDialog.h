@@ -18,6 +18,8 @@ class NodeRegistry;
 
 namespace gratin::workbench {
 
+class RenderSettingsFields;
+
 /** @brief The types a user parameter can have, as written in files. */
 inline constexpr const char* kUserParameterTypes[] = {
     "float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "color", "mat4"};
@@ -64,11 +66,7 @@ private:
     QLineEdit* m_inputs;
     QLineEdit* m_outputs;
     QLineEdit* m_glsl;
-    QComboBox* m_blend;
-    QComboBox* m_depth;
-    QComboBox* m_filter;
-    QComboBox* m_wrap;
-    QLineEdit* m_clear;
+    RenderSettingsFields* m_render;
     QTableWidget* m_parameters;
     std::unique_ptr<Node> m_node;
 };

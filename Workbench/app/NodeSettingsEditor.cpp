@@ -14,6 +14,7 @@
 #include "FileSettings.h"
 #include "GenericNodeDialog.h"
 #include "PortNames.h"
+#include "RenderSettingsFields.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericNode.h"
 
@@ -66,22 +67,6 @@ NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidg
     if (auto* generic = dynamic_cast<GenericNode*>(n)) addGenericSettings(form, *generic);
 }
 
-namespace {
-
-/** A combo box of the named values of an enum, set to @p current. */
-template <class E>
-QComboBox* enumBox(std::initializer_list<E> values, E current) {
-    using gratin::toString;  // Filter and Wrap live in gl::, their names in gratin::
-    auto* box = new QComboBox;
-    for (E v : values) {
-        box->addItem(toString(v), int(v));
-        if (v == current) box->setCurrentIndex(box->count() - 1);
-    }
-    return box;
-}
-
-}  // namespace
-
 void NodeSettingsEditor::editGeneric(const QString& what,
                                      const std::function<void(GenericNode&)>& change) {
     try {
@@ -125,39 +110,13 @@ void NodeSettingsEditor::addGenericSettings(QFormLayout* form, GenericNode& gene
             glsl->setText(QString::fromStdString(now->glslVersion()));
     });
 
-    const RenderSettings r = generic.renderSettings();
-    QComboBox* blend = enumBox({Blend::None, Blend::Add, Blend::Alpha}, r.blend);
-    QComboBox* depth = enumBox({DepthTest::Less, DepthTest::LessEqual, DepthTest::Greater,
-                                DepthTest::Always, DepthTest::Off},
-                               r.depth);
-    QComboBox* filter = enumBox({gl::Filter::Nearest, gl::Filter::Linear}, r.filter);
-    QComboBox* wrap = enumBox({gl::Wrap::ClampToEdge, gl::Wrap::Repeat, gl::Wrap::MirroredRepeat,
-                               gl::Wrap::ClampToBorder},
-                              r.wrap);
-    auto* clear = new QLineEdit(
-        QString("%1 %2 %3 %4").arg(r.clear.r).arg(r.clear.g).arg(r.clear.b).arg(r.clear.a));
-    clear->setToolTip(tr("Clear colour, RGBA"));
-    form->addRow(tr("Blending"), blend);
-    form->addRow(tr("Depth test"), depth);
-    form->addRow(tr("Filtering"), filter);
-    form->addRow(tr("Wrapping"), wrap);
-    form->addRow(tr("Clear colour"), clear);
-    const auto editRender = [this, blend, depth, filter, wrap, clear] {
+    auto* render = new RenderSettingsFields(form, generic.renderSettings(), this);
+    connect(render, &RenderSettingsFields::edited, this, [this, render] {
         auto* g = dynamic_cast<GenericNode*>(m_doc.node(m_node));
-        if (!g) return;
-        RenderSettings s = g->renderSettings();
-        s.blend = Blend(blend->currentData().toInt());
-        s.depth = DepthTest(depth->currentData().toInt());
-        s.filter = gl::Filter(filter->currentData().toInt());
-        s.wrap = gl::Wrap(wrap->currentData().toInt());
-        const QStringList c = clear->text().split(' ', Qt::SkipEmptyParts);
-        for (int i = 0; i < 4 && i < c.size(); ++i) s.clear[i] = c[i].toFloat();
-        if (s == g->renderSettings()) return;
+        const RenderSettings s = render->settings();
+        if (!g || s == g->renderSettings()) return;
         editGeneric(tr("OpenGL settings"), [&](GenericNode& n) { n.setRenderSettings(s); });
-    };
-    for (QComboBox* box : {blend, depth, filter, wrap})
-        connect(box, &QComboBox::activated, this, editRender);
-    connect(clear, &QLineEdit::editingFinished, this, editRender);
+    });
 
     // User parameters: each is a uniform of the header.
     auto* name = new QLineEdit;
