@@ -1,5 +1,6 @@
 # Gratin::Engine — the core library. Links OpenGL and EGL (both through libepoxy), pugixml, OpenEXR and
-# libpng; never Qt or VTK (DESIGN.md: the linker proves the boundary).
+# libpng; never Qt or VTK (DESIGN.md: the linker proves the boundary). pugixml is private: no public
+# header includes it, so the XML library is not part of the node and plugin API.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(pugixml REQUIRED)
@@ -38,6 +39,8 @@ add_library(GratinEngine SHARED
     src/RenderSettings.cpp
     src/PluginNode.cpp
     src/PipelineXml.cpp
+    src/NodeSettingsXml.cpp
+    src/Setting.cpp
     src/XmlValues.cpp
     src/gl/HeadlessContext.cpp
     src/gl/DebugOutput.cpp
@@ -56,8 +59,8 @@ target_include_directories(GratinEngine
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
 target_link_libraries(GratinEngine
-    PUBLIC PkgConfig::EPOXY pugixml::pugixml glm::glm
-    PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
+    PUBLIC PkgConfig::EPOXY glm::glm
+    PRIVATE pugixml::pugixml OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
 # KHR_debug messages reach the engine log in debug builds (and whenever GRATIN_GL_DEBUG=1).
 target_compile_definitions(GratinEngine PRIVATE $<$<CONFIG:Debug>:GRATIN_GL_DEBUG_DEFAULT=1>)
 

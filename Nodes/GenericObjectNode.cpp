@@ -26,6 +26,11 @@ std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
 }
 
 GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode(handle) {
+    declareSetting(Setting::file("mesh", FileKind::Mesh, readers::meshFileExtensions())
+                       .setLabel("Mesh")
+                       .setHelp("the mesh file to draw")
+                       .bindText([this] { return m_file; },
+                                 [this](const std::string& path) { setMeshFile(path); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 
@@ -56,24 +61,6 @@ const gl::Mesh& GenericObjectNode::mesh() {
 void GenericObjectNode::releaseMesh() {
     m_mesh.reset();
     m_loaded.clear();
-}
-
-std::vector<std::string> GenericObjectNode::kindSettingAttributes() const {
-    std::vector<std::string> attributes = GenericMeshNode::kindSettingAttributes();
-    attributes.push_back("mesh");
-    return attributes;
-}
-
-void GenericObjectNode::writeKindSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("mesh") = m_file.c_str();
-    GenericMeshNode::writeKindSettings(settings);
-}
-
-void GenericObjectNode::readKindSettings(const pugi::xml_node& settings,
-                                         const SettingsContext& context) {
-    setMeshFile(settings.attribute("mesh").value());
-    m_cameraFromFile = bool(settings.attribute("camera"));
-    GenericMeshNode::readKindSettings(settings, context);
 }
 
 }  // namespace gratin::nodes

@@ -24,7 +24,16 @@ std::unique_ptr<NodeHandle> ImageLoaderNode::makeHandle() {
     return makeNodeHandle<ImageLoaderNode>(std::move(info));
 }
 
-ImageLoaderNode::ImageLoaderNode(const NodeHandle& handle) : Node(handle) {}
+ImageLoaderNode::ImageLoaderNode(const NodeHandle& handle) : Node(handle) {
+    // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
+    // reports at its first run.
+    declareSetting(Setting::file("file", FileKind::Image, readers::imageFileExtensions())
+                       .setLabel("File")
+                       .setHelp("the image to load")
+                       .setRequired()
+                       .bindText([this] { return m_file; },
+                                 [this](const std::string& path) { setFile(path); }));
+}
 
 void ImageLoaderNode::setFile(std::string path) {
     if (path == m_file) return;
@@ -55,17 +64,6 @@ const gl::Texture2D* ImageLoaderNode::outputTexture(int port) const {
 
 Size ImageLoaderNode::outputSize() const {
     return m_texture ? m_texture.size() : Size{};
-}
-
-void ImageLoaderNode::writeSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("file") = m_file.c_str();
-}
-
-void ImageLoaderNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    context.expectOnly(settings, {"file"}, {});
-    // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
-    // reports at its first run.
-    setFile(context.requiredAttribute(settings, "file", "the image to load"));
 }
 
 }  // namespace gratin::nodes

@@ -25,7 +25,16 @@ std::unique_ptr<NodeHandle> ImageSaverNode::makeHandle() {
     return makeNodeHandle<ImageSaverNode>(std::move(info));
 }
 
-ImageSaverNode::ImageSaverNode(const NodeHandle& handle) : Node(handle) {}
+ImageSaverNode::ImageSaverNode(const NodeHandle& handle) : Node(handle) {
+    // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
+    // reports at its first run.
+    declareSetting(Setting::file("file", FileKind::Image, writableImageExtensions(), FileMode::Write)
+                       .setLabel("File")
+                       .setHelp("where to save; a run of '#' becomes the frame number")
+                       .setRequired()
+                       .bindText([this] { return m_file; },
+                                 [this](const std::string& path) { setFile(path); }));
+}
 
 void ImageSaverNode::setFile(std::string path) {
     if (path == m_file) return;
@@ -52,17 +61,6 @@ const gl::Texture2D* ImageSaverNode::outputTexture(int port) const {
 
 Size ImageSaverNode::outputSize() const {
     return gl::Texture2D::sizeOf(outputTexture(0));
-}
-
-void ImageSaverNode::writeSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("file") = m_file.c_str();
-}
-
-void ImageSaverNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    context.expectOnly(settings, {"file"}, {});
-    // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
-    // reports at its first run.
-    setFile(context.requiredAttribute(settings, "file", "where to save"));
 }
 
 }  // namespace gratin::nodes

@@ -43,6 +43,11 @@ std::unique_ptr<NodeHandle> GenericGridNode::makeHandle() {
 }
 
 GenericGridNode::GenericGridNode(const NodeHandle& handle) : GenericMeshNode(handle) {
+    declareSetting(Setting::integer("resolution", 1, kMaxResolution)
+                       .setLabel("Resolution")
+                       .setHelp("quads per side of the grid")
+                       .bindInteger([this] { return m_resolution; },
+                                    [this](int n) { setResolution(n); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 
@@ -61,23 +66,6 @@ const gl::Mesh& GenericGridNode::mesh() {
         m_meshResolution = m_resolution;
     }
     return *m_mesh;
-}
-
-std::vector<std::string> GenericGridNode::kindSettingAttributes() const {
-    std::vector<std::string> attributes = GenericMeshNode::kindSettingAttributes();
-    attributes.push_back("resolution");
-    return attributes;
-}
-
-void GenericGridNode::writeKindSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("resolution") = m_resolution;
-    GenericMeshNode::writeKindSettings(settings);
-}
-
-void GenericGridNode::readKindSettings(const pugi::xml_node& settings,
-                                       const SettingsContext& context) {
-    context.readInteger(settings, "resolution", [this](int n) { setResolution(n); });
-    GenericMeshNode::readKindSettings(settings, context);
 }
 
 }  // namespace gratin

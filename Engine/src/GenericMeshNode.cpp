@@ -125,18 +125,4 @@ void GenericMeshNode::clean() {
     GenericNode::clean();
 }
 
-void GenericMeshNode::writeKindSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("camera") = m_camera.format().c_str();
-}
-
-void GenericMeshNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    if (pugi::xml_attribute a = settings.attribute("camera")) {
-        const auto camera = Camera::parse(a.value());
-        if (!camera)
-            context.fail(settings, std::string("attribute 'camera' must be 'tx ty tz distance yaw pitch fov' "
-                                               "(distance > 0, 0 < fov < 180), got '") + a.value() + "'");
-        setCamera(*camera);
-    }
-}
-
 }  // namespace gratin

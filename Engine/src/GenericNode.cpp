@@ -58,14 +58,6 @@ void setUniform(const gl::Program& program, const Parameter& p) {
     }
 }
 
-std::optional<gl::ShaderStage> stageFromString(const std::string& name) {
-    for (auto s :
-         {gl::ShaderStage::Vertex, gl::ShaderStage::TessControl, gl::ShaderStage::TessEvaluation,
-          gl::ShaderStage::Geometry, gl::ShaderStage::Fragment})
-        if (name == gl::toString(s)) return s;
-    return std::nullopt;
-}
-
 }  // namespace
 
 GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
@@ -230,97 +222,6 @@ void GenericNode::clean() {
     m_program = gl::Program(gl::NoCreate);
     m_programStages.clear();
     m_programOutOfDate = true;
-}
-
-void GenericNode::writeSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("glsl") = m_glslVersion.c_str();
-    // Only what differs from the kind's defaults, so simple nodes stay short.
-    const RenderSettings defaults = defaultRenderSettings();
-    if (m_render.clear != defaults.clear)
-        settings.append_attribute("clear") = (formatFloat(m_render.clear.r) + " " + formatFloat(m_render.clear.g) + " " +
-                                              formatFloat(m_render.clear.b) + " " + formatFloat(m_render.clear.a)).c_str();
-    if (m_render.blend != defaults.blend) settings.append_attribute("blend") = toString(m_render.blend);
-    if (m_render.depth != defaults.depth) settings.append_attribute("depth") = toString(m_render.depth);
-    if (m_render.filter != defaults.filter) settings.append_attribute("filter") = toString(m_render.filter);
-    if (m_render.wrap != defaults.wrap) settings.append_attribute("wrap") = toString(m_render.wrap);
-    writeKindSettings(settings);
-    for (const std::string& name : inputNames())
-        settings.append_child("input").append_attribute("name") = name.c_str();
-    for (const std::string& name : outputNames())
-        settings.append_child("output").append_attribute("name") = name.c_str();
-    for (gl::ShaderStage stage : editableStages()) {
-        if (isOptionalStage(stage) && !hasCode(stage)) continue;  // absent stays absent
-        pugi::xml_node shader = settings.append_child("shader");
-        shader.append_attribute("stage") = gl::toString(stage);
-        shader.append_child(pugi::node_cdata).set_value(source(stage).c_str());
-    }
-}
-
-void GenericNode::readRenderSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    RenderSettings r = defaultRenderSettings();
-    auto choice = [&](const char* name, auto parse, auto& field, const char* choices) {
-        pugi::xml_attribute a = settings.attribute(name);
-        if (!a) return;
-        const auto value = parse(a.value());
-        if (!value)
-            context.fail(settings, std::string("attribute '") + name + "' must be one of " + choices + ", got '" +
-                                       a.value() + "'");
-        field = *value;
-    };
-    choice("blend", blendFromString, r.blend, "none, add, alpha");
-    choice("depth", depthTestFromString, r.depth, "less, lequal, greater, always, off");
-    choice("filter", filterFromString, r.filter, "nearest, linear");
-    choice("wrap", wrapFromString, r.wrap, "clamp, repeat, mirror, border");
-    if (pugi::xml_attribute a = settings.attribute("clear")) {
-        std::istringstream in(a.value());
-        std::string token, extra;
-        for (int i = 0; i < 4; ++i)
-            if (!(in >> token) || !parseFloat(token.c_str(), r.clear[i]))
-                context.fail(settings, std::string("attribute 'clear' must be 4 numbers (r g b a), got '") + a.value() + "'");
-        if (in >> extra) context.fail(settings, std::string("attribute 'clear' must be 4 numbers (r g b a), got '") + a.value() + "'");
-    }
-    setRenderSettings(r);
-}
-
-void GenericNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    const auto& fail = context.fail;
-    std::vector<std::string> attributes = kindSettingAttributes();
-    for (const char* a : {"glsl", "clear", "blend", "depth", "filter", "wrap"}) attributes.push_back(a);
-    context.expectOnly(settings, attributes, {"input", "output", "shader"});
-    readRenderSettings(settings, context);
-    readKindSettings(settings, context);
-    if (pugi::xml_attribute glsl = settings.attribute("glsl")) setGlslVersion(glsl.value());
-    std::vector<std::string> inputs, outputs;
-    std::map<gl::ShaderStage, std::string> sources;
-    for (pugi::xml_node child : settings.children()) {
-        if (child.type() != pugi::node_element) continue;
-        const std::string tag = child.name();
-        if (tag == "input" || tag == "output") {
-            context.expectOnly(child, {"name"}, {});
-            const std::string port = child.attribute("name").value();
-            if (port.empty()) fail(child, "missing attribute 'name'");
-            (tag == "input" ? inputs : outputs).push_back(port);
-            continue;
-        }
-        context.expectOnly(child, {"stage"}, {});
-        const std::string stageName = child.attribute("stage").value();
-        const auto stage = stageFromString(stageName);
-        if (!stage) fail(child, "unknown shader stage '" + stageName + "'");
-        const auto stages = editableStages();
-        if (std::find(stages.begin(), stages.end(), *stage) == stages.end())
-            fail(child, "node '" + name() + "' has no editable " + stageName + " stage");
-        if (sources.count(*stage)) fail(child, "a second " + stageName + " shader");
-        // Code holding "]]>" is saved as several CDATA sections: join them all.
-        std::string code;
-        for (pugi::xml_node part : child.children()) code += part.value();
-        sources[*stage] = std::move(code);
-    }
-    try {
-        setPortNames(std::move(inputs), std::move(outputs));
-    } catch (const Error& e) {
-        fail(settings, e.message());
-    }
-    for (auto& [stage, code] : sources) setSource(stage, std::move(code));
 }
 
 }  // namespace gratin

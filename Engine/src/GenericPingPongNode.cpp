@@ -22,6 +22,10 @@ std::unique_ptr<NodeHandle> GenericPingPongNode::makeHandle() {
 }
 
 GenericPingPongNode::GenericPingPongNode(const NodeHandle& handle) : FullscreenGenericNode(handle) {
+    declareSetting(Setting::integer("passes", 1, kMaxPasses)
+                       .setLabel("Passes")
+                       .setHelp("how many times the shader runs, each pass reading the previous one")
+                       .bindInteger([this] { return m_passes; }, [this](int n) { setPasses(n); }));
     setSource(gl::ShaderStage::Fragment,
               "void main() {\n"
               "    // The first pass copies the input; the others average the previous pass.\n"
@@ -96,15 +100,6 @@ const gl::Texture2D* GenericPingPongNode::outputTexture(int port) const {
 
 Size GenericPingPongNode::outputSize() const {
     return m_targets[m_last].size();
-}
-
-void GenericPingPongNode::writeKindSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("passes") = m_passes;
-}
-
-void GenericPingPongNode::readKindSettings(const pugi::xml_node& settings,
-                                           const SettingsContext& context) {
-    context.readInteger(settings, "passes", [this](int n) { setPasses(n); });
 }
 
 }  // namespace gratin

@@ -25,6 +25,18 @@ std::unique_ptr<NodeHandle> GenericPyramidNode::makeHandle() {
 }
 
 GenericPyramidNode::GenericPyramidNode(const NodeHandle& handle) : FullscreenGenericNode(handle) {
+    declareSetting(Setting::enumeration("order", {"fine-to-coarse", "coarse-to-fine"})
+                       .setLabel("Order")
+                       .setHelp("the level the passes start from")
+                       .bindText(
+                           [this] {
+                               return std::string(m_order == Order::FineToCoarse ? "fine-to-coarse"
+                                                                                 : "coarse-to-fine");
+                           },
+                           [this](const std::string& order) {
+                               setOrder(order == "fine-to-coarse" ? Order::FineToCoarse
+                                                                  : Order::CoarseToFine);
+                           }));
     setSource(gl::ShaderStage::Fragment,
               "void main() {\n"
               "    // A mean pyramid: the image at the finest level, then 2x2 averages.\n"
@@ -123,17 +135,6 @@ void GenericPyramidNode::clean() {
 
 const gl::Texture2D* GenericPyramidNode::outputTexture(int port) const {
     return port >= 0 && port < int(m_outputs.size()) ? &m_outputs[std::size_t(port)] : nullptr;
-}
-
-void GenericPyramidNode::writeKindSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("order") = m_order == Order::FineToCoarse ? "fine-to-coarse" : "coarse-to-fine";
-}
-
-void GenericPyramidNode::readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    const std::string order = settings.attribute("order").as_string("fine-to-coarse");
-    if (order == "fine-to-coarse") setOrder(Order::FineToCoarse);
-    else if (order == "coarse-to-fine") setOrder(Order::CoarseToFine);
-    else context.fail(settings, "attribute 'order' must be fine-to-coarse or coarse-to-fine, got '" + order + "'");
 }
 
 }  // namespace gratin

@@ -27,6 +27,10 @@ std::unique_ptr<NodeHandle> GenericSplatNode::makeHandle() {
 }
 
 GenericSplatNode::GenericSplatNode(const NodeHandle& handle) : GenericNode(handle) {
+    declareSetting(Setting::integer("count", 0, kMaxSplats)
+                       .setLabel("Splats")
+                       .setHelp("number of splats drawn; 0 draws one per output pixel")
+                       .bindInteger([this] { return m_count; }, [this](int n) { setCount(n); }));
     setRenderSettings(defaultRenderSettings());
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
@@ -148,15 +152,6 @@ void GenericSplatNode::clean() {
     m_splats = 0;
     m_splatGrid = {};
     GenericNode::clean();
-}
-
-void GenericSplatNode::writeKindSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("count") = m_count;
-}
-
-void GenericSplatNode::readKindSettings(const pugi::xml_node& settings,
-                                        const SettingsContext& context) {
-    context.readInteger(settings, "count", [this](int n) { setCount(n); });
 }
 
 }  // namespace gratin

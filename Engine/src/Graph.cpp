@@ -43,7 +43,7 @@ Graph::Entry& Graph::entry(NodeId id) {
 
 const Graph::Entry& Graph::entry(NodeId id) const {
     if (!contains(id))
-        throw Error("no node with id " + std::to_string(index(id)) + " in the graph");
+        throw LogicError("no node with id " + std::to_string(index(id)) + " in the graph");
     return *m_entries[index(id)];
 }
 
@@ -76,7 +76,7 @@ std::vector<NodeId> Graph::nodeIds() const {
 }
 
 NodeId Graph::addNode(std::unique_ptr<Node> node, const std::string& name) {
-    if (!node) throw Error("cannot add a null node");
+    if (!node) throw LogicError("cannot add a null node");
     std::string unique = name.empty() ? node->typeInfo().name : name;
     if (unique.empty()) unique = "node";
     if (findNode(unique)) {

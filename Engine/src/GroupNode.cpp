@@ -2,7 +2,6 @@
 
 #include <set>
 
-#include "PipelineXml.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Text.h"
 #include "gratin/engine/gl/Texture.h"
@@ -22,15 +21,19 @@ NodeTypeInfo proxyInfo(const char* id, const char* name, std::vector<std::string
     return info;
 }
 
-void readPortSetting(const pugi::xml_node& settings, const SettingsContext& context,
-                     std::string& port) {
-    context.expectOnly(settings, {"port"}, {});
-    port = settings.attribute("port").value();
-    if (port.empty() || port.find_first_of(" \t\n/") != std::string::npos)
-        context.fail(settings,
-                     "attribute 'port' must name the group's port (no spaces or '/'), "
-                     "got '" +
-                         port + "'");
+/** The "port" setting of a proxy: the name of the group's port it stands for. */
+Setting portSetting(std::string& port) {
+    return Setting::text("port")
+        .setLabel("Port")
+        .setHelp("the group's port this node stands for")
+        .setRequired()
+        .bindText([&port] { return port; },
+                  [&port](const std::string& name) {
+                      if (name.empty() || name.find_first_of(" \t\n/") != std::string::npos)
+                          throw Error("must name the group's port (no spaces or '/'), got '" +
+                                      name + "'");
+                      port = name;
+                  });
 }
 
 }  // namespace
@@ -151,25 +154,10 @@ Size GroupNode::outputSize() const {
     return gl::Texture2D::sizeOf(outputTexture(0));
 }
 
-void GroupNode::writeSettings(pugi::xml_node& settings) const {
-    pugi::xml_node graph = settings.append_child("graph");
-    writeGraphElements(*m_inner, graph);
-}
-
-void GroupNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    context.expectOnly(settings, {}, {"graph"});
-    pugi::xml_node graph = settings.child("graph");
-    if (!graph) context.fail(settings, "a group needs its <graph>");
-    auto inner = std::make_unique<Graph>();
-    inner->setBaseDirectory(context.baseDirectory);
-    context.readGraph(graph, *inner);
+void GroupNode::setInner(std::unique_ptr<Graph> inner) {
     m_inner = std::move(inner);
     adoptInner();
-    try {
-        refreshPorts();
-    } catch (const Error& e) {
-        context.fail(settings, e.message());
-    }
+    refreshPorts();
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -181,7 +169,9 @@ const NodeHandle& GroupInputNode::handle() {
     return h;
 }
 
-GroupInputNode::GroupInputNode(const NodeHandle& handle) : Node(handle) {}
+GroupInputNode::GroupInputNode(const NodeHandle& handle) : Node(handle) {
+    declareSetting(portSetting(m_port));
+}
 
 void GroupInputNode::setGroup(const GroupNode* group, int index) {
     m_group = group;
@@ -196,13 +186,6 @@ Size GroupInputNode::outputSize() const {
     return gl::Texture2D::sizeOf(outputTexture(0));
 }
 
-void GroupInputNode::writeSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("port") = m_port.c_str();
-}
-
-void GroupInputNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    readPortSetting(settings, context, m_port);
-}
 
 const NodeHandle& GroupOutputNode::handle() {
     static const BasicNodeHandle h(
@@ -211,14 +194,9 @@ const NodeHandle& GroupOutputNode::handle() {
     return h;
 }
 
-GroupOutputNode::GroupOutputNode(const NodeHandle& handle) : Node(handle) {}
-
-void GroupOutputNode::writeSettings(pugi::xml_node& settings) const {
-    settings.append_attribute("port") = m_port.c_str();
+GroupOutputNode::GroupOutputNode(const NodeHandle& handle) : Node(handle) {
+    declareSetting(portSetting(m_port));
 }
 
-void GroupOutputNode::readSettings(const pugi::xml_node& settings, const SettingsContext& context) {
-    readPortSetting(settings, context, m_port);
-}
 
 }  // namespace gratin

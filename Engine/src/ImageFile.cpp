@@ -490,6 +490,11 @@ void writeImage(const std::string& path, const Image& image) {
     failUnknownExtension(path);
 }
 
+const std::vector<std::string>& writableImageExtensions() {
+    static const std::vector<std::string> extensions{"exr", "png"};
+    return extensions;
+}
+
 // Computed in double so the float result is correctly rounded. Outside [0,1] the curve simply
 // extends: the linear segment below 0, the power segment above 1.
 float linearToSrgb(float linear) {

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <utility>
 
-#include "XmlValues.h"
 #include "gratin/engine/Error.h"
 #include "gratin/engine/Graph.h"
 
@@ -17,42 +16,6 @@ std::unique_ptr<Node> NodeHandle::createInstance() const {
 
 std::unique_ptr<Node> BasicNodeHandle::createInstanceAs(const NodeHandle& reported) const {
     return m_factory(reported);
-}
-
-void SettingsContext::expectOnly(const pugi::xml_node& at,
-                                 const std::vector<std::string>& attributes,
-                                 const std::vector<std::string>& children) const {
-    auto listed = [](const std::vector<std::string>& names, const char* name) {
-        return std::find(names.begin(), names.end(), name) != names.end();
-    };
-    for (pugi::xml_attribute a : at.attributes())
-        if (!listed(attributes, a.name()))
-            fail(at, std::string("unknown attribute '") + a.name() + "'");
-    for (pugi::xml_node child : at.children())
-        if (child.type() == pugi::node_element && !listed(children, child.name()))
-            fail(child, std::string("unknown element <") + child.name() + ">");
-}
-
-std::string SettingsContext::requiredAttribute(const pugi::xml_node& at, const char* name,
-                                               const char* meaning) const {
-    const pugi::xml_attribute a = at.attribute(name);
-    if (!a) fail(at, std::string("missing attribute '") + name + "' (" + meaning + ")");
-    return a.value();
-}
-
-void SettingsContext::readInteger(const pugi::xml_node& at, const char* name,
-                                  const std::function<void(int)>& set) const {
-    pugi::xml_attribute a = at.attribute(name);
-    if (!a) return;
-    int value = 0;
-    if (!parseInt(a.value(), value))
-        fail(at,
-             std::string("attribute '") + name + "' must be an integer, got '" + a.value() + "'");
-    try {
-        set(value);
-    } catch (const Error& e) {
-        fail(at, e.message());
-    }
 }
 
 Node::Node(const NodeHandle& handle)
@@ -96,9 +59,13 @@ const gl::Texture2D* Node::outputTexture(int) const {
     return nullptr;
 }
 
-void Node::writeSettings(pugi::xml_node&) const {}
-
-void Node::readSettings(const pugi::xml_node&, const SettingsContext&) {}
+void Node::setSetting(const std::string& name, const std::string& text) {
+    const Setting& setting = m_settings.at(name);
+    const std::string value = setting.normalize(text);
+    if (value == setting.text()) return;
+    setting.setText(value);
+    markDirty();
+}
 
 std::string Node::resolvePath(const std::string& path) const {
     std::filesystem::path p(path);

@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "NodeSettingsXml.h"
 #include "gratin/engine/Text.h"
 
 namespace gratin {
@@ -201,22 +202,10 @@ void readNodeContents(const XmlReader& r, const pugi::xml_node& e, Node& n,
         }
     }
     // Settings before parameters: they set the ports a parameter name must not clash with.
-    if (pugi::xml_node settings = e.child("settings")) {
-        SettingsContext context;
-        context.baseDirectory = baseDirectory;
-        context.fail = [&](const pugi::xml_node& at, const std::string& message) {
-            r.fail(at, message, name);
-        };
-        context.readGraph = [&](const pugi::xml_node& at, Graph& inner) {
+    if (pugi::xml_node settings = e.child("settings"))
+        readNodeSettings(r, settings, n, baseDirectory, [&](const pugi::xml_node& at, Graph& inner) {
             readGraphElements(r, at, registry, inner, false);
-        };
-        try {
-            n.readSettings(settings, context);
-        } catch (const Error& error) {
-            if (!error.context().file.empty()) throw;
-            r.fail(settings, error.message(), name);
-        }
-    }
+        });
     std::set<std::string> parameters;
     for (pugi::xml_node child : e.children("parameter")) {
         if (!parameters.insert(child.attribute("name").value()).second)
@@ -312,7 +301,7 @@ void writeNodeElement(const Node& n, pugi::xml_node& parent) {
     }
     for (const Parameter& p : n.parameters()) writeParameter(e, p, n.acceptsUserParameters());
     pugi::xml_node settings = e.append_child("settings");
-    n.writeSettings(settings);
+    writeNodeSettings(n, settings);
     if (!settings.first_child() && !settings.first_attribute()) e.remove_child(settings);
 }
 

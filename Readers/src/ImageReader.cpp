@@ -72,14 +72,17 @@ Image readWithVtk(vtkImageReader2* reader, const std::string& path, const char* 
 
 }  // namespace
 
-const char* supportedImageExtensions() { return ".exr, .png, .jpg, .jpeg, .tif, .tiff"; }
+const std::vector<std::string>& imageFileExtensions() {
+    static const std::vector<std::string> extensions{"exr", "png", "jpg", "jpeg", "tif", "tiff"};
+    return extensions;
+}
 
 Image readImageFile(const std::string& path) {
     const std::string ext = lowercaseExtension(path);
     if (ext == ".exr" || ext == ".png") return readImage(path);
     if (ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff")
         fail(path, (ext.empty() ? std::string("no file extension") : "unsupported image file type '" + ext + "'") +
-                       " (supported: " + supportedImageExtensions() + ")");
+                       " (supported: ." + join(imageFileExtensions(), ", .") + ")");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open the image file: no such file");
     if (ext == ".jpg" || ext == ".jpeg") {

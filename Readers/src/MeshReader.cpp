@@ -132,7 +132,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
         return merged;
     }
     fail(path, (ext.empty() ? std::string("no file extension") : "unsupported mesh file type '" + ext + "'") +
-                   " (supported: " + supportedMeshExtensions() + ")");
+                   " (supported: ." + join(meshFileExtensions(), ", .") + ")");
 }
 
 /**
@@ -158,8 +158,9 @@ void computeNormals(MeshData& mesh) {
 
 }  // namespace
 
-const char* supportedMeshExtensions() {
-    return ".obj, .ply, .stl, .vtp, .vtk, .gltf, .glb";
+const std::vector<std::string>& meshFileExtensions() {
+    static const std::vector<std::string> extensions{"obj", "ply", "stl", "vtp", "vtk", "gltf", "glb"};
+    return extensions;
 }
 
 MeshData readMesh(const std::string& path) {

@@ -180,7 +180,7 @@ TEST_F(GenericKindsTest, KindSettingsRoundTripAndBadValuesNameTheLine) {
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("kinds.gratin:"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("passes must be between 1 and 10000"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("attribute 'passes' must be an integer from 1 to 10000, got '0'"), std::string::npos) << e.what();
     }
 }
 

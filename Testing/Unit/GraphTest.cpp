@@ -206,7 +206,7 @@ TEST(Graph, RemovingANodeDropsItsEdgesAndDirtiesWhatItFed) {
     EXPECT_TRUE(graph.isDirty(ids[2]));
     EXPECT_FALSE(graph.isDirty(ids[0]));
     EXPECT_EQ(graph.evaluate().executed, 1);
-    EXPECT_THROW(graph.node(ids[1]), Error);
+    EXPECT_THROW(graph.node(ids[1]), LogicError) << "a stale id is a bug of the caller";
 }
 
 TEST(Graph, ListsAreRebuiltOnlyOnStructuralChange) {

@@ -96,16 +96,22 @@ TEST(PipelineFile, LoadThenSaveIsByteIdentical) {
     EXPECT_EQ(serializePipeline(*graph), kValid);
 }
 
-TEST(PipelineFile, ExamplesAreInCanonicalForm) {
+TEST(PipelineFile, ExamplesAndTestPipelinesAreInCanonicalForm) {
+    // Load then save gives the same bytes: the settings serializer changes no file.
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(GRATIN_EXAMPLES_DIR) / "pipelines"))
+        files.push_back(entry.path());
+    for (const auto& entry : fs::directory_iterator(GRATIN_TEST_DATA_DIR))
+        files.push_back(entry.path());
     int checked = 0;
-    for (const auto& entry : fs::directory_iterator(fs::path(GRATIN_EXAMPLES_DIR) / "pipelines")) {
-        if (entry.path().extension() != ".gratin") continue;
-        const std::string text = readFile(entry.path());
-        auto graph = parsePipeline(text, registry(), entry.path().string());
-        EXPECT_EQ(serializePipeline(*graph), text) << entry.path();
+    for (const fs::path& path : files) {
+        if (path.extension() != ".gratin") continue;
+        const std::string text = readFile(path);
+        auto graph = parsePipeline(text, registry(), path.string());
+        EXPECT_EQ(serializePipeline(*graph), text) << path;
         ++checked;
     }
-    EXPECT_GE(checked, 3);
+    EXPECT_GE(checked, 15);
 }
 
 TEST(PipelineFile, SaveIsAtomicAndReloads) {

@@ -1,7 +1,6 @@
 #include "CommandLine.h"
 
 #include <algorithm>
-#include <charconv>
 #include <iostream>
 #include <stdexcept>
 
@@ -81,19 +80,6 @@ std::unique_ptr<NodeRegistry> loadNodeTypes() {
     auto registry = nodes::loadNodeTypes(report);
     for (const std::string& error : report.errors) std::cerr << "gratin: warning: " << error << '\n';
     return registry;
-}
-
-std::optional<Size> parseSize(const std::string& text) {
-    const auto x = text.find_first_of("xX");
-    if (x == std::string::npos) return std::nullopt;
-    int w = 0, h = 0;
-    const char* begin = text.data();
-    auto r1 = std::from_chars(begin, begin + x, w);
-    auto r2 = std::from_chars(begin + x + 1, begin + text.size(), h);
-    if (r1.ec != std::errc() || r1.ptr != begin + x || r2.ec != std::errc() ||
-        r2.ptr != begin + text.size() || !Size{w, h}.valid())
-        return std::nullopt;
-    return Size{w, h};
 }
 
 }  // namespace gratin::cli

@@ -65,9 +65,6 @@ int runCommand(const CommandSpec& spec, const std::vector<std::string>& args,
  */
 std::unique_ptr<NodeRegistry> loadNodeTypes();
 
-/** @brief Parses "WxH" (e.g. "1920x1080"); nullopt when malformed or not a valid size. */
-std::optional<Size> parseSize(const std::string& text);
-
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);

@@ -64,6 +64,13 @@ const char* toString(ShaderStage stage) {
     return "?";
 }
 
+std::optional<ShaderStage> shaderStageFromString(const std::string& name) {
+    for (auto stage : {ShaderStage::Vertex, ShaderStage::TessControl, ShaderStage::TessEvaluation,
+                       ShaderStage::Geometry, ShaderStage::Fragment})
+        if (name == toString(stage)) return stage;
+    return std::nullopt;
+}
+
 std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& log) {
     // Mesa:   0:12(3): error: ...        NVIDIA: 0(12) : error C1008: ...
     // Others: ERROR: 0:12: ...

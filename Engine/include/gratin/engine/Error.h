@@ -37,6 +37,15 @@ private:
     ErrorContext m_context;
 };
 
+/**
+ * @brief Misuse of the API by the calling code (an id that names no node, a setting declared
+ *        twice): a bug to fix in the program, not a bad file or a bad edit to report to a user.
+ */
+class LogicError : public std::logic_error {
+public:
+    using std::logic_error::logic_error;
+};
+
 /** @brief Formats a context as the prefix used by Error::what(); empty for an empty context. */
 std::string formatContext(const ErrorContext& context);
 

@@ -26,9 +26,6 @@ public:
 protected:
     const gl::Mesh& mesh() override;
     void releaseMesh() override { m_mesh.reset(); }
-    std::vector<std::string> kindSettingAttributes() const override;
-    void writeKindSettings(pugi::xml_node& settings) const override;
-    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     int m_resolution = 64;

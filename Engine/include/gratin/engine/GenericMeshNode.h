@@ -35,6 +35,9 @@ public:
 
     const Camera& camera() const { return m_camera; }
     void setCamera(const Camera& camera);
+    /** @brief Told when a pipeline file gives the camera: a node that frames what it draws
+     *         keeps the file's camera instead. */
+    virtual void cameraReadFromFile() {}
 
     void apply() override;
     void clean() override;
@@ -48,9 +51,6 @@ protected:
     virtual void releaseMesh() = 0;
     std::vector<gl::ShaderSource> programSources() const override;
     std::optional<gl::ShaderMessage> stageSetError() const override;
-    std::vector<std::string> kindSettingAttributes() const override { return {"camera"}; }
-    void writeKindSettings(pugi::xml_node& settings) const override;
-    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     Camera m_camera;

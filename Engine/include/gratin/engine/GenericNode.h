@@ -68,32 +68,18 @@ public:
     /** @brief Clear colour, blending, depth test, output filtering and wrapping. */
     const RenderSettings& renderSettings() const { return m_render; }
     void setRenderSettings(const RenderSettings& settings);
+    /** @brief The kind's defaults (the splat kind adds by default; others do not blend). */
+    virtual RenderSettings defaultRenderSettings() const { return {}; }
 
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override { return m_targets.size(); }
 
-    void writeSettings(pugi::xml_node& settings) const override;
-    void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
-
     void clean() override;
 
 protected:
-    /** @brief The kind's defaults (the splat kind adds by default; others do not blend). */
-    virtual RenderSettings defaultRenderSettings() const { return {}; }
     /** @brief Gives @p targets the output filtering and wrapping, and clears them to the clear
      *         colour when @p clear (kinds that do not overwrite every pixel, or that blend). */
     void prepareTargets(const gl::RenderTargets& targets, bool clear) const;
-
-    /** @brief Attributes of <settings> a kind adds (its own settings), read and written by
-     *         readKindSettings() and writeKindSettings(). */
-    virtual std::vector<std::string> kindSettingAttributes() const { return {}; }
-    virtual void writeKindSettings(pugi::xml_node&) const {}
-    virtual void readKindSettings(const pugi::xml_node&, const SettingsContext&) {}
-
-private:
-    void readRenderSettings(const pugi::xml_node& settings, const SettingsContext& context);
-
-protected:
 
     /** @brief Every stage of the program: generated ones (e.g. the full-screen vertex shader)
      *         and the user's, each with its header. */

@@ -34,9 +34,6 @@ public:
 
 protected:
     std::string kindDeclarations() const override;
-    std::vector<std::string> kindSettingAttributes() const override { return {"passes"}; }
-    void writeKindSettings(pugi::xml_node& settings) const override;
-    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     int m_passes = 10;

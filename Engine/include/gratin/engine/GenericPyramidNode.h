@@ -39,9 +39,6 @@ public:
 
 protected:
     std::string kindDeclarations() const override;
-    std::vector<std::string> kindSettingAttributes() const override { return {"order"}; }
-    void writeKindSettings(pugi::xml_node& settings) const override;
-    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     void allocate(Size size);

@@ -46,9 +46,6 @@ public:
 protected:
     std::vector<gl::ShaderSource> programSources() const override;
     RenderSettings defaultRenderSettings() const override;
-    std::vector<std::string> kindSettingAttributes() const override { return {"count"}; }
-    void writeKindSettings(pugi::xml_node& settings) const override;
-    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     int m_count = 0;

@@ -45,8 +45,9 @@ public:
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
 
-    void writeSettings(pugi::xml_node& settings) const override;
-    void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
+    /** @brief Replaces the inner graph (a pipeline file's <graph>) and takes its ports from the
+     *         proxies in it; throws Error when two ports have the same name. */
+    void setInner(std::unique_ptr<Graph> inner);
 
     /** @brief The texture feeding input @p port of the group (for its input proxies). */
     const gl::Texture2D* groupInputTexture(int port) const { return inputTexture(port); }
@@ -76,8 +77,6 @@ public:
     void apply() override {}
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
-    void writeSettings(pugi::xml_node& settings) const override;
-    void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     std::string m_port;
@@ -98,8 +97,6 @@ public:
     const gl::Texture2D* source() const { return inputTexture(0); }
 
     void apply() override {}
-    void writeSettings(pugi::xml_node& settings) const override;
-    void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
 
 private:
     std::string m_port;

@@ -60,6 +60,8 @@ void writePng(const std::string& path, const Image& image);
 
 /** @brief Writes @p image as EXR or PNG depending on the extension of @p path. */
 void writeImage(const std::string& path, const Image& image);
+/** @brief The extensions writeImage() accepts, lower case without dots: "exr", "png". */
+const std::vector<std::string>& writableImageExtensions();
 
 /**
  * @brief Linear to sRGB transfer function (IEC 61966-2-1), on one component in [0,1]. Outside

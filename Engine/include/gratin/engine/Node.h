@@ -4,12 +4,12 @@
 #include <functional>
 #include <glm/vec2.hpp>
 #include <optional>
-#include <pugixml.hpp>
 #include <string>
 #include <vector>
 
 #include "gratin/engine/NodeHandle.h"
 #include "gratin/engine/Parameter.h"
+#include "gratin/engine/Setting.h"
 #include "gratin/engine/Size.h"
 
 namespace gratin {
@@ -23,30 +23,6 @@ struct Timeline;
 /** @brief Typed id of a node in a graph; never reused for another node of that graph. */
 enum class NodeId : std::uint32_t {};
 inline constexpr NodeId kNoNode{0xffffffffu};
-
-/** @brief Context given to Node::readSettings for errors and relative paths. */
-struct SettingsContext {
-    std::string baseDirectory;  ///< for relative paths in settings
-    /** @brief Throws Error naming the file, the line of @p at, its element and the node. */
-    std::function<void(const pugi::xml_node& at, const std::string& message)> fail;
-    /** @brief Reads <node> and <connection> children of an element into a graph (groups),
-     *         with errors naming the same file and lines. */
-    std::function<void(const pugi::xml_node& at, Graph& graph)> readGraph;
-    /**
-     * @brief When @p at has the integer attribute @p name, passes it to @p set; fails naming the
-     *        attribute when it is not an integer, and with the message of an Error @p set throws
-     *        (a value out of range).
-     */
-    void readInteger(const pugi::xml_node& at, const char* name,
-                     const std::function<void(int)>& set) const;
-    /** @brief The value of attribute @p name of @p at ("" allowed); fails naming the attribute
-     *         and @p meaning when it is missing. */
-    std::string requiredAttribute(const pugi::xml_node& at, const char* name,
-                                  const char* meaning) const;
-    /** @brief Fails unless @p at has only the attributes and child elements listed. */
-    void expectOnly(const pugi::xml_node& at, const std::vector<std::string>& attributes,
-                    const std::vector<std::string>& children) const;
-};
 
 /**
  * @brief A node of the graph (paper Figure 11): init() allocates GPU resources, apply() renders
@@ -110,11 +86,15 @@ public:
     /** @brief Size of the outputs as last rendered (empty before the first apply). */
     virtual Size outputSize() const { return {}; }
 
-    /** @brief Node-specific settings in and out of pipeline files (child elements of <settings>).
+    /** @brief The node's declared settings (files, resolutions, orders ...; see Setting). */
+    const SettingSet& settings() const { return m_settings; }
+    /**
+     * @brief Sets setting @p name from its text form (files, CLI, workbench, undo) and marks
+     *        the node dirty when the value changed.
+     * @throws Error naming the setting when there is none of that name or the value does not
+     *         fit its declaration or is refused by the node.
      */
-    virtual void writeSettings(pugi::xml_node& settings) const;
-    /** @throws Error naming file, line and element for invalid settings. */
-    virtual void readSettings(const pugi::xml_node& settings, const SettingsContext& context);
+    void setSetting(const std::string& name, const std::string& text);
 
     /** @brief Asks the graph to re-run this node (and what is downstream) at next evaluation. */
     void markDirty();
@@ -130,6 +110,9 @@ public:
     std::string resolvePath(const std::string& path) const;
 
 protected:
+    /** @brief Declares a setting bound to this node's state (in the constructor). */
+    void declareSetting(Setting setting) { m_settings.declare(std::move(setting)); }
+
     /**
      * @brief During apply(): true when what feeds the inputs may have changed since the last
      *        apply (a source re-ran, an edge or the default size changed); false when only this
@@ -152,6 +135,7 @@ private:
     std::vector<std::string> m_inputs;
     std::vector<std::string> m_outputs;
     ParameterSet m_parameters;
+    SettingSet m_settings;
     glm::vec2 m_position{0.f};
     std::optional<Size> m_sizeOverride;
     std::string m_error;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace gratin {
@@ -17,5 +18,8 @@ struct Size {
     bool valid() const { return !empty() && width <= kMaxTextureSize && height <= kMaxTextureSize; }
     std::string toString() const { return std::to_string(width) + "x" + std::to_string(height); }
 };
+
+/** @brief Parses "WxH" ("1920x1080"); nullopt when malformed or not a valid size. */
+std::optional<Size> parseSize(const std::string& text);
 
 }  // namespace gratin

@@ -29,9 +29,7 @@ public:
 protected:
     const gl::Mesh& mesh() override;
     void releaseMesh() override;
-    std::vector<std::string> kindSettingAttributes() const override;
-    void writeKindSettings(pugi::xml_node& settings) const override;
-    void readKindSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
+    void cameraReadFromFile() override { m_cameraFromFile = true; }
 
 private:
     std::string m_file;

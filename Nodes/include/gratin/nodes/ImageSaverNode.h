@@ -34,9 +34,6 @@ public:
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
 
-    void writeSettings(pugi::xml_node& settings) const override;
-    void readSettings(const pugi::xml_node& settings, const SettingsContext& context) override;
-
 private:
     std::string m_file;
     std::string m_lastWritten;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gratin/engine/Image.h"
 
@@ -18,7 +19,7 @@ namespace gratin::readers {
  */
 Image readImageFile(const std::string& path);
 
-/** @brief The extensions readImageFile() accepts, with their dots: ".exr", ".png", ".jpg" ... */
-const char* supportedImageExtensions();
+/** @brief The extensions readImageFile() accepts, lower case without dots: "exr", "png" ... */
+const std::vector<std::string>& imageFileExtensions();
 
 }  // namespace gratin::readers

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gratin/engine/MeshData.h"
 
@@ -19,7 +20,7 @@ namespace gratin::readers {
  */
 MeshData readMesh(const std::string& path);
 
-/** @brief The extensions readMesh() accepts, with their dots. */
-const char* supportedMeshExtensions();
+/** @brief The extensions readMesh() accepts, lower case without dots: "obj", "ply" ... */
+const std::vector<std::string>& meshFileExtensions();
 
 }  // namespace gratin::readers

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -12,6 +13,8 @@ enum class ShaderStage { Vertex, TessControl, TessEvaluation, Geometry, Fragment
 
 /** @brief "vertex", "tess-control", "tess-evaluation", "geometry", "fragment". */
 const char* toString(ShaderStage stage);
+/** @brief The stage named @p name as toString() writes it; nullopt for another name. */
+std::optional<ShaderStage> shaderStageFromString(const std::string& name);
 
 struct ShaderSource {
     ShaderStage stage;
