@@ -175,3 +175,35 @@ gratin_regression_test(figure8-histogram ${pipelines}/figure8-histogram.gratin $
 gratin_regression_test(deferred-shading ${pipelines}/deferred-shading.gratin ${baselines}/deferred-shading.png)
 gratin_regression_test(figure1-curvature ${pipelines}/figure1-curvature.gratin ${baselines}/figure1-curvature.png)
 gratin_regression_test(figure1-color-transfer ${pipelines}/figure1-color-transfer.gratin ${baselines}/figure1-color-transfer.png)
+
+# Declared settings from the command line: listed by info, changed by --set NODE:SETTING=VALUE,
+# checked against their declaration.
+gratin_cli_test(info-settings 0 CMD ${gratin} info ${pipelines}/object.gratin
+    STDOUT "setting mesh : file \\(mesh: \\.obj, \\.ply")
+gratin_cli_test(render-set-setting-bad-value 2
+    CMD ${gratin} render ${pipelines}/figure10-anisotropic.gratin --set "anisotropic:passes=0"
+        --output bad.png
+    STDERR "setting 'passes' must be an integer from 1 to 10000, got '0'")
+gratin_cli_test(render-set-unknown-setting 2
+    CMD ${gratin} render ${pipelines}/figure6-max.gratin --set "img1:mesh=x.ply" --output bad.png
+    STDERR "node 'img1': no setting 'mesh' \\(settings: file\\)")
+
+# The node catalogue: JSON for tools, and Documentation/nodes.md generated from it.
+gratin_cli_test(nodes-json 0 CMD ${gratin} nodes --json
+    STDOUT "\"id\": \"gratin.generic.object\".*\"settings\": \\[{\"name\": \"mesh\", \"type\": \"file\"")
+set(catalogue -DGRATIN=$<TARGET_FILE:gratin> -DPAGE=${CMAKE_SOURCE_DIR}/Documentation/nodes.md
+              -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/nodes-catalogue
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/NodesCatalogue.cmake)
+add_test(NAME docs.nodes-catalogue COMMAND ${CMAKE_COMMAND} ${catalogue})
+set_tests_properties(docs.nodes-catalogue PROPERTIES LABELS cli)
+add_custom_target(nodes-doc COMMAND ${CMAKE_COMMAND} -DUPDATE=ON ${catalogue}
+                  DEPENDS gratin gratin-filters COMMENT "Regenerating Documentation/nodes.md")
+# The statue example pointed at another mesh without editing its file.
+gratin_cli_test(render-set-mesh 0
+    CMD ${gratin} render ${pipelines}/object.gratin
+        --set "angel:mesh=${CMAKE_SOURCE_DIR}/Testing/Data/tetrahedron.obj" --output tetra.png
+    STDOUT "tetra.png")
+gratin_cli_test(render-set-missing-mesh 2
+    CMD ${gratin} render ${pipelines}/object.gratin --set "angel:mesh=no-such-mesh.ply"
+        --output none.png
+    STDERR "node .angel.: .*no-such-mesh.ply: cannot open the mesh file")

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "gratin/engine/Text.h"
 #include "gratin/nodes/BuiltinNodes.h"
 
 namespace gratin::cli {
@@ -80,6 +81,21 @@ std::unique_ptr<NodeRegistry> loadNodeTypes() {
     auto registry = nodes::loadNodeTypes(report);
     for (const std::string& error : report.errors) std::cerr << "gratin: warning: " << error << '\n';
     return registry;
+}
+
+std::string describeType(const Setting& setting) {
+    switch (setting.type()) {
+        case SettingType::File: {
+            std::string text = std::string("file (") + toString(setting.fileKind());
+            if (!setting.extensions().empty()) text += ": ." + join(setting.extensions(), ", .");
+            return text + (setting.fileMode() == FileMode::Write ? ", written)" : ")");
+        }
+        case SettingType::Integer:
+            return "integer [" + std::to_string(setting.minimum()) + ", " +
+                   std::to_string(setting.maximum()) + "]";
+        case SettingType::Enum: return "enum {" + join(setting.items()) + "}";
+        default: return toString(setting.type());
+    }
 }
 
 }  // namespace gratin::cli

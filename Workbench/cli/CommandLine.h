@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/Setting.h"
 #include "gratin/engine/Size.h"
 
 namespace gratin::cli {
@@ -64,6 +65,10 @@ int runCommand(const CommandSpec& spec, const std::vector<std::string>& args,
  *        error as warnings; they do not stop the command.
  */
 std::unique_ptr<NodeRegistry> loadNodeTypes();
+
+/** @brief A setting's type in one phrase: "file (mesh: .obj, .ply)", "integer [1, 4096]",
+ *         "enum {fine-to-coarse, coarse-to-fine}", "flag", "text", "size". */
+std::string describeType(const Setting& setting);
 
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);

@@ -11,7 +11,8 @@ const char* kHelp =
     "usage: gratin info PIPELINE\n"
     "\n"
     "Lists the default output size, then each node: name, type id and version, inputs (with\n"
-    "their sources), outputs and parameters (type, value, range). Needs no GPU.\n";
+    "their sources), outputs, parameters (type, value, range) and settings (type, value; change\n"
+    "one with gratin render --set NODE:SETTING=VALUE). Needs no GPU.\n";
 
 }  // namespace
 
@@ -46,6 +47,9 @@ int runInfo(const std::vector<std::string>& rawArgs) {
                         std::cout << "  [" << p.minimum() << ", " << p.maximum() << "]";
                     std::cout << "\n";
                 }
+                for (const Setting& s : n.settings())
+                    std::cout << "  setting " << s.name() << " : " << describeType(s) << " = "
+                              << s.text() << "\n";
             }
             return kSuccess;
         });

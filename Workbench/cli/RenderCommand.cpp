@@ -39,26 +39,41 @@ const char* kHelp =
     "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 "
     "1';\n"
     "                       a node inside a group is GROUP/NODE: --set 'blur/x.radius=3'\n"
+    "  --set NODE:SETTING=VALUE\n"
+    "                       change a setting (see gratin info): --set statue:mesh=other.ply;\n"
+    "                       a relative file is relative to the current directory\n"
     "  --help               this text\n";
 
-void applySetting(Graph& graph, const std::string& assignment) {
+/** NODE.PARAM=VALUE sets a parameter, NODE:SETTING=VALUE a setting. */
+void applyAssignment(Graph& graph, const std::string& assignment) {
     const auto eq = assignment.find('=');
     const std::string target = assignment.substr(0, eq);
-    const auto dot = target.rfind('.');
+    const auto colon = target.rfind(':');
+    const auto dot = colon == std::string::npos ? target.rfind('.') : colon;
     if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 == target.size())
-        throw Error("--set expects NODE.PARAM=VALUE, got '" + assignment + "'");
+        throw Error("--set expects NODE.PARAM=VALUE or NODE:SETTING=VALUE, got '" + assignment +
+                    "'");
     const std::string nodeName = target.substr(0, dot);
     Node* node = findNodeByPath(graph, nodeName);
     if (!node) throw Error("--set " + assignment + ": no node named '" + nodeName + "'");
+    const std::string name = target.substr(dot + 1);
+    std::string value = assignment.substr(eq + 1);
     try {
-        const std::string name = target.substr(dot + 1);
+        if (colon != std::string::npos) {
+            // A file typed on the command line is relative to where the command runs.
+            const Setting& setting = node->settings().at(name);
+            if (setting.type() == SettingType::File && !value.empty())
+                value = std::filesystem::absolute(value).lexically_normal().string();
+            node->setSetting(name, value);
+            return;
+        }
         // A constant given on the command line wins over the parameter's keyframes.
         if (const Parameter* p = node->parameters().find(name); p && p->isAnimated()) {
             for (int component : p->animatedComponents())
                 node->parameters().setCurve(name, component, Curve());
             std::cerr << "gratin render: note: --set " << target << " replaces its keyframes\n";
         }
-        node->parameters().setValueFromText(name, assignment.substr(eq + 1));
+        node->parameters().setValueFromText(name, value);
     } catch (const Error& e) {
         throw Error(e.message(), ErrorContext{.node = nodeName});
     }
@@ -161,7 +176,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 throw Error("--fps expects a positive number, got '" + *fpsText + "'");
             graph->setTimeline(timeline);
         }
-        for (const std::string& assignment : args.values("--set")) applySetting(*graph, assignment);
+        for (const std::string& assignment : args.values("--set"))
+            applyAssignment(*graph, assignment);
         Node& target = chooseNode(*graph, args.value("--node"));
         int port = 0;
         if (args.has("--port") && ext == ".exr")
