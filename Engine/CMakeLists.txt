@@ -25,6 +25,7 @@ add_library(GratinEngine SHARED
     src/Graph.cpp
     src/GroupNode.cpp
     src/Grouping.cpp
+    src/GraphEdit.cpp
     src/ShaderHeader.cpp
     src/GenericNode.cpp
     src/FullscreenGenericNode.cpp

@@ -6,6 +6,7 @@ add_library(GratinReaders SHARED
     src/GltfCheck.cpp
     src/ImageReader.cpp
     src/MeshReader.cpp
+    src/ReadCount.cpp
     src/VtkMessages.cpp
 )
 add_library(Gratin::Readers ALIAS GratinReaders)

@@ -85,19 +85,54 @@ NodeId Graph::addNode(std::unique_ptr<Node> node, const std::string& name) {
         while (findNode(unique = stem + " " + std::to_string(suffix))) ++suffix;
     }
     const NodeId id{std::uint32_t(m_entries.size())};
+    m_entries.emplace_back();
+    insert(id, std::move(node), unique);
+    return id;
+}
+
+void Graph::restoreNode(NodeId id, std::unique_ptr<Node> node, const std::string& name) {
+    if (!node) throw LogicError("cannot restore a null node");
+    if (index(id) >= m_entries.size() || m_entries[index(id)])
+        throw LogicError("node id " + std::to_string(index(id)) + " is not free in the graph");
+    if (name.empty() || findNode(name))
+        throw Error("cannot restore node '" + name + "': the name is empty or taken");
+    insert(id, std::move(node), name);
+}
+
+void Graph::insert(NodeId id, std::unique_ptr<Node> node, const std::string& name) {
     auto e = std::make_unique<Entry>();
     node->m_graph = this;
     node->m_id = id;
-    node->m_name = unique;
-    m_byName.emplace(unique, id);
+    node->m_name = name;
+    m_byName.emplace(name, id);
     e->inputs.resize(std::size_t(node->inputCount()));
     e->outputs.resize(std::size_t(node->outputCount()));
     e->node = std::move(node);
-    m_entries.push_back(std::move(e));
+    m_entries[index(id)] = std::move(e);
     ++m_liveCount;
     m_dirty.push_back(id);
     structureChanged();
-    return id;
+}
+
+void Graph::reassignId(NodeId from, NodeId to) {
+    if (from == to) return;
+    entry(from);  // throws for an unknown id
+    if (index(to) >= m_entries.size() || m_entries[index(to)])
+        throw LogicError("node id " + std::to_string(index(to)) + " is not free in the graph");
+    std::unique_ptr<Entry> moved = std::move(m_entries[index(from)]);
+    // Edges name nodes by id: rewrite both ends of every edge of the node.
+    for (int port = 0; port < int(moved->inputs.size()); ++port)
+        if (const auto& source = moved->inputs[std::size_t(port)])
+            for (Endpoint& t : entry(source->node).outputs[std::size_t(source->port)])
+                if (t == Endpoint{from, port}) t.node = to;
+    for (auto& targets : moved->outputs)
+        for (const Endpoint& t : targets)
+            entry(t.node).inputs[std::size_t(t.port)]->node = to;
+    moved->node->m_id = to;
+    m_byName[moved->node->m_name] = to;
+    std::replace(m_dirty.begin(), m_dirty.end(), from, to);
+    m_entries[index(to)] = std::move(moved);
+    structureChanged();
 }
 
 std::unique_ptr<Node> Graph::removeNode(NodeId id) {

@@ -72,6 +72,25 @@ std::string serializePipeline(const Graph& graph) {
     return documentText(doc);
 }
 
+std::string serializeNode(const Node& node) {
+    pugi::xml_document doc;
+    writeNodeElement(node, doc);
+    return documentText(doc);
+}
+
+std::unique_ptr<Node> parseNode(const std::string& text, const NodeRegistry& registry,
+                                const std::string& baseDirectory) {
+    pugi::xml_document doc;
+    const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
+    if (!parsed) throw Error(std::string("malformed node XML: ") + parsed.description());
+    // Read in a scratch graph, which names the node and gives its errors a name.
+    Graph scratch;
+    scratch.setBaseDirectory(baseDirectory);
+    readGraphElements(XmlReader(text, "<node>"), doc, registry, scratch);
+    if (scratch.nodeCount() != 1) throw Error("the text holds no single <node>");
+    return scratch.removeNode(scratch.nodeIds().front());
+}
+
 void savePipeline(const Graph& graph, const std::string& path) {
     writeFileAtomically(path, serializePipeline(graph));
 }

@@ -1,4 +1,5 @@
 #include "gratin/readers/ImageReader.h"
+#include "gratin/readers/ReadCount.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -78,6 +79,7 @@ const std::vector<std::string>& imageFileExtensions() {
 }
 
 Image readImageFile(const std::string& path) {
+    countFileRead();
     const std::string ext = lowercaseExtension(path);
     if (ext == ".exr" || ext == ".png") return readImage(path);
     if (ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff")

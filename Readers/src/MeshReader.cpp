@@ -1,4 +1,5 @@
 #include "gratin/readers/MeshReader.h"
+#include "gratin/readers/ReadCount.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -164,6 +165,7 @@ const std::vector<std::string>& meshFileExtensions() {
 }
 
 MeshData readMesh(const std::string& path) {
+    countFileRead();
     const std::string ext = lowercaseExtension(path);
     const bool gltf = ext == ".gltf" || ext == ".glb";
     if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".vtp" && ext != ".vtk" && !gltf)

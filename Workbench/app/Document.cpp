@@ -8,6 +8,8 @@
 #include "gratin/engine/Error.h"
 #include "gratin/engine/GenericMeshNode.h"
 #include "gratin/engine/GenericNode.h"
+#include "gratin/engine/GraphEdit.h"
+#include "gratin/engine/GroupNode.h"
 #include "gratin/engine/Grouping.h"
 #include "gratin/engine/PipelineFile.h"
 
@@ -126,33 +128,37 @@ const gl::Texture2D* Document::texture(const QString& path, int port) {
     return n->outputTexture(port);
 }
 
-template <class Edit>
-auto Document::editStructure(const QString& label, Edit&& edit) {
-    m_gpu.makeCurrent();
-    const std::string before = text();
-    try {
-        auto result = edit();
-        const std::string after = text();
-        if (after == before) return result;  // nothing changed: no undo step, not modified
-        m_undo.push(new SnapshotCommand(*this, label, before, after, m_graph->baseDirectory()));
-        emit structureChanged();
-        requestEvaluation();
-        return result;
-    } catch (...) {
-        if (text() != before) restore(before, m_graph->baseDirectory());  // nothing left behind
-        throw;
-    }
+namespace {
+
+/** "group/inner" -> "group"; "" for a node of the pipeline's own graph. */
+QString groupPathOf(const QString& nodePath) {
+    const auto slash = nodePath.lastIndexOf('/');
+    return slash < 0 ? QString() : nodePath.left(slash);
 }
 
-void Document::restore(const std::string& text, const std::string& baseDirectory) {
+}  // namespace
+
+Graph& Document::graphAt(const QString& groupPath) {
+    if (groupPath.isEmpty()) return *m_graph;
+    auto* group = dynamic_cast<GroupNode*>(&requireNode(groupPath));
+    if (!group) throw Error("node '" + groupPath.toStdString() + "' is not a group");
+    return group->inner();
+}
+
+template <class Edit>
+Edit& Document::applyEdit(const QString& label, std::unique_ptr<Edit> edit,
+                          const QString& groupPath) {
     m_gpu.makeCurrent();
-    auto graph = parsePipeline(text, *m_registry, m_filePath.toStdString());
-    graph->setBaseDirectory(baseDirectory);
-    // The text holds the frame of its time; undo does not move the current frame.
-    const int frame = m_graph->frame();
-    graph->setFrame(frame);
-    replaceGraph(std::move(graph));
-    emit frameChanged(frame);
+    edit->apply(graphAt(groupPath));  // a refused edit throws and changes nothing
+    Edit& applied = *edit;
+    m_undo.push(new GraphEditCommand(*this, label, std::move(edit), groupPath));
+    structureEdited();
+    return applied;
+}
+
+void Document::structureEdited() {
+    emit structureChanged();
+    requestEvaluation();
 }
 
 QString Document::addNode(const std::string& typeId, int version, QPointF position) {
@@ -163,43 +169,45 @@ QString Document::addNode(const std::string& typeId, int version, QPointF positi
 QString Document::addNode(std::unique_ptr<Node> node, QPointF position) {
     node->setPosition({float(position.x()), float(position.y())});
     const QString type = QString::fromStdString(node->typeInfo().name);
-    return editStructure(tr("Add %1").arg(type), [&] {
-        const NodeId id = m_graph->addNode(std::move(node));
-        return QString::fromStdString(m_graph->node(id).name());
-    });
+    const NodeId id =
+        applyEdit(tr("Add %1").arg(type), std::make_unique<AddNodesEdit>(std::move(node)))
+            .ids()
+            .front();
+    return QString::fromStdString(m_graph->node(id).name());
 }
 
 void Document::removeNodes(const QStringList& names) {
     if (names.isEmpty()) return;
-    editStructure(names.size() == 1 ? tr("Delete %1").arg(names.front()) : tr("Delete nodes"), [&] {
-        for (const QString& name : names) m_graph->removeNode(requireNode(name).id());
-        return 0;
-    });
+    const QString group = groupPathOf(names.front());
+    std::vector<NodeId> ids;
+    for (const QString& name : names) {
+        if (groupPathOf(name) != group)
+            throw Error("the nodes to delete are not in one graph");
+        ids.push_back(requireNode(name).id());
+    }
+    applyEdit(names.size() == 1 ? tr("Delete %1").arg(names.front()) : tr("Delete nodes"),
+              std::make_unique<RemoveNodesEdit>(std::move(ids)), group);
 }
 
 void Document::connectPorts(const QString& from, int output, const QString& to, int input) {
-    editStructure(tr("Connect %1 to %2").arg(from, to), [&] {
-        const Endpoint target{requireNode(to).id(), input};
-        // Dropping on a connected input replaces its edge, as in every node editor; a refused
-        // connection puts the old edge back.
-        const std::optional<Endpoint> old = m_graph->source(target.node, input);
-        if (old) m_graph->disconnect(target);
-        try {
-            m_graph->connect({requireNode(from).id(), output}, target);
-        } catch (const Error&) {
-            if (old) m_graph->connect(*old, target);
-            throw;
-        }
-        return 0;
-    });
+    if (groupPathOf(from) != groupPathOf(to))
+        throw Error("'" + from.toStdString() + "' and '" + to.toStdString() +
+                    "' are not in one graph");
+    applyEdit(tr("Connect %1 to %2").arg(from, to),
+              std::make_unique<ConnectEdit>(Endpoint{requireNode(from).id(), output},
+                                            Endpoint{requireNode(to).id(), input}),
+              groupPathOf(to));
 }
 
 void Document::disconnectInputs(const QList<QPair<QString, int>>& inputs) {
     if (inputs.isEmpty()) return;
-    editStructure(tr("Disconnect"), [&] {
-        for (const auto& [to, input] : inputs) m_graph->disconnect({requireNode(to).id(), input});
-        return 0;
-    });
+    const QString group = groupPathOf(inputs.front().first);
+    std::vector<Endpoint> endpoints;
+    for (const auto& [to, input] : inputs) {
+        if (groupPathOf(to) != group) throw Error("the edges to remove are not in one graph");
+        endpoints.push_back({requireNode(to).id(), input});
+    }
+    applyEdit(tr("Disconnect"), std::make_unique<DisconnectEdit>(std::move(endpoints)), group);
 }
 
 void Document::moveNodes(const QHash<QString, QPointF>& positions) {
@@ -261,39 +269,48 @@ void Document::setCamera(const QString& nodeName, const Camera& camera, const QS
 
 void Document::setTimeline(const Timeline& timeline) {
     if (timeline == m_graph->timeline()) return;
-    editStructure(tr("Change the timeline"), [&] {
-        m_graph->setTimeline(timeline);
-        return 0;
-    });
+    applyEdit(tr("Change the timeline"), std::make_unique<SetTimelineEdit>(timeline));
     emit frameChanged(m_graph->frame());
 }
 
-void Document::editSettings(const QString& name, const QString& label,
-                            const std::function<void(Node&)>& change) {
-    editStructure(label, [&] {
-        Node& n = requireNode(name);
-        change(n);
-        n.markDirty();
-        return 0;
-    });
+void Document::setSetting(const QString& name, const QString& setting, const QString& value) {
+    Node& n = requireNode(name);
+    const Setting& s = n.settings().at(setting.toStdString());
+    if (s.normalize(value.toStdString()) == s.text()) return;  // no step for no change
+    applyEdit(tr("Change the %1 of %2").arg(QString::fromStdString(s.label()).toLower(), name),
+              std::make_unique<SetSettingEdit>(n.id(), setting.toStdString(), value.toStdString()),
+              groupPathOf(name));
+    emit nodeChanged(name);
+}
+
+void Document::setSizeOverride(const QString& name, std::optional<Size> size) {
+    Node& n = requireNode(name);
+    if (size == n.sizeOverride()) return;
+    applyEdit(tr("Change the output size of %1").arg(name),
+              std::make_unique<SetSizeEdit>(n.id(), size), groupPathOf(name));
+    emit nodeChanged(name);
+}
+
+void Document::editNode(const QString& name, const QString& label,
+                        const std::function<void(Node&)>& change) {
+    applyEdit(label, std::make_unique<ChangeNodeEdit>(requireNode(name).id(), change, *m_registry),
+              groupPathOf(name));
     emit nodeChanged(name);
 }
 
 QString Document::groupNodes(const QStringList& names) {
-    return editStructure(tr("Group"), [&] {
-        std::vector<NodeId> ids;
-        for (const QString& name : names) ids.push_back(requireNode(name).id());
-        return QString::fromStdString(m_graph->node(gratin::groupNodes(*m_graph, ids)).name());
-    });
+    std::vector<NodeId> ids;
+    for (const QString& name : names) ids.push_back(requireNode(name).id());
+    const NodeId group = applyEdit(tr("Group"), std::make_unique<GroupEdit>(std::move(ids))).group();
+    return QString::fromStdString(m_graph->node(group).name());
 }
 
 QStringList Document::ungroupNode(const QString& name) {
-    return editStructure(tr("Ungroup %1").arg(name), [&] {
-        QStringList names;
-        for (NodeId id : gratin::ungroupNode(*m_graph, requireNode(name).id()))
-            names << QString::fromStdString(m_graph->node(id).name());
-        return names;
-    });
+    const auto& edit = applyEdit(tr("Ungroup %1").arg(name),
+                                 std::make_unique<UngroupEdit>(requireNode(name).id(), *m_registry));
+    QStringList names;
+    for (NodeId id : edit.restored()) names << QString::fromStdString(m_graph->node(id).name());
+    return names;
 }
 
 std::string Document::copy(const QStringList& names) const {
@@ -315,24 +332,14 @@ QStringList Document::paste(const std::string& pasted, QPointF offset) {
     } catch (const Error& e) {
         throw Error(std::string("the clipboard holds no Gratin nodes: ") + e.what());
     }
-    return editStructure(tr("Paste"), [&] {
-        const std::vector<Connection> edges = incoming->connections();
-        std::map<NodeId, NodeId> moved;
-        QStringList names;
-        for (NodeId id : incoming->nodeIds()) {
-            const std::string name = incoming->node(id).name();
-            std::unique_ptr<Node> n = incoming->removeNode(id);
-            n->setPosition(n->position() + glm::vec2(float(offset.x()), float(offset.y())));
-            const NodeId added =
-                m_graph->addNode(std::move(n), m_graph->findNode(name) ? "" : name);
-            moved[id] = added;
-            names << QString::fromStdString(m_graph->node(added).name());
-        }
-        for (const Connection& c : edges)
-            m_graph->connect({moved.at(c.from.node), c.from.port},
-                             {moved.at(c.to.node), c.to.port});
-        return names;
-    });
+    for (NodeId id : incoming->nodeIds()) {
+        Node& n = incoming->node(id);
+        n.setPosition(n.position() + glm::vec2(float(offset.x()), float(offset.y())));
+    }
+    const auto& edit = applyEdit(tr("Paste"), std::make_unique<AddNodesEdit>(*incoming));
+    QStringList names;
+    for (NodeId id : edit.ids()) names << QString::fromStdString(m_graph->node(id).name());
+    return names;
 }
 
 void Document::setFrame(int frame) {

@@ -9,6 +9,7 @@
 #include <QUndoStack>
 #include <deque>
 #include <memory>
+#include <optional>
 
 #include "GpuContext.h"
 #include "gratin/engine/Camera.h"
@@ -23,8 +24,9 @@ namespace gratin::workbench {
 /**
  * @brief The open pipeline: its graph, file and undo history, and its evaluation in the
  *        application's GPU context. Every edit goes through here as an undoable command and
- *        every engine call runs with the GPU context current. Nodes are named by path
- *        ("group/inner"): names survive undo, which rebuilds graphs (ids do not).
+ *        every engine call runs with the GPU context current. Structural edits are the
+ *        engine's invertible GraphEdits: undo touches only the nodes an edit names. Nodes are
+ *        named by path ("group/inner"), as the user sees them.
  *
  * Edits throw gratin::Error with the reason when refused (a cycle, a missing port) and then
  * leave the pipeline unchanged.
@@ -81,10 +83,14 @@ public:
      *         comparison), as one edit. */
     void setCamera(const QString& node, const Camera& camera, const QStringList& linked = {});
     void setTimeline(const Timeline& timeline);
-    /** @brief Changes settings of node @p name with @p change (a file, the output size): undone
-     *         as a whole. */
-    void editSettings(const QString& name, const QString& label,
-                      const std::function<void(Node&)>& change);
+    /** @brief Sets declared setting @p setting of node @p name from its text. */
+    void setSetting(const QString& name, const QString& setting, const QString& value);
+    /** @brief Fixes (or with nullopt frees) the output size of node @p name. */
+    void setSizeOverride(const QString& name, std::optional<Size> size);
+    /** @brief Any other change of node @p name (a generic node's ports, GLSL version, OpenGL
+     *         settings, user parameters) made by @p change; undo rebuilds that node alone. */
+    void editNode(const QString& name, const QString& label,
+                  const std::function<void(Node&)>& change);
     QString groupNodes(const QStringList& names);
     QStringList ungroupNode(const QString& name);
     /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when
@@ -127,19 +133,21 @@ signals:
     void modifiedChanged(bool modified);
 
 private:
-    friend class SnapshotCommand;
+    friend class GraphEditCommand;
     friend class ParameterCommand;
     friend class CurveCommand;
     friend class SourceCommand;
     friend class CameraCommand;
     friend class MoveCommand;
 
-    /** @brief Runs a structural edit and records it: text before and after, restored by undo. */
+    /** @brief Applies @p edit to the graph of group @p groupPath ("" for the pipeline) and puts
+     *         it on the undo stack; returns it for its results. Throws Error when refused. */
     template <class Edit>
-    auto editStructure(const QString& label, Edit&& edit);
-    /** @brief Replaces the graph by the pipeline of @p text, its relative paths starting at
-     *         @p baseDirectory (undo / redo of a structural edit). */
-    void restore(const std::string& text, const std::string& baseDirectory);
+    Edit& applyEdit(const QString& label, std::unique_ptr<Edit> edit, const QString& groupPath = "");
+    /** @brief The graph of group @p groupPath: the pipeline's for "". */
+    Graph& graphAt(const QString& groupPath);
+    /** @brief Tells the views that an edit or its undo changed the structure. */
+    void structureEdited();
     void replaceGraph(std::unique_ptr<Graph> graph);
     Node& requireNode(const QString& path);
     void nodeEdited(const QString& name);

@@ -14,21 +14,21 @@ constexpr qint64 kMergeWindowMs = 1000;
 
 }  // namespace
 
-SnapshotCommand::SnapshotCommand(Document& doc, const QString& label, std::string before,
-                                 std::string after, std::string baseDirectory)
-    : QUndoCommand(label),
-      m_doc(doc),
-      m_before(std::move(before)),
-      m_after(std::move(after)),
-      m_baseDirectory(std::move(baseDirectory)) {}
+GraphEditCommand::GraphEditCommand(Document& doc, const QString& label,
+                                   std::unique_ptr<GraphEdit> edit, QString groupPath)
+    : QUndoCommand(label), m_doc(doc), m_edit(std::move(edit)), m_groupPath(std::move(groupPath)) {}
 
-void SnapshotCommand::undo() {
-    m_doc.restore(m_before, m_baseDirectory);
+void GraphEditCommand::undo() {
+    m_doc.gpu().makeCurrent();  // nodes may free or make GL objects
+    m_edit->revert(m_doc.graphAt(m_groupPath));
+    m_doc.structureEdited();
 }
 
-void SnapshotCommand::redo() {
+void GraphEditCommand::redo() {
     if (std::exchange(m_done, false)) return;  // pushed after the edit was made
-    m_doc.restore(m_after, m_baseDirectory);
+    m_doc.gpu().makeCurrent();
+    m_edit->apply(m_doc.graphAt(m_groupPath));
+    m_doc.structureEdited();
 }
 
 MergeClock::MergeClock() : m_last(QDateTime::currentMSecsSinceEpoch()) {}

@@ -4,11 +4,13 @@
 #include <QPointF>
 #include <QUndoCommand>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "gratin/engine/Camera.h"
 #include "gratin/engine/Curve.h"
+#include "gratin/engine/GraphEdit.h"
 #include "gratin/engine/gl/Program.h"
 
 namespace gratin::workbench {
@@ -16,23 +18,24 @@ namespace gratin::workbench {
 class Document;
 
 /**
- * The undo commands of Document. Structural edits (nodes, edges, groups) record the pipeline
- * text before and after, restored as a whole; frequent edits (a slider drag, typing, orbiting,
- * moving) record only the values and merge while they continue.
+ * The undo commands of Document. Structural edits (nodes, edges, groups, settings) are the
+ * engine's invertible GraphEdits; frequent edits (a slider drag, typing, orbiting, moving)
+ * record only the values and merge while they continue.
  */
 
-/** @brief A structural edit, already done when pushed: undo restores @p before, redo @p after.
- *         The pipeline's folder goes with the text: its relative file paths start there. */
-class SnapshotCommand : public QUndoCommand {
+/** @brief A GraphEdit, already applied when pushed, on the graph of group @p groupPath ("" for
+ *         the pipeline): undo reverts it, redo applies it again. */
+class GraphEditCommand : public QUndoCommand {
 public:
-    SnapshotCommand(Document& doc, const QString& label, std::string before, std::string after,
-                    std::string baseDirectory);
+    GraphEditCommand(Document& doc, const QString& label, std::unique_ptr<GraphEdit> edit,
+                     QString groupPath);
     void undo() override;
     void redo() override;
 
 private:
     Document& m_doc;
-    std::string m_before, m_after, m_baseDirectory;
+    std::unique_ptr<GraphEdit> m_edit;
+    QString m_groupPath;
     bool m_done = true;
 };
 

@@ -11,7 +11,6 @@
 #include <QToolButton>
 
 #include "Document.h"
-#include "FileSettings.h"
 #include "GenericNodeDialog.h"
 #include "PortNames.h"
 #include "RenderSettingsFields.h"
@@ -19,6 +18,22 @@
 #include "gratin/engine/GenericNode.h"
 
 namespace gratin::workbench {
+
+namespace {
+
+/** "Mesh files (*.obj *.ply);;All files (*)" from a file setting's declaration. */
+QString fileFilter(const Setting& setting) {
+    QStringList patterns;
+    for (const std::string& extension : setting.extensions())
+        patterns << "*." + QString::fromStdString(extension);
+    QString kind = QString::fromUtf8(toString(setting.fileKind()));
+    kind[0] = kind[0].toUpper();
+    const QString all = QObject::tr("All files (*)");
+    if (patterns.isEmpty()) return all;
+    return QObject::tr("%1 files (%2)").arg(kind, patterns.join(' ')) + ";;" + all;
+}
+
+}  // namespace
 
 NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidget* parent)
     : QWidget(parent),
@@ -31,25 +46,8 @@ NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidg
     form->setContentsMargins(0, 0, 0, 0);
     Node* n = doc.node(node);
     if (!n) return;
-    if (const auto setting = fileSettingOf(*n)) {
-        m_file = new QLineEdit(QString::fromStdString(setting->file));
-        m_file->setObjectName("file");
-        m_file->setToolTip(tr("Relative paths start at the pipeline file's folder"));
-        auto* browse = new QToolButton;
-        browse->setText("…");
-        auto* row = new QHBoxLayout;
-        row->addWidget(m_file, 1);
-        row->addWidget(browse);
-        form->addRow(tr("File"), row);
-        connect(m_file, &QLineEdit::editingFinished, this, [this] { setFile(m_file->text()); });
-        const QString filter = setting->filter;
-        connect(browse, &QToolButton::clicked, this, [this, filter] {
-            const QString path =
-                QFileDialog::getOpenFileName(this, tr("File of %1").arg(m_node), QString(), filter);
-            if (!path.isEmpty()) setFile(path);
-        });
-    }
-    for (QSpinBox* s : {m_width, m_height}) s->setRange(1, 16384);
+    for (const Setting& setting : n->settings()) addSettingRow(form, setting);
+    for (QSpinBox* s : {m_width, m_height}) s->setRange(1, kMaxTextureSize);
     const auto size = n->sizeOverride();
     m_fixedSize->setChecked(size.has_value());
     m_width->setValue(size ? size->width : 512);
@@ -67,11 +65,100 @@ NodeSettingsEditor::NodeSettingsEditor(Document& doc, const QString& node, QWidg
     if (auto* generic = dynamic_cast<GenericNode*>(n)) addGenericSettings(form, *generic);
 }
 
+void NodeSettingsEditor::addSettingRow(QFormLayout* form, const Setting& setting) {
+    const QString name = QString::fromStdString(setting.name());
+    const QString label = QString::fromStdString(setting.label());
+    const QString value = QString::fromStdString(setting.text());
+    QWidget* field = nullptr;
+    switch (setting.type()) {
+        case SettingType::File:
+        case SettingType::Text: {
+            auto* line = new QLineEdit(value);
+            connect(line, &QLineEdit::editingFinished, this,
+                    [this, name, line] { set(name, line->text()); });
+            field = line;
+            if (setting.type() == SettingType::Text) break;
+            if (!m_file) m_file = line;
+            line->setToolTip(tr("Relative paths start at the pipeline file's folder"));
+            auto* browse = new QToolButton;
+            browse->setText("…");
+            const QString filter = fileFilter(setting);
+            const bool save = setting.fileMode() == FileMode::Write;
+            connect(browse, &QToolButton::clicked, this, [this, name, label, filter, save] {
+                const QString title = tr("%1 of %2").arg(label, m_node);
+                const QString path =
+                    save ? QFileDialog::getSaveFileName(this, title, QString(), filter)
+                         : QFileDialog::getOpenFileName(this, title, QString(), filter);
+                if (!path.isEmpty()) set(name, path);
+            });
+            auto* row = new QHBoxLayout;
+            row->addWidget(line, 1);
+            row->addWidget(browse);
+            line->setObjectName("setting-" + name);
+            form->addRow(label, row);
+            return;
+        }
+        case SettingType::Integer: {
+            auto* spin = new QSpinBox;
+            spin->setRange(setting.minimum(), setting.maximum());
+            spin->setValue(value.toInt());
+            connect(spin, &QSpinBox::editingFinished, this,
+                    [this, name, spin] { set(name, QString::number(spin->value())); });
+            field = spin;
+            break;
+        }
+        case SettingType::Enum: {
+            auto* combo = new QComboBox;
+            for (const std::string& item : setting.items())
+                combo->addItem(QString::fromStdString(item));
+            combo->setCurrentText(value);
+            connect(combo, &QComboBox::activated, this,
+                    [this, name, combo] { set(name, combo->currentText()); });
+            field = combo;
+            break;
+        }
+        case SettingType::Flag: {
+            auto* check = new QCheckBox;
+            check->setChecked(value == "true");
+            connect(check, &QCheckBox::toggled, this,
+                    [this, name](bool on) { set(name, on ? "true" : "false"); });
+            field = check;
+            break;
+        }
+        case SettingType::Size: {
+            auto* line = new QLineEdit(value);
+            line->setPlaceholderText("WxH");
+            connect(line, &QLineEdit::editingFinished, this,
+                    [this, name, line] { set(name, line->text()); });
+            field = line;
+            break;
+        }
+    }
+    field->setObjectName("setting-" + name);
+    field->setToolTip(QString::fromStdString(setting.help()));
+    form->addRow(label, field);
+}
+
+void NodeSettingsEditor::set(const QString& setting, const QString& value) {
+    try {
+        m_doc.setSetting(m_node, setting, value);
+    } catch (const Error& e) {
+        emit message(QString::fromUtf8(e.what()));
+    }
+}
+
+void NodeSettingsEditor::setFile(const QString& path) {
+    Node* n = m_doc.node(m_node);
+    if (!n) return;
+    for (const Setting& s : n->settings())
+        if (s.type() == SettingType::File) return set(QString::fromStdString(s.name()), path);
+}
+
 void NodeSettingsEditor::editGeneric(const QString& what,
                                      const std::function<void(GenericNode&)>& change) {
     try {
-        m_doc.editSettings(m_node, tr("Change the %1 of %2").arg(what, m_node),
-                           [&](Node& n) { change(dynamic_cast<GenericNode&>(n)); });
+        m_doc.editNode(m_node, tr("Change the %1 of %2").arg(what, m_node),
+                       [&](Node& n) { change(dynamic_cast<GenericNode&>(n)); });
     } catch (const Error& e) {
         emit message(QString::fromUtf8(e.what()));
     }
@@ -157,20 +244,6 @@ void NodeSettingsEditor::addGenericSettings(QFormLayout* form, GenericNode& gene
     });
 }
 
-void NodeSettingsEditor::setFile(const QString& path) {
-    Node* n = m_doc.node(m_node);
-    if (!n) return;
-    const auto setting = fileSettingOf(*n);
-    if (!setting || setting->file == path.toStdString()) return;
-    try {
-        const auto set = setting->set;
-        m_doc.editSettings(m_node, tr("Change the file of %1").arg(m_node),
-                           [&](Node& node) { set(node, path.toStdString()); });
-    } catch (const Error& e) {
-        emit message(QString::fromUtf8(e.what()));
-    }
-}
-
 void NodeSettingsEditor::applySize() {
     m_width->setEnabled(m_fixedSize->isChecked());
     m_height->setEnabled(m_fixedSize->isChecked());
@@ -180,8 +253,7 @@ void NodeSettingsEditor::applySize() {
     if (m_fixedSize->isChecked()) size = Size{m_width->value(), m_height->value()};
     if (size == n->sizeOverride()) return;
     try {
-        m_doc.editSettings(m_node, tr("Change the output size of %1").arg(m_node),
-                           [&](Node& node) { node.setSizeOverride(size); });
+        m_doc.setSizeOverride(m_node, size);
     } catch (const Error& e) {
         emit message(QString::fromUtf8(e.what()));
     }

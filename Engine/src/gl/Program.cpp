@@ -1,5 +1,6 @@
 #include "gratin/engine/gl/Program.h"
 
+#include <atomic>
 #include <regex>
 #include <sstream>
 
@@ -113,7 +114,14 @@ Program Program::buildOrThrow(const std::vector<ShaderSource>& sources, const st
     throw Error(what + " does not compile:" + messages);
 }
 
+namespace {
+std::atomic<std::uint64_t> g_builds{0};
+}  // namespace
+
+std::uint64_t Program::buildCount() { return g_builds; }
+
 ProgramBuildResult Program::build(const std::vector<ShaderSource>& sources) {
+    ++g_builds;
     ProgramBuildResult result;
     std::vector<GLuint> shaders;
     bool compiled = true;

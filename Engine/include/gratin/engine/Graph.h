@@ -75,6 +75,19 @@ public:
     NodeId addNode(std::unique_ptr<Node> node, const std::string& name = "");
     /** @brief Removes the node and its edges; nodes it fed become dirty. Returns the node. */
     std::unique_ptr<Node> removeNode(NodeId id);
+    /**
+     * @brief Puts a removed node back under its old id (the undo of a removal): ids stay stable
+     *        across undo and redo, and the node is listed where it was.
+     * @throws LogicError when @p id is not a free slot of this graph; Error when @p name is
+     *         taken or empty.
+     */
+    void restoreNode(NodeId id, std::unique_ptr<Node> node, const std::string& name);
+    /**
+     * @brief Gives node @p from the free id @p to, its edges kept (the redo of an edit that made
+     *        nodes, so that they get the ids they had the first time).
+     * @throws LogicError when @p from names no node or @p to is not free.
+     */
+    void reassignId(NodeId from, NodeId to);
     /** @brief Renames; throws Error if another node has that name. */
     void renameNode(NodeId id, const std::string& name);
 
@@ -170,6 +183,7 @@ private:
     struct Entry;
     Entry& entry(NodeId id);
     const Entry& entry(NodeId id) const;
+    void insert(NodeId id, std::unique_ptr<Node> node, const std::string& name);
     void structureChanged();
     void ensureStructure();
     bool reaches(NodeId from, NodeId to);

@@ -27,6 +27,17 @@ std::unique_ptr<Graph> loadPipeline(const std::string& path, const NodeRegistry&
 /** @brief The canonical text of a graph: parsing it and serializing again gives the same bytes. */
 std::string serializePipeline(const Graph& graph);
 
+/** @brief The <node> element of @p node alone (settings, parameters, code): what an edit of
+ *         one node keeps to restore exactly that node. */
+std::string serializeNode(const Node& node);
+/**
+ * @brief A node, outside any graph, from serializeNode() text; its name() is the one in the
+ *        text. Relative paths of a group's inner graph start at @p baseDirectory.
+ * @throws Error like parsePipeline().
+ */
+std::unique_ptr<Node> parseNode(const std::string& text, const NodeRegistry& registry,
+                                const std::string& baseDirectory);
+
 /** @brief Writes serializePipeline() to a temporary file, then renames it over @p path. */
 void savePipeline(const Graph& graph, const std::string& path);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -55,6 +56,8 @@ public:
      *         Error "@p what does not compile:" followed by every message with its stage and line.
      */
     static Program buildOrThrow(const std::vector<ShaderSource>& sources, const std::string& what);
+    /** @brief Number of build() calls in this process (tests count recompilations). */
+    static std::uint64_t buildCount();
 
     /** @brief Location of a uniform, -1 when the program has no such active uniform. */
     GLint uniformLocation(const std::string& name) const;
