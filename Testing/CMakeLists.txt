@@ -19,6 +19,8 @@ add_executable(gratin-unit-tests
     Unit/ShaderLogTest.cpp
     Unit/AnimationTest.cpp
     Unit/GroupTest.cpp
+    Unit/GraphEditTest.cpp
+    Unit/SettingTest.cpp
     Unit/NodeLibraryTest.cpp
     Unit/ImageReaderTest.cpp
     Unit/MeshReaderTest.cpp
@@ -35,7 +37,7 @@ gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(Plugins)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/Plugins")
-add_dependencies(gratin-unit-tests GoodPlugin WrongAbiPlugin ThrowingPlugin NotAPlugin)
+add_dependencies(gratin-unit-tests GoodPlugin WrongAbiPlugin ThrowingPlugin NotAPlugin FilePlugin)
 
 add_subdirectory(GL)
 add_subdirectory(Cli)

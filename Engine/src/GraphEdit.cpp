@@ -58,8 +58,7 @@ void AddNodesEdit::apply(Graph& graph) {
     try {
         for (std::size_t i = 0; i < m_nodes.size(); ++i) {
             if (first)
-                m_ids.push_back(graph.addNode(std::move(m_nodes[i]),
-                                              graph.findNode(m_names[i]) ? "" : m_names[i]));
+                m_ids.push_back(graph.addNode(std::move(m_nodes[i]), m_names[i]));
             else
                 graph.restoreNode(m_ids[i], std::move(m_nodes[i]), m_names[i]);
             m_names[i] = graph.node(m_ids[i]).name();

@@ -82,6 +82,34 @@ TEST(Plugins, LoadsTypesWithTheirVersionsSideBySide) {
                 "already installed, skipped: test.constant v1, test.constant v2");
 }
 
+TEST(Plugins, APluginNodeDeclaresSettingsThatFilesReadAndWrite) {
+    auto registry = freshRegistry();
+    NodeLibrary::loadPlugin(*registry, plugin("FilePlugin"));
+    auto node = registry->create("test.file-value", 1);
+    const Setting& values = node->settings().at("values");
+    EXPECT_EQ(values.type(), SettingType::File);
+    EXPECT_EQ(values.extensions(), (std::vector<std::string>{"txt"}));
+    EXPECT_EQ(node->settings().at("channel").items(),
+              (std::vector<std::string>{"red", "green", "blue"}));
+    const std::string text =
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        "<gratin format=\"1\" width=\"512\" height=\"512\">\n"
+        "  <timeline first=\"0\" last=\"100\" fps=\"25\" frame=\"0\" />\n"
+        "  <node type=\"test.file-value\" version=\"1\" name=\"v\" x=\"0\" y=\"0\">\n"
+        "    <settings values=\"numbers/one.txt\" channel=\"green\" />\n"
+        "  </node>\n"
+        "</gratin>\n";
+    auto graph = parsePipeline(text, *registry, "p.gratin");
+    EXPECT_EQ(graph->findNode("v")->settings().at("values").text(), "numbers/one.txt");
+    EXPECT_EQ(serializePipeline(*graph), text);
+    std::string bad = text;
+    bad.replace(bad.find("green"), 5, "alpha");
+    expectError([&] { parsePipeline(bad, *registry, "p.gratin"); },
+                "p.gratin:5: <settings>: node 'v': attribute 'channel' must be one of red, "
+                "green, blue, got 'alpha'");
+    graph.reset();
+}
+
 TEST(Plugins, RefusesBadPluginsWithAClearMessage) {
     auto registry = freshRegistry();
     const std::size_t before = registry->handles().size();

@@ -3,11 +3,12 @@
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(gratin-workbench-tests WorkbenchTest.cpp)
 set_target_properties(gratin-workbench-tests PROPERTIES AUTOMOC ON)
-target_link_libraries(gratin-workbench-tests PRIVATE gratin-workbench-ui Qt6::Test)
+target_link_libraries(gratin-workbench-tests PRIVATE gratin-workbench-ui Gratin::Readers Qt6::Test)
 target_compile_definitions(gratin-workbench-tests PRIVATE
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples"
-    GRATIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(gratin-workbench-tests gratin-filters)
+    GRATIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GRATIN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/Testing/Plugins")
+add_dependencies(gratin-workbench-tests gratin-filters FilePlugin)
 
 set(workbench_test_home ${CMAKE_CURRENT_BINARY_DIR}/home)
 foreach(test_function
@@ -31,7 +32,9 @@ foreach(test_function
         genericNodeDialogCreatesTheNodeItDescribes
         genericSettingsAreEditedUndoablyAndBadPortNamesRefused
         aNodeExportedAsANodeTypeIsInTheLibraryAfterReload
-        genericNodeSpecMakesANodeAndNamesWhatIsWrong)
+        genericNodeSpecMakesANodeAndNamesWhatIsWrong
+        aPluginNodeWithAFileGetsAPickerAndItsPathFollowsSaveAs
+        undoWithTheStatueInThePipelineReadsNoFile)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.
     set_tests_properties(workbench.${test_function} PROPERTIES

@@ -46,7 +46,9 @@
 #include "gratin/engine/GenericNode.h"
 #include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/gl/Program.h"
 #include "gratin/nodes/BuiltinNodes.h"
+#include "gratin/readers/ReadCount.h"
 
 using namespace gratin;
 using namespace gratin::workbench;
@@ -723,6 +725,82 @@ private slots:
         settings->findChild<QLineEdit*>("newParameterName")->setText("not an identifier");
         settings->findChild<QToolButton*>("addParameter")->click();
         QCOMPARE(refused.count(), 1);
+        doc.undoStack().setClean();
+    }
+
+    /** Issue 10: a plugin's node with a file setting gets the settings editor with no code in
+     *  the workbench: a filtered picker, a choice, undo, and a path that follows Save As. */
+    void aPluginNodeWithAFileGetsAPickerAndItsPathFollowsSaveAs() {
+        qputenv("GRATIN_NODE_PATH", GRATIN_TEST_PLUGIN_DIR "/FilePlugin");
+        QTemporaryDir dir;
+        QDir(dir.path()).mkpath("a/numbers");
+        QDir(dir.path()).mkpath("b");
+        QFile numbers(dir.path() + "/a/numbers/one.txt");
+        QVERIFY(numbers.open(QIODevice::WriteOnly));
+        numbers.write("0.25\n");
+        numbers.close();
+        auto w = window();
+        Document& doc = w->document();
+        const QString node = doc.addNode("test.file-value", 1, QPointF(0, 0));
+        doc.save(dir.path() + "/a/p.gratin");
+        w->scene().selectNodes({node});
+        settle();
+        NodeSettingsEditor* settings = w->parameters().settings();
+        QLineEdit* file = settings->fileField();
+        QVERIFY(file);
+        QCOMPARE(file->objectName(), QString("setting-values"));
+        auto* channel = settings->findChild<QComboBox*>("setting-channel");
+        QVERIFY(channel);
+        QCOMPARE(channel->count(), 3);
+        file->setText("numbers/one.txt");
+        emit file->editingFinished();
+        settle();
+        QVERIFY2(doc.node(node)->error().empty(), doc.node(node)->error().c_str());
+        channel = w->parameters().settings()->findChild<QComboBox*>("setting-channel");
+        channel->setCurrentText("green");
+        emit channel->activated(channel->currentIndex());
+        settle();
+        doc.gpu().makeCurrent();
+        const Image value = gl::readbackImage(*doc.texture(node, 0));
+        QCOMPARE(value.pixel(0, 0)[1], 0.25f);
+        // Saved in another folder, the relative path names the same file from there.
+        doc.save(dir.path() + "/b/p.gratin");
+        QCOMPARE(doc.node(node)->settings().at("values").text(), std::string("../a/numbers/one.txt"));
+        QVERIFY(QString::fromStdString(doc.text()).contains("values=\"../a/numbers/one.txt\""));
+        // Undo goes back through the setting edits one by one.
+        doc.undoStack().undo();
+        QCOMPARE(doc.node(node)->settings().at("channel").text(), std::string("red"));
+        doc.undoStack().undo();
+        QCOMPARE(doc.node(node)->settings().at("values").text(), std::string(""));
+        doc.undoStack().setClean();
+        qunsetenv("GRATIN_NODE_PATH");
+    }
+
+    /** Issue 10: with the statue in the pipeline, undo re-reads no file and recompiles nothing
+     *  it does not name. */
+    void undoWithTheStatueInThePipelineReadsNoFile() {
+        auto w = window(kExamples + "object.gratin");
+        Document& doc = w->document();
+        GenericNodeSpec spec;
+        spec.inputs = {"image"};
+        spec.outputs = {"result"};
+        const QString shade = doc.addNode(makeGenericNode(doc.registry(), spec), QPointF(300, 0));
+        settle();
+        const std::uint64_t files = readers::filesRead();
+        const std::uint64_t builds = gl::Program::buildCount();
+        doc.connectPorts("angel", 0, shade, 0);
+        settle();
+        doc.undoStack().undo();
+        settle();
+        doc.setParameter("angel", "light", {0.0, 0.0, 1.0});
+        settle();
+        doc.undoStack().undo();
+        settle();
+        doc.undoStack().redo();
+        settle();
+        QCOMPARE(readers::filesRead(), files);
+        QCOMPARE(gl::Program::buildCount(), builds);
+        QCOMPARE(doc.node("angel")->parameters().at("light").component(2), 1.0);
         doc.undoStack().setClean();
     }
 

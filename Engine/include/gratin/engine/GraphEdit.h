@@ -30,8 +30,8 @@ public:
 /** @brief Adds nodes and the edges between them (a new node, a paste). */
 class AddNodesEdit final : public GraphEdit {
 public:
-    /** @brief Takes every node and edge of @p incoming (emptied); their names are kept unless
-     *         taken in the graph the edit is applied to. */
+    /** @brief Takes every node and edge of @p incoming (emptied); a name taken in the graph
+     *         the edit is applied to gets a number ("img1 2"). */
     explicit AddNodesEdit(Graph& incoming);
     explicit AddNodesEdit(std::unique_ptr<Node> node);
     void apply(Graph& graph) override;
