@@ -5,6 +5,7 @@
 #include "gratin/engine/GenericGridNode.h"
 #include "gratin/engine/GenericPyramidNode.h"
 #include "gratin/engine/Graph.h"
+#include "gratin/engine/GroupNode.h"
 #include "gratin/engine/PipelineFile.h"
 #include "gratin/engine/Setting.h"
 #include "gratin/nodes/GenericObjectNode.h"
@@ -94,18 +95,23 @@ TEST(Setting, NodesDeclareTheirSettingsWithTheReadersExtensions) {
 }
 
 TEST(Setting, ASettingChangeMarksTheNodeDirtyOnlyWhenTheValueChanges) {
+    // A group's input proxy: a node with a setting whose apply() needs no GL.
     Graph graph;
-    const NodeId id =
-        graph.addNode(builtinRegistry().create(GenericGridNode::kTypeId, 1), "grid");
-    Node& grid = graph.node(id);
-    graph.evaluate();  // fails without GL, but clears the dirty marks
-    grid.setSetting("resolution", grid.settings().at("resolution").text());
+    const NodeId id = graph.addNode(GroupInputNode::handle().createInstance(), "in");
+    Node& proxy = graph.node(id);
+    proxy.setSetting("port", "image");
+    graph.evaluate();
+    proxy.setSetting("port", "image");
     EXPECT_FALSE(graph.isDirty(id));
-    grid.setSetting("resolution", "12");
+    proxy.setSetting("port", "mask");
     EXPECT_TRUE(graph.isDirty(id));
-    EXPECT_EQ(dynamic_cast<GenericGridNode&>(grid).resolution(), 12);
-    EXPECT_THROW(grid.setSetting("resolution", "0"), Error);
-    EXPECT_EQ(dynamic_cast<GenericGridNode&>(grid).resolution(), 12) << "a refused value changes nothing";
+    EXPECT_EQ(dynamic_cast<GroupInputNode&>(proxy).port(), "mask");
+    EXPECT_THROW(proxy.setSetting("port", "two words"), Error) << "refused by the node";
+    EXPECT_EQ(dynamic_cast<GroupInputNode&>(proxy).port(), "mask") << "and nothing changed";
+    auto grid = builtinRegistry().create(GenericGridNode::kTypeId, 1);
+    EXPECT_THROW(grid->setSetting("resolution", "0"), Error) << "refused by the declaration";
+    EXPECT_EQ(dynamic_cast<GenericGridNode&>(*grid).resolution(),
+              std::stoi(grid->settings().at("resolution").defaultText()));
 }
 
 TEST(Setting, FilesNameTheAttributeOfABadSetting) {
