@@ -8,51 +8,64 @@ find_package(OpenEXR 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
 
+# The sub-modules, each depending only on those before it (Testing/EngineModules.cmake checks
+# the includes): core (graph, nodes, parameters, settings, curves, errors; no GL), gl (RAII GL
+# objects, the headless context), generic (the generic kinds), io (pipeline, node and image
+# files), edit (invertible graph edits), library (registry of built-in types, node library,
+# plugins). core is compiled on its own, without GL: gratin-core-check links it alone.
+add_library(GratinEngineCore OBJECT
+    src/core/Camera.cpp
+    src/core/Curve.cpp
+    src/core/Error.cpp
+    src/core/Graph.cpp
+    src/core/GroupNode.cpp
+    src/core/Grouping.cpp
+    src/core/ImageCompare.cpp
+    src/core/Log.cpp
+    src/core/MeshData.cpp
+    src/core/Node.cpp
+    src/core/NodeRegistry.cpp
+    src/core/Parameter.cpp
+    src/core/Setting.cpp
+    src/core/Text.cpp
+)
+set_target_properties(GratinEngineCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(GratinEngineCore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(GratinEngineCore PUBLIC glm::glm)
+
 add_library(GratinEngine SHARED
-    src/AtomicFile.cpp
-    src/Error.cpp
-    src/Text.cpp
-    src/Log.cpp
-    src/ImageFile.cpp
-    src/ImageCompare.cpp
-    src/Curve.cpp
-    src/Parameter.cpp
-    src/Node.cpp
-    src/MeshData.cpp
-    src/NodeFile.cpp
-    src/NodeLibrary.cpp
-    src/NodeRegistry.cpp
-    src/Graph.cpp
-    src/GroupNode.cpp
-    src/Grouping.cpp
-    src/GraphEdit.cpp
-    src/ShaderHeader.cpp
-    src/GenericNode.cpp
-    src/FullscreenGenericNode.cpp
-    src/Camera.cpp
-    src/GenericGridNode.cpp
-    src/GenericMeshNode.cpp
-    src/GenericImageNode.cpp
-    src/GenericPingPongNode.cpp
-    src/GenericPyramidNode.cpp
-    src/GenericSplatNode.cpp
-    src/PipelineFile.cpp
-    src/RenderSettings.cpp
-    src/PluginNode.cpp
-    src/PipelineXml.cpp
-    src/NodeSettingsXml.cpp
-    src/Setting.cpp
-    src/XmlValues.cpp
-    src/gl/HeadlessContext.cpp
+    $<TARGET_OBJECTS:GratinEngineCore>
     src/gl/DebugOutput.cpp
-    src/gl/Texture.cpp
     src/gl/Framebuffer.cpp
-    src/gl/Program.cpp
-    src/gl/GpuTransfer.cpp
     src/gl/FullscreenTriangle.cpp
-    src/gl/RenderTargets.cpp
+    src/gl/GpuTransfer.cpp
+    src/gl/HeadlessContext.cpp
     src/gl/Mesh.cpp
     src/gl/NodeTimer.cpp
+    src/gl/Program.cpp
+    src/gl/RenderTargets.cpp
+    src/gl/Texture.cpp
+    src/generic/FullscreenGenericNode.cpp
+    src/generic/GenericGridNode.cpp
+    src/generic/GenericImageNode.cpp
+    src/generic/GenericMeshNode.cpp
+    src/generic/GenericNode.cpp
+    src/generic/GenericPingPongNode.cpp
+    src/generic/GenericPyramidNode.cpp
+    src/generic/GenericSplatNode.cpp
+    src/generic/RenderSettings.cpp
+    src/generic/ShaderHeader.cpp
+    src/io/AtomicFile.cpp
+    src/io/ImageFile.cpp
+    src/io/LineIndex.cpp
+    src/io/NodeFile.cpp
+    src/io/NodeSettingsXml.cpp
+    src/io/PipelineFile.cpp
+    src/io/PipelineXml.cpp
+    src/edit/GraphEdit.cpp
+    src/library/EngineNodes.cpp
+    src/library/NodeLibrary.cpp
+    src/library/PluginNode.cpp
 )
 add_library(Gratin::Engine ALIAS GratinEngine)
 set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine EXPORT_NAME Engine)

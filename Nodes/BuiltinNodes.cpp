@@ -1,5 +1,6 @@
 #include "gratin/nodes/BuiltinNodes.h"
 
+#include "gratin/engine/library/EngineNodes.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"

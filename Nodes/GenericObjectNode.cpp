@@ -1,7 +1,7 @@
 #include "gratin/nodes/GenericObjectNode.h"
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Graph.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
 #include "gratin/readers/MeshReader.h"
 
 namespace gratin::nodes {

@@ -1,8 +1,8 @@
 #include "gratin/nodes/ImageLoaderNode.h"
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/readers/ImageReader.h"
 

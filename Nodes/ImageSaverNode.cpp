@@ -1,9 +1,9 @@
 #include "gratin/nodes/ImageSaverNode.h"
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/ImageFile.h"
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 namespace gratin::nodes {

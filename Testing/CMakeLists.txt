@@ -51,3 +51,12 @@ endif()
 add_test(NAME engine.links-no-qt-or-vtk
          COMMAND sh -c "deps=$(ldd \"$1\") || exit 2; echo \"$deps\" | grep -Eiq 'libQt|libvtk' && exit 1; exit 0"
                  -- $<TARGET_FILE:GratinEngine>)
+
+# Engine sub-modules: core links without OpenGL, and every include goes to the same or an earlier
+# module (core, gl, generic, io, edit, library), with no include cycle between headers.
+add_executable(gratin-core-check CoreCheck.cpp)
+target_link_libraries(gratin-core-check PRIVATE GratinEngineCore)
+add_test(NAME engine.core-links-without-gl COMMAND gratin-core-check)
+add_test(NAME engine.module-dependencies
+         COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${CMAKE_SOURCE_DIR}/Engine
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/EngineModules.cmake)

@@ -1,7 +1,7 @@
 // An example plugin: a vignette (darkened borders), with one parameter.
-#include <gratin/engine/Error.h>
-#include <gratin/engine/Plugin.h>
-#include <gratin/engine/PluginNode.h>
+#include <gratin/engine/core/Error.h>
+#include <gratin/engine/library/Plugin.h>
+#include <gratin/engine/library/PluginNode.h>
 
 namespace {
 

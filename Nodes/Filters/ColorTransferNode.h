@@ -3,7 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "gratin/engine/PluginNode.h"
+#include "gratin/engine/library/PluginNode.h"
 
 namespace gratin::nodes {
 

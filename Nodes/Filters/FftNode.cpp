@@ -1,7 +1,7 @@
 #include "FftNode.h"
 
 #include "FilterShaders.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::nodes {
 namespace {

@@ -3,7 +3,7 @@
 #include "FftNode.h"
 #include "GaussianBlurNode.h"
 #include "PoissonNode.h"
-#include "gratin/engine/Plugin.h"
+#include "gratin/engine/library/Plugin.h"
 
 namespace {
 

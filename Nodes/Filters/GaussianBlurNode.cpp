@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "FilterShaders.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::nodes {
 

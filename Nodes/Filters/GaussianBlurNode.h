@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "gratin/engine/PluginNode.h"
+#include "gratin/engine/library/PluginNode.h"
 
 namespace gratin::nodes {
 

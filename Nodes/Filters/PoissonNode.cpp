@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "FilterShaders.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::nodes {
 namespace {

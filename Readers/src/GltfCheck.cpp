@@ -9,8 +9,8 @@
 #include <sstream>
 #include <vector>
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Text.h"
 
 namespace gratin::readers {
 namespace {

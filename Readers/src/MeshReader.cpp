@@ -25,8 +25,8 @@
 
 #include "GltfCheck.h"
 #include "VtkMessages.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Text.h"
 
 namespace gratin::readers {
 namespace {

@@ -21,7 +21,7 @@
 #include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
 #include "VtkMeshWindow.h"
-#include "gratin/engine/Graph.h"
+#include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/readers/MeshReader.h"

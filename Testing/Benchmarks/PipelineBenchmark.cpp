@@ -7,9 +7,10 @@
 #include <stdexcept>
 
 #include "BenchmarkContext.h"
-#include "gratin/engine/GenericImageNode.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/NodeRegistry.h"
+#include "gratin/engine/library/EngineNodes.h"
 #include "gratin/engine/gl/FullscreenTriangle.h"
 
 using namespace gratin;

@@ -3,9 +3,9 @@
 #include <memory>
 #include <string>
 
-#include "gratin/engine/Camera.h"
-#include "gratin/engine/MeshData.h"
-#include "gratin/engine/Size.h"
+#include "gratin/engine/core/Camera.h"
+#include "gratin/engine/core/MeshData.h"
+#include "gratin/engine/core/Size.h"
 
 namespace gratin::testing {
 

@@ -11,8 +11,8 @@
 #include "Document.h"
 #include "GpuContext.h"
 #include "ViewerWidget.h"
-#include "gratin/engine/GenericImageNode.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 using namespace gratin::workbench;

@@ -1,7 +1,7 @@
 // Test helper: prints the layer names of an EXR file, one per line ("(unnamed)" for plain RGBA).
 #include <iostream>
 
-#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/io/ImageFile.h"
 
 int main(int argc, char** argv) {
     if (argc != 2) {

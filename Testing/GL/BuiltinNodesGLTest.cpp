@@ -7,9 +7,9 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"

@@ -11,9 +11,9 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/GenericPyramidNode.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/generic/GenericPyramidNode.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 using namespace gratin;

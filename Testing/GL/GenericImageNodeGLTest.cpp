@@ -6,10 +6,10 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericImageNode.h"
-#include "gratin/engine/ImageFile.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "GlTestContext.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Log.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/engine/gl/Framebuffer.h"
 #include "gratin/engine/gl/Program.h"
 #include "gratin/engine/gl/Texture.h"

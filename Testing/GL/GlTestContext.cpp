@@ -4,7 +4,7 @@
 #include <cstring>
 #include <memory>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::testing {
 namespace {

@@ -4,8 +4,8 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/GenericNode.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 using namespace gratin;

@@ -4,10 +4,10 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/GenericImageNode.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/Grouping.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 using namespace gratin;

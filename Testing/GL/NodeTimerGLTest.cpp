@@ -2,7 +2,7 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/NodeTimer.h"
 
 using namespace gratin;

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "GlTestContext.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/PluginNode.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/library/PluginNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 using namespace gratin;

@@ -2,10 +2,10 @@
 // file picker, Save As rebasing, `gratin info` and `--set` with no code outside the plugin.
 #include <fstream>
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/Plugin.h"
-#include "gratin/engine/PluginNode.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/library/Plugin.h"
+#include "gratin/engine/library/PluginNode.h"
 
 namespace {
 

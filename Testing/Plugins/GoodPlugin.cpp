@@ -1,7 +1,7 @@
 // A test plugin: two versions of one node type, installed side by side.
-#include "gratin/engine/Plugin.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/PluginNode.h"
+#include "gratin/engine/library/Plugin.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/library/PluginNode.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 #include "BuiltinRegistry.h"
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/NodeLibrary.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/library/NodeLibrary.h"
 #include "gratin/nodes/BuiltinNodes.h"
 
 namespace gratin::testing {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/core/NodeRegistry.h"
 
 namespace gratin::testing {
 

@@ -3,6 +3,8 @@
 #include <random>
 #include <string>
 
+#include "gratin/engine/library/EngineNodes.h"
+
 namespace gratin::testing {
 
 long CountingNode::sequence = 0;

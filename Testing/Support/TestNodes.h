@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/NodeRegistry.h"
 
 namespace gratin::testing {
 

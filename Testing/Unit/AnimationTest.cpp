@@ -4,9 +4,9 @@
 
 #include "BuiltinRegistry.h"
 #include "TestNodes.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericImageNode.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 using namespace gratin::testing;

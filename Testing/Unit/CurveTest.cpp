@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "gratin/engine/Curve.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Curve.h"
+#include "gratin/engine/core/Error.h"
 
 using namespace gratin;
 

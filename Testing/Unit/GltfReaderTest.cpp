@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "TempDir.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 #include "gratin/readers/MeshReader.h"
 
 using namespace gratin;

@@ -5,10 +5,10 @@
 
 #include "BuiltinRegistry.h"
 #include "TestNodes.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GraphEdit.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/edit/GraphEdit.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
 using namespace gratin;

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "TestNodes.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 using namespace gratin;
 using namespace gratin::testing;

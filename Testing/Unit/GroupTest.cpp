@@ -3,10 +3,10 @@
 #include <set>
 
 #include "TestNodes.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/Grouping.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 using namespace gratin::testing;

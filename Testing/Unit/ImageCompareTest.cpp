@@ -1,4 +1,4 @@
-// Tests for gratin/engine/ImageCompare.h.
+// Tests for gratin/engine/core/ImageCompare.h.
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <limits>
 #include <string>
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/ImageCompare.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/ImageCompare.h"
 
 namespace gratin {
 namespace {

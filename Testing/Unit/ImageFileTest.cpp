@@ -1,4 +1,4 @@
-// Tests for gratin/engine/ImageFile.h: EXR and PNG reading and writing, atomic writes, errors.
+// Tests for gratin/engine/io/ImageFile.h: EXR and PNG reading and writing, atomic writes, errors.
 //
 // The tests cannot use OpenEXR or libpng themselves (the engine links them privately), so the
 // unusual files they need (half, Y-only, data windows, grey and palette PNGs) are written
@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/io/ImageFile.h"
 
 namespace fs = std::filesystem;
 

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 #include "gratin/readers/ImageReader.h"
 
 using namespace gratin;

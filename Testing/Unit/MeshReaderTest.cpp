@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 #include "gratin/readers/MeshReader.h"
 
 using namespace gratin;

@@ -6,12 +6,13 @@
 
 #include "TempDir.h"
 #include "TestNodes.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/Grouping.h"
-#include "gratin/engine/NodeFile.h"
-#include "gratin/engine/NodeLibrary.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/library/EngineNodes.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/io/NodeFile.h"
+#include "gratin/engine/library/NodeLibrary.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 using namespace gratin::testing;

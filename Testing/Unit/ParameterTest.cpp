@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Parameter.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Parameter.h"
 
 using namespace gratin;
 

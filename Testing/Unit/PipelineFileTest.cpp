@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "BuiltinRegistry.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericImageNode.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 namespace fs = std::filesystem;

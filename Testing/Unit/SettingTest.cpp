@@ -1,13 +1,13 @@
 #include <gtest/gtest.h>
 
 #include "BuiltinRegistry.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericGridNode.h"
-#include "gratin/engine/GenericPyramidNode.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/PipelineFile.h"
-#include "gratin/engine/Setting.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericGridNode.h"
+#include "gratin/engine/generic/GenericPyramidNode.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/core/Setting.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 

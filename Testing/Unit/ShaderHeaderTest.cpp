@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "gratin/engine/ShaderHeader.h"
+#include "gratin/engine/generic/ShaderHeader.h"
 
 using namespace gratin;
 

@@ -12,7 +12,7 @@
 
 #include "CurveEditor.h"
 #include "Document.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::workbench {
 

@@ -8,9 +8,9 @@
 #include <algorithm>
 
 #include "Document.h"
-#include "gratin/engine/AtomicFile.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Log.h"
+#include "gratin/engine/io/AtomicFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Log.h"
 
 namespace gratin::workbench {
 

@@ -10,7 +10,7 @@
 #include "Document.h"
 #include "ViewControls.h"
 #include "ViewerWidget.h"
-#include "gratin/engine/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 
 namespace gratin::workbench {
 

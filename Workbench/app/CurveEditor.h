@@ -2,7 +2,7 @@
 
 #include <QWidget>
 
-#include "gratin/engine/Curve.h"
+#include "gratin/engine/core/Curve.h"
 
 namespace gratin::workbench {
 

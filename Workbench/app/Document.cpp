@@ -5,13 +5,13 @@
 
 #include "EditCommands.h"
 #include "FileSettings.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericMeshNode.h"
-#include "gratin/engine/GenericNode.h"
-#include "gratin/engine/GraphEdit.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/Grouping.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/edit/GraphEdit.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 namespace gratin::workbench {
 

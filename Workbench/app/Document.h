@@ -12,10 +12,10 @@
 #include <optional>
 
 #include "GpuContext.h"
-#include "gratin/engine/Camera.h"
-#include "gratin/engine/Curve.h"
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/core/Camera.h"
+#include "gratin/engine/core/Curve.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/NodeRegistry.h"
 #include "gratin/engine/gl/NodeTimer.h"
 #include "gratin/engine/gl/Program.h"
 

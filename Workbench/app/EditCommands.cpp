@@ -3,8 +3,8 @@
 #include <QDateTime>
 
 #include "Document.h"
-#include "gratin/engine/GenericMeshNode.h"
-#include "gratin/engine/GenericNode.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericNode.h"
 
 namespace gratin::workbench {
 

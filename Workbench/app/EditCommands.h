@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "gratin/engine/Camera.h"
-#include "gratin/engine/Curve.h"
-#include "gratin/engine/GraphEdit.h"
+#include "gratin/engine/core/Camera.h"
+#include "gratin/engine/core/Curve.h"
+#include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/gl/Program.h"
 
 namespace gratin::workbench {

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <functional>
 
-#include "gratin/engine/Graph.h"
-#include "gratin/engine/GroupNode.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/GroupNode.h"
 
 namespace gratin::workbench {
 

@@ -13,9 +13,9 @@
 
 #include "PortNames.h"
 #include "RenderSettingsFields.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericNode.h"
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/core/NodeRegistry.h"
 
 namespace gratin::workbench {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "gratin/engine/Node.h"
-#include "gratin/engine/RenderSettings.h"
+#include "gratin/engine/core/Node.h"
+#include "gratin/engine/generic/RenderSettings.h"
 
 class QComboBox;
 class QLineEdit;

@@ -4,7 +4,7 @@
 #include <QGuiApplication>
 #include <QSurfaceFormat>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::workbench {
 

@@ -7,7 +7,7 @@
 
 #include "Document.h"
 #include "GraphScene.h"
-#include "gratin/engine/Node.h"
+#include "gratin/engine/core/Node.h"
 
 namespace gratin::workbench {
 

@@ -13,7 +13,7 @@
 #include "Document.h"
 #include "GraphItems.h"
 #include "GraphScene.h"
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::workbench {
 

@@ -2,7 +2,7 @@
 
 #include <QPlainTextEdit>
 
-#include "gratin/engine/Log.h"
+#include "gratin/engine/core/Log.h"
 
 namespace gratin::workbench {
 

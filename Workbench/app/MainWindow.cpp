@@ -29,10 +29,10 @@
 #include "ShaderPanel.h"
 #include "TimingsPanel.h"
 #include "ViewerPanel.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GroupNode.h"
-#include "gratin/engine/NodeFile.h"
-#include "gratin/engine/NodeLibrary.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/io/NodeFile.h"
+#include "gratin/engine/library/NodeLibrary.h"
 
 namespace gratin::workbench {
 

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "SettingsDialog.h"
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/core/NodeRegistry.h"
 
 class QDockWidget;
 class QMenu;

@@ -2,7 +2,7 @@
 
 #include <QDialog>
 
-#include "gratin/engine/NodeHandle.h"
+#include "gratin/engine/core/NodeHandle.h"
 
 class QLineEdit;
 class QSpinBox;

@@ -10,7 +10,7 @@
 #include <QVBoxLayout>
 
 #include "GraphView.h"
-#include "gratin/engine/NodeRegistry.h"
+#include "gratin/engine/core/NodeRegistry.h"
 
 namespace gratin::workbench {
 

@@ -14,8 +14,8 @@
 #include "GenericNodeDialog.h"
 #include "PortNames.h"
 #include "RenderSettingsFields.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericNode.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericNode.h"
 
 namespace gratin::workbench {
 

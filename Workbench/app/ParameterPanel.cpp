@@ -18,8 +18,8 @@
 
 #include "Document.h"
 #include "NodeSettingsEditor.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Parameter.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Parameter.h"
 
 namespace gratin::workbench {
 

@@ -2,7 +2,7 @@
 
 #include <QObject>
 
-#include "gratin/engine/RenderSettings.h"
+#include "gratin/engine/generic/RenderSettings.h"
 
 class QComboBox;
 class QFormLayout;

@@ -9,8 +9,8 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include "gratin/engine/Log.h"
-#include "gratin/engine/NodeLibrary.h"
+#include "gratin/engine/core/Log.h"
+#include "gratin/engine/library/NodeLibrary.h"
 
 namespace gratin::workbench {
 

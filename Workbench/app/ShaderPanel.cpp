@@ -9,8 +9,8 @@
 #include "CodeEditor.h"
 #include "Document.h"
 #include "GlslHighlighter.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/GenericNode.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericNode.h"
 
 namespace gratin::workbench {
 

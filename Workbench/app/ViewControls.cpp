@@ -11,7 +11,7 @@
 #include <QVBoxLayout>
 
 #include "Document.h"
-#include "gratin/engine/GroupNode.h"
+#include "gratin/engine/core/GroupNode.h"
 
 namespace gratin::workbench {
 

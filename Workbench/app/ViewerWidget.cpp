@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "Document.h"
-#include "gratin/engine/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 namespace gratin::workbench {

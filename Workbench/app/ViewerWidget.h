@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "ViewSettings.h"
-#include "gratin/engine/Camera.h"
+#include "gratin/engine/core/Camera.h"
 
 namespace gratin::workbench {
 

@@ -20,8 +20,8 @@
 #include "MainWindow.h"
 #include "ViewControls.h"
 #include "ViewerPanel.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Log.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/nodes/BuiltinNodes.h"
 
 using namespace gratin;

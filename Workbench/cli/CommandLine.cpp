@@ -4,7 +4,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/nodes/BuiltinNodes.h"
 
 namespace gratin::cli {

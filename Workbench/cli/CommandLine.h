@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "gratin/engine/NodeRegistry.h"
-#include "gratin/engine/Setting.h"
-#include "gratin/engine/Size.h"
+#include "gratin/engine/core/NodeRegistry.h"
+#include "gratin/engine/core/Setting.h"
+#include "gratin/engine/core/Size.h"
 
 namespace gratin::cli {
 

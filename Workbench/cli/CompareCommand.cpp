@@ -4,9 +4,9 @@
 #include <iostream>
 
 #include "CommandLine.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/ImageCompare.h"
-#include "gratin/engine/ImageFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/ImageCompare.h"
+#include "gratin/engine/io/ImageFile.h"
 
 namespace gratin::cli {
 namespace {

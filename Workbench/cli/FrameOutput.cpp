@@ -9,9 +9,9 @@
 #include <sstream>
 #include <vector>
 
-#include "gratin/engine/Error.h"
-#include "gratin/engine/ImageFile.h"
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/core/Text.h"
 
 namespace gratin::cli {
 namespace {

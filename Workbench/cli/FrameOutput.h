@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "gratin/engine/Image.h"
+#include "gratin/engine/core/Image.h"
 
 namespace gratin::cli {
 

@@ -1,8 +1,8 @@
 #include <iostream>
 
 #include "CommandLine.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/PipelineFile.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 namespace gratin::cli {
 namespace {

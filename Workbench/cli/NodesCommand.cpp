@@ -5,10 +5,10 @@
 #include <sstream>
 
 #include "CommandLine.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Node.h"
-#include "gratin/engine/NodeLibrary.h"
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Node.h"
+#include "gratin/engine/library/NodeLibrary.h"
+#include "gratin/engine/core/Text.h"
 
 namespace gratin::cli {
 namespace {

@@ -4,12 +4,12 @@
 
 #include "CommandLine.h"
 #include "FrameOutput.h"
-#include "gratin/engine/Error.h"
-#include "gratin/engine/Grouping.h"
-#include "gratin/engine/ImageFile.h"
-#include "gratin/engine/Log.h"
-#include "gratin/engine/PipelineFile.h"
-#include "gratin/engine/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/core/Log.h"
+#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "gratin/engine/Log.h"
+#include "gratin/engine/core/Log.h"
 
 namespace gratin::gl {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <atomic>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::gl {
 namespace {

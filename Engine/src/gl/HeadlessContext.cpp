@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 #include "gratin/engine/gl/DebugOutput.h"
 
 namespace gratin::gl {

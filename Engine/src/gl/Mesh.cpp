@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::gl {
 namespace {

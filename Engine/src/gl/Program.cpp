@@ -4,7 +4,7 @@
 #include <regex>
 #include <sstream>
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::gl {
 namespace {

@@ -1,6 +1,6 @@
 #include "gratin/engine/gl/Texture.h"
 
-#include "gratin/engine/Error.h"
+#include "gratin/engine/core/Error.h"
 
 namespace gratin::gl {
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "gratin/engine/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 
 namespace gratin::nodes {
 

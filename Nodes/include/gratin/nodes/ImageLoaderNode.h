@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "gratin/engine/Node.h"
+#include "gratin/engine/core/Node.h"
 #include "gratin/engine/gl/Texture.h"
 
 namespace gratin::nodes {

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "gratin/engine/Node.h"
+#include "gratin/engine/core/Node.h"
 
 namespace gratin::nodes {
 

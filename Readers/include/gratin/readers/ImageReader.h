@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "gratin/engine/Image.h"
+#include "gratin/engine/core/Image.h"
 
 namespace gratin::readers {
 
 /**
  * @brief Reads any image file Gratin knows, by extension (case-insensitive):
- *        .exr and .png through the engine (see gratin/engine/ImageFile.h), .jpg / .jpeg and
+ *        .exr and .png through the engine (see gratin/engine/io/ImageFile.h), .jpg / .jpeg and
  *        .tif / .tiff through VTK's readers.
  *
  * JPEG and integer TIFF (8 or 16 bit) are colour: decoded from sRGB to linear, like PNG.

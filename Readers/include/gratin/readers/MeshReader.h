@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "gratin/engine/MeshData.h"
+#include "gratin/engine/core/MeshData.h"
 
 namespace gratin::readers {
 

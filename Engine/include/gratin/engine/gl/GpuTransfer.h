@@ -3,7 +3,7 @@
 #include <array>
 #include <cstdint>
 
-#include "gratin/engine/Image.h"
+#include "gratin/engine/core/Image.h"
 #include "gratin/engine/gl/Texture.h"
 
 namespace gratin::gl {

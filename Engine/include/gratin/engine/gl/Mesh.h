@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gratin/engine/MeshData.h"
+#include "gratin/engine/core/MeshData.h"
 #include "gratin/engine/gl/Buffer.h"
 #include "gratin/engine/gl/VertexArray.h"
 

@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "gratin/engine/Graph.h"
+#include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/GlObject.h"
 
 namespace gratin::gl {

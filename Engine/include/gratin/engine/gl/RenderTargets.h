@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "gratin/engine/Size.h"
+#include "gratin/engine/core/Size.h"
 #include "gratin/engine/gl/Framebuffer.h"
 #include "gratin/engine/gl/Texture.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gratin/engine/Size.h"
+#include "gratin/engine/core/Size.h"
 #include "gratin/engine/gl/GlObject.h"
 
 namespace gratin::gl {

@@ -1,0 +1,35 @@
+#pragma once
+
+#include "gratin/engine/core/Image.h"
+
+namespace gratin {
+
+/** @brief How two images differ, over all four channels of every pixel. */
+struct ImageDifference {
+    double rmse = 0.0;    ///< root mean square of the per-component differences
+    double maxAbs = 0.0;  ///< largest absolute per-component difference
+    int maxX = 0;         ///< pixel (column) of that largest difference
+    int maxY = 0;         ///< pixel (row, 0 = top) of that largest difference
+    int maxChannel = 0;   ///< channel (0 R, 1 G, 2 B, 3 A) of that largest difference
+    double psnr = 0.0;    ///< 20 log10(1 / rmse) in dB (peak 1.0); +infinity when identical
+};
+
+/**
+ * @brief Compares two images of the same size.
+ *
+ * Per component, equal values (equal infinities included) and two NaNs differ by 0; a NaN
+ * against anything that is not NaN differs by 1e30, so that it fails any threshold while the
+ * RMSE and PSNR stay finite. Ties for the largest difference go to the first in reading order
+ * (top row first, then x, then channel).
+ * @throws Error when the sizes differ (the message gives both sizes).
+ */
+ImageDifference compareImages(const Image& a, const Image& b);
+
+/**
+ * @brief |a - b| per component, multiplied by @p scale, alpha set to 1, for looking at where
+ *        two images differ. Same size required (throws Error otherwise). Colour components
+ *        follow compareImages()' NaN rule (NaN against a number is 1e30 before scaling).
+ */
+Image differenceImage(const Image& a, const Image& b, float scale = 1.f);
+
+}  // namespace gratin

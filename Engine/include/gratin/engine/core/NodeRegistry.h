@@ -1,0 +1,50 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gratin/engine/core/NodeHandle.h"
+
+namespace gratin {
+
+/**
+ * @brief The installed node types, by string id and version. Several versions of one id live
+ *        side by side, so pipelines saved with an older version keep loading.
+ */
+class NodeRegistry {
+public:
+    /** @brief Installs a type; throws Error when that id and version are already installed. */
+    const NodeHandle& add(std::unique_ptr<NodeHandle> handle);
+
+    /** @brief The handle of @p id at @p version, nullptr when not installed. */
+    const NodeHandle* find(const std::string& id, int version) const;
+    /** @brief The newest installed version of @p id, nullptr when none. */
+    const NodeHandle* findLatest(const std::string& id) const;
+    /** @brief Installed versions of @p id, ascending (empty when unknown). */
+    std::vector<int> versions(const std::string& id) const;
+
+    /**
+     * @brief Creates an instance of @p id at @p version.
+     * @throws Error "unknown node type" or "version N of type X is not installed (installed:
+     *         1, 2)".
+     */
+    std::unique_ptr<Node> create(const std::string& id, int version) const;
+
+    /** @brief Every installed handle, ordered by id then version. */
+    std::vector<const NodeHandle*> handles() const;
+
+    /** @brief Removes and returns every handle (to move types from one registry to another). */
+    std::vector<std::unique_ptr<NodeHandle>> takeAll();
+    /** @brief Keeps @p resource (a loaded plugin library) alive as long as this registry, after
+     *         its handles are gone. Nodes made from a plugin's types must die before it. */
+    void keepAlive(std::shared_ptr<void> resource) { m_resources.push_back(std::move(resource)); }
+
+private:
+    // Declared first, destroyed last: the handles' code may live in these libraries.
+    std::vector<std::shared_ptr<void>> m_resources;
+    std::map<std::string, std::map<int, std::unique_ptr<NodeHandle>>> m_types;
+};
+
+}  // namespace gratin

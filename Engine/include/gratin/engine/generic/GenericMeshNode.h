@@ -1,0 +1,60 @@
+#pragma once
+
+#include <memory>
+
+#include "gratin/engine/core/Camera.h"
+#include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/gl/Mesh.h"
+#include "gratin/engine/gl/RenderTargets.h"
+
+namespace gratin {
+
+/**
+ * @brief Base of the generic kinds that draw a triangle mesh (grid, object): the user's vertex,
+ *        optional tessellation control and evaluation, optional geometry, and fragment
+ *        shaders, the node's trackball camera, a depth test, and outputs that may form a
+ *        g-buffer. Each kind supplies its mesh.
+ *
+ * Vertex header: `layout(location = 0) in vec3 inVertex`, `layout(location = 1) in vec3
+ * inNormal`, `layout(location = 2) in vec2 inTexcoord`, `layout(location = 3) in vec3
+ * inTangent`, then the camera (`uniform mat4 model, view, proj`, `uniform mat3 normalMatrix`),
+ * the input samplers, parameters, time. Tessellation and geometry headers: the camera,
+ * samplers, parameters, time (any of them may do the final projection; their layouts are the
+ * user's). Fragment header: the outputs, samplers, parameters, time. Varyings between the
+ * stages are the user's. With a tess-evaluation stage the triangles are drawn as patches of 3
+ * vertices; a tess-control stage needs one.
+ */
+class GenericMeshNode : public GenericNode {
+public:
+    explicit GenericMeshNode(const NodeHandle& handle);
+
+    std::vector<gl::ShaderStage> editableStages() const override;
+    bool isOptionalStage(gl::ShaderStage stage) const override;
+    std::string header(gl::ShaderStage stage) const override;
+    std::string defaultSource(gl::ShaderStage stage) const override;
+
+    const Camera& camera() const { return m_camera; }
+    void setCamera(const Camera& camera);
+    /** @brief Told when a pipeline file gives the camera: a node that frames what it draws
+     *         keeps the file's camera instead. */
+    virtual void cameraReadFromFile() {}
+
+    void apply() override;
+    void clean() override;
+    const gl::Texture2D* outputTexture(int port) const override { return m_targets.texture(port); }
+    Size outputSize() const override { return m_targets.size(); }
+
+protected:
+    /** @brief The mesh to draw, (re)built when its settings changed; throws Error if none. */
+    virtual const gl::Mesh& mesh() = 0;
+    /** @brief Drops the GPU mesh (clean()). */
+    virtual void releaseMesh() = 0;
+    std::vector<gl::ShaderSource> programSources() const override;
+    std::optional<gl::ShaderMessage> stageSetError() const override;
+
+private:
+    Camera m_camera;
+    gl::RenderTargets m_targets;
+};
+
+}  // namespace gratin

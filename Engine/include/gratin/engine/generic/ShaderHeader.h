@@ -1,0 +1,45 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gratin/engine/core/Parameter.h"
+
+namespace gratin {
+
+/** @brief What a generic node's generated header declares. */
+struct ShaderInterface {
+    std::string glslVersion = "450 core";
+    std::vector<std::string> inputs;   ///< one `uniform sampler2D` each
+    std::vector<std::string> outputs;  ///< one `layout(location = i) out vec4` each (fragment)
+    const ParameterSet* parameters = nullptr;  ///< one uniform each
+    std::string kindDeclarations;  ///< what a kind adds (ping-pong and pyramid samplers ...)
+};
+
+/** @name Pieces every generic kind's header is made of.
+ *  @{ */
+std::string versionDirective(const std::string& glslVersion);
+std::string samplerUniforms(const std::vector<std::string>& inputs);
+std::string parameterUniforms(const ParameterSet* parameters);
+/** @brief `uniform float time;` (seconds) and `uniform int frame;`, set from the graph. */
+std::string timeUniforms();
+/** @brief Names the header declares itself, unusable for ports and parameters. */
+bool isReservedName(const std::string& name);
+std::string fragmentOutputs(const std::vector<std::string>& outputs);
+/** @} */
+
+/**
+ * @brief Header of the generic image node's fragment shader (paper Figure 6): version, outputs,
+ *        input samplers, parameter uniforms, time uniforms, the kind's declarations, then
+ *        `in vec2 texcoord;`.
+ */
+std::string imageFragmentHeader(const ShaderInterface& interface);
+
+/** @brief Body a new image node starts with: copies the first input (a gradient with none). */
+std::string defaultImageBody(const std::vector<std::string>& inputs,
+                             const std::vector<std::string>& outputs);
+
+/** @brief Number of lines of a header (user line = driver line - this). */
+int lineCount(const std::string& text);
+
+}  // namespace gratin

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gratin/engine/core/Image.h"
+
+namespace gratin {
+
+/**
+ * @brief Reads an image file chosen by extension (.exr or .png, case-insensitive).
+ *
+ * EXR: the unprefixed R, G, B, A channels (any pixel type, converted to float); a missing
+ * alpha reads as 1, a single Y channel as grey. PNG: 8 or 16 bit, grey / grey+alpha / RGB /
+ * RGBA / palette; colour channels are decoded from sRGB to linear, alpha stays linear.
+ *
+ * EXR details: the image is the data window (row 0 = its top row); the display window is
+ * ignored. A file without unprefixed colour channels reads its first layer that has some
+ * (see exrLayerNames()). Luminance/chroma files (Y, RY, BY) are converted to RGB by OpenEXR.
+ * Other subsampled channels, deep files and parts after the first are not supported.
+ * PNG details: colour is always taken as sRGB; gAMA, cHRM and iCCP chunks are ignored.
+ * @throws Error naming the file when it is missing, unreadable, corrupt or of an unknown type.
+ */
+Image readImage(const std::string& path);
+
+/**
+ * @brief Reads the layer @p layer of an EXR file (channels "layer.R" ...); "" = unprefixed.
+ *        Same conversions as readImage(); no fallback to another layer.
+ * @throws Error naming the file (and listing its layers) when the layer has no R, G, B, A or Y.
+ */
+Image readExrLayer(const std::string& path, const std::string& layer);
+
+/**
+ * @brief Names of the layers of an EXR file ("" for unprefixed R/G/B/A channels), in file order.
+ *
+ * A layer is the part of a channel name before its last '.'. OpenEXR keeps channels sorted by
+ * name, so "file order" is the order in which each prefix first appears in that sorted list.
+ */
+std::vector<std::string> exrLayerNames(const std::string& path);
+
+/**
+ * @brief Writes 32-bit float RGBA layers into one EXR file (ZIP compression). A single layer
+ *        with an empty name is written as plain R, G, B, A channels; otherwise each layer's
+ *        channels are "name.R", "name.G", "name.B", "name.A". All layers must have one size.
+ *        The file is written to a temporary name and renamed, so a failure never leaves a
+ *        half-written file.
+ *
+ * Among several layers, one with an empty name is also written as plain R, G, B, A (what
+ * exrLayerNames() reports as ""). The temporary is "<path>.tmp-<pid>", in the same directory.
+ * @throws Error naming the file for no layers, an empty image, a pixel buffer of the wrong
+ *         size, layers of different sizes, duplicate names, or any failure to write.
+ */
+void writeExr(const std::string& path, const std::vector<ImageLayer>& layers);
+
+/**
+ * @brief Writes an 8-bit RGBA PNG: values clamped to [0,1], colour sRGB-encoded. Atomic.
+ *        Bytes are rounded to nearest; NaN writes as 0 (alpha included).
+ */
+void writePng(const std::string& path, const Image& image);
+
+/** @brief Writes @p image as EXR or PNG depending on the extension of @p path. */
+void writeImage(const std::string& path, const Image& image);
+/** @brief The extensions writeImage() accepts, lower case without dots: "exr", "png". */
+const std::vector<std::string>& writableImageExtensions();
+
+/**
+ * @brief Linear to sRGB transfer function (IEC 61966-2-1), on one component in [0,1]. Outside
+ *        that range the curve extends (linear segment below 0, power segment above 1).
+ */
+float linearToSrgb(float linear);
+/** @brief sRGB to linear transfer function (IEC 61966-2-1), on one component in [0,1]; extends
+ *        outside it like linearToSrgb(). */
+float srgbToLinear(float encoded);
+
+}  // namespace gratin

@@ -1,0 +1,46 @@
+#include "gratin/engine/core/MeshData.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "gratin/engine/core/Error.h"
+
+namespace gratin {
+namespace {
+
+/** A unit vector orthogonal to @p n: n crossed with the axis it is least aligned with. */
+glm::vec3 anyOrthogonal(glm::vec3 n) {
+    const glm::vec3 a = std::abs(n.x) < 0.9f ? glm::vec3(1.f, 0.f, 0.f) : glm::vec3(0.f, 1.f, 0.f);
+    return glm::normalize(glm::cross(glm::cross(n, a), n));
+}
+
+}  // namespace
+
+void computeTangents(MeshData& mesh) {
+    const std::size_t n = mesh.positions.size();
+    if (mesh.normals.size() != n) throw Error("tangents need one normal per vertex");
+    std::vector<glm::vec3> sum(n, glm::vec3(0.f));
+    if (mesh.texcoords.size() == n) {
+        for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+            const glm::vec3 e1 = mesh.positions[i1] - mesh.positions[i0], e2 = mesh.positions[i2] - mesh.positions[i0];
+            const glm::vec2 d1 = mesh.texcoords[i1] - mesh.texcoords[i0], d2 = mesh.texcoords[i2] - mesh.texcoords[i0];
+            const float det = d1.x * d2.y - d2.x * d1.y;
+            if (std::abs(det) < 1e-12f) continue;  // degenerate uv: no direction from this one
+            const glm::vec3 tangent = (e1 * d2.y - e2 * d1.y) / det;
+            sum[i0] += tangent;
+            sum[i1] += tangent;
+            sum[i2] += tangent;
+        }
+    }
+    mesh.tangents.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 normal = mesh.normals[i];
+        const glm::vec3 t = sum[i] - normal * glm::dot(normal, sum[i]);  // Gram-Schmidt
+        const float length = glm::length(t);
+        mesh.tangents[i] = length > 1e-12f ? t / length : anyOrthogonal(normal);
+    }
+}
+
+}  // namespace gratin

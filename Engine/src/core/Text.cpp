@@ -1,0 +1,93 @@
+#include "gratin/engine/core/Text.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gratin/engine/core/Error.h"
+
+namespace gratin {
+namespace {
+
+std::string padded(int frame, int width) {
+    std::string digits = std::to_string(std::abs(frame));
+    if (int(digits.size()) < width) digits.insert(0, std::size_t(width) - digits.size(), '0');
+    return (frame < 0 ? "-" : "") + digits;
+}
+
+}  // namespace
+
+std::string formatFloat(float value) {
+    char buffer[32];
+    auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, r.ptr);
+}
+
+std::string formatDouble(double value) {
+    char buffer[32];
+    auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, r.ptr);
+}
+
+bool parseDouble(const char* text, double& value) {
+    const char* end = text + std::strlen(text);
+    auto r = std::from_chars(text, end, value);
+    return r.ec == std::errc() && r.ptr == end && end != text && std::isfinite(value);
+}
+
+bool parseInt(const char* text, int& value) {
+    const char* end = text + std::strlen(text);
+    auto r = std::from_chars(text, end, value);
+    return r.ec == std::errc() && r.ptr == end && end != text;
+}
+
+bool parseFloat(const char* text, float& value) {
+    const char* end = text + std::strlen(text);
+    auto r = std::from_chars(text, end, value);
+    return r.ec == std::errc() && r.ptr == end && end != text && std::isfinite(value);
+}
+
+std::string framePath(const std::string& pattern, int frame) {
+    const auto first = pattern.find('#');
+    if (first != std::string::npos) {
+        const auto last = pattern.find_first_not_of('#', first);
+        const std::size_t width = (last == std::string::npos ? pattern.size() : last) - first;
+        return pattern.substr(0, first) + padded(frame, int(width)) +
+               (last == std::string::npos ? "" : pattern.substr(last));
+    }
+    const std::filesystem::path path(pattern);
+    const std::string ext = path.extension().string();
+    return pattern.substr(0, pattern.size() - ext.size()) + "-" + padded(frame, 4) + ext;
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+    std::string out;
+    for (const std::string& item : items) {
+        if (!out.empty()) out += separator;
+        out += item;
+    }
+    return out;
+}
+
+std::string readFileText(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot open the " + what, ErrorContext{.file = path});
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw Error("cannot read the " + what, ErrorContext{.file = path});
+    return text.str();
+}
+
+std::string lowercaseExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace gratin

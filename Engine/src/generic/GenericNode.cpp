@@ -1,0 +1,227 @@
+#include "gratin/engine/generic/GenericNode.h"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "gratin/engine/core/Text.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/generic/ShaderHeader.h"
+
+namespace gratin {
+namespace {
+
+constexpr int kMaxOutputs = 8;
+
+void setUniform(const gl::Program& program, const Parameter& p) {
+    const GLint location = program.uniformLocation(p.name());
+    if (location < 0) return;  // declared but unused: the compiler removed it
+    const auto& v = p.value();
+    const GLuint id = program.id();
+    auto f = [&](int i) { return float(v[std::size_t(i)]); };
+    auto n = [&](int i) { return GLint(v[std::size_t(i)]); };
+    switch (p.type()) {
+        case ParameterType::Float:
+            glProgramUniform1f(id, location, f(0));
+            break;
+        case ParameterType::Vec2:
+            glProgramUniform2f(id, location, f(0), f(1));
+            break;
+        case ParameterType::Vec3:
+            glProgramUniform3f(id, location, f(0), f(1), f(2));
+            break;
+        case ParameterType::Vec4:
+        case ParameterType::Color:
+            glProgramUniform4f(id, location, f(0), f(1), f(2), f(3));
+            break;
+        case ParameterType::Int:
+        case ParameterType::Bool:
+        case ParameterType::Enum:
+            glProgramUniform1i(id, location, n(0));
+            break;
+        case ParameterType::IVec2:
+            glProgramUniform2i(id, location, n(0), n(1));
+            break;
+        case ParameterType::IVec3:
+            glProgramUniform3i(id, location, n(0), n(1), n(2));
+            break;
+        case ParameterType::IVec4:
+            glProgramUniform4i(id, location, n(0), n(1), n(2), n(3));
+            break;
+        case ParameterType::Mat4: {
+            float m[16];
+            for (int i = 0; i < 16; ++i) m[i] = f(i);  // column-major, as GLSL
+            glProgramUniformMatrix4fv(id, location, 1, GL_FALSE, m);
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
+    // One uniform per parameter: adding or removing one changes the header.
+    parameters().setStructureCallback([this] { invalidateProgram(); });
+}
+
+void GenericNode::addUserParameter(Parameter parameter) {
+    const std::string& n = parameter.name();
+    if (!isGlslIdentifier(n)) throw Error("parameter name '" + n + "' is not a usable GLSL identifier");
+    if (isReservedName(n)) throw Error("parameter name '" + n + "' is reserved by the header");
+    if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
+        throw Error("parameter name '" + n + "' is also the name of a port");
+    parameters().add(std::move(parameter));
+}
+
+void GenericNode::removeUserParameter(const std::string& name) {
+    parameters().at(name);  // throws when there is no such parameter
+    parameters().remove(name);
+}
+
+void GenericNode::setRenderSettings(const RenderSettings& settings) {
+    if (settings == m_render) return;
+    m_render = settings;
+    markDirty();
+}
+
+void GenericNode::prepareTargets(const gl::RenderTargets& targets, bool clear) const {
+    for (int i = 0; i < targets.count(); ++i)
+        gl::applySampling(*targets.texture(i), m_render.filter, m_render.wrap);
+    if (clear) targets.clear(m_render.clear.r, m_render.clear.g, m_render.clear.b, m_render.clear.a);
+}
+
+void GenericNode::setGlslVersion(const std::string& version) {
+    if (version.empty() || version.find('\n') != std::string::npos)
+        throw Error("invalid GLSL version '" + version + "'");
+    if (version == m_glslVersion) return;
+    m_glslVersion = version;
+    invalidateProgram();
+}
+
+void GenericNode::setPortNames(std::vector<std::string> inputs, std::vector<std::string> outputs) {
+    if (outputs.empty() || outputs.size() > kMaxOutputs)
+        throw Error("a generic node needs 1 to " + std::to_string(kMaxOutputs) + " outputs, got " +
+                    std::to_string(outputs.size()));
+    std::set<std::string> seen;
+    for (const auto* names : {&inputs, &outputs}) {
+        for (const std::string& name : *names) {
+            if (!isGlslIdentifier(name) || isReservedName(name))
+                throw Error("port name '" + name + "' is not a usable GLSL identifier");
+            if (!seen.insert(name).second) throw Error("port name '" + name + "' is used twice");
+            if (parameters().find(name))
+                throw Error("port name '" + name + "' is also the name of a parameter");
+        }
+    }
+    // Code still equal to the default of the old ports follows the new ones.
+    std::map<gl::ShaderStage, std::string> defaults;
+    for (gl::ShaderStage stage : editableStages()) defaults[stage] = defaultSource(stage);
+    setPorts(std::move(inputs), std::move(outputs));
+    for (auto& [stage, code] : defaults)
+        if (source(stage) == code) m_sources[stage] = defaultSource(stage);
+    invalidateProgram();
+}
+
+const std::string& GenericNode::source(gl::ShaderStage stage) const {
+    static const std::string empty;
+    auto it = m_sources.find(stage);
+    return it == m_sources.end() ? empty : it->second;
+}
+
+bool GenericNode::hasCode(gl::ShaderStage stage) const {
+    return source(stage).find_first_not_of(" \t\r\n") != std::string::npos;
+}
+
+void GenericNode::setSource(gl::ShaderStage stage, std::string code) {
+    auto stages = editableStages();
+    if (std::find(stages.begin(), stages.end(), stage) == stages.end())
+        throw Error(std::string("node '") + name() + "' has no editable " + gl::toString(stage) +
+                    " stage");
+    m_sources[stage] = std::move(code);
+    invalidateProgram();
+}
+
+void GenericNode::invalidateProgram() {
+    m_programOutOfDate = true;
+    markDirty();
+}
+
+const gl::Program* GenericNode::ensureProgram() {
+    if (m_programOutOfDate) {
+        m_programOutOfDate = false;
+        const std::vector<gl::ShaderSource> sources = programSources();
+        gl::ProgramBuildResult build;
+        if (std::optional<gl::ShaderMessage> mistake = stageSetError())
+            build.messages.push_back(std::move(*mistake));
+        else
+            build = gl::Program::build(sources);
+        // Report lines of the user's code, not of the generated source.
+        m_messages.clear();
+        m_buildError.clear();
+        const auto editable = editableStages();
+        for (gl::ShaderMessage msg : build.messages) {
+            const bool generated =
+                std::find(editable.begin(), editable.end(), msg.stage) == editable.end();
+            // Linker lines mean nothing in the user's code; compiler lines are shifted past the
+            // generated header.
+            if (msg.fromLinker)
+                msg.line = -1;
+            else if (msg.line >= 0 && !generated)
+                msg.line -= lineCount(header(msg.stage));
+            if (msg.isError && m_buildError.empty()) {
+                const std::string stage = msg.fromLinker ? "link" : gl::toString(msg.stage);
+                Error e(msg.text,
+                        ErrorContext{
+                            .stage = generated && !msg.fromLinker ? "generated " + stage : stage,
+                            .shaderLine = msg.line > 0 && !generated ? std::optional(msg.line)
+                                                                     : std::nullopt});
+                m_buildError = e.what();
+            }
+            m_messages.push_back(std::move(msg));
+        }
+        if (build.ok()) {
+            m_program = std::move(build.program);
+            m_programStages.clear();
+            for (const gl::ShaderSource& s : sources) m_programStages.push_back(s.stage);
+            m_usesTime =
+                m_program.uniformLocation("time") >= 0 || m_program.uniformLocation("frame") >= 0;
+        }
+    }
+    // An error stays on the node until the code compiles, even when the old program draws.
+    if (!m_buildError.empty())
+        setError(m_buildError + (m_program ? " (showing the last program that compiled)" : ""));
+    return m_program ? &m_program : nullptr;
+}
+
+void GenericNode::ensureOutputs(Size size) { m_targets.ensure(size, outputCount()); }
+
+void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
+    for (int i = 0; i < inputCount(); ++i) {
+        if (const gl::Texture2D* t = inputTexture(i))
+            t->bind(GLuint(i));
+        else
+            glBindTextureUnit(GLuint(i), 0);  // unconnected: sampling returns zero
+        const GLint location = program.uniformLocation(inputNames()[std::size_t(i)]);
+        if (location >= 0) glProgramUniform1i(program.id(), location, i);
+    }
+    for (const Parameter& p : parameters()) setUniform(program, p);
+    if (graph()) {
+        if (GLint t = program.uniformLocation("time"); t >= 0)
+            glProgramUniform1f(program.id(), t, float(graph()->time()));
+        if (GLint f = program.uniformLocation("frame"); f >= 0)
+            glProgramUniform1i(program.id(), f, graph()->frame());
+    }
+}
+
+void GenericNode::clearOutputs() const { m_targets.clear(); }
+
+const gl::Texture2D* GenericNode::outputTexture(int port) const { return m_targets.texture(port); }
+
+void GenericNode::clean() {
+    m_targets.release();
+    m_program = gl::Program(gl::NoCreate);
+    m_programStages.clear();
+    m_programOutOfDate = true;
+}
+
+}  // namespace gratin

@@ -1,0 +1,61 @@
+#include "gratin/engine/generic/ShaderHeader.h"
+
+#include <algorithm>
+
+namespace gratin {
+
+std::string versionDirective(const std::string& glslVersion) {
+    return "#version " + glslVersion + "\n";
+}
+
+std::string samplerUniforms(const std::vector<std::string>& inputs) {
+    std::string out;
+    for (const std::string& name : inputs) out += "uniform sampler2D " + name + ";\n";
+    return out;
+}
+
+std::string parameterUniforms(const ParameterSet* parameters) {
+    std::string out;
+    if (!parameters) return out;
+    for (const Parameter& p : *parameters)
+        out += std::string("uniform ") + glslType(p.type()) + " " + p.name() + ";\n";
+    return out;
+}
+
+std::string timeUniforms() {
+    return "uniform float time;\nuniform int frame;\n";
+}
+
+bool isReservedName(const std::string& name) {
+    return name == "texcoord" || name == "time" || name == "frame";
+}
+
+std::string fragmentOutputs(const std::vector<std::string>& outputs) {
+    std::string out;
+    for (std::size_t i = 0; i < outputs.size(); ++i)
+        out += "layout(location = " + std::to_string(i) + ") out vec4 " + outputs[i] + ";\n";
+    return out;
+}
+
+std::string imageFragmentHeader(const ShaderInterface& interface) {
+    return versionDirective(interface.glslVersion) + fragmentOutputs(interface.outputs) +
+           samplerUniforms(interface.inputs) + parameterUniforms(interface.parameters) +
+           timeUniforms() + interface.kindDeclarations + "in vec2 texcoord;\n";
+}
+
+std::string defaultImageBody(const std::vector<std::string>& inputs,
+                             const std::vector<std::string>& outputs) {
+    std::string body = "void main() {\n";
+    for (const std::string& out : outputs)
+        body +=
+            "    " + out + " = " +
+            (inputs.empty() ? "vec4(texcoord, 0.0, 1.0)" : "texture(" + inputs[0] + ", texcoord)") +
+            ";\n";
+    return body + "}\n";
+}
+
+int lineCount(const std::string& text) {
+    return int(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace gratin
