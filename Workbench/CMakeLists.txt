@@ -13,39 +13,41 @@ install(TARGETS gratin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_dependencies(gratin gratin-filters)
 
 # The Qt6 workbench: its widgets in a static library (the Qt tests drive them), and the
-# application.
+# application. app/document: the open pipeline, its undo commands, files and GPU context;
+# app/graph: the node editor and the node library; app/viewer: the viewer and the comparison;
+# app/panels: parameters, settings, GLSL, animation, timings and log, dialogs.
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/WorkbenchShaders.h
-                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/app/textureDisplay.glsl)
+                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/textureDisplay.glsl)
 add_library(gratin-workbench-ui STATIC
-    app/GpuContext.cpp
-    app/ViewSettings.cpp
-    app/TextureDrawer.cpp
-    app/Document.cpp
-    app/EditCommands.cpp
-    app/GraphItems.cpp
-    app/GraphScene.cpp
-    app/GraphView.cpp
-    app/NodeLibraryPanel.cpp
-    app/ViewerWidget.cpp
-    app/ViewControls.cpp
-    app/ViewerPanel.cpp
-    app/ComparisonPanel.cpp
-    app/ParameterPanel.cpp
-    app/NodeSettingsEditor.cpp
-    app/RenderSettingsFields.cpp
-    app/FileSettings.cpp
-    app/CodeEditor.cpp
-    app/GlslHighlighter.cpp
-    app/ShaderPanel.cpp
-    app/CurveEditor.cpp
-    app/AnimationPanel.cpp
-    app/LogPanel.cpp
-    app/TimingsPanel.cpp
-    app/GenericNodeDialog.cpp
-    app/NodeExportDialog.cpp
-    app/SettingsDialog.cpp
-    app/Autosave.cpp
+    app/document/Autosave.cpp
+    app/document/Document.cpp
+    app/document/EditCommands.cpp
+    app/document/FileSettings.cpp
+    app/document/GpuContext.cpp
+    app/graph/GraphItems.cpp
+    app/graph/GraphScene.cpp
+    app/graph/GraphView.cpp
+    app/graph/NodeLibraryPanel.cpp
+    app/viewer/ComparisonPanel.cpp
+    app/viewer/TextureDrawer.cpp
+    app/viewer/ViewControls.cpp
+    app/viewer/ViewSettings.cpp
+    app/viewer/ViewerPanel.cpp
+    app/viewer/ViewerWidget.cpp
+    app/panels/AnimationPanel.cpp
+    app/panels/CodeEditor.cpp
+    app/panels/CurveEditor.cpp
+    app/panels/GenericNodeDialog.cpp
+    app/panels/GlslHighlighter.cpp
+    app/panels/LogPanel.cpp
+    app/panels/NodeExportDialog.cpp
+    app/panels/NodeSettingsEditor.cpp
+    app/panels/ParameterPanel.cpp
+    app/panels/RenderSettingsFields.cpp
+    app/panels/SettingsDialog.cpp
+    app/panels/ShaderPanel.cpp
+    app/panels/TimingsPanel.cpp
     app/MainWindow.cpp
 )
 set_target_properties(gratin-workbench-ui PROPERTIES AUTOMOC ON)

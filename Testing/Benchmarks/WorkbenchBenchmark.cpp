@@ -8,9 +8,9 @@
 #include <memory>
 
 #include "BuiltinRegistry.h"
-#include "Document.h"
-#include "GpuContext.h"
-#include "ViewerWidget.h"
+#include "document/Document.h"
+#include "document/GpuContext.h"
+#include "viewer/ViewerWidget.h"
 #include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/io/PipelineFile.h"
 

@@ -3,7 +3,7 @@
 #include <QMainWindow>
 #include <memory>
 
-#include "SettingsDialog.h"
+#include "panels/SettingsDialog.h"
 #include "gratin/engine/core/NodeRegistry.h"
 
 class QDockWidget;

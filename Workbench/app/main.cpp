@@ -12,14 +12,14 @@
 #include <QTimer>
 #include <iostream>
 
-#include "Autosave.h"
-#include "ComparisonPanel.h"
-#include "Document.h"
-#include "GpuContext.h"
-#include "GraphScene.h"
+#include "document/Autosave.h"
+#include "viewer/ComparisonPanel.h"
+#include "document/Document.h"
+#include "document/GpuContext.h"
+#include "graph/GraphScene.h"
 #include "MainWindow.h"
-#include "ViewControls.h"
-#include "ViewerPanel.h"
+#include "viewer/ViewControls.h"
+#include "viewer/ViewerPanel.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Log.h"
 #include "gratin/nodes/BuiltinNodes.h"

@@ -1,0 +1,171 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QHash>
+#include <QObject>
+#include <QPointF>
+#include <QStringList>
+#include <QTimer>
+#include <QUndoStack>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "document/GpuContext.h"
+#include "gratin/engine/core/Camera.h"
+#include "gratin/engine/core/Curve.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/NodeRegistry.h"
+#include "gratin/engine/gl/NodeTimer.h"
+#include "gratin/engine/gl/Program.h"
+
+namespace gratin::workbench {
+
+/**
+ * @brief The open pipeline: its graph, file and undo history, and its evaluation in the
+ *        application's GPU context. Every edit goes through here as an undoable command and
+ *        every engine call runs with the GPU context current. Structural edits are the
+ *        engine's invertible GraphEdits: undo touches only the nodes an edit names. Nodes are
+ *        named by path ("group/inner"), as the user sees them.
+ *
+ * Edits throw gratin::Error with the reason when refused (a cycle, a missing port) and then
+ * leave the pipeline unchanged.
+ */
+class Document : public QObject {
+    Q_OBJECT
+
+public:
+    Document(GpuContext& gpu, const NodeRegistry& registry, QObject* parent = nullptr);
+    ~Document() override;
+
+    GpuContext& gpu() { return m_gpu; }
+    const NodeRegistry& registry() const { return *m_registry; }
+    /** @brief Replaces the node types (library reloaded): the pipeline is rebuilt with them. */
+    void setRegistry(const NodeRegistry& registry);
+    Graph& graph() { return *m_graph; }
+    QUndoStack& undoStack() { return m_undo; }
+
+    /** @name Files
+     *  @{ */
+    const QString& filePath() const { return m_filePath; }
+    bool isModified() const { return !m_undo.isClean(); }
+    void newPipeline();
+    /** @brief Loads a .gratin file; on error the current pipeline stays and Error is thrown. */
+    void open(const QString& path);
+    /** @brief A pipeline from text (autosave recovery), marked modified, saved as @p path. */
+    void openText(const std::string& text, const QString& path);
+    /** @brief Saves atomically; the file path becomes @p path. Throws Error. */
+    void save(const QString& path);
+    std::string text() const;
+    /** @} */
+
+    /** @brief The node at @p path, nullptr when none. */
+    Node* node(const QString& path);
+    /** @brief Texture of output @p port of node @p path, nullptr when none (yet). */
+    const gl::Texture2D* texture(const QString& path, int port);
+
+    /** @name Undoable edits
+     *  @{ */
+    QString addNode(const std::string& typeId, int version, QPointF position);
+    /** @brief Adds a node made elsewhere (the generic node dialog). */
+    QString addNode(std::unique_ptr<Node> node, QPointF position);
+    void removeNodes(const QStringList& names);
+    void connectPorts(const QString& from, int output, const QString& to, int input);
+    void disconnectInput(const QString& to, int input) { disconnectInputs({{to, input}}); }
+    /** @brief Removes the edges into these inputs, as one edit. */
+    void disconnectInputs(const QList<QPair<QString, int>>& inputs);
+    void moveNodes(const QHash<QString, QPointF>& positions);
+    void setParameter(const QString& node, const QString& parameter, std::vector<double> value);
+    /** @brief Sets or removes (empty curve) the keyframes of one component. */
+    void setCurve(const QString& node, const QString& parameter, int component, const Curve& curve);
+    void setSource(const QString& node, gl::ShaderStage stage, const QString& code);
+    /** @brief Sets the camera of mesh node @p node, and of the mesh nodes @p linked (views of a
+     *         comparison), as one edit. */
+    void setCamera(const QString& node, const Camera& camera, const QStringList& linked = {});
+    void setTimeline(const Timeline& timeline);
+    /** @brief Sets declared setting @p setting of node @p name from its text. */
+    void setSetting(const QString& name, const QString& setting, const QString& value);
+    /** @brief Fixes (or with nullopt frees) the output size of node @p name. */
+    void setSizeOverride(const QString& name, std::optional<Size> size);
+    /** @brief Any other change of node @p name (a generic node's ports, GLSL version, OpenGL
+     *         settings, user parameters) made by @p change; undo rebuilds that node alone. */
+    void editNode(const QString& name, const QString& label,
+                  const std::function<void(Node&)>& change);
+    QString groupNodes(const QStringList& names);
+    QStringList ungroupNode(const QString& name);
+    /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when
+     *         their names are taken. Returns the new names. */
+    QStringList paste(const std::string& text, QPointF offset);
+    /** @} */
+    /** @brief Pipeline text holding @p names and the edges between them (for the clipboard). */
+    std::string copy(const QStringList& names) const;
+
+    /** @name Time (not an edit: the current frame is not part of the undo history) */
+    void setFrame(int frame);
+
+    /** @name Evaluation
+     *  @{ */
+    /** @brief When off, edits wait for evaluateNow() (the "apply" button). */
+    bool autoUpdate() const { return m_autoUpdate; }
+    void setAutoUpdate(bool on);
+    bool needsApply() const { return m_needsApply; }
+    /** @brief Evaluates at the next turn of the event loop (several edits, one evaluation). */
+    void requestEvaluation();
+    /** @brief True while an evaluation is requested and has not run yet. */
+    bool evaluationPending() const { return m_evaluationQueued; }
+    void evaluateNow();
+    const gl::NodeTimer& timer() const { return m_timer; }
+    /** @brief Evaluations during the last second. */
+    double framesPerSecond() const;
+    /** @brief CPU time of the last evaluate() (issuing the GPU work). */
+    double lastEvaluationMilliseconds() const { return m_lastEvaluationMs; }
+    /** @} */
+
+signals:
+    /** Nodes or edges were added or removed, or the whole graph was replaced. */
+    void structureChanged();
+    /** A node's parameters, code, camera or position changed. */
+    void nodeChanged(const QString& name);
+    void evaluated();
+    void timingsUpdated();
+    void frameChanged(int frame);
+    void filePathChanged(const QString& path);
+    void modifiedChanged(bool modified);
+
+private:
+    friend class GraphEditCommand;
+    friend class ParameterCommand;
+    friend class CurveCommand;
+    friend class SourceCommand;
+    friend class CameraCommand;
+    friend class MoveCommand;
+
+    /** @brief Applies @p edit to the graph of group @p groupPath ("" for the pipeline) and puts
+     *         it on the undo stack; returns it for its results. Throws Error when refused. */
+    template <class Edit>
+    Edit& applyEdit(const QString& label, std::unique_ptr<Edit> edit, const QString& groupPath = "");
+    /** @brief The graph of group @p groupPath: the pipeline's for "". */
+    Graph& graphAt(const QString& groupPath);
+    /** @brief Tells the views that an edit or its undo changed the structure. */
+    void structureEdited();
+    void replaceGraph(std::unique_ptr<Graph> graph);
+    Node& requireNode(const QString& path);
+    void nodeEdited(const QString& name);
+    void collectTimings();
+
+    GpuContext& m_gpu;
+    const NodeRegistry* m_registry;
+    std::unique_ptr<Graph> m_graph;
+    QUndoStack m_undo;
+    QString m_filePath;
+    gl::NodeTimer m_timer;
+    bool m_autoUpdate = true;
+    bool m_needsApply = false;
+    bool m_evaluationQueued = false;
+    QTimer m_timingPoll;
+    std::deque<qint64> m_evaluationTimes;  // ms since m_clock started, of the last second
+    QElapsedTimer m_clock;
+    double m_lastEvaluationMs = 0.0;
+};
+
+}  // namespace gratin::workbench

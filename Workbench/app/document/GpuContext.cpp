@@ -1,0 +1,63 @@
+#include "document/GpuContext.h"
+
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <QSurfaceFormat>
+
+#include "gratin/engine/core/Error.h"
+
+namespace gratin::workbench {
+
+void configureOpenGL() {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    QSurfaceFormat::setDefaultFormat(format);
+    QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+}
+
+GpuContext::GpuContext() {
+    m_surface.setFormat(QSurfaceFormat::defaultFormat());
+    m_surface.create();
+    m_context.setFormat(QSurfaceFormat::defaultFormat());
+    m_context.setShareContext(QOpenGLContext::globalShareContext());
+    if (!m_context.create() || !m_context.makeCurrent(&m_surface))
+        throw Error("cannot create an OpenGL context through Qt (platform '" +
+                    QGuiApplication::platformName().toStdString() + "')");
+    const QSurfaceFormat got = m_context.format();
+    if (got.version() < qMakePair(4, 5) || got.profile() != QSurfaceFormat::CoreProfile)
+        throw Error("the workbench needs OpenGL 4.5 core; the display offers " +
+                    std::to_string(got.majorVersion()) + "." + std::to_string(got.minorVersion()));
+    m_description = QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_VERSION))) +
+                    ", " +
+                    QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    m_drawer = std::make_unique<TextureDrawer>();
+}
+
+GpuContext::~GpuContext() {
+    makeCurrent();
+    if (m_fence) glDeleteSync(m_fence);
+    m_drawer.reset();
+    m_context.doneCurrent();
+}
+
+void GpuContext::makeCurrent() {
+    if (QOpenGLContext::currentContext() != &m_context) m_context.makeCurrent(&m_surface);
+}
+
+void GpuContext::publishFrame() {
+    makeCurrent();
+    if (m_fence) glDeleteSync(m_fence);
+    m_fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();  // the fence must reach the GPU before another context waits on it
+}
+
+void GpuContext::drawTexture(const gl::Texture2D& texture, const TexturePlacement& placement,
+                             const ViewSettings& settings, const gl::Texture2D* b, float wipeX) {
+    if (m_fence) glWaitSync(m_fence, 0, GL_TIMEOUT_IGNORED);
+    m_drawer->draw(texture, placement, settings, b, wipeX);
+}
+}  // namespace gratin::workbench

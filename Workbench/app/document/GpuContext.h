@@ -1,0 +1,59 @@
+#pragma once
+
+#include <epoxy/gl.h>  // before any Qt header: Qt's GL headers must not declare GL first
+
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QString>
+#include <memory>
+
+#include "viewer/TextureDrawer.h"
+
+namespace gratin::workbench {
+
+/**
+ * @brief Sets the application-wide OpenGL format (4.5 core, depth buffer) and one share group
+ *        for every context (Qt::AA_ShareOpenGLContexts). Call before QApplication exists.
+ */
+void configureOpenGL();
+
+/**
+ * @brief The context the engine evaluates pipelines in: an offscreen surface in the
+ *        application's share group, so the viewer and the graph's thumbnails sample the engine's
+ *        textures directly, without readback. Framebuffers and vertex arrays are not shared
+ *        between contexts, so every engine call (evaluation, node creation and destruction)
+ *        runs with this context current — Document makes sure of it.
+ */
+class GpuContext {
+public:
+    /** @brief Creates the context; throws gratin::Error when no OpenGL 4.5 core context exists. */
+    GpuContext();
+    ~GpuContext();
+    GpuContext(const GpuContext&) = delete;
+    GpuContext& operator=(const GpuContext&) = delete;
+
+    void makeCurrent();
+    /** @brief "4.5 (Core Profile) Mesa 22.3.6, llvmpipe ..." */
+    const QString& description() const { return m_description; }
+
+    /** @brief After an evaluation: a fence other contexts wait on before sampling its results
+     *         (on the GPU: the CPU does not block). */
+    void publishFrame();
+    /**
+     * @brief Draws an engine texture in the current context (any of the share group; see
+     *        TextureDrawer::draw), after making its GPU commands wait for the last published
+     *        frame — so no widget samples a texture the engine is still rendering.
+     */
+    void drawTexture(const gl::Texture2D& texture, const TexturePlacement& placement,
+                     const ViewSettings& settings, const gl::Texture2D* b = nullptr,
+                     float wipeX = 0.f);
+
+private:
+    QOffscreenSurface m_surface;
+    QOpenGLContext m_context;
+    QString m_description;
+    GLsync m_fence = nullptr;
+    std::unique_ptr<TextureDrawer> m_drawer;
+};
+
+}  // namespace gratin::workbench

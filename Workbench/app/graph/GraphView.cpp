@@ -1,0 +1,244 @@
+#include "graph/GraphView.h"
+
+#include <QCompleter>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMimeData>
+#include <QOpenGLWidget>
+#include <QScrollBar>
+#include <QStringListModel>
+#include <QTimer>
+
+#include "document/Document.h"
+#include "graph/GraphItems.h"
+#include "graph/GraphScene.h"
+#include "gratin/engine/core/Error.h"
+
+namespace gratin::workbench {
+
+GraphView::GraphView(Document& doc, GraphScene& scene, QWidget* parent)
+    : QGraphicsView(&scene, parent), m_doc(doc), m_scene(scene) {
+    setViewport(new QOpenGLWidget);
+    setViewportUpdateMode(FullViewportUpdate);  // required by an OpenGL viewport
+    setRenderHint(QPainter::Antialiasing);
+    setDragMode(RubberBandDrag);
+    setAcceptDrops(true);
+    setTransformationAnchor(AnchorUnderMouse);
+    setSceneRect(-5000, -5000, 10000, 10000);
+    // The scene deletes the dragged port and the rubber line when an edit rebuilds it.
+    connect(&scene, &GraphScene::aboutToRebuild, this, [this] {
+        m_dragFrom = nullptr;
+        m_dragLine = nullptr;
+    });
+    centerOn(300, 150);
+}
+
+PortItem* GraphView::portAt(QPoint viewPosition) const {
+    for (QGraphicsItem* item : items(QRect(viewPosition - QPoint(4, 4), QSize(9, 9))))
+        if (item->type() == PortItem::Type) return static_cast<PortItem*>(item);
+    return nullptr;
+}
+
+QPointF GraphView::placementPoint() const {
+    const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
+    if (viewport()->rect().contains(cursor)) return mapToScene(cursor);
+    return mapToScene(viewport()->rect().center());
+}
+
+void GraphView::showRefusal(const QString& reason, QPointF at) {
+    // A label over the view, not a scene item: the scene is rebuilt by edits.
+    if (!m_refusal) {
+        m_refusal = new QLabel(this);
+        m_refusal->setObjectName("refusal");
+        m_refusal->setStyleSheet("background: #402020; color: #ffb0a0; padding: 4px;");
+        m_hideRefusal.setSingleShot(true);
+        m_hideRefusal.setInterval(4000);
+        connect(&m_hideRefusal, &QTimer::timeout, m_refusal, &QWidget::hide);
+    }
+    m_refusal->setText(reason);
+    m_refusal->adjustSize();
+    m_refusal->move(mapFromScene(at) + QPoint(12, -30));
+    m_refusal->show();
+    m_refusal->raise();
+    m_hideRefusal.start();
+    emit message(reason);
+}
+
+bool GraphView::tryConnect(PortItem* a, PortItem* b) {
+    const QPointF at = b->scenePos();
+    if (a->isInput() == b->isInput()) {
+        showRefusal(a->isInput() ? tr("connect an output to an input, not two inputs")
+                                 : tr("connect an output to an input, not two outputs"),
+                    at);
+        return false;
+    }
+    // The edit rebuilds the scene, deleting the port items: keep what is needed of them.
+    const PortItem* out = a->isInput() ? b : a;
+    const PortItem* in = a->isInput() ? a : b;
+    const QString from = out->nodeName(), to = in->nodeName();
+    const QString fromPort = out->portName(), toPort = in->portName();
+    const int output = out->index(), input = in->index();
+    try {
+        m_doc.connectPorts(from, output, to, input);
+        emit message(tr("connected %1.%2 to %3.%4").arg(from, fromPort, to, toPort));
+        return true;
+    } catch (const Error& e) {
+        showRefusal(tr("refused: %1").arg(QString::fromUtf8(e.what())), at);
+        return false;
+    }
+}
+
+void GraphView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::MiddleButton) {
+        m_panning = true;
+        m_panStart = event->pos();
+        setCursor(Qt::ClosedHandCursor);
+        return;
+    }
+    if (event->button() == Qt::LeftButton) {
+        if (PortItem* port = portAt(event->pos())) {
+            m_dragFrom = port;
+            m_dragLine =
+                m_scene.addPath(QPainterPath(), QPen(QColor(255, 220, 120), 2.0, Qt::DashLine));
+            return;
+        }
+    }
+    QGraphicsView::mousePressEvent(event);
+}
+
+void GraphView::mouseMoveEvent(QMouseEvent* event) {
+    if (m_panning) {
+        const QPoint d = event->pos() - m_panStart;
+        m_panStart = event->pos();
+        horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
+        verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
+        return;
+    }
+    if (m_dragFrom && m_dragLine) {
+        const QPointF a = m_dragFrom->scenePos(), b = mapToScene(event->pos());
+        m_dragLine->setPath(m_dragFrom->isInput() ? EdgeItem::curve(b, a) : EdgeItem::curve(a, b));
+        return;
+    }
+    QGraphicsView::mouseMoveEvent(event);
+}
+
+void GraphView::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_panning && event->button() == Qt::MiddleButton) {
+        m_panning = false;
+        unsetCursor();
+        return;
+    }
+    if (m_dragLine && event->button() == Qt::LeftButton) {
+        PortItem* from = std::exchange(m_dragFrom, nullptr);
+        delete std::exchange(m_dragLine, nullptr);
+        if (PortItem* to = portAt(event->pos()); to && to != from) tryConnect(from, to);
+        return;
+    }
+    QGraphicsView::mouseReleaseEvent(event);
+    if (event->button() == Qt::LeftButton) m_scene.commitMoves();
+}
+
+void GraphView::mouseDoubleClickEvent(QMouseEvent* event) {
+    for (QGraphicsItem* item : items(event->pos())) {
+        while (item && item->type() != NodeItem::Type) item = item->parentItem();
+        if (item) {
+            emit nodeActivated(static_cast<NodeItem*>(item)->name());
+            return;
+        }
+    }
+    QGraphicsView::mouseDoubleClickEvent(event);
+}
+
+void GraphView::wheelEvent(QWheelEvent* event) {
+    const double factor = std::pow(1.0015, event->angleDelta().y());
+    const double scale = transform().m11() * factor;
+    if (scale > 0.1 && scale < 4.0) this->scale(factor, factor);
+}
+
+void GraphView::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Tab && !m_scene.focusItem()) {
+        showQuickAdd();
+        return;
+    }
+    QGraphicsView::keyPressEvent(event);
+}
+
+bool GraphView::event(QEvent* event) {
+    // Tab would move the focus to the next widget before keyPressEvent sees it.
+    if (event->type() == QEvent::KeyPress && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Tab) {
+        keyPressEvent(static_cast<QKeyEvent*>(event));
+        return true;
+    }
+    return QGraphicsView::event(event);
+}
+
+void GraphView::frameAll() {
+    const QRectF bounds = m_scene.itemsBoundingRect().adjusted(-30, -30, 30, 30);
+    if (bounds.isEmpty()) return;
+    fitInView(bounds, Qt::KeepAspectRatio);
+    if (transform().m11() > 1.0) setTransform(QTransform());
+    centerOn(bounds.center());
+}
+
+void GraphView::showQuickAdd() {
+    const QPointF at = placementPoint();
+    QStringList types;
+    QHash<QString, std::pair<std::string, int>> byLabel;
+    for (const NodeHandle* h : m_doc.registry().handles()) {
+        const NodeTypeInfo& info = h->info();
+        const QString label =
+            QString::fromStdString(info.path + info.name) +
+            (m_doc.registry().versions(info.id).size() > 1 ? QString(" (v%1)").arg(info.version)
+                                                           : QString());
+        types << label;
+        byLabel.insert(label, {info.id, info.version});
+    }
+    auto* box = new QLineEdit(this);
+    box->setObjectName("quickAdd");
+    box->setPlaceholderText(tr("add node: type to search"));
+    auto* completer = new QCompleter(types, box);
+    completer->setCaseSensitivity(Qt::CaseInsensitive);
+    completer->setFilterMode(Qt::MatchContains);
+    box->setCompleter(completer);
+    box->resize(260, box->sizeHint().height());
+    box->move(mapFromScene(at));
+    box->show();
+    box->setFocus();
+    connect(box, &QLineEdit::returnPressed, this, [this, box, byLabel, at] {
+        const auto it = byLabel.find(box->text());
+        if (it != byLabel.end()) {
+            try {
+                m_scene.selectNodes({m_doc.addNode(it->first, it->second, at)});
+            } catch (const Error& e) {
+                emit message(QString::fromUtf8(e.what()));
+            }
+        }
+        box->deleteLater();
+        setFocus();
+    });
+    connect(box, &QLineEdit::editingFinished, box, &QObject::deleteLater);
+}
+
+void GraphView::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasFormat(kNodeTypeMime)) event->acceptProposedAction();
+}
+
+void GraphView::dragMoveEvent(QDragMoveEvent* event) {
+    if (event->mimeData()->hasFormat(kNodeTypeMime)) event->acceptProposedAction();
+}
+
+void GraphView::dropEvent(QDropEvent* event) {
+    const QStringList parts = QString::fromUtf8(event->mimeData()->data(kNodeTypeMime)).split('\n');
+    if (parts.size() != 2) return;
+    try {
+        const QString name = m_doc.addNode(parts[0].toStdString(), parts[1].toInt(),
+                                           mapToScene(event->position().toPoint()));
+        m_scene.selectNodes({name});
+        event->acceptProposedAction();
+    } catch (const Error& e) {
+        emit message(QString::fromUtf8(e.what()));
+    }
+}
+
+}  // namespace gratin::workbench

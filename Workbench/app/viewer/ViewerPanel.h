@@ -1,0 +1,45 @@
+#pragma once
+
+#include <QWidget>
+
+#include "viewer/ViewerWidget.h"
+
+class QCheckBox;
+class QLabel;
+
+namespace gratin::workbench {
+
+class ColourBar;
+class Document;
+class SourceSelector;
+class ViewSettingsBar;
+
+/** @brief The viewer (paper 5.1): which output, how it is shown, the pixel probe, the colour
+ *         bar of false colour and the pipeline's frame rate. */
+class ViewerPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit ViewerPanel(Document& doc, QWidget* parent = nullptr);
+
+    ViewerWidget* viewer() const { return m_viewer; }
+    ViewSettingsBar* settingsBar() const { return m_settings; }
+    SourceSelector* selector() const { return m_selector; }
+    QLabel* probeLabel() const { return m_probe; }
+    /** @brief Shows @p node's first output, unless the view is pinned. */
+    void followSelection(const QString& node);
+
+private:
+    void updateStatus();
+
+    Document& m_doc;
+    SourceSelector* m_selector;
+    QCheckBox* m_pin;
+    ViewSettingsBar* m_settings;
+    ViewerWidget* m_viewer;
+    ColourBar* m_colourBar;
+    QLabel* m_probe;
+    QLabel* m_status;
+};
+
+}  // namespace gratin::workbench

@@ -1,0 +1,235 @@
+#include "viewer/ViewerWidget.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <cmath>
+
+#include "document/Document.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+
+namespace gratin::workbench {
+
+ViewerWidget::ViewerWidget(Document& doc, QWidget* parent) : QOpenGLWidget(parent), m_doc(doc) {
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(160, 120);
+    connect(&doc, &Document::evaluated, this, [this] {
+        if (m_fitted) fit();
+        updateProbe();
+        update();
+    });
+    connect(&doc, &Document::structureChanged, this, [this] { update(); });
+}
+
+void ViewerWidget::setSource(const OutputRef& source) {
+    if (source == m_source) return;
+    m_source = source;
+    if (m_fitted) fit();
+    updateProbe();
+    update();
+}
+
+void ViewerWidget::setWipeSource(const OutputRef& source) {
+    m_wipeSource = source;
+    update();
+}
+
+void ViewerWidget::setWipePosition(double position) {
+    m_wipe = std::clamp(position, 0.0, 1.0);
+    update();
+}
+
+void ViewerWidget::setSettings(const ViewSettings& settings) {
+    m_settings = settings;
+    updateProbe();
+    update();
+}
+
+QSize ViewerWidget::sourceSize() {
+    const gl::Texture2D* t = m_doc.texture(m_source.node, m_source.port);
+    return t ? QSize(t->width(), t->height()) : QSize();
+}
+
+void ViewerWidget::setView(QPointF centre, double zoom) {
+    m_fitted = false;
+    applyView(centre, zoom);
+}
+
+void ViewerWidget::applyView(QPointF centre, double zoom) {
+    if (centre == m_centre && zoom == m_zoom) return;
+    m_centre = centre;
+    m_zoom = std::clamp(zoom, 1e-3, 1e3);
+    update();
+    emit viewChanged(m_centre, m_zoom);
+}
+
+void ViewerWidget::fit() {
+    const QSize size = sourceSize();
+    if (size.isEmpty()) return;
+    m_fitted = true;
+    applyView(QPointF(size.width() / 2.0, size.height() / 2.0),
+              TextureDrawer::fitZoom(size, this->size()));
+}
+
+void ViewerWidget::oneToOne() {
+    setView(m_centre, 1.0);
+}
+
+QPointF ViewerWidget::texelAt(QPointF p) const {
+    // Widget y goes down, texel y goes up (bottom-left origin, as in GL).
+    const QPointF fromCentre(p.x() - width() / 2.0, height() / 2.0 - p.y());
+    return m_centre + fromCentre / m_zoom;
+}
+
+void ViewerWidget::probeAt(QPointF texel) {
+    m_probeTexel = texel;
+    updateProbe();
+    update();
+}
+
+void ViewerWidget::updateProbe() {
+    std::optional<ProbeSample> sample;
+    const gl::Texture2D* t = m_doc.texture(m_source.node, m_source.port);
+    if (t && m_probeTexel) {
+        const int level = std::clamp(m_settings.level, 0, t->levels() - 1);
+        const int w = std::max(1, t->width() >> level), h = std::max(1, t->height() >> level);
+        // The texel the shader shows there: level coordinates scaled from level 0's, as
+        // textureDisplay.glsl does (not halved: odd sizes round down at each level).
+        const int x = int(std::floor(m_probeTexel->x() * w / t->width()));
+        const int y = int(std::floor(m_probeTexel->y() * h / t->height()));
+        if (m_probeTexel->x() >= 0 && m_probeTexel->y() >= 0 && x < w && y < h) {
+            m_doc.gpu().makeCurrent();  // the engine's context: it made the texture
+            ProbeSample s;
+            s.x = x;
+            s.y = y;
+            s.level = level;
+            s.value = gl::readbackTexel(*t, x, y, level);
+            s.display = toneMap(s.value, m_settings);
+            sample = s;
+        }
+    }
+    m_probe = sample;
+    emit probed(m_probe);
+}
+
+void ViewerWidget::initializeGL() {}
+
+void ViewerWidget::resizeGL(int, int) {
+    if (m_fitted) fit();
+}
+
+void ViewerWidget::paintGL() {
+    glClearColor(0.16f, 0.16f, 0.17f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const gl::Texture2D* a = m_doc.texture(m_source.node, m_source.port);
+    const gl::Texture2D* b =
+        m_wipeSource.isNull() ? nullptr : m_doc.texture(m_wipeSource.node, m_wipeSource.port);
+    const double ratio = devicePixelRatioF();
+    if (a) {
+        const QRect viewport(0, 0, int(width() * ratio), int(height() * ratio));
+        m_doc.gpu().drawTexture(*a, {viewport, m_centre, m_zoom * ratio}, m_settings, b,
+                                float(m_wipe * width() * ratio));
+    }
+    QPainter painter(this);
+    painter.setPen(QColor(230, 230, 230));
+    if (!a) {
+        painter.drawText(rect(), Qt::AlignCenter,
+                         m_source.isNull() ? tr("Select a node to view its output")
+                                           : tr("%1 has no output yet").arg(m_source.node));
+        return;
+    }
+    if (b) {
+        const int x = int(m_wipe * width());
+        painter.setPen(QPen(QColor(255, 220, 120), 1.5));
+        painter.drawLine(x, 0, x, height());
+        painter.drawText(QRect(6, 6, x - 12, 20), Qt::AlignLeft, m_source.node);
+        painter.drawText(QRect(x + 6, 6, width() - x - 12, 20), Qt::AlignLeft, m_wipeSource.node);
+    }
+    if (m_probe) {
+        // A rectangle around the probed texel (level texels span several level-0 ones).
+        const double sx = double(a->width()) / std::max(1, a->width() >> m_probe->level);
+        const double sy = double(a->height()) / std::max(1, a->height() >> m_probe->level);
+        const QPointF texel((m_probe->x + 0.5) * sx, (m_probe->y + 0.5) * sy);
+        const QPointF at = (texel - m_centre) * m_zoom;
+        const QPointF widget(width() / 2.0 + at.x(), height() / 2.0 - at.y());
+        const QPointF half(std::max(4.0, m_zoom * sx / 2.0), std::max(4.0, m_zoom * sy / 2.0));
+        painter.setPen(QPen(QColor(255, 255, 255), 1.0));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawRect(QRectF(widget - half, widget + half));
+    }
+}
+
+bool ViewerWidget::showsCamera() {
+    return dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node)) != nullptr;
+}
+
+void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change) {
+    auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
+    if (!mesh) return;
+    Camera camera = mesh->camera();
+    change(camera);
+    m_doc.setCamera(m_source.node, camera, m_cameraLinks ? m_cameraLinks() : QStringList());
+}
+
+void ViewerWidget::mousePressEvent(QMouseEvent* event) {
+    m_lastMouse = event->position();
+    m_dragButton = event->button();
+}
+
+void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
+    const QPointF d = event->position() - m_lastMouse;
+    m_lastMouse = event->position();
+    if (m_dragButton != Qt::NoButton && showsCamera()) {
+        if (m_dragButton == Qt::LeftButton)
+            changeCamera([&](Camera& c) { c.orbit(float(-d.x() * 0.01), float(d.y() * 0.01)); });
+        else
+            changeCamera(
+                [&](Camera& c) { c.pan(float(-d.x() / height()), float(d.y() / height())); });
+    } else if (m_dragButton == Qt::LeftButton || m_dragButton == Qt::MiddleButton) {
+        setView(m_centre - QPointF(d.x(), -d.y()) / m_zoom, m_zoom);
+    }
+    m_probeTexel = texelAt(event->position());
+    updateProbe();
+    update();
+    emit probeMoved(*m_probeTexel);
+}
+
+void ViewerWidget::mouseReleaseEvent(QMouseEvent*) {
+    m_dragButton = Qt::NoButton;
+}
+
+void ViewerWidget::wheelEvent(QWheelEvent* event) {
+    const double factor = std::pow(1.0015, event->angleDelta().y());
+    if (showsCamera()) {
+        changeCamera([&](Camera& c) { c.zoom(float(1.0 / factor)); });
+        return;
+    }
+    // Zoom about the texel under the cursor: it stays where it is.
+    const QPointF anchor = texelAt(event->position());
+    const double zoom = std::clamp(m_zoom * factor, 1e-3, 1e3);
+    setView(anchor + (m_centre - anchor) * (m_zoom / zoom), zoom);
+}
+
+void ViewerWidget::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_F)
+        fit();
+    else if (event->key() == Qt::Key_1)
+        oneToOne();
+    else
+        QOpenGLWidget::keyPressEvent(event);
+}
+
+void ViewerWidget::clearProbe() {
+    if (!m_probeTexel) return;
+    m_probeTexel.reset();
+    updateProbe();
+    update();
+}
+
+void ViewerWidget::leaveEvent(QEvent*) {
+    clearProbe();
+    emit probeLeft();
+}
+
+}  // namespace gratin::workbench
