@@ -33,8 +33,8 @@ public:
         const gratin::Size size = inputSize(0);
         if (size.empty()) throw gratin::Error("input 'image' is not connected");
         bindInput(0, 0);
-        setUniform(m_program, "image", 0);
-        setUniform(m_program, "strength", float(parameterValue("strength")));
+        m_program.setUniform("image", 0);
+        m_program.setUniform("strength", float(parameterValue("strength")));
         drawFullscreen(m_program, outputs(size));
     }
 

@@ -43,9 +43,9 @@ const gl::RenderTargets& ColorTransferNode::reduce(int port, std::vector<gl::Ren
         steps[count++].ensure(size, 2);
     } while (size.width > 1 || size.height > 1);
     steps.resize(count);
-    setUniform(m_statistics, "values", 0);
-    setUniform(m_statistics, "squares", 1);
-    setUniform(m_statistics, "lab", int(lab));
+    m_statistics.setUniform("values", 0);
+    m_statistics.setUniform("squares", 1);
+    m_statistics.setUniform("lab", int(lab));
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (i == 0) {
             bindInput(port, 0);
@@ -53,7 +53,7 @@ const gl::RenderTargets& ColorTransferNode::reduce(int port, std::vector<gl::Ren
             steps[i - 1].texture(0)->bind(0);
             steps[i - 1].texture(1)->bind(1);
         }
-        setUniform(m_statistics, "firstStep", int(i == 0));
+        m_statistics.setUniform("firstStep", int(i == 0));
         drawFullscreen(m_statistics, steps[i]);
     }
     return steps.back();
@@ -71,13 +71,13 @@ void ColorTransferNode::apply() {
     image.texture(1)->bind(2);
     palette.texture(0)->bind(3);
     palette.texture(1)->bind(4);
-    setUniform(m_transfer, "image", 0);
-    setUniform(m_transfer, "imageSum", 1);
-    setUniform(m_transfer, "imageSquares", 2);
-    setUniform(m_transfer, "paletteSum", 3);
-    setUniform(m_transfer, "paletteSquares", 4);
-    setUniform(m_transfer, "lab", int(lab));
-    setUniform(m_transfer, "amount", float(parameterValue("amount")));
+    m_transfer.setUniform("image", 0);
+    m_transfer.setUniform("imageSum", 1);
+    m_transfer.setUniform("imageSquares", 2);
+    m_transfer.setUniform("paletteSum", 3);
+    m_transfer.setUniform("paletteSquares", 4);
+    m_transfer.setUniform("lab", int(lab));
+    m_transfer.setUniform("amount", float(parameterValue("amount")));
     drawFullscreen(m_transfer, outputs(size));
 }
 

@@ -45,8 +45,8 @@ void FftNode::apply() {
     const bool inverse = parameterValue("inverse") != 0.0;
     m_ping.ensure(size, 1);
     m_pong.ensure(size, 1);
-    setUniform(m_program, "signal", 0);
-    setUniform(m_program, "sign", inverse ? 1.f : -1.f);
+    m_program.setUniform("signal", 0);
+    m_program.setUniform("sign", inverse ? 1.f : -1.f);
 
     // Every stage reads the previous one's texture; the last writes the output.
     std::vector<std::pair<int, int>> stages;  // (axis, Ns)
@@ -64,9 +64,9 @@ void FftNode::apply() {
         const bool last = s + 1 == stages.size();
         const gl::RenderTargets& target = last ? outputs(size) : (s % 2 == 0 ? m_ping : m_pong);
         source->bind(0);
-        setUniform(m_program, "axis", stages[s].first);
-        setUniform(m_program, "stage", stages[s].second);
-        setUniform(m_program, "scale",
+        m_program.setUniform("axis", stages[s].first);
+        m_program.setUniform("stage", stages[s].second);
+        m_program.setUniform("scale",
                    last && inverse ? 1.f / float(size.width * size.height) : 1.f);
         drawFullscreen(m_program, target);
         source = target.texture(0);

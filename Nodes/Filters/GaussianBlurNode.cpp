@@ -39,17 +39,17 @@ void GaussianBlurNode::apply() {
     const Size size = inputSize(0);
     if (size.empty()) throw Error("input 'image' is not connected");
     const float sigma = std::clamp(float(parameterValue("sigma")), 0.f, kMaxSigma);
-    setUniform(m_program, "sigma", sigma);
-    setUniform(m_program, "radius", int(std::ceil(3.f * sigma)));
-    setUniform(m_program, "image", 0);
+    m_program.setUniform("sigma", sigma);
+    m_program.setUniform("radius", int(std::ceil(3.f * sigma)));
+    m_program.setUniform("image", 0);
 
     m_horizontal.ensure(size, 1);
     bindInput(0, 0);
-    setUniform(m_program, "direction", glm::ivec2(1, 0));
+    m_program.setUniform("direction", glm::ivec2(1, 0));
     drawFullscreen(m_program, m_horizontal);
 
     m_horizontal.texture(0)->bind(0);
-    setUniform(m_program, "direction", glm::ivec2(0, 1));
+    m_program.setUniform("direction", glm::ivec2(0, 1));
     drawFullscreen(m_program, outputs(size));
 }
 

@@ -70,9 +70,9 @@ void PoissonNode::smooth(Level& level, bool finest, float omega, const gl::Rende
     level.solution()->bind(0);
     level.fTexture->bind(1);
     level.maskTexture->bind(2);
-    setUniform(m_smooth, "h2", level.h2);
-    setUniform(m_smooth, "omega", omega);
-    setUniform(m_smooth, "finest", int(finest));
+    m_smooth.setUniform("h2", level.h2);
+    m_smooth.setUniform("omega", omega);
+    m_smooth.setUniform("finest", int(finest));
     if (into) {
         drawFullscreen(m_smooth, *into);
         return;
@@ -92,7 +92,7 @@ void PoissonNode::vCycle(std::size_t l) {
     fine.solution()->bind(0);
     fine.fTexture->bind(1);
     fine.maskTexture->bind(2);
-    setUniform(m_residual, "h2", fine.h2);
+    m_residual.setUniform("h2", fine.h2);
     drawFullscreen(m_residual, fine.residual);
 
     Level& coarse = *m_levels[l + 1];
@@ -122,9 +122,9 @@ void PoissonNode::apply() {
     m_finest.ensure(size, 3);
     bindInput(0, 0);
     bindInput(1, 1);
-    setUniform(m_init, "constraints", 0);
-    setUniform(m_init, "laplacian", 1);
-    setUniform(m_init, "hasLaplacian", int(!rhsSize.empty()));
+    m_init.setUniform("constraints", 0);
+    m_init.setUniform("laplacian", 1);
+    m_init.setUniform("hasLaplacian", int(!rhsSize.empty()));
     drawFullscreen(m_init, m_finest);
     Level& finest = *m_levels.front();
     finest.maskTexture = m_finest.texture(0);
@@ -134,20 +134,20 @@ void PoissonNode::apply() {
         drawFullscreen(m_restrict, m_levels[l]->mask);
     }
     for (const gl::Program* p : {&m_smooth, &m_residual, &m_prolong}) {
-        setUniform(*p, "u", 0);
-        setUniform(*p, "f", 1);
-        setUniform(*p, "correction", 1);
-        setUniform(*p, "mask", 2);
+        p->setUniform("u", 0);
+        p->setUniform("f", 1);
+        p->setUniform("correction", 1);
+        p->setUniform("mask", 2);
     }
-    setUniform(m_restrict, "fine", 0);
+    m_restrict.setUniform("fine", 0);
 
     // Start from the constraints (free pixels 0): the first sweep copies them into u.
     m_finest.texture(2)->bind(0);
     finest.fTexture->bind(1);
     finest.maskTexture->bind(2);
-    setUniform(m_smooth, "h2", 1.f);
-    setUniform(m_smooth, "omega", 0.f);
-    setUniform(m_smooth, "finest", 1);
+    m_smooth.setUniform("h2", 1.f);
+    m_smooth.setUniform("omega", 0.f);
+    m_smooth.setUniform("finest", 1);
     drawFullscreen(m_smooth, finest.u[finest.current]);
     for (int c = 0; c < int(parameterValue("cycles")); ++c) vCycle(0);
     smooth(finest, true, 0.f, &outputs(size));  // omega 0: a copy that keeps the fixed values

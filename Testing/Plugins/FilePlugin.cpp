@@ -37,7 +37,7 @@ public:
         if (!(in >> number)) throw gratin::Error("cannot read a number from '" + m_file + "'");
         glm::vec4 value(0.f, 0.f, 0.f, 1.f);
         value[m_channel == "red" ? 0 : m_channel == "green" ? 1 : 2] = number;
-        setUniform(m_program, "value", value);
+        m_program.setUniform("value", value);
         drawFullscreen(m_program, outputs(graph() ? graph()->defaultOutputSize() : gratin::Size{1, 1}));
     }
     void clean() override {

@@ -18,7 +18,7 @@ public:
             "void main() { o = vec4(value); }\n");
     }
     void apply() override {
-        setUniform(m_program, "value", float(parameterValue("value")));
+        m_program.setUniform("value", float(parameterValue("value")));
         drawFullscreen(m_program, outputs(graph() ? graph()->defaultOutputSize() : gratin::Size{1, 1}));
     }
     void clean() override {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/generic/ShaderHeader.h"
@@ -95,15 +94,10 @@ void GenericMeshNode::apply() {
     const glm::mat4 view = m_camera.view();
     const glm::mat4 proj = m_camera.projection(float(size.width) / float(size.height));
     const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(view * model));
-    auto matrix = [&](const char* name, const glm::mat4& m) {
-        if (GLint l = program->uniformLocation(name); l >= 0)
-            glProgramUniformMatrix4fv(program->id(), l, 1, GL_FALSE, glm::value_ptr(m));
-    };
-    matrix("model", model);
-    matrix("view", view);
-    matrix("proj", proj);
-    if (GLint l = program->uniformLocation("normalMatrix"); l >= 0)
-        glProgramUniformMatrix3fv(program->id(), l, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    program->setUniform("model", model);
+    program->setUniform("view", view);
+    program->setUniform("proj", proj);
+    program->setUniform("normalMatrix", normalMatrix);
     m_targets.bind();
     gl::applyDepthTest(renderSettings().depth);
     gl::applyBlend(renderSettings().blend);

@@ -14,50 +14,6 @@ namespace {
 
 constexpr int kMaxOutputs = 8;
 
-void setUniform(const gl::Program& program, const Parameter& p) {
-    const GLint location = program.uniformLocation(p.name());
-    if (location < 0) return;  // declared but unused: the compiler removed it
-    const auto& v = p.value();
-    const GLuint id = program.id();
-    auto f = [&](int i) { return float(v[std::size_t(i)]); };
-    auto n = [&](int i) { return GLint(v[std::size_t(i)]); };
-    switch (p.type()) {
-        case ParameterType::Float:
-            glProgramUniform1f(id, location, f(0));
-            break;
-        case ParameterType::Vec2:
-            glProgramUniform2f(id, location, f(0), f(1));
-            break;
-        case ParameterType::Vec3:
-            glProgramUniform3f(id, location, f(0), f(1), f(2));
-            break;
-        case ParameterType::Vec4:
-        case ParameterType::Color:
-            glProgramUniform4f(id, location, f(0), f(1), f(2), f(3));
-            break;
-        case ParameterType::Int:
-        case ParameterType::Bool:
-        case ParameterType::Enum:
-            glProgramUniform1i(id, location, n(0));
-            break;
-        case ParameterType::IVec2:
-            glProgramUniform2i(id, location, n(0), n(1));
-            break;
-        case ParameterType::IVec3:
-            glProgramUniform3i(id, location, n(0), n(1), n(2));
-            break;
-        case ParameterType::IVec4:
-            glProgramUniform4i(id, location, n(0), n(1), n(2), n(3));
-            break;
-        case ParameterType::Mat4: {
-            float m[16];
-            for (int i = 0; i < 16; ++i) m[i] = f(i);  // column-major, as GLSL
-            glProgramUniformMatrix4fv(id, location, 1, GL_FALSE, m);
-            break;
-        }
-    }
-}
-
 }  // namespace
 
 GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
@@ -201,15 +157,12 @@ void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
             t->bind(GLuint(i));
         else
             glBindTextureUnit(GLuint(i), 0);  // unconnected: sampling returns zero
-        const GLint location = program.uniformLocation(inputNames()[std::size_t(i)]);
-        if (location >= 0) glProgramUniform1i(program.id(), location, i);
+        program.setUniform(inputNames()[std::size_t(i)], i);
     }
-    for (const Parameter& p : parameters()) setUniform(program, p);
+    for (const Parameter& p : parameters()) program.setUniform(p);
     if (graph()) {
-        if (GLint t = program.uniformLocation("time"); t >= 0)
-            glProgramUniform1f(program.id(), t, float(graph()->time()));
-        if (GLint f = program.uniformLocation("frame"); f >= 0)
-            glProgramUniform1i(program.id(), f, graph()->frame());
+        program.setUniform("time", float(graph()->time()));
+        program.setUniform("frame", graph()->frame());
     }
 }
 

@@ -69,7 +69,6 @@ void GenericPingPongNode::apply() {
         m_last = 0;
         return;
     }
-    const GLint numPass = program->uniformLocation("numPass");
     for (int pass = 0; pass < m_passes; ++pass) {
         const int write = pass % 2;
         // Units after the inputs' hold the previous pass (none before the first).
@@ -79,10 +78,9 @@ void GenericPingPongNode::apply() {
                 glBindTextureUnit(unit, 0);
             else
                 m_targets[1 - write].texture(i)->bind(unit);
-            if (GLint l = program->uniformLocation("pingpong" + std::to_string(i)); l >= 0)
-                glProgramUniform1i(program->id(), l, GLint(unit));
+            program->setUniform("pingpong" + std::to_string(i), GLint(unit));
         }
-        if (numPass >= 0) glProgramUniform1i(program->id(), numPass, pass);
+        program->setUniform("numPass", pass);
         drawPass(*program, m_targets[write].framebuffer());
         m_last = write;
     }

@@ -92,10 +92,7 @@ void GenericPyramidNode::apply() {
             for (int i = 0; i < outputCount(); ++i) glClearNamedFramebufferfv(fb.id(), GL_COLOR, i, zero);
         return;
     }
-    auto set = [&](const char* name, int value) {
-        if (GLint l = program->uniformLocation(name); l >= 0) glProgramUniform1i(program->id(), l, value);
-    };
-    set("nbLevels", levels);
+    program->setUniform("nbLevels", levels);
     for (int step = 0; step < levels; ++step) {
         const int level = m_order == Order::FineToCoarse ? step : levels - 1 - step;
         const int previous = m_order == Order::FineToCoarse ? level - 1 : level + 1;
@@ -111,12 +108,11 @@ void GenericPyramidNode::apply() {
                 glTextureParameteri(t.id(), GL_TEXTURE_MAX_LEVEL, previous);
                 t.bind(unit);
             }
-            if (GLint l = program->uniformLocation("prevLevel" + std::to_string(i)); l >= 0)
-                glProgramUniform1i(program->id(), l, GLint(unit));
+            program->setUniform("prevLevel" + std::to_string(i), GLint(unit));
         }
-        set("numLevel", level);
-        set("isFinest", level == 0);
-        set("isCoarsest", level == levels - 1);
+        program->setUniform("numLevel", level);
+        program->setUniform("isFinest", int(level == 0));
+        program->setUniform("isCoarsest", int(level == levels - 1));
         drawPass(*program, m_levels[std::size_t(level)]);
     }
     for (const gl::Texture2D& t : m_outputs) {

@@ -129,10 +129,8 @@ void GenericSplatNode::apply() {
     }
     const gl::Program* program = ensureProgram();
     if (!program) return;
-    if (GLint l = program->uniformLocation("outputSize"); l >= 0)
-        glProgramUniform2i(program->id(), l, size.width, size.height);
-    if (GLint l = program->uniformLocation("splatCount"); l >= 0)
-        glProgramUniform1i(program->id(), l, splats);
+    program->setUniform("outputSize", glm::ivec2(size.width, size.height));
+    program->setUniform("splatCount", splats);
     m_targets.bind();
     glDisable(GL_DEPTH_TEST);
     gl::applyBlend(renderSettings().blend);

@@ -1,6 +1,7 @@
 #include "gratin/engine/gl/Program.h"
 
 #include <atomic>
+#include <glm/gtc/type_ptr.hpp>
 #include <regex>
 #include <sstream>
 
@@ -173,6 +174,72 @@ GLint Program::uniformLocation(const std::string& name) const {
     const GLint location = glGetUniformLocation(id(), name.c_str());
     m_locations.emplace(name, location);
     return location;
+}
+
+void Program::setUniform(const std::string& name, float v) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform1f(id(), l, v);
+}
+
+void Program::setUniform(const std::string& name, int v) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform1i(id(), l, v);
+}
+
+void Program::setUniform(const std::string& name, glm::ivec2 v) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform2i(id(), l, v.x, v.y);
+}
+
+void Program::setUniform(const std::string& name, glm::vec2 v) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform2f(id(), l, v.x, v.y);
+}
+
+void Program::setUniform(const std::string& name, glm::vec3 v) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform3f(id(), l, v.x, v.y, v.z);
+}
+
+void Program::setUniform(const std::string& name, glm::vec4 v) const {
+    if (const GLint l = uniformLocation(name); l >= 0)
+        glProgramUniform4f(id(), l, v.x, v.y, v.z, v.w);
+}
+
+void Program::setUniform(const std::string& name, const glm::mat3& v) const {
+    if (const GLint l = uniformLocation(name); l >= 0)
+        glProgramUniformMatrix3fv(id(), l, 1, GL_FALSE, glm::value_ptr(v));
+}
+
+void Program::setUniform(const std::string& name, const glm::mat4& v) const {
+    if (const GLint l = uniformLocation(name); l >= 0)
+        glProgramUniformMatrix4fv(id(), l, 1, GL_FALSE, glm::value_ptr(v));
+}
+
+void Program::setUniformVec3Array(const std::string& name, const float* xyz, int count) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform3fv(id(), l, count, xyz);
+}
+
+void Program::setUniform(const Parameter& p) const {
+    const GLint l = uniformLocation(p.name());
+    if (l < 0) return;  // declared but unused: the compiler removed it
+    const auto& v = p.value();
+    auto f = [&](int i) { return float(v[std::size_t(i)]); };
+    auto n = [&](int i) { return GLint(v[std::size_t(i)]); };
+    switch (p.type()) {
+        case ParameterType::Float: glProgramUniform1f(id(), l, f(0)); break;
+        case ParameterType::Vec2: glProgramUniform2f(id(), l, f(0), f(1)); break;
+        case ParameterType::Vec3: glProgramUniform3f(id(), l, f(0), f(1), f(2)); break;
+        case ParameterType::Vec4:
+        case ParameterType::Color: glProgramUniform4f(id(), l, f(0), f(1), f(2), f(3)); break;
+        case ParameterType::Int:
+        case ParameterType::Bool:
+        case ParameterType::Enum: glProgramUniform1i(id(), l, n(0)); break;
+        case ParameterType::IVec2: glProgramUniform2i(id(), l, n(0), n(1)); break;
+        case ParameterType::IVec3: glProgramUniform3i(id(), l, n(0), n(1), n(2)); break;
+        case ParameterType::IVec4: glProgramUniform4i(id(), l, n(0), n(1), n(2), n(3)); break;
+        case ParameterType::Mat4: {
+            float m[16];
+            for (int i = 0; i < 16; ++i) m[i] = f(i);  // column-major, as GLSL
+            glProgramUniformMatrix4fv(id(), l, 1, GL_FALSE, m);
+            break;
+        }
+    }
 }
 
 }  // namespace gratin::gl

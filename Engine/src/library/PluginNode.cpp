@@ -1,7 +1,6 @@
 #include "gratin/engine/library/PluginNode.h"
 
 #include <fstream>
-#include <glm/gtc/type_ptr.hpp>
 #include <sstream>
 
 #include "gratin/engine/core/Error.h"
@@ -75,28 +74,5 @@ void PluginNode::drawFullscreen(const gl::Program& program, const gl::RenderTarg
     m_triangle->draw();
 }
 
-void PluginNode::setUniform(const gl::Program& p, const char* name, float v) {
-    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform1f(p.id(), l, v);
-}
-void PluginNode::setUniform(const gl::Program& p, const char* name, int v) {
-    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform1i(p.id(), l, v);
-}
-void PluginNode::setUniform(const gl::Program& p, const char* name, glm::ivec2 v) {
-    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform2i(p.id(), l, v.x, v.y);
-}
-void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec2 v) {
-    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform2f(p.id(), l, v.x, v.y);
-}
-void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec3 v) {
-    if (GLint l = p.uniformLocation(name); l >= 0) glProgramUniform3f(p.id(), l, v.x, v.y, v.z);
-}
-void PluginNode::setUniform(const gl::Program& p, const char* name, glm::vec4 v) {
-    if (GLint l = p.uniformLocation(name); l >= 0)
-        glProgramUniform4f(p.id(), l, v.x, v.y, v.z, v.w);
-}
-void PluginNode::setUniform(const gl::Program& p, const char* name, const glm::mat4& v) {
-    if (GLint l = p.uniformLocation(name); l >= 0)
-        glProgramUniformMatrix4fv(p.id(), l, 1, GL_FALSE, glm::value_ptr(v));
-}
 
 }  // namespace gratin

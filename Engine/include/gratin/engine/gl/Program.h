@@ -6,6 +6,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "gratin/engine/core/Parameter.h"
 #include "gratin/engine/gl/GlObject.h"
 
 namespace gratin::gl {
@@ -61,6 +68,23 @@ public:
 
     /** @brief Location of a uniform, -1 when the program has no such active uniform. */
     GLint uniformLocation(const std::string& name) const;
+
+    /** @name Uniforms by name, set without binding the program; a name the program does not
+     *        use (declared but optimised away) is ignored. The one place GL uniforms are set.
+     *  @{ */
+    void setUniform(const std::string& name, float v) const;
+    void setUniform(const std::string& name, int v) const;
+    void setUniform(const std::string& name, glm::ivec2 v) const;
+    void setUniform(const std::string& name, glm::vec2 v) const;
+    void setUniform(const std::string& name, glm::vec3 v) const;
+    void setUniform(const std::string& name, glm::vec4 v) const;
+    void setUniform(const std::string& name, const glm::mat3& v) const;
+    void setUniform(const std::string& name, const glm::mat4& v) const;
+    /** @brief A vec3 array uniform from @p count consecutive x y z triples. */
+    void setUniformVec3Array(const std::string& name, const float* xyz, int count) const;
+    /** @brief Parameter @p p as the uniform of its name and GLSL type (see glslType()). */
+    void setUniform(const Parameter& p) const;
+    /** @} */
     void use() const { glUseProgram(id()); }
 
 private:

@@ -60,16 +60,6 @@ protected:
     static gl::Program meshProgram(const std::string& vertexSource,
                                    const std::string& fragmentSource);
 
-    /** @name Uniforms by name; a name the program does not use is ignored. @{ */
-    static void setUniform(const gl::Program& p, const char* name, float v);
-    static void setUniform(const gl::Program& p, const char* name, int v);
-    static void setUniform(const gl::Program& p, const char* name, glm::ivec2 v);
-    static void setUniform(const gl::Program& p, const char* name, glm::vec2 v);
-    static void setUniform(const gl::Program& p, const char* name, glm::vec3 v);
-    static void setUniform(const gl::Program& p, const char* name, glm::vec4 v);
-    static void setUniform(const gl::Program& p, const char* name, const glm::mat4& v);
-    /** @} */
-
     /** @brief Component @p i of parameter @p name (throws Error when there is none). */
     double parameterValue(const std::string& name, int i = 0) const {
         return parameters().at(name).component(i);
