@@ -166,9 +166,9 @@ TEST(Curve, MakeSmoothGivesCatmullRomTangents) {
 TEST(Curve, NamesRoundTrip) {
     for (auto i : {Interpolation::Step, Interpolation::Linear, Interpolation::Hermite,
                    Interpolation::Bezier})
-        EXPECT_EQ(interpolationFromString(toString(i)), i);
+        EXPECT_EQ(kInterpolationNames.parse(toString(i)), i);
     for (auto e : {Extrapolation::Constant, Extrapolation::Linear, Extrapolation::Repeat,
                    Extrapolation::RepeatWithOffset, Extrapolation::Mirror})
-        EXPECT_EQ(extrapolationFromString(toString(e)), e);
-    EXPECT_FALSE(interpolationFromString("cubic"));
+        EXPECT_EQ(kExtrapolationNames.parse(toString(e)), e);
+    EXPECT_FALSE(kInterpolationNames.parse("cubic"));
 }

@@ -8,10 +8,6 @@
 namespace gratin {
 namespace {
 
-constexpr const char* kInterpolationNames[] = {"step", "linear", "hermite", "bezier"};
-constexpr const char* kExtrapolationNames[] = {"constant", "linear", "repeat", "repeat-offset",
-                                               "mirror"};
-
 double cubicBezier(double p0, double p1, double p2, double p3, double s) {
     const double u = 1.0 - s;
     return u * u * u * p0 + 3.0 * u * u * s * p1 + 3.0 * u * s * s * p2 + s * s * s * p3;
@@ -42,25 +38,6 @@ double evaluateHermite(const Keyframe& a, const Keyframe& b, double time) {
 }
 
 }  // namespace
-
-const char* toString(Interpolation i) {
-    return kInterpolationNames[static_cast<int>(i)];
-}
-const char* toString(Extrapolation e) {
-    return kExtrapolationNames[static_cast<int>(e)];
-}
-
-std::optional<Interpolation> interpolationFromString(const std::string& name) {
-    for (int i = 0; i < 4; ++i)
-        if (name == kInterpolationNames[i]) return static_cast<Interpolation>(i);
-    return std::nullopt;
-}
-
-std::optional<Extrapolation> extrapolationFromString(const std::string& name) {
-    for (int i = 0; i < 5; ++i)
-        if (name == kExtrapolationNames[i]) return static_cast<Extrapolation>(i);
-    return std::nullopt;
-}
 
 Curve::Curve(std::vector<Keyframe> keys) {
     for (const Keyframe& k : keys) setKey(k);

@@ -16,29 +16,6 @@ std::optional<int> parseWholeInt(const std::string& text) {
 
 }  // namespace
 
-const char* toString(SettingType type) {
-    switch (type) {
-        case SettingType::File: return "file";
-        case SettingType::Integer: return "integer";
-        case SettingType::Enum: return "enum";
-        case SettingType::Flag: return "flag";
-        case SettingType::Text: return "text";
-        case SettingType::Size: return "size";
-    }
-    return "?";
-}
-
-const char* toString(FileKind kind) {
-    switch (kind) {
-        case FileKind::Any: return "any";
-        case FileKind::Image: return "image";
-        case FileKind::Mesh: return "mesh";
-        case FileKind::Volume: return "volume";
-        case FileKind::Terrain: return "terrain";
-    }
-    return "?";
-}
-
 std::optional<Size> parseSize(const std::string& text) {
     const auto x = text.find_first_of("xX");
     if (x == std::string::npos) return std::nullopt;

@@ -1,31 +1,6 @@
 #include "gratin/engine/generic/RenderSettings.h"
 
 namespace gratin {
-namespace {
-
-template <class E, std::size_t N>
-std::optional<E> fromString(const char* const (&names)[N], const std::string& text) {
-    for (std::size_t i = 0; i < N; ++i)
-        if (text == names[i]) return static_cast<E>(i);
-    return std::nullopt;
-}
-
-constexpr const char* kBlends[] = {"none", "add", "alpha"};
-constexpr const char* kDepths[] = {"less", "lequal", "greater", "always", "off"};
-constexpr const char* kFilters[] = {"nearest", "linear"};
-constexpr const char* kWraps[] = {"clamp", "repeat", "mirror", "border"};
-
-}  // namespace
-
-const char* toString(Blend b) { return kBlends[static_cast<int>(b)]; }
-const char* toString(DepthTest d) { return kDepths[static_cast<int>(d)]; }
-const char* toString(gl::Filter f) { return kFilters[static_cast<int>(f)]; }
-const char* toString(gl::Wrap w) { return kWraps[static_cast<int>(w)]; }
-std::optional<Blend> blendFromString(const std::string& t) { return fromString<Blend>(kBlends, t); }
-std::optional<DepthTest> depthTestFromString(const std::string& t) { return fromString<DepthTest>(kDepths, t); }
-std::optional<gl::Filter> filterFromString(const std::string& t) { return fromString<gl::Filter>(kFilters, t); }
-std::optional<gl::Wrap> wrapFromString(const std::string& t) { return fromString<gl::Wrap>(kWraps, t); }
-
 namespace gl {
 
 void applyBlend(Blend blend) {

@@ -50,28 +50,6 @@ bool mentionsError(const std::string& kind) {
 
 }  // namespace
 
-const char* toString(ShaderStage stage) {
-    switch (stage) {
-        case ShaderStage::Vertex:
-            return "vertex";
-        case ShaderStage::TessControl:
-            return "tess-control";
-        case ShaderStage::TessEvaluation:
-            return "tess-evaluation";
-        case ShaderStage::Geometry:
-            return "geometry";
-        case ShaderStage::Fragment:
-            return "fragment";
-    }
-    return "?";
-}
-
-std::optional<ShaderStage> shaderStageFromString(const std::string& name) {
-    for (auto stage : {ShaderStage::Vertex, ShaderStage::TessControl, ShaderStage::TessEvaluation,
-                       ShaderStage::Geometry, ShaderStage::Fragment})
-        if (name == toString(stage)) return stage;
-    return std::nullopt;
-}
 
 std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& log) {
     // Mesa:   0:12(3): error: ...        NVIDIA: 0(12) : error C1008: ...

@@ -98,19 +98,19 @@ std::string formatClear(const glm::vec4& c) {
 void readRenderSettings(const SettingsReader& r, const pugi::xml_node& settings,
                         GenericNode& node) {
     RenderSettings render = node.defaultRenderSettings();
-    auto choice = [&](const char* name, auto parse, auto& field, const char* choices) {
+    auto choice = [&](const char* name, const auto& names, auto& field) {
         pugi::xml_attribute a = settings.attribute(name);
         if (!a) return;
-        const auto value = parse(a.value());
+        const auto value = names.parse(a.value());
         if (!value)
-            r.fail(settings, std::string("attribute '") + name + "' must be one of " + choices +
-                                 ", got '" + a.value() + "'");
+            r.fail(settings, std::string("attribute '") + name + "' must be one of " +
+                                 names.list() + ", got '" + a.value() + "'");
         field = *value;
     };
-    choice("blend", blendFromString, render.blend, "none, add, alpha");
-    choice("depth", depthTestFromString, render.depth, "less, lequal, greater, always, off");
-    choice("filter", filterFromString, render.filter, "nearest, linear");
-    choice("wrap", wrapFromString, render.wrap, "clamp, repeat, mirror, border");
+    choice("blend", kBlendNames, render.blend);
+    choice("depth", kDepthTestNames, render.depth);
+    choice("filter", kFilterNames, render.filter);
+    choice("wrap", kWrapNames, render.wrap);
     if (pugi::xml_attribute a = settings.attribute("clear")) {
         std::istringstream in(a.value());
         std::string token, extra;
@@ -167,7 +167,7 @@ void readPortsAndShaders(const SettingsReader& r, const pugi::xml_node& settings
         }
         r.expectOnly(child, {"stage"}, {});
         const std::string stageName = child.attribute("stage").value();
-        const auto stage = gl::shaderStageFromString(stageName);
+        const auto stage = gl::kShaderStageNames.parse(stageName);
         if (!stage) r.fail(child, "unknown shader stage '" + stageName + "'");
         if (std::find(stages.begin(), stages.end(), *stage) == stages.end())
             r.fail(child, "node '" + node.name() + "' has no editable " + stageName + " stage");

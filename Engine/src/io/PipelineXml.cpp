@@ -24,13 +24,10 @@ Curve readCurve(const XmlReader& r, const pugi::xml_node& e, const std::string& 
     Curve curve;
     auto extrapolation = [&](const char* attribute) {
         const char* text = e.attribute(attribute).as_string("constant");
-        const auto mode = extrapolationFromString(text);
+        const auto mode = kExtrapolationNames.parse(text);
         if (!mode)
-            r.fail(e,
-                   std::string("unknown extrapolation '") + text +
-                       "' (constant, linear, repeat, "
-                       "repeat-offset, mirror)",
-                   nodeName);
+            r.fail(e, std::string("unknown extrapolation '") + text + "' (" +
+                          kExtrapolationNames.list() + ")", nodeName);
         return *mode;
     };
     curve.setExtrapolation(extrapolation("before"), extrapolation("after"));
@@ -42,12 +39,10 @@ Curve readCurve(const XmlReader& r, const pugi::xml_node& e, const std::string& 
         key.time = r.requiredDouble(k, "time", nodeName);
         key.value = r.requiredDouble(k, "value", nodeName);
         const char* mode = k.attribute("interpolation").as_string("linear");
-        const auto interpolation = interpolationFromString(mode);
+        const auto interpolation = kInterpolationNames.parse(mode);
         if (!interpolation)
-            r.fail(
-                k,
-                std::string("unknown interpolation '") + mode + "' (step, linear, hermite, bezier)",
-                nodeName);
+            r.fail(k, std::string("unknown interpolation '") + mode + "' (" +
+                          kInterpolationNames.list() + ")", nodeName);
         key.interpolation = *interpolation;
         key.leftTangent = r.optionalDouble(k, "left-tangent", 0.0, nodeName);
         key.rightTangent = r.optionalDouble(k, "right-tangent", 0.0, nodeName);

@@ -80,34 +80,4 @@ QColor falseColourAt(float t) {
     return QColor::fromRgbF(c[0], c[1], c[2]);
 }
 
-const char* toString(Channel channel) {
-    switch (channel) {
-        case Channel::Rgb:
-            return "RGB";
-        case Channel::Red:
-            return "R";
-        case Channel::Green:
-            return "G";
-        case Channel::Blue:
-            return "B";
-        case Channel::Alpha:
-            return "A";
-        case Channel::Luminance:
-            return "Luminance";
-    }
-    return "?";
-}
-
-const char* toString(ToneOperator op) {
-    switch (op) {
-        case ToneOperator::Clamp:
-            return "Clamp";
-        case ToneOperator::Reinhard:
-            return "Reinhard";
-        case ToneOperator::Aces:
-            return "Filmic (ACES fit)";
-    }
-    return "?";
-}
-
 }  // namespace gratin::workbench

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gratin/engine/core/EnumNames.h"
 #include <QColor>
 #include <array>
 
@@ -44,7 +45,12 @@ inline constexpr std::array<std::array<float, 3>, 5> kFalseColourStops{{
     {0.80f, 0.08f, 0.05f},
 }};
 
-const char* toString(Channel channel);
-const char* toString(ToneOperator op);
+/** @brief The names the viewer's menus show. */
+inline constexpr auto kChannelNames =
+    enumNames<Channel>("RGB", "R", "G", "B", "A", "Luminance");
+inline constexpr auto kToneOperatorNames =
+    enumNames<ToneOperator>("Clamp", "Reinhard", "Filmic (ACES fit)");
+inline const char* toString(Channel channel) { return kChannelNames(channel); }
+inline const char* toString(ToneOperator op) { return kToneOperatorNames(op); }
 
 }  // namespace gratin::workbench

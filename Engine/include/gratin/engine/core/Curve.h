@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "gratin/engine/core/EnumNames.h"
+
 namespace gratin {
 
 /** @brief How a curve goes from one key to the next. */
@@ -24,10 +26,17 @@ enum class Extrapolation {
     Mirror,            ///< the keyed range forward, then backward, and so on
 };
 
-const char* toString(Interpolation interpolation);
-const char* toString(Extrapolation extrapolation);
-std::optional<Interpolation> interpolationFromString(const std::string& name);
-std::optional<Extrapolation> extrapolationFromString(const std::string& name);
+/** @brief The names files write. */
+inline constexpr auto kInterpolationNames =
+    enumNames<Interpolation>("step", "linear", "hermite", "bezier");
+inline constexpr auto kExtrapolationNames =
+    enumNames<Extrapolation>("constant", "linear", "repeat", "repeat-offset", "mirror");
+inline const char* toString(Interpolation interpolation) {
+    return kInterpolationNames(interpolation);
+}
+inline const char* toString(Extrapolation extrapolation) {
+    return kExtrapolationNames(extrapolation);
+}
 
 /** @brief A Bézier handle, relative to its key: (time offset, value offset). */
 struct Handle {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gratin/engine/core/EnumNames.h"
 #include "gratin/engine/core/Size.h"
 
 namespace gratin {
@@ -18,11 +19,14 @@ enum class SettingType {
     Text,     ///< free text
     Size      ///< "WxH", each side between 1 and kMaxTextureSize
 };
-const char* toString(SettingType type);
+inline constexpr auto kSettingTypeNames =
+    enumNames<SettingType>("file", "integer", "enum", "flag", "text", "size");
+inline const char* toString(SettingType type) { return kSettingTypeNames(type); }
 
 /** @brief What a file setting names, for the file picker and the catalogue. */
 enum class FileKind { Any, Image, Mesh, Volume, Terrain };
-const char* toString(FileKind kind);
+inline constexpr auto kFileKindNames = enumNames<FileKind>("any", "image", "mesh", "volume", "terrain");
+inline const char* toString(FileKind kind) { return kFileKindNames(kind); }
 
 /** @brief Whether the node reads the file or writes it (open or save dialog). */
 enum class FileMode { Read, Write };

@@ -5,6 +5,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "gratin/engine/core/EnumNames.h"
 #include "gratin/engine/gl/Texture.h"
 
 namespace gratin {
@@ -28,14 +29,17 @@ struct RenderSettings {
     bool operator==(const RenderSettings&) const = default;
 };
 
-const char* toString(Blend blend);
-const char* toString(DepthTest depth);
-const char* toString(gl::Filter filter);
-const char* toString(gl::Wrap wrap);
-std::optional<Blend> blendFromString(const std::string& text);
-std::optional<DepthTest> depthTestFromString(const std::string& text);
-std::optional<gl::Filter> filterFromString(const std::string& text);
-std::optional<gl::Wrap> wrapFromString(const std::string& text);
+/** @brief The names of the settings' values, as files write them. */
+inline constexpr auto kBlendNames = enumNames<Blend>("none", "add", "alpha");
+inline constexpr auto kDepthTestNames =
+    enumNames<DepthTest>("less", "lequal", "greater", "always", "off");
+inline constexpr auto kFilterNames = enumNames<gl::Filter>("nearest", "linear");
+inline constexpr auto kWrapNames = enumNames<gl::Wrap>("clamp", "repeat", "mirror", "border");
+
+inline const char* toString(Blend blend) { return kBlendNames(blend); }
+inline const char* toString(DepthTest depth) { return kDepthTestNames(depth); }
+inline const char* toString(gl::Filter filter) { return kFilterNames(filter); }
+inline const char* toString(gl::Wrap wrap) { return kWrapNames(wrap); }
 
 namespace gl {
 /** @brief Sets the blend state of the current context for @p blend. */

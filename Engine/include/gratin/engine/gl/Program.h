@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "gratin/engine/core/EnumNames.h"
 #include "gratin/engine/core/Parameter.h"
 #include "gratin/engine/gl/GlObject.h"
 
@@ -19,10 +20,10 @@ namespace gratin::gl {
 
 enum class ShaderStage { Vertex, TessControl, TessEvaluation, Geometry, Fragment };
 
-/** @brief "vertex", "tess-control", "tess-evaluation", "geometry", "fragment". */
-const char* toString(ShaderStage stage);
-/** @brief The stage named @p name as toString() writes it; nullopt for another name. */
-std::optional<ShaderStage> shaderStageFromString(const std::string& name);
+/** @brief The names files and messages use. */
+inline constexpr auto kShaderStageNames = enumNames<ShaderStage>(
+    "vertex", "tess-control", "tess-evaluation", "geometry", "fragment");
+inline const char* toString(ShaderStage stage) { return kShaderStageNames(stage); }
 
 struct ShaderSource {
     ShaderStage stage;
