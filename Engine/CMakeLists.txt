@@ -56,12 +56,14 @@ add_library(GratinEngine SHARED
     src/generic/RenderSettings.cpp
     src/generic/ShaderHeader.cpp
     src/io/AtomicFile.cpp
+    src/io/ExrFile.cpp
     src/io/ImageFile.cpp
     src/io/LineIndex.cpp
     src/io/NodeFile.cpp
     src/io/NodeSettingsXml.cpp
     src/io/PipelineFile.cpp
     src/io/PipelineXml.cpp
+    src/io/PngFile.cpp
     src/edit/GraphEdit.cpp
     src/library/EngineNodes.cpp
     src/library/NodeLibrary.cpp

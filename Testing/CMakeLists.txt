@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Helpers shared by tests and benchmarks: CPU-only counting nodes, a registry of built-ins.
-add_library(gratin-test-support STATIC Support/TestNodes.cpp Support/BuiltinRegistry.cpp)
+add_library(gratin-test-support STATIC Support/TestNodes.cpp Support/BuiltinRegistry.cpp
+            Support/RawImageFiles.cpp)
 target_include_directories(gratin-test-support PUBLIC Support)
 target_link_libraries(gratin-test-support PUBLIC Gratin::Engine Gratin::Nodes)
 add_dependencies(gratin-test-support gratin-filters)

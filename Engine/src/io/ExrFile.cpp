@@ -1,0 +1,233 @@
+// OpenEXR files: 32-bit float RGBA layers in, any layer (and luminance/chroma files) out.
+#include <OpenEXR/ImfArray.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfCompression.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfRgbaFile.h>
+#include <OpenEXR/ImfStdIO.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <set>
+
+#include "ImageFormats.h"
+#include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/AtomicFile.h"
+
+namespace gratin {
+namespace imagefile {
+std::vector<std::string> layerNamesOf(const Imf::ChannelList& channels) {
+    std::vector<std::string> names;
+    std::set<std::string> seen;
+    for (auto it = channels.begin(); it != channels.end(); ++it) {
+        const std::string channel = it.name();
+        const std::size_t dot = channel.rfind('.');
+        std::string layer = dot == std::string::npos ? std::string() : channel.substr(0, dot);
+        if (seen.insert(layer).second) names.push_back(std::move(layer));
+    }
+    return names;
+}
+
+bool hasColourChannel(const Imf::ChannelList& channels, const std::string& prefix) {
+    for (const char* c : {"R", "G", "B", "A", "Y"})
+        if (channels.findChannel(prefix + c)) return true;
+    return false;
+}
+
+std::string joinLayerNames(const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& name : names) {
+        if (!text.empty()) text += ", ";
+        text += name.empty() ? "(unnamed)" : "'" + name + "'";
+    }
+    return text.empty() ? "none" : text;
+}
+
+// Luminance/chroma files (Y, RY, BY, chroma subsampled) need OpenEXR's own reconstruction; they
+// are half precision by nature, so going through Imf::Rgba loses nothing.
+Image readExrLuminanceChroma(const std::string& path, const std::string& layer) {
+    std::ifstream stream = openForReading(path);
+    Imf::StdIFStream input(stream, path.c_str());
+    Imf::RgbaInputFile file(input, layer);
+    const Imath::Box2i dw = file.dataWindow();
+    const int width = dw.max.x - dw.min.x + 1;
+    const int height = dw.max.y - dw.min.y + 1;
+    Imf::Array2D<Imf::Rgba> rgba(height, width);
+    // OpenEXR addresses base + x + y * width in data-window coordinates; the base pointer lies
+    // outside the array, so it is computed on integers (pointer arithmetic there would be UB).
+    const std::ptrdiff_t origin = dw.min.x + std::ptrdiff_t(dw.min.y) * width;
+    auto* base = reinterpret_cast<Imf::Rgba*>(reinterpret_cast<std::uintptr_t>(&rgba[0][0]) -
+                                              std::uintptr_t(origin) * sizeof(Imf::Rgba));
+    file.setFrameBuffer(base, 1, std::size_t(width));
+    file.readPixels(dw.min.y, dw.max.y);
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const Imf::Rgba& in = rgba[y][x];
+            float* out = image.pixel(x, y);
+            out[0] = in.r;
+            out[1] = in.g;
+            out[2] = in.b;
+            out[3] = (file.channels() & Imf::WRITE_A) ? float(in.a) : 1.f;
+        }
+    }
+    return image;
+}
+
+// Reads one layer ("" = unprefixed channels). With @p fallBack, a file without unprefixed colour
+// channels reads its first layer that has some instead of failing.
+Image readExr(const std::string& path, const std::string& requestedLayer, bool fallBack) {
+    std::ifstream stream = openForReading(path);
+    return guarded(path, "cannot read EXR file", [&]() -> Image {
+        Imf::StdIFStream input(stream, path.c_str());
+        Imf::InputFile file(input);
+        const Imf::Header& header = file.header();
+        const Imf::ChannelList& channels = header.channels();
+
+        std::string layer = requestedLayer;
+        if (!hasColourChannel(channels, layer.empty() ? "" : layer + ".")) {
+            const std::vector<std::string> names = layerNamesOf(channels);
+            const auto usable = std::find_if(names.begin(), names.end(), [&](const auto& name) {
+                return hasColourChannel(channels, name.empty() ? "" : name + ".");
+            });
+            if (!fallBack || usable == names.end()) {
+                const bool known = std::find(names.begin(), names.end(), layer) != names.end();
+                std::string what = layer.empty() ? "no unprefixed R, G, B, A or Y channel"
+                                   : known ? "layer '" + layer + "' has no R, G, B, A or Y channel"
+                                           : "no layer '" + layer + "'";
+                fail(path, what + " (layers: " + joinLayerNames(names) + ")");
+            }
+            layer = *usable;
+        }
+        const std::string prefix = layer.empty() ? "" : layer + ".";
+        auto find = [&](const char* c) { return channels.findChannel(prefix + c); };
+
+        const bool rgb = find("R") || find("G") || find("B");
+        const bool luminance = !rgb && find("Y");
+        if (luminance && (find("RY") || find("BY"))) {
+            stream.close();
+            return readExrLuminanceChroma(path, layer);
+        }
+        for (const char* c : {"R", "G", "B", "A", "Y"}) {
+            const Imf::Channel* channel = find(c);
+            if (channel && (channel->xSampling != 1 || channel->ySampling != 1))
+                fail(path, "subsampled channel '" + prefix + c + "' is not supported");
+        }
+
+        const Imath::Box2i dw = header.dataWindow();
+        const std::int64_t width = std::int64_t(dw.max.x) - dw.min.x + 1;
+        const std::int64_t height = std::int64_t(dw.max.y) - dw.min.y + 1;
+        if (width <= 0 || height <= 0 || width * height > kMaxPixels)
+            fail(path, "unsupported data window size " + sizeText(width, height));
+
+        Image image(static_cast<int>(width), static_cast<int>(height));
+        Imf::FrameBuffer frameBuffer;
+        // FLOAT slices make OpenEXR convert half and uint samples; absent channels get the fill.
+        auto insert = [&](const std::string& name, int component, double fill) {
+            frameBuffer.insert(
+                name,
+                Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + component, dw, 4 * sizeof(float),
+                                 4 * sizeof(float) * std::size_t(width), 1, 1, fill));
+        };
+        if (luminance) {
+            insert(prefix + "Y", 0, 0.0);
+        } else {
+            insert(prefix + "R", 0, 0.0);
+            insert(prefix + "G", 1, 0.0);
+            insert(prefix + "B", 2, 0.0);
+        }
+        insert(prefix + "A", 3, 1.0);
+        file.setFrameBuffer(frameBuffer);
+        file.readPixels(dw.min.y, dw.max.y);
+
+        if (luminance) {
+            for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+                image.pixels[i + 1] = image.pixels[i + 2] = image.pixels[i];
+        }
+        return image;
+    });
+}
+
+
+void writeExrFile(const std::string& path, const std::string& temporary,
+                  const std::vector<LayerView>& layers) {
+    const int width = layers.front().image.width;
+    const int height = layers.front().image.height;
+
+    Imf::Header header(width, height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::FrameBuffer frameBuffer;
+    for (const LayerView& layer : layers) {
+        const std::string prefix = layer.name.empty() ? "" : layer.name + ".";
+        const char* names[] = {"R", "G", "B", "A"};
+        for (int c = 0; c < 4; ++c) {
+            const std::string name = prefix + names[c];
+            header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+            frameBuffer.insert(
+                name, Imf::Slice::Make(Imf::FLOAT, layer.image.pixels.data() + c, Imath::V2i(0, 0),
+                                       width, height, 4 * sizeof(float),
+                                       4 * sizeof(float) * std::size_t(width)));
+        }
+    }
+
+    // Our own ofstream, so that a failure to flush on close is seen: OutputFile's destructor,
+    // which writes the line offset table, swallows errors.
+    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+    if (!stream) fail(path, "cannot create " + temporary + ": " + errnoMessage(errno));
+    {
+        Imf::StdOFStream output(stream, temporary.c_str());
+        Imf::OutputFile file(output, header);
+        file.setFrameBuffer(frameBuffer);
+        file.writePixels(height);
+    }
+    stream.close();
+    if (!stream) fail(path, "error writing " + temporary);
+}
+
+void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers) {
+    if (layers.empty()) fail(path, "no layers to write");
+    std::set<std::string> names;
+    for (const LayerView& layer : layers) {
+        const std::string what = layer.name.empty() ? "" : " '" + layer.name + "'";
+        checkImageForWriting(path, layer.image, what);
+        const Image& first = layers.front().image;
+        if (layer.image.width != first.width || layer.image.height != first.height)
+            fail(path, "layer sizes differ: " + sizeText(first.width, first.height) + " vs " +
+                           sizeText(layer.image.width, layer.image.height));
+        if (!names.insert(layer.name).second)
+            fail(path, "duplicate layer name '" + layer.name + "'");
+    }
+    guarded(path, "cannot write EXR file", [&] {
+        writeAtomically(
+            path, [&](const std::string& temporary) { writeExrFile(path, temporary, layers); });
+    });
+}
+
+}  // namespace imagefile
+
+using namespace imagefile;
+
+Image readExrLayer(const std::string& path, const std::string& layer) {
+    return readExr(path, layer, false);
+}
+
+std::vector<std::string> exrLayerNames(const std::string& path) {
+    std::ifstream stream = openForReading(path);
+    return guarded(path, "cannot read EXR file", [&] {
+        Imf::StdIFStream input(stream, path.c_str());
+        Imf::InputFile file(input);
+        return layerNamesOf(file.header().channels());
+    });
+}
+
+void writeExr(const std::string& path, const std::vector<ImageLayer>& layers) {
+    std::vector<LayerView> views;
+    views.reserve(layers.size());
+    for (const ImageLayer& layer : layers) views.push_back({layer.name, layer.image});
+    writeExrLayers(path, views);
+}
+
+}  // namespace gratin

@@ -1,0 +1,194 @@
+// PNG files through libpng: 8/16-bit in (sRGB decoded to linear), 8-bit sRGB RGBA out.
+#include <png.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+
+#include "ImageFormats.h"
+#include "gratin/engine/io/AtomicFile.h"
+
+namespace gratin {
+namespace imagefile {
+namespace {
+
+// ------------------------------------------------------------------------------------------------
+// PNG. libpng reports errors by longjmp; the functions calling setjmp keep only trivially
+// destructible locals, and every C++ object lives in their callers.
+
+struct PngReader {
+    std::FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    char message[256] = {};
+
+    PngReader() = default;
+    PngReader(const PngReader&) = delete;
+    PngReader& operator=(const PngReader&) = delete;
+    ~PngReader() {
+        if (png) png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+        if (file) std::fclose(file);
+    }
+};
+
+struct PngLayout {
+    png_uint_32 width = 0;
+    png_uint_32 height = 0;
+    int bitDepth = 0;
+    int channels = 0;
+    std::size_t rowBytes = 0;
+};
+
+void pngError(png_structp png, png_const_charp message) {
+    auto* reader = static_cast<PngReader*>(png_get_error_ptr(png));
+    std::snprintf(reader->message, sizeof reader->message, "%s", message);
+    png_longjmp(png, 1);
+}
+
+// Warnings (e.g. "iCCP: known incorrect sRGB profile") are harmless; keep stderr quiet.
+void pngWarning(png_structp, png_const_charp) {}
+
+// Asks libpng for 8- or 16-bit RGBA whatever the file holds.
+bool pngReadLayout(PngReader& reader, PngLayout& layout) {
+    if (setjmp(png_jmpbuf(reader.png))) return false;
+    png_init_io(reader.png, reader.file);
+    png_set_sig_bytes(reader.png, 8);
+    png_read_info(reader.png, reader.info);
+
+    const int colourType = png_get_color_type(reader.png, reader.info);
+    const int bitDepth = png_get_bit_depth(reader.png, reader.info);
+    if (colourType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(reader.png);
+    if (colourType == PNG_COLOR_TYPE_GRAY && bitDepth < 8)
+        png_set_expand_gray_1_2_4_to_8(reader.png);
+    if (png_get_valid(reader.png, reader.info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(reader.png);
+    if (!(colourType & PNG_COLOR_MASK_COLOR)) png_set_gray_to_rgb(reader.png);
+    if (!(colourType & PNG_COLOR_MASK_ALPHA) &&
+        !png_get_valid(reader.png, reader.info, PNG_INFO_tRNS))
+        png_set_add_alpha(reader.png, 0xffff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(reader.png);
+    png_read_update_info(reader.png, reader.info);
+
+    layout.width = png_get_image_width(reader.png, reader.info);
+    layout.height = png_get_image_height(reader.png, reader.info);
+    layout.bitDepth = png_get_bit_depth(reader.png, reader.info);
+    layout.channels = png_get_channels(reader.png, reader.info);
+    layout.rowBytes = png_get_rowbytes(reader.png, reader.info);
+    return true;
+}
+
+bool pngReadRows(PngReader& reader, png_bytepp rows) {
+    if (setjmp(png_jmpbuf(reader.png))) return false;
+    // The chunks after the image data are not read: they carry nothing we use.
+    png_read_image(reader.png, rows);
+    return true;
+}
+
+}  // namespace
+
+Image readPng(const std::string& path) {
+    PngReader reader;
+    reader.file = std::fopen(path.c_str(), "rb");
+    if (!reader.file) fail(path, "cannot open file for reading: " + errnoMessage(errno));
+    png_byte signature[8] = {};
+    if (std::fread(signature, 1, sizeof signature, reader.file) != sizeof signature ||
+        png_sig_cmp(signature, 0, sizeof signature) != 0)
+        fail(path, "not a PNG file");
+
+    reader.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &reader, pngError, pngWarning);
+    if (reader.png) reader.info = png_create_info_struct(reader.png);
+    if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
+
+    PngLayout layout;
+    if (!pngReadLayout(reader, layout))
+        fail(path, std::string("cannot read PNG file: ") + reader.message);
+    if (layout.channels != 4 || (layout.bitDepth != 8 && layout.bitDepth != 16))
+        fail(path, "unexpected PNG layout after conversion");
+    if (std::int64_t(layout.width) * layout.height > kMaxPixels)
+        fail(path, "unsupported PNG size " + sizeText(layout.width, layout.height));
+
+    std::vector<png_byte> data(layout.rowBytes * layout.height);
+    std::vector<png_bytep> rows(layout.height);
+    for (png_uint_32 y = 0; y < layout.height; ++y) rows[y] = data.data() + y * layout.rowBytes;
+    if (!pngReadRows(reader, rows.data()))
+        fail(path, std::string("cannot read PNG file: ") + reader.message);
+
+    Image image(static_cast<int>(layout.width), static_cast<int>(layout.height));
+    float* out = image.pixels.data();
+    if (layout.bitDepth == 8) {
+        float decode[256];
+        for (int i = 0; i < 256; ++i) decode[i] = srgbToLinear(float(i) / 255.f);
+        for (png_uint_32 y = 0; y < layout.height; ++y) {
+            const png_byte* in = rows[y];
+            for (png_uint_32 x = 0; x < layout.width; ++x, in += 4, out += 4) {
+                out[0] = decode[in[0]];
+                out[1] = decode[in[1]];
+                out[2] = decode[in[2]];
+                out[3] = float(in[3]) / 255.f;
+            }
+        }
+    } else {
+        for (png_uint_32 y = 0; y < layout.height; ++y) {
+            const png_byte* in = rows[y];
+            for (png_uint_32 x = 0; x < layout.width; ++x, in += 8, out += 4) {
+                // PNG samples are big-endian.
+                for (int c = 0; c < 4; ++c) {
+                    const float v = float((unsigned(in[2 * c]) << 8) | in[2 * c + 1]) / 65535.f;
+                    out[c] = c < 3 ? srgbToLinear(v) : v;
+                }
+            }
+        }
+    }
+    return image;
+}
+
+namespace {
+
+std::uint8_t toByte(float v) {
+    if (std::isnan(v)) return 0;
+    return std::uint8_t(std::lround(std::clamp(v, 0.f, 1.f) * 255.f));
+}
+
+void writePngFile(const std::string& path, const std::string& temporary, const Image& image) {
+    std::vector<std::uint8_t> bytes(image.pixels.size());
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            const float v = image.pixels[i + c];
+            // Clamp before encoding: the sRGB curve is only meaningful on [0,1].
+            bytes[i + c] = std::isnan(v) ? 0 : toByte(linearToSrgb(std::clamp(v, 0.f, 1.f)));
+        }
+        bytes[i + 3] = toByte(image.pixels[i + 3]);
+    }
+
+    png_image png = {};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = png_uint_32(image.width);
+    png.height = png_uint_32(image.height);
+    png.format = PNG_FORMAT_RGBA;
+
+    std::FILE* file = std::fopen(temporary.c_str(), "wb");
+    if (!file) fail(path, "cannot create " + temporary + ": " + errnoMessage(errno));
+    const bool written = png_image_write_to_stdio(&png, file, 0, bytes.data(), 0, nullptr) != 0;
+    const int flushError = std::fflush(file) != 0 ? errno : 0;
+    const bool closed = std::fclose(file) == 0;
+    if (!written) fail(path, std::string("cannot write PNG file: ") + png.message);
+    if (flushError || !closed)
+        fail(path,
+             "error writing " + temporary + (flushError ? ": " + errnoMessage(flushError) : ""));
+}
+
+}  // namespace
+}  // namespace imagefile
+
+using namespace imagefile;
+
+void writePng(const std::string& path, const Image& image) {
+    checkImageForWriting(path, image, "");
+    guarded(path, "cannot write PNG file", [&] {
+        writeAtomically(
+            path, [&](const std::string& temporary) { writePngFile(path, temporary, image); });
+    });
+}
+
+}  // namespace gratin
