@@ -2,8 +2,8 @@
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
-#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/ImageFile.h"
 #include "gratin/readers/ImageReader.h"
 
 namespace gratin::nodes {

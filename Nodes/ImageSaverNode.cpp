@@ -2,9 +2,9 @@
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
-#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/ImageFile.h"
 
 namespace gratin::nodes {
 
@@ -28,12 +28,13 @@ std::unique_ptr<NodeHandle> ImageSaverNode::makeHandle() {
 ImageSaverNode::ImageSaverNode(const NodeHandle& handle) : Node(handle) {
     // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
     // reports at its first run.
-    declareSetting(Setting::file("file", FileKind::Image, writableImageExtensions(), FileMode::Write)
-                       .setLabel("File")
-                       .setHelp("where to save; a run of '#' becomes the frame number")
-                       .setRequired()
-                       .bindText([this] { return m_file; },
-                                 [this](const std::string& path) { setFile(path); }));
+    declareSetting(
+        Setting::file("file", FileKind::Image, writableImageExtensions(), FileMode::Write)
+            .setLabel("File")
+            .setHelp("where to save; a run of '#' becomes the frame number")
+            .setRequired()
+            .bindText([this] { return m_file; },
+                      [this](const std::string& path) { setFile(path); }));
 }
 
 void ImageSaverNode::setFile(std::string path) {

@@ -61,3 +61,9 @@ add_test(NAME engine.core-links-without-gl COMMAND gratin-core-check)
 add_test(NAME engine.module-dependencies
          COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${CMAKE_SOURCE_DIR}/Engine
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/EngineModules.cmake)
+
+# The code style is .clang-format's, applied to the whole tree and kept so.
+find_program(GRATIN_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME style.clang-format
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DCLANG_FORMAT=${GRATIN_CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake)

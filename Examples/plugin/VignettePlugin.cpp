@@ -54,7 +54,8 @@ void registerNodes(gratin::NodeRegistry& registry) {
     info.name = "Vignette";
     info.path = "Examples/";
     info.description = "Darkens the borders of the image.";
-    info.help = "Multiplies the colour by 1 - 2 * strength * |texcoord - 0.5|^2, clamped to [0, 1].";
+    info.help =
+        "Multiplies the colour by 1 - 2 * strength * |texcoord - 0.5|^2, clamped to [0, 1].";
     info.inputs = {"image"};
     info.outputs = {"result"};
     registry.add(gratin::makeNodeHandle<VignetteNode>(info));

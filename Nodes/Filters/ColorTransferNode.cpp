@@ -23,7 +23,8 @@ std::unique_ptr<NodeHandle> ColorTransferNode::makeHandle() {
 }
 
 ColorTransferNode::ColorTransferNode(const NodeHandle& handle) : PluginNode(handle) {
-    parameters().add(Parameter("space", ParameterType::Enum).setEnumItems({"rgb", "lab"}).setDefault({1}));
+    parameters().add(
+        Parameter("space", ParameterType::Enum).setEnumItems({"rgb", "lab"}).setDefault({1}));
     parameters().add(Parameter("amount", ParameterType::Float).setRange(0, 1).setDefault({1.0}));
 }
 
@@ -34,7 +35,8 @@ void ColorTransferNode::init() {
     m_transfer = fullscreenProgram(version + kLabSpaceGlsl + kColorTransferGlsl);
 }
 
-const gl::RenderTargets& ColorTransferNode::reduce(int port, std::vector<gl::RenderTargets>& steps, bool lab) {
+const gl::RenderTargets& ColorTransferNode::reduce(int port, std::vector<gl::RenderTargets>& steps,
+                                                   bool lab) {
     Size size = inputSize(port);
     std::size_t count = 0;
     do {

@@ -67,7 +67,7 @@ void FftNode::apply() {
         m_program.setUniform("axis", stages[s].first);
         m_program.setUniform("stage", stages[s].second);
         m_program.setUniform("scale",
-                   last && inverse ? 1.f / float(size.width * size.height) : 1.f);
+                             last && inverse ? 1.f / float(size.width * size.height) : 1.f);
         drawFullscreen(m_program, target);
         source = target.texture(0);
     }

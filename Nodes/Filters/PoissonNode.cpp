@@ -32,9 +32,14 @@ std::unique_ptr<NodeHandle> PoissonNode::makeHandle() {
 }
 
 PoissonNode::PoissonNode(const NodeHandle& handle) : PluginNode(handle) {
-    parameters().add(Parameter("cycles", ParameterType::Int).setRange(1, 100).setLabel("V-cycles").setDefault({10}));
-    parameters().add(
-        Parameter("smoothing", ParameterType::Int).setRange(1, 20).setLabel("Sweeps per level").setDefault({3}));
+    parameters().add(Parameter("cycles", ParameterType::Int)
+                         .setRange(1, 100)
+                         .setLabel("V-cycles")
+                         .setDefault({10}));
+    parameters().add(Parameter("smoothing", ParameterType::Int)
+                         .setRange(1, 20)
+                         .setLabel("Sweeps per level")
+                         .setDefault({3}));
 }
 
 void PoissonNode::init() {
@@ -114,7 +119,8 @@ void PoissonNode::apply() {
     if (size.empty()) throw Error("input 'constraints' is not connected");
     const Size rhsSize = inputSize(1);
     if (!rhsSize.empty() && rhsSize != size)
-        throw Error("'laplacian' is " + rhsSize.toString() + " but 'constraints' is " + size.toString());
+        throw Error("'laplacian' is " + rhsSize.toString() + " but 'constraints' is " +
+                    size.toString());
     m_smoothing = int(parameterValue("smoothing"));
     buildLevels(size);
 
@@ -154,7 +160,8 @@ void PoissonNode::apply() {
 }
 
 void PoissonNode::clean() {
-    for (gl::Program* p : {&m_init, &m_smooth, &m_residual, &m_restrict, &m_prolong}) *p = gl::Program(gl::NoCreate);
+    for (gl::Program* p : {&m_init, &m_smooth, &m_residual, &m_restrict, &m_prolong})
+        *p = gl::Program(gl::NoCreate);
     m_finest.release();
     m_levels.clear();
     PluginNode::clean();

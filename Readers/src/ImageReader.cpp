@@ -1,5 +1,4 @@
 #include "gratin/readers/ImageReader.h"
-#include "gratin/readers/ReadCount.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -14,8 +13,9 @@
 
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/readers/ReadCount.h"
 
 namespace gratin::readers {
 namespace {
@@ -30,9 +30,11 @@ Image toImage(vtkImageData* data, const std::string& path, bool rowsBottomFirst)
     data->GetDimensions(dims);
     vtkDataArray* scalars = data->GetPointData()->GetScalars();
     if (!scalars || dims[0] <= 0 || dims[1] <= 0) fail(path, "the file holds no image");
-    if (dims[2] != 1) fail(path, "a volume of " + std::to_string(dims[2]) + " slices, not an image");
+    if (dims[2] != 1)
+        fail(path, "a volume of " + std::to_string(dims[2]) + " slices, not an image");
     const int components = scalars->GetNumberOfComponents();
-    if (components < 1 || components > 4) fail(path, std::to_string(components) + " channels are not supported");
+    if (components < 1 || components > 4)
+        fail(path, std::to_string(components) + " channels are not supported");
     const int type = scalars->GetDataType();
     const bool isFloat = type == VTK_FLOAT || type == VTK_DOUBLE;
     // Integer samples are encoded colour: scaled to [0, 1] by their type's range, then
@@ -57,17 +59,20 @@ Image toImage(vtkImageData* data, const std::string& path, bool rowsBottomFirst)
     return image;
 }
 
-Image readWithVtk(vtkImageReader2* reader, const std::string& path, const char* format, bool rowsBottomFirst) {
+Image readWithVtk(vtkImageReader2* reader, const std::string& path, const char* format,
+                  bool rowsBottomFirst) {
     VtkMessages messages;
     if (!reader->CanReadFile(path.c_str())) {
         const std::string said = messages.text();
-        fail(path, std::string("not a readable ") + format + " file" + (said.empty() ? "" : " (" + said + ")"));
+        fail(path, std::string("not a readable ") + format + " file" +
+                       (said.empty() ? "" : " (" + said + ")"));
     }
     reader->SetFileName(path.c_str());
     reader->Update();
     const std::string said = messages.text();
     if (reader->GetErrorCode() != 0 || !said.empty())
-        fail(path, std::string("corrupt or unsupported ") + format + " file" + (said.empty() ? "" : ": " + said));
+        fail(path, std::string("corrupt or unsupported ") + format + " file" +
+                       (said.empty() ? "" : ": " + said));
     return toImage(reader->GetOutput(), path, rowsBottomFirst);
 }
 
@@ -83,10 +88,12 @@ Image readImageFile(const std::string& path) {
     const std::string ext = lowercaseExtension(path);
     if (ext == ".exr" || ext == ".png") return readImage(path);
     if (ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff")
-        fail(path, (ext.empty() ? std::string("no file extension") : "unsupported image file type '" + ext + "'") +
+        fail(path, (ext.empty() ? std::string("no file extension")
+                                : "unsupported image file type '" + ext + "'") +
                        " (supported: ." + join(imageFileExtensions(), ", .") + ")");
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open the image file: no such file");
+    if (!std::filesystem::is_regular_file(path, ec))
+        fail(path, "cannot open the image file: no such file");
     if (ext == ".jpg" || ext == ".jpeg") {
         vtkNew<vtkJPEGReader> reader;  // rows bottom-first, VTK's convention
         return readWithVtk(reader, path, "JPEG", true);

@@ -1,5 +1,4 @@
 #include "gratin/readers/MeshReader.h"
-#include "gratin/readers/ReadCount.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -27,6 +26,7 @@
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/readers/ReadCount.h"
 
 namespace gratin::readers {
 namespace {
@@ -46,16 +46,17 @@ void checkPlyLength(const std::string& path) {
     std::uint64_t elements = 0, minimumBytes = 0, current = 0;
     std::uint64_t stride = 0;
     auto closeElement = [&] { minimumBytes += current * stride; };
-    const std::map<std::string, int> sizes = {{"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1},
-                                              {"short", 2}, {"ushort", 2}, {"int16", 2}, {"uint16", 2},
-                                              {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
-                                              {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+    const std::map<std::string, int> sizes = {
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
     while (std::getline(in, line)) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         std::istringstream words(line);
         std::string word;
         words >> word;
-        if (word == "format") words >> format;
+        if (word == "format")
+            words >> format;
         else if (word == "element") {
             closeElement();
             std::string name;
@@ -88,8 +89,8 @@ void checkPlyLength(const std::string& path) {
             fail(path, "truncated PLY file: " + std::to_string(elements) + " elements declared, " +
                            std::to_string(lines) + " lines found");
     } else if (body < minimumBytes) {
-        fail(path, "truncated PLY file: at least " + std::to_string(minimumBytes) + " bytes of data declared, " +
-                       std::to_string(body) + " found");
+        fail(path, "truncated PLY file: at least " + std::to_string(minimumBytes) +
+                       " bytes of data declared, " + std::to_string(body) + " found");
     }
 }
 
@@ -132,7 +133,8 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
         merged->SetInputConnection(r->GetOutputPort());
         return merged;
     }
-    fail(path, (ext.empty() ? std::string("no file extension") : "unsupported mesh file type '" + ext + "'") +
+    fail(path, (ext.empty() ? std::string("no file extension")
+                            : "unsupported mesh file type '" + ext + "'") +
                    " (supported: ." + join(meshFileExtensions(), ", .") + ")");
 }
 
@@ -146,7 +148,8 @@ void computeNormals(MeshData& mesh) {
     mesh.normals.assign(mesh.positions.size(), glm::vec3(0.f));
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
+                                       mesh.positions[c] - mesh.positions[a]);
         mesh.normals[a] += n;
         mesh.normals[b] += n;
         mesh.normals[c] += n;
@@ -160,7 +163,8 @@ void computeNormals(MeshData& mesh) {
 }  // namespace
 
 const std::vector<std::string>& meshFileExtensions() {
-    static const std::vector<std::string> extensions{"obj", "ply", "stl", "vtp", "vtk", "gltf", "glb"};
+    static const std::vector<std::string> extensions{"obj", "ply",  "stl", "vtp",
+                                                     "vtk", "gltf", "glb"};
     return extensions;
 }
 
@@ -171,7 +175,8 @@ MeshData readMesh(const std::string& path) {
     if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".vtp" && ext != ".vtk" && !gltf)
         readerFor(ext, path);  // fails
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open the mesh file: no such file");
+    if (!std::filesystem::is_regular_file(path, ec))
+        fail(path, "cannot open the mesh file: no such file");
     auto reader = readerFor(ext, path);
     VtkMessages messages;
     vtkNew<vtkTriangleFilter> triangles;

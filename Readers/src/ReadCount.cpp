@@ -7,8 +7,12 @@ namespace {
 std::atomic<std::uint64_t> g_reads{0};
 }  // namespace
 
-std::uint64_t filesRead() { return g_reads; }
+std::uint64_t filesRead() {
+    return g_reads;
+}
 
-void countFileRead() { ++g_reads; }
+void countFileRead() {
+    ++g_reads;
+}
 
 }  // namespace gratin::readers

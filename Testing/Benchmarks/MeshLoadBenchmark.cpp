@@ -2,7 +2,6 @@
 // upload to the GPU, against the bare VTK reader on the same file, in the same run. Uses the
 // largest meshes of the shared data; skips with a message when they are not there.
 #include <benchmark/benchmark.h>
-
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
@@ -53,7 +52,15 @@ void BM_GratinReadAndUpload(benchmark::State& state, const char* name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_VtkReaderOnly, bunny_ply, "bunny.ply")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_GratinReadAndUpload, bunny_ply, "bunny.ply")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_VtkReaderOnly, armadillo_obj, "armadillo.obj")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_GratinReadAndUpload, armadillo_obj, "armadillo.obj")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_VtkReaderOnly, bunny_ply, "bunny.ply")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GratinReadAndUpload, bunny_ply, "bunny.ply")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_VtkReaderOnly, armadillo_obj, "armadillo.obj")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GratinReadAndUpload, armadillo_obj, "armadillo.obj")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

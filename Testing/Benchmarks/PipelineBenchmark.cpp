@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "BenchmarkContext.h"
-#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/NodeRegistry.h"
-#include "gratin/engine/library/EngineNodes.h"
+#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/gl/FullscreenTriangle.h"
+#include "gratin/engine/library/EngineNodes.h"
 
 using namespace gratin;
 

@@ -12,8 +12,8 @@
 
 #include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
-#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 using namespace gratin;

@@ -10,9 +10,9 @@
 #include "BuiltinRegistry.h"
 #include "document/Document.h"
 #include "document/GpuContext.h"
-#include "viewer/ViewerWidget.h"
 #include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/io/PipelineFile.h"
+#include "viewer/ViewerWidget.h"
 
 using namespace gratin;
 using namespace gratin::workbench;

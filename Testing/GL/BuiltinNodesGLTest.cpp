@@ -9,8 +9,8 @@
 #include "GlTestContext.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
-#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
 

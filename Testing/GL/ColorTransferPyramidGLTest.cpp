@@ -11,10 +11,10 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/generic/GenericPyramidNode.h"
 #include "gratin/engine/core/Graph.h"
-#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/generic/GenericPyramidNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 

@@ -8,9 +8,9 @@
 #include "GlTestContext.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
-#include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
 using namespace gratin;

@@ -6,15 +6,15 @@
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
 #include "gratin/engine/generic/GenericGridNode.h"
 #include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/generic/GenericPingPongNode.h"
 #include "gratin/engine/generic/GenericPyramidNode.h"
 #include "gratin/engine/generic/GenericSplatNode.h"
-#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
-#include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
@@ -54,7 +54,8 @@ protected:
 
 Image noise(int w, int h) {
     Image image(w, h);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float((i * 2654435761u) % 1009) / 1009.f * 4.f - 2.f;
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = float((i * 2654435761u) % 1009) / 1009.f * 4.f - 2.f;
     return image;
 }
 
@@ -64,7 +65,8 @@ TEST_F(GenericKindsTest, Figure9MinMaxPyramidEndsOnTheTrueMinAndMax) {
     const Image image = noise(32, 16);
     Graph graph;
     const NodeId input = addImage(graph, image);
-    auto& pyramid = addKind<GenericPyramidNode>(graph, {"minColor", "maxColor"},
+    auto& pyramid = addKind<GenericPyramidNode>(
+        graph, {"minColor", "maxColor"},
         "void main() {\n"
         "    if (isFinest) {\n"
         "        minColor = maxColor = texelFetch(img, ivec2(gl_FragCoord.xy), 0);\n"
@@ -111,12 +113,15 @@ TEST_F(GenericKindsTest, DefaultPyramidIsAMeanPyramidAndLevelsRunInTheChosenOrde
     graph.addNode(std::move(node), "mean");
     graph.connect(input, 0, mean.id(), 0);
     ASSERT_EQ(graph.evaluate().failed, 0) << mean.error();
-    EXPECT_FLOAT_EQ(gl::readbackImage(*mean.outputTexture(0), 3).pixel(0, 0)[0], 31.5f) << "the mean of 0..63";
+    EXPECT_FLOAT_EQ(gl::readbackImage(*mean.outputTexture(0), 3).pixel(0, 0)[0], 31.5f)
+        << "the mean of 0..63";
 
     // Coarse to fine: each level counts one more than the coarser one computed before it.
-    auto& counter = addKind<GenericPyramidNode>(graph, {"count"},
+    auto& counter = addKind<GenericPyramidNode>(
+        graph, {"count"},
         "void main() {\n"
-        "    float before = isCoarsest ? -1.0 : texelFetch(prevLevel0, ivec2(gl_FragCoord.xy) / 2, 0).r;\n"
+        "    float before = isCoarsest ? -1.0 : texelFetch(prevLevel0, ivec2(gl_FragCoord.xy) / 2, "
+        "0).r;\n"
         "    count = vec4(before + 1.0, float(numLevel), float(nbLevels), 1.0);\n"
         "}\n");
     counter.setOrder(GenericPyramidNode::Order::CoarseToFine);
@@ -132,12 +137,14 @@ TEST_F(GenericKindsTest, PingPongPassesEqualACpuReference) {
     const Image image = noise(19, 7);
     Graph graph;
     const NodeId input = addImage(graph, image);
-    auto& node = addKind<GenericPingPongNode>(graph, {"result"},
+    auto& node = addKind<GenericPingPongNode>(
+        graph, {"result"},
         "void main() {\n"
         "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
         "    if (numPass == 0) { result = texelFetch(img, p, 0); return; }\n"
         "    int last = textureSize(pingpong0, 0).x - 1;\n"
-        "    result = 0.25 * texelFetch(pingpong0, ivec2(max(p.x - 1, 0), p.y), 0) + 0.5 * texelFetch(pingpong0, p, 0) +\n"
+        "    result = 0.25 * texelFetch(pingpong0, ivec2(max(p.x - 1, 0), p.y), 0) + 0.5 * "
+        "texelFetch(pingpong0, p, 0) +\n"
         "             0.25 * texelFetch(pingpong0, ivec2(min(p.x + 1, last), p.y), 0);\n"
         "}\n");
     graph.connect(input, 0, node.id(), 0);
@@ -150,19 +157,23 @@ TEST_F(GenericKindsTest, PingPongPassesEqualACpuReference) {
             for (int y = 0; y < cpu.height; ++y)
                 for (int x = 0; x < cpu.width; ++x)
                     for (int c = 0; c < 4; ++c)
-                        cpu.pixel(x, y)[c] = 0.25f * previous.pixel(std::max(x - 1, 0), y)[c] + 0.5f * previous.pixel(x, y)[c] +
-                                             0.25f * previous.pixel(std::min(x + 1, cpu.width - 1), y)[c];
+                        cpu.pixel(x, y)[c] =
+                            0.25f * previous.pixel(std::max(x - 1, 0), y)[c] +
+                            0.5f * previous.pixel(x, y)[c] +
+                            0.25f * previous.pixel(std::min(x + 1, cpu.width - 1), y)[c];
         }
         const Image gpu = gl::readbackImage(*node.outputTexture(0));
         double worst = 0;
-        for (std::size_t i = 0; i < gpu.pixels.size(); ++i) worst = std::max(worst, double(std::abs(gpu.pixels[i] - cpu.pixels[i])));
+        for (std::size_t i = 0; i < gpu.pixels.size(); ++i)
+            worst = std::max(worst, double(std::abs(gpu.pixels[i] - cpu.pixels[i])));
         EXPECT_LT(worst, 1e-5) << passes << " passes";
     }
 }
 
 TEST_F(GenericKindsTest, KindSettingsRoundTripAndBadValuesNameTheLine) {
     Graph graph;
-    auto& pingpong = addKind<GenericPingPongNode>(graph, {"result"}, "void main() { result = vec4(numPass); }\n");
+    auto& pingpong = addKind<GenericPingPongNode>(graph, {"result"},
+                                                  "void main() { result = vec4(numPass); }\n");
     pingpong.setPasses(42);
     auto node = gratin::testing::builtinRegistry().create(GenericPyramidNode::kTypeId, 1);
     dynamic_cast<GenericPyramidNode&>(*node).setOrder(GenericPyramidNode::Order::CoarseToFine);
@@ -180,7 +191,10 @@ TEST_F(GenericKindsTest, KindSettingsRoundTripAndBadValuesNameTheLine) {
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("kinds.gratin:"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("attribute 'passes' must be an integer from 1 to 10000, got '0'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(
+                      "attribute 'passes' must be an integer from 1 to 10000, got '0'"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
@@ -266,22 +280,26 @@ TEST_F(GenericKindsTest, Figure8SplatsMakeAJointHistogramWhoseCountsAddUp) {
     splat.setSizeOverride(Size{32, 32});
     splat.setSource(gl::ShaderStage::Vertex,
                     "out vec4 c1;\nout vec4 c2;\n"
-                    "void main() { c1 = texture(img1, inVertex); c2 = texture(img2, inVertex); gl_Position = vec4(0, 0, 0, 1); }\n");
-    splat.setSource(gl::ShaderStage::Geometry,
-                    "layout(points) in;\nlayout(points, max_vertices = 3) out;\nin vec4 c1[];\nin vec4 c2[];\nout vec4 colour;\n"
-                    "void main() {\n"
-                    "    for (int i = 0; i < 3; ++i) {\n"
-                    "        vec2 p = clamp(vec2(c1[0][i], c2[0][i]) * 0.25 + 0.5, 0.0, 1.0);\n"
-                    "        vec2 bin = min(floor(p * vec2(outputSize)), vec2(outputSize) - 1.0);\n"
-                    "        gl_Position = vec4(2.0 * (bin + 0.5) / vec2(outputSize) - 1.0, 0.0, 1.0);\n"
-                    "        gl_PointSize = 1.0;\n"
-                    "        colour = vec4(0.0);\n"
-                    "        colour[i] = 1.0;\n"
-                    "        EmitVertex();\n"
-                    "        EndPrimitive();\n"
-                    "    }\n"
-                    "}\n");
-    splat.setSource(gl::ShaderStage::Fragment, "in vec4 colour;\nvoid main() { counts = colour; }\n");
+                    "void main() { c1 = texture(img1, inVertex); c2 = texture(img2, inVertex); "
+                    "gl_Position = vec4(0, 0, 0, 1); }\n");
+    splat.setSource(
+        gl::ShaderStage::Geometry,
+        "layout(points) in;\nlayout(points, max_vertices = 3) out;\nin vec4 c1[];\nin vec4 "
+        "c2[];\nout vec4 colour;\n"
+        "void main() {\n"
+        "    for (int i = 0; i < 3; ++i) {\n"
+        "        vec2 p = clamp(vec2(c1[0][i], c2[0][i]) * 0.25 + 0.5, 0.0, 1.0);\n"
+        "        vec2 bin = min(floor(p * vec2(outputSize)), vec2(outputSize) - 1.0);\n"
+        "        gl_Position = vec4(2.0 * (bin + 0.5) / vec2(outputSize) - 1.0, 0.0, 1.0);\n"
+        "        gl_PointSize = 1.0;\n"
+        "        colour = vec4(0.0);\n"
+        "        colour[i] = 1.0;\n"
+        "        EmitVertex();\n"
+        "        EndPrimitive();\n"
+        "    }\n"
+        "}\n");
+    splat.setSource(gl::ShaderStage::Fragment,
+                    "in vec4 colour;\nvoid main() { counts = colour; }\n");
     graph.addNode(std::move(node), "histogram");
     graph.connect(input, 0, splat.id(), 0);
     graph.connect(input, 0, splat.id(), 1);  // an image against itself: all on the diagonal
@@ -295,7 +313,8 @@ TEST_F(GenericKindsTest, Figure8SplatsMakeAJointHistogramWhoseCountsAddUp) {
                 total[c] += counts.pixel(x, y)[c];
                 if (x != 31 - y) offDiagonal += counts.pixel(x, y)[c];  // row 0 is the top
             }
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(total[c], 32.0 * 32.0) << "one count per splat, channel " << c;
+    for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(total[c], 32.0 * 32.0) << "one count per splat, channel " << c;
     EXPECT_EQ(offDiagonal, 0.0);
 
     // Without blending the counts no longer add up: the test above can fail.
@@ -325,12 +344,15 @@ TEST_F(GenericKindsTest, RenderSettingsBlendOverTheClearColourAndRoundTrip) {
     settings.wrap = gl::Wrap::Repeat;
     image.setRenderSettings(settings);
     ASSERT_EQ(graph.evaluate().failed, 0) << image.error();
-    EXPECT_FLOAT_EQ(gl::readbackImage(*image.outputTexture(0)).pixel(1, 1)[0], 0.75f) << "0.25 cleared + 0.5 added";
+    EXPECT_FLOAT_EQ(gl::readbackImage(*image.outputTexture(0)).pixel(1, 1)[0], 0.75f)
+        << "0.25 cleared + 0.5 added";
     GLint wrap = 0;
     glGetTextureParameteriv(image.outputTexture(0)->id(), GL_TEXTURE_WRAP_S, &wrap);
     EXPECT_EQ(wrap, GL_REPEAT);
     const std::string text = serializePipeline(graph);
-    EXPECT_NE(text.find("clear=\"0.25 0 0 0\" blend=\"add\" filter=\"nearest\" wrap=\"repeat\""), std::string::npos) << text;
+    EXPECT_NE(text.find("clear=\"0.25 0 0 0\" blend=\"add\" filter=\"nearest\" wrap=\"repeat\""),
+              std::string::npos)
+        << text;
     auto reloaded = parsePipeline(text, gratin::testing::builtinRegistry());
     EXPECT_EQ(dynamic_cast<GenericNode&>(*reloaded->findNode("n")).renderSettings(), settings);
     std::string bad = text;

@@ -5,8 +5,8 @@
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "gratin/engine/generic/GenericNode.h"
-#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 
@@ -32,7 +32,8 @@ TEST(GpuTransfer, TexelReadbackCountsFromTheBottomRowAndIsCounted) {
     // Texel (2, 0) is the last pixel of the image's bottom row (row 1, top row first).
     const std::array<float, 4> texel = gl::readbackTexel(texture, 2, 0);
     const std::size_t first = (1 * 3 + 2) * 4;
-    for (int c = 0; c < 4; ++c) EXPECT_EQ(texel[std::size_t(c)], image.pixels[first + std::size_t(c)]);
+    for (int c = 0; c < 4; ++c)
+        EXPECT_EQ(texel[std::size_t(c)], image.pixels[first + std::size_t(c)]);
     EXPECT_EQ(gl::transferStats().readbacks, 1u);
     EXPECT_EQ(gl::transferStats().bytes, 4 * sizeof(float));
 }

@@ -4,11 +4,11 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
-#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 
@@ -36,19 +36,24 @@ std::vector<NodeId> idsOf(Graph& graph, const std::vector<std::string>& names) {
 std::unique_ptr<Graph> chainPipeline() {
     auto graph = std::make_unique<Graph>();
     graph->setDefaultOutputSize({32, 24});
-    auto add = [&](const std::string& name, std::vector<std::string> inputs, const std::string& body) {
+    auto add = [&](const std::string& name, std::vector<std::string> inputs,
+                   const std::string& body) {
         auto node = gratin::testing::builtinRegistry().create(GenericImageNode::kTypeId, 1);
         auto& image = dynamic_cast<GenericImageNode&>(*node);
         image.setPortNames(std::move(inputs), {"o"});
         image.setSource(gl::ShaderStage::Fragment, body);
         return graph->addNode(std::move(node), name);
     };
-    const NodeId gen = add("gen", {}, "void main() { o = vec4(texcoord, sin(40.0 * texcoord.x), 1); }\n");
+    const NodeId gen =
+        add("gen", {}, "void main() { o = vec4(texcoord, sin(40.0 * texcoord.x), 1); }\n");
     const NodeId blur = add("blur", {"s"},
                             "void main() { vec2 d = 1.0 / vec2(textureSize(s, 0));\n"
                             "  o = 0.25 * (texture(s, texcoord + d) + texture(s, texcoord - d) +\n"
-                            "      texture(s, texcoord + vec2(d.x, -d.y)) + texture(s, texcoord - vec2(d.x, -d.y))); }\n");
-    const NodeId tint = add("tint", {"s", "t"}, "void main() { o = texture(s, texcoord) * vec4(gain, 1, 0.5, 1) + 0.1 * texture(t, texcoord); }\n");
+                            "      texture(s, texcoord + vec2(d.x, -d.y)) + texture(s, texcoord - "
+                            "vec2(d.x, -d.y))); }\n");
+    const NodeId tint = add("tint", {"s", "t"},
+                            "void main() { o = texture(s, texcoord) * vec4(gain, 1, 0.5, 1) + 0.1 "
+                            "* texture(t, texcoord); }\n");
     Parameter gain("gain", ParameterType::Float);
     gain.setDefault({2.0});
     graph->node(tint).addUserParameter(gain);
@@ -82,7 +87,8 @@ TEST(GroupGL, GroupingGivesPixelIdenticalResults) {
         auto grouped = c.make();
         groupNodes(*grouped, idsOf(*grouped, c.selection), "group");
         // A sink inside the selection is seen through the group's output.
-        const bool inside = std::find(c.selection.begin(), c.selection.end(), c.sink) != c.selection.end();
+        const bool inside =
+            std::find(c.selection.begin(), c.selection.end(), c.sink) != c.selection.end();
         const Image actual = render(*grouped, inside ? "group" : c.sink);
         EXPECT_EQ(actual.pixels, expected.pixels) << c.selection.front() << "...";
     }

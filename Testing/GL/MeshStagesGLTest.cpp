@@ -10,10 +10,10 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/generic/GenericGridNode.h"
 #include "gratin/engine/core/Graph.h"
-#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/generic/GenericGridNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
 
 using namespace gratin;

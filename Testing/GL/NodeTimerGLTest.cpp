@@ -2,8 +2,8 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
-#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/NodeTimer.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
 

@@ -4,11 +4,11 @@
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
+#include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/generic/GenericNode.h"
-#include "gratin/engine/edit/GraphEdit.h"
-#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/gl/Program.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/readers/ReadCount.h"
 
@@ -84,7 +84,9 @@ TEST_F(UndoCountersTest, UndoingAParameterEditReadsNoFileAndCompilesNothing) {
 TEST_F(UndoCountersTest, UndoingAnotherNodesChangeRebuildsThatNodeAlone) {
     ChangeNodeEdit ports(
         m_tint,
-        [](Node& n) { dynamic_cast<GenericNode&>(n).setPortNames({"image", "mask"}, {"result"}); },
+        [](Node& n) {
+            dynamic_cast<GenericNode&>(n).setPortNames({"image", "mask"}, {"result"});
+        },
         builtinRegistry());
     applyAndUndo(ports);
     EXPECT_EQ(readers::filesRead(), m_files) << "the statue node was not touched";

@@ -38,7 +38,8 @@ public:
         glm::vec4 value(0.f, 0.f, 0.f, 1.f);
         value[m_channel == "red" ? 0 : m_channel == "green" ? 1 : 2] = number;
         m_program.setUniform("value", value);
-        drawFullscreen(m_program, outputs(graph() ? graph()->defaultOutputSize() : gratin::Size{1, 1}));
+        drawFullscreen(m_program,
+                       outputs(graph() ? graph()->defaultOutputSize() : gratin::Size{1, 1}));
     }
     void clean() override {
         m_program = gratin::gl::Program(gratin::gl::NoCreate);

@@ -1,6 +1,6 @@
 // A test plugin: two versions of one node type, installed side by side.
-#include "gratin/engine/library/Plugin.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/library/Plugin.h"
 #include "gratin/engine/library/PluginNode.h"
 
 namespace {
@@ -19,7 +19,8 @@ public:
     }
     void apply() override {
         m_program.setUniform("value", float(parameterValue("value")));
-        drawFullscreen(m_program, outputs(graph() ? graph()->defaultOutputSize() : gratin::Size{1, 1}));
+        drawFullscreen(m_program,
+                       outputs(graph() ? graph()->defaultOutputSize() : gratin::Size{1, 1}));
     }
     void clean() override {
         m_program = gratin::gl::Program(gratin::gl::NoCreate);

@@ -1,2 +1,4 @@
 // A shared library without Gratin's entry point.
-extern "C" int something_else() { return 42; }
+extern "C" int something_else() {
+    return 42;
+}

@@ -4,7 +4,9 @@
 #include "gratin/engine/library/Plugin.h"
 
 namespace {
-void registerNodes(gratin::NodeRegistry&) { throw std::runtime_error("the dongle is missing"); }
+void registerNodes(gratin::NodeRegistry&) {
+    throw std::runtime_error("the dongle is missing");
+}
 }  // namespace
 
 GRATIN_PLUGIN("test-throwing", registerNodes)

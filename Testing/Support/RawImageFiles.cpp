@@ -1,11 +1,11 @@
 #include "RawImageFiles.h"
 
 #include <cmath>
-#include <stdexcept>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 
 namespace gratin::testing {
 namespace {
@@ -59,7 +59,6 @@ void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes
 
 // ------------------------------------------------------------------------------------------------
 // A minimal EXR encoder: one part, scan lines, no compression, HALF or FLOAT channels.
-
 
 // @p channels must be sorted by name, as the format requires; @p value(channel, x, y).
 void writeRawExr(const std::string& path, const std::vector<RawExrChannel>& channels, int x0,
@@ -190,7 +189,6 @@ namespace {
 
 // ------------------------------------------------------------------------------------------------
 // A minimal PNG encoder: zlib "stored" blocks, filter 0; any colour type and bit depth >= 8.
-
 
 void be32(std::vector<unsigned char>& out, std::uint32_t v) {
     for (int i = 3; i >= 0; --i) out.push_back(static_cast<unsigned char>((v >> (8 * i)) & 0xffu));

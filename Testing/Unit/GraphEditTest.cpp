@@ -6,8 +6,8 @@
 #include "BuiltinRegistry.h"
 #include "TestNodes.h"
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
@@ -56,31 +56,42 @@ void expectExactInverse(Graph& graph, GraphEdit& edit) {
 TEST(GraphEdit, EveryEditHasAnExactInverseOnStableIds) {
     using Make = std::function<std::unique_ptr<GraphEdit>(Pipeline&)>;
     const std::map<std::string, Make> edits = {
-        {"add", [](Pipeline&) {
+        {"add",
+         [](Pipeline&) {
              return std::make_unique<AddNodesEdit>(countingHandle(1).createInstance());
          }},
-        {"remove", [](Pipeline& p) {
+        {"remove",
+         [](Pipeline& p) {
              return std::make_unique<RemoveNodesEdit>(std::vector<NodeId>{p.b, p.d});
          }},
-        {"connect", [](Pipeline& p) {
+        {"connect",
+         [](Pipeline& p) {
              return std::make_unique<ConnectEdit>(Endpoint{p.d, 0}, Endpoint{p.e, 0});
          }},
-        {"connect replacing an edge", [](Pipeline& p) {
+        {"connect replacing an edge",
+         [](Pipeline& p) {
              return std::make_unique<ConnectEdit>(Endpoint{p.a, 0}, Endpoint{p.c, 1});
          }},
-        {"disconnect", [](Pipeline& p) {
+        {"disconnect",
+         [](Pipeline& p) {
              return std::make_unique<DisconnectEdit>(
                  std::vector<Endpoint>{{p.c, 0}, {p.c, 1}, {p.e, 0}});
          }},
-        {"size", [](Pipeline& p) { return std::make_unique<SetSizeEdit>(p.b, Size{64, 32}); }},
-        {"timeline", [](Pipeline&) {
+        {"size",
+         [](Pipeline& p) {
+             return std::make_unique<SetSizeEdit>(p.b, Size{64, 32});
+         }},
+        {"timeline",
+         [](Pipeline&) {
              return std::make_unique<SetTimelineEdit>(Timeline{5, 50, 12.0});
          }},
-        {"change one node", [](Pipeline& p) {
+        {"change one node",
+         [](Pipeline& p) {
              return std::make_unique<ChangeNodeEdit>(
                  p.b, [](Node& n) { n.parameters().setValue("k", {4.0}); }, countingRegistry());
          }},
-        {"group", [](Pipeline& p) {
+        {"group",
+         [](Pipeline& p) {
              return std::make_unique<GroupEdit>(std::vector<NodeId>{p.a, p.b});
          }},
     };

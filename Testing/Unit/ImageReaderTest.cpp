@@ -1,7 +1,4 @@
 #include <gtest/gtest.h>
-
-#include "TempDir.h"
-
 #include <vtkImageData.h>
 #include <vtkJPEGWriter.h>
 #include <vtkNew.h>
@@ -10,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "TempDir.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/ImageReader.h"
 
@@ -18,7 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sharedData() { return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data"; }
+fs::path sharedData() {
+    return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data";
+}
 
 /** A 4x2 VTK image whose top row (VTK's y = 1) is bright and bottom row dark. */
 vtkNew<vtkImageData> topBright(int type, int components) {
@@ -28,7 +28,8 @@ vtkNew<vtkImageData> topBright(int type, int components) {
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 4; ++x)
             for (int c = 0; c < components; ++c)
-                image->SetScalarComponentFromDouble(x, y, 0, c, y == 1 ? (type == VTK_FLOAT ? 1234.5 : 255.0) : 0.0);
+                image->SetScalarComponentFromDouble(
+                    x, y, 0, c, y == 1 ? (type == VTK_FLOAT ? 1234.5 : 255.0) : 0.0);
     return image;
 }
 
@@ -62,7 +63,8 @@ TEST(ImageReader, JpegIsDecodedFromSrgbTopRowFirst) {
 
 TEST(ImageReader, TiffRowsAreInTheRightOrder) {
     // The same picture as TIFF and as PNG (both made by ffmpeg from chelsea-240.png).
-    const Image tiff = readers::readImageFile(std::string(GRATIN_TEST_DATA_DIR) + "/chelsea-48.tif");
+    const Image tiff =
+        readers::readImageFile(std::string(GRATIN_TEST_DATA_DIR) + "/chelsea-48.tif");
     const Image png = readers::readImageFile(std::string(GRATIN_TEST_DATA_DIR) + "/chelsea-48.png");
     ASSERT_EQ(tiff.width, png.width);
     ASSERT_EQ(tiff.height, png.height);
@@ -89,7 +91,8 @@ TEST(ImageReader, RealFilesFromTheSharedData) {
     const Image rocket = readers::readImageFile((sharedData() / "photos" / "rocket.jpg").string());
     EXPECT_EQ(rocket.width, 640);
     EXPECT_EQ(rocket.height, 427);
-    const Image dem = readers::readImageFile((sharedData() / "terrain" / "elev_vinschgau.tif").string());
+    const Image dem =
+        readers::readImageFile((sharedData() / "terrain" / "elev_vinschgau.tif").string());
     EXPECT_EQ(dem.width, 252);
     EXPECT_EQ(dem.height, 194);
     float lo = 1e30f, hi = -1e30f;
@@ -113,7 +116,8 @@ TEST(ImageReader, BadFilesAreErrorsNamingTheFile) {
     const std::string tiff = (dir.path / "text.tiff").string();
     std::ofstream(tiff) << "II*\0garbage";
     expectError(tiff, "TIFF file");
-    expectError((dir.path / "picture.bmp").string(), "unsupported image file type '.bmp' (supported: .exr");
+    expectError((dir.path / "picture.bmp").string(),
+                "unsupported image file type '.bmp' (supported: .exr");
     if (fs::exists(sharedData())) {
         // A JPEG cut in the middle.
         std::ifstream in(sharedData() / "photos" / "rocket.jpg", std::ios::binary);

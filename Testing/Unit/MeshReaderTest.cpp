@@ -1,12 +1,10 @@
 #include <gtest/gtest.h>
 
-#include "TempDir.h"
-
 #include <filesystem>
 #include <fstream>
-
 #include <glm/geometric.hpp>
 
+#include "TempDir.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/MeshReader.h"
 
@@ -15,7 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sharedMeshes() { return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data" / "meshes"; }
+fs::path sharedMeshes() {
+    return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data" / "meshes";
+}
 
 void expectError(const std::string& path, const std::string& fragment) {
     try {
@@ -30,21 +30,27 @@ void expectError(const std::string& path, const std::string& fragment) {
 }  // namespace
 
 TEST(MeshReader, TheCommittedScanReadsWithNormals) {
-    const MeshData angel = readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    const MeshData angel =
+        readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
     EXPECT_EQ(angel.positions.size(), 18412u);
     EXPECT_EQ(angel.indices.size(), 35804u * 3);
-    ASSERT_EQ(angel.normals.size(), angel.positions.size()) << "computed: the file has no point arrays";
-    for (std::size_t i = 0; i < angel.normals.size(); i += 997) EXPECT_NEAR(glm::length(angel.normals[i]), 1.f, 1e-3f);
+    ASSERT_EQ(angel.normals.size(), angel.positions.size())
+        << "computed: the file has no point arrays";
+    for (std::size_t i = 0; i < angel.normals.size(); i += 997)
+        EXPECT_NEAR(glm::length(angel.normals[i]), 1.f, 1e-3f);
     const auto [lo, hi] = bounds(angel);
     EXPECT_NEAR(lo.z, -116.6f, 0.1f);
     EXPECT_NEAR(hi.z, 205.2f, 0.1f);
 }
 
 TEST(MeshReader, EveryFormatOfTheSharedMeshes) {
-    if (!fs::exists(sharedMeshes())) GTEST_SKIP() << "shared test data not found: " << sharedMeshes();
-    const std::pair<const char*, std::size_t> meshes[] = {
-        {"bunny.ply", 69451}, {"armadillo.obj", 86482}, {"masif_2V9T_B.ply", 8272},
-        {"horse.ply", 96966}, {"greatWhite.stl", 6264}};
+    if (!fs::exists(sharedMeshes()))
+        GTEST_SKIP() << "shared test data not found: " << sharedMeshes();
+    const std::pair<const char*, std::size_t> meshes[] = {{"bunny.ply", 69451},
+                                                          {"armadillo.obj", 86482},
+                                                          {"masif_2V9T_B.ply", 8272},
+                                                          {"horse.ply", 96966},
+                                                          {"greatWhite.stl", 6264}};
     for (const auto& [name, triangles] : meshes) {
         const MeshData mesh = readers::readMesh((sharedMeshes() / name).string());
         EXPECT_EQ(mesh.indices.size(), triangles * 3) << name;
@@ -55,7 +61,8 @@ TEST(MeshReader, EveryFormatOfTheSharedMeshes) {
 TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
     gratin::testing::TempDir dir("meshes");
     expectError((dir.path / "missing.obj").string(), "no such file");
-    expectError((dir.path / "mesh.fbx").string(), "unsupported mesh file type '.fbx' (supported: .obj");
+    expectError((dir.path / "mesh.fbx").string(),
+                "unsupported mesh file type '.fbx' (supported: .obj");
     const std::string magic = (dir.path / "magic.ply").string();
     std::ofstream(magic) << "not a ply at all\n";
     expectError(magic, "not a PLY file");
@@ -71,7 +78,8 @@ TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
         std::ofstream(cut, std::ios::binary) << head;
         try {
             const MeshData mesh = readers::readMesh(cut);
-            ADD_FAILURE() << "a truncated PLY read with " << mesh.indices.size() / 3 << " triangles";
+            ADD_FAILURE() << "a truncated PLY read with " << mesh.indices.size() / 3
+                          << " triangles";
         } catch (const Error& e) {
             EXPECT_NE(std::string(e.what()).find("cut.ply"), std::string::npos) << e.what();
         }
@@ -91,7 +99,8 @@ TEST(MeshData, TangentsFollowIncreasingUAndStayOrthogonalToTheNormals) {
         EXPECT_NEAR(t.x, 0.f, 1e-6f);
     }
     // Without texture coordinates (the statue): unit vectors orthogonal to the normals.
-    const MeshData angel = readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    const MeshData angel =
+        readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
     ASSERT_EQ(angel.tangents.size(), angel.positions.size());
     for (std::size_t i = 0; i < angel.tangents.size(); i += 101) {
         EXPECT_NEAR(glm::length(angel.tangents[i]), 1.f, 1e-4f);

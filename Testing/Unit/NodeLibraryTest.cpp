@@ -6,13 +6,13 @@
 
 #include "TempDir.h"
 #include "TestNodes.h"
-#include "gratin/engine/library/EngineNodes.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/io/NodeFile.h"
-#include "gratin/engine/library/NodeLibrary.h"
 #include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/library/EngineNodes.h"
+#include "gratin/engine/library/NodeLibrary.h"
 
 using namespace gratin;
 using namespace gratin::testing;
@@ -39,7 +39,6 @@ void expectError(const std::function<void()>& f, const std::string& fragment) {
         EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
 }
-
 
 /** The node type "user.twice": a group of two counting nodes in a chain. */
 NodeTypeInfo twiceInfo() {
@@ -73,7 +72,8 @@ TEST(Plugins, LoadsTypesWithTheirVersionsSideBySide) {
     const auto added = NodeLibrary::loadPlugin(*registry, plugin("GoodPlugin"));
     EXPECT_EQ(added, (std::vector<std::string>{"test.constant v1", "test.constant v2"}));
     EXPECT_EQ(registry->versions("test.constant"), (std::vector<int>{1, 2}));
-    EXPECT_NE(registry->find("test.constant", 2)->info().library.find("GoodPlugin.so"), std::string::npos);
+    EXPECT_NE(registry->find("test.constant", 2)->info().library.find("GoodPlugin.so"),
+              std::string::npos);
     auto node = registry->create("test.constant", 2);
     EXPECT_EQ(node->parameters().at("value").component(0), 2.0);
     EXPECT_EQ(node->typeInfo().library, registry->find("test.constant", 2)->info().library);
@@ -120,7 +120,8 @@ TEST(Plugins, RefusesBadPluginsWithAClearMessage) {
                 "plugin 'test-throwing' failed to register its nodes: the dongle is missing");
     expectError([&] { NodeLibrary::loadPlugin(*registry, plugin("NotAPlugin")); },
                 "not a Gratin plugin: no gratin_plugin_info() entry point");
-    expectError([&] { NodeLibrary::loadPlugin(*registry, "/nonexistent/x.so"); }, "/nonexistent/x.so");
+    expectError([&] { NodeLibrary::loadPlugin(*registry, "/nonexistent/x.so"); },
+                "/nonexistent/x.so");
     EXPECT_EQ(registry->handles().size(), before);
 }
 
@@ -185,7 +186,8 @@ TEST(NodeFiles, NodeFilesMayUseEachOtherInAnyOrder) {
     NodeTypeInfo four = twiceInfo();
     four.id = "user.four";
     four.version = 1;
-    saveNodeFile(graph.node(groupNodes(graph, {x, y}, "four")), four, (dir.path / "a-four.gratin-node").string());
+    saveNodeFile(graph.node(groupNodes(graph, {x, y}, "four")), four,
+                 (dir.path / "a-four.gratin-node").string());
     const LibraryReport report = NodeLibrary::load(*registry, {dir.path.string()});
     EXPECT_TRUE(report.errors.empty()) << report.errors.front();
     EXPECT_TRUE(registry->find("user.four", 1));
@@ -195,15 +197,18 @@ TEST(NodeFiles, BadFilesNameTheLine) {
     TempDir dir("nodefiles-bad");
     auto registry = freshRegistry();
     const std::string file = (dir.path / "bad.gratin-node").string();
-    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<gratin-node format=\"1\" id=\"x\" version=\"1\" name=\"X\">\n"
-                           "  <node type=\"test.nothing\" version=\"1\" name=\"n\" />\n</gratin-node>\n";
-    expectError([&] { loadNodeFile(file, *registry); }, "bad.gratin-node:3: <node>: unknown node type 'test.nothing'");
+    std::ofstream(file)
+        << "<?xml version=\"1.0\"?>\n<gratin-node format=\"1\" id=\"x\" version=\"1\" name=\"X\">\n"
+           "  <node type=\"test.nothing\" version=\"1\" name=\"n\" />\n</gratin-node>\n";
+    expectError([&] { loadNodeFile(file, *registry); },
+                "bad.gratin-node:3: <node>: unknown node type 'test.nothing'");
 }
 
 TEST(NodeLibrary, SearchPathHasTheBuiltInDirThenSettingsThenEnvironment) {
     TempDir config("config");
     fs::create_directories(config.path / "gratin");
-    std::ofstream(config.path / "gratin" / "settings.ini") << "# user settings\nnode-path=/from/settings:/also\n";
+    std::ofstream(config.path / "gratin" / "settings.ini")
+        << "# user settings\nnode-path=/from/settings:/also\n";
     ::setenv("XDG_CONFIG_HOME", config.path.c_str(), 1);
     ::setenv("GRATIN_NODE_PATH", "/from/env", 1);
     const auto dirs = NodeLibrary::searchPath();

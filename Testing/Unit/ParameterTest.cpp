@@ -81,7 +81,8 @@ TEST(ParameterSet, NotifiesChangesAndRefusesBadNames) {
     EXPECT_EQ(set.at("gain").component(0), 2.0);
     EXPECT_THROW(set.add(Parameter("gain", ParameterType::Int)), Error);
     EXPECT_THROW(set.add(Parameter("2x", ParameterType::Int)), Error);
-    EXPECT_NO_THROW(set.add(Parameter("inverse", ParameterType::Bool))) << "plugins may use any identifier";
+    EXPECT_NO_THROW(set.add(Parameter("inverse", ParameterType::Bool)))
+        << "plugins may use any identifier";
     EXPECT_FALSE(isGlslIdentifier("inverse")) << "but not a generic node, whose header declares it";
     EXPECT_FALSE(isGlslIdentifier("gl_Position"));
     EXPECT_TRUE(isGlslIdentifier("gain2"));

@@ -2,12 +2,12 @@
 
 #include "BuiltinRegistry.h"
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/generic/GenericGridNode.h"
-#include "gratin/engine/generic/GenericPyramidNode.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/GroupNode.h"
-#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/core/Setting.h"
+#include "gratin/engine/generic/GenericGridNode.h"
+#include "gratin/engine/generic/GenericPyramidNode.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
@@ -20,8 +20,8 @@ namespace {
 struct Bound {
     std::string value;
     Setting bind(Setting s) {
-        return std::move(s.bindText([this] { return value; },
-                                    [this](const std::string& v) { value = v; }));
+        return std::move(
+            s.bindText([this] { return value; }, [this](const std::string& v) { value = v; }));
     }
 };
 

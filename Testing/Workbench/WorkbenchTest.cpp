@@ -23,32 +23,32 @@
 #include <QToolButton>
 #include <QTreeWidget>
 
-#include "panels/AnimationPanel.h"
+#include "MainWindow.h"
 #include "document/Autosave.h"
-#include "panels/CodeEditor.h"
-#include "viewer/ComparisonPanel.h"
-#include "panels/CurveEditor.h"
 #include "document/Document.h"
-#include "panels/GenericNodeDialog.h"
 #include "document/GpuContext.h"
 #include "graph/GraphItems.h"
 #include "graph/GraphScene.h"
 #include "graph/GraphView.h"
-#include "panels/LogPanel.h"
-#include "MainWindow.h"
 #include "graph/NodeLibraryPanel.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/gl/Program.h"
+#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/nodes/BuiltinNodes.h"
+#include "gratin/readers/ReadCount.h"
+#include "panels/AnimationPanel.h"
+#include "panels/CodeEditor.h"
+#include "panels/CurveEditor.h"
+#include "panels/GenericNodeDialog.h"
+#include "panels/LogPanel.h"
 #include "panels/NodeSettingsEditor.h"
 #include "panels/ParameterPanel.h"
 #include "panels/ShaderPanel.h"
+#include "viewer/ComparisonPanel.h"
 #include "viewer/ViewControls.h"
 #include "viewer/ViewerPanel.h"
-#include "gratin/engine/core/Error.h"
-#include "gratin/engine/generic/GenericNode.h"
-#include "gratin/engine/io/PipelineFile.h"
-#include "gratin/engine/gl/GpuTransfer.h"
-#include "gratin/engine/gl/Program.h"
-#include "gratin/nodes/BuiltinNodes.h"
-#include "gratin/readers/ReadCount.h"
 
 using namespace gratin;
 using namespace gratin::workbench;
@@ -765,7 +765,8 @@ private slots:
         QCOMPARE(value.pixel(0, 0)[1], 0.25f);
         // Saved in another folder, the relative path names the same file from there.
         doc.save(dir.path() + "/b/p.gratin");
-        QCOMPARE(doc.node(node)->settings().at("values").text(), std::string("../a/numbers/one.txt"));
+        QCOMPARE(doc.node(node)->settings().at("values").text(),
+                 std::string("../a/numbers/one.txt"));
         QVERIFY(QString::fromStdString(doc.text()).contains("values=\"../a/numbers/one.txt\""));
         // Undo goes back through the setting edits one by one.
         doc.undoStack().undo();

@@ -14,25 +14,25 @@
 #include <QStatusBar>
 #include <QTimer>
 
-#include "panels/AnimationPanel.h"
 #include "document/Autosave.h"
-#include "viewer/ComparisonPanel.h"
 #include "document/Document.h"
-#include "panels/GenericNodeDialog.h"
 #include "graph/GraphItems.h"
 #include "graph/GraphScene.h"
 #include "graph/GraphView.h"
-#include "panels/LogPanel.h"
-#include "panels/NodeExportDialog.h"
 #include "graph/NodeLibraryPanel.h"
-#include "panels/ParameterPanel.h"
-#include "panels/ShaderPanel.h"
-#include "panels/TimingsPanel.h"
-#include "viewer/ViewerPanel.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/io/NodeFile.h"
 #include "gratin/engine/library/NodeLibrary.h"
+#include "panels/AnimationPanel.h"
+#include "panels/GenericNodeDialog.h"
+#include "panels/LogPanel.h"
+#include "panels/NodeExportDialog.h"
+#include "panels/ParameterPanel.h"
+#include "panels/ShaderPanel.h"
+#include "panels/TimingsPanel.h"
+#include "viewer/ComparisonPanel.h"
+#include "viewer/ViewerPanel.h"
 
 namespace gratin::workbench {
 

@@ -3,8 +3,8 @@
 #include <QMainWindow>
 #include <memory>
 
-#include "panels/SettingsDialog.h"
 #include "gratin/engine/core/NodeRegistry.h"
+#include "panels/SettingsDialog.h"
 
 class QDockWidget;
 class QMenu;

@@ -12,17 +12,17 @@
 #include <QTimer>
 #include <iostream>
 
+#include "MainWindow.h"
 #include "document/Autosave.h"
-#include "viewer/ComparisonPanel.h"
 #include "document/Document.h"
 #include "document/GpuContext.h"
 #include "graph/GraphScene.h"
-#include "MainWindow.h"
-#include "viewer/ViewControls.h"
-#include "viewer/ViewerPanel.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Log.h"
 #include "gratin/nodes/BuiltinNodes.h"
+#include "viewer/ComparisonPanel.h"
+#include "viewer/ViewControls.h"
+#include "viewer/ViewerPanel.h"
 
 using namespace gratin;
 using namespace gratin::workbench;

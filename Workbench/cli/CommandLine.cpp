@@ -79,7 +79,8 @@ int runCommand(const CommandSpec& spec, const std::vector<std::string>& rawArgs,
 std::unique_ptr<NodeRegistry> loadNodeTypes() {
     LibraryReport report;
     auto registry = nodes::loadNodeTypes(report);
-    for (const std::string& error : report.errors) std::cerr << "gratin: warning: " << error << '\n';
+    for (const std::string& error : report.errors)
+        std::cerr << "gratin: warning: " << error << '\n';
     return registry;
 }
 
@@ -93,8 +94,10 @@ std::string describeType(const Setting& setting) {
         case SettingType::Integer:
             return "integer [" + std::to_string(setting.minimum()) + ", " +
                    std::to_string(setting.maximum()) + "]";
-        case SettingType::Enum: return "enum {" + join(setting.items()) + "}";
-        default: return toString(setting.type());
+        case SettingType::Enum:
+            return "enum {" + join(setting.items()) + "}";
+        default:
+            return toString(setting.type());
     }
 }
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/ImageFile.h"
 
 namespace gratin::cli {
 namespace {
@@ -22,9 +22,7 @@ std::string shellQuote(const std::string& text) {
     return out + "'";
 }
 
-
 }  // namespace
-
 
 bool isVideoPath(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();

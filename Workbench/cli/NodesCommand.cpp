@@ -7,8 +7,8 @@
 #include "CommandLine.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Node.h"
-#include "gratin/engine/library/NodeLibrary.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/library/NodeLibrary.h"
 
 namespace gratin::cli {
 namespace {
@@ -45,10 +45,18 @@ std::string quoted(const std::string& text) {
     std::string out = "\"";
     for (const char c : text) {
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (static_cast<unsigned char>(c) < 0x20) {
                     char escaped[8];
@@ -75,31 +83,35 @@ std::string number(double value) {
 }
 
 std::string parameterJson(const Parameter& p) {
-    std::string out = "{\"name\": " + quoted(p.name()) + ", \"type\": " + quoted(toString(p.type())) +
-                      ", \"label\": " + quoted(p.label()) +
-                      ", \"default\": " + quoted(p.formatDefault()) +
-                      ", \"min\": " + number(p.minimum()) + ", \"max\": " + number(p.maximum());
+    std::string out =
+        "{\"name\": " + quoted(p.name()) + ", \"type\": " + quoted(toString(p.type())) +
+        ", \"label\": " + quoted(p.label()) + ", \"default\": " + quoted(p.formatDefault()) +
+        ", \"min\": " + number(p.minimum()) + ", \"max\": " + number(p.maximum());
     if (!p.enumItems().empty()) out += ", \"items\": " + quotedList(p.enumItems());
     return out + "}";
 }
 
 std::string settingJson(const Setting& s) {
-    std::string out = "{\"name\": " + quoted(s.name()) + ", \"type\": " + quoted(toString(s.type())) +
+    std::string out = "{\"name\": " + quoted(s.name()) +
+                      ", \"type\": " + quoted(toString(s.type())) +
                       ", \"label\": " + quoted(s.label()) + ", \"help\": " + quoted(s.help()) +
                       ", \"default\": " + quoted(s.defaultText()) +
                       ", \"required\": " + (s.required() ? "true" : "false");
     switch (s.type()) {
         case SettingType::File:
-            out += ", \"fileKind\": " + quoted(toString(s.fileKind())) + ", \"mode\": " +
-                   quoted(s.fileMode() == FileMode::Write ? "write" : "read") +
+            out += ", \"fileKind\": " + quoted(toString(s.fileKind())) +
+                   ", \"mode\": " + quoted(s.fileMode() == FileMode::Write ? "write" : "read") +
                    ", \"extensions\": " + quotedList(s.extensions());
             break;
         case SettingType::Integer:
             out += ", \"min\": " + std::to_string(s.minimum()) +
                    ", \"max\": " + std::to_string(s.maximum());
             break;
-        case SettingType::Enum: out += ", \"items\": " + quotedList(s.items()); break;
-        default: break;
+        case SettingType::Enum:
+            out += ", \"items\": " + quotedList(s.items());
+            break;
+        default:
+            break;
     }
     return out + "}";
 }
@@ -156,8 +168,8 @@ void printMarkdown(const std::vector<Entry>& entries) {
         auto ports = [](const std::vector<std::string>& names) {
             return names.empty() ? std::string("none") : "`" + join(names, "`, `") + "`";
         };
-        std::cout << "- inputs: " << ports(node.inputNames()) << "\n- outputs: "
-                  << ports(node.outputNames()) << "\n";
+        std::cout << "- inputs: " << ports(node.inputNames())
+                  << "\n- outputs: " << ports(node.outputNames()) << "\n";
         if (node.acceptsUserParameters())
             std::cout << "- ports, parameters and GLSL are the user's (a generic node)\n";
         if (!node.parameters().empty()) {
@@ -186,8 +198,7 @@ void printList(const std::vector<Entry>& entries, bool verbose) {
         std::cout << "\n";
         if (!verbose) continue;
         std::cout << "    inputs: " << (info.inputs.empty() ? "none" : join(info.inputs))
-                  << "; outputs: " << (info.outputs.empty() ? "none" : join(info.outputs))
-                  << "\n";
+                  << "; outputs: " << (info.outputs.empty() ? "none" : join(info.outputs)) << "\n";
         if (!info.description.empty()) std::cout << "    " << info.description << "\n";
         for (const Setting& s : e.node->settings())
             std::cout << "    setting " << s.name() << " : " << describeType(s) << "\n";
@@ -197,8 +208,8 @@ void printList(const std::vector<Entry>& entries, bool verbose) {
 }  // namespace
 
 int runNodes(const std::vector<std::string>& rawArgs) {
-    const CommandSpec spec{
-        "nodes", kHelp, {}, {"--verbose", "--json", "--markdown"}, 0, "no argument"};
+    const CommandSpec spec{"nodes", kHelp,        {}, {"--verbose", "--json", "--markdown"},
+                           0,       "no argument"};
     return runCommand(spec, rawArgs, [](const Arguments& args) {
         if (int(args.has("--verbose")) + int(args.has("--json")) + int(args.has("--markdown")) > 1)
             throw Error("choose one of --verbose, --json and --markdown");

@@ -6,12 +6,12 @@
 #include "FrameOutput.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Grouping.h"
-#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/core/Log.h"
-#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 namespace gratin::cli {
 namespace {

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <sstream>
 
 #include "gratin/engine/core/Text.h"
 
@@ -16,11 +15,14 @@ constexpr float kMaxPitch = 1.5607964f;  // pi/2 - 0.01: the view never flips ov
 }  // namespace
 
 glm::vec3 Camera::eye() const {
-    const glm::vec3 direction(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    const glm::vec3 direction(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                              std::sin(pitch));
     return target + distance * direction;
 }
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, glm::vec3(0.f, 0.f, 1.f)); }
+glm::mat4 Camera::view() const {
+    return glm::lookAt(eye(), target, glm::vec3(0.f, 0.f, 1.f));
+}
 
 glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fovY), aspect, distance * 0.01f, distance * 100.f);
@@ -39,7 +41,9 @@ void Camera::pan(float dx, float dy) {
     target += visible * (dx * right + dy * up);
 }
 
-void Camera::zoom(float factor) { distance = std::max(distance * factor, 1e-4f); }
+void Camera::zoom(float factor) {
+    distance = std::max(distance * factor, 1e-4f);
+}
 
 void Camera::fit(glm::vec3 lo, glm::vec3 hi) {
     target = 0.5f * (lo + hi);
@@ -49,7 +53,8 @@ void Camera::fit(glm::vec3 lo, glm::vec3 hi) {
 
 std::string Camera::format() const {
     return formatFloat(target.x) + " " + formatFloat(target.y) + " " + formatFloat(target.z) + " " +
-           formatFloat(distance) + " " + formatFloat(yaw) + " " + formatFloat(pitch) + " " + formatFloat(fovY);
+           formatFloat(distance) + " " + formatFloat(yaw) + " " + formatFloat(pitch) + " " +
+           formatFloat(fovY);
 }
 
 std::optional<Camera> Camera::parse(const std::string& text) {

@@ -126,8 +126,7 @@ void Graph::reassignId(NodeId from, NodeId to) {
             for (Endpoint& t : entry(source->node).outputs[std::size_t(source->port)])
                 if (t == Endpoint{from, port}) t.node = to;
     for (auto& targets : moved->outputs)
-        for (const Endpoint& t : targets)
-            entry(t.node).inputs[std::size_t(t.port)]->node = to;
+        for (const Endpoint& t : targets) entry(t.node).inputs[std::size_t(t.port)]->node = to;
     moved->node->m_id = to;
     m_byName[moved->node->m_name] = to;
     std::replace(m_dirty.begin(), m_dirty.end(), from, to);

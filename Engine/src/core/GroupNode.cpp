@@ -194,7 +194,6 @@ Size GroupInputNode::outputSize() const {
     return m_group ? m_group->groupInputSize(m_index) : Size{};
 }
 
-
 const NodeHandle& GroupOutputNode::handle() {
     static const BasicNodeHandle h(
         proxyInfo(kTypeId, "Group output", {"image"}, {}),
@@ -205,6 +204,5 @@ const NodeHandle& GroupOutputNode::handle() {
 GroupOutputNode::GroupOutputNode(const NodeHandle& handle) : Node(handle) {
     declareSetting(portSetting(m_port));
 }
-
 
 }  // namespace gratin

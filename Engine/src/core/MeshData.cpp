@@ -1,7 +1,6 @@
 #include "gratin/engine/core/MeshData.h"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "gratin/engine/core/Error.h"
@@ -23,9 +22,12 @@ void computeTangents(MeshData& mesh) {
     std::vector<glm::vec3> sum(n, glm::vec3(0.f));
     if (mesh.texcoords.size() == n) {
         for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-            const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
-            const glm::vec3 e1 = mesh.positions[i1] - mesh.positions[i0], e2 = mesh.positions[i2] - mesh.positions[i0];
-            const glm::vec2 d1 = mesh.texcoords[i1] - mesh.texcoords[i0], d2 = mesh.texcoords[i2] - mesh.texcoords[i0];
+            const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1],
+                                i2 = mesh.indices[t + 2];
+            const glm::vec3 e1 = mesh.positions[i1] - mesh.positions[i0],
+                            e2 = mesh.positions[i2] - mesh.positions[i0];
+            const glm::vec2 d1 = mesh.texcoords[i1] - mesh.texcoords[i0],
+                            d2 = mesh.texcoords[i2] - mesh.texcoords[i0];
             const float det = d1.x * d2.y - d2.x * d1.y;
             if (std::abs(det) < 1e-12f) continue;  // degenerate uv: no direction from this one
             const glm::vec3 tangent = (e1 * d2.y - e2 * d1.y) / det;

@@ -294,7 +294,8 @@ bool ParameterSet::applyTime(double time) {
 
 Parameter& ParameterSet::add(Parameter parameter) {
     if (!isIdentifier(parameter.name()))
-        throw Error("parameter name '" + parameter.name() + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+        throw Error("parameter name '" + parameter.name() +
+                    "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
     if (find(parameter.name())) throw Error("parameter '" + parameter.name() + "' already exists");
     if (parameter.type() == ParameterType::Enum && parameter.enumItems().empty())
         throw Error("enum parameter '" + parameter.name() + "' needs at least one item");

@@ -49,11 +49,17 @@ Setting Setting::enumeration(std::string name, std::vector<std::string> items) {
     return s;
 }
 
-Setting Setting::flag(std::string name) { return Setting(std::move(name), SettingType::Flag); }
+Setting Setting::flag(std::string name) {
+    return Setting(std::move(name), SettingType::Flag);
+}
 
-Setting Setting::text(std::string name) { return Setting(std::move(name), SettingType::Text); }
+Setting Setting::text(std::string name) {
+    return Setting(std::move(name), SettingType::Text);
+}
 
-Setting Setting::size(std::string name) { return Setting(std::move(name), SettingType::Size); }
+Setting Setting::size(std::string name) {
+    return Setting(std::move(name), SettingType::Size);
+}
 
 Setting& Setting::setLabel(std::string label) {
     m_label = std::move(label);
@@ -93,7 +99,9 @@ Setting& Setting::bindSize(std::function<gratin::Size()> get,
                     [set](const std::string& text) { set(*parseSize(text)); });
 }
 
-std::string Setting::text() const { return m_get(); }
+std::string Setting::text() const {
+    return m_get();
+}
 
 std::string Setting::expects() const {
     switch (m_type) {
@@ -102,9 +110,12 @@ std::string Setting::expects() const {
                                         : "a path to a ." + join(m_extensions, ", .") + " file";
         case SettingType::Integer:
             return "an integer from " + std::to_string(m_min) + " to " + std::to_string(m_max);
-        case SettingType::Enum: return "one of " + join(m_items);
-        case SettingType::Flag: return "true or false";
-        case SettingType::Text: return "text";
+        case SettingType::Enum:
+            return "one of " + join(m_items);
+        case SettingType::Flag:
+            return "true or false";
+        case SettingType::Text:
+            return "text";
         case SettingType::Size:
             return "a size WxH, each side from 1 to " + std::to_string(kMaxTextureSize);
     }
@@ -117,7 +128,8 @@ std::string Setting::normalize(const std::string& text) const {
     };
     switch (m_type) {
         case SettingType::File:
-        case SettingType::Text: return text;
+        case SettingType::Text:
+            return text;
         case SettingType::Integer: {
             const auto value = parseWholeInt(text);
             if (!value || *value < m_min || *value > m_max) return refuse();
@@ -139,7 +151,9 @@ std::string Setting::normalize(const std::string& text) const {
     return refuse();
 }
 
-void Setting::setText(const std::string& text) const { m_set(normalize(text)); }
+void Setting::setText(const std::string& text) const {
+    m_set(normalize(text));
+}
 
 void SettingSet::declare(Setting setting) {
     if (!setting.m_get || !setting.m_set)

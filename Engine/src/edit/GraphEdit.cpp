@@ -131,7 +131,9 @@ void DisconnectEdit::apply(Graph& graph) {
     }
 }
 
-void DisconnectEdit::revert(Graph& graph) { connectAll(graph, m_removed); }
+void DisconnectEdit::revert(Graph& graph) {
+    connectAll(graph, m_removed);
+}
 
 // --- Values of one node or of the graph ------------------------------------------------------
 
@@ -144,7 +146,9 @@ void SetSettingEdit::apply(Graph& graph) {
     node.setSetting(m_name, m_value);
 }
 
-void SetSettingEdit::revert(Graph& graph) { graph.node(m_node).setSetting(m_name, *m_before); }
+void SetSettingEdit::revert(Graph& graph) {
+    graph.node(m_node).setSetting(m_name, *m_before);
+}
 
 void SetSizeEdit::apply(Graph& graph) {
     Node& node = graph.node(m_node);
@@ -152,14 +156,18 @@ void SetSizeEdit::apply(Graph& graph) {
     node.setSizeOverride(m_size);
 }
 
-void SetSizeEdit::revert(Graph& graph) { graph.node(m_node).setSizeOverride(m_before); }
+void SetSizeEdit::revert(Graph& graph) {
+    graph.node(m_node).setSizeOverride(m_before);
+}
 
 void SetTimelineEdit::apply(Graph& graph) {
     m_before = graph.timeline();
     graph.setTimeline(m_timeline);
 }
 
-void SetTimelineEdit::revert(Graph& graph) { graph.setTimeline(m_before); }
+void SetTimelineEdit::revert(Graph& graph) {
+    graph.setTimeline(m_before);
+}
 
 // --- ChangeNodeEdit --------------------------------------------------------------------------
 
@@ -192,7 +200,9 @@ void ChangeNodeEdit::apply(Graph& graph) {
     m_after = stateOf(graph);
 }
 
-void ChangeNodeEdit::revert(Graph& graph) { restore(graph, *m_before); }
+void ChangeNodeEdit::revert(Graph& graph) {
+    restore(graph, *m_before);
+}
 
 // --- GroupEdit, UngroupEdit ------------------------------------------------------------------
 

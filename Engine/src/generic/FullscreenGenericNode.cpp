@@ -12,7 +12,8 @@ std::vector<gl::ShaderStage> FullscreenGenericNode::editableStages() const {
 
 std::string FullscreenGenericNode::header(gl::ShaderStage stage) const {
     if (stage != gl::ShaderStage::Fragment) return {};
-    return imageFragmentHeader({glslVersion(), inputNames(), outputNames(), &parameters(), kindDeclarations()});
+    return imageFragmentHeader(
+        {glslVersion(), inputNames(), outputNames(), &parameters(), kindDeclarations()});
 }
 
 std::string FullscreenGenericNode::defaultSource(gl::ShaderStage stage) const {
@@ -21,17 +22,21 @@ std::string FullscreenGenericNode::defaultSource(gl::ShaderStage stage) const {
 
 std::vector<gl::ShaderSource> FullscreenGenericNode::programSources() const {
     return {{gl::ShaderStage::Vertex, gl::FullscreenTriangle::vertexShader(glslVersion())},
-            {gl::ShaderStage::Fragment, header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)}};
+            {gl::ShaderStage::Fragment,
+             header(gl::ShaderStage::Fragment) + source(gl::ShaderStage::Fragment)}};
 }
 
-void FullscreenGenericNode::init() { m_triangle = std::make_unique<gl::FullscreenTriangle>(); }
+void FullscreenGenericNode::init() {
+    m_triangle = std::make_unique<gl::FullscreenTriangle>();
+}
 
 void FullscreenGenericNode::clean() {
     m_triangle.reset();
     GenericNode::clean();
 }
 
-void FullscreenGenericNode::drawPass(const gl::Program& program, const gl::Framebuffer& target) const {
+void FullscreenGenericNode::drawPass(const gl::Program& program,
+                                     const gl::Framebuffer& target) const {
     target.bindForDrawing();
     glDisable(GL_DEPTH_TEST);
     gl::applyBlend(renderSettings().blend);

@@ -43,11 +43,11 @@ std::unique_ptr<NodeHandle> GenericGridNode::makeHandle() {
 }
 
 GenericGridNode::GenericGridNode(const NodeHandle& handle) : GenericMeshNode(handle) {
-    declareSetting(Setting::integer("resolution", 1, kMaxResolution)
-                       .setLabel("Resolution")
-                       .setHelp("quads per side of the grid")
-                       .bindInteger([this] { return m_resolution; },
-                                    [this](int n) { setResolution(n); }));
+    declareSetting(
+        Setting::integer("resolution", 1, kMaxResolution)
+            .setLabel("Resolution")
+            .setHelp("quads per side of the grid")
+            .bindInteger([this] { return m_resolution; }, [this](int n) { setResolution(n); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 

@@ -1,6 +1,5 @@
 #include "gratin/engine/generic/GenericImageNode.h"
 
-
 namespace gratin {
 
 std::unique_ptr<NodeHandle> GenericImageNode::makeHandle() {

@@ -54,7 +54,8 @@ std::string GenericMeshNode::defaultSource(gl::ShaderStage stage) const {
                "}\n";
     if (stage != gl::ShaderStage::Fragment) return {};
     std::string body = "in vec3 normalV;\nin vec2 uv;\nvoid main() {\n";
-    for (const std::string& out : outputNames()) body += "    " + out + " = vec4(normalize(normalV) * 0.5 + 0.5, 1.0);\n";
+    for (const std::string& out : outputNames())
+        body += "    " + out + " = vec4(normalize(normalV) * 0.5 + 0.5, 1.0);\n";
     return body + "}\n";
 }
 

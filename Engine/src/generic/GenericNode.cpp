@@ -4,9 +4,9 @@
 #include <set>
 #include <sstream>
 
-#include "gratin/engine/core/Text.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/engine/generic/ShaderHeader.h"
 
 namespace gratin {
@@ -23,7 +23,8 @@ GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
 
 void GenericNode::addUserParameter(Parameter parameter) {
     const std::string& n = parameter.name();
-    if (!isGlslIdentifier(n)) throw Error("parameter name '" + n + "' is not a usable GLSL identifier");
+    if (!isGlslIdentifier(n))
+        throw Error("parameter name '" + n + "' is not a usable GLSL identifier");
     if (isReservedName(n)) throw Error("parameter name '" + n + "' is reserved by the header");
     if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
         throw Error("parameter name '" + n + "' is also the name of a port");
@@ -44,7 +45,8 @@ void GenericNode::setRenderSettings(const RenderSettings& settings) {
 void GenericNode::prepareTargets(const gl::RenderTargets& targets, bool clear) const {
     for (int i = 0; i < targets.count(); ++i)
         gl::applySampling(*targets.texture(i), m_render.filter, m_render.wrap);
-    if (clear) targets.clear(m_render.clear.r, m_render.clear.g, m_render.clear.b, m_render.clear.a);
+    if (clear)
+        targets.clear(m_render.clear.r, m_render.clear.g, m_render.clear.b, m_render.clear.a);
 }
 
 void GenericNode::setGlslVersion(const std::string& version) {
@@ -149,7 +151,9 @@ const gl::Program* GenericNode::ensureProgram() {
     return m_program ? &m_program : nullptr;
 }
 
-void GenericNode::ensureOutputs(Size size) { m_targets.ensure(size, outputCount()); }
+void GenericNode::ensureOutputs(Size size) {
+    m_targets.ensure(size, outputCount());
+}
 
 void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
     for (int i = 0; i < inputCount(); ++i) {
@@ -166,9 +170,13 @@ void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
     }
 }
 
-void GenericNode::clearOutputs() const { m_targets.clear(); }
+void GenericNode::clearOutputs() const {
+    m_targets.clear();
+}
 
-const gl::Texture2D* GenericNode::outputTexture(int port) const { return m_targets.texture(port); }
+const gl::Texture2D* GenericNode::outputTexture(int port) const {
+    return m_targets.texture(port);
+}
 
 void GenericNode::clean() {
     m_targets.release();

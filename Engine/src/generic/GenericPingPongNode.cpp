@@ -22,10 +22,11 @@ std::unique_ptr<NodeHandle> GenericPingPongNode::makeHandle() {
 }
 
 GenericPingPongNode::GenericPingPongNode(const NodeHandle& handle) : FullscreenGenericNode(handle) {
-    declareSetting(Setting::integer("passes", 1, kMaxPasses)
-                       .setLabel("Passes")
-                       .setHelp("how many times the shader runs, each pass reading the previous one")
-                       .bindInteger([this] { return m_passes; }, [this](int n) { setPasses(n); }));
+    declareSetting(
+        Setting::integer("passes", 1, kMaxPasses)
+            .setLabel("Passes")
+            .setHelp("how many times the shader runs, each pass reading the previous one")
+            .bindInteger([this] { return m_passes; }, [this](int n) { setPasses(n); }));
     setSource(gl::ShaderStage::Fragment,
               "void main() {\n"
               "    // The first pass copies the input; the others average the previous pass.\n"

@@ -25,18 +25,18 @@ std::unique_ptr<NodeHandle> GenericPyramidNode::makeHandle() {
 }
 
 GenericPyramidNode::GenericPyramidNode(const NodeHandle& handle) : FullscreenGenericNode(handle) {
-    declareSetting(Setting::enumeration("order", {"fine-to-coarse", "coarse-to-fine"})
-                       .setLabel("Order")
-                       .setHelp("the level the passes start from")
-                       .bindText(
-                           [this] {
-                               return std::string(m_order == Order::FineToCoarse ? "fine-to-coarse"
-                                                                                 : "coarse-to-fine");
-                           },
-                           [this](const std::string& order) {
-                               setOrder(order == "fine-to-coarse" ? Order::FineToCoarse
-                                                                  : Order::CoarseToFine);
-                           }));
+    declareSetting(
+        Setting::enumeration("order", {"fine-to-coarse", "coarse-to-fine"})
+            .setLabel("Order")
+            .setHelp("the level the passes start from")
+            .bindText(
+                [this] {
+                    return std::string(m_order == Order::FineToCoarse ? "fine-to-coarse"
+                                                                      : "coarse-to-fine");
+                },
+                [this](const std::string& order) {
+                    setOrder(order == "fine-to-coarse" ? Order::FineToCoarse : Order::CoarseToFine);
+                }));
     setSource(gl::ShaderStage::Fragment,
               "void main() {\n"
               "    // A mean pyramid: the image at the finest level, then 2x2 averages.\n"
@@ -45,8 +45,10 @@ GenericPyramidNode::GenericPyramidNode(const NodeHandle& handle) : FullscreenGen
               "    } else {\n"
               "        ivec2 p = 2 * ivec2(gl_FragCoord.xy);\n"
               "        ivec2 last = textureSize(prevLevel0, 0) - 1;\n"
-              "        pyramid = 0.25 * (texelFetch(prevLevel0, min(p, last), 0) + texelFetch(prevLevel0, min(p + ivec2(1, 0), last), 0) +\n"
-              "                          texelFetch(prevLevel0, min(p + ivec2(0, 1), last), 0) + texelFetch(prevLevel0, min(p + ivec2(1, 1), last), 0));\n"
+              "        pyramid = 0.25 * (texelFetch(prevLevel0, min(p, last), 0) + "
+              "texelFetch(prevLevel0, min(p + ivec2(1, 0), last), 0) +\n"
+              "                          texelFetch(prevLevel0, min(p + ivec2(0, 1), last), 0) + "
+              "texelFetch(prevLevel0, min(p + ivec2(1, 1), last), 0));\n"
               "    }\n"
               "}\n");
 }
@@ -65,8 +67,11 @@ void GenericPyramidNode::setOrder(Order order) {
 
 std::string GenericPyramidNode::kindDeclarations() const {
     std::string out;
-    for (int i = 0; i < outputCount(); ++i) out += "uniform sampler2D prevLevel" + std::to_string(i) + ";\n";
-    return out + "uniform int nbLevels;\nuniform int numLevel;\nuniform bool isFinest;\nuniform bool isCoarsest;\n";
+    for (int i = 0; i < outputCount(); ++i)
+        out += "uniform sampler2D prevLevel" + std::to_string(i) + ";\n";
+    return out +
+           "uniform int nbLevels;\nuniform int numLevel;\nuniform bool isFinest;\nuniform bool "
+           "isCoarsest;\n";
 }
 
 void GenericPyramidNode::allocate(Size size) {
@@ -74,7 +79,8 @@ void GenericPyramidNode::allocate(Size size) {
     const int levels = levelCount(size);
     m_levels.clear();
     m_outputs.clear();
-    for (int i = 0; i < outputCount(); ++i) m_outputs.emplace_back(size.width, size.height, GL_RGBA32F, levels);
+    for (int i = 0; i < outputCount(); ++i)
+        m_outputs.emplace_back(size.width, size.height, GL_RGBA32F, levels);
     std::vector<const gl::Texture2D*> targets;
     for (const gl::Texture2D& t : m_outputs) targets.push_back(&t);
     for (int level = 0; level < levels; ++level) m_levels.emplace_back(targets, level);
@@ -83,13 +89,15 @@ void GenericPyramidNode::allocate(Size size) {
 
 void GenericPyramidNode::apply() {
     allocate(resolveOutputSize());
-    for (const gl::Texture2D& t : m_outputs) gl::applySampling(t, renderSettings().filter, renderSettings().wrap);
+    for (const gl::Texture2D& t : m_outputs)
+        gl::applySampling(t, renderSettings().filter, renderSettings().wrap);
     const gl::Program* program = ensureProgram();
     const int levels = int(m_levels.size());
     if (!program) {
         const float zero[4] = {0, 0, 0, 0};
         for (const gl::Framebuffer& fb : m_levels)
-            for (int i = 0; i < outputCount(); ++i) glClearNamedFramebufferfv(fb.id(), GL_COLOR, i, zero);
+            for (int i = 0; i < outputCount(); ++i)
+                glClearNamedFramebufferfv(fb.id(), GL_COLOR, i, zero);
         return;
     }
     program->setUniform("nbLevels", levels);

@@ -10,8 +10,10 @@ void applyBlend(Blend blend) {
     }
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
-    if (blend == Blend::Add) glBlendFunc(GL_ONE, GL_ONE);
-    else glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    if (blend == Blend::Add)
+        glBlendFunc(GL_ONE, GL_ONE);
+    else
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 void applyDepthTest(DepthTest depth) {
@@ -29,7 +31,8 @@ void applySampling(const Texture2D& texture, Filter filter, Wrap wrap) {
     const GLint min = filter == Filter::Nearest ? (mip ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST)
                                                 : (mip ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, min);
-    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER,
+                        filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
     const GLint modes[] = {GL_CLAMP_TO_EDGE, GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER};
     glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, modes[static_cast<int>(wrap)]);
     glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, modes[static_cast<int>(wrap)]);

@@ -18,7 +18,8 @@ constexpr int kMaxAttachments = 8;
 
 }  // namespace
 
-Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colorTargets, int level, const Texture2D* depth)
+Framebuffer::Framebuffer(const std::vector<const Texture2D*>& colorTargets, int level,
+                         const Texture2D* depth)
     : GlObject(createFramebuffer()) {
     if (colorTargets.empty() || colorTargets.size() > kMaxAttachments)
         throw Error("a framebuffer needs 1 to 8 colour targets, got " +

@@ -50,7 +50,6 @@ bool mentionsError(const std::string& kind) {
 
 }  // namespace
 
-
 std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& log) {
     // Mesa:   0:12(3): error: ...        NVIDIA: 0(12) : error C1008: ...
     // Others: ERROR: 0:12: ...
@@ -97,7 +96,9 @@ namespace {
 std::atomic<std::uint64_t> g_builds{0};
 }  // namespace
 
-std::uint64_t Program::buildCount() { return g_builds; }
+std::uint64_t Program::buildCount() {
+    return g_builds;
+}
 
 ProgramBuildResult Program::build(const std::vector<ShaderSource>& sources) {
     ++g_builds;
@@ -200,17 +201,33 @@ void Program::setUniform(const Parameter& p) const {
     auto f = [&](int i) { return float(v[std::size_t(i)]); };
     auto n = [&](int i) { return GLint(v[std::size_t(i)]); };
     switch (p.type()) {
-        case ParameterType::Float: glProgramUniform1f(id(), l, f(0)); break;
-        case ParameterType::Vec2: glProgramUniform2f(id(), l, f(0), f(1)); break;
-        case ParameterType::Vec3: glProgramUniform3f(id(), l, f(0), f(1), f(2)); break;
+        case ParameterType::Float:
+            glProgramUniform1f(id(), l, f(0));
+            break;
+        case ParameterType::Vec2:
+            glProgramUniform2f(id(), l, f(0), f(1));
+            break;
+        case ParameterType::Vec3:
+            glProgramUniform3f(id(), l, f(0), f(1), f(2));
+            break;
         case ParameterType::Vec4:
-        case ParameterType::Color: glProgramUniform4f(id(), l, f(0), f(1), f(2), f(3)); break;
+        case ParameterType::Color:
+            glProgramUniform4f(id(), l, f(0), f(1), f(2), f(3));
+            break;
         case ParameterType::Int:
         case ParameterType::Bool:
-        case ParameterType::Enum: glProgramUniform1i(id(), l, n(0)); break;
-        case ParameterType::IVec2: glProgramUniform2i(id(), l, n(0), n(1)); break;
-        case ParameterType::IVec3: glProgramUniform3i(id(), l, n(0), n(1), n(2)); break;
-        case ParameterType::IVec4: glProgramUniform4i(id(), l, n(0), n(1), n(2), n(3)); break;
+        case ParameterType::Enum:
+            glProgramUniform1i(id(), l, n(0));
+            break;
+        case ParameterType::IVec2:
+            glProgramUniform2i(id(), l, n(0), n(1));
+            break;
+        case ParameterType::IVec3:
+            glProgramUniform3i(id(), l, n(0), n(1), n(2));
+            break;
+        case ParameterType::IVec4:
+            glProgramUniform4i(id(), l, n(0), n(1), n(2), n(3));
+            break;
         case ParameterType::Mat4: {
             float m[16];
             for (int i = 0; i < 16; ++i) m[i] = f(i);  // column-major, as GLSL

@@ -151,7 +151,6 @@ Image readExr(const std::string& path, const std::string& requestedLayer, bool f
     });
 }
 
-
 void writeExrFile(const std::string& path, const std::string& temporary,
                   const std::vector<LayerView>& layers) {
     const int width = layers.front().image.width;

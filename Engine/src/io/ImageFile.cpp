@@ -10,8 +10,6 @@
 namespace gratin {
 namespace imagefile {
 
-
-
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
     // Not ErrorContext{.file = path}: GCC 12 flags the omitted members (-Wextra).
     ErrorContext context;
@@ -59,10 +57,6 @@ Image readImage(const std::string& path) {
     if (ext == ".png") return guarded(path, "cannot read PNG file", [&] { return readPng(path); });
     failUnknownExtension(path);
 }
-
-
-
-
 
 void writeImage(const std::string& path, const Image& image) {
     const std::string ext = lowercaseExtension(path);

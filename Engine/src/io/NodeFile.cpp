@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "gratin/engine/io/AtomicFile.h"
 #include "PipelineXml.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/AtomicFile.h"
 
 namespace gratin {
 namespace {

@@ -4,9 +4,9 @@
 #include <map>
 #include <sstream>
 
+#include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
-#include "gratin/engine/core/GroupNode.h"
 
 namespace gratin {
 namespace {
@@ -142,10 +142,9 @@ void readCamera(const SettingsReader& r, const pugi::xml_node& settings, Generic
     if (!a) return;
     const auto camera = Camera::parse(a.value());
     if (!camera)
-        r.fail(settings,
-               std::string("attribute 'camera' must be 'tx ty tz distance yaw pitch fov' "
-                           "(distance > 0, 0 < fov < 180), got '") +
-                   a.value() + "'");
+        r.fail(settings, std::string("attribute 'camera' must be 'tx ty tz distance yaw pitch fov' "
+                                     "(distance > 0, 0 < fov < 180), got '") +
+                             a.value() + "'");
     mesh.setCamera(*camera);
     mesh.cameraReadFromFile();
 }

@@ -7,11 +7,11 @@
 #include <set>
 #include <sstream>
 
-#include "gratin/engine/io/AtomicFile.h"
-#include "PipelineXml.h"
 #include "LineIndex.h"
+#include "PipelineXml.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/AtomicFile.h"
 
 namespace gratin {
 

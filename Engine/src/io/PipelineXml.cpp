@@ -26,8 +26,10 @@ Curve readCurve(const XmlReader& r, const pugi::xml_node& e, const std::string& 
         const char* text = e.attribute(attribute).as_string("constant");
         const auto mode = kExtrapolationNames.parse(text);
         if (!mode)
-            r.fail(e, std::string("unknown extrapolation '") + text + "' (" +
-                          kExtrapolationNames.list() + ")", nodeName);
+            r.fail(e,
+                   std::string("unknown extrapolation '") + text + "' (" +
+                       kExtrapolationNames.list() + ")",
+                   nodeName);
         return *mode;
     };
     curve.setExtrapolation(extrapolation("before"), extrapolation("after"));
@@ -41,8 +43,10 @@ Curve readCurve(const XmlReader& r, const pugi::xml_node& e, const std::string& 
         const char* mode = k.attribute("interpolation").as_string("linear");
         const auto interpolation = kInterpolationNames.parse(mode);
         if (!interpolation)
-            r.fail(k, std::string("unknown interpolation '") + mode + "' (" +
-                          kInterpolationNames.list() + ")", nodeName);
+            r.fail(k,
+                   std::string("unknown interpolation '") + mode + "' (" +
+                       kInterpolationNames.list() + ")",
+                   nodeName);
         key.interpolation = *interpolation;
         key.leftTangent = r.optionalDouble(k, "left-tangent", 0.0, nodeName);
         key.rightTangent = r.optionalDouble(k, "right-tangent", 0.0, nodeName);
@@ -198,9 +202,10 @@ void readNodeContents(const XmlReader& r, const pugi::xml_node& e, Node& n,
     }
     // Settings before parameters: they set the ports a parameter name must not clash with.
     if (pugi::xml_node settings = e.child("settings"))
-        readNodeSettings(r, settings, n, baseDirectory, [&](const pugi::xml_node& at, Graph& inner) {
-            readGraphElements(r, at, registry, inner, false);
-        });
+        readNodeSettings(r, settings, n, baseDirectory,
+                         [&](const pugi::xml_node& at, Graph& inner) {
+                             readGraphElements(r, at, registry, inner, false);
+                         });
     std::set<std::string> parameters;
     for (pugi::xml_node child : e.children("parameter")) {
         if (!parameters.insert(child.attribute("name").value()).second)

@@ -11,11 +11,11 @@
 #include <memory>
 #include <sstream>
 
-#include "gratin/engine/io/AtomicFile.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/AtomicFile.h"
 #include "gratin/engine/io/NodeFile.h"
 #include "gratin/engine/library/Plugin.h"
-#include "gratin/engine/core/Text.h"
 
 namespace gratin {
 namespace fs = std::filesystem;
@@ -38,7 +38,8 @@ std::string executableDirectory() {
 
 std::string describe(const std::vector<const NodeHandle*>& handles) {
     std::vector<std::string> names;
-    for (const NodeHandle* h : handles) names.push_back(h->info().id + " v" + std::to_string(h->info().version));
+    for (const NodeHandle* h : handles)
+        names.push_back(h->info().id + " v" + std::to_string(h->info().version));
     return join(names);
 }
 
@@ -60,8 +61,8 @@ private:
 };
 
 /** Moves the types of @p staging into @p registry, skipping (and reporting) duplicates. */
-std::vector<std::string> adopt(NodeRegistry& registry, NodeRegistry& staging, const std::string& library,
-                               std::vector<std::string>& skipped) {
+std::vector<std::string> adopt(NodeRegistry& registry, NodeRegistry& staging,
+                               const std::string& library, std::vector<std::string>& skipped) {
     std::vector<std::string> added;
     for (auto& plain : staging.takeAll()) {
         auto handle = std::make_unique<LibraryHandle>(std::move(plain), library);
@@ -115,7 +116,8 @@ void NodeLibrary::setSettingsNodePath(const std::vector<std::string>& directorie
 std::vector<std::string> NodeLibrary::searchPath() {
     std::vector<std::string> dirs;
     if (const std::string exe = executableDirectory(); !exe.empty())
-        dirs.push_back((fs::path(exe).parent_path() / "lib" / "gratin" / "nodes").lexically_normal().string());
+        dirs.push_back(
+            (fs::path(exe).parent_path() / "lib" / "gratin" / "nodes").lexically_normal().string());
     for (const std::string& dir : settingsNodePath()) dirs.push_back(dir);
     if (const char* env = std::getenv("GRATIN_NODE_PATH"))
         for (const std::string& dir : splitPath(env)) dirs.push_back(dir);
@@ -125,11 +127,14 @@ std::vector<std::string> NodeLibrary::searchPath() {
 std::vector<std::string> NodeLibrary::loadPlugin(NodeRegistry& registry, const std::string& path) {
     // RTLD_LOCAL: two plugins may define classes of the same name without clashing.
     void* library = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!library) throw Error(std::string("cannot load the plugin: ") + ::dlerror(), ErrorContext{.file = path});
+    if (!library)
+        throw Error(std::string("cannot load the plugin: ") + ::dlerror(),
+                    ErrorContext{.file = path});
     auto closer = std::shared_ptr<void>(library, [](void* l) { ::dlclose(l); });
     auto entry = reinterpret_cast<const PluginInfo* (*)()>(::dlsym(library, GRATIN_PLUGIN_ENTRY));
     if (!entry)
-        throw Error("not a Gratin plugin: no " GRATIN_PLUGIN_ENTRY "() entry point (use GRATIN_PLUGIN)",
+        throw Error("not a Gratin plugin: no " GRATIN_PLUGIN_ENTRY
+                    "() entry point (use GRATIN_PLUGIN)",
                     ErrorContext{.file = path});
     const PluginInfo* info = entry();
     if (!info || info->abiVersion != GRATIN_PLUGIN_ABI_VERSION)
@@ -140,8 +145,9 @@ std::vector<std::string> NodeLibrary::loadPlugin(NodeRegistry& registry, const s
     NodeRegistry staging;
     char error[1024] = "";
     if (info->registerNodes(&staging, error, sizeof error) != 0)
-        throw Error(std::string("plugin '") + info->name + "' failed to register its nodes: " + error,
-                    ErrorContext{.file = path});
+        throw Error(
+            std::string("plugin '") + info->name + "' failed to register its nodes: " + error,
+            ErrorContext{.file = path});
     std::vector<std::string> skipped;
     const std::vector<std::string> added =
         adopt(registry, staging, fs::absolute(path).lexically_normal().string(), skipped);
@@ -153,7 +159,8 @@ std::vector<std::string> NodeLibrary::loadPlugin(NodeRegistry& registry, const s
     return added;
 }
 
-LibraryReport NodeLibrary::load(NodeRegistry& registry, const std::vector<std::string>& directories) {
+LibraryReport NodeLibrary::load(NodeRegistry& registry,
+                                const std::vector<std::string>& directories) {
     LibraryReport report;
     std::vector<std::string> nodeFiles;
     for (const std::string& dir : directories) {
@@ -167,7 +174,8 @@ LibraryReport NodeLibrary::load(NodeRegistry& registry, const std::vector<std::s
                 nodeFiles.push_back(path.string());
             } else if (path.extension() == ".so") {
                 try {
-                    report.loaded.push_back(path.string() + ": " + join(loadPlugin(registry, path.string())));
+                    report.loaded.push_back(path.string() + ": " +
+                                            join(loadPlugin(registry, path.string())));
                 } catch (const Error& e) {
                     report.errors.push_back(e.what());
                 }

@@ -74,5 +74,4 @@ void PluginNode::drawFullscreen(const gl::Program& program, const gl::RenderTarg
     m_triangle->draw();
 }
 
-
 }  // namespace gratin

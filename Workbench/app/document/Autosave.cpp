@@ -8,9 +8,9 @@
 #include <algorithm>
 
 #include "document/Document.h"
-#include "gratin/engine/io/AtomicFile.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Log.h"
+#include "gratin/engine/io/AtomicFile.h"
 
 namespace gratin::workbench {
 

@@ -6,11 +6,11 @@
 #include "document/EditCommands.h"
 #include "document/FileSettings.h"
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
-#include "gratin/engine/generic/GenericNode.h"
-#include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/edit/GraphEdit.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/PipelineFile.h"
 
 namespace gratin::workbench {
@@ -181,8 +181,7 @@ void Document::removeNodes(const QStringList& names) {
     const QString group = groupPathOf(names.front());
     std::vector<NodeId> ids;
     for (const QString& name : names) {
-        if (groupPathOf(name) != group)
-            throw Error("the nodes to delete are not in one graph");
+        if (groupPathOf(name) != group) throw Error("the nodes to delete are not in one graph");
         ids.push_back(requireNode(name).id());
     }
     applyEdit(names.size() == 1 ? tr("Delete %1").arg(names.front()) : tr("Delete nodes"),
@@ -301,13 +300,15 @@ void Document::editNode(const QString& name, const QString& label,
 QString Document::groupNodes(const QStringList& names) {
     std::vector<NodeId> ids;
     for (const QString& name : names) ids.push_back(requireNode(name).id());
-    const NodeId group = applyEdit(tr("Group"), std::make_unique<GroupEdit>(std::move(ids))).group();
+    const NodeId group =
+        applyEdit(tr("Group"), std::make_unique<GroupEdit>(std::move(ids))).group();
     return QString::fromStdString(m_graph->node(group).name());
 }
 
 QStringList Document::ungroupNode(const QString& name) {
-    const auto& edit = applyEdit(tr("Ungroup %1").arg(name),
-                                 std::make_unique<UngroupEdit>(requireNode(name).id(), *m_registry));
+    const auto& edit =
+        applyEdit(tr("Ungroup %1").arg(name),
+                  std::make_unique<UngroupEdit>(requireNode(name).id(), *m_registry));
     QStringList names;
     for (NodeId id : edit.restored()) names << QString::fromStdString(m_graph->node(id).name());
     return names;

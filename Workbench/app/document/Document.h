@@ -143,7 +143,8 @@ private:
     /** @brief Applies @p edit to the graph of group @p groupPath ("" for the pipeline) and puts
      *         it on the undo stack; returns it for its results. Throws Error when refused. */
     template <class Edit>
-    Edit& applyEdit(const QString& label, std::unique_ptr<Edit> edit, const QString& groupPath = "");
+    Edit& applyEdit(const QString& label, std::unique_ptr<Edit> edit,
+                    const QString& groupPath = "");
     /** @brief The graph of group @p groupPath: the pipeline's for "". */
     Graph& graphAt(const QString& groupPath);
     /** @brief Tells the views that an edit or its undo changed the structure. */

@@ -13,8 +13,8 @@ namespace fs = std::filesystem;
 namespace {
 
 /** Calls @p change with each relative file setting of the graph (groups too) and its node. */
-void forEachRelativeFile(Graph& graph,
-                         const std::function<void(Node&, const Setting&, const fs::path&)>& change) {
+void forEachRelativeFile(
+    Graph& graph, const std::function<void(Node&, const Setting&, const fs::path&)>& change) {
     for (NodeId id : graph.nodeIds()) {
         Node& n = graph.node(id);
         if (auto* group = dynamic_cast<GroupNode*>(&n)) forEachRelativeFile(group->inner(), change);

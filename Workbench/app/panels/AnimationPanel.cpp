@@ -10,9 +10,9 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "panels/CurveEditor.h"
 #include "document/Document.h"
 #include "gratin/engine/core/Error.h"
+#include "panels/CurveEditor.h"
 
 namespace gratin::workbench {
 

@@ -12,10 +12,10 @@
 #include <QVBoxLayout>
 
 #include "graph/PortNames.h"
-#include "panels/RenderSettingsFields.h"
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/core/NodeRegistry.h"
+#include "gratin/engine/generic/GenericNode.h"
+#include "panels/RenderSettingsFields.h"
 
 namespace gratin::workbench {
 

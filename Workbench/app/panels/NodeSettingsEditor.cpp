@@ -11,11 +11,11 @@
 #include <QToolButton>
 
 #include "document/Document.h"
-#include "panels/GenericNodeDialog.h"
 #include "graph/PortNames.h"
-#include "panels/RenderSettingsFields.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/generic/GenericNode.h"
+#include "panels/GenericNodeDialog.h"
+#include "panels/RenderSettingsFields.h"
 
 namespace gratin::workbench {
 

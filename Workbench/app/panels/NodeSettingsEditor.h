@@ -11,7 +11,7 @@ class QSpinBox;
 namespace gratin {
 class GenericNode;
 class Setting;
-}
+}  // namespace gratin
 
 namespace gratin::workbench {
 

@@ -17,9 +17,9 @@
 #include <cmath>
 
 #include "document/Document.h"
-#include "panels/NodeSettingsEditor.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Parameter.h"
+#include "panels/NodeSettingsEditor.h"
 
 namespace gratin::workbench {
 

@@ -6,11 +6,11 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include "panels/CodeEditor.h"
 #include "document/Document.h"
-#include "panels/GlslHighlighter.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/generic/GenericNode.h"
+#include "panels/CodeEditor.h"
+#include "panels/GlslHighlighter.h"
 
 namespace gratin::workbench {
 

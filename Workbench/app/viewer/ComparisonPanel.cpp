@@ -8,9 +8,9 @@
 #include <QVBoxLayout>
 
 #include "document/Document.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 #include "viewer/ViewControls.h"
 #include "viewer/ViewerWidget.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
 
 namespace gratin::workbench {
 

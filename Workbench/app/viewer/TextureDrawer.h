@@ -6,9 +6,9 @@
 #include <QPointF>
 #include <QRect>
 
-#include "viewer/ViewSettings.h"
 #include "gratin/engine/gl/Program.h"
 #include "gratin/engine/gl/Texture.h"
+#include "viewer/ViewSettings.h"
 
 class QOpenGLContext;
 

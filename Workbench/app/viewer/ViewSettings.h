@@ -1,8 +1,9 @@
 #pragma once
 
-#include "gratin/engine/core/EnumNames.h"
 #include <QColor>
 #include <array>
+
+#include "gratin/engine/core/EnumNames.h"
 
 namespace gratin::workbench {
 
@@ -46,11 +47,14 @@ inline constexpr std::array<std::array<float, 3>, 5> kFalseColourStops{{
 }};
 
 /** @brief The names the viewer's menus show. */
-inline constexpr auto kChannelNames =
-    enumNames<Channel>("RGB", "R", "G", "B", "A", "Luminance");
+inline constexpr auto kChannelNames = enumNames<Channel>("RGB", "R", "G", "B", "A", "Luminance");
 inline constexpr auto kToneOperatorNames =
     enumNames<ToneOperator>("Clamp", "Reinhard", "Filmic (ACES fit)");
-inline const char* toString(Channel channel) { return kChannelNames(channel); }
-inline const char* toString(ToneOperator op) { return kToneOperatorNames(op); }
+inline const char* toString(Channel channel) {
+    return kChannelNames(channel);
+}
+inline const char* toString(ToneOperator op) {
+    return kToneOperatorNames(op);
+}
 
 }  // namespace gratin::workbench

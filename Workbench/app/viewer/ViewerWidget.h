@@ -7,8 +7,8 @@
 #include <functional>
 #include <optional>
 
-#include "viewer/ViewSettings.h"
 #include "gratin/engine/core/Camera.h"
+#include "viewer/ViewSettings.h"
 
 namespace gratin::workbench {
 

@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "gratin/engine/library/NodeLibrary.h"
 #include "gratin/engine/core/NodeRegistry.h"
+#include "gratin/engine/library/NodeLibrary.h"
 
 namespace gratin::nodes {
 

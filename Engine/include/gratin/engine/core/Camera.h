@@ -1,10 +1,9 @@
 #pragma once
 
-#include <optional>
-#include <string>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
+#include <string>
 
 namespace gratin {
 
@@ -15,9 +14,9 @@ namespace gratin {
 struct Camera {
     glm::vec3 target{0.f};
     float distance = 3.f;
-    float yaw = 0.6f;      ///< radians around z, 0 = looking along -x
-    float pitch = 0.5f;    ///< radians above the xy plane, clamped to just under +-pi/2
-    float fovY = 45.f;     ///< vertical field of view, degrees
+    float yaw = 0.6f;    ///< radians around z, 0 = looking along -x
+    float pitch = 0.5f;  ///< radians above the xy plane, clamped to just under +-pi/2
+    float fovY = 45.f;   ///< vertical field of view, degrees
 
     glm::vec3 eye() const;
     glm::mat4 view() const;

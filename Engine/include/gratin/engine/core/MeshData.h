@@ -1,21 +1,21 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/common.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <utility>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <glm/common.hpp>
-#include <glm/vec3.hpp>
 
 namespace gratin {
 
 /** @brief Triangle mesh data on the CPU: what readers produce and gl::Mesh uploads (no GL here). */
 struct MeshData {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;      ///< empty or one per position
-    std::vector<glm::vec2> texcoords;    ///< empty or one per position
-    std::vector<glm::vec3> tangents;     ///< empty or one per position (unit, orthogonal to the normal)
+    std::vector<glm::vec3> normals;    ///< empty or one per position
+    std::vector<glm::vec2> texcoords;  ///< empty or one per position
+    std::vector<glm::vec3>
+        tangents;  ///< empty or one per position (unit, orthogonal to the normal)
     std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 

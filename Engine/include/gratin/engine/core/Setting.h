@@ -21,12 +21,17 @@ enum class SettingType {
 };
 inline constexpr auto kSettingTypeNames =
     enumNames<SettingType>("file", "integer", "enum", "flag", "text", "size");
-inline const char* toString(SettingType type) { return kSettingTypeNames(type); }
+inline const char* toString(SettingType type) {
+    return kSettingTypeNames(type);
+}
 
 /** @brief What a file setting names, for the file picker and the catalogue. */
 enum class FileKind { Any, Image, Mesh, Volume, Terrain };
-inline constexpr auto kFileKindNames = enumNames<FileKind>("any", "image", "mesh", "volume", "terrain");
-inline const char* toString(FileKind kind) { return kFileKindNames(kind); }
+inline constexpr auto kFileKindNames =
+    enumNames<FileKind>("any", "image", "mesh", "volume", "terrain");
+inline const char* toString(FileKind kind) {
+    return kFileKindNames(kind);
+}
 
 /** @brief Whether the node reads the file or writes it (open or save dialog). */
 enum class FileMode { Read, Write };
@@ -60,7 +65,8 @@ public:
 
     /** @name Binding to the node's state (done once, by the node that declares the setting)
      *  @{ */
-    Setting& bindText(std::function<std::string()> get, std::function<void(const std::string&)> set);
+    Setting& bindText(std::function<std::string()> get,
+                      std::function<void(const std::string&)> set);
     Setting& bindInteger(std::function<int()> get, std::function<void(int)> set);
     Setting& bindFlag(std::function<bool()> get, std::function<void(bool)> set);
     Setting& bindSize(std::function<gratin::Size()> get, std::function<void(gratin::Size)> set);

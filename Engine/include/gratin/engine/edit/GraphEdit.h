@@ -162,7 +162,8 @@ private:
 /** @brief Unfolds a group (see ungroupNode()); undo rebuilds the group from its saved text. */
 class UngroupEdit final : public GraphEdit {
 public:
-    UngroupEdit(NodeId group, const NodeRegistry& registry) : m_group(group), m_registry(registry) {}
+    UngroupEdit(NodeId group, const NodeRegistry& registry)
+        : m_group(group), m_registry(registry) {}
     void apply(Graph& graph) override;
     void revert(Graph& graph) override;
     /** @brief Ids of the nodes taken out of the group, once applied. */

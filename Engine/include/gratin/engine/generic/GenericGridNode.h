@@ -33,7 +33,8 @@ private:
     int m_meshResolution = 0;
 };
 
-/** @brief A grid of @p quadsPerSide^2 quads over [-1, 1]^2 at z = 0, normals +z, texcoords [0, 1]. */
+/** @brief A grid of @p quadsPerSide^2 quads over [-1, 1]^2 at z = 0, normals +z, texcoords [0, 1].
+ */
 gl::MeshData makeGrid(int quadsPerSide);
 
 }  // namespace gratin

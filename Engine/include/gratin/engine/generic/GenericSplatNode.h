@@ -52,8 +52,8 @@ private:
     gl::RenderTargets m_targets;
     gl::VertexArray m_vao{gl::NoCreate};
     gl::Buffer m_positions{gl::NoCreate};
-    int m_splats = 0;      // splats in m_positions
-    Size m_splatGrid;      // the output size they were laid out for
+    int m_splats = 0;  // splats in m_positions
+    Size m_splatGrid;  // the output size they were laid out for
 };
 
 }  // namespace gratin

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <glm/vec4.hpp>
 #include <optional>
 #include <string>
-
-#include <glm/vec4.hpp>
 
 #include "gratin/engine/core/EnumNames.h"
 #include "gratin/engine/gl/Texture.h"
@@ -36,10 +35,18 @@ inline constexpr auto kDepthTestNames =
 inline constexpr auto kFilterNames = enumNames<gl::Filter>("nearest", "linear");
 inline constexpr auto kWrapNames = enumNames<gl::Wrap>("clamp", "repeat", "mirror", "border");
 
-inline const char* toString(Blend blend) { return kBlendNames(blend); }
-inline const char* toString(DepthTest depth) { return kDepthTestNames(depth); }
-inline const char* toString(gl::Filter filter) { return kFilterNames(filter); }
-inline const char* toString(gl::Wrap wrap) { return kWrapNames(wrap); }
+inline const char* toString(Blend blend) {
+    return kBlendNames(blend);
+}
+inline const char* toString(DepthTest depth) {
+    return kDepthTestNames(depth);
+}
+inline const char* toString(gl::Filter filter) {
+    return kFilterNames(filter);
+}
+inline const char* toString(gl::Wrap wrap) {
+    return kWrapNames(wrap);
+}
 
 namespace gl {
 /** @brief Sets the blend state of the current context for @p blend. */

@@ -1,16 +1,15 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
-#include <string>
-#include <unordered_map>
-#include <vector>
-
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "gratin/engine/core/EnumNames.h"
 #include "gratin/engine/core/Parameter.h"
@@ -21,9 +20,11 @@ namespace gratin::gl {
 enum class ShaderStage { Vertex, TessControl, TessEvaluation, Geometry, Fragment };
 
 /** @brief The names files and messages use. */
-inline constexpr auto kShaderStageNames = enumNames<ShaderStage>(
-    "vertex", "tess-control", "tess-evaluation", "geometry", "fragment");
-inline const char* toString(ShaderStage stage) { return kShaderStageNames(stage); }
+inline constexpr auto kShaderStageNames =
+    enumNames<ShaderStage>("vertex", "tess-control", "tess-evaluation", "geometry", "fragment");
+inline const char* toString(ShaderStage stage) {
+    return kShaderStageNames(stage);
+}
 
 struct ShaderSource {
     ShaderStage stage;

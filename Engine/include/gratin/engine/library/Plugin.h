@@ -38,21 +38,21 @@ struct PluginInfo {
 #define GRATIN_PLUGIN_ENTRY "gratin_plugin_info"
 
 /** Defines the entry point of a plugin named NAME whose types FUNCTION(NodeRegistry&) adds. */
-#define GRATIN_PLUGIN(NAME, FUNCTION)                                                          \
-    extern "C" __attribute__((visibility("default"))) const gratin::PluginInfo*               \
-    gratin_plugin_info() {                                                                     \
-        static const gratin::PluginInfo info{                                                  \
-            GRATIN_PLUGIN_ABI_VERSION, NAME,                                                   \
-            [](gratin::NodeRegistry* registry, char* error, std::size_t size) -> int {         \
-                try {                                                                          \
-                    FUNCTION(*registry);                                                       \
-                    return 0;                                                                  \
-                } catch (const std::exception& e) {                                            \
-                    std::snprintf(error, size, "%s", e.what());                                \
-                } catch (...) {                                                                \
-                    std::snprintf(error, size, "unknown exception");                           \
-                }                                                                              \
-                return 1;                                                                      \
-            }};                                                                                \
-        return &info;                                                                          \
+#define GRATIN_PLUGIN(NAME, FUNCTION)                                                  \
+    extern "C" __attribute__((visibility("default"))) const gratin::PluginInfo*        \
+    gratin_plugin_info() {                                                             \
+        static const gratin::PluginInfo info{                                          \
+            GRATIN_PLUGIN_ABI_VERSION, NAME,                                           \
+            [](gratin::NodeRegistry* registry, char* error, std::size_t size) -> int { \
+                try {                                                                  \
+                    FUNCTION(*registry);                                               \
+                    return 0;                                                          \
+                } catch (const std::exception& e) {                                    \
+                    std::snprintf(error, size, "%s", e.what());                        \
+                } catch (...) {                                                        \
+                    std::snprintf(error, size, "unknown exception");                   \
+                }                                                                      \
+                return 1;                                                              \
+            }};                                                                        \
+        return &info;                                                                  \
     }
