@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -294,4 +295,31 @@ TEST(PipelineFile, ImageLoaderSettingsAreChecked) {
     const std::string once = serializePipeline(*parsePipeline(with("file=\"\""), registry()));
     EXPECT_NE(once.find("file=\"\""), std::string::npos);
     EXPECT_EQ(serializePipeline(*parsePipeline(once, registry())), once);
+}
+
+TEST(PipelineFile, EveryCutAndFlippedByteOfTheExamplesIsAnErrorOrAPipeline) {
+    // Truncation at many offsets and bytes flipped at many places, over every example: parsing
+    // (settings, generic content, groups, curves) either gives a pipeline or a gratin::Error
+    // naming the file, never another exception or a crash.
+    int cases = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(GRATIN_EXAMPLES_DIR) / "pipelines")) {
+        if (entry.path().extension() != ".gratin") continue;
+        const std::string text = readFile(entry.path());
+        auto attempt = [&](const std::string& bad) {
+            ++cases;
+            try {
+                parsePipeline(bad, registry(), "cut.gratin");
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("cut.gratin"), std::string::npos) << e.what();
+            }
+        };
+        const std::size_t step = std::max<std::size_t>(1, text.size() / 97);
+        for (std::size_t at = 0; at < text.size(); at += step) {
+            attempt(text.substr(0, at));
+            std::string flipped = text;
+            flipped[at] = char(flipped[at] ^ 0x5a);
+            attempt(flipped);
+        }
+    }
+    EXPECT_GT(cases, 2000);
 }
