@@ -777,6 +777,27 @@ private slots:
         qunsetenv("GRATIN_NODE_PATH");
     }
 
+    /** A value the node refuses (a group port with a space) says why, and the field shows the
+     *  node's value again. */
+    void aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue() {
+        auto w = window(kExamples + "sharpen.gratin");
+        Document& doc = w->document();
+        const QString proxy = "sharpen/in image";
+        QVERIFY(doc.node(proxy));
+        const std::string port = doc.node(proxy)->settings().at("port").text();
+        NodeSettingsEditor editor(doc, proxy);
+        auto* field = editor.findChild<QLineEdit*>("setting-port");
+        QVERIFY(field);
+        QSignalSpy messages(&editor, &NodeSettingsEditor::message);
+        field->setText("two words");
+        emit field->editingFinished();
+        QCOMPARE(messages.count(), 1);
+        QVERIFY(messages.front().front().toString().contains("no spaces"));
+        QCOMPARE(field->text().toStdString(), port);
+        QCOMPARE(doc.node(proxy)->settings().at("port").text(), port);
+        QVERIFY(!doc.undoStack().canUndo());
+    }
+
     /** Issue 10: with the statue in the pipeline, undo re-reads no file and recompiles nothing
      *  it does not name. */
     void undoWithTheStatueInThePipelineReadsNoFile() {

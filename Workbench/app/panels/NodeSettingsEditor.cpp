@@ -7,6 +7,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLineEdit>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QToolButton>
 
@@ -144,7 +145,25 @@ void NodeSettingsEditor::set(const QString& setting, const QString& value) {
         m_doc.setSetting(m_node, setting, value);
     } catch (const Error& e) {
         emit message(QString::fromUtf8(e.what()));
+        showSetting(setting);  // refused: the field shows what the node has
     }
+}
+
+void NodeSettingsEditor::showSetting(const QString& setting) {
+    Node* n = m_doc.node(m_node);
+    const Setting* s = n ? n->settings().find(setting.toStdString()) : nullptr;
+    auto* field = findChild<QWidget*>("setting-" + setting);
+    if (!s || !field) return;
+    const QString value = QString::fromStdString(s->text());
+    const QSignalBlocker quiet(field);
+    if (auto* line = qobject_cast<QLineEdit*>(field))
+        line->setText(value);
+    else if (auto* spin = qobject_cast<QSpinBox*>(field))
+        spin->setValue(value.toInt());
+    else if (auto* combo = qobject_cast<QComboBox*>(field))
+        combo->setCurrentText(value);
+    else if (auto* check = qobject_cast<QCheckBox*>(field))
+        check->setChecked(value == "true");
 }
 
 void NodeSettingsEditor::setFile(const QString& path) {

@@ -42,6 +42,8 @@ private:
     void addSettingRow(QFormLayout* form, const Setting& setting);
     /** Sets declared setting @p setting (undoable); errors go to message(). */
     void set(const QString& setting, const QString& value);
+    /** Shows the node's current value of @p setting in its field. */
+    void showSetting(const QString& setting);
     void applySize();
     void addGenericSettings(QFormLayout* form, GenericNode& generic);
     /** Applies @p change to the generic node as an undoable edit labelled @p what. */
