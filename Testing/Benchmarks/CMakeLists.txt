@@ -27,31 +27,45 @@ target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::R
 vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES ${gratin_vtk_rendering})
 target_compile_definitions(gratin-bench-gbuffer PRIVATE GRATIN_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 
-add_test(NAME benchmark.solvers.smoke
-         COMMAND gratin-bench-solvers --benchmark_min_time=0 --benchmark_filter=/64)
-add_test(NAME benchmark.scheduling.smoke
-         COMMAND gratin-bench-scheduling --benchmark_min_time=0.01)
-add_test(NAME benchmark.pipeline.smoke
-         COMMAND gratin-bench-pipeline --benchmark_min_time=0 --benchmark_filter=/64/)
-set_tests_properties(benchmark.scheduling.smoke benchmark.pipeline.smoke benchmark.solvers.smoke
-                     PROPERTIES LABELS benchmark)
+# gratin_benchmark_smoke(NAME LABELS COMMAND...): one run through RunSmoke.cmake, which fails on
+# an error reported by a benchmark or on a run of no benchmark at all.
+function(gratin_benchmark_smoke name labels)
+    list(JOIN ARGN "@@" cmd)
+    add_test(NAME benchmark.${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}"
+                                            -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSmoke.cmake)
+    set_tests_properties(benchmark.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
+endfunction()
+
+gratin_benchmark_smoke(solvers.smoke benchmark
+    $<TARGET_FILE:gratin-bench-solvers> --benchmark_min_time=0 --benchmark_filter=/64)
+gratin_benchmark_smoke(scheduling.smoke benchmark
+    $<TARGET_FILE:gratin-bench-scheduling> --benchmark_min_time=0.01)
+gratin_benchmark_smoke(pipeline.smoke benchmark
+    $<TARGET_FILE:gratin-bench-pipeline> --benchmark_min_time=0 --benchmark_filter=/64/)
+# The smoke check can fail: a filter that matches nothing is a failure, not a pass.
+gratin_benchmark_smoke(smoke-fails-when-nothing-runs benchmark
+    $<TARGET_FILE:gratin-bench-scheduling> --benchmark_min_time=0 --benchmark_filter=^NoSuchBenchmark$)
+set_tests_properties(benchmark.smoke-fails-when-nothing-runs PROPERTIES WILL_FAIL TRUE)
 
 add_executable(gratin-bench-workbench WorkbenchBenchmark.cpp)
 target_link_libraries(gratin-bench-workbench PRIVATE gratin-workbench-ui gratin-test-support benchmark::benchmark)
-add_test(NAME benchmark.workbench.smoke
-         COMMAND gratin-bench-workbench --benchmark_min_time=0 --benchmark_filter=/64/)
-set_tests_properties(benchmark.workbench.smoke PROPERTIES LABELS "benchmark;x11"
-                     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+gratin_benchmark_smoke(workbench.smoke "benchmark;x11"
+    $<TARGET_FILE:gratin-bench-workbench> --benchmark_min_time=0 --benchmark_filter=/64/)
+set_tests_properties(benchmark.workbench.smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
     # The committed statue, small: once each, the counters show both drew it.
-    add_test(NAME benchmark.gbuffer.smoke
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-gbuffer>
-                     --benchmark_min_time=0 --mesh=${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp
-                     --size=128x128)
-    # A benchmark that reports an error (no display, not the same view) fails the test.
-    set_tests_properties(benchmark.gbuffer.smoke PROPERTIES LABELS "benchmark;gl"
-                         FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+    gratin_benchmark_smoke(gbuffer.smoke "benchmark;gl"
+        ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-gbuffer>
+        --benchmark_min_time=0 --mesh=${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp
+        --size=128x128)
+    # A benchmark that reports an error (here: a mesh file cut after its header, which the
+    # benchmarks turn into SkipWithError) fails the smoke test, though the program exits 0.
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cut.ply "ply\nformat ascii 1.0\nelement vertex 3\n")
+    gratin_benchmark_smoke(smoke-fails-on-a-benchmark-error "benchmark;gl"
+        ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-gbuffer>
+        --benchmark_min_time=0 --mesh=${CMAKE_CURRENT_BINARY_DIR}/cut.ply --size=32x32)
+    set_tests_properties(benchmark.smoke-fails-on-a-benchmark-error PROPERTIES WILL_FAIL TRUE)
 else()
     message(WARNING "xvfb-run not found: the g-buffer benchmark's smoke test is not added (install xvfb)")
 endif()

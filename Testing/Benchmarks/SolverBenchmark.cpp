@@ -50,6 +50,10 @@ GenericImageNode& addGenerator(Graph& graph, std::vector<std::string> outputs,
     return generator;
 }
 
+/** Both solvers must reach this max residual (the GPU's float32 multigrid gets about 1e-5 in 40
+ *  cycles at 64x64): a solver that stops converging is an error, not a slow benchmark. */
+constexpr double kMaxResidual = 1e-4;
+
 /** Max residual of the solution's red channel, on the CPU (for the report, not timed). */
 double residualOf(const Image& u, int n) {
     double worst = 0;
@@ -85,8 +89,10 @@ void BM_PoissonGpuMultigrid(benchmark::State& state) {
         graph.evaluate();
         glFinish();
     }
-    state.counters["residual"] =
+    const double residual =
         residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
+    state.counters["residual"] = residual;
+    if (!(residual < kMaxResidual)) state.SkipWithError("the GPU solver did not converge");
 }
 
 void BM_PoissonCpuEigenCG(benchmark::State& state) {
@@ -123,7 +129,9 @@ void BM_PoissonCpuEigenCG(benchmark::State& state) {
         u = cg.solve(b);
         benchmark::DoNotOptimize(u.data());
     }
-    state.counters["residual"] = (a * u - b).cwiseAbs().maxCoeff();
+    const double residual = (a * u - b).cwiseAbs().maxCoeff();
+    state.counters["residual"] = residual;
+    if (!(residual < kMaxResidual)) state.SkipWithError("the CPU solver did not converge");
     state.counters["iterations"] = double(cg.iterations());
 }
 
