@@ -53,9 +53,10 @@ case "${1:-}" in
     test)
         install_missing_packages
         build
-        # Tests that need X (workbench widgets, VTK windows) get a virtual display.
+        # Tests that need X (workbench widgets, VTK windows) get a virtual display. No test runs
+        # past its own TIMEOUT, or past 10 minutes when it has none.
         xvfb-run -a -s "-screen 0 1280x1024x24" \
-            ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)"
+            ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 600
         ;;
     *)
         echo "usage: $0 run|test" >&2

@@ -19,7 +19,7 @@ function(gratin_cli_test name exit)
     endif()
     add_test(NAME cli.${name}
              COMMAND ${run} "-DCMD=${cmd}" -DEXPECT_EXIT=${exit} ${extra} ${check})
-    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
 endfunction()
 
 gratin_cli_test(help 0 CMD ${gratin} --help STDOUT "usage: gratin <command>")

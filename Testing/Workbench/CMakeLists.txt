@@ -39,6 +39,6 @@ foreach(test_function
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.
     set_tests_properties(workbench.${test_function} PROPERTIES
-        LABELS "workbench;x11"
+        LABELS "workbench;x11" TIMEOUT 120
         ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_DATA_HOME=${workbench_test_home}/${test_function}/data;XDG_CONFIG_HOME=${workbench_test_home}/${test_function}/config")
 endforeach()

@@ -62,13 +62,27 @@ std::unique_ptr<NodeRegistry> loadTypes() {
     return nodes::loadNodeTypes(report);
 }
 
-/** Clicks @p button of the next message box that opens. */
+/** Clicks @p button of the next message box as soon as it is open (looked for every 20 ms,
+ *  however late it comes; given up after 30 s, when the test's own timeout is near). */
 void answerNextMessageBox(QMessageBox::StandardButton button) {
-    QTimer::singleShot(100, [button] {
-        for (QWidget* w : QApplication::topLevelWidgets())
-            if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible())
-                box->button(button)->click();
+    auto* poll = new QTimer;
+    auto* clock = new QElapsedTimer;
+    clock->start();
+    QObject::connect(poll, &QTimer::timeout, [poll, clock, button] {
+        bool answered = false;
+        for (QWidget* w : QApplication::topLevelWidgets()) {
+            auto* box = qobject_cast<QMessageBox*>(w);
+            if (answered || !box || !box->isVisible() || !box->button(button)) continue;
+            box->button(button)->click();
+            answered = true;
+        }
+        if (answered || clock->elapsed() > 30000) {
+            poll->stop();
+            poll->deleteLater();
+            delete clock;
+        }
     });
+    poll->start(20);
 }
 
 }  // namespace
@@ -106,6 +120,7 @@ private:
         QElapsedTimer clock;
         clock.start();
         while (pending() && clock.elapsed() < 10000) QTest::qWait(20);
+        if (pending()) QFAIL("an evaluation still pending after 10 s");
         QTest::qWait(20);  // the repaints that follow an evaluation
     }
 
