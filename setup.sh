@@ -53,6 +53,8 @@ case "${1:-}" in
     test)
         install_missing_packages
         build
+        [ -d ../shared/data ] || echo "setup: ../shared/data not found: the tests on the shared" \
+            "data sets (real meshes, HDR and photos) are skipped; see Testing/README.md"
         # Tests that need X (workbench widgets, VTK windows) get a virtual display. No test runs
         # past its own TIMEOUT, or past 10 minutes when it has none.
         xvfb-run -a -s "-screen 0 1280x1024x24" \

@@ -5,6 +5,8 @@ include(GoogleTest)
 add_library(gratin-test-support STATIC Support/TestNodes.cpp Support/BuiltinRegistry.cpp
             Support/RawImageFiles.cpp)
 target_include_directories(gratin-test-support PUBLIC Support)
+target_compile_definitions(gratin-test-support PUBLIC
+    GRATIN_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 target_link_libraries(gratin-test-support PUBLIC Gratin::Engine Gratin::Nodes)
 add_dependencies(gratin-test-support gratin-filters)
 
@@ -33,7 +35,13 @@ vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDa
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
-gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Where the shared data must be (CI sets GRATIN_REQUIRE_SHARED_DATA=1), a missing data set fails
+# the tests that need it instead of skipping them.
+add_test(NAME shared-data.missing-fails-when-required
+         COMMAND gratin-unit-tests --gtest_filter=ImageFileSharedData.ChelseaRgb8Png)
+set_tests_properties(shared-data.missing-fails-when-required PROPERTIES WILL_FAIL TRUE
+    ENVIRONMENT "GRATIN_SHARED_DATA=${CMAKE_CURRENT_BINARY_DIR}/no-shared-data;GRATIN_REQUIRE_SHARED_DATA=1")
 
 add_subdirectory(Plugins)
 target_compile_definitions(gratin-unit-tests PRIVATE

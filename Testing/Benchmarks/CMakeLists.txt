@@ -16,7 +16,6 @@ add_executable(gratin-bench-meshes MeshLoadBenchmark.cpp GlBenchmarkMain.cpp Ben
 target_link_libraries(gratin-bench-meshes PRIVATE gratin-test-support Gratin::Readers VTK::IOGeometry VTK::IOPLY
                       benchmark::benchmark)
 vtk_module_autoinit(TARGETS gratin-bench-meshes MODULES VTK::IOGeometry VTK::IOPLY)
-target_compile_definitions(gratin-bench-meshes PRIVATE GRATIN_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 
 # The object node's g-buffer pass against VTK's vtkPolyDataMapper: the only target that links
 # VTK's rendering modules; VTK renders through GLX, so it runs under Xvfb.
@@ -25,7 +24,6 @@ list(TRANSFORM GRATIN_VTK_RENDERING_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin
 target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::Readers VTK::CommonDataModel
                       ${gratin_vtk_rendering} benchmark::benchmark)
 vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES ${gratin_vtk_rendering})
-target_compile_definitions(gratin-bench-gbuffer PRIVATE GRATIN_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 
 # gratin_benchmark_smoke(NAME LABELS COMMAND...): one run through RunSmoke.cmake, which fails on
 # an error reported by a benchmark or on a run of no benchmark at all.

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "RawImageFiles.h"
+#include "SharedData.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/io/ImageFile.h"
 
@@ -138,12 +139,6 @@ void expectBitExact(const Image& expected, const Image& actual) {
     EXPECT_EQ(std::memcmp(expected.pixels.data(), actual.pixels.data(),
                           expected.pixels.size() * sizeof(float)),
               0);
-}
-
-fs::path sharedDataDir() {
-    // The shared folder sits beside the repository: <repo>/../shared/data.
-    return (fs::path(GRATIN_EXAMPLES_DIR).parent_path().parent_path() / "shared" / "data")
-        .lexically_normal();
 }
 
 float decoded8(int byte) {
@@ -476,7 +471,7 @@ TEST_F(ImageFileTest, PngPaletteWithTransparency) {
 
 TEST(ImageFileSharedData, BrightRingsHalfExr) {
     const fs::path file = sharedDataDir() / "hdr" / "BrightRings.exr";
-    if (!fs::exists(file)) GTEST_SKIP() << "shared test data not found: " << file;
+    GRATIN_REQUIRE_SHARED_DATA(file);
     const Image image = readImage(file.string());
     ASSERT_EQ(image.width, 800);
     ASSERT_EQ(image.height, 800);
@@ -508,9 +503,9 @@ TEST(ImageFileSharedData, EveryCompressionAndLayoutReads) {
                           {"hdr/BrightRings.exr", 800, 800},
                           {"hdr/Rec709.exr", 610, 406},
                           {"photos/coffee.png", 600, 400}};
+    for (const Case& c : cases) GRATIN_REQUIRE_SHARED_DATA(sharedDataDir() / c.file);
     for (const Case& c : cases) {
         const fs::path file = sharedDataDir() / c.file;
-        if (!fs::exists(file)) GTEST_SKIP() << "shared test data not found: " << file;
         const Image image = readImage(file.string());
         EXPECT_EQ(image.width, c.width) << c.file;
         EXPECT_EQ(image.height, c.height) << c.file;
@@ -522,7 +517,7 @@ TEST(ImageFileSharedData, EveryCompressionAndLayoutReads) {
 
 TEST(ImageFileSharedData, ChelseaRgb8Png) {
     const fs::path file = sharedDataDir() / "photos" / "chelsea.png";
-    if (!fs::exists(file)) GTEST_SKIP() << "shared test data not found: " << file;
+    GRATIN_REQUIRE_SHARED_DATA(file);
     const Image image = readImage(file.string());
     ASSERT_EQ(image.width, 451);
     ASSERT_EQ(image.height, 300);

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "TempDir.h"
+#include "SharedData.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/ImageReader.h"
 
@@ -16,9 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sharedData() {
-    return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data";
-}
+fs::path sharedData() { return gratin::testing::sharedDataDir(); }
 
 /** A 4x2 VTK image whose top row (VTK's y = 1) is bright and bottom row dark. */
 vtkNew<vtkImageData> topBright(int type, int components) {
@@ -87,7 +86,7 @@ TEST(ImageReader, FloatTiffKeepsItsValues) {
 }
 
 TEST(ImageReader, RealFilesFromTheSharedData) {
-    if (!fs::exists(sharedData())) GTEST_SKIP() << "shared test data not found: " << sharedData();
+    GRATIN_REQUIRE_SHARED_DATA(sharedData());
     const Image rocket = readers::readImageFile((sharedData() / "photos" / "rocket.jpg").string());
     EXPECT_EQ(rocket.width, 640);
     EXPECT_EQ(rocket.height, 427);
@@ -118,18 +117,12 @@ TEST(ImageReader, BadFilesAreErrorsNamingTheFile) {
     expectError(tiff, "TIFF file");
     expectError((dir.path / "picture.bmp").string(),
                 "unsupported image file type '.bmp' (supported: .exr");
-    if (fs::exists(sharedData())) {
-        // A JPEG cut in the middle.
-        std::ifstream in(sharedData() / "photos" / "rocket.jpg", std::ios::binary);
-        std::string head(3000, '\0');
-        in.read(head.data(), std::streamsize(head.size()));
-        const std::string cut = (dir.path / "cut.jpg").string();
-        std::ofstream(cut, std::ios::binary) << head;
-        try {
-            const Image image = readers::readImageFile(cut);
-            ADD_FAILURE() << "a truncated JPEG read as " << image.width << "x" << image.height;
-        } catch (const Error& e) {
-            EXPECT_NE(std::string(e.what()).find("cut.jpg"), std::string::npos) << e.what();
-        }
+    // A JPEG cut in the middle (the first 3000 bytes of the shared rocket.jpg, committed).
+    const std::string cut = std::string(GRATIN_TEST_DATA_DIR) + "/Bad/rocket-cut.jpg";
+    try {
+        const Image image = readers::readImageFile(cut);
+        ADD_FAILURE() << "a truncated JPEG read as " << image.width << "x" << image.height;
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("rocket-cut.jpg"), std::string::npos) << e.what();
     }
 }

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "TempDir.h"
+#include "SharedData.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/MeshReader.h"
 
@@ -13,9 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sharedMeshes() {
-    return fs::path(GRATIN_EXAMPLES_DIR) / ".." / ".." / "shared" / "data" / "meshes";
-}
+fs::path sharedMeshes() { return gratin::testing::sharedDataDir() / "meshes"; }
 
 void expectError(const std::string& path, const std::string& fragment) {
     try {
@@ -44,8 +43,7 @@ TEST(MeshReader, TheCommittedScanReadsWithNormals) {
 }
 
 TEST(MeshReader, EveryFormatOfTheSharedMeshes) {
-    if (!fs::exists(sharedMeshes()))
-        GTEST_SKIP() << "shared test data not found: " << sharedMeshes();
+    GRATIN_REQUIRE_SHARED_DATA(sharedMeshes());
     const std::pair<const char*, std::size_t> meshes[] = {{"bunny.ply", 69451},
                                                           {"armadillo.obj", 86482},
                                                           {"masif_2V9T_B.ply", 8272},
@@ -69,20 +67,13 @@ TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
     const std::string points = (dir.path / "points.obj").string();
     std::ofstream(points) << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     expectError(points, "the mesh has no triangles");
-    if (fs::exists(sharedMeshes())) {
-        // The bunny cut after its header and a few vertices.
-        std::ifstream in(sharedMeshes() / "bunny.ply", std::ios::binary);
-        std::string head(2000, '\0');
-        in.read(head.data(), std::streamsize(head.size()));
-        const std::string cut = (dir.path / "cut.ply").string();
-        std::ofstream(cut, std::ios::binary) << head;
-        try {
-            const MeshData mesh = readers::readMesh(cut);
-            ADD_FAILURE() << "a truncated PLY read with " << mesh.indices.size() / 3
-                          << " triangles";
-        } catch (const Error& e) {
-            EXPECT_NE(std::string(e.what()).find("cut.ply"), std::string::npos) << e.what();
-        }
+    // The bunny cut after its header and a few vertices (its first 2000 bytes, committed).
+    const std::string cut = std::string(GRATIN_TEST_DATA_DIR) + "/Bad/bunny-cut.ply";
+    try {
+        const MeshData mesh = readers::readMesh(cut);
+        ADD_FAILURE() << "a truncated PLY read with " << mesh.indices.size() / 3 << " triangles";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("bunny-cut.ply"), std::string::npos) << e.what();
     }
 }
 
