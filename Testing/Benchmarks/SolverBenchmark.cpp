@@ -89,8 +89,7 @@ void BM_PoissonGpuMultigrid(benchmark::State& state) {
         graph.evaluate();
         glFinish();
     }
-    const double residual =
-        residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
+    const double residual = residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
     state.counters["residual"] = residual;
     if (!(residual < kMaxResidual)) state.SkipWithError("the GPU solver did not converge");
 }

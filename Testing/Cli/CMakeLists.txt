@@ -96,6 +96,22 @@ gratin_cli_test(regression-catches-a-change 1
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/changed.png
         -DTHRESHOLD=0.005 "-DARGS=--set%%rings.frequency=13" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
     STDERR "differs from")
+# A small block far off (4x4 black pixels, every channel's RMSE still <= 0.005) is caught by the
+# outlier count; a missing baseline is an error, not a difference.
+gratin_cli_test(regression-catches-a-local-defect 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${CMAKE_SOURCE_DIR}/Testing/Data/local-defect.gratin
+        -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/defect.png
+        -DTHRESHOLD=0.005 "-DARGS=--set%%defect.side=4" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "16 outlier pixels > 2.*differs from")
+gratin_cli_test(regression-without-defect-passes 0
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${CMAKE_SOURCE_DIR}/Testing/Data/local-defect.gratin
+        -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/no-defect.png
+        -DTHRESHOLD=0.005 "-DARGS=--set%%defect.side=0" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake)
+gratin_cli_test(regression-missing-baseline-is-an-error 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
+        -DBASELINE=${baselines}/no-such-baseline.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/orphan.png
+        -DTHRESHOLD=0.005 -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "cannot compare")
 gratin_cli_test(render-size-option 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/small.png

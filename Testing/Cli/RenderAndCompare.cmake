@@ -4,7 +4,9 @@
 #   PIPELINE   .gratin file
 #   BASELINE   reference PNG or EXR
 #   OUTPUT     where to write the render (its folder is created)
-#   THRESHOLD  largest RMSE that passes
+#   THRESHOLD  largest RMSE of any one channel that passes
+#   MAX_OUTLIERS  most pixels that may differ by more than 0.25 in a channel (default 2: a
+#              rasterizer may place an edge pixel differently; a block far off never passes)
 #   ARGS       extra render arguments (optional, joined with "%%", so the whole call can itself be nested in a RunAndCheck test)
 string(REPLACE "%%" ";" ARGS "${ARGS}")
 get_filename_component(out_dir ${OUTPUT} DIRECTORY)
@@ -16,11 +18,17 @@ if(NOT status EQUAL 0)
     message(FATAL_ERROR "render failed with status ${status}")
 endif()
 string(REGEX REPLACE "\\.[^.]*$" "-diff.png" diff ${OUTPUT})
+if(NOT DEFINED MAX_OUTLIERS)
+    set(MAX_OUTLIERS 2)
+endif()
 execute_process(COMMAND ${GRATIN} compare ${OUTPUT} ${BASELINE} --threshold ${THRESHOLD}
-                        --diff ${diff} --diff-scale 10
+                        --max-outliers ${MAX_OUTLIERS} --diff ${diff} --diff-scale 10
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("compare: ${status}\n${out}${err}")
-if(NOT status EQUAL 0)
+# 1 is "differs", 2 "could not compare": a negative test must not pass for the wrong reason.
+if(status EQUAL 1)
     message(FATAL_ERROR "${OUTPUT} differs from ${BASELINE}; see ${diff}. If the new image is "
                         "right, look at it, then run Testing/update-baselines.sh")
+elseif(NOT status EQUAL 0)
+    message(FATAL_ERROR "cannot compare ${OUTPUT} with ${BASELINE} (status ${status}): ${err}")
 endif()

@@ -24,11 +24,11 @@ inline bool sharedDataRequired() {
 }  // namespace gratin::testing
 
 /** Skips the test (fails it when GRATIN_REQUIRE_SHARED_DATA=1) when @p path does not exist. */
-#define GRATIN_REQUIRE_SHARED_DATA(path)                                              \
-    do {                                                                              \
-        if (!std::filesystem::exists(path)) {                                         \
-            if (::gratin::testing::sharedDataRequired())                              \
-                FAIL() << "shared test data not found (required): " << (path);        \
-            GTEST_SKIP() << "shared test data not found: " << (path);                 \
-        }                                                                             \
+#define GRATIN_REQUIRE_SHARED_DATA(path)                                       \
+    do {                                                                       \
+        if (!std::filesystem::exists(path)) {                                  \
+            if (::gratin::testing::sharedDataRequired())                       \
+                FAIL() << "shared test data not found (required): " << (path); \
+            GTEST_SKIP() << "shared test data not found: " << (path);          \
+        }                                                                      \
     } while (false)

@@ -30,6 +30,23 @@ TEST(ImageCompare, IdenticalImages) {
     EXPECT_GT(d.psnr, 0.0);
 }
 
+TEST(ImageCompare, ASmallBlockFarOffIsCountedThoughTheRmseIsSmall) {
+    Image a(64, 64);
+    Image b = a;
+    for (int y = 10; y < 14; ++y)
+        for (int x = 20; x < 24; ++x)
+            b.pixel(x, y)[0] = 0.75f;  // 4x4 pixels, red only (exact in float)
+    b.pixel(40, 40)[2] = 0.2f;         // one pixel off by less than the outlier threshold
+    const ImageDifference d = compareImages(a, b);
+    EXPECT_EQ(d.outliers, 16);
+    EXPECT_DOUBLE_EQ(d.channelRmse[0], std::sqrt(16 * 0.5625 / 4096.0));
+    EXPECT_NEAR(d.channelRmse[2], std::sqrt(0.04 / 4096.0), 1e-9);
+    EXPECT_EQ(d.channelRmse[1], 0.0);
+    EXPECT_DOUBLE_EQ(d.worstChannelRmse(), d.channelRmse[0]);
+    EXPECT_LT(d.rmse, d.worstChannelRmse()) << "the average over RGBA hides the red block";
+    EXPECT_EQ(compareImages(a, b, 0.1).outliers, 17) << "a lower threshold counts the blue pixel";
+}
+
 TEST(ImageCompare, OneKnownPixelDifference) {
     const Image a = makeImage(4, 3);
     Image b = a;

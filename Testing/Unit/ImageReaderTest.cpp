@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "TempDir.h"
 #include "SharedData.h"
+#include "TempDir.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/ImageReader.h"
 
@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sharedData() { return gratin::testing::sharedDataDir(); }
+fs::path sharedData() {
+    return gratin::testing::sharedDataDir();
+}
 
 /** A 4x2 VTK image whose top row (VTK's y = 1) is bright and bottom row dark. */
 vtkNew<vtkImageData> topBright(int type, int components) {

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 
-#include "TempDir.h"
 #include "SharedData.h"
+#include "TempDir.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/MeshReader.h"
 
@@ -14,7 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sharedMeshes() { return gratin::testing::sharedDataDir() / "meshes"; }
+fs::path sharedMeshes() {
+    return gratin::testing::sharedDataDir() / "meshes";
+}
 
 void expectError(const std::string& path, const std::string& fragment) {
     try {

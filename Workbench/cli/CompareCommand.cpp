@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "CommandLine.h"
 #include "gratin/engine/core/Error.h"
@@ -12,17 +14,23 @@ namespace gratin::cli {
 namespace {
 
 const char* kHelp =
-    "usage: gratin compare A B [--threshold T] [--diff FILE] [--diff-scale S]\n"
+    "usage: gratin compare A B [--threshold T] [--max-outliers N [--outlier-threshold D]]\n"
+    "                          [--diff FILE] [--diff-scale S]\n"
     "\n"
-    "Compares two images (EXR or PNG) of the same size over all RGBA components and prints the\n"
-    "RMSE, the largest absolute difference with its pixel, and the PSNR (peak 1.0).\n"
+    "Compares two images (EXR or PNG) of the same size and prints the RMSE over all RGBA\n"
+    "components, the worst channel's RMSE, the largest absolute difference with its pixel, the\n"
+    "PSNR (peak 1.0) and how many pixels differ by more than D in some channel.\n"
     "\n"
     "options:\n"
-    "  --threshold T   largest RMSE that passes (default 0.001)\n"
-    "  --diff FILE     write |A - B| * S as an image (EXR or PNG)\n"
-    "  --diff-scale S  scale of the difference image (default 1)\n"
+    "  --threshold T          largest RMSE of any one channel that passes (default 0.001)\n"
+    "  --max-outliers N       also fail when more than N pixels differ by more than D (a small\n"
+    "                         block far off, which an RMSE averages away); default: no limit\n"
+    "  --outlier-threshold D  what an outlier differs by (default 0.25)\n"
+    "  --diff FILE            write |A - B| * S as an image (EXR or PNG)\n"
+    "  --diff-scale S         scale of the difference image (default 1)\n"
     "\n"
-    "Exit status: 0 pass, 1 fail (RMSE above T, or sizes differ), 2 error (unreadable file...).\n";
+    "Exit status: 0 pass, 1 fail (a channel's RMSE above T, too many outliers, or sizes\n"
+    "differ), 2 error (unreadable file...).\n";
 
 double parseNumber(const std::string& option, const std::string& text) {
     double value = 0.0;
@@ -36,12 +44,23 @@ double parseNumber(const std::string& option, const std::string& text) {
 }  // namespace
 
 int runCompare(const std::vector<std::string>& rawArgs) {
-    const CommandSpec spec{"compare", kHelp, {"--threshold", "--diff", "--diff-scale"},
-                           {},        2,     "two image files"};
+    const CommandSpec spec{
+        "compare",
+        kHelp,
+        {"--threshold", "--max-outliers", "--outlier-threshold", "--diff", "--diff-scale"},
+        {},
+        2,
+        "two image files"};
     return runCommand(spec, rawArgs, [](const Arguments& args) {
         const double threshold =
             parseNumber("--threshold", args.value("--threshold").value_or("0.001"));
         const double scale = parseNumber("--diff-scale", args.value("--diff-scale").value_or("1"));
+        const double outlierThreshold =
+            parseNumber("--outlier-threshold", args.value("--outlier-threshold").value_or("0.25"));
+        const std::optional<double> maxOutliers =
+            args.has("--max-outliers")
+                ? std::optional(parseNumber("--max-outliers", *args.value("--max-outliers")))
+                : std::nullopt;
         const Image a = readImage(args.positionals()[0]);
         const Image b = readImage(args.positionals()[1]);
         if (a.width != b.width || a.height != b.height) {
@@ -49,7 +68,7 @@ int runCompare(const std::vector<std::string>& rawArgs) {
                       << "x" << b.height << "\n";
             return kFailure;
         }
-        const ImageDifference d = compareImages(a, b);
+        const ImageDifference d = compareImages(a, b, outlierThreshold);
         static const char* channels = "RGBA";
         char line[256];
         std::snprintf(line, sizeof line,
@@ -57,14 +76,28 @@ int runCompare(const std::vector<std::string>& rawArgs) {
                       d.rmse, d.maxAbs, d.maxX, d.maxY, channels[d.maxChannel],
                       std::isinf(d.psnr) ? "inf" : std::to_string(d.psnr).c_str());
         std::cout << line;
+        const int worst = int(std::max_element(d.channelRmse.begin(), d.channelRmse.end()) -
+                              d.channelRmse.begin());
+        std::snprintf(line, sizeof line,
+                      "worst channel %c RMSE %.6g  %d pixels off by more than %g\n",
+                      channels[worst], d.worstChannelRmse(), d.outliers, outlierThreshold);
+        std::cout << line;
         if (auto diff = args.value("--diff"))
             writeImage(*diff, differenceImage(a, b, float(scale)));
-        if (d.rmse <= threshold) {
-            std::cout << "PASS (RMSE <= " << threshold << ")\n";
-            return kSuccess;
+        bool pass = true;
+        if (d.worstChannelRmse() > threshold) {
+            std::cout << "FAIL (channel " << channels[worst] << " RMSE > " << threshold << ")\n";
+            pass = false;
         }
-        std::cout << "FAIL (RMSE > " << threshold << ")\n";
-        return kFailure;
+        if (maxOutliers && d.outliers > *maxOutliers) {
+            std::cout << "FAIL (" << d.outliers << " outlier pixels > " << *maxOutliers << ")\n";
+            pass = false;
+        }
+        if (!pass) return kFailure;
+        std::cout << "PASS (every channel's RMSE <= " << threshold
+                  << (maxOutliers ? ", outliers <= " + std::to_string(int(*maxOutliers)) : "")
+                  << ")\n";
+        return kSuccess;
     });
 }
 

@@ -1,5 +1,6 @@
 #include "gratin/engine/core/ImageCompare.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -47,17 +48,25 @@ float toFloat(double v) {
 
 }  // namespace
 
-ImageDifference compareImages(const Image& a, const Image& b) {
+double ImageDifference::worstChannelRmse() const {
+    return *std::max_element(channelRmse.begin(), channelRmse.end());
+}
+
+ImageDifference compareImages(const Image& a, const Image& b, double outlierThreshold) {
     checkComparable(a, b);
     ImageDifference result;
     double sumOfSquares = 0.0;
+    std::array<double, 4> channelSums{};
     for (int y = 0; y < a.height; ++y) {
         const float* pa = a.pixel(0, y);
         const float* pb = b.pixel(0, y);
         for (int x = 0; x < a.width; ++x) {
+            bool outlier = false;
             for (int c = 0; c < 4; ++c, ++pa, ++pb) {
                 const double d = componentDifference(*pa, *pb);
                 sumOfSquares += d * d;
+                channelSums[std::size_t(c)] += d * d;
+                outlier = outlier || d > outlierThreshold;
                 // Strictly greater: the first pixel in reading order wins ties.
                 if (d > result.maxAbs) {
                     result.maxAbs = d;
@@ -66,10 +75,13 @@ ImageDifference compareImages(const Image& a, const Image& b) {
                     result.maxChannel = c;
                 }
             }
+            result.outliers += outlier ? 1 : 0;
         }
     }
     const double count = double(a.pixels.size());
     result.rmse = count > 0 ? std::sqrt(sumOfSquares / count) : 0.0;
+    for (std::size_t c = 0; c < 4; ++c)
+        result.channelRmse[c] = count > 0 ? std::sqrt(channelSums[c] / (count / 4)) : 0.0;
     result.psnr = result.rmse > 0 ? 20.0 * std::log10(1.0 / result.rmse)
                                   : std::numeric_limits<double>::infinity();
     return result;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+
 #include "gratin/engine/core/Image.h"
 
 namespace gratin {
@@ -12,7 +14,16 @@ struct ImageDifference {
     int maxY = 0;         ///< pixel (row, 0 = top) of that largest difference
     int maxChannel = 0;   ///< channel (0 R, 1 G, 2 B, 3 A) of that largest difference
     double psnr = 0.0;    ///< 20 log10(1 / rmse) in dB (peak 1.0); +infinity when identical
+    std::array<double, 4> channelRmse{};  ///< RMSE of R, G, B and A alone
+    /** @brief Pixels where some component differs by more than the outlier threshold: a small
+     *         block far off, which an RMSE over the whole image averages away. */
+    int outliers = 0;
+    /** @brief The largest of channelRmse. */
+    double worstChannelRmse() const;
 };
+
+/** @brief The outlier threshold compareImages() uses unless told otherwise. */
+inline constexpr double kDefaultOutlierThreshold = 0.25;
 
 /**
  * @brief Compares two images of the same size.
@@ -23,7 +34,8 @@ struct ImageDifference {
  * (top row first, then x, then channel).
  * @throws Error when the sizes differ (the message gives both sizes).
  */
-ImageDifference compareImages(const Image& a, const Image& b);
+ImageDifference compareImages(const Image& a, const Image& b,
+                              double outlierThreshold = kDefaultOutlierThreshold);
 
 /**
  * @brief |a - b| per component, multiplied by @p scale, alpha set to 1, for looking at where
