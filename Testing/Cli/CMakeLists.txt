@@ -112,6 +112,23 @@ gratin_cli_test(regression-missing-baseline-is-an-error 1
         -DBASELINE=${baselines}/no-such-baseline.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/orphan.png
         -DTHRESHOLD=0.005 -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
     STDERR "cannot compare")
+# Several valid baselines: a wrong NAME.png and a right NAME_1.png beside it pass, and say which
+# matched; with only the wrong one the test fails.
+set(alternative ${CMAKE_CURRENT_BINARY_DIR}/alternative-baselines)
+file(MAKE_DIRECTORY ${alternative}/two ${alternative}/one)
+configure_file(${baselines}/blend.png ${alternative}/two/pattern.png COPYONLY)
+configure_file(${baselines}/pattern.png ${alternative}/two/pattern_1.png COPYONLY)
+configure_file(${baselines}/blend.png ${alternative}/one/pattern.png COPYONLY)
+gratin_cli_test(regression-second-baseline-matches 0
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
+        -DBASELINE=${alternative}/two/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/alternative.png
+        -DTHRESHOLD=0.005 -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "matches [^\n]*pattern_1.png")
+gratin_cli_test(regression-only-a-wrong-baseline-fails 1
+    CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
+        -DBASELINE=${alternative}/one/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/wrong.png
+        -DTHRESHOLD=0.005 -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
+    STDERR "differs from")
 gratin_cli_test(render-size-option 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/small.png
