@@ -3,6 +3,7 @@
 #include <QDateTime>
 
 #include "document/Document.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 
@@ -19,15 +20,22 @@ GraphEditCommand::GraphEditCommand(Document& doc, const QString& label,
     : QUndoCommand(label), m_doc(doc), m_edit(std::move(edit)), m_groupPath(std::move(groupPath)) {}
 
 void GraphEditCommand::undo() {
-    m_doc.gpu().makeCurrent();  // nodes may free or make GL objects
-    m_edit->revert(m_doc.graphAt(m_groupPath));
-    m_doc.structureEdited();
+    run(&GraphEdit::revert, "undo");
 }
 
 void GraphEditCommand::redo() {
     if (std::exchange(m_done, false)) return;  // pushed after the edit was made
-    m_doc.gpu().makeCurrent();
-    m_edit->apply(m_doc.graphAt(m_groupPath));
+    run(&GraphEdit::apply, "redo");
+}
+
+void GraphEditCommand::run(void (GraphEdit::*step)(Graph&), const char* what) {
+    m_doc.gpu().makeCurrent();  // nodes may free or make GL objects
+    try {
+        (m_edit.get()->*step)(m_doc.graphAt(m_groupPath));
+    } catch (const std::exception& e) {
+        // Qt's undo stack cannot hear of a failure: say it, and keep the application alive.
+        logError(std::string("cannot ") + what + " '" + text().toStdString() + "': " + e.what());
+    }
     m_doc.structureEdited();
 }
 

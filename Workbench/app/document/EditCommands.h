@@ -33,6 +33,8 @@ public:
     void redo() override;
 
 private:
+    void run(void (GraphEdit::*step)(Graph&), const char* what);
+
     Document& m_doc;
     std::unique_ptr<GraphEdit> m_edit;
     QString m_groupPath;
