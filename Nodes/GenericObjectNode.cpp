@@ -36,6 +36,9 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
 
 void GenericObjectNode::setMeshFile(std::string path) {
     if (path == m_file) return;
+    // Another mesh is framed anew (a saved camera fits the mesh it was saved with); the same file
+    // named from another folder (Save As) keeps the camera.
+    if (resolvePath(path) != resolvePath(m_file)) m_cameraFromFile = false;
     m_file = std::move(path);
     markDirty();
 }

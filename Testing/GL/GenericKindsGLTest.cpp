@@ -270,6 +270,26 @@ TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
     EXPECT_NE(object.error().find("nothing.ply"), std::string::npos) << object.error();
 }
 
+TEST_F(GenericKindsTest, AnotherMeshIsFramedAndTheFilesCameraKeptForItsOwnMesh) {
+    // The statue example keeps the camera saved with it; pointed at another mesh (as
+    // `gratin render --set angel:mesh=...` does), the new mesh is framed.
+    auto graph = loadPipeline(std::string(GRATIN_EXAMPLES_DIR) + "/pipelines/object.gratin",
+                              gratin::testing::builtinRegistry());
+    auto& object = dynamic_cast<nodes::GenericObjectNode&>(*graph->findNode("angel"));
+    const Camera saved = object.camera();
+    ASSERT_EQ(graph->evaluate().failed, 0) << object.error();
+    EXPECT_EQ(object.camera().format(), saved.format()) << "the file's camera, not a new frame";
+    object.setSetting("mesh", std::string(GRATIN_TEST_DATA_DIR) + "/tetrahedron.obj");
+    ASSERT_EQ(graph->evaluate().failed, 0) << object.error();
+    EXPECT_EQ(object.triangleCount(), 4u);
+    EXPECT_LT(object.camera().distance, 20.f) << "framed on the tetrahedron (side 2.8)";
+    const Image out = gl::readbackImage(*object.outputTexture(0));
+    int covered = 0;
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) covered += out.pixel(x, y)[3] > 0.5f;
+    EXPECT_GT(covered, out.width * out.height / 20) << "the tetrahedron is seen";
+}
+
 TEST_F(GenericKindsTest, Figure8SplatsMakeAJointHistogramWhoseCountsAddUp) {
     const Image image = noise(16, 8);
     Graph graph;
