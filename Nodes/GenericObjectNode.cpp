@@ -20,7 +20,8 @@ std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
         "gets inVertex, inNormal, inTexcoord and the camera's model, view, proj, normalMatrix;\n"
         "several outputs make a g-buffer (normals, depth, positions...). Optional tessellation\n"
         "control and evaluation stages (patches of 3 vertices) and geometry stage are used when\n"
-        "they hold code. A new node frames the mesh; the camera is saved with the node.";
+        "they hold code. A new node, or another mesh file, frames the mesh; the camera is saved\n"
+        "with the node.";
     info.outputs = {"color"};
     return makeNodeHandle<GenericObjectNode>(std::move(info));
 }
