@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 
 #include "BuiltinRegistry.h"
@@ -65,6 +67,36 @@ std::unique_ptr<Graph> chainPipeline() {
     return graph;
 }
 
+/** The chain's output at texel (i, j) computed on the CPU: the blur's four diagonal samples fall
+ *  on texel centres, so no filtering is involved. */
+std::array<float, 4> chainPixel(int i, int j, float gain) {
+    auto gen = [](int x, int y) {
+        const float u = (float(x) + 0.5f) / 32.f, v = (float(y) + 0.5f) / 24.f;
+        return std::array<float, 4>{u, v, std::sin(40.f * u), 1.f};
+    };
+    const std::array<float, 4> weights{gain, 1.f, 0.5f, 1.f};
+    std::array<float, 4> out{};
+    for (int c = 0; c < 4; ++c) {
+        const float blur =
+            0.25f * (gen(i + 1, j + 1)[std::size_t(c)] + gen(i - 1, j - 1)[std::size_t(c)] +
+                     gen(i + 1, j - 1)[std::size_t(c)] + gen(i - 1, j + 1)[std::size_t(c)]);
+        const float tint = blur * weights[std::size_t(c)] + 0.1f * gen(i, j)[std::size_t(c)];
+        out[std::size_t(c)] = std::sqrt(std::fabs(tint));
+    }
+    return out;
+}
+
+/** Expects the chain's render to hold the CPU's value at a few inner texels. */
+void expectChainPixels(const Image& image, float gain) {
+    for (auto [i, j] : {std::pair{10, 7}, std::pair{3, 19}, std::pair{27, 12}}) {
+        const std::array<float, 4> expected = chainPixel(i, j, gain);
+        const float* actual = image.pixel(i, image.height - 1 - j);  // images: top row first
+        for (int c = 0; c < 4; ++c)
+            EXPECT_NEAR(actual[c], expected[std::size_t(c)], 2e-4f)
+                << "texel (" << i << ", " << j << ") channel " << c;
+    }
+}
+
 }  // namespace
 
 TEST(GroupGL, GroupingGivesPixelIdenticalResults) {
@@ -92,6 +124,10 @@ TEST(GroupGL, GroupingGivesPixelIdenticalResults) {
         const Image actual = render(*grouped, inside ? "group" : c.sink);
         EXPECT_EQ(actual.pixels, expected.pixels) << c.selection.front() << "...";
     }
+    // Both sides could be wrong the same way: the chain also matches a CPU computation.
+    auto chain = chainPipeline();
+    groupNodes(*chain, idsOf(*chain, {"blur", "tint"}), "group");
+    expectChainPixels(render(*chain, "out"), 2.f);
 }
 
 TEST(GroupGL, NestedGroupsEditsInsideAndUngroupStayIdentical) {
@@ -106,6 +142,7 @@ TEST(GroupGL, NestedGroupsEditsInsideAndUngroupStayIdentical) {
     findNodeByPath(*grouped, "outer/inner/tint")->parameters().setValue("gain", {0.5});
     const Image edited = render(*plain, "out");
     EXPECT_EQ(render(*grouped, "outer").pixels, edited.pixels);
+    expectChainPixels(edited, 0.5f);  // the edit reached the pixels, as the CPU predicts
     // Saved and reloaded, then ungrouped twice: still the same image.
     auto reloaded = parsePipeline(serializePipeline(*grouped), gratin::testing::builtinRegistry());
     EXPECT_EQ(render(*reloaded, "outer").pixels, edited.pixels);
@@ -120,9 +157,12 @@ TEST(GroupGL, AnimationReachesInsideGroups) {
     auto plain = loadExample("flame.gratin");
     auto grouped = loadExample("flame.gratin");
     groupNodes(*grouped, idsOf(*grouped, {"flame"}), "g");
+    std::vector<Image> frames;
     for (int frame : {0, 37}) {
         plain->setFrame(frame);
         grouped->setFrame(frame);
-        EXPECT_EQ(render(*grouped, "g").pixels, render(*plain, "flame").pixels) << frame;
+        frames.push_back(render(*grouped, "g"));
+        EXPECT_EQ(frames.back().pixels, render(*plain, "flame").pixels) << frame;
     }
+    EXPECT_NE(frames[0].pixels, frames[1].pixels) << "the flame moves between the two frames";
 }
