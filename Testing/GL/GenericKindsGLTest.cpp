@@ -259,11 +259,23 @@ TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
     EXPECT_EQ(object.triangleCount(), 35804u);
     EXPECT_GT(object.camera().distance, 300.f) << "framed on the statue (about 400 units tall)";
     const Image out = gl::readbackImage(*object.outputTexture(0));
-    int covered = 0;
+    int covered = 0, top = 64, bottom = -1, left = 64, right = -1;
     for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x) covered += out.pixel(x, y)[3] > 0.5f;
+        for (int x = 0; x < 64; ++x)
+            if (out.pixel(x, y)[3] > 0.5f) {
+                ++covered;
+                top = std::min(top, y), bottom = std::max(bottom, y);
+                left = std::min(left, x), right = std::max(right, x);
+            }
     EXPECT_GT(covered, 64 * 64 / 10) << "the statue fills part of the view";
     EXPECT_LT(covered, 64 * 64 * 9 / 10) << "and the background the rest";
+    // Framed on its bounding sphere: the statue (taller than wide) spans most of the height,
+    // its box centred in the view, and nothing is cut by the border.
+    EXPECT_GT(bottom - top, 64 / 2) << top << " to " << bottom;
+    EXPECT_NEAR((top + bottom) / 2.0, 31.5, 64 * 0.15);
+    EXPECT_NEAR((left + right) / 2.0, 31.5, 64 * 0.15);
+    EXPECT_GT(top, 0);
+    EXPECT_LT(bottom, 63);
     // A missing mesh is a node error naming the file, not a crash.
     object.setMeshFile((m_dir / "nothing.ply").string());
     EXPECT_EQ(graph.evaluate().failed, 1);
