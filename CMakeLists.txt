@@ -34,6 +34,9 @@ set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML
 # VTK's rendering, linked by the g-buffer benchmark only (it draws the baseline with VTK's mapper).
 set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
+# GDAL reads terrain rasters with their georeferencing and writes GeoTIFF (Readers/ only, and
+# the tests that compare with gdaldem).
+find_package(GDAL 3.6 CONFIG REQUIRED)
 
 add_subdirectory(Engine)
 add_subdirectory(Readers)

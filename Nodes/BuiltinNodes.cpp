@@ -4,6 +4,7 @@
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
+#include "gratin/nodes/TerrainLoaderNode.h"
 
 namespace gratin::nodes {
 
@@ -12,6 +13,7 @@ void registerBuiltinNodes(NodeRegistry& registry) {
     registry.add(ImageLoaderNode::makeHandle());
     registry.add(ImageSaverNode::makeHandle());
     registry.add(GenericObjectNode::makeHandle());
+    registry.add(TerrainLoaderNode::makeHandle());
 }
 
 std::unique_ptr<NodeRegistry> loadNodeTypes(LibraryReport& report) {

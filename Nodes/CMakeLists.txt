@@ -1,17 +1,20 @@
 # Built-in nodes, written against the same Node API a user plugin uses.
 
-# Gratin::Nodes: the image file nodes, linked into the tools.
+# Gratin::Nodes: the image, mesh and terrain file nodes, linked into the tools.
 add_library(GratinNodes SHARED
     ImageLoaderNode.cpp
     ImageSaverNode.cpp
     GenericObjectNode.cpp
+    OutputFile.cpp
+    TerrainLoaderNode.cpp
     BuiltinNodes.cpp
 )
 add_library(Gratin::Nodes ALIAS GratinNodes)
 set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes EXPORT_NAME Nodes)
 target_include_directories(GratinNodes PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(GratinNodes PUBLIC Gratin::Engine PRIVATE Gratin::Readers)
+# Readers is public: the saver's settings name its GeoTIFF sample types.
+target_link_libraries(GratinNodes PUBLIC Gratin::Engine Gratin::Readers)
 
 # The node library directory: plugins and node files found at run time (NodeLibrary), in the
 # build tree as in the installed tree, beside bin/.

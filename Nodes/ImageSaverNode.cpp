@@ -4,7 +4,7 @@
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
-#include "gratin/engine/io/ImageFile.h"
+#include "gratin/nodes/OutputFile.h"
 
 namespace gratin::nodes {
 
@@ -14,9 +14,12 @@ std::unique_ptr<NodeHandle> ImageSaverNode::makeHandle() {
     info.version = kVersion;
     info.name = "Save image";
     info.path = "Image/";
-    info.description = "Writes its input to an EXR or PNG file, and passes it on.";
+    info.description = "Writes its input to an EXR, PNG or GeoTIFF file, and passes it on.";
     info.help =
-        "Each run writes the input: .exr as 32-bit float RGBA, .png as 8-bit sRGB (clamped).\n"
+        "Each run writes the input: .exr as 32-bit float RGBA, .png as 8-bit sRGB (clamped),\n"
+        ".tif as a GeoTIFF: 'tiff' float32 is data (one band: R; nodata -9999 where A = 0),\n"
+        "uint8 is colour (RGBA, sRGB like PNG, transparent on nodata). EXR and GeoTIFF carry\n"
+        "the input's georeferencing (from a terrain file upstream), so GIS tools place them.\n"
         "A run of '#' in the path becomes the frame number (out-####.png), so rendering frames\n"
         "writes a sequence. A relative path is relative to the pipeline file's folder. The output\n"
         "is the input itself, so the saver can sit in the middle of a pipeline.";
@@ -28,13 +31,27 @@ std::unique_ptr<NodeHandle> ImageSaverNode::makeHandle() {
 ImageSaverNode::ImageSaverNode(const NodeHandle& handle) : Node(handle) {
     // file="" is a node whose file is not chosen yet (made in the workbench): it loads, and
     // reports at its first run.
+    declareSetting(Setting::file("file", FileKind::Image, outputFileExtensions(), FileMode::Write)
+                       .setLabel("File")
+                       .setHelp("where to save; a run of '#' becomes the frame number")
+                       .setRequired()
+                       .bindText([this] { return m_file; },
+                                 [this](const std::string& path) { setFile(path); }));
     declareSetting(
-        Setting::file("file", FileKind::Image, writableImageExtensions(), FileMode::Write)
-            .setLabel("File")
-            .setHelp("where to save; a run of '#' becomes the frame number")
-            .setRequired()
-            .bindText([this] { return m_file; },
-                      [this](const std::string& path) { setFile(path); }));
+        Setting::enumeration("tiff", {readers::kTiffSampleNames.names.begin(),
+                                      readers::kTiffSampleNames.names.end()})
+            .setLabel("TIFF samples")
+            .setHelp("float32: data, one band; uint8: colour, RGBA (GeoTIFF only)")
+            .bindText([this] { return std::string(readers::kTiffSampleNames(m_tiffSamples)); },
+                      [this](const std::string& text) {
+                          setTiffSamples(*readers::kTiffSampleNames.parse(text));
+                      }));
+}
+
+void ImageSaverNode::setTiffSamples(readers::TiffSamples samples) {
+    if (samples == m_tiffSamples) return;
+    m_tiffSamples = samples;
+    markDirty();
 }
 
 void ImageSaverNode::setFile(std::string path) {
@@ -52,7 +69,8 @@ void ImageSaverNode::apply() {
     const gl::Texture2D* input = inputTexture(0);
     if (!input) throw Error("input 'image' is not connected");
     const std::string path = resolvedFile(graph() ? graph()->frame() : 0);
-    writeImage(path, gl::readbackImage(*input));
+    writeOutputFile(path, {ImageLayer{"", gl::readbackImage(*input)}}, inputMetadata(0),
+                    m_tiffSamples);
     m_lastWritten = path;
 }
 

@@ -1,12 +1,16 @@
 # Gratin::Readers — files to engine data through VTK's readers (no GL here): images (JPEG,
-# TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK, glTF). Volumes and terrain to come.
+# TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK, glTF); terrain rasters in and
+# GeoTIFF out through GDAL. Volumes to come.
 list(TRANSFORM GRATIN_VTK_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_targets)
 
 add_library(GratinReaders SHARED
+    src/GdalSupport.cpp
+    src/GeoTiffWriter.cpp
     src/GltfCheck.cpp
     src/ImageReader.cpp
     src/MeshReader.cpp
     src/ReadCount.cpp
+    src/TerrainReader.cpp
     src/VtkMessages.cpp
 )
 add_library(Gratin::Readers ALIAS GratinReaders)
@@ -14,7 +18,7 @@ set_target_properties(GratinReaders PROPERTIES OUTPUT_NAME gratin-readers EXPORT
 target_include_directories(GratinReaders
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
-target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets})
+target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets} GDAL::GDAL)
 vtk_module_autoinit(TARGETS GratinReaders MODULES ${gratin_vtk_targets})
 
 install(TARGETS GratinReaders EXPORT GratinTargets

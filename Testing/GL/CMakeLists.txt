@@ -13,8 +13,10 @@ add_executable(gratin-gl-tests
     ColorTransferPyramidGLTest.cpp
     HeadlessContextGLTest.cpp
     UndoCountersGLTest.cpp
+    TerrainGLTest.cpp
 )
-target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support Gratin::Readers GTest::gtest_main)
+target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support Gratin::Readers GDAL::GDAL
+                      GTest::gtest_main)
 target_compile_definitions(gratin-gl-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")

@@ -220,6 +220,17 @@ std::unique_ptr<Graph> oneImageNode(GenericImageNode*& node) {
 
 }  // namespace
 
+TEST(PipelineFile, AParameterCannotTakeTheNameOfAnInputsMetadataUniform) {
+    GenericImageNode* node = nullptr;
+    auto graph = oneImageNode(node);
+    node->setPortNames({"dem"}, {"shade"});
+    EXPECT_THROW(node->addUserParameter(Parameter("dem_cellSize", ParameterType::Vec2)), Error);
+    node->addUserParameter(Parameter("img_range", ParameterType::Vec2));
+    // ... nor an input be renamed so that a parameter becomes one.
+    EXPECT_THROW(node->setPortNames({"img"}, {"shade"}), Error);
+    EXPECT_EQ(node->inputNames(), std::vector<std::string>{"dem"});
+}
+
 TEST(PipelineFile, RoundTripOfTrickyContent) {
     GenericImageNode* node = nullptr;
     auto graph = oneImageNode(node);

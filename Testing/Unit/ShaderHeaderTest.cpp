@@ -11,11 +11,24 @@ TEST(ShaderHeader, Figure6Header) {
               "#version 420 core\n"
               "layout(location = 0) out vec4 maxColor;\n"
               "uniform sampler2D img1;\n"
+              "uniform vec2 img1_cellSize;\n"
+              "uniform float img1_zFactor;\n"
+              "uniform vec2 img1_range;\n"
               "uniform sampler2D img2;\n"
+              "uniform vec2 img2_cellSize;\n"
+              "uniform float img2_zFactor;\n"
+              "uniform vec2 img2_range;\n"
               "uniform float time;\n"
               "uniform int frame;\n"
               "in vec2 texcoord;\n");
-    EXPECT_EQ(lineCount(header), 7);
+    EXPECT_EQ(lineCount(header), 13);
+}
+
+TEST(ShaderHeader, InputMetadataNamesAreTakenForThoseInputsOnly) {
+    EXPECT_TRUE(isInputMetadataName("dem_cellSize", {"img", "dem"}));
+    EXPECT_TRUE(isInputMetadataName("dem_range", {"dem"}));
+    EXPECT_FALSE(isInputMetadataName("dem_cellSize", {"img"}));
+    EXPECT_FALSE(isInputMetadataName("cellSize", {"dem"}));
 }
 
 TEST(ShaderHeader, OneUniformPerParameterAndOneOutputPerTarget) {

@@ -1,4 +1,5 @@
 #include <iostream>
+#include <sstream>
 
 #include "CommandLine.h"
 #include "gratin/engine/core/Error.h"
@@ -12,7 +13,8 @@ const char* kHelp =
     "\n"
     "Lists the default output size, then each node: name, type id and version, inputs (with\n"
     "their sources), outputs, parameters (type, value, range) and settings (type, value; change\n"
-    "one with gratin render --set NODE:SETTING=VALUE). Needs no GPU.\n";
+    "one with gratin render --set NODE:SETTING=VALUE), then what the node holds ('| ' lines:\n"
+    "a terrain file's size, CRS, cell size and elevation range). Needs no GPU.\n";
 
 }  // namespace
 
@@ -50,6 +52,10 @@ int runInfo(const std::vector<std::string>& rawArgs) {
                 for (const Setting& s : n.settings())
                     std::cout << "  setting " << s.name() << " : " << describeType(s) << " = "
                               << s.text() << "\n";
+                // What the node holds (a terrain's georeferencing), one indented line each.
+                std::istringstream summary(n.summary());
+                for (std::string line; std::getline(summary, line);)
+                    std::cout << "  | " << line << "\n";
             }
             return kSuccess;
         });

@@ -12,6 +12,7 @@
 #include "gratin/engine/gl/HeadlessContext.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
+#include "gratin/nodes/OutputFile.h"
 
 namespace gratin::cli {
 namespace {
@@ -24,8 +25,12 @@ const char* kHelp =
     "options:\n"
     "  --node NAME          node to write (default: the pipeline's only node without outgoing\n"
     "                       connection)\n"
-    "  --output FILE        .exr (32-bit float, every output of the node as a layer) or .png\n"
-    "                       (8-bit sRGB, one output); default: PIPELINE's name with .png\n"
+    "  --output FILE        .exr (32-bit float, every output of the node as a layer), .png\n"
+    "                       (8-bit sRGB, one output) or .tif (GeoTIFF, one output); EXR and\n"
+    "                       GeoTIFF keep a terrain's georeferencing; default: PIPELINE's name\n"
+    "                       with .png\n"
+    "  --tiff float32|uint8 GeoTIFF samples: float32 data, one band (R; nodata -9999 where\n"
+    "                       A = 0), or uint8 colour, RGBA sRGB (default: float32)\n"
     "  --port NAME          output written to a PNG (default: the node's first output)\n"
     "  --size WxH           default output size of nodes without input (e.g. 1920x1080)\n"
     "  --frame N            render frame N (default: the frame saved in the pipeline)\n"
@@ -120,29 +125,30 @@ FrameRange parseFrames(const std::string& text) {
     return range;
 }
 
-/** Writes one output of @p node (PNG, or every output as EXR layers). */
-void writeNodeImage(const Node& node, const std::string& path, int port) {
+/** Writes one output of @p node (PNG, GeoTIFF), or every output as EXR layers. */
+void writeNodeImage(const Node& node, const std::string& path, int port,
+                    readers::TiffSamples samples) {
+    std::vector<ImageLayer> layers;
     if (lowercaseExtension(path) == ".exr") {
-        std::vector<ImageLayer> layers;
         for (int p = 0; p < node.outputCount(); ++p)
             layers.push_back({node.outputCount() == 1 ? "" : node.outputNames()[std::size_t(p)],
                               gl::readbackImage(*node.outputTexture(p))});
-        writeExr(path, layers);
     } else {
-        writePng(path, gl::readbackImage(*node.outputTexture(port)));
+        layers.push_back({"", gl::readbackImage(*node.outputTexture(port))});
     }
+    nodes::writeOutputFile(path, layers, node.outputMetadata(port), samples);
 }
 
 }  // namespace
 
 int runRender(const std::vector<std::string>& rawArgs) {
-    const CommandSpec spec{
-        "render",
-        kHelp,
-        {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps"},
-        {},
-        1,
-        "one PIPELINE file"};
+    const CommandSpec spec{"render",
+                           kHelp,
+                           {"--node", "--output", "--port", "--size", "--set", "--frame",
+                            "--frames", "--fps", "--tiff"},
+                           {},
+                           1,
+                           "one PIPELINE file"};
     return runCommand(spec, rawArgs, [](const Arguments& args) {
         if (args.has("--frame") && args.has("--frames"))
             throw Error("use --frame or --frames, not both");
@@ -153,10 +159,21 @@ int runRender(const std::vector<std::string>& rawArgs) {
             args.value("--output").value_or(stem + (sequence ? "-####.png" : ".png"));
         const bool video = isVideoPath(output);
         const std::string ext = lowercaseExtension(output);
-        if (ext != ".png" && ext != ".exr" && !video)
+        const bool tiff = ext == ".tif" || ext == ".tiff";
+        if (ext != ".png" && ext != ".exr" && !tiff && !video)
             throw Error(
-                "--output must end in .png or .exr (or a video extension with --frames), got '" +
+                "--output must end in .png, .exr or .tif (or a video extension with --frames), "
+                "got '" +
                 output + "'");
+        auto samples = readers::TiffSamples::Float32;
+        if (auto text = args.value("--tiff")) {
+            const auto parsed = readers::kTiffSampleNames.parse(*text);
+            if (!parsed)
+                throw Error("--tiff expects " + readers::kTiffSampleNames.list() + ", got '" +
+                            *text + "'");
+            if (!tiff) throw Error("--tiff applies to a .tif output only");
+            samples = *parsed;
+        }
 
         // The context first: it must outlive every GL object of the graph.
         auto context = gl::HeadlessContext::create();
@@ -230,7 +247,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 encoder->addFrame(image);
             } else {
                 const std::string path = sequence ? framePath(output, frame) : output;
-                writeNodeImage(target, path, port);
+                writeNodeImage(target, path, port, samples);
                 std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
             }
             if (sequence) progress.frameDone(frame);

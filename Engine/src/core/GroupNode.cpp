@@ -149,6 +149,11 @@ const gl::Texture2D* GroupNode::outputTexture(int port) const {
         .source();
 }
 
+const RasterMetadata* GroupNode::outputMetadata(int port) const {
+    if (port < 0 || port >= int(m_outputProxies.size())) return nullptr;
+    return m_inner->node(m_outputProxies[std::size_t(port)]).outputMetadata(0);
+}
+
 Size GroupNode::groupInputSize(int port) const {
     if (!graph()) return {};
     const auto source = graph()->source(id(), port);
@@ -192,6 +197,10 @@ const gl::Texture2D* GroupInputNode::outputTexture(int port) const {
 
 Size GroupInputNode::outputSize() const {
     return m_group ? m_group->groupInputSize(m_index) : Size{};
+}
+
+const RasterMetadata* GroupInputNode::outputMetadata(int port) const {
+    return port == 0 && m_group ? m_group->groupInputMetadata(m_index) : nullptr;
 }
 
 const NodeHandle& GroupOutputNode::handle() {

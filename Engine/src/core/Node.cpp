@@ -85,6 +85,19 @@ const gl::Texture2D* Node::inputTexture(int port) const {
     return m_graph->node(source->node).outputTexture(source->port);
 }
 
+const RasterMetadata* Node::inputMetadata(int port) const {
+    if (!m_graph) return nullptr;
+    const auto source = m_graph->source(m_id, port);
+    return source ? m_graph->node(source->node).outputMetadata(source->port) : nullptr;
+}
+
+const RasterMetadata* Node::outputMetadata(int) const {
+    if (!m_graph) return nullptr;
+    for (int port = 0; port < inputCount(); ++port)
+        if (m_graph->source(m_id, port)) return inputMetadata(port);
+    return nullptr;
+}
+
 Size Node::resolveOutputSize() const {
     if (m_sizeOverride) return *m_sizeOverride;
     if (m_graph) {

@@ -28,6 +28,8 @@ void GenericNode::addUserParameter(Parameter parameter) {
     if (isReservedName(n)) throw Error("parameter name '" + n + "' is reserved by the header");
     if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
         throw Error("parameter name '" + n + "' is also the name of a port");
+    if (isInputMetadataName(n, inputNames()))
+        throw Error("parameter name '" + n + "' is a metadata uniform of an input");
     parameters().add(std::move(parameter));
 }
 
@@ -67,10 +69,15 @@ void GenericNode::setPortNames(std::vector<std::string> inputs, std::vector<std:
             if (!isGlslIdentifier(name) || isReservedName(name))
                 throw Error("port name '" + name + "' is not a usable GLSL identifier");
             if (!seen.insert(name).second) throw Error("port name '" + name + "' is used twice");
+            if (isInputMetadataName(name, inputs))
+                throw Error("port name '" + name + "' is a metadata uniform of an input");
             if (parameters().find(name))
                 throw Error("port name '" + name + "' is also the name of a parameter");
         }
     }
+    for (const Parameter& p : parameters())
+        if (isInputMetadataName(p.name(), inputs))
+            throw Error("input names make parameter '" + p.name() + "' a metadata uniform");
     // Code still equal to the default of the old ports follows the new ones.
     std::map<gl::ShaderStage, std::string> defaults;
     for (gl::ShaderStage stage : editableStages()) defaults[stage] = defaultSource(stage);
@@ -161,7 +168,14 @@ void GenericNode::bindInputsAndParameters(const gl::Program& program) const {
             t->bind(GLuint(i));
         else
             glBindTextureUnit(GLuint(i), 0);  // unconnected: sampling returns zero
-        program.setUniform(inputNames()[std::size_t(i)], i);
+        const std::string& name = inputNames()[std::size_t(i)];
+        program.setUniform(name, i);
+        static const RasterMetadata kPlain;  // a plain image: unit cells, values in [0, 1]
+        const RasterMetadata* m = inputMetadata(i);
+        if (!m) m = &kPlain;
+        program.setUniform(cellSizeUniform(name), glm::vec2(m->cellSizeMetres));
+        program.setUniform(zFactorUniform(name), float(m->zFactor));
+        program.setUniform(rangeUniform(name), glm::vec2(float(m->minValue), float(m->maxValue)));
     }
     for (const Parameter& p : parameters()) program.setUniform(p);
     if (graph()) {

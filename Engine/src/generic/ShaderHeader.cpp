@@ -8,9 +8,24 @@ std::string versionDirective(const std::string& glslVersion) {
     return "#version " + glslVersion + "\n";
 }
 
+std::string cellSizeUniform(const std::string& input) {
+    return input + "_cellSize";
+}
+
+std::string zFactorUniform(const std::string& input) {
+    return input + "_zFactor";
+}
+
+std::string rangeUniform(const std::string& input) {
+    return input + "_range";
+}
+
 std::string samplerUniforms(const std::vector<std::string>& inputs) {
     std::string out;
-    for (const std::string& name : inputs) out += "uniform sampler2D " + name + ";\n";
+    for (const std::string& name : inputs)
+        out += "uniform sampler2D " + name + ";\nuniform vec2 " + cellSizeUniform(name) +
+               ";\nuniform float " + zFactorUniform(name) + ";\nuniform vec2 " +
+               rangeUniform(name) + ";\n";
     return out;
 }
 
@@ -28,6 +43,13 @@ std::string timeUniforms() {
 
 bool isReservedName(const std::string& name) {
     return name == "texcoord" || name == "time" || name == "frame";
+}
+
+bool isInputMetadataName(const std::string& name, const std::vector<std::string>& inputs) {
+    return std::any_of(inputs.begin(), inputs.end(), [&](const std::string& input) {
+        return name == cellSizeUniform(input) || name == zFactorUniform(input) ||
+               name == rangeUniform(input);
+    });
 }
 
 std::string fragmentOutputs(const std::vector<std::string>& outputs) {

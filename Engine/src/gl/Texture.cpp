@@ -1,5 +1,7 @@
 #include "gratin/engine/gl/Texture.h"
 
+#include <algorithm>
+
 #include "gratin/engine/core/Error.h"
 
 namespace gratin::gl {
@@ -52,6 +54,12 @@ void Texture2D::setFilter(Filter minify, Filter magnify) {
 void Texture2D::setWrap(Wrap wrap) {
     glTextureParameteri(id(), GL_TEXTURE_WRAP_S, toGl(wrap));
     glTextureParameteri(id(), GL_TEXTURE_WRAP_T, toGl(wrap));
+}
+
+int maxTextureSize() {
+    GLint size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+    return std::min(int(size), kMaxTextureSize);
 }
 
 }  // namespace gratin::gl

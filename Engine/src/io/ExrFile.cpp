@@ -2,16 +2,21 @@
 #include <OpenEXR/ImfArray.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfCompression.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfRgbaFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfVecAttribute.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <set>
+#include <sstream>
 
 #include "ImageFormats.h"
 #include "gratin/engine/core/Text.h"
@@ -151,13 +156,49 @@ Image readExr(const std::string& path, const std::string& requestedLayer, bool f
     });
 }
 
+/** The raster's georeferencing as header attributes (see readExrMetadata()). */
+void insertMetadata(Imf::Header& header, const RasterMetadata& m) {
+    std::ostringstream transform;
+    transform.precision(17);
+    for (std::size_t i = 0; i < m.geoTransform.size(); ++i)
+        transform << (i ? " " : "") << m.geoTransform[i];
+    header.insert("geoTransform", Imf::StringAttribute(transform.str()));
+    if (!m.crsWkt.empty()) header.insert("crsWkt", Imf::StringAttribute(m.crsWkt));
+    header.insert("cellSizeMetres",
+                  Imf::V2dAttribute(Imath::V2d(m.cellSizeMetres.x, m.cellSizeMetres.y)));
+    header.insert("zFactor", Imf::DoubleAttribute(m.zFactor));
+    header.insert("valueRange", Imf::V2dAttribute(Imath::V2d(m.minValue, m.maxValue)));
+    if (!m.valueUnit.empty()) header.insert("valueUnit", Imf::StringAttribute(m.valueUnit));
+}
+
+std::optional<RasterMetadata> extractMetadata(const Imf::Header& header) {
+    const auto* transform = header.findTypedAttribute<Imf::StringAttribute>("geoTransform");
+    if (!transform) return std::nullopt;
+    RasterMetadata m;
+    std::istringstream numbers(transform->value());
+    for (double& v : m.geoTransform) numbers >> v;
+    if (!numbers) return std::nullopt;  // not ours: six numbers are expected
+    if (const auto* a = header.findTypedAttribute<Imf::StringAttribute>("crsWkt"))
+        m.crsWkt = a->value();
+    if (const auto* a = header.findTypedAttribute<Imf::V2dAttribute>("cellSizeMetres"))
+        m.cellSizeMetres = {a->value().x, a->value().y};
+    if (const auto* a = header.findTypedAttribute<Imf::DoubleAttribute>("zFactor"))
+        m.zFactor = a->value();
+    if (const auto* a = header.findTypedAttribute<Imf::V2dAttribute>("valueRange"))
+        m.minValue = a->value().x, m.maxValue = a->value().y;
+    if (const auto* a = header.findTypedAttribute<Imf::StringAttribute>("valueUnit"))
+        m.valueUnit = a->value();
+    return m;
+}
+
 void writeExrFile(const std::string& path, const std::string& temporary,
-                  const std::vector<LayerView>& layers) {
+                  const std::vector<LayerView>& layers, const RasterMetadata* metadata) {
     const int width = layers.front().image.width;
     const int height = layers.front().image.height;
 
     Imf::Header header(width, height);
     header.compression() = Imf::ZIP_COMPRESSION;
+    if (metadata) insertMetadata(header, *metadata);
     Imf::FrameBuffer frameBuffer;
     for (const LayerView& layer : layers) {
         const std::string prefix = layer.name.empty() ? "" : layer.name + ".";
@@ -186,7 +227,8 @@ void writeExrFile(const std::string& path, const std::string& temporary,
     if (!stream) fail(path, "error writing " + temporary);
 }
 
-void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers) {
+void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers,
+                    const RasterMetadata* metadata) {
     if (layers.empty()) fail(path, "no layers to write");
     std::set<std::string> names;
     for (const LayerView& layer : layers) {
@@ -200,8 +242,9 @@ void writeExrLayers(const std::string& path, const std::vector<LayerView>& layer
             fail(path, "duplicate layer name '" + layer.name + "'");
     }
     guarded(path, "cannot write EXR file", [&] {
-        writeAtomically(
-            path, [&](const std::string& temporary) { writeExrFile(path, temporary, layers); });
+        writeAtomically(path, [&](const std::string& temporary) {
+            writeExrFile(path, temporary, layers, metadata);
+        });
     });
 }
 
@@ -222,11 +265,21 @@ std::vector<std::string> exrLayerNames(const std::string& path) {
     });
 }
 
-void writeExr(const std::string& path, const std::vector<ImageLayer>& layers) {
+void writeExr(const std::string& path, const std::vector<ImageLayer>& layers,
+              const RasterMetadata* metadata) {
     std::vector<LayerView> views;
     views.reserve(layers.size());
     for (const ImageLayer& layer : layers) views.push_back({layer.name, layer.image});
-    writeExrLayers(path, views);
+    writeExrLayers(path, views, metadata);
+}
+
+std::optional<RasterMetadata> readExrMetadata(const std::string& path) {
+    std::ifstream stream = openForReading(path);
+    return guarded(path, "cannot read EXR file", [&] {
+        Imf::StdIFStream input(stream, path.c_str());
+        Imf::InputFile file(input);
+        return extractMetadata(file.header());
+    });
 }
 
 }  // namespace gratin

@@ -44,7 +44,8 @@ struct LayerView {
     const std::string& name;
     const Image& image;
 };
-void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers);
+void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers,
+                    const RasterMetadata* metadata = nullptr);
 Image readPng(const std::string& path);
 
 }  // namespace gratin::imagefile

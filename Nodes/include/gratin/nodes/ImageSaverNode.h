@@ -4,14 +4,16 @@
 #include <string>
 
 #include "gratin/engine/core/Node.h"
+#include "gratin/readers/GeoTiffWriter.h"
 
 namespace gratin::nodes {
 
 /**
- * @brief Writes its input to an image file (EXR 32-bit float or PNG 8-bit sRGB, by extension)
- *        each time it runs, and passes the input on unchanged (no copy). A '#' run in the path is
- *        the frame number, so an animation writes one file per frame. This is the one node that
- *        reads a texture back during evaluation, by design.
+ * @brief Writes its input to an image file (EXR 32-bit float, PNG 8-bit sRGB, or GeoTIFF, by
+ *        extension; EXR and GeoTIFF keep the input's georeferencing) each time it runs, and passes
+ * the input on unchanged (no copy). A '#' run in the path is the frame number, so an animation
+ * writes one file per frame. This is the one node that reads a texture back during evaluation, by
+ * design.
  */
 class ImageSaverNode final : public Node {
 public:
@@ -23,6 +25,8 @@ public:
 
     const std::string& file() const { return m_file; }
     void setFile(std::string path);
+    readers::TiffSamples tiffSamples() const { return m_tiffSamples; }
+    void setTiffSamples(readers::TiffSamples samples);
     /** @brief The path written at @p frame: absolute, or relative to the pipeline's folder. */
     std::string resolvedFile(int frame) const;
     /** @brief The file written by the last run, "" before. */
@@ -36,6 +40,7 @@ public:
 
 private:
     std::string m_file;
+    readers::TiffSamples m_tiffSamples = readers::TiffSamples::Float32;
     std::string m_lastWritten;
 };
 

@@ -44,6 +44,7 @@ public:
     void onFrameChanged(const Timeline& timeline, int frame) override;
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
+    const RasterMetadata* outputMetadata(int port) const override;
 
     /** @brief Replaces the inner graph (a pipeline file's <graph>) and takes its ports from the
      *         proxies in it; throws Error when two ports have the same name. */
@@ -53,6 +54,8 @@ public:
     const gl::Texture2D* groupInputTexture(int port) const { return inputTexture(port); }
     /** @brief The size of what feeds input @p port of the group (empty when nothing does). */
     Size groupInputSize(int port) const;
+    /** @brief The metadata of what feeds input @p port of the group. */
+    const RasterMetadata* groupInputMetadata(int port) const { return inputMetadata(port); }
 
 private:
     void adoptInner();
@@ -79,6 +82,7 @@ public:
     void apply() override {}
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
+    const RasterMetadata* outputMetadata(int port) const override;
 
 private:
     std::string m_port;

@@ -9,6 +9,7 @@
 
 #include "gratin/engine/core/NodeHandle.h"
 #include "gratin/engine/core/Parameter.h"
+#include "gratin/engine/core/RasterMetadata.h"
 #include "gratin/engine/core/Setting.h"
 #include "gratin/engine/core/Size.h"
 
@@ -85,6 +86,14 @@ public:
     virtual const gl::Texture2D* outputTexture(int port) const;
     /** @brief Size of the outputs as last rendered (empty before the first apply). */
     virtual Size outputSize() const { return {}; }
+    /**
+     * @brief Georeferencing and value range of output @p port, nullptr for plain images. By
+     *        default the first connected input's: a node that shades a DEM keeps its location.
+     */
+    virtual const RasterMetadata* outputMetadata(int port) const;
+    /** @brief What the node holds, in a few lines (a file's size and georeferencing), for
+     *         `gratin info` and the workbench; "" when there is nothing to say. Needs no GPU. */
+    virtual std::string summary() const { return {}; }
 
     /** @brief The node's declared settings (files, resolutions, orders ...; see Setting). */
     const SettingSet& settings() const { return m_settings; }
@@ -121,6 +130,8 @@ protected:
     bool inputsChanged() const { return m_inputsChanged; }
     /** @brief Texture feeding input @p port, nullptr when unconnected or not rendered yet. */
     const gl::Texture2D* inputTexture(int port) const;
+    /** @brief Metadata of what feeds input @p port, nullptr when none or unconnected. */
+    const RasterMetadata* inputMetadata(int port) const;
     /** @brief Output size by policy: override, else first connected input's, else default. */
     Size resolveOutputSize() const;
     /** @brief Changes the ports (generic nodes); the graph drops edges of ports that vanished. */

@@ -19,12 +19,21 @@ struct ShaderInterface {
 /** @name Pieces every generic kind's header is made of.
  *  @{ */
 std::string versionDirective(const std::string& glslVersion);
+/** @brief Per input X: `uniform sampler2D X;` and its metadata (see RasterMetadata):
+ *         `uniform vec2 X_cellSize;` (metres per pixel), `uniform float X_zFactor;` (value unit
+ *         in metres) and `uniform vec2 X_range;` (min, max valid value). */
 std::string samplerUniforms(const std::vector<std::string>& inputs);
+/** @brief Names of the metadata uniforms of input @p input (X_cellSize, X_zFactor, X_range). */
+std::string cellSizeUniform(const std::string& input);
+std::string zFactorUniform(const std::string& input);
+std::string rangeUniform(const std::string& input);
 std::string parameterUniforms(const ParameterSet* parameters);
 /** @brief `uniform float time;` (seconds) and `uniform int frame;`, set from the graph. */
 std::string timeUniforms();
 /** @brief Names the header declares itself, unusable for ports and parameters. */
 bool isReservedName(const std::string& name);
+/** @brief True when @p name is a metadata uniform of one of @p inputs (so no parameter's). */
+bool isInputMetadataName(const std::string& name, const std::vector<std::string>& inputs);
 std::string fragmentOutputs(const std::vector<std::string>& outputs);
 /** @} */
 

@@ -45,4 +45,8 @@ private:
     GLenum m_format = 0;
 };
 
+/** @brief The largest texture side the current context allows (GL_MAX_TEXTURE_SIZE), capped at
+ *         kMaxTextureSize, the engine's own limit. */
+int maxTextureSize();
+
 }  // namespace gratin::gl

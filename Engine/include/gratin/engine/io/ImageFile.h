@@ -1,9 +1,11 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gratin/engine/core/Image.h"
+#include "gratin/engine/core/RasterMetadata.h"
 
 namespace gratin {
 
@@ -50,7 +52,16 @@ std::vector<std::string> exrLayerNames(const std::string& path);
  * @throws Error naming the file for no layers, an empty image, a pixel buffer of the wrong
  *         size, layers of different sizes, duplicate names, or any failure to write.
  */
-void writeExr(const std::string& path, const std::vector<ImageLayer>& layers);
+void writeExr(const std::string& path, const std::vector<ImageLayer>& layers,
+              const RasterMetadata* metadata = nullptr);
+
+/**
+ * @brief The georeferencing writeExr() stored in a file's header, nullopt when it has none.
+ *        Attributes: geoTransform (string of 6 numbers, GDAL's order), crsWkt (string),
+ *        cellSizeMetres and valueRange (v2d), zFactor (double), valueUnit (string).
+ * @throws Error naming the file when it cannot be read as EXR.
+ */
+std::optional<RasterMetadata> readExrMetadata(const std::string& path);
 
 /**
  * @brief Writes an 8-bit RGBA PNG: values clamped to [0,1], colour sRGB-encoded. Atomic.

@@ -1,0 +1,299 @@
+// The terrain nodes on the shared DEMs: gdaldem's hillshade, slope and aspect computed by GDAL in
+// this process (GDALDEMProcessing, the code behind the gdaldem program) and compared pixel by
+// pixel with Gratin's node files; the other nodes checked for what they promise.
+#include <gdal.h>
+#include <gdal_utils.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <vector>
+
+#include "BuiltinRegistry.h"
+#include "GlTestContext.h"
+#include "SharedData.h"
+#include "TempDir.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/nodes/TerrainLoaderNode.h"
+#include "gratin/readers/TerrainReader.h"
+
+using namespace gratin;
+namespace fs = std::filesystem;
+
+namespace {
+
+/** The three DEMs of ../shared/data/terrain; the GeoTIFF also lives in Testing/Data. */
+std::vector<fs::path> dems() {
+    const fs::path shared = gratin::testing::sharedDataDir() / "terrain";
+    return {shared / "SainteHelens.dem", shared / "crater_canyon_az.dem",
+            fs::path(GRATIN_TEST_DATA_DIR) / "elev_vinschgau.tif"};
+}
+
+/** A band computed by gdaldem, and its nodata value. */
+struct GdalRaster {
+    int width = 0, height = 0;
+    std::vector<float> values;
+    double nodata = 0;
+    float at(int x, int y) const { return values[std::size_t(y) * std::size_t(width) + x]; }
+};
+
+GdalRaster gdaldem(const fs::path& dem, const char* mode, std::vector<std::string> args) {
+    GDALAllRegister();
+    GdalRaster out;
+    GDALDatasetH source = GDALOpen(dem.c_str(), GA_ReadOnly);
+    if (!source) return out;
+    args.insert(args.begin(), {"-of", "MEM", "-q"});
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(argv.data(), nullptr);
+    int usageError = 0;
+    GDALDatasetH result =
+        GDALDEMProcessing("", source, mode, nullptr, options, &usageError);
+    GDALDEMProcessingOptionsFree(options);
+    if (result) {
+        out.width = GDALGetRasterXSize(result);
+        out.height = GDALGetRasterYSize(result);
+        out.values.resize(std::size_t(out.width) * std::size_t(out.height));
+        GDALRasterBandH band = GDALGetRasterBand(result, 1);
+        out.nodata = GDALGetRasterNoDataValue(band, nullptr);
+        if (GDALRasterIO(band, GF_Read, 0, 0, out.width, out.height, out.values.data(),
+                         out.width, out.height, GDT_Float32, 0, 0) != CE_None)
+            out.values.clear();
+        GDALClose(result);
+    }
+    GDALClose(source);
+    return out;
+}
+
+class TerrainTest : public ::testing::Test {
+protected:
+    void SetUp() override { GRATIN_REQUIRE_CONTEXT(); }
+
+    /** Output @p port of a node of @p type fed by @p dem, after setting @p parameters. */
+    Image shade(const fs::path& dem, const std::string& type,
+                const std::vector<std::pair<std::string, std::string>>& parameters = {},
+                int port = 0) {
+        Graph graph;
+        const NodeRegistry& registry = gratin::testing::builtinRegistry();
+        auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
+        loader->setSetting("file", dem.string());
+        const NodeId source = graph.addNode(std::move(loader), "dem");
+        const NodeId node = graph.addNode(registry.create(type, 1), "shade");
+        for (const auto& [name, value] : parameters)
+            graph.node(node).parameters().setValueFromText(name, value);
+        graph.connect(source, 0, node, 0);
+        const EvaluationStats stats = graph.evaluate();
+        EXPECT_EQ(stats.failed, 0) << graph.node(node).error() << graph.node(source).error();
+        const gl::Texture2D* texture = graph.node(node).outputTexture(port);
+        return texture ? gl::readbackImage(*texture) : Image();
+    }
+};
+
+/** How far Gratin's output is from gdaldem's on the pixels both call valid. */
+struct Agreement {
+    std::size_t compared = 0;
+    std::size_t maskMismatches = 0;  ///< valid in one, nodata in the other
+    double maxDifference = 0;
+};
+
+/** @p skip(x, y) leaves pixels out of the comparison (none by default). */
+template <class Difference>
+Agreement compare(const Image& gratin, const GdalRaster& gdal, Difference difference,
+                  const std::function<bool(int, int)>& skip = {}) {
+    Agreement a;
+    for (int y = 0; y < gdal.height; ++y)
+        for (int x = 0; x < gdal.width; ++x) {
+            if (skip && skip(x, y)) continue;
+            const bool gdalValid = gdal.at(x, y) != float(gdal.nodata);
+            const float* p = gratin.pixel(x, y);
+            if (gdalValid != (p[3] != 0.f)) {
+                ++a.maskMismatches;
+                continue;
+            }
+            if (!gdalValid) continue;
+            ++a.compared;
+            a.maxDifference = std::max(a.maxDifference, difference(p[0], gdal.at(x, y)));
+        }
+    return a;
+}
+
+void report(const fs::path& dem, const char* what, const Agreement& a) {
+    std::cout << dem.filename().string() << " " << what << ": " << a.compared
+              << " pixels, max difference " << a.maxDifference << ", " << a.maskMismatches
+              << " nodata mismatches\n";
+}
+
+}  // namespace
+
+TEST_F(TerrainTest, HillshadeMatchesGdaldemWithinOneGreyLevel) {
+    struct Light {
+        const char* azimuth;
+        const char* altitude;
+        const char* z;
+    };
+    for (const fs::path& dem : dems()) {
+        GRATIN_REQUIRE_SHARED_DATA(dem);
+        for (const Light& light : {Light{"315", "45", "1"}, Light{"120", "30", "2.5"}}) {
+            const GdalRaster gdal = gdaldem(
+                dem, "hillshade", {"-az", light.azimuth, "-alt", light.altitude, "-z", light.z});
+            ASSERT_FALSE(gdal.values.empty()) << dem;
+            const Image ours = shade(dem, "gratin.terrain.hillshade",
+                                     {{"azimuth", light.azimuth},
+                                      {"altitude", light.altitude},
+                                      {"zFactor", light.z}});
+            ASSERT_EQ(ours.width, gdal.width);
+            // Gratin's grey is gdaldem's byte as a colour: encoded to sRGB it is the byte.
+            const Agreement a = compare(ours, gdal, [](float linear, float byte) {
+                return std::abs(linearToSrgb(linear) * 255.0 - byte);
+            });
+            report(dem, "hillshade", a);
+            EXPECT_GT(a.compared, std::size_t(gdal.width) * gdal.height / 2) << dem;
+            EXPECT_EQ(a.maskMismatches, 0u) << dem;
+            EXPECT_LE(a.maxDifference, 1.0) << dem << " azimuth " << light.azimuth;
+        }
+    }
+}
+
+TEST_F(TerrainTest, MultidirectionalHillshadeMatchesGdaldemWithinOneGreyLevel) {
+    for (const fs::path& dem : dems()) {
+        GRATIN_REQUIRE_SHARED_DATA(dem);
+        const GdalRaster gdal = gdaldem(dem, "hillshade", {"-multidirectional", "-alt", "40"});
+        ASSERT_FALSE(gdal.values.empty()) << dem;
+        const Image ours = shade(dem, "gratin.terrain.multidirectional", {{"altitude", "40"}});
+        const Agreement a = compare(ours, gdal, [](float linear, float byte) {
+            return std::abs(linearToSrgb(linear) * 255.0 - byte);
+        });
+        report(dem, "multidirectional", a);
+        EXPECT_EQ(a.maskMismatches, 0u) << dem;
+        EXPECT_LE(a.maxDifference, 1.0) << dem;
+    }
+}
+
+TEST_F(TerrainTest, SlopeMatchesGdaldemWithinAHundredthOfADegree) {
+    for (const fs::path& dem : dems()) {
+        GRATIN_REQUIRE_SHARED_DATA(dem);
+        const GdalRaster gdal = gdaldem(dem, "slope", {});
+        ASSERT_FALSE(gdal.values.empty()) << dem;
+        const Image ours = shade(dem, "gratin.terrain.slope");
+        const Agreement a =
+            compare(ours, gdal, [](float a, float b) { return std::abs(double(a) - b); });
+        report(dem, "slope", a);
+        EXPECT_EQ(a.maskMismatches, 0u) << dem;
+        EXPECT_LE(a.maxDifference, 0.01) << dem;
+        // Percent: 100 tan(slope).
+        const GdalRaster percent = gdaldem(dem, "slope", {"-p"});
+        const Image oursPercent = shade(dem, "gratin.terrain.slope", {{"percent", "true"}});
+        const Agreement p = compare(oursPercent, percent,
+                                    [](float a, float b) { return std::abs(double(a) - b); });
+        EXPECT_LE(p.maxDifference, 0.01) << dem;
+    }
+}
+
+TEST_F(TerrainTest, AspectMatchesGdaldemWithinAHundredthOfADegree) {
+    for (const fs::path& dem : dems()) {
+        GRATIN_REQUIRE_SHARED_DATA(dem);
+        const GdalRaster gdal = gdaldem(dem, "aspect", {});
+        ASSERT_FALSE(gdal.values.empty()) << dem;
+        const Image ours = shade(dem, "gratin.terrain.aspect");
+        // Flats have no aspect: nodata in both. Nearly flat pixels (slope under 0.1 degree) are
+        // left out: there a float rounding of the elevations turns the aspect by more than
+        // 0.01 degree. Only the Float32 DEM needs it (0.034 degree at worst on 132 such
+        // pixels); on the Int16 ones the sums are exact and all pixels agree within 0.0002.
+        const GdalRaster slope = gdaldem(dem, "slope", {});
+        std::size_t nearlyFlat = 0;
+        auto flat = [&](int x, int y) {
+            const bool skip = slope.at(x, y) != float(slope.nodata) && slope.at(x, y) < 0.1f;
+            nearlyFlat += skip;
+            return skip;
+        };
+        // Angles: 359.999 and 0.001 are 0.002 apart.
+        const Agreement a = compare(
+            ours, gdal,
+            [](float a, float b) {
+                const double d = std::fmod(std::abs(double(a) - b), 360.0);
+                return std::min(d, 360.0 - d);
+            },
+            flat);
+        report(dem, "aspect", a);
+        std::cout << "  " << nearlyFlat << " nearly flat pixels left out\n";
+        EXPECT_EQ(a.maskMismatches, 0u) << dem;
+        EXPECT_LE(a.maxDifference, 0.01) << dem;
+    }
+}
+
+TEST_F(TerrainTest, EveryTerrainNodeShadesEveryDemAndKeepsNodataTransparent) {
+    const char* types[] = {"gratin.terrain.hillshade", "gratin.terrain.multidirectional",
+                           "gratin.terrain.slope",     "gratin.terrain.aspect",
+                           "gratin.terrain.curvature", "gratin.terrain.skyview",
+                           "gratin.terrain.tint",      "gratin.terrain.contours"};
+    for (const fs::path& dem : dems()) {
+        GRATIN_REQUIRE_SHARED_DATA(dem);
+        const readers::Terrain terrain = readers::readTerrainFile(dem.string());
+        for (const char* type : types) {
+            const Image out = shade(dem, type);
+            ASSERT_EQ(out.width, terrain.elevation.width) << type;
+            std::size_t drawn = 0, leaks = 0;
+            for (int y = 0; y < out.height; ++y)
+                for (int x = 0; x < out.width; ++x) {
+                    const float alpha = out.pixel(x, y)[3];
+                    if (terrain.elevation.pixel(x, y)[3] == 0.f && alpha != 0.f) ++leaks;
+                    if (alpha > 0.f) ++drawn;
+                }
+            EXPECT_EQ(leaks, 0u) << type << " on " << dem.filename();
+            // Contour lines cover a part of the map; the others nearly all of it.
+            const std::size_t expected = std::string(type).ends_with("contours")
+                                             ? terrain.validCount / 50
+                                             : terrain.validCount * 9 / 10;
+            EXPECT_GT(drawn, expected) << type << " on " << dem.filename();
+        }
+    }
+}
+
+TEST_F(TerrainTest, CurvatureOfAParaboloidIsItsAnalyticValue) {
+    // z = x^2 / 200 (metres) on 10 m cells, a trough along y: profile curvature across the
+    // trough is -2 (D G^2) / G^2 = -2 D with D = 1/200, plan curvature 0 (straight contours).
+    gratin::testing::TempDir dir("terrain-curvature");
+    const std::string path = (dir.path / "trough.asc").string();
+    {
+        std::ofstream out(path);
+        out << "ncols 21\nnrows 9\nxllcorner 0\nyllcorner 0\ncellsize 10\n";
+        for (int row = 0; row < 9; ++row) {
+            for (int col = 0; col < 21; ++col) {
+                const double x = (col - 4) * 10.0;  // minimum off the window: slopes everywhere
+                out << x * x / 200.0 << (col < 20 ? " " : "\n");
+            }
+        }
+    }
+    const Image profile =
+        shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 0);
+    const Image plan = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 1);
+    for (int x = 6; x < 20; ++x) {
+        EXPECT_NEAR(profile.pixel(x, 4)[0], -2.0 / 200.0, 1e-5) << x;
+        EXPECT_NEAR(plan.pixel(x, 4)[0], 0.0, 1e-6) << x;
+    }
+}
+
+TEST_F(TerrainTest, SkyViewFactorIsOneOnAPlaneAndLowInATrench) {
+    gratin::testing::TempDir dir("terrain-skyview");
+    const std::string path = (dir.path / "trench.asc").string();
+    {
+        // A trench 3 cells wide and 100 m deep in a plain, on 10 m cells.
+        std::ofstream out(path);
+        out << "ncols 41\nnrows 41\nxllcorner 0\nyllcorner 0\ncellsize 10\n";
+        for (int row = 0; row < 41; ++row)
+            for (int col = 0; col < 41; ++col)
+                out << (std::abs(col - 20) <= 1 ? 0 : 100) << (col < 40 ? " " : "\n");
+    }
+    const Image svf = shade(path, "gratin.terrain.skyview", {{"directions", "32"}});
+    EXPECT_NEAR(svf.pixel(5, 20)[0], 1.0, 1e-6);  // the plain sees the whole sky
+    // The trench floor: walls 15 m away either side, 100 m high, seen across; along the
+    // trench the sky is open. A narrow slot: well under half the sky.
+    EXPECT_LT(svf.pixel(20, 20)[0], 0.45f);
+    EXPECT_GT(svf.pixel(20, 20)[0], 0.05f);
+}

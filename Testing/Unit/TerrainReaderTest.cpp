@@ -1,0 +1,342 @@
+#include <cpl_conv.h>
+#include <gdal.h>
+#include <gtest/gtest.h>
+#include <ogr_srs_api.h>
+
+#include <cmath>
+#include <fstream>
+#include <vector>
+
+#include "SharedData.h"
+#include "TempDir.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/readers/GeoTiffWriter.h"
+#include "gratin/readers/TerrainReader.h"
+
+using namespace gratin;
+using namespace gratin::readers;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kVinschgau = std::string(GRATIN_TEST_DATA_DIR) + "/elev_vinschgau.tif";
+
+fs::path sharedDem(const char* name) {
+    return gratin::testing::sharedDataDir() / "terrain" / name;
+}
+
+/** A GeoTIFF of @p values (w x h, rows north first) written with GDAL, as a user's tool would. */
+void writeTestTiff(const std::string& path, int w, int h, const std::vector<float>& values,
+                   const double* transform, int epsg, const char* unit = nullptr,
+                   const double* nodata = nullptr) {
+    GDALAllRegister();
+    GDALDatasetH ds =
+        GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), w, h, 1, GDT_Float32, nullptr);
+    ASSERT_NE(ds, nullptr);
+    if (transform) GDALSetGeoTransform(ds, const_cast<double*>(transform));
+    if (epsg) {
+        OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+        OSRImportFromEPSG(srs, epsg);
+        char* wkt = nullptr;
+        OSRExportToWkt(srs, &wkt);
+        GDALSetProjection(ds, wkt);
+        CPLFree(wkt);
+        OSRDestroySpatialReference(srs);
+    }
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    if (unit) GDALSetRasterUnitType(band, unit);
+    if (nodata) GDALSetRasterNoDataValue(band, *nodata);
+    ASSERT_EQ(GDALRasterIO(band, GF_Write, 0, 0, w, h, const_cast<float*>(values.data()), w, h,
+                           GDT_Float32, 0, 0),
+              CE_None);
+    GDALClose(ds);
+}
+
+std::string errorOf(const std::string& path, const TerrainOptions& options = {}) {
+    try {
+        readTerrainFile(path, options);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+}  // namespace
+
+TEST(TerrainReader, ReadsTheGeoTiffWithItsGeoreferencingAndNodata) {
+    const Terrain t = readTerrainFile(kVinschgau);
+    EXPECT_EQ(t.driver, "GTiff/GeoTIFF");
+    EXPECT_EQ(t.fileSize, (Size{252, 194}));
+    EXPECT_EQ(t.elevation.width, 252);
+    const auto& g = t.metadata.geoTransform;
+    EXPECT_DOUBLE_EQ(g[0], 598250.0);
+    EXPECT_DOUBLE_EQ(g[1], 250.0);
+    EXPECT_DOUBLE_EQ(g[3], 5193000.0);
+    EXPECT_DOUBLE_EQ(g[5], -250.0);
+    EXPECT_NE(t.metadata.crsWkt.find("WGS 84 / UTM zone 32N"), std::string::npos);
+    EXPECT_DOUBLE_EQ(t.metadata.cellSizeMetres.x, 250.0);
+    EXPECT_DOUBLE_EQ(t.metadata.cellSizeMetres.y, 250.0);
+    // SOURCES.md: elevations 388 to 3863 m, nodata -3.4e38 outside the valley.
+    EXPECT_NEAR(t.metadata.minValue, 388.0, 1.0);
+    EXPECT_NEAR(t.metadata.maxValue, 3863.0, 1.0);
+    ASSERT_TRUE(t.nodata.has_value());
+    EXPECT_LT(*t.nodata, -1e38);
+    EXPECT_EQ(t.validCount, 48888u - 445u);
+    // Nodata pixels are transparent black; valid ones carry the elevation in R, G, B.
+    std::size_t transparent = 0;
+    for (int y = 0; y < t.elevation.height; ++y)
+        for (int x = 0; x < t.elevation.width; ++x) {
+            const float* p = t.elevation.pixel(x, y);
+            if (p[3] == 0.f) {
+                ++transparent;
+                EXPECT_EQ(p[0], 0.f);
+            } else {
+                EXPECT_GE(p[0], 388.f - 1.f);
+                EXPECT_EQ(p[0], p[1]);
+            }
+        }
+    EXPECT_EQ(transparent, 445u);
+    EXPECT_TRUE(t.warnings.empty());
+    const std::string text = describeTerrain(t);
+    EXPECT_NE(text.find("WGS 84 / UTM zone 32N"), std::string::npos) << text;
+    EXPECT_NE(text.find("cell 250 x 250 m"), std::string::npos) << text;
+}
+
+TEST(TerrainReader, ReadsBothUsgsAsciiDems) {
+    struct Case {
+        const char* file;
+        Size size;
+        double originX, minValue, maxValue;
+    };
+    // Sizes and origins as gdalinfo reports them; ranges as SOURCES.md gives them.
+    for (const Case& c : {Case{"SainteHelens.dem", {327, 468}, 557805.0, 682.0, 2543.0},
+                          Case{"crater_canyon_az.dem", {387, 472}, 307545.0, 1666.0, 2089.0}}) {
+        const fs::path path = sharedDem(c.file);
+        GRATIN_REQUIRE_SHARED_DATA(path);
+        const Terrain t = readTerrainFile(path.string());
+        EXPECT_EQ(t.driver.substr(0, 8), "USGSDEM/") << c.file;
+        EXPECT_EQ(t.fileSize, c.size) << c.file;
+        EXPECT_DOUBLE_EQ(t.metadata.geoTransform[0], c.originX) << c.file;
+        EXPECT_DOUBLE_EQ(t.metadata.cellSizeMetres.x, 30.0) << c.file;
+        EXPECT_DOUBLE_EQ(t.metadata.minValue, c.minValue) << c.file;
+        EXPECT_DOUBLE_EQ(t.metadata.maxValue, c.maxValue) << c.file;
+        EXPECT_EQ(t.metadata.valueUnit, "m") << c.file;
+        EXPECT_TRUE(t.metadata.georeferenced()) << c.file;
+        // The 7.5-minute quads are not rectangles in UTM: their corners are nodata.
+        EXPECT_LT(t.validCount, std::size_t(c.size.width) * c.size.height) << c.file;
+    }
+}
+
+TEST(TerrainReader, GeographicCellsAreMetresAtTheRastersLatitude) {
+    gratin::testing::TempDir dir("terrain-geographic");
+    const std::string path = (dir.path / "geo.tif").string();
+    // One arc-second cells centred on 45 degrees north (WGS 84).
+    const double arcsec = 1.0 / 3600.0;
+    const double transform[6] = {6.0, arcsec, 0.0, 45.0 + 5 * arcsec, 0.0, -arcsec};
+    writeTestTiff(path, 10, 10, std::vector<float>(100, 500.f), transform, 4326);
+    const Terrain t = readTerrainFile(path);
+    // At 45 degrees on WGS 84: a degree of longitude is 78 847 m, of latitude 111 132 m.
+    EXPECT_NEAR(t.metadata.cellSizeMetres.x, 78847.0 / 3600.0, 0.01);
+    EXPECT_NEAR(t.metadata.cellSizeMetres.y, 111132.0 / 3600.0, 0.01);
+    EXPECT_NE(describeTerrain(t).find("(geographic)"), std::string::npos);
+}
+
+TEST(TerrainReader, FeetGiveAZFactorAndTheScaleIsApplied) {
+    gratin::testing::TempDir dir("terrain-feet");
+    const std::string path = (dir.path / "feet.tif").string();
+    const double transform[6] = {0, 10, 0, 0, 0, -10};
+    writeTestTiff(path, 4, 4, std::vector<float>(16, 1000.f), transform, 32632, "ft");
+    const Terrain t = readTerrainFile(path);
+    EXPECT_EQ(t.metadata.valueUnit, "ft");
+    EXPECT_DOUBLE_EQ(t.metadata.zFactor, 0.3048);
+    EXPECT_EQ(t.elevation.pixel(0, 0)[0], 1000.f);  // values stay in the file's unit
+}
+
+TEST(TerrainReader, ARasterWithoutGeoreferencingReadsWithUnitCellsAndAWarning) {
+    gratin::testing::TempDir dir("terrain-plain");
+    const std::string path = (dir.path / "plain.tif").string();
+    writeTestTiff(path, 3, 2, {1, 2, 3, 4, 5, 6}, nullptr, 0);
+    const Terrain t = readTerrainFile(path);
+    EXPECT_FALSE(t.metadata.georeferenced());
+    EXPECT_EQ(t.metadata.cellSizeMetres, glm::dvec2(1.0, 1.0));
+    ASSERT_EQ(t.warnings.size(), 1u);
+    EXPECT_NE(t.warnings[0].find("no georeferencing"), std::string::npos);
+    EXPECT_EQ(t.elevation.pixel(2, 0)[0], 3.f);  // row 0 is the file's first (northern) row
+    EXPECT_EQ(t.elevation.pixel(0, 1)[0], 4.f);
+}
+
+TEST(TerrainReader, ReadsAnEsriAsciiGridAndAnSrtmTile) {
+    gratin::testing::TempDir dir("terrain-formats");
+    const std::string asc = (dir.path / "grid.asc").string();
+    std::ofstream(asc) << "ncols 3\nnrows 2\nxllcorner 1000\nyllcorner 2000\ncellsize 5\n"
+                          "NODATA_value -9999\n10 20 30\n40 -9999 60\n";
+    const Terrain grid = readTerrainFile(asc);
+    EXPECT_EQ(grid.driver.substr(0, 4), "AAIG");
+    EXPECT_DOUBLE_EQ(grid.metadata.geoTransform[3], 2010.0);  // top edge = yll + 2 rows
+    EXPECT_EQ(grid.validCount, 5u);
+    EXPECT_EQ(grid.elevation.pixel(1, 1)[3], 0.f);
+    EXPECT_DOUBLE_EQ(grid.metadata.maxValue, 60.0);
+    ASSERT_EQ(grid.warnings.size(), 1u);  // a transform but no CRS: metres assumed, said so
+    EXPECT_NE(grid.warnings[0].find("no coordinate reference system"), std::string::npos);
+
+    // SRTM 3 arc-second tile: 1201 x 1201 big-endian int16, the name gives the location.
+    const std::string hgt = (dir.path / "N46E010.hgt").string();
+    {
+        std::ofstream out(hgt, std::ios::binary);
+        for (int i = 0; i < 1201 * 1201; ++i) {
+            const int v = 1000 + (i % 1201);  // rising eastward
+            const char bytes[2] = {char(v >> 8), char(v & 0xff)};
+            out.write(bytes, 2);
+        }
+    }
+    const Terrain srtm = readTerrainFile(hgt);
+    EXPECT_EQ(srtm.driver.substr(0, 8), "SRTMHGT/");
+    EXPECT_EQ(srtm.fileSize, (Size{1201, 1201}));
+    EXPECT_NEAR(srtm.metadata.geoTransform[3], 47.0, 1e-3);  // the tile spans 46 to 47 N
+    EXPECT_EQ(srtm.elevation.pixel(5, 0)[0], 1005.f);
+    // 3 arc-seconds at 46.5 N: about 64 m east-west, 93 m north-south.
+    EXPECT_NEAR(srtm.metadata.cellSizeMetres.x, 64.0, 1.0);
+    EXPECT_NEAR(srtm.metadata.cellSizeMetres.y, 92.6, 1.0);
+}
+
+TEST(TerrainReader, DecimationAveragesAndScalesTheGeotransform) {
+    const Terrain full = readTerrainFile(kVinschgau);
+    const Terrain half = readTerrainFile(kVinschgau, {.decimation = 2});
+    EXPECT_EQ(half.elevation.width, 126);
+    EXPECT_EQ(half.elevation.height, 97);
+    EXPECT_DOUBLE_EQ(half.metadata.geoTransform[1], 500.0);
+    EXPECT_DOUBLE_EQ(half.metadata.geoTransform[5], -500.0);
+    EXPECT_DOUBLE_EQ(half.metadata.cellSizeMetres.x, 500.0);
+    EXPECT_DOUBLE_EQ(half.metadata.geoTransform[0], full.metadata.geoTransform[0]);
+    // Within the range of the full raster's values (an average, not garbage from nodata).
+    EXPECT_GE(half.metadata.minValue, full.metadata.minValue - 1e-3);
+    EXPECT_LE(half.metadata.maxValue, full.metadata.maxValue + 1e-3);
+}
+
+TEST(TerrainReader, ARasterLargerThanTheTextureLimitSaysTheLimitAndTheDecimation) {
+    const std::string message = errorOf(kVinschgau, {.maxTextureSize = 100});
+    EXPECT_NE(message.find("elev_vinschgau.tif"), std::string::npos) << message;
+    EXPECT_NE(message.find("252x194"), std::string::npos) << message;
+    EXPECT_NE(message.find("limit of 100"), std::string::npos) << message;
+    EXPECT_NE(message.find("'decimation' to 3"), std::string::npos) << message;
+    EXPECT_EQ(readTerrainFile(kVinschgau, {.decimation = 3, .maxTextureSize = 100}).elevation.width,
+              84);
+}
+
+TEST(TerrainReader, BadFilesGetErrorsNamingTheFile) {
+    gratin::testing::TempDir dir("terrain-bad");
+    EXPECT_NE(errorOf((dir.path / "missing.tif").string()).find("no such file"), std::string::npos);
+    const std::string text = (dir.path / "notes.tif").string();
+    std::ofstream(text) << "not a raster at all\n";
+    EXPECT_NE(errorOf(text).find("notes.tif"), std::string::npos);
+    EXPECT_NE(errorOf(text).find("cannot read this file as a raster"), std::string::npos);
+
+    const std::string empty = (dir.path / "nodata.tif").string();
+    const double nodata = -9999;
+    const double transform[6] = {0, 1, 0, 0, 0, -1};
+    writeTestTiff(empty, 4, 4, std::vector<float>(16, -9999.f), transform, 32632, nullptr, &nodata);
+    EXPECT_NE(errorOf(empty).find("every pixel is nodata (nodata value -9999)"), std::string::npos)
+        << errorOf(empty);
+}
+
+/** Every prefix of a file cut at @p cuts offsets either reads or fails with an Error naming the
+ *  file: never a crash, never a silently short raster. */
+void expectTruncationsFailCleanly(const fs::path& original, int cuts) {
+    std::ifstream in(original, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    gratin::testing::TempDir dir("terrain-cut");
+    const std::string cut = (dir.path / original.filename()).string();
+    int failed = 0;
+    for (int k = 0; k < cuts; ++k) {
+        const std::size_t size = bytes.size() * std::size_t(k) / std::size_t(cuts);
+        std::ofstream(cut, std::ios::binary | std::ios::trunc)
+            .write(bytes.data(), std::streamsize(size));
+        try {
+            readTerrainFile(cut);
+            ADD_FAILURE() << original.filename() << " cut to " << size << " of " << bytes.size()
+                          << " bytes read without an error";
+        } catch (const Error& e) {
+            ++failed;
+            EXPECT_NE(std::string(e.what()).find(original.filename().string()), std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_EQ(failed, cuts);
+}
+
+TEST(TerrainReader, TruncatedFilesFailCleanlyAtManyOffsets) {
+    expectTruncationsFailCleanly(kVinschgau, 60);
+    for (const char* name : {"SainteHelens.dem", "crater_canyon_az.dem"}) {
+        const fs::path path = sharedDem(name);
+        GRATIN_REQUIRE_SHARED_DATA(path);
+        expectTruncationsFailCleanly(path, 40);
+    }
+}
+
+TEST(GeoTiffWriter, Float32RoundTripsValuesGeotransformCrsAndNodata) {
+    const Terrain source = readTerrainFile(kVinschgau);
+    gratin::testing::TempDir dir("geotiff-float");
+    const std::string path = (dir.path / "copy.tif").string();
+    writeGeoTiff(path, source.elevation, &source.metadata, TiffSamples::Float32);
+    const Terrain back = readTerrainFile(path);
+    EXPECT_EQ(back.metadata.geoTransform, source.metadata.geoTransform);
+    OGRSpatialReferenceH a = OSRNewSpatialReference(source.metadata.crsWkt.c_str());
+    OGRSpatialReferenceH b = OSRNewSpatialReference(back.metadata.crsWkt.c_str());
+    EXPECT_TRUE(OSRIsSame(a, b));
+    OSRDestroySpatialReference(a);
+    OSRDestroySpatialReference(b);
+    EXPECT_EQ(back.nodata, kTiffNodata);
+    EXPECT_EQ(back.validCount, source.validCount);
+    EXPECT_EQ(back.elevation.pixels, source.elevation.pixels);
+    EXPECT_FALSE(fs::exists(path + ".tmp-" + std::to_string(::getpid()) + ".tif"));
+}
+
+TEST(GeoTiffWriter, Uint8IsSrgbRgbaWithATransparentAlphaBand) {
+    Image image(2, 1);
+    const float pixels[] = {0.5f, 0.f, 1.f, 1.f, 0.f, 0.f, 0.f, 0.f};
+    image.pixels.assign(pixels, pixels + 8);
+    gratin::testing::TempDir dir("geotiff-byte");
+    const std::string path = (dir.path / "colour.tif").string();
+    writeGeoTiff(path, image, nullptr, TiffSamples::UInt8);
+    GDALDatasetH ds = GDALOpen(path.c_str(), GA_ReadOnly);
+    ASSERT_NE(ds, nullptr);
+    ASSERT_EQ(GDALGetRasterCount(ds), 4);
+    EXPECT_EQ(GDALGetRasterColorInterpretation(GDALGetRasterBand(ds, 4)), GCI_AlphaBand);
+    unsigned char bytes[2][4];
+    for (int band = 1; band <= 4; ++band)
+        for (int x = 0; x < 2; ++x)
+            ASSERT_EQ(GDALRasterIO(GDALGetRasterBand(ds, band), GF_Read, x, 0, 1, 1,
+                                   &bytes[x][band - 1], 1, 1, GDT_Byte, 0, 0),
+                      CE_None);
+    GDALClose(ds);
+    EXPECT_EQ(bytes[0][0], std::lround(linearToSrgb(0.5f) * 255.f));  // 188: sRGB, as PNG
+    EXPECT_EQ(bytes[0][2], 255);
+    EXPECT_EQ(bytes[0][3], 255);
+    EXPECT_EQ(bytes[1][3], 0);
+}
+
+TEST(GeoTiffWriter, AFailedWriteSaysWhereAndLeavesNothing) {
+    gratin::testing::TempDir dir("geotiff-bad");
+    const std::string path = (dir.path / "no-such-folder" / "out.tif").string();
+    try {
+        writeGeoTiff(path, Image(2, 2), nullptr, TiffSamples::Float32);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("out.tif"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_empty(dir.path));
+}
+
+TEST(ExrMetadata, GeoreferencingRoundTripsThroughTheHeader) {
+    const Terrain source = readTerrainFile(kVinschgau);
+    gratin::testing::TempDir dir("exr-geo");
+    const std::string path = (dir.path / "dem.exr").string();
+    writeExr(path, {{"", source.elevation}}, &source.metadata);
+    const auto back = readExrMetadata(path);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(*back, source.metadata);
+    const std::string plain = (dir.path / "plain.exr").string();
+    writeExr(plain, {{"", source.elevation}});
+    EXPECT_FALSE(readExrMetadata(plain).has_value());
+}
