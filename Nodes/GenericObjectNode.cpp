@@ -16,8 +16,8 @@ std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
     info.help =
         "Reads the 'mesh' file (.obj, .ply, .stl, .vtp, .vtk, .gltf, .glb; relative to the\n"
         "pipeline's folder), triangulated, with normals computed when the file has none (a glTF\n"
-        "scene's meshes are merged, placed by their nodes). The vertex shader\n"
-        "gets inVertex, inNormal, inTexcoord and the camera's model, view, proj, normalMatrix;\n"
+        "scene's meshes are merged, placed by their nodes). The vertex shader gets inVertex,\n"
+        "inNormal, inTexcoord and the camera's model, view, proj, normalMatrix, viewportSize;\n"
         "several outputs make a g-buffer (normals, depth, positions...). Optional tessellation\n"
         "control and evaluation stages (patches of 3 vertices) and geometry stage are used when\n"
         "they hold code. A new node, or another mesh file, frames the mesh; the camera is saved\n"

@@ -90,6 +90,30 @@ gratin_regression_test(blend ${pipelines}/blend.gratin ${baselines}/blend.png)
 gratin_regression_test(blend-wipe ${pipelines}/blend.gratin ${baselines}/blend-wipe.png
     ARGS --set blend.wipe=true --set blend.amount=0.4)
 
+# Terrain: the relief map, every terrain node, Sainte Helens in 3D with tessellation.
+gratin_regression_test(relief-map ${pipelines}/relief-map.gratin ${baselines}/relief-map.png)
+gratin_regression_test(terrain-nodes ${pipelines}/terrain-nodes.gratin ${baselines}/terrain-nodes.png)
+gratin_regression_test(terrain-3d ${pipelines}/terrain-3d.gratin ${baselines}/terrain-3d.png)
+# GeoTIFF out: GDAL's gdalinfo finds the DEM's place and CRS on the shaded result.
+find_program(GDALINFO gdalinfo REQUIRED)
+set(sainte_helens_place "Size is 327, 468@@Origin = \\(557805.000000000000000,5122005.000000000000000\\)@@Pixel Size = \\(30.000000000000000,-30.000000000000000\\)@@UTM zone 10N")
+function(gratin_geotiff_test name pipeline node samples expect)
+    add_test(NAME cli.geotiff-${name}
+             COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DGDALINFO=${GDALINFO}
+                     -DPIPELINE=${pipeline} -DNODE=${node} -DTIFF=${samples}
+                     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/geotiff-${name}.tif
+                     "-DEXPECT=${sainte_helens_place}@@${expect}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderGeoTiff.cmake)
+    set_tests_properties(cli.geotiff-${name} PROPERTIES LABELS "cli;gl")
+endfunction()
+gratin_geotiff_test(slope-float32 ${pipelines}/terrain-nodes.gratin slope float32
+    "Band 1 Block=.*Type=Float32@@NoData Value=-9999@@STATISTICS_MAXIMUM=[4-8][0-9]\\.")
+gratin_geotiff_test(relief-uint8 ${pipelines}/relief-map.gratin relief uint8
+    "Type=Byte, ColorInterp=Red@@Band 4 .*ColorInterp=Alpha")
+gratin_cli_test(geotiff-bad-samples 2
+    CMD ${gratin} render ${pipelines}/relief-map.gratin --output x.tif --tiff int16
+    STDERR "--tiff expects float32, uint8, got 'int16'")
+
 # The regression check must be able to fail: a changed parameter or size is caught.
 gratin_cli_test(regression-catches-a-change 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin

@@ -53,8 +53,7 @@ GdalRaster gdaldem(const fs::path& dem, const char* mode, std::vector<std::strin
     argv.push_back(nullptr);
     GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(argv.data(), nullptr);
     int usageError = 0;
-    GDALDatasetH result =
-        GDALDEMProcessing("", source, mode, nullptr, options, &usageError);
+    GDALDatasetH result = GDALDEMProcessing("", source, mode, nullptr, options, &usageError);
     GDALDEMProcessingOptionsFree(options);
     if (result) {
         out.width = GDALGetRasterXSize(result);
@@ -62,8 +61,8 @@ GdalRaster gdaldem(const fs::path& dem, const char* mode, std::vector<std::strin
         out.values.resize(std::size_t(out.width) * std::size_t(out.height));
         GDALRasterBandH band = GDALGetRasterBand(result, 1);
         out.nodata = GDALGetRasterNoDataValue(band, nullptr);
-        if (GDALRasterIO(band, GF_Read, 0, 0, out.width, out.height, out.values.data(),
-                         out.width, out.height, GDT_Float32, 0, 0) != CE_None)
+        if (GDALRasterIO(band, GF_Read, 0, 0, out.width, out.height, out.values.data(), out.width,
+                         out.height, GDT_Float32, 0, 0) != CE_None)
             out.values.clear();
         GDALClose(result);
     }
@@ -143,10 +142,9 @@ TEST_F(TerrainTest, HillshadeMatchesGdaldemWithinOneGreyLevel) {
             const GdalRaster gdal = gdaldem(
                 dem, "hillshade", {"-az", light.azimuth, "-alt", light.altitude, "-z", light.z});
             ASSERT_FALSE(gdal.values.empty()) << dem;
-            const Image ours = shade(dem, "gratin.terrain.hillshade",
-                                     {{"azimuth", light.azimuth},
-                                      {"altitude", light.altitude},
-                                      {"zFactor", light.z}});
+            const Image ours = shade(
+                dem, "gratin.terrain.hillshade",
+                {{"azimuth", light.azimuth}, {"altitude", light.altitude}, {"zFactor", light.z}});
             ASSERT_EQ(ours.width, gdal.width);
             // Gratin's grey is gdaldem's byte as a colour: encoded to sRGB it is the byte.
             const Agreement a = compare(ours, gdal, [](float linear, float byte) {
@@ -189,8 +187,8 @@ TEST_F(TerrainTest, SlopeMatchesGdaldemWithinAHundredthOfADegree) {
         // Percent: 100 tan(slope).
         const GdalRaster percent = gdaldem(dem, "slope", {"-p"});
         const Image oursPercent = shade(dem, "gratin.terrain.slope", {{"percent", "true"}});
-        const Agreement p = compare(oursPercent, percent,
-                                    [](float a, float b) { return std::abs(double(a) - b); });
+        const Agreement p =
+            compare(oursPercent, percent, [](float a, float b) { return std::abs(double(a) - b); });
         EXPECT_LE(p.maxDifference, 0.01) << dem;
     }
 }
@@ -270,8 +268,7 @@ TEST_F(TerrainTest, CurvatureOfAParaboloidIsItsAnalyticValue) {
             }
         }
     }
-    const Image profile =
-        shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 0);
+    const Image profile = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 0);
     const Image plan = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 1);
     for (int x = 6; x < 20; ++x) {
         EXPECT_NEAR(profile.pixel(x, 4)[0], -2.0 / 200.0, 1e-5) << x;

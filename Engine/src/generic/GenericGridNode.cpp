@@ -33,10 +33,10 @@ std::unique_ptr<NodeHandle> GenericGridNode::makeHandle() {
     info.help =
         "A grid over [-1, 1]^2 at z = 0 ('resolution' quads per side) is drawn through the node's\n"
         "camera with a depth test. Displace its vertices in the vertex shader (inVertex,\n"
-        "inNormal, inTexcoord; model, view, proj, normalMatrix are set), shade in the fragment\n"
-        "shader; several outputs make a g-buffer. Optional tessellation control and evaluation\n"
-        "stages (patches of 3 vertices) and geometry stage are used when they hold code. The\n"
-        "camera is saved with the node.";
+        "inNormal, inTexcoord; model, view, proj, normalMatrix, viewportSize are set), shade in\n"
+        "the fragment shader; several outputs make a g-buffer. Optional tessellation control\n"
+        "and evaluation stages (patches of 3 vertices) and geometry stage are used when they\n"
+        "hold code. The camera is saved with the node.";
     info.inputs = {};
     info.outputs = {"color"};
     return makeNodeHandle<GenericGridNode>(std::move(info));

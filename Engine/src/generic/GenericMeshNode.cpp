@@ -22,9 +22,11 @@ bool GenericMeshNode::isOptionalStage(gl::ShaderStage stage) const {
 std::string GenericMeshNode::header(gl::ShaderStage stage) const {
     const std::string common =
         samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
-    // Any stage before the fragment one may do the final projection: all see the camera.
+    // Any stage before the fragment one may do the final projection: all see the camera, and
+    // the output's size in pixels (for screen-space tessellation levels).
     const std::string camera =
-        "uniform mat4 model;\nuniform mat4 view;\nuniform mat4 proj;\nuniform mat3 normalMatrix;\n";
+        "uniform mat4 model;\nuniform mat4 view;\nuniform mat4 proj;\nuniform mat3 normalMatrix;\n"
+        "uniform vec2 viewportSize;\n";
     switch (stage) {
         case gl::ShaderStage::Vertex:
             return versionDirective(glslVersion()) +
@@ -99,6 +101,7 @@ void GenericMeshNode::apply() {
     program->setUniform("view", view);
     program->setUniform("proj", proj);
     program->setUniform("normalMatrix", normalMatrix);
+    program->setUniform("viewportSize", glm::vec2(float(size.width), float(size.height)));
     m_targets.bind();
     gl::applyDepthTest(renderSettings().depth);
     gl::applyBlend(renderSettings().blend);
