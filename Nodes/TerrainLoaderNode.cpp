@@ -65,8 +65,8 @@ void TerrainLoaderNode::apply() {
         path, {.decimation = m_decimation, .maxTextureSize = gl::maxTextureSize()});
     for (const std::string& warning : terrain.warnings) logWarning(path + ": " + warning);
     m_texture = gl::uploadImage(terrain.elevation);
-    m_metadata = std::move(terrain.metadata);
     m_summary = readers::describeTerrain(terrain);
+    m_metadata = std::move(terrain.metadata);
     m_summaryOf = m_loaded = key;
 }
 

@@ -25,6 +25,13 @@ target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::R
                       ${gratin_vtk_rendering} benchmark::benchmark)
 vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES ${gratin_vtk_rendering})
 
+# Relief shading against gdaldem (GDAL's own code, in the same process).
+add_executable(gratin-bench-terrain TerrainBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
+target_link_libraries(gratin-bench-terrain PRIVATE gratin-test-support Gratin::Readers GDAL::GDAL
+                      benchmark::benchmark)
+target_compile_definitions(gratin-bench-terrain PRIVATE
+    GRATIN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+
 # gratin_benchmark_smoke(NAME LABELS COMMAND...): one run through RunSmoke.cmake, which fails on
 # an error reported by a benchmark or on a run of no benchmark at all.
 function(gratin_benchmark_smoke name labels)
@@ -38,6 +45,8 @@ gratin_benchmark_smoke(solvers.smoke benchmark
     $<TARGET_FILE:gratin-bench-solvers> --benchmark_min_time=0 --benchmark_filter=/64)
 gratin_benchmark_smoke(scheduling.smoke benchmark
     $<TARGET_FILE:gratin-bench-scheduling> --benchmark_min_time=0.01)
+gratin_benchmark_smoke(terrain.smoke benchmark
+    $<TARGET_FILE:gratin-bench-terrain> --benchmark_min_time=0 --benchmark_filter=/0/)
 gratin_benchmark_smoke(pipeline.smoke benchmark
     $<TARGET_FILE:gratin-bench-pipeline> --benchmark_min_time=0 --benchmark_filter=/64/)
 # The smoke check can fail: a filter that matches nothing is a failure, not a pass.

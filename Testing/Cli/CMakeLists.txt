@@ -90,10 +90,12 @@ gratin_regression_test(blend ${pipelines}/blend.gratin ${baselines}/blend.png)
 gratin_regression_test(blend-wipe ${pipelines}/blend.gratin ${baselines}/blend-wipe.png
     ARGS --set blend.wipe=true --set blend.amount=0.4)
 
-# Terrain: the relief map, every terrain node, Sainte Helens in 3D with tessellation.
+# Terrain: the relief map, every terrain node, Sainte Helens in 3D with tessellation, lights and
+# tints side by side.
 gratin_regression_test(relief-map ${pipelines}/relief-map.gratin ${baselines}/relief-map.png)
 gratin_regression_test(terrain-nodes ${pipelines}/terrain-nodes.gratin ${baselines}/terrain-nodes.png)
 gratin_regression_test(terrain-3d ${pipelines}/terrain-3d.gratin ${baselines}/terrain-3d.png)
+gratin_regression_test(relief-variants ${pipelines}/relief-variants.gratin ${baselines}/relief-variants.png)
 # GeoTIFF out: GDAL's gdalinfo finds the DEM's place and CRS on the shaded result.
 find_program(GDALINFO gdalinfo REQUIRED)
 set(sainte_helens_place "Size is 327, 468@@Origin = \\(557805.000000000000000,5122005.000000000000000\\)@@Pixel Size = \\(30.000000000000000,-30.000000000000000\\)@@UTM zone 10N")

@@ -314,6 +314,33 @@ private slots:
         QCOMPARE(gl::readbackImage(*reopened->document().texture(max, 0)).pixels, built.pixels);
     }
 
+    void aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile() {
+        auto w = window(kExamples + "relief-map.gratin");
+        w->scene().selectNodes({"dem"});
+        settle();
+        const QString before = w->parameters().summary();
+        QVERIFY2(before.contains("UTM zone 10N") && before.contains("cell 30 x 30 m"),
+                 qPrintable(QString(before).replace('\n', " | ")));
+        QVERIFY(w->parameters().findChild<QLabel*>("nodeSummary")->isVisible());
+        QLineEdit* file = w->parameters().settings()->fileField();
+        QVERIFY(file);
+        file->setText(QString(GRATIN_SOURCE_DIR "/Testing/Data/elev_vinschgau.tif"));
+        emit file->editingFinished();
+        settle();
+        QVERIFY2(w->parameters().summary().contains("cell 250 x 250 m"),
+                 qPrintable(w->parameters().summary().replace('\n', " | ")));
+        // The shaded result follows: the relief is now the valley's size.
+        QCOMPARE(w->document().node("relief")->outputSize(), (Size{252, 194}));
+        w->document().undoStack().undo();
+        settle();
+        QCOMPARE(w->parameters().summary(), before);
+        // A node that holds nothing to tell shows no empty box.
+        w->scene().selectNodes({"relief"});
+        settle();
+        QVERIFY(w->parameters().summary().isEmpty());
+        QVERIFY(!w->parameters().findChild<QLabel*>("nodeSummary")->isVisible());
+    }
+
     void parameterChangeUpdatesTheViewerAndUndoRestoresIt() {
         auto w = window(kExamples + "blend.gratin");
         w->scene().selectNodes({"blend"});

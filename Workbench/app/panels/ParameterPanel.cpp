@@ -4,6 +4,7 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFontDatabase>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -314,12 +315,27 @@ void ParameterPanel::rebuild() {
     connect(m_settings, &NodeSettingsEditor::message, this, &ParameterPanel::message);
     groupLayout->addWidget(m_settings);
     m_form->addRow(group);
+    // What the node holds, read-only and selectable (a CRS to copy into a GIS).
+    m_summary = new QLabel;
+    m_summary->setObjectName("nodeSummary");
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_summary->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    m_form->addRow(m_summary);
     refreshValues();
+}
+
+QString ParameterPanel::summary() const {
+    return m_summary ? m_summary->text() : QString();
 }
 
 void ParameterPanel::refreshValues() {
     Node* n = m_doc.node(m_node);
     if (!n) return;
+    if (m_summary) {
+        m_summary->setText(QString::fromStdString(n->summary()));
+        m_summary->setVisible(!m_summary->text().isEmpty());
+    }
     for (ParameterEditor* e : m_editors)
         if (const Parameter* p = n->parameters().find(e->name().toStdString()))
             e->showValue(*p, m_doc.graph().time());

@@ -64,6 +64,9 @@ public:
     ParameterEditor* editor(const QString& parameter) const;
     /** @brief The node's file and size settings (nullptr without node). */
     NodeSettingsEditor* settings() const { return m_settings; }
+    /** @brief What the node holds (Node::summary(): a terrain's georeferencing), "" when it
+     *         says nothing. */
+    QString summary() const;
 
 signals:
     void message(const QString& text);
@@ -81,6 +84,7 @@ private:
     QPushButton* m_apply;
     QList<ParameterEditor*> m_editors;
     NodeSettingsEditor* m_settings = nullptr;
+    QLabel* m_summary = nullptr;
 };
 
 }  // namespace gratin::workbench
