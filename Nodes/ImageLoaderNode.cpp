@@ -2,6 +2,7 @@
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/readers/ImageReader.h"
@@ -19,7 +20,8 @@ std::unique_ptr<NodeHandle> ImageLoaderNode::makeHandle() {
         "Reads the file once (again only when the path changes) into an RGBA32F texture of the\n"
         "image's size. EXR: the R, G, B, A channels, HDR values kept. PNG, JPEG and 8/16-bit\n"
         "TIFF: sRGB decoded to linear. Floating-point TIFF (elevations, measurements): values\n"
-        "kept as they are. A relative path is relative to the pipeline file's folder.";
+        "kept as they are. An EXR saved by Gratin from a terrain keeps its georeferencing (see\n"
+        "the terrain file node). A relative path is relative to the pipeline file's folder.";
     info.outputs = {"image"};
     return makeNodeHandle<ImageLoaderNode>(std::move(info));
 }
@@ -50,6 +52,7 @@ void ImageLoaderNode::apply() {
     const std::string path = resolvedFile();
     if (m_texture && path == m_loadedFile) return;
     m_texture = gl::uploadImage(readers::readImageFile(path));
+    m_metadata = lowercaseExtension(path) == ".exr" ? readExrMetadata(path) : std::nullopt;
     m_loadedFile = path;
 }
 
@@ -60,6 +63,10 @@ void ImageLoaderNode::clean() {
 
 const gl::Texture2D* ImageLoaderNode::outputTexture(int port) const {
     return port == 0 && m_texture ? &m_texture : nullptr;
+}
+
+const RasterMetadata* ImageLoaderNode::outputMetadata(int port) const {
+    return port == 0 && m_texture && m_metadata ? &*m_metadata : nullptr;
 }
 
 Size ImageLoaderNode::outputSize() const {

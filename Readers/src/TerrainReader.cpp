@@ -118,27 +118,37 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
                  std::to_string(needed) + " or more");
     }
 
-    // The values, averaged by GDAL when decimating (it leaves nodata out of the averages), and
-    // the validity mask GDAL derives from the nodata value, an alpha band or a mask file.
+    // The values, averaged by GDAL when decimating (it leaves nodata out of the averages).
     std::vector<float> values(std::size_t(size.width) * std::size_t(size.height));
-    std::vector<unsigned char> mask(values.size());
     GDALRasterIOExtraArg resample;
     INIT_RASTERIO_EXTRA_ARG(resample);
     resample.eResampleAlg = d > 1 ? GRIORA_Average : GRIORA_NearestNeighbour;
     if (GDALRasterIOEx(band, GF_Read, 0, 0, width, height, values.data(), size.width, size.height,
                        GDT_Float32, 0, 0, &resample) != CE_None)
         fail(path, messages.explain("the elevations cannot be read (truncated or corrupt?)"));
-    GDALRasterIOExtraArg nearest;
-    INIT_RASTERIO_EXTRA_ARG(nearest);
-    if (GDALRasterIOEx(GDALGetMaskBand(band), GF_Read, 0, 0, width, height, mask.data(), size.width,
-                       size.height, GDT_Byte, 0, 0, &nearest) != CE_None)
-        fail(path, messages.explain("the nodata mask cannot be read"));
+    int hasNodata = 0;
+    const double nodata = GDALGetRasterNoDataValue(band, &hasNodata);
+    // The validity mask: GDAL's, from an alpha band or a mask file; a nodata value alone is
+    // compared here (the same test, without GDAL's second pass over the raster).
+    const int maskFlags = GDALGetMaskFlags(band);
+    std::vector<unsigned char> mask;
+    if (!(maskFlags & GMF_ALL_VALID) && maskFlags != GMF_NODATA) {
+        mask.resize(values.size());
+        GDALRasterIOExtraArg nearest;
+        INIT_RASTERIO_EXTRA_ARG(nearest);
+        if (GDALRasterIOEx(GDALGetMaskBand(band), GF_Read, 0, 0, width, height, mask.data(),
+                           size.width, size.height, GDT_Byte, 0, 0, &nearest) != CE_None)
+            fail(path, messages.explain("the nodata mask cannot be read"));
+    }
+    const float nodataValue = float(nodata);
+    auto valid = [&](std::size_t i) {
+        if (!mask.empty()) return mask[i] != 0;
+        return !(hasNodata && values[i] == nodataValue);
+    };
     // Drivers may report a short read only as a warning; GDAL's failures are errors here.
     if (!messages.failures().empty())
         fail(path, messages.explain("the raster is damaged (truncated or corrupt?)"));
 
-    int hasNodata = 0;
-    const double nodata = GDALGetRasterNoDataValue(band, &hasNodata);
     if (hasNodata) terrain.nodata = nodata;
     int hasScale = 0, hasOffset = 0;
     const double scale = GDALGetRasterScale(band, &hasScale);
@@ -157,7 +167,7 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
             double v = values[i];
             if (rescale) v = v * scale + offset;
             float* out = terrain.elevation.pixel(x, y);
-            if (mask[i] == 0 || !std::isfinite(v)) continue;  // stays (0, 0, 0, 0)
+            if (!valid(i) || !std::isfinite(v)) continue;  // stays (0, 0, 0, 0)
             out[0] = out[1] = out[2] = float(v);
             out[3] = 1.f;
             ++terrain.validCount;

@@ -17,6 +17,7 @@
 #include "SharedData.h"
 #include "TempDir.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/TerrainLoaderNode.h"
@@ -293,4 +294,54 @@ TEST_F(TerrainTest, SkyViewFactorIsOneOnAPlaneAndLowInATrench) {
     // trench the sky is open. A narrow slot: well under half the sky.
     EXPECT_LT(svf.pixel(20, 20)[0], 0.45f);
     EXPECT_GT(svf.pixel(20, 20)[0], 0.05f);
+}
+
+TEST_F(TerrainTest, GeoreferencingTravelsThroughGroupsSaversAndExrFiles) {
+    const fs::path dem = fs::path(GRATIN_TEST_DATA_DIR) / "elev_vinschgau.tif";
+    const NodeRegistry& registry = gratin::testing::builtinRegistry();
+    gratin::testing::TempDir dir("terrain-travel");
+    const std::string exr = (dir.path / "dem.exr").string();
+    const RasterMetadata original = readers::readTerrainFile(dem.string()).metadata;
+
+    // DEM -> hillshade, grouped -> saver (EXR): the group's output and the saver keep the place.
+    Graph graph;
+    auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
+    loader->setSetting("file", dem.string());
+    const NodeId source = graph.addNode(std::move(loader), "dem");
+    const NodeId hillshade =
+        graph.addNode(registry.create("gratin.terrain.hillshade", 1), "hillshade");
+    graph.connect(source, 0, hillshade, 0);
+    const NodeId group = groupNodes(graph, {hillshade}, "relief");
+    auto saver = registry.create("gratin.image.save", 1);
+    saver->setSetting("file", exr);
+    const NodeId save = graph.addNode(std::move(saver), "save");
+    graph.connect(group, 0, save, 0);
+    ASSERT_EQ(graph.evaluate().failed, 0);
+    ASSERT_NE(graph.node(group).outputMetadata(0), nullptr);
+    EXPECT_EQ(*graph.node(group).outputMetadata(0), original);
+    ASSERT_NE(graph.node(save).outputMetadata(0), nullptr);
+    const auto written = readExrMetadata(exr);
+    ASSERT_TRUE(written.has_value());
+    EXPECT_EQ(*written, original);
+
+    // The elevation saved as EXR and read back by the image file node is georeferenced again: a
+    // slope computed from it is the slope computed from the DEM (its cell size reached the
+    // shader).
+    const std::string elevation = (dir.path / "elevation.exr").string();
+    auto saveElevation = registry.create("gratin.image.save", 1);
+    saveElevation->setSetting("file", elevation);
+    graph.connect(source, 0, graph.addNode(std::move(saveElevation), "save elevation"), 0);
+    ASSERT_EQ(graph.evaluate().failed, 0);
+    Graph again;
+    auto image = registry.create("gratin.image.load", 1);
+    image->setSetting("file", elevation);
+    const NodeId reloaded = again.addNode(std::move(image), "dem");
+    const NodeId slope = again.addNode(registry.create("gratin.terrain.slope", 1), "slope");
+    again.connect(reloaded, 0, slope, 0);
+    ASSERT_EQ(again.evaluate().failed, 0);
+    ASSERT_NE(again.node(reloaded).outputMetadata(0), nullptr);
+    EXPECT_EQ(again.node(reloaded).outputMetadata(0)->cellSizeMetres, original.cellSizeMetres);
+    const Image fromExr = gl::readbackImage(*again.node(slope).outputTexture(0));
+    const Image fromDem = shade(dem, "gratin.terrain.slope");
+    EXPECT_EQ(fromExr.pixels, fromDem.pixels);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "gratin/engine/core/Node.h"
@@ -31,10 +32,13 @@ public:
     void clean() override;
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
+    /** @brief The georeferencing an EXR written by Gratin carries in its header, else none. */
+    const RasterMetadata* outputMetadata(int port) const override;
 
 private:
     std::string m_file;
     std::string m_loadedFile;
+    std::optional<RasterMetadata> m_metadata;
     gl::Texture2D m_texture{gl::NoCreate};
 };
 
