@@ -26,6 +26,7 @@ add_library(GratinEngineCore OBJECT
     src/core/Node.cpp
     src/core/NodeRegistry.cpp
     src/core/Parameter.cpp
+    src/core/RasterMetadata.cpp
     src/core/Setting.cpp
     src/core/Text.cpp
 )

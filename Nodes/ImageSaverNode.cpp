@@ -18,7 +18,8 @@ std::unique_ptr<NodeHandle> ImageSaverNode::makeHandle() {
     info.help =
         "Each run writes the input: .exr as 32-bit float RGBA, .png as 8-bit sRGB (clamped),\n"
         ".tif as a GeoTIFF: 'tiff' float32 is data (one band: R; nodata -9999 where A = 0),\n"
-        "uint8 is colour (RGBA, sRGB like PNG, transparent on nodata). EXR and GeoTIFF carry\n"
+        "uint8 is colour (RGBA, sRGB like PNG, transparent on nodata), uint8-gray one byte band\n"
+        "(R, sRGB; nodata 0) as gdaldem hillshade writes. EXR and GeoTIFF carry\n"
         "the input's georeferencing (from a terrain file upstream), so GIS tools place them.\n"
         "A run of '#' in the path becomes the frame number (out-####.png), so rendering frames\n"
         "writes a sequence. A relative path is relative to the pipeline file's folder. The output\n"

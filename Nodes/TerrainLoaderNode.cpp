@@ -92,10 +92,12 @@ std::string TerrainLoaderNode::summary() const {
     const std::string path = resolvePath(m_file);
     const std::string key = path + "|" + std::to_string(m_decimation);
     if (key != m_summaryOf) {
+        // The header only: a description must not decode a large raster on the GUI thread (the
+        // first run gives the whole of it).
         try {
             m_summary = readers::describeTerrain(
-                readers::readTerrainFile(path, {.decimation = m_decimation}));
-        } catch (const Error& e) {
+                readers::readTerrainFile(path, {.decimation = m_decimation, .headerOnly = true}));
+        } catch (const std::exception& e) {
             m_summary = e.what();
         }
         m_summaryOf = key;

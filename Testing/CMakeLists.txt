@@ -3,11 +3,11 @@ include(GoogleTest)
 
 # Helpers shared by tests and benchmarks: CPU-only counting nodes, a registry of built-ins.
 add_library(gratin-test-support STATIC Support/TestNodes.cpp Support/BuiltinRegistry.cpp
-            Support/RawImageFiles.cpp)
+            Support/RawImageFiles.cpp Support/TestRasters.cpp)
 target_include_directories(gratin-test-support PUBLIC Support)
 target_compile_definitions(gratin-test-support PUBLIC
     GRATIN_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
-target_link_libraries(gratin-test-support PUBLIC Gratin::Engine Gratin::Nodes)
+target_link_libraries(gratin-test-support PUBLIC Gratin::Engine Gratin::Nodes PRIVATE GDAL::GDAL)
 add_dependencies(gratin-test-support gratin-filters)
 
 # Tests that need no GL context.

@@ -20,6 +20,9 @@ public:
 
     /** @brief The failures reported so far, "; "-separated; "" when none. */
     const std::string& failures() const { return m_failures; }
+    /** @brief Forgets the failures so far (those of opening a file whose open succeeded: an
+     *         unreadable .aux.xml beside it, say), so that later checks see only their own. */
+    void clear() { m_failures.clear(); }
     /** @brief @p fallback followed by GDAL's own failure messages, when it gave any. */
     std::string explain(const std::string& fallback) const;
 

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 #include <vector>
 
 #include "GdalSupport.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/engine/io/ImageFile.h"
 
 namespace gratin::readers {
@@ -26,7 +28,8 @@ std::vector<float> floatBand(const Image& image, int channel) {
     return band;
 }
 
-std::vector<unsigned char> byteBand(const Image& image, int channel) {
+/** Channel @p channel as bytes; with @p nodataZero, 0 where alpha is 0 and at least 1 elsewhere. */
+std::vector<unsigned char> byteBand(const Image& image, int channel, bool nodataZero = false) {
     std::vector<unsigned char> band(std::size_t(image.width) * std::size_t(image.height));
     for (std::size_t i = 0; i < band.size(); ++i) {
         float v = image.pixels[i * 4 + std::size_t(channel)];
@@ -34,8 +37,22 @@ std::vector<unsigned char> byteBand(const Image& image, int channel) {
         v = std::clamp(v, 0.f, 1.f);
         if (channel != 3) v = linearToSrgb(v);  // alpha stays linear
         band[i] = static_cast<unsigned char>(std::lround(v * 255.f));
+        if (nodataZero)
+            band[i] = image.pixels[i * 4 + 3] == 0.f ? 0 : std::max<unsigned char>(band[i], 1);
     }
     return band;
+}
+
+/** True when some pixel's G or B differs from its R: a colour image, not one value a pixel. */
+bool isColour(const Image& image) {
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+        if (image.pixels[i + 1] != image.pixels[i] || image.pixels[i + 2] != image.pixels[i])
+            return true;
+    return false;
+}
+
+int bandCount(TiffSamples samples) {
+    return samples == TiffSamples::UInt8 ? 4 : 1;
 }
 
 /** Writes the bands and georeferencing into the created dataset; false on a GDAL failure. */
@@ -58,6 +75,13 @@ bool fill(GDALDatasetH dataset, const Image& image, const RasterMetadata* metada
         return GDALRasterIO(band, GF_Write, 0, 0, w, h, values.data(), w, h, GDT_Float32, 0, 0) ==
                CE_None;
     }
+    if (samples == TiffSamples::UInt8Gray) {
+        GDALRasterBandH band = GDALGetRasterBand(dataset, 1);
+        GDALSetRasterNoDataValue(band, 0.0);
+        std::vector<unsigned char> bytes = byteBand(image, 0, true);
+        return GDALRasterIO(band, GF_Write, 0, 0, w, h, bytes.data(), w, h, GDT_Byte, 0, 0) ==
+               CE_None;
+    }
     for (int channel = 0; channel < 4; ++channel) {
         std::vector<unsigned char> bytes = byteBand(image, channel);
         if (GDALRasterIO(GDALGetRasterBand(dataset, channel + 1), GF_Write, 0, 0, w, h,
@@ -78,17 +102,25 @@ void writeGeoTiff(const std::string& path, const Image& image, const RasterMetad
     GDALDriverH driver = GDALGetDriverByName("GTiff");
     if (!driver) throw Error("GDAL has no GeoTIFF driver", where);
 
-    const bool colour = samples == TiffSamples::UInt8;
+    if (samples != TiffSamples::UInt8 && isColour(image))
+        logWarning(path +
+                   ": a colour image written as one band (its red channel); --tiff uint8 "
+                   "or the saver's tiff=uint8 keeps the colour");
     std::vector<const char*> options = {"COMPRESS=DEFLATE", "TILED=YES"};
-    if (colour) options.insert(options.end(), {"PHOTOMETRIC=RGB", "ALPHA=YES"});
+    if (samples == TiffSamples::UInt8)
+        options.insert(options.end(), {"PHOTOMETRIC=RGB", "ALPHA=YES"});
     options.push_back(nullptr);
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + ".tif";
-    GDALDatasetH dataset =
-        GDALCreate(driver, temporary.c_str(), image.width, image.height, colour ? 4 : 1,
-                   colour ? GDT_Byte : GDT_Float32, const_cast<char**>(options.data()));
+    struct Closer {
+        void operator()(void* dataset) const { GDALClose(dataset); }
+    };
+    std::unique_ptr<void, Closer> dataset(
+        GDALCreate(driver, temporary.c_str(), image.width, image.height, bandCount(samples),
+                   samples == TiffSamples::Float32 ? GDT_Float32 : GDT_Byte,
+                   const_cast<char**>(options.data())));
     if (!dataset) throw Error(messages.explain("GDAL cannot create the file"), where);
-    const bool written = fill(dataset, image, metadata, samples);
-    GDALClose(dataset);  // flushes: its failures are reported through the handler
+    const bool written = fill(dataset.get(), image, metadata, samples);
+    dataset.reset();  // closes and flushes: its failures are reported through the handler
     std::error_code ignored;
     if (!written || !messages.failures().empty()) {
         std::filesystem::remove(temporary, ignored);

@@ -75,6 +75,147 @@ std::string formatNumber(double value) {
     return out.str();
 }
 
+/**
+ * Band 1 into terrain.elevation at @p size (GDAL averages when decimating, leaving nodata out),
+ * with its validity, the band's scale and offset, and the range of valid values.
+ */
+void readElevations(Terrain& terrain, GDALRasterBandH band, Size size, const GdalMessages& messages,
+                    const std::string& path) {
+    const Size file = terrain.fileSize;
+    std::vector<float> values(std::size_t(size.width) * std::size_t(size.height));
+    GDALRasterIOExtraArg resample;
+    INIT_RASTERIO_EXTRA_ARG(resample);
+    resample.eResampleAlg = size != file ? GRIORA_Average : GRIORA_NearestNeighbour;
+    if (GDALRasterIOEx(band, GF_Read, 0, 0, file.width, file.height, values.data(), size.width,
+                       size.height, GDT_Float32, 0, 0, &resample) != CE_None)
+        fail(path, messages.explain("the elevations cannot be read (truncated or corrupt?)"));
+    // The validity mask: GDAL's, from an alpha band or a mask file; a nodata value alone is
+    // compared here (the same test, without GDAL's second pass over the raster), unless it is a
+    // double that no float equals.
+    const bool hasNodata = terrain.nodata.has_value();
+    const double nodata = terrain.nodata.value_or(0.0);
+    const int maskFlags = GDALGetMaskFlags(band);
+    const bool nodataIsFloat = !hasNodata || double(float(nodata)) == nodata || std::isnan(nodata);
+    std::vector<unsigned char> mask;
+    if (!(maskFlags & GMF_ALL_VALID) && (maskFlags != GMF_NODATA || !nodataIsFloat)) {
+        mask.resize(values.size());
+        GDALRasterIOExtraArg nearest;
+        INIT_RASTERIO_EXTRA_ARG(nearest);
+        if (GDALRasterIOEx(GDALGetMaskBand(band), GF_Read, 0, 0, file.width, file.height,
+                           mask.data(), size.width, size.height, GDT_Byte, 0, 0,
+                           &nearest) != CE_None)
+            fail(path, messages.explain("the nodata mask cannot be read"));
+    }
+    const float nodataValue = float(nodata);
+    auto valid = [&](std::size_t i) {
+        if (!mask.empty()) return mask[i] != 0;
+        return !(hasNodata && values[i] == nodataValue);  // NaN: not finite, dropped below
+    };
+    // A driver may report a damaged block as a failure and still return CE_None: an error here.
+    if (!messages.failures().empty())
+        fail(path, messages.explain("the raster is damaged (truncated or corrupt?)"));
+
+    int hasScale = 0, hasOffset = 0;
+    const double scale = GDALGetRasterScale(band, &hasScale);
+    const double offset = GDALGetRasterOffset(band, &hasOffset);
+    const bool rescale = (hasScale && scale != 1.0) || (hasOffset && offset != 0.0);
+    RasterMetadata& m = terrain.metadata;
+    m.minValue = std::numeric_limits<double>::infinity();
+    m.maxValue = -std::numeric_limits<double>::infinity();
+    terrain.elevation = Image(size.width, size.height);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            const std::size_t i = std::size_t(y) * std::size_t(size.width) + std::size_t(x);
+            double v = values[i];
+            if (rescale) v = v * scale + offset;
+            float* out = terrain.elevation.pixel(x, y);
+            if (!valid(i) || !std::isfinite(v)) continue;  // stays (0, 0, 0, 0)
+            out[0] = out[1] = out[2] = float(v);
+            out[3] = 1.f;
+            ++terrain.validCount;
+            m.minValue = std::min(m.minValue, v);
+            m.maxValue = std::max(m.maxValue, v);
+        }
+    if (terrain.validCount == 0)
+        fail(path,
+             "every pixel is nodata" +
+                 (hasNodata ? " (nodata value " + formatNumber(nodata) + ")" : std::string()));
+}
+
+/** Mirrors the image's rows (@p rows) or columns: a south-up or east-left raster made north-up. */
+void mirror(Image& image, bool rows) {
+    const int w = image.width, h = image.height;
+    for (int y = 0; y < (rows ? h / 2 : h); ++y)
+        for (int x = 0; x < (rows ? w : w / 2); ++x) {
+            float* a = image.pixel(x, y);
+            float* b = rows ? image.pixel(x, h - 1 - y) : image.pixel(w - 1 - x, y);
+            std::swap_ranges(a, a + 4, b);
+        }
+}
+
+/**
+ * The raster's place: geotransform, CRS, cell size in metres; north-up (a south-up or east-left
+ * raster is mirrored, its transform with it, since every shader takes row 0 as north); and the
+ * elevation unit from the CRS when the band names none. Drivers answer a failed
+ * GDALGetGeoTransform with the identity.
+ */
+void georeference(Terrain& terrain, GDALDatasetH dataset) {
+    RasterMetadata& m = terrain.metadata;
+    std::array<double, 6>& t = m.geoTransform;
+    if (GDALGetGeoTransform(dataset, t.data()) != CE_None) {
+        t = RasterMetadata{}.geoTransform;
+        terrain.warnings.push_back("no georeferencing: cells of 1 unit, slopes in value units");
+        return;
+    }
+    const Size file = terrain.fileSize;
+    if (t[5] > 0.0) {  // south-up
+        mirror(terrain.elevation, true);
+        t[0] += file.height * t[2], t[3] += file.height * t[5], t[2] = -t[2], t[5] = -t[5];
+    }
+    if (t[1] < 0.0) {  // east-left
+        mirror(terrain.elevation, false);
+        t[0] += file.width * t[1], t[3] += file.width * t[4], t[1] = -t[1], t[4] = -t[4];
+    }
+    if (t[2] != 0.0 || t[4] != 0.0)
+        terrain.warnings.push_back(
+            "rotated geotransform: shaded as if north were up (directions turn with the grid)");
+
+    const char* wkt = GDALGetProjectionRef(dataset);
+    std::unique_ptr<void, SrsDeleter> srs;
+    if (wkt && *wkt) {
+        srs.reset(OSRNewSpatialReference(wkt));
+        m.crsWkt = wkt;
+    } else {
+        terrain.warnings.push_back(
+            "no coordinate reference system: the cell size is taken as metres");
+    }
+    const double centreLatitude = t[3] + 0.5 * file.width * t[4] + 0.5 * file.height * t[5];
+    m.cellSizeMetres = cellSizeInMetres(t, srs.get(), centreLatitude);
+    if (!srs) return;
+    if (OSRIsGeographic(srs.get())) {
+        // One cell size for the whole raster: east-west distances are those of its centre.
+        const double radians = OSRGetAngularUnits(srs.get(), nullptr);
+        const double north = t[3] * radians, south = (t[3] + file.height * t[5]) * radians;
+        const double spread = std::abs(std::cos(north) - std::cos(south)) /
+                              std::max(std::cos(centreLatitude * radians), 1e-6);
+        if (spread > 0.02)
+            terrain.warnings.push_back("the raster spans " +
+                                       formatNumber(std::abs(file.height * t[5])) +
+                                       " degrees of latitude: east-west cells differ by up to " +
+                                       formatNumber(std::round(spread * 50.0)) +
+                                       " % from the centre's size used for slopes");
+    } else if (m.valueUnit.empty()) {
+        // gdaldem's assumption too: elevations in the unit of the horizontal coordinates.
+        const char* unitName = nullptr;
+        const double metresPerUnit = OSRGetLinearUnits(srs.get(), const_cast<char**>(&unitName));
+        if (metresPerUnit != 1.0) {
+            m.zFactor = metresPerUnit;
+            terrain.warnings.push_back(std::string("the band names no elevation unit: taken in ") +
+                                       (unitName ? unitName : "the CRS's unit") + ", like x and y");
+        }
+    }
+}
+
 }  // namespace
 
 Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) {
@@ -89,6 +230,7 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
     Dataset dataset(
         GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
     if (!dataset) fail(path, messages.explain("GDAL cannot read this file as a raster"));
+    messages.clear();
     Terrain terrain;
     GDALDriverH driver = GDALGetDatasetDriver(dataset.get());
     terrain.driver =
@@ -118,91 +260,22 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
                  std::to_string(needed) + " or more");
     }
 
-    // The values, averaged by GDAL when decimating (it leaves nodata out of the averages).
-    std::vector<float> values(std::size_t(size.width) * std::size_t(size.height));
-    GDALRasterIOExtraArg resample;
-    INIT_RASTERIO_EXTRA_ARG(resample);
-    resample.eResampleAlg = d > 1 ? GRIORA_Average : GRIORA_NearestNeighbour;
-    if (GDALRasterIOEx(band, GF_Read, 0, 0, width, height, values.data(), size.width, size.height,
-                       GDT_Float32, 0, 0, &resample) != CE_None)
-        fail(path, messages.explain("the elevations cannot be read (truncated or corrupt?)"));
     int hasNodata = 0;
     const double nodata = GDALGetRasterNoDataValue(band, &hasNodata);
-    // The validity mask: GDAL's, from an alpha band or a mask file; a nodata value alone is
-    // compared here (the same test, without GDAL's second pass over the raster).
-    const int maskFlags = GDALGetMaskFlags(band);
-    std::vector<unsigned char> mask;
-    if (!(maskFlags & GMF_ALL_VALID) && maskFlags != GMF_NODATA) {
-        mask.resize(values.size());
-        GDALRasterIOExtraArg nearest;
-        INIT_RASTERIO_EXTRA_ARG(nearest);
-        if (GDALRasterIOEx(GDALGetMaskBand(band), GF_Read, 0, 0, width, height, mask.data(),
-                           size.width, size.height, GDT_Byte, 0, 0, &nearest) != CE_None)
-            fail(path, messages.explain("the nodata mask cannot be read"));
-    }
-    const float nodataValue = float(nodata);
-    auto valid = [&](std::size_t i) {
-        if (!mask.empty()) return mask[i] != 0;
-        return !(hasNodata && values[i] == nodataValue);
-    };
-    // Drivers may report a short read only as a warning; GDAL's failures are errors here.
-    if (!messages.failures().empty())
-        fail(path, messages.explain("the raster is damaged (truncated or corrupt?)"));
-
     if (hasNodata) terrain.nodata = nodata;
-    int hasScale = 0, hasOffset = 0;
-    const double scale = GDALGetRasterScale(band, &hasScale);
-    const double offset = GDALGetRasterOffset(band, &hasOffset);
-    const bool rescale = (hasScale && scale != 1.0) || (hasOffset && offset != 0.0);
-
     RasterMetadata& m = terrain.metadata;
     m.valueUnit = GDALGetRasterUnitType(band);
     m.zFactor = unitInMetres(m.valueUnit);
-    m.minValue = std::numeric_limits<double>::infinity();
-    m.maxValue = -std::numeric_limits<double>::infinity();
-    terrain.elevation = Image(size.width, size.height);
-    for (int y = 0; y < size.height; ++y)
-        for (int x = 0; x < size.width; ++x) {
-            const std::size_t i = std::size_t(y) * std::size_t(size.width) + std::size_t(x);
-            double v = values[i];
-            if (rescale) v = v * scale + offset;
-            float* out = terrain.elevation.pixel(x, y);
-            if (!valid(i) || !std::isfinite(v)) continue;  // stays (0, 0, 0, 0)
-            out[0] = out[1] = out[2] = float(v);
-            out[3] = 1.f;
-            ++terrain.validCount;
-            m.minValue = std::min(m.minValue, v);
-            m.maxValue = std::max(m.maxValue, v);
-        }
-    if (terrain.validCount == 0)
-        fail(path,
-             "every pixel is nodata" +
-                 (hasNodata ? " (nodata value " + formatNumber(nodata) + ")" : std::string()));
+    if (!options.headerOnly) {
+        readElevations(terrain, band, size, messages, path);
+    } else if (double range[2]; GDALComputeRasterMinMax(band, TRUE, range) == CE_None) {
+        m.minValue = range[0], m.maxValue = range[1];  // from a sample of the raster
+    }
 
-    // Georeferencing. Drivers answer a failed GDALGetGeoTransform with the identity.
-    std::array<double, 6>& t = m.geoTransform;
-    const bool hasTransform = GDALGetGeoTransform(dataset.get(), t.data()) == CE_None;
-    const char* wkt = GDALGetProjectionRef(dataset.get());
-    std::unique_ptr<void, SrsDeleter> srs;
-    if (wkt && *wkt) {
-        srs.reset(OSRNewSpatialReference(wkt));
-        m.crsWkt = wkt;
-    }
-    if (!hasTransform) {
-        t = RasterMetadata{}.geoTransform;
-        m.crsWkt.clear();
-        terrain.warnings.push_back("no georeferencing: cells of 1 unit, slopes in value units");
-    } else {
-        if (!srs)
-            terrain.warnings.push_back(
-                "no coordinate reference system: the cell size is taken as metres");
-        const double centreLatitude = t[3] + 0.5 * width * t[4] + 0.5 * height * t[5];
-        m.cellSizeMetres = cellSizeInMetres(t, srs.get(), centreLatitude);
-    }
-    // A decimated pixel covers d (or, at the last one, fewer) pixels of the file.
-    const double sx = double(width) / size.width, sy = double(height) / size.height;
-    t[1] *= sx, t[4] *= sx, t[2] *= sy, t[5] *= sy;
-    m.cellSizeMetres *= glm::dvec2(sx, sy);
+    georeference(terrain, dataset.get());
+    // GDAL resamples the file's pixels uniformly into the decimated ones: each covers
+    // width / size.width of them across (not exactly d when d does not divide the width).
+    m = resampled(m, terrain.fileSize, size);
     return terrain;
 }
 
@@ -210,7 +283,8 @@ std::string describeTerrain(const Terrain& terrain) {
     const RasterMetadata& m = terrain.metadata;
     std::ostringstream out;
     out << terrain.driver << ", " << terrain.fileSize.toString() << " " << terrain.sampleType;
-    if (terrain.elevation.width != terrain.fileSize.width)
+    if (!terrain.elevation.empty() &&
+        Size{terrain.elevation.width, terrain.elevation.height} != terrain.fileSize)
         out << ", read as " << terrain.elevation.width << "x" << terrain.elevation.height;
     out << "\n";
     if (m.georeferenced()) {
@@ -225,12 +299,20 @@ std::string describeTerrain(const Terrain& terrain) {
     out << "origin (" << formatNumber(t[0]) << ", " << formatNumber(t[3]) << "), pixel "
         << formatNumber(t[1]) << " x " << formatNumber(t[5]) << "; cell "
         << formatNumber(m.cellSizeMetres.x) << " x " << formatNumber(m.cellSizeMetres.y) << " m\n";
-    out << "values " << formatNumber(m.minValue) << " to " << formatNumber(m.maxValue)
-        << (m.valueUnit.empty() ? "" : " " + m.valueUnit) << ", z-factor "
-        << formatNumber(m.zFactor) << "; ";
-    const std::size_t total = std::size_t(terrain.elevation.width) * terrain.elevation.height;
-    if (terrain.nodata) out << "nodata " << formatNumber(*terrain.nodata) << ", ";
-    out << (total - terrain.validCount) << " of " << total << " pixels without data";
+    if (terrain.elevation.empty()) {  // read with headerOnly: a sampled range
+        out << "values about " << formatNumber(m.minValue) << " to " << formatNumber(m.maxValue)
+            << (m.valueUnit.empty() ? "" : " " + m.valueUnit) << ", z-factor "
+            << formatNumber(m.zFactor)
+            << (terrain.nodata ? ", nodata " + formatNumber(*terrain.nodata) : std::string())
+            << " (sampled; exact once read)";
+    } else {
+        out << "values " << formatNumber(m.minValue) << " to " << formatNumber(m.maxValue)
+            << (m.valueUnit.empty() ? "" : " " + m.valueUnit) << ", z-factor "
+            << formatNumber(m.zFactor) << "; ";
+        const std::size_t total = std::size_t(terrain.elevation.width) * terrain.elevation.height;
+        if (terrain.nodata) out << "nodata " << formatNumber(*terrain.nodata) << ", ";
+        out << (total - terrain.validCount) << " of " << total << " pixels without data";
+    }
     for (const std::string& w : terrain.warnings) out << "\nwarning: " << w;
     return out.str();
 }

@@ -94,9 +94,11 @@ void BM_GdaldemCompute(benchmark::State& state) {
     GDALDatasetH memory =
         GDALCreateCopy(GDALGetDriverByName("MEM"), "", file, FALSE, nullptr, nullptr, nullptr);
     GDALClose(file);
+    bool ok = true;
     for (auto _ : state)
-        if (!runGdaldem(memory)) return state.SkipWithError("gdaldem failed");
+        if (!(ok = runGdaldem(memory))) break;
     GDALClose(memory);
+    if (!ok) state.SkipWithError("gdaldem failed");
 }
 
 /** The pipeline: a terrain file node feeding the three nodes. */

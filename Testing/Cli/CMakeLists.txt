@@ -112,9 +112,11 @@ gratin_geotiff_test(slope-float32 ${pipelines}/terrain-nodes.gratin slope float3
     "Band 1 Block=.*Type=Float32@@NoData Value=-9999@@STATISTICS_MAXIMUM=[4-8][0-9]\\.")
 gratin_geotiff_test(relief-uint8 ${pipelines}/relief-map.gratin relief uint8
     "Type=Byte, ColorInterp=Red@@Band 4 .*ColorInterp=Alpha")
+gratin_geotiff_test(hillshade-uint8-gray ${pipelines}/terrain-nodes.gratin hillshade uint8-gray
+    "Band 1 Block=.*Type=Byte, ColorInterp=Gray@@NoData Value=0@@STATISTICS_MINIMUM=[1-9]")
 gratin_cli_test(geotiff-bad-samples 2
     CMD ${gratin} render ${pipelines}/relief-map.gratin --output x.tif --tiff int16
-    STDERR "--tiff expects float32, uint8, got 'int16'")
+    STDERR "--tiff expects float32, uint8, uint8-gray, got 'int16'")
 
 # The regression check must be able to fail: a changed parameter or size is caught.
 gratin_cli_test(regression-catches-a-change 1

@@ -16,8 +16,10 @@
 #include "GlTestContext.h"
 #include "SharedData.h"
 #include "TempDir.h"
+#include "TestRasters.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/TerrainLoaderNode.h"
@@ -154,7 +156,8 @@ TEST_F(TerrainTest, HillshadeMatchesGdaldemWithinOneGreyLevel) {
             report(dem, "hillshade", a);
             EXPECT_GT(a.compared, std::size_t(gdal.width) * gdal.height / 2) << dem;
             EXPECT_EQ(a.maskMismatches, 0u) << dem;
-            EXPECT_LE(a.maxDifference, 1.0) << dem << " azimuth " << light.azimuth;
+            // The issue asks for 1 grey level; gdaldem's rounding to a byte is all there is.
+            EXPECT_LE(a.maxDifference, 0.51) << dem << " azimuth " << light.azimuth;
         }
     }
 }
@@ -169,8 +172,10 @@ TEST_F(TerrainTest, MultidirectionalHillshadeMatchesGdaldemWithinOneGreyLevel) {
             return std::abs(linearToSrgb(linear) * 255.0 - byte);
         });
         report(dem, "multidirectional", a);
+        ASSERT_EQ(ours.width, gdal.width);
+        EXPECT_GT(a.compared, std::size_t(gdal.width) * gdal.height / 2) << dem;
         EXPECT_EQ(a.maskMismatches, 0u) << dem;
-        EXPECT_LE(a.maxDifference, 1.0) << dem;
+        EXPECT_LE(a.maxDifference, 0.51) << dem;
     }
 }
 
@@ -254,26 +259,89 @@ TEST_F(TerrainTest, EveryTerrainNodeShadesEveryDemAndKeepsNodataTransparent) {
     }
 }
 
-TEST_F(TerrainTest, CurvatureOfAParaboloidIsItsAnalyticValue) {
-    // z = x^2 / 200 (metres) on 10 m cells, a trough along y: profile curvature across the
-    // trough is -2 (D G^2) / G^2 = -2 D with D = 1/200, plan curvature 0 (straight contours).
-    gratin::testing::TempDir dir("terrain-curvature");
-    const std::string path = (dir.path / "trough.asc").string();
-    {
-        std::ofstream out(path);
-        out << "ncols 21\nnrows 9\nxllcorner 0\nyllcorner 0\ncellsize 10\n";
-        for (int row = 0; row < 9; ++row) {
-            for (int col = 0; col < 21; ++col) {
-                const double x = (col - 4) * 10.0;  // minimum off the window: slopes everywhere
-                out << x * x / 200.0 << (col < 20 ? " " : "\n");
-            }
-        }
+/** A DEM of @p f (x east, y north, metres) on @p cellX x @p cellY cells; south-up when asked. */
+std::string writeField(const fs::path& dir, const std::string& name, int w, int h, double cellX,
+                       double cellY, const std::function<double(double, double)>& f,
+                       bool southUp = false, const char* unit = nullptr) {
+    std::vector<float> values = gratin::testing::sampleField(w, h, cellX, cellY, f);
+    double transform[6] = {0.0, cellX, 0.0, h * cellY, 0.0, -cellY};
+    if (southUp) {
+        for (int row = 0; row < h / 2; ++row)
+            std::swap_ranges(values.begin() + row * w, values.begin() + (row + 1) * w,
+                             values.begin() + (h - 1 - row) * w);
+        transform[3] = 0.0, transform[5] = cellY;
     }
-    const Image profile = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 0);
-    const Image plan = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 1);
-    for (int x = 6; x < 20; ++x) {
-        EXPECT_NEAR(profile.pixel(x, 4)[0], -2.0 / 200.0, 1e-5) << x;
-        EXPECT_NEAR(plan.pixel(x, 4)[0], 0.0, 1e-6) << x;
+    const std::string path = (dir / name).string();
+    EXPECT_TRUE(gratin::testing::writeTestRaster(path, {w, h, values, transform, 32632, unit}));
+    return path;
+}
+
+TEST_F(TerrainTest, CurvatureOfQuadraticSurfacesIsTheirAnalyticValue) {
+    // On quadratic surfaces the 3x3 differences are exact: a dome z = -(x^2 + y^2) / 200 has
+    // profile curvature -2D = +0.01 /m (convex) and plan curvature 2E = -0.01 /m (contours
+    // around a peak); a trough z = x^2 / 200, profile -0.01 (concave) and plan 0; a saddle
+    // z = x y / 100 exercises the cross term F = 0.01: profile = plan = -2 F G H / (G^2 + H^2).
+    gratin::testing::TempDir dir("terrain-curvature");
+    struct Case {
+        const char* name;
+        std::function<double(double, double)> f;
+        std::function<double(double, double)> profile, plan;
+    };
+    const double cx = 300, cy = 200;  // the surfaces' centre, off the sampled points
+    auto saddle = [&](double x, double y) {
+        const double G = (y - cy) / 100, H = (x - cx) / 100;
+        return -2 * 0.01 * G * H / (G * G + H * H);
+    };
+    const Case cases[] = {
+        {"dome.tif",
+         [&](double x, double y) { return -((x - cx) * (x - cx) + (y - cy) * (y - cy)) / 200; },
+         [](double, double) { return 0.01; }, [](double, double) { return -0.01; }},
+        {"trough.tif", [&](double x, double) { return (x - cx) * (x - cx) / 200; },
+         [](double, double) { return -0.01; }, [](double, double) { return 0.0; }},
+        {"saddle.tif", [&](double x, double y) { return (x - cx) * (y - cy) / 100; }, saddle,
+         saddle},
+    };
+    for (const Case& c : cases) {
+        const std::string path = writeField(dir.path, c.name, 40, 30, 10, 10, c.f);
+        const Image profile = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 0);
+        const Image plan = shade(path, "gratin.terrain.curvature", {{"exaggerate", "1"}}, 1);
+        for (int row = 2; row < 28; row += 5)
+            for (int col = 2; col < 38; col += 5) {
+                const double x = (col + 0.5) * 10, y = (30 - 1 - row + 0.5) * 10;
+                if (std::abs(x - cx) < 1 || std::abs(y - cy) < 1) continue;  // flat there
+                EXPECT_NEAR(profile.pixel(col, row)[0], c.profile(x, y), 2e-5) << c.name;
+                EXPECT_NEAR(plan.pixel(col, row)[0], c.plan(x, y), 2e-5) << c.name;
+            }
+    }
+}
+
+TEST_F(TerrainTest, APlaneOnOblongCellsHasItsSlopeAndAspectNorthUpSouthUpAndInFeet) {
+    // z = 0.1 x + 0.05 y rises to the east-north-east: slope atan(|(0.1, 0.05)|), downhill
+    // towards azimuth 180 + atan2(0.1, 0.05) = 243.43 degrees; cells of 10 x 20 m.
+    gratin::testing::TempDir dir("terrain-plane");
+    const double slope = std::atan(std::hypot(0.1, 0.05)) * 180.0 / M_PI;
+    const double aspect = 180.0 + std::atan2(0.1, 0.05) * 180.0 / M_PI;
+    auto plane = [](double x, double y) { return 0.1 * x + 0.05 * y; };
+    struct Case {
+        const char* name;
+        bool southUp;
+        const char* unit;
+        double metresPerUnit;
+    };
+    for (const Case& c :
+         {Case{"north-up.tif", false, nullptr, 1.0}, Case{"south-up.tif", true, nullptr, 1.0},
+          Case{"feet.tif", false, "ft", 0.3048}}) {
+        // In feet the same ground is 1/0.3048 times higher in numbers.
+        const std::string path = writeField(
+            dir.path, c.name, 12, 9, 10, 20,
+            [&](double x, double y) { return plane(x, y) / c.metresPerUnit; }, c.southUp, c.unit);
+        const Image s = shade(path, "gratin.terrain.slope");
+        const Image a = shade(path, "gratin.terrain.aspect");
+        for (int row = 1; row < 8; ++row)
+            for (int col = 1; col < 11; ++col) {
+                EXPECT_NEAR(s.pixel(col, row)[0], slope, 1e-3) << c.name;
+                EXPECT_NEAR(a.pixel(col, row)[0], aspect, 1e-3) << c.name;
+            }
     }
 }
 
@@ -303,7 +371,8 @@ TEST_F(TerrainTest, GeoreferencingTravelsThroughGroupsSaversAndExrFiles) {
     const std::string exr = (dir.path / "dem.exr").string();
     const RasterMetadata original = readers::readTerrainFile(dem.string()).metadata;
 
-    // DEM -> hillshade, grouped -> saver (EXR): the group's output and the saver keep the place.
+    // DEM -> hillshade, grouped -> saver (EXR): the group's output and the saver keep the place;
+    // the hillshade's values are its own (no unit, no elevation range).
     Graph graph;
     auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
     loader->setSetting("file", dem.string());
@@ -317,12 +386,17 @@ TEST_F(TerrainTest, GeoreferencingTravelsThroughGroupsSaversAndExrFiles) {
     const NodeId save = graph.addNode(std::move(saver), "save");
     graph.connect(group, 0, save, 0);
     ASSERT_EQ(graph.evaluate().failed, 0);
+    const RasterMetadata place = derivedRaster(original, {252, 194}, {252, 194});
+    EXPECT_EQ(place.geoTransform, original.geoTransform);
+    EXPECT_EQ(place.valueUnit, "");
+    EXPECT_EQ(place.maxValue, 1.0);
     ASSERT_NE(graph.node(group).outputMetadata(0), nullptr);
-    EXPECT_EQ(*graph.node(group).outputMetadata(0), original);
+    EXPECT_EQ(*graph.node(group).outputMetadata(0), place);
     ASSERT_NE(graph.node(save).outputMetadata(0), nullptr);
+    EXPECT_EQ(*graph.node(save).outputMetadata(0), place);
     const auto written = readExrMetadata(exr);
     ASSERT_TRUE(written.has_value());
-    EXPECT_EQ(*written, original);
+    EXPECT_EQ(*written, place);
 
     // The elevation saved as EXR and read back by the image file node is georeferenced again: a
     // slope computed from it is the slope computed from the DEM (its cell size reached the
@@ -344,4 +418,29 @@ TEST_F(TerrainTest, GeoreferencingTravelsThroughGroupsSaversAndExrFiles) {
     const Image fromExr = gl::readbackImage(*again.node(slope).outputTexture(0));
     const Image fromDem = shade(dem, "gratin.terrain.slope");
     EXPECT_EQ(fromExr.pixels, fromDem.pixels);
+}
+
+TEST_F(TerrainTest, AMapAtAnotherSizeIsRescaledAndA3dRenderIsNoMap) {
+    const fs::path dem = fs::path(GRATIN_TEST_DATA_DIR) / "elev_vinschgau.tif";
+    const NodeRegistry& registry = gratin::testing::builtinRegistry();
+    Graph graph;
+    auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
+    loader->setSetting("file", dem.string());
+    const NodeId source = graph.addNode(std::move(loader), "dem");
+    auto half = registry.create("gratin.terrain.hillshade", 1);
+    half->setSizeOverride(Size{126, 97});
+    const NodeId shade = graph.addNode(std::move(half), "half");
+    graph.connect(source, 0, shade, 0);
+    auto grid = registry.create("gratin.generic.grid", 1);
+    auto& generic = dynamic_cast<GenericNode&>(*grid);
+    generic.setPortNames({"dem"}, {"color"});
+    const NodeId view = graph.addNode(std::move(grid), "3d");
+    graph.connect(source, 0, view, 0);
+    ASSERT_EQ(graph.evaluate().failed, 0);
+    const RasterMetadata* m = graph.node(shade).outputMetadata(0);
+    ASSERT_NE(m, nullptr);
+    EXPECT_DOUBLE_EQ(m->geoTransform[1], 500.0);  // 250 m pixels, half as many
+    EXPECT_DOUBLE_EQ(m->geoTransform[5], -500.0);
+    EXPECT_DOUBLE_EQ(m->cellSizeMetres.y, 500.0);
+    EXPECT_EQ(graph.node(view).outputMetadata(0), nullptr);
 }

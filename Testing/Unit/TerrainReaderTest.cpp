@@ -9,7 +9,9 @@
 
 #include "SharedData.h"
 #include "TempDir.h"
+#include "TestRasters.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/readers/GeoTiffWriter.h"
 #include "gratin/readers/TerrainReader.h"
@@ -30,27 +32,8 @@ fs::path sharedDem(const char* name) {
 void writeTestTiff(const std::string& path, int w, int h, const std::vector<float>& values,
                    const double* transform, int epsg, const char* unit = nullptr,
                    const double* nodata = nullptr) {
-    GDALAllRegister();
-    GDALDatasetH ds =
-        GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), w, h, 1, GDT_Float32, nullptr);
-    ASSERT_NE(ds, nullptr);
-    if (transform) GDALSetGeoTransform(ds, const_cast<double*>(transform));
-    if (epsg) {
-        OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
-        OSRImportFromEPSG(srs, epsg);
-        char* wkt = nullptr;
-        OSRExportToWkt(srs, &wkt);
-        GDALSetProjection(ds, wkt);
-        CPLFree(wkt);
-        OSRDestroySpatialReference(srs);
-    }
-    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
-    if (unit) GDALSetRasterUnitType(band, unit);
-    if (nodata) GDALSetRasterNoDataValue(band, *nodata);
-    ASSERT_EQ(GDALRasterIO(band, GF_Write, 0, 0, w, h, const_cast<float*>(values.data()), w, h,
-                           GDT_Float32, 0, 0),
-              CE_None);
-    GDALClose(ds);
+    ASSERT_TRUE(
+        gratin::testing::writeTestRaster(path, {w, h, values, transform, epsg, unit, nodata}));
 }
 
 std::string errorOf(const std::string& path, const TerrainOptions& options = {}) {
@@ -151,6 +134,46 @@ TEST(TerrainReader, FeetGiveAZFactorAndTheScaleIsApplied) {
     EXPECT_EQ(t.metadata.valueUnit, "ft");
     EXPECT_DOUBLE_EQ(t.metadata.zFactor, 0.3048);
     EXPECT_EQ(t.elevation.pixel(0, 0)[0], 1000.f);  // values stay in the file's unit
+}
+
+TEST(TerrainReader, ASouthUpRasterIsMadeNorthUp) {
+    gratin::testing::TempDir dir("terrain-south-up");
+    const std::string path = (dir.path / "south-up.tif").string();
+    // Row 0 of the file is the southern row (y grows downwards in the file: t[5] > 0).
+    const double transform[6] = {1000.0, 10.0, 0.0, 2000.0, 0.0, 10.0};
+    writeTestTiff(path, 2, 3, {1, 2, 3, 4, 5, 6}, transform, 32632);
+    const Terrain t = readTerrainFile(path);
+    EXPECT_EQ(t.elevation.pixel(0, 0)[0], 5.f);  // the northern row, now first
+    EXPECT_EQ(t.elevation.pixel(1, 2)[0], 2.f);
+    const auto& g = t.metadata.geoTransform;
+    EXPECT_DOUBLE_EQ(g[3], 2030.0);  // the north edge
+    EXPECT_DOUBLE_EQ(g[5], -10.0);
+    EXPECT_DOUBLE_EQ(g[0], 1000.0);
+    EXPECT_TRUE(t.warnings.empty());
+}
+
+TEST(TerrainReader, ElevationsWithoutAUnitTakeTheUnitOfAFeetCrs) {
+    gratin::testing::TempDir dir("terrain-us-feet");
+    const std::string path = (dir.path / "ftus.tif").string();
+    const double transform[6] = {2000000.0, 3.0, 0.0, 500000.0, 0.0, -3.0};
+    // NAD83 / California zone 5 (ftUS): x, y and, by gdaldem's assumption, z in US feet.
+    writeTestTiff(path, 4, 4, std::vector<float>(16, 100.f), transform, 2229);
+    const Terrain t = readTerrainFile(path);
+    EXPECT_NEAR(t.metadata.cellSizeMetres.x, 3.0 * 1200.0 / 3937.0, 1e-9);
+    EXPECT_NEAR(t.metadata.zFactor, 1200.0 / 3937.0, 1e-9);
+    ASSERT_EQ(t.warnings.size(), 1u) << describeTerrain(t);
+    EXPECT_NE(t.warnings[0].find("no elevation unit"), std::string::npos) << t.warnings[0];
+}
+
+TEST(TerrainReader, AGeographicRasterSpanningManyLatitudesSaysItsCellsVary) {
+    gratin::testing::TempDir dir("terrain-wide");
+    const std::string path = (dir.path / "wide.tif").string();
+    const double transform[6] = {0.0, 1.0, 0.0, 60.0, 0.0, -1.0};  // 60 N to 20 N, 1-degree cells
+    writeTestTiff(path, 4, 40, std::vector<float>(160, 1.f), transform, 4326);
+    const Terrain t = readTerrainFile(path);
+    ASSERT_EQ(t.warnings.size(), 1u);
+    EXPECT_NE(t.warnings[0].find("spans 40 degrees of latitude"), std::string::npos)
+        << t.warnings[0];
 }
 
 TEST(TerrainReader, ARasterWithoutGeoreferencingReadsWithUnitCellsAndAWarning) {
@@ -314,6 +337,55 @@ TEST(GeoTiffWriter, Uint8IsSrgbRgbaWithATransparentAlphaBand) {
     EXPECT_EQ(bytes[0][2], 255);
     EXPECT_EQ(bytes[0][3], 255);
     EXPECT_EQ(bytes[1][3], 0);
+}
+
+TEST(GeoTiffWriter, Uint8GrayIsOneByteBandWithNodataZero) {
+    Image image(3, 1);
+    const float pixels[] = {0.5f, 0.5f, 0.5f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.7f, 0.7f, 0.7f, 0.f};
+    image.pixels.assign(pixels, pixels + 12);
+    gratin::testing::TempDir dir("geotiff-gray");
+    const std::string path = (dir.path / "shade.tif").string();
+    writeGeoTiff(path, image, nullptr, TiffSamples::UInt8Gray);
+    GDALDatasetH ds = GDALOpen(path.c_str(), GA_ReadOnly);
+    ASSERT_NE(ds, nullptr);
+    ASSERT_EQ(GDALGetRasterCount(ds), 1);
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    int hasNodata = 0;
+    EXPECT_EQ(GDALGetRasterNoDataValue(band, &hasNodata), 0.0);
+    EXPECT_TRUE(hasNodata);
+    unsigned char bytes[3];
+    ASSERT_EQ(GDALRasterIO(band, GF_Read, 0, 0, 3, 1, bytes, 3, 1, GDT_Byte, 0, 0), CE_None);
+    GDALClose(ds);
+    EXPECT_EQ(bytes[0], std::lround(linearToSrgb(0.5f) * 255.f));
+    EXPECT_EQ(bytes[1], 1);  // valid black stays apart from nodata
+    EXPECT_EQ(bytes[2], 0);  // transparent: nodata
+}
+
+TEST(GeoTiffWriter, AColourImageInOneBandIsWrittenWithAWarning) {
+    Image image(1, 1);
+    const float pixels[] = {1.f, 0.f, 0.f, 1.f};
+    image.pixels.assign(pixels, pixels + 4);
+    gratin::testing::TempDir dir("geotiff-colour-warning");
+    std::vector<std::string> warnings;
+    const LogSink previous = setLogSink([&](LogLevel level, const std::string& message) {
+        if (level == LogLevel::Warning) warnings.push_back(message);
+    });
+    writeGeoTiff((dir.path / "red.tif").string(), image, nullptr, TiffSamples::Float32);
+    setLogSink(previous);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("--tiff uint8"), std::string::npos) << warnings[0];
+}
+
+TEST(TerrainReader, HeaderOnlyGivesThePlaceWithoutThePixels) {
+    const Terrain full = readTerrainFile(kVinschgau);
+    const Terrain header = readTerrainFile(kVinschgau, {.headerOnly = true});
+    EXPECT_TRUE(header.elevation.empty());
+    EXPECT_EQ(header.metadata.geoTransform, full.metadata.geoTransform);
+    EXPECT_EQ(header.metadata.crsWkt, full.metadata.crsWkt);
+    EXPECT_EQ(header.metadata.cellSizeMetres, full.metadata.cellSizeMetres);
+    EXPECT_GE(header.metadata.minValue, full.metadata.minValue);  // a sample of the values
+    EXPECT_LE(header.metadata.maxValue, full.metadata.maxValue);
+    EXPECT_NE(describeTerrain(header).find("values about"), std::string::npos);
 }
 
 TEST(GeoTiffWriter, AFailedWriteSaysWhereAndLeavesNothing) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -29,9 +30,11 @@ const char* kHelp =
     "                       (8-bit sRGB, one output) or .tif (GeoTIFF, one output); EXR and\n"
     "                       GeoTIFF keep a terrain's georeferencing; default: PIPELINE's name\n"
     "                       with .png\n"
-    "  --tiff float32|uint8 GeoTIFF samples: float32 data, one band (R; nodata -9999 where\n"
-    "                       A = 0), or uint8 colour, RGBA sRGB (default: float32)\n"
-    "  --port NAME          output written to a PNG (default: the node's first output)\n"
+    "  --tiff SAMPLES       GeoTIFF samples: float32, data, one band (R; nodata -9999 where\n"
+    "                       A = 0; the default); uint8, colour, RGBA sRGB; uint8-gray, one byte\n"
+    "                       band (R, sRGB; nodata 0), as gdaldem hillshade writes\n"
+    "  --port NAME          output written to a PNG, GeoTIFF or video (default: the node's first\n"
+    "                       output)\n"
     "  --size WxH           default output size of nodes without input (e.g. 1920x1080)\n"
     "  --frame N            render frame N (default: the frame saved in the pipeline)\n"
     "  --frames A-B         render frames A to B: an image sequence (a run of '#' in FILE is\n"
@@ -160,11 +163,10 @@ int runRender(const std::vector<std::string>& rawArgs) {
         const bool video = isVideoPath(output);
         const std::string ext = lowercaseExtension(output);
         const bool tiff = ext == ".tif" || ext == ".tiff";
-        if (ext != ".png" && ext != ".exr" && !tiff && !video)
-            throw Error(
-                "--output must end in .png, .exr or .tif (or a video extension with --frames), "
-                "got '" +
-                output + "'");
+        const auto& writable = nodes::outputFileExtensions();
+        if (!video && std::find(writable.begin(), writable.end(), ext.substr(1)) == writable.end())
+            throw Error("--output must end in ." + join(writable, ", .") +
+                        " (or a video extension with --frames), got '" + output + "'");
         auto samples = readers::TiffSamples::Float32;
         if (auto text = args.value("--tiff")) {
             const auto parsed = readers::kTiffSampleNames.parse(*text);

@@ -92,21 +92,25 @@ const RasterMetadata* Node::inputMetadata(int port) const {
 }
 
 const RasterMetadata* Node::outputMetadata(int) const {
-    if (!m_graph) return nullptr;
+    const int port = firstConnectedInput();
+    return port >= 0 ? inputMetadata(port) : nullptr;
+}
+
+int Node::firstConnectedInput() const {
+    if (!m_graph) return -1;
     for (int port = 0; port < inputCount(); ++port)
-        if (m_graph->source(m_id, port)) return inputMetadata(port);
-    return nullptr;
+        if (m_graph->source(m_id, port)) return port;
+    return -1;
 }
 
 Size Node::resolveOutputSize() const {
     if (m_sizeOverride) return *m_sizeOverride;
     if (m_graph) {
-        for (int port = 0; port < inputCount(); ++port) {
+        // The first connected input decides, even before it has rendered.
+        if (const int port = firstConnectedInput(); port >= 0) {
             const auto source = m_graph->source(m_id, port);
-            if (!source) continue;
             const Size size = m_graph->node(source->node).outputSize();
             if (!size.empty()) return size;
-            break;  // the first connected input decides, even before it has rendered
         }
         return m_graph->defaultOutputSize();
     }

@@ -46,4 +46,13 @@ void FullscreenGenericNode::drawPass(const gl::Program& program,
     glDisable(GL_BLEND);
 }
 
+const RasterMetadata* FullscreenGenericNode::outputMetadata(int) const {
+    const int port = firstConnectedInput();
+    const RasterMetadata* input = port >= 0 ? inputMetadata(port) : nullptr;
+    if (!input) return nullptr;
+    m_derived =
+        derivedRaster(*input, gl::Texture2D::sizeOf(inputTexture(port)), resolveOutputSize());
+    return &m_derived;
+}
+
 }  // namespace gratin

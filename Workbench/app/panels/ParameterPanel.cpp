@@ -230,7 +230,10 @@ ParameterPanel::ParameterPanel(Document& doc, QWidget* parent)
         rebuild();
         m_apply->setEnabled(!m_doc.autoUpdate() && m_doc.needsApply());
     });
-    connect(&doc, &Document::evaluated, this, [this] { m_apply->setEnabled(false); });
+    connect(&doc, &Document::evaluated, this, [this] {
+        m_apply->setEnabled(false);
+        refreshSummary();  // a first run reads what the header alone could not tell
+    });
     connect(&doc, &Document::frameChanged, this, &ParameterPanel::refreshValues);
     rebuild();
 }
@@ -319,10 +322,18 @@ void ParameterPanel::rebuild() {
     m_summary = new QLabel;
     m_summary->setObjectName("nodeSummary");
     m_summary->setWordWrap(true);
+    m_summary->setTextFormat(Qt::PlainText);  // file names and GDAL's messages, not markup
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_summary->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     m_form->addRow(m_summary);
     refreshValues();
+}
+
+void ParameterPanel::refreshSummary() {
+    const Node* n = m_doc.node(m_node);
+    if (!n || !m_summary) return;
+    m_summary->setText(QString::fromStdString(n->summary()));
+    m_summary->setVisible(!m_summary->text().isEmpty());
 }
 
 QString ParameterPanel::summary() const {
@@ -332,10 +343,7 @@ QString ParameterPanel::summary() const {
 void ParameterPanel::refreshValues() {
     Node* n = m_doc.node(m_node);
     if (!n) return;
-    if (m_summary) {
-        m_summary->setText(QString::fromStdString(n->summary()));
-        m_summary->setVisible(!m_summary->text().isEmpty());
-    }
+    refreshSummary();
     for (ParameterEditor* e : m_editors)
         if (const Parameter* p = n->parameters().find(e->name().toStdString()))
             e->showValue(*p, m_doc.graph().time());

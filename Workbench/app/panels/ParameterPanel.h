@@ -74,6 +74,7 @@ signals:
 private:
     void rebuild();
     void refreshValues();
+    void refreshSummary();
 
     Document& m_doc;
     QString m_node;

@@ -16,12 +16,15 @@ struct TerrainOptions {
     int decimation = 1;
     /** @brief Largest texture side the GPU takes (GL_MAX_TEXTURE_SIZE). */
     int maxTextureSize = kMaxTextureSize;
+    /** @brief Everything but the pixels (no elevation image, no nodata count, a range GDAL
+     *         samples): what a description needs, at little more than the cost of opening. */
+    bool headerOnly = false;
 };
 
 /** @brief A digital elevation model read from a file. */
 struct Terrain {
     /** @brief R = G = B = elevation in the file's unit, A = 1 where valid, 0 on nodata (whose
-     *         R, G, B are 0). Row 0 is the northern (top) row. */
+     *         R, G, B are 0). Row 0 is the northern (top) row: a south-up file is mirrored. */
     Image elevation;
     RasterMetadata metadata;
     std::string driver;                 ///< GDAL's driver ("GTiff/GeoTIFF")

@@ -88,7 +88,10 @@ public:
     virtual Size outputSize() const { return {}; }
     /**
      * @brief Georeferencing and value range of output @p port, nullptr for plain images. By
-     *        default the first connected input's: a node that shades a DEM keeps its location.
+     *        default the first connected input's, unchanged: what passes data on (a saver, a
+     *        group's ports) keeps it all. Generic nodes override: full-screen kinds keep the
+     *        place only (their values are new, see derivedRaster()), mesh and splat kinds are
+     *        no maps.
      */
     virtual const RasterMetadata* outputMetadata(int port) const;
     /** @brief What the node holds, in a few lines (a file's size and georeferencing), for
@@ -134,6 +137,8 @@ protected:
     const RasterMetadata* inputMetadata(int port) const;
     /** @brief Output size by policy: override, else first connected input's, else default. */
     Size resolveOutputSize() const;
+    /** @brief The first input with something connected to it, -1 when none. */
+    int firstConnectedInput() const;
     /** @brief Changes the ports (generic nodes); the graph drops edges of ports that vanished. */
     void setPorts(std::vector<std::string> inputs, std::vector<std::string> outputs);
 

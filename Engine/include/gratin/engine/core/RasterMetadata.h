@@ -4,6 +4,8 @@
 #include <glm/vec2.hpp>
 #include <string>
 
+#include "gratin/engine/core/Size.h"
+
 namespace gratin {
 
 /**
@@ -30,5 +32,17 @@ struct RasterMetadata {
     bool georeferenced() const { return !crsWkt.empty(); }
     bool operator==(const RasterMetadata&) const = default;
 };
+
+/** @brief The same data over the same ground at another resolution: the geotransform and cell
+ *         size rescaled from @p from to @p to pixels (nothing changes for equal or empty sizes). */
+RasterMetadata resampled(const RasterMetadata& data, Size from, Size to);
+
+/**
+ * @brief The metadata of a new raster computed from one with @p data over the same ground
+ *        (a hillshade of a DEM): the same place and CRS, the geotransform and cell size
+ *        rescaled from @p from to @p to pixels, and new values of unknown unit (z-factor 1,
+ *        range [0, 1], no unit).
+ */
+RasterMetadata derivedRaster(const RasterMetadata& data, Size from, Size to);
 
 }  // namespace gratin

@@ -23,6 +23,9 @@ public:
 
     void init() override;
     void clean() override;
+    /** @brief The first connected input's place (georeferencing rescaled to this node's
+     *         output size), with new values: see derivedRaster(). */
+    const RasterMetadata* outputMetadata(int port) const override;
 
 protected:
     /** @brief Declarations the kind adds to the header (before `in vec2 texcoord;`). */
@@ -34,6 +37,7 @@ protected:
 
 private:
     std::unique_ptr<gl::FullscreenTriangle> m_triangle;
+    mutable RasterMetadata m_derived;  ///< what outputMetadata() last returned
 };
 
 }  // namespace gratin

@@ -29,6 +29,9 @@ public:
     /** @brief Adds a uniform to the header; throws Error for a name clash. */
     void addUserParameter(Parameter parameter) override;
     void removeUserParameter(const std::string& name) override;
+    /** @brief None: a generic node draws new values, and only the full-screen kinds are maps
+     *         of their input (FullscreenGenericNode). */
+    const RasterMetadata* outputMetadata(int) const override { return nullptr; }
 
     const std::string& glslVersion() const { return m_glslVersion; }
     void setGlslVersion(const std::string& version);

@@ -1,0 +1,43 @@
+#include "TestRasters.h"
+
+#include <cpl_conv.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
+
+namespace gratin::testing {
+
+bool writeTestRaster(const std::string& path, const TestRaster& r) {
+    GDALAllRegister();
+    GDALDatasetH ds = GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), r.width, r.height, 1,
+                                 GDT_Float32, nullptr);
+    if (!ds) return false;
+    if (r.transform) GDALSetGeoTransform(ds, const_cast<double*>(r.transform));
+    if (r.epsg) {
+        OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+        OSRImportFromEPSG(srs, r.epsg);
+        char* wkt = nullptr;
+        OSRExportToWkt(srs, &wkt);
+        GDALSetProjection(ds, wkt);
+        CPLFree(wkt);
+        OSRDestroySpatialReference(srs);
+    }
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    if (r.unit) GDALSetRasterUnitType(band, r.unit);
+    if (r.nodata) GDALSetRasterNoDataValue(band, *r.nodata);
+    const bool written =
+        GDALRasterIO(band, GF_Write, 0, 0, r.width, r.height, const_cast<float*>(r.values.data()),
+                     r.width, r.height, GDT_Float32, 0, 0) == CE_None;
+    GDALClose(ds);
+    return written;
+}
+
+std::vector<float> sampleField(int width, int height, double cellX, double cellY,
+                               const std::function<double(double, double)>& f) {
+    std::vector<float> values;
+    for (int row = 0; row < height; ++row)
+        for (int col = 0; col < width; ++col)
+            values.push_back(float(f((col + 0.5) * cellX, (height - 1 - row + 0.5) * cellY)));
+    return values;
+}
+
+}  // namespace gratin::testing
