@@ -297,6 +297,44 @@ TEST(TerrainReader, TruncatedFilesFailCleanlyAtManyOffsets) {
     }
 }
 
+/** Bytes of @p original overwritten with garbage at @p count offsets, one file each: every read
+ *  either succeeds or throws an Error naming the file (no crash, no other exception). Returns
+ *  how many failed. */
+int corruptAndRead(const fs::path& original, int count) {
+    std::ifstream in(original, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    gratin::testing::TempDir dir("terrain-corrupt");
+    const std::string path = (dir.path / original.filename()).string();
+    int failed = 0;
+    for (int k = 0; k < count; ++k) {
+        std::string damaged = bytes;
+        const std::size_t at = damaged.size() * std::size_t(k) / std::size_t(count);
+        for (std::size_t i = at; i < std::min(damaged.size(), at + 16); ++i)
+            damaged[i] = char(0xA5 ^ (i * 31));
+        std::ofstream(path, std::ios::binary | std::ios::trunc)
+            .write(damaged.data(), std::streamsize(damaged.size()));
+        try {
+            readTerrainFile(path);
+        } catch (const Error& e) {
+            ++failed;
+            EXPECT_NE(std::string(e.what()).find(original.filename().string()), std::string::npos)
+                << e.what();
+        }
+    }
+    return failed;
+}
+
+TEST(TerrainReader, CorruptedFilesReadOrFailCleanlyAtManyOffsets) {
+    // Compressed tiles: most damage is detected (a corrupt deflate stream, a broken header);
+    // damage inside raw samples cannot be and reads as other values.
+    const int failed = corruptAndRead(std::string(GRATIN_TEST_DATA_DIR) + "/SainteHelens.tif", 80);
+    EXPECT_GT(failed, 0);
+    corruptAndRead(kVinschgau, 60);
+    const fs::path dem = sharedDem("SainteHelens.dem");
+    GRATIN_REQUIRE_SHARED_DATA(dem);
+    corruptAndRead(dem, 40);
+}
+
 TEST(GeoTiffWriter, Float32RoundTripsValuesGeotransformCrsAndNodata) {
     const Terrain source = readTerrainFile(kVinschgau);
     gratin::testing::TempDir dir("geotiff-float");

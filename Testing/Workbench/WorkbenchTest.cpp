@@ -48,6 +48,7 @@
 #include "panels/ShaderPanel.h"
 #include "viewer/ComparisonPanel.h"
 #include "viewer/ViewControls.h"
+#include "viewer/ViewSettings.h"
 #include "viewer/ViewerPanel.h"
 
 using namespace gratin;
@@ -334,6 +335,15 @@ private slots:
         w->document().undoStack().undo();
         settle();
         QCOMPARE(w->parameters().summary(), before);
+        // Its thumbnail shows the elevations in false colour over their range, not white; the
+        // relief made of them is a picture, shown as one.
+        const ViewSettings dem = thumbnailSettings(w->document().node("dem")->outputMetadata(0));
+        QVERIFY(dem.falseColour);
+        QCOMPARE(dem.rangeMin, 682.f);
+        QCOMPARE(dem.rangeMax, 2543.f);
+        QVERIFY(thumbnailSettings(w->document().node("relief")->outputMetadata(0)) ==
+                ViewSettings{});
+        QVERIFY(thumbnailSettings(nullptr) == ViewSettings{});
         // A node that holds nothing to tell shows no empty box.
         w->scene().selectNodes({"relief"});
         settle();

@@ -143,6 +143,7 @@ void NodeItem::paintThumbnail(QPainter* painter, const QRectF& rect) {
     painter->setBrush(QColor(30, 30, 32));
     painter->drawRect(rect);
     const gl::Texture2D* texture = m_doc.texture(m_name, 0);
+    const Node* node = m_doc.node(m_name);
     // The engine texture is drawn directly only where the painter draws with OpenGL (the
     // editor's viewport); elsewhere (printing, a raster grab) the frame stays empty.
     if (!texture || painter->paintEngine()->type() != QPaintEngine::OpenGL2) return;
@@ -162,7 +163,7 @@ void NodeItem::paintThumbnail(QPainter* painter, const QRectF& rect) {
     m_doc.gpu().drawTexture(*texture,
                             {viewport, QPointF(size.width() / 2.0, size.height() / 2.0),
                              double(viewport.width()) / size.width()},
-                            ViewSettings{});
+                            thumbnailSettings(node ? node->outputMetadata(0) : nullptr));
     painter->endNativePainting();
 }
 

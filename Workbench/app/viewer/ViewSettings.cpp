@@ -75,6 +75,17 @@ Rgba toneMap(const Rgba& texel, const ViewSettings& s) {
     return out;
 }
 
+ViewSettings thumbnailSettings(const RasterMetadata* metadata) {
+    ViewSettings settings;
+    if (!metadata || (metadata->minValue == 0.0 && metadata->maxValue == 1.0)) return settings;
+    if (!(metadata->maxValue > metadata->minValue)) return settings;
+    settings.channel = Channel::Red;
+    settings.falseColour = true;
+    settings.rangeMin = float(metadata->minValue);
+    settings.rangeMax = float(metadata->maxValue);
+    return settings;
+}
+
 QColor falseColourAt(float t) {
     const auto c = colourMap(t);
     return QColor::fromRgbF(c[0], c[1], c[2]);

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "gratin/engine/core/EnumNames.h"
+#include "gratin/engine/core/RasterMetadata.h"
 
 namespace gratin::workbench {
 
@@ -34,6 +35,13 @@ using Rgba = std::array<float, 4>;
 
 /** @brief The display value of a texel (what the viewer draws), each channel in [0, 1]. */
 Rgba toneMap(const Rgba& texel, const ViewSettings& settings);
+
+/**
+ * @brief How a node's thumbnail shows an output: the defaults, except for data whose valid range
+ *        is not [0, 1] (a DEM's elevations in metres, which would be a white square), shown in
+ *        false colour over that range.
+ */
+ViewSettings thumbnailSettings(const RasterMetadata* metadata);
 
 /** @brief The colour map of false colour (dark blue, blue, cyan, yellow, red) at t in [0, 1]. */
 QColor falseColourAt(float t);
