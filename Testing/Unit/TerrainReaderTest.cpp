@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <vector>
 
 #include "SharedData.h"
@@ -263,54 +264,20 @@ TEST(TerrainReader, BadFilesGetErrorsNamingTheFile) {
         << errorOf(empty);
 }
 
-/** Every prefix of a file cut at @p cuts offsets either reads or fails with an Error naming the
- *  file: never a crash, never a silently short raster. */
-void expectTruncationsFailCleanly(const fs::path& original, int cuts) {
+/**
+ * Reads @p count damaged copies of @p original, copy k made by @p damage(bytes, k): each read
+ * either succeeds or throws an Error naming the file (no crash, no other exception). Returns how
+ * many failed.
+ */
+int readDamagedCopies(const fs::path& original, int count,
+                      const std::function<std::string(std::string, int)>& damage) {
     std::ifstream in(original, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    gratin::testing::TempDir dir("terrain-cut");
-    const std::string cut = (dir.path / original.filename()).string();
-    int failed = 0;
-    for (int k = 0; k < cuts; ++k) {
-        const std::size_t size = bytes.size() * std::size_t(k) / std::size_t(cuts);
-        std::ofstream(cut, std::ios::binary | std::ios::trunc)
-            .write(bytes.data(), std::streamsize(size));
-        try {
-            readTerrainFile(cut);
-            ADD_FAILURE() << original.filename() << " cut to " << size << " of " << bytes.size()
-                          << " bytes read without an error";
-        } catch (const Error& e) {
-            ++failed;
-            EXPECT_NE(std::string(e.what()).find(original.filename().string()), std::string::npos)
-                << e.what();
-        }
-    }
-    EXPECT_EQ(failed, cuts);
-}
-
-TEST(TerrainReader, TruncatedFilesFailCleanlyAtManyOffsets) {
-    expectTruncationsFailCleanly(kVinschgau, 60);
-    for (const char* name : {"SainteHelens.dem", "crater_canyon_az.dem"}) {
-        const fs::path path = sharedDem(name);
-        GRATIN_REQUIRE_SHARED_DATA(path);
-        expectTruncationsFailCleanly(path, 40);
-    }
-}
-
-/** Bytes of @p original overwritten with garbage at @p count offsets, one file each: every read
- *  either succeeds or throws an Error naming the file (no crash, no other exception). Returns
- *  how many failed. */
-int corruptAndRead(const fs::path& original, int count) {
-    std::ifstream in(original, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    gratin::testing::TempDir dir("terrain-corrupt");
+    gratin::testing::TempDir dir("terrain-damaged");
     const std::string path = (dir.path / original.filename()).string();
     int failed = 0;
     for (int k = 0; k < count; ++k) {
-        std::string damaged = bytes;
-        const std::size_t at = damaged.size() * std::size_t(k) / std::size_t(count);
-        for (std::size_t i = at; i < std::min(damaged.size(), at + 16); ++i)
-            damaged[i] = char(0xA5 ^ (i * 31));
+        const std::string damaged = damage(bytes, k);
         std::ofstream(path, std::ios::binary | std::ios::trunc)
             .write(damaged.data(), std::streamsize(damaged.size()));
         try {
@@ -322,6 +289,35 @@ int corruptAndRead(const fs::path& original, int count) {
         }
     }
     return failed;
+}
+
+/** Every prefix of a file cut at @p cuts offsets fails: never a crash, never a silently short
+ *  raster. */
+void expectTruncationsFailCleanly(const fs::path& original, int cuts) {
+    const int failed = readDamagedCopies(original, cuts, [cuts](std::string bytes, int k) {
+        bytes.resize(bytes.size() * std::size_t(k) / std::size_t(cuts));
+        return bytes;
+    });
+    EXPECT_EQ(failed, cuts) << original.filename() << ": some cut copies read without an error";
+}
+
+/** 16 bytes overwritten with garbage at @p count offsets, one copy each. */
+int corruptAndRead(const fs::path& original, int count) {
+    return readDamagedCopies(original, count, [count](std::string bytes, int k) {
+        const std::size_t at = bytes.size() * std::size_t(k) / std::size_t(count);
+        for (std::size_t i = at; i < std::min(bytes.size(), at + 16); ++i)
+            bytes[i] = char(0xA5 ^ (i * 31));
+        return bytes;
+    });
+}
+
+TEST(TerrainReader, TruncatedFilesFailCleanlyAtManyOffsets) {
+    expectTruncationsFailCleanly(kVinschgau, 60);
+    for (const char* name : {"SainteHelens.dem", "crater_canyon_az.dem"}) {
+        const fs::path path = sharedDem(name);
+        GRATIN_REQUIRE_SHARED_DATA(path);
+        expectTruncationsFailCleanly(path, 40);
+    }
 }
 
 TEST(TerrainReader, CorruptedFilesReadOrFailCleanlyAtManyOffsets) {
