@@ -107,10 +107,10 @@ private:
         return w;
     }
 
-    /** Lets queued evaluations, repaints and timers run: waits @p ms, then until no window's
-     *  pipeline has an evaluation pending (a loaded machine may need longer than @p ms). */
-    static void settle(int ms = 150) {
-        QTest::qWait(ms);
+    /** Lets what an action queued run to its end: the events it posted, the evaluation it
+     *  requested (waited for as such, failing the test after 10 s), the repaints that follow. No
+     *  fixed delay: it returns as soon as nothing is pending. */
+    static void settle() {
         const auto pending = [] {
             for (QWidget* w : QApplication::topLevelWidgets())
                 if (auto* main = qobject_cast<MainWindow*>(w);
@@ -118,11 +118,11 @@ private:
                     return true;
             return false;
         };
-        QElapsedTimer clock;
-        clock.start();
-        while (pending() && clock.elapsed() < 10000) QTest::qWait(20);
-        if (pending()) QFAIL("an evaluation still pending after 10 s");
-        QTest::qWait(20);  // the repaints that follow an evaluation
+        QCoreApplication::processEvents();
+        if (!QTest::qWaitFor([&] { return !pending(); }, 10000))
+            QFAIL("an evaluation still pending after 10 s");
+        QCoreApplication::sendPostedEvents();  // the repaints that follow an evaluation
+        QCoreApplication::processEvents();
     }
 
     static QImage viewerImage(MainWindow& w) { return w.viewer().viewer()->grabFramebuffer(); }
