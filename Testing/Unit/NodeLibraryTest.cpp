@@ -10,6 +10,7 @@
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/io/NodeFile.h"
+#include "gratin/engine/library/Plugin.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/library/EngineNodes.h"
 #include "gratin/engine/library/NodeLibrary.h"
@@ -115,7 +116,9 @@ TEST(Plugins, RefusesBadPluginsWithAClearMessage) {
     auto registry = freshRegistry();
     const std::size_t before = registry->handles().size();
     expectError([&] { NodeLibrary::loadPlugin(*registry, plugin("WrongAbiPlugin")); },
-                "plugin built for plugin ABI 999, this Gratin has ABI 1: rebuild it");
+                "plugin built for plugin ABI " + std::to_string(GRATIN_PLUGIN_ABI_VERSION + 998) +
+                    ", this Gratin has ABI " + std::to_string(GRATIN_PLUGIN_ABI_VERSION) +
+                    ": rebuild it");
     expectError([&] { NodeLibrary::loadPlugin(*registry, plugin("ThrowingPlugin")); },
                 "plugin 'test-throwing' failed to register its nodes: the dongle is missing");
     expectError([&] { NodeLibrary::loadPlugin(*registry, plugin("NotAPlugin")); },

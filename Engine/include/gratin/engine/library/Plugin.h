@@ -19,8 +19,9 @@
 
 #include "gratin/engine/core/NodeRegistry.h"
 
-/** Changes whenever the Node / NodeHandle / NodeRegistry classes change incompatibly. */
-#define GRATIN_PLUGIN_ABI_VERSION 1
+/** Changes whenever the Node / NodeHandle / NodeRegistry classes change incompatibly.
+ *  2: Node::outputMetadata() and Node::summary() (terrain metadata). */
+#define GRATIN_PLUGIN_ABI_VERSION 2
 
 namespace gratin {
 
