@@ -10,10 +10,10 @@
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/io/NodeFile.h"
-#include "gratin/engine/library/Plugin.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/library/EngineNodes.h"
 #include "gratin/engine/library/NodeLibrary.h"
+#include "gratin/engine/library/Plugin.h"
 
 using namespace gratin;
 using namespace gratin::testing;
