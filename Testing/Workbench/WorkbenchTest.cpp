@@ -344,6 +344,21 @@ private slots:
         QVERIFY(thumbnailSettings(w->document().node("relief")->outputMetadata(0)) ==
                 ViewSettings{});
         QVERIFY(thumbnailSettings(nullptr) == ViewSettings{});
+        // The viewer too: the DEM in false colour over its range, the relief with the defaults
+        // again; settings the user changed are left alone.
+        w->scene().selectNodes({"dem"});
+        settle();
+        ViewSettingsBar* bar = w->viewer().settingsBar();
+        QVERIFY(bar->settings() == dem);
+        w->scene().selectNodes({"relief"});
+        settle();
+        QVERIFY(bar->settings() == ViewSettings{});
+        ViewSettings mine;
+        mine.exposure = 2.f;
+        bar->setSettings(mine);
+        w->scene().selectNodes({"dem"});
+        settle();
+        QVERIFY(bar->settings() == mine);
         // A node that holds nothing to tell shows no empty box.
         w->scene().selectNodes({"relief"});
         settle();

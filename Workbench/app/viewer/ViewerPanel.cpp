@@ -59,6 +59,9 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
     connect(m_viewer, &ViewerWidget::probed, this,
             [this](const std::optional<ProbeSample>& s) { m_probe->setText(describeProbe(s)); });
     connect(&doc, &Document::evaluated, this, &ViewerPanel::updateStatus);
+    // After a run: a DEM's range is known once it has been read.
+    connect(&doc, &Document::evaluated, this, &ViewerPanel::adaptSettingsToData);
+    connect(m_selector, &SourceSelector::sourceChanged, this, &ViewerPanel::adaptSettingsToData);
     // Also between evaluations, so the rate falls to 0 when nothing runs.
     auto* status = new QTimer(this);
     connect(status, &QTimer::timeout, this, &ViewerPanel::updateStatus);
@@ -70,6 +73,17 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
 void ViewerPanel::followSelection(const QString& node) {
     if (m_pin->isChecked() || node.isEmpty() || m_selector->source().node == node) return;
     if (Node* n = m_doc.node(node); n && n->outputCount() > 0) m_selector->setSource({node, 0});
+}
+
+void ViewerPanel::adaptSettingsToData() {
+    const OutputRef source = m_selector->source();
+    const Node* node = m_doc.node(source.node);
+    const ViewSettings wanted = thumbnailSettings(
+        node && source.port < node->outputCount() ? node->outputMetadata(source.port) : nullptr);
+    const ViewSettings current = m_settings->settings();
+    if (current == wanted || current != m_chosen) return;  // done, or the user's own choice
+    m_chosen = wanted;
+    m_settings->setSettings(wanted);
 }
 
 void ViewerPanel::updateStatus() {

@@ -2,6 +2,7 @@
 
 #include <QWidget>
 
+#include "viewer/ViewSettings.h"
 #include "viewer/ViewerWidget.h"
 
 class QCheckBox;
@@ -31,6 +32,10 @@ public:
 
 private:
     void updateStatus();
+    /** Shows data with a range of its own (a DEM) in false colour over that range, and plain
+     *  images with the defaults again — only while the settings are the viewer's own choice:
+     *  settings the user changed stay. */
+    void adaptSettingsToData();
 
     Document& m_doc;
     SourceSelector* m_selector;
@@ -40,6 +45,7 @@ private:
     ColourBar* m_colourBar;
     QLabel* m_probe;
     QLabel* m_status;
+    ViewSettings m_chosen;  ///< the settings adaptSettingsToData() last chose
 };
 
 }  // namespace gratin::workbench
