@@ -56,10 +56,14 @@ void TerrainLoaderNode::setDecimation(int factor) {
     markDirty();
 }
 
+std::string TerrainLoaderNode::readKey() const {
+    return resolvePath(m_file) + "|" + std::to_string(m_decimation);
+}
+
 void TerrainLoaderNode::apply() {
     if (m_file.empty()) throw Error("no terrain file set");
     const std::string path = resolvePath(m_file);
-    const std::string key = path + "|" + std::to_string(m_decimation);
+    const std::string key = readKey();
     if (m_texture && key == m_loaded) return;
     readers::Terrain terrain = readers::readTerrainFile(
         path, {.decimation = m_decimation, .maxTextureSize = gl::maxTextureSize()});
@@ -89,14 +93,13 @@ const RasterMetadata* TerrainLoaderNode::outputMetadata(int port) const {
 
 std::string TerrainLoaderNode::summary() const {
     if (m_file.empty()) return {};
-    const std::string path = resolvePath(m_file);
-    const std::string key = path + "|" + std::to_string(m_decimation);
+    const std::string key = readKey();
     if (key != m_summaryOf) {
         // The header only: a description must not decode a large raster on the GUI thread (the
         // first run gives the whole of it).
         try {
-            m_summary = readers::describeTerrain(
-                readers::readTerrainFile(path, {.decimation = m_decimation, .headerOnly = true}));
+            m_summary = readers::describeTerrain(readers::readTerrainFile(
+                resolvePath(m_file), {.decimation = m_decimation, .headerOnly = true}));
         } catch (const std::exception& e) {
             m_summary = e.what();
         }

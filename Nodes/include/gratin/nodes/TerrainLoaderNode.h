@@ -38,6 +38,9 @@ public:
     std::string summary() const override;
 
 private:
+    /** @brief What a read depends on: the resolved path and the decimation. */
+    std::string readKey() const;
+
     std::string m_file;
     int m_decimation = 1;
     std::string m_loaded;  ///< resolved path + decimation of the texture
