@@ -1,7 +1,11 @@
 #include "gratin/nodes/GenericObjectNode.h"
 
+#include <filesystem>
+
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/Log.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/readers/MeshReader.h"
 
 namespace gratin::nodes {
@@ -51,6 +55,8 @@ const gl::Mesh& GenericObjectNode::mesh() {
         const MeshData data = readers::readMesh(resolved);
         m_mesh = std::make_unique<gl::Mesh>(data);
         m_loaded = resolved;
+        m_summary = describeMesh(*m_mesh, data);
+        logInfo(std::filesystem::path(resolved).filename().string() + ": " + m_summary);
         if (!m_cameraFromFile) {
             Camera framed = camera();
             const auto [lo, hi] = bounds(data);
@@ -60,6 +66,21 @@ const gl::Mesh& GenericObjectNode::mesh() {
         }
     }
     return *m_mesh;
+}
+
+std::string GenericObjectNode::describeMesh(const gl::Mesh& mesh, const MeshData& data) {
+    const auto [lo, hi] = bounds(data);
+    auto point = [](const glm::vec3& p) {
+        return "(" + formatFloat(p.x) + ", " + formatFloat(p.y) + ", " + formatFloat(p.z) + ")";
+    };
+    return std::to_string(mesh.vertexCount()) + " vertices, " +
+           std::to_string(mesh.triangleCount()) + " triangles, bounds " + point(lo) + " to " +
+           point(hi);
+}
+
+std::string GenericObjectNode::summary() const {
+    // What was read: a mesh is read at the node's first run, never for a description.
+    return m_mesh && m_loaded == resolvePath(m_file) ? m_summary : std::string();
 }
 
 void GenericObjectNode::releaseMesh() {

@@ -258,6 +258,9 @@ TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
     ASSERT_EQ(graph.evaluate().failed, 0) << object.error();
     EXPECT_EQ(object.triangleCount(), 35804u);
     EXPECT_GT(object.camera().distance, 300.f) << "framed on the statue (about 400 units tall)";
+    // What it holds, for gratin info and the workbench (and the log when it was read).
+    EXPECT_NE(object.summary().find("35804 triangles, bounds ("), std::string::npos)
+        << object.summary();
     const Image out = gl::readbackImage(*object.outputTexture(0));
     int covered = 0, top = 64, bottom = -1, left = 64, right = -1;
     for (int y = 0; y < 64; ++y)
@@ -280,6 +283,21 @@ TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
     object.setMeshFile((m_dir / "nothing.ply").string());
     EXPECT_EQ(graph.evaluate().failed, 1);
     EXPECT_NE(object.error().find("nothing.ply"), std::string::npos) << object.error();
+    EXPECT_EQ(object.summary(), "") << "no mesh read for the file named now";
+}
+
+TEST_F(GenericKindsTest, ObjectNodeSummaryGivesCountsAndBounds) {
+    Graph graph;
+    graph.setDefaultOutputSize({16, 16});
+    auto node = gratin::testing::builtinRegistry().create(nodes::GenericObjectNode::kTypeId, 1);
+    auto& object = dynamic_cast<nodes::GenericObjectNode&>(*node);
+    object.setMeshFile(std::string(GRATIN_TEST_DATA_DIR) + "/tetrahedron.obj");
+    graph.addNode(std::move(node), "tetrahedron");
+    EXPECT_EQ(object.summary(), "") << "nothing read before the first run";
+    ASSERT_EQ(graph.evaluate().failed, 0) << object.error();
+    const std::string s = object.summary();
+    EXPECT_NE(s.find(" vertices, 4 triangles, bounds (-1, -1, -1) to (1, 1, 1)"), std::string::npos)
+        << s;
 }
 
 TEST_F(GenericKindsTest, AnotherMeshIsFramedAndTheFilesCameraKeptForItsOwnMesh) {

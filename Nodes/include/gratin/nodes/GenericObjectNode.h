@@ -25,6 +25,9 @@ public:
     const std::string& meshFile() const { return m_file; }
     void setMeshFile(std::string path);
     std::size_t triangleCount() const { return m_mesh ? m_mesh->triangleCount() : 0; }
+    /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
+     *         "" before the first run. */
+    std::string summary() const override;
 
 protected:
     const gl::Mesh& mesh() override;
@@ -32,10 +35,13 @@ protected:
     void cameraReadFromFile() override { m_cameraFromFile = true; }
 
 private:
+    static std::string describeMesh(const gl::Mesh& mesh, const MeshData& data);
+
     std::string m_file;
     std::string m_loaded;
     bool m_cameraFromFile = false;
     std::unique_ptr<gl::Mesh> m_mesh;
+    std::string m_summary;  ///< describeMesh() of m_loaded
 };
 
 }  // namespace gratin::nodes
