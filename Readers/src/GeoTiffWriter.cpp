@@ -1,18 +1,16 @@
 #include "gratin/readers/GeoTiffWriter.h"
 
 #include <gdal.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <memory>
-#include <system_error>
 #include <vector>
 
 #include "GdalSupport.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Log.h"
+#include "gratin/engine/io/AtomicFile.h"
 #include "gratin/engine/io/ImageFile.h"
 
 namespace gratin::readers {
@@ -110,27 +108,20 @@ void writeGeoTiff(const std::string& path, const Image& image, const RasterMetad
     if (samples == TiffSamples::UInt8)
         options.insert(options.end(), {"PHOTOMETRIC=RGB", "ALPHA=YES"});
     options.push_back(nullptr);
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + ".tif";
     struct Closer {
         void operator()(void* dataset) const { GDALClose(dataset); }
     };
-    std::unique_ptr<void, Closer> dataset(
-        GDALCreate(driver, temporary.c_str(), image.width, image.height, bandCount(samples),
-                   samples == TiffSamples::Float32 ? GDT_Float32 : GDT_Byte,
-                   const_cast<char**>(options.data())));
-    if (!dataset) throw Error(messages.explain("GDAL cannot create the file"), where);
-    const bool written = fill(dataset.get(), image, metadata, samples);
-    dataset.reset();  // closes and flushes: its failures are reported through the handler
-    std::error_code ignored;
-    if (!written || !messages.failures().empty()) {
-        std::filesystem::remove(temporary, ignored);
-        throw Error(messages.explain("writing the GeoTIFF failed"), where);
-    }
-    std::filesystem::rename(temporary, path, ignored);
-    if (ignored) {
-        std::filesystem::remove(temporary, ignored);
-        throw Error("cannot move the written file into place", where);
-    }
+    writeAtomically(path, [&](const std::string& temporary) {
+        std::unique_ptr<void, Closer> dataset(
+            GDALCreate(driver, temporary.c_str(), image.width, image.height, bandCount(samples),
+                       samples == TiffSamples::Float32 ? GDT_Float32 : GDT_Byte,
+                       const_cast<char**>(options.data())));
+        if (!dataset) throw Error(messages.explain("GDAL cannot create the file"), where);
+        const bool written = fill(dataset.get(), image, metadata, samples);
+        dataset.reset();  // closes and flushes: its failures are reported through the handler
+        if (!written || !messages.failures().empty())
+            throw Error(messages.explain("writing the GeoTIFF failed"), where);
+    });
 }
 
 }  // namespace gratin::readers

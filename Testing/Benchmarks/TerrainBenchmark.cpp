@@ -17,6 +17,7 @@
 
 #include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
+#include "TestRasters.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/readers/TerrainReader.h"
@@ -57,20 +58,14 @@ const std::string& demFile(int side) {
 }
 
 /** gdaldem's three products from @p source (a file or a MEM copy), kept in memory. */
-bool runGdaldem(GDALDatasetH source) {
+bool runThreeProducts(GDALDatasetH source) {
     struct Run {
         const char* mode;
         std::vector<std::string> args;
     };
-    for (Run run :
+    for (const Run& run :
          {Run{"hillshade", {}}, Run{"slope", {}}, Run{"hillshade", {"-multidirectional"}}}) {
-        run.args.insert(run.args.begin(), {"-of", "MEM", "-q"});
-        std::vector<char*> argv;
-        for (std::string& a : run.args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(argv.data(), nullptr);
-        GDALDatasetH out = GDALDEMProcessing("", source, run.mode, nullptr, options, nullptr);
-        GDALDEMProcessingOptionsFree(options);
+        GDALDatasetH out = gratin::testing::runGdaldem(source, run.mode, run.args);
         if (!out) return false;
         GDALClose(out);
     }
@@ -81,7 +76,7 @@ void BM_GdaldemWholeRun(benchmark::State& state) {
     const std::string& path = demFile(int(state.range(0)));
     for (auto _ : state) {
         GDALDatasetH source = GDALOpen(path.c_str(), GA_ReadOnly);
-        const bool ok = source && runGdaldem(source);
+        const bool ok = source && runThreeProducts(source);
         if (source) GDALClose(source);
         if (!ok) return state.SkipWithError("gdaldem failed");
     }
@@ -96,7 +91,7 @@ void BM_GdaldemCompute(benchmark::State& state) {
     GDALClose(file);
     bool ok = true;
     for (auto _ : state)
-        if (!(ok = runGdaldem(memory))) break;
+        if (!(ok = runThreeProducts(memory))) break;
     GDALClose(memory);
     if (!ok) state.SkipWithError("gdaldem failed");
 }

@@ -2,7 +2,6 @@
 // this process (GDALDEMProcessing, the code behind the gdaldem program) and compared pixel by
 // pixel with Gratin's node files; the other nodes checked for what they promise.
 #include <gdal.h>
-#include <gdal_utils.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,15 +49,7 @@ GdalRaster gdaldem(const fs::path& dem, const char* mode, std::vector<std::strin
     GdalRaster out;
     GDALDatasetH source = GDALOpen(dem.c_str(), GA_ReadOnly);
     if (!source) return out;
-    args.insert(args.begin(), {"-of", "MEM", "-q"});
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(argv.data(), nullptr);
-    int usageError = 0;
-    GDALDatasetH result = GDALDEMProcessing("", source, mode, nullptr, options, &usageError);
-    GDALDEMProcessingOptionsFree(options);
-    if (result) {
+    if (GDALDatasetH result = gratin::testing::runGdaldem(source, mode, std::move(args))) {
         out.width = GDALGetRasterXSize(result);
         out.height = GDALGetRasterYSize(result);
         out.values.resize(std::size_t(out.width) * std::size_t(out.height));
@@ -73,6 +64,13 @@ GdalRaster gdaldem(const fs::path& dem, const char* mode, std::vector<std::strin
     return out;
 }
 
+/** A terrain file node reading @p dem, added to @p graph as "dem". */
+NodeId addDem(Graph& graph, const fs::path& dem) {
+    auto loader = gratin::testing::builtinRegistry().create(nodes::TerrainLoaderNode::kTypeId, 1);
+    loader->setSetting("file", dem.string());
+    return graph.addNode(std::move(loader), "dem");
+}
+
 class TerrainTest : public ::testing::Test {
 protected:
     void SetUp() override { GRATIN_REQUIRE_CONTEXT(); }
@@ -83,9 +81,7 @@ protected:
                 int port = 0) {
         Graph graph;
         const NodeRegistry& registry = gratin::testing::builtinRegistry();
-        auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
-        loader->setSetting("file", dem.string());
-        const NodeId source = graph.addNode(std::move(loader), "dem");
+        const NodeId source = addDem(graph, dem);
         const NodeId node = graph.addNode(registry.create(type, 1), "shade");
         for (const auto& [name, value] : parameters)
             graph.node(node).parameters().setValueFromText(name, value);
@@ -374,9 +370,7 @@ TEST_F(TerrainTest, GeoreferencingTravelsThroughGroupsSaversAndExrFiles) {
     // DEM -> hillshade, grouped -> saver (EXR): the group's output and the saver keep the place;
     // the hillshade's values are its own (no unit, no elevation range).
     Graph graph;
-    auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
-    loader->setSetting("file", dem.string());
-    const NodeId source = graph.addNode(std::move(loader), "dem");
+    const NodeId source = addDem(graph, dem);
     const NodeId hillshade =
         graph.addNode(registry.create("gratin.terrain.hillshade", 1), "hillshade");
     graph.connect(source, 0, hillshade, 0);
@@ -424,9 +418,7 @@ TEST_F(TerrainTest, AMapAtAnotherSizeIsRescaledAndA3dRenderIsNoMap) {
     const fs::path dem = fs::path(GRATIN_TEST_DATA_DIR) / "elev_vinschgau.tif";
     const NodeRegistry& registry = gratin::testing::builtinRegistry();
     Graph graph;
-    auto loader = registry.create(nodes::TerrainLoaderNode::kTypeId, 1);
-    loader->setSetting("file", dem.string());
-    const NodeId source = graph.addNode(std::move(loader), "dem");
+    const NodeId source = addDem(graph, dem);
     auto half = registry.create("gratin.terrain.hillshade", 1);
     half->setSizeOverride(Size{126, 97});
     const NodeId shade = graph.addNode(std::move(half), "half");

@@ -2,6 +2,7 @@
 
 #include <cpl_conv.h>
 #include <gdal.h>
+#include <gdal_utils.h>
 #include <ogr_srs_api.h>
 
 namespace gratin::testing {
@@ -38,6 +39,18 @@ std::vector<float> sampleField(int width, int height, double cellX, double cellY
         for (int col = 0; col < width; ++col)
             values.push_back(float(f((col + 0.5) * cellX, (height - 1 - row + 0.5) * cellY)));
     return values;
+}
+
+GDALDatasetH runGdaldem(GDALDatasetH source, const std::string& mode,
+                        std::vector<std::string> args) {
+    args.insert(args.begin(), {"-of", "MEM", "-q"});
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(argv.data(), nullptr);
+    GDALDatasetH out = GDALDEMProcessing("", source, mode.c_str(), nullptr, options, nullptr);
+    GDALDEMProcessingOptionsFree(options);
+    return out;
 }
 
 }  // namespace gratin::testing

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gdal.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,5 +26,11 @@ bool writeTestRaster(const std::string& path, const TestRaster& raster);
  *         centres from the raster's south-west corner, rows north first. */
 std::vector<float> sampleField(int width, int height, double cellX, double cellY,
                                const std::function<double(double, double)>& f);
+
+/** @brief `gdaldem MODE` of @p source (hillshade, slope, aspect …) with @p args, computed by
+ *         GDAL's own GDALDEMProcessing into an in-memory dataset (close it with GDALClose);
+ *         nullptr when GDAL fails. */
+GDALDatasetH runGdaldem(GDALDatasetH source, const std::string& mode,
+                        std::vector<std::string> args);
 
 }  // namespace gratin::testing

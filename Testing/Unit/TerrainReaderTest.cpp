@@ -346,7 +346,8 @@ TEST(GeoTiffWriter, Float32RoundTripsValuesGeotransformCrsAndNodata) {
     EXPECT_EQ(back.nodata, kTiffNodata);
     EXPECT_EQ(back.validCount, source.validCount);
     EXPECT_EQ(back.elevation.pixels, source.elevation.pixels);
-    EXPECT_FALSE(fs::exists(path + ".tmp-" + std::to_string(::getpid()) + ".tif"));
+    // Written to a temporary and renamed: nothing else is left in the folder.
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
 }
 
 TEST(GeoTiffWriter, Uint8IsSrgbRgbaWithATransparentAlphaBand) {

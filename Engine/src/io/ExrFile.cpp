@@ -158,11 +158,9 @@ Image readExr(const std::string& path, const std::string& requestedLayer, bool f
 
 /** The raster's georeferencing as header attributes (see readExrMetadata()). */
 void insertMetadata(Imf::Header& header, const RasterMetadata& m) {
-    std::ostringstream transform;
-    transform.precision(17);
-    for (std::size_t i = 0; i < m.geoTransform.size(); ++i)
-        transform << (i ? " " : "") << m.geoTransform[i];
-    header.insert("geoTransform", Imf::StringAttribute(transform.str()));
+    std::string transform;
+    for (double v : m.geoTransform) transform += (transform.empty() ? "" : " ") + formatDouble(v);
+    header.insert("geoTransform", Imf::StringAttribute(transform));
     if (!m.crsWkt.empty()) header.insert("crsWkt", Imf::StringAttribute(m.crsWkt));
     header.insert("cellSizeMetres",
                   Imf::V2dAttribute(Imath::V2d(m.cellSizeMetres.x, m.cellSizeMetres.y)));
