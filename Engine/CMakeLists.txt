@@ -33,6 +33,8 @@ add_library(GratinEngineCore OBJECT
 set_target_properties(GratinEngineCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(GratinEngineCore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(GratinEngineCore PUBLIC glm::glm)
+# C++20 is part of the API (operator<=>, designated initializers): consumers get it too.
+target_compile_features(GratinEngineCore PUBLIC cxx_std_20)
 
 add_library(GratinEngine SHARED
     $<TARGET_OBJECTS:GratinEngineCore>
@@ -75,6 +77,7 @@ set_target_properties(GratinEngine PROPERTIES OUTPUT_NAME gratin-engine EXPORT_N
 target_include_directories(GratinEngine
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
+target_compile_features(GratinEngine PUBLIC cxx_std_20)
 target_link_libraries(GratinEngine
     PUBLIC PkgConfig::EPOXY glm::glm
     PRIVATE pugixml::pugixml OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})

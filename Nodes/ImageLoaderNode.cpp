@@ -9,7 +9,7 @@
 
 namespace gratin::nodes {
 
-std::unique_ptr<NodeHandle> ImageLoaderNode::makeHandle() {
+std::shared_ptr<NodeHandle> ImageLoaderNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -7,7 +7,7 @@
 
 namespace gratin::nodes {
 
-std::unique_ptr<NodeHandle> TerrainLoaderNode::makeHandle() {
+std::shared_ptr<NodeHandle> TerrainLoaderNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

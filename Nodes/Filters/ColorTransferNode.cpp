@@ -5,7 +5,7 @@
 
 namespace gratin::nodes {
 
-std::unique_ptr<NodeHandle> ColorTransferNode::makeHandle() {
+std::shared_ptr<NodeHandle> ColorTransferNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

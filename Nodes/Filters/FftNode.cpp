@@ -12,7 +12,7 @@ bool isPowerOfTwo(int n) {
 
 }  // namespace
 
-std::unique_ptr<NodeHandle> FftNode::makeHandle() {
+std::shared_ptr<NodeHandle> FftNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -17,7 +17,7 @@ class FftNode final : public PluginNode {
 public:
     static constexpr const char* kTypeId = "gratin.filter.fft";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit FftNode(const NodeHandle& handle);
     void init() override;

@@ -8,7 +8,7 @@
 
 namespace gratin::nodes {
 
-std::unique_ptr<NodeHandle> GaussianBlurNode::makeHandle() {
+std::shared_ptr<NodeHandle> GaussianBlurNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -14,7 +14,7 @@ class GaussianBlurNode final : public PluginNode {
 public:
     static constexpr const char* kTypeId = "gratin.filter.gaussian-blur";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit GaussianBlurNode(const NodeHandle& handle);
     void init() override;

@@ -13,7 +13,7 @@ constexpr int kCoarsestSweeps = 40;
 
 }  // namespace
 
-std::unique_ptr<NodeHandle> PoissonNode::makeHandle() {
+std::shared_ptr<NodeHandle> PoissonNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

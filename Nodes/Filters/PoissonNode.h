@@ -19,7 +19,7 @@ class PoissonNode final : public PluginNode {
 public:
     static constexpr const char* kTypeId = "gratin.filter.poisson";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit PoissonNode(const NodeHandle& handle);
     void init() override;

@@ -19,7 +19,10 @@ std::unique_ptr<Node> BasicNodeHandle::createInstanceAs(const NodeHandle& report
 }
 
 Node::Node(const NodeHandle& handle)
-    : m_handle(&handle), m_inputs(handle.info().inputs), m_outputs(handle.info().outputs) {
+    : m_handle(&handle),
+      m_handleOwner(handle.weak_from_this().lock()),
+      m_inputs(handle.info().inputs),
+      m_outputs(handle.info().outputs) {
     m_parameters.setChangeCallback([this](const Parameter&) { markDirty(); });
 }
 

@@ -6,7 +6,7 @@
 
 namespace gratin {
 
-const NodeHandle& NodeRegistry::add(std::unique_ptr<NodeHandle> handle) {
+const NodeHandle& NodeRegistry::add(std::shared_ptr<NodeHandle> handle) {
     const NodeTypeInfo& info = handle->info();
     if (info.id.empty()) throw Error("a node type needs a string id");
     auto& versions = m_types[info.id];
@@ -55,8 +55,8 @@ std::vector<const NodeHandle*> NodeRegistry::handles() const {
     return out;
 }
 
-std::vector<std::unique_ptr<NodeHandle>> NodeRegistry::takeAll() {
-    std::vector<std::unique_ptr<NodeHandle>> out;
+std::vector<std::shared_ptr<NodeHandle>> NodeRegistry::takeAll() {
+    std::vector<std::shared_ptr<NodeHandle>> out;
     for (auto& [id, versions] : m_types)
         for (auto& [version, handle] : versions) out.push_back(std::move(handle));
     m_types.clear();

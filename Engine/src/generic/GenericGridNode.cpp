@@ -23,7 +23,7 @@ gl::MeshData makeGrid(int n) {
     return grid;
 }
 
-std::unique_ptr<NodeHandle> GenericGridNode::makeHandle() {
+std::shared_ptr<NodeHandle> GenericGridNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -2,7 +2,7 @@
 
 namespace gratin {
 
-std::unique_ptr<NodeHandle> GenericImageNode::makeHandle() {
+std::shared_ptr<NodeHandle> GenericImageNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -4,7 +4,7 @@
 
 namespace gratin {
 
-std::unique_ptr<NodeHandle> GenericPingPongNode::makeHandle() {
+std::shared_ptr<NodeHandle> GenericPingPongNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -6,7 +6,7 @@
 
 namespace gratin {
 
-std::unique_ptr<NodeHandle> GenericPyramidNode::makeHandle() {
+std::shared_ptr<NodeHandle> GenericPyramidNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -8,7 +8,7 @@
 namespace gratin {
 namespace {}  // namespace
 
-std::unique_ptr<NodeHandle> GenericSplatNode::makeHandle() {
+std::shared_ptr<NodeHandle> GenericSplatNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;

@@ -14,14 +14,17 @@ namespace {
 /** A node type defined by a node file: the stored node, re-read for every instance. */
 class NodeFileHandle final : public NodeHandle {
 public:
-    NodeFileHandle(NodeTypeInfo info, const NodeHandle& base, std::string text,
+    NodeFileHandle(NodeTypeInfo info, std::shared_ptr<const NodeHandle> base, std::string text,
                    const NodeRegistry& registry)
-        : m_info(std::move(info)), m_base(base), m_text(std::move(text)), m_registry(registry) {}
+        : m_info(std::move(info)),
+          m_base(std::move(base)),
+          m_text(std::move(text)),
+          m_registry(registry) {}
 
     const NodeTypeInfo& info() const override { return m_info; }
 
     std::unique_ptr<Node> createInstanceAs(const NodeHandle& reported) const override {
-        std::unique_ptr<Node> node = m_base.createInstanceAs(reported);
+        std::unique_ptr<Node> node = m_base->createInstanceAs(reported);
         pugi::xml_document doc;
         doc.load_buffer(m_text.data(), m_text.size());  // parsed once already, when loaded
         const XmlReader r(m_text, m_info.library);
@@ -37,7 +40,7 @@ public:
 
 private:
     NodeTypeInfo m_info;
-    const NodeHandle& m_base;
+    std::shared_ptr<const NodeHandle> m_base;  // the class the instances are made of
     std::string m_text;
     const NodeRegistry& m_registry;
 };
@@ -62,7 +65,7 @@ void saveNodeFile(const Node& node, const NodeTypeInfo& info, const std::string&
     writeFileAtomically(path, serializeNodeFile(node, info));
 }
 
-std::unique_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegistry& registry) {
+std::shared_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegistry& registry) {
     std::string text = readFileText(path, "node file");
     pugi::xml_document doc;
     pugi::xml_node root =
@@ -89,7 +92,8 @@ std::unique_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegi
             r.fail(stored, e.message());
         }
     }
-    auto handle = std::make_unique<NodeFileHandle>(info, *base, std::move(text), registry);
+    auto handle =
+        std::make_shared<NodeFileHandle>(info, base->shared_from_this(), std::move(text), registry);
     // One instance now: it checks the whole file and tells the ports.
     std::unique_ptr<Node> probe = handle->createInstance();
     handle->setPorts(probe->inputNames(), probe->outputNames());

@@ -18,7 +18,7 @@ void registerEngineNodes(NodeRegistry& registry) {
     for (const NodeHandle* group :
          {&GroupNode::handle(), &GroupInputNode::handle(), &GroupOutputNode::handle()})
         registry.add(
-            std::make_unique<BasicNodeHandle>(dynamic_cast<const BasicNodeHandle&>(*group)));
+            std::make_shared<BasicNodeHandle>(dynamic_cast<const BasicNodeHandle&>(*group)));
 }
 
 }  // namespace gratin

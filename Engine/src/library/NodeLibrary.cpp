@@ -29,11 +29,16 @@ std::vector<std::string> splitPath(const std::string& text) {
     return out;
 }
 
-std::string executableDirectory() {
-    char buffer[PATH_MAX];
-    const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-    if (n <= 0) return {};
-    return fs::path(std::string(buffer, std::size_t(n))).parent_path().string();
+/** The folder of the engine library itself (lib/ of the build or install tree): a program
+ *  of the user's, built anywhere, finds the same built-in nodes as gratin in bin/. */
+std::string engineLibraryDirectory() {
+    Dl_info info{};
+    if (::dladdr(reinterpret_cast<const void*>(&engineLibraryDirectory), &info) == 0 ||
+        !info.dli_fname)
+        return {};
+    std::error_code error;
+    const fs::path library = fs::canonical(info.dli_fname, error);
+    return error ? std::string() : library.parent_path().string();
 }
 
 std::string describe(const std::vector<const NodeHandle*>& handles) {
@@ -46,7 +51,7 @@ std::string describe(const std::vector<const NodeHandle*>& handles) {
 /** A plugin's handle, telling which library file its type comes from. */
 class LibraryHandle final : public NodeHandle {
 public:
-    LibraryHandle(std::unique_ptr<NodeHandle> handle, const std::string& library)
+    LibraryHandle(std::shared_ptr<NodeHandle> handle, const std::string& library)
         : m_handle(std::move(handle)), m_info(m_handle->info()) {
         m_info.library = library;
     }
@@ -56,7 +61,7 @@ public:
     }
 
 private:
-    std::unique_ptr<NodeHandle> m_handle;
+    std::shared_ptr<NodeHandle> m_handle;
     NodeTypeInfo m_info;
 };
 
@@ -65,7 +70,7 @@ std::vector<std::string> adopt(NodeRegistry& registry, NodeRegistry& staging,
                                const std::string& library, std::vector<std::string>& skipped) {
     std::vector<std::string> added;
     for (auto& plain : staging.takeAll()) {
-        auto handle = std::make_unique<LibraryHandle>(std::move(plain), library);
+        auto handle = std::make_shared<LibraryHandle>(std::move(plain), library);
         const std::string name = handle->info().id + " v" + std::to_string(handle->info().version);
         if (registry.find(handle->info().id, handle->info().version)) {
             skipped.push_back(name);
@@ -115,9 +120,8 @@ void NodeLibrary::setSettingsNodePath(const std::vector<std::string>& directorie
 
 std::vector<std::string> NodeLibrary::searchPath() {
     std::vector<std::string> dirs;
-    if (const std::string exe = executableDirectory(); !exe.empty())
-        dirs.push_back(
-            (fs::path(exe).parent_path() / "lib" / "gratin" / "nodes").lexically_normal().string());
+    if (const std::string lib = engineLibraryDirectory(); !lib.empty())
+        dirs.push_back((fs::path(lib) / "gratin" / "nodes").lexically_normal().string());
     for (const std::string& dir : settingsNodePath()) dirs.push_back(dir);
     if (const char* env = std::getenv("GRATIN_NODE_PATH"))
         for (const std::string& dir : splitPath(env)) dirs.push_back(dir);
@@ -130,7 +134,8 @@ std::vector<std::string> NodeLibrary::loadPlugin(NodeRegistry& registry, const s
     if (!library)
         throw Error(std::string("cannot load the plugin: ") + ::dlerror(),
                     ErrorContext{.file = path});
-    auto closer = std::shared_ptr<void>(library, [](void* l) { ::dlclose(l); });
+    // Closed again if it is refused; a plugin that registers its types stays loaded for good.
+    std::unique_ptr<void, int (*)(void*)> closer(library, ::dlclose);
     auto entry = reinterpret_cast<const PluginInfo* (*)()>(::dlsym(library, GRATIN_PLUGIN_ENTRY));
     if (!entry)
         throw Error("not a Gratin plugin: no " GRATIN_PLUGIN_ENTRY
@@ -151,7 +156,9 @@ std::vector<std::string> NodeLibrary::loadPlugin(NodeRegistry& registry, const s
     std::vector<std::string> skipped;
     const std::vector<std::string> added =
         adopt(registry, staging, fs::absolute(path).lexically_normal().string(), skipped);
-    registry.keepAlive(closer);  // the types' code lives in the library
+    // Never unloaded: nodes share their types' handles and may outlive the registry, and the
+    // handles' and nodes' code lives in the library.
+    closer.release();
     if (!skipped.empty())
         throw Error("already installed, skipped: " + join(skipped) +
                         (added.empty() ? "" : "; added: " + join(added)),
@@ -189,7 +196,7 @@ LibraryReport NodeLibrary::load(NodeRegistry& registry,
         std::vector<std::string> messages;
         for (const std::string& file : nodeFiles) {
             try {
-                std::unique_ptr<NodeHandle> handle = loadNodeFile(file, registry);
+                std::shared_ptr<NodeHandle> handle = loadNodeFile(file, registry);
                 const NodeTypeInfo& info = handle->info();
                 if (registry.find(info.id, info.version))
                     throw Error("type " + info.id + " v" + std::to_string(info.version) +

@@ -18,7 +18,7 @@ class ImageLoaderNode final : public Node {
 public:
     static constexpr const char* kTypeId = "gratin.image.load";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit ImageLoaderNode(const NodeHandle& handle);
 

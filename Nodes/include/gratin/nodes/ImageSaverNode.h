@@ -19,7 +19,7 @@ class ImageSaverNode final : public Node {
 public:
     static constexpr const char* kTypeId = "gratin.image.save";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit ImageSaverNode(const NodeHandle& handle);
 

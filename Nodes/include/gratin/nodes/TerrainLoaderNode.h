@@ -19,7 +19,7 @@ class TerrainLoaderNode final : public Node {
 public:
     static constexpr const char* kTypeId = "gratin.terrain.load";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit TerrainLoaderNode(const NodeHandle& handle);
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <glm/vec2.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -145,6 +146,7 @@ protected:
 private:
     friend class Graph;
     const NodeHandle* m_handle;
+    std::shared_ptr<const NodeHandle> m_handleOwner;  ///< null for a handle not held by shared_ptr
     Graph* m_graph = nullptr;
     NodeId m_id = kNoNode;
     std::string m_name;

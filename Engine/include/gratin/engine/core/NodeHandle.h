@@ -22,8 +22,13 @@ struct NodeTypeInfo {
     std::string library;               ///< file the type comes from ("" for built into the engine)
 };
 
-/** @brief A node type: its description and a factory for instances. */
-class NodeHandle {
+/**
+ * @brief A node type: its description and a factory for instances. Handles are held by
+ *        std::shared_ptr (makeHandle(), NodeRegistry): each node made from one shares its
+ *        ownership, so a node may outlive the registry or the temporary handle it came from.
+ *        A handle not held so (a static) must outlive its nodes.
+ */
+class NodeHandle : public std::enable_shared_from_this<NodeHandle> {
 public:
     virtual ~NodeHandle() = default;
     virtual const NodeTypeInfo& info() const = 0;
@@ -52,8 +57,8 @@ private:
 
 /** @brief A handle creating nodes of class @p N, whose constructor takes the handle. */
 template <class N>
-std::unique_ptr<NodeHandle> makeNodeHandle(NodeTypeInfo info) {
-    return std::make_unique<BasicNodeHandle>(
+std::shared_ptr<NodeHandle> makeNodeHandle(NodeTypeInfo info) {
+    return std::make_shared<BasicNodeHandle>(
         std::move(info), [](const NodeHandle& h) { return std::make_unique<N>(h); });
 }
 

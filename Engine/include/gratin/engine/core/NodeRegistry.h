@@ -16,7 +16,7 @@ namespace gratin {
 class NodeRegistry {
 public:
     /** @brief Installs a type; throws Error when that id and version are already installed. */
-    const NodeHandle& add(std::unique_ptr<NodeHandle> handle);
+    const NodeHandle& add(std::shared_ptr<NodeHandle> handle);
 
     /** @brief The handle of @p id at @p version, nullptr when not installed. */
     const NodeHandle* find(const std::string& id, int version) const;
@@ -36,15 +36,10 @@ public:
     std::vector<const NodeHandle*> handles() const;
 
     /** @brief Removes and returns every handle (to move types from one registry to another). */
-    std::vector<std::unique_ptr<NodeHandle>> takeAll();
-    /** @brief Keeps @p resource (a loaded plugin library) alive as long as this registry, after
-     *         its handles are gone. Nodes made from a plugin's types must die before it. */
-    void keepAlive(std::shared_ptr<void> resource) { m_resources.push_back(std::move(resource)); }
+    std::vector<std::shared_ptr<NodeHandle>> takeAll();
 
 private:
-    // Declared first, destroyed last: the handles' code may live in these libraries.
-    std::vector<std::shared_ptr<void>> m_resources;
-    std::map<std::string, std::map<int, std::unique_ptr<NodeHandle>>> m_types;
+    std::map<std::string, std::map<int, std::shared_ptr<NodeHandle>>> m_types;
 };
 
 }  // namespace gratin

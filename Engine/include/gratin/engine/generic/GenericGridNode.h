@@ -15,7 +15,7 @@ public:
     static constexpr const char* kTypeId = "gratin.generic.grid";
     static constexpr int kVersion = 1;
     static constexpr int kMaxResolution = 4096;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit GenericGridNode(const NodeHandle& handle);
 

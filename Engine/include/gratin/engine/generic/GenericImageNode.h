@@ -14,7 +14,7 @@ class GenericImageNode final : public FullscreenGenericNode {
 public:
     static constexpr const char* kTypeId = "gratin.generic.image";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit GenericImageNode(const NodeHandle& handle);
     void apply() override;

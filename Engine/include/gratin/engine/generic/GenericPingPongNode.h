@@ -19,7 +19,7 @@ public:
     static constexpr const char* kTypeId = "gratin.generic.pingpong";
     static constexpr int kVersion = 1;
     static constexpr int kMaxPasses = 10000;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit GenericPingPongNode(const NodeHandle& handle);
 

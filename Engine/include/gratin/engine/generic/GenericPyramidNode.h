@@ -20,7 +20,7 @@ class GenericPyramidNode final : public FullscreenGenericNode {
 public:
     static constexpr const char* kTypeId = "gratin.generic.pyramid";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     enum class Order { FineToCoarse, CoarseToFine };
 

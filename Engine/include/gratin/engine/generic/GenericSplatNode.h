@@ -26,7 +26,7 @@ public:
     static constexpr const char* kTypeId = "gratin.generic.splat";
     static constexpr int kVersion = 1;
     static constexpr int kMaxSplats = 1 << 26;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit GenericSplatNode(const NodeHandle& handle);
 

@@ -29,6 +29,6 @@ void saveNodeFile(const Node& node, const NodeTypeInfo& info, const std::string&
  * @throws Error naming the file, line and element for a bad file, or a stored node whose type
  *         is not installed.
  */
-std::unique_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegistry& registry);
+std::shared_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegistry& registry);
 
 }  // namespace gratin

@@ -20,8 +20,9 @@
 #include "gratin/engine/core/NodeRegistry.h"
 
 /** Changes whenever the Node / NodeHandle / NodeRegistry classes change incompatibly.
- *  2: Node::outputMetadata() and Node::summary() (terrain metadata). */
-#define GRATIN_PLUGIN_ABI_VERSION 2
+ *  2: Node::outputMetadata() and Node::summary() (terrain metadata).
+ *  3: handles held by std::shared_ptr, shared by their nodes. */
+#define GRATIN_PLUGIN_ABI_VERSION 3
 
 namespace gratin {
 
