@@ -10,7 +10,7 @@
 
 namespace gratin::nodes {
 
-std::unique_ptr<NodeHandle> GenericObjectNode::makeHandle() {
+std::shared_ptr<NodeHandle> GenericObjectNode::makeHandle() {
     NodeTypeInfo info;
     info.id = kTypeId;
     info.version = kVersion;
@@ -42,8 +42,9 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
 void GenericObjectNode::setMeshFile(std::string path) {
     if (path == m_file) return;
     // Another mesh is framed anew (a saved camera fits the mesh it was saved with); the same file
-    // named from another folder (Save As) keeps the camera.
-    if (resolvePath(path) != resolvePath(m_file)) m_cameraFromFile = false;
+    // named from another folder (Save As) keeps the camera, and so does the first file of a node
+    // whose camera was set in code before it had one.
+    if (!m_file.empty() && resolvePath(path) != resolvePath(m_file)) m_cameraChosen = false;
     m_file = std::move(path);
     markDirty();
 }
@@ -57,12 +58,12 @@ const gl::Mesh& GenericObjectNode::mesh() {
         m_loaded = resolved;
         m_summary = describeMesh(*m_mesh, data);
         logInfo(std::filesystem::path(resolved).filename().string() + ": " + m_summary);
-        if (!m_cameraFromFile) {
+        if (!m_cameraChosen) {
             Camera framed = camera();
             const auto [lo, hi] = bounds(data);
             framed.fit(lo, hi);
-            setCamera(framed);
-            m_cameraFromFile = true;  // framed once; from now on the camera is the user's
+            frameCamera(framed);
+            m_cameraChosen = true;  // framed once; from now on the camera is the user's
         }
     }
     return *m_mesh;

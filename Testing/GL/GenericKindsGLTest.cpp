@@ -286,6 +286,52 @@ TEST_F(GenericKindsTest, ObjectNodeFramesAndDrawsAMeshFile) {
     EXPECT_EQ(object.summary(), "") << "no mesh read for the file named now";
 }
 
+TEST_F(GenericKindsTest, FramingAMeshDoesNotMakeTheObjectRunAgain) {
+    // A pipeline built in code, as a script does: object -> shading. Framing the mesh at the
+    // first run is part of that run; the next evaluation runs nothing, and an edit of the
+    // shading runs the shading only.
+    Graph graph;
+    graph.setDefaultOutputSize({32, 32});
+    auto node = gratin::testing::builtinRegistry().create(nodes::GenericObjectNode::kTypeId, 1);
+    auto& object = dynamic_cast<nodes::GenericObjectNode&>(*node);
+    object.setMeshFile(std::string(GRATIN_TEST_DATA_DIR) + "/tetrahedron.obj");
+    const NodeId mesh = graph.addNode(std::move(node), "mesh");
+    auto& shading = addKind<GenericImageNode>(
+        graph, {"shaded"}, "void main() { shaded = texture(img, texcoord) * gain; }\n");
+    Parameter gain("gain", ParameterType::Float);
+    gain.setDefault({1.0});
+    shading.addUserParameter(gain);
+    graph.connect(mesh, 0, graph.findNode("kind")->id(), 0);
+    const Camera before = object.camera();
+    const EvaluationStats first = graph.evaluate();
+    ASSERT_EQ(first.failed, 0) << object.error() << shading.error();
+    EXPECT_EQ(first.executed, 2);
+    EXPECT_NE(object.camera(), before) << "framed at its first run";
+    EXPECT_FALSE(graph.isDirty(mesh)) << "framing left the object dirty";
+    EXPECT_EQ(graph.evaluate().executed, 0);
+    shading.parameters().setValue("gain", {0.5});
+    EXPECT_EQ(graph.evaluate().executed, 1) << "the edit reaches the shading only";
+}
+
+TEST_F(GenericKindsTest, ACameraSetInCodeBeforeTheFirstRunIsNotFramedOver) {
+    Graph graph;
+    graph.setDefaultOutputSize({16, 16});
+    auto node = gratin::testing::builtinRegistry().create(nodes::GenericObjectNode::kTypeId, 1);
+    auto& object = dynamic_cast<nodes::GenericObjectNode&>(*node);
+    Camera chosen;
+    chosen.distance = 7.f;
+    chosen.yaw = 1.2f;
+    object.setCamera(chosen);  // before the node has a file, as before its first run
+    object.setMeshFile(std::string(GRATIN_TEST_DATA_DIR) + "/tetrahedron.obj");
+    graph.addNode(std::move(node), "mesh");
+    ASSERT_EQ(graph.evaluate().failed, 0) << object.error();
+    EXPECT_EQ(object.camera(), chosen);
+    // Pointed at another mesh afterwards, the node frames that one.
+    object.setMeshFile(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    ASSERT_EQ(graph.evaluate().failed, 0) << object.error();
+    EXPECT_GT(object.camera().distance, 300.f);
+}
+
 TEST_F(GenericKindsTest, ObjectNodeSummaryGivesCountsAndBounds) {
     Graph graph;
     graph.setDefaultOutputSize({16, 16});

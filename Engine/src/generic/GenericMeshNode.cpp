@@ -81,6 +81,7 @@ std::optional<gl::ShaderMessage> GenericMeshNode::stageSetError() const {
 }
 
 void GenericMeshNode::setCamera(const Camera& camera) {
+    cameraChosen();
     if (camera == m_camera) return;
     m_camera = camera;
     markDirty();

@@ -146,7 +146,6 @@ void readCamera(const SettingsReader& r, const pugi::xml_node& settings, Generic
                                      "(distance > 0, 0 < fov < 180), got '") +
                              a.value() + "'");
     mesh.setCamera(*camera);
-    mesh.cameraReadFromFile();
 }
 
 void readPortsAndShaders(const SettingsReader& r, const pugi::xml_node& settings,

@@ -11,14 +11,15 @@ namespace gratin::nodes {
  * @brief The generic object node (paper 4.2): a triangle mesh read from a file (OBJ, PLY, STL,
  *        VTP, legacy VTK, glTF, through Readers/) drawn with the user's shaders by GenericMeshNode.
  *        It lives in Nodes/ because reading the file needs Readers/ (VTK), which the engine
- *        does not depend on. The file is read again only when its path changes; a new node
- *        frames the mesh with its camera.
+ *        does not depend on. The file is read again only when its path changes. A new mesh is
+ *        framed by the camera at the run that reads it, unless a camera was chosen for it
+ *        (setCamera(), the pipeline file); framing does not make the node run again.
  */
 class GenericObjectNode final : public GenericMeshNode {
 public:
     static constexpr const char* kTypeId = "gratin.generic.object";
     static constexpr int kVersion = 1;
-    static std::unique_ptr<NodeHandle> makeHandle();
+    static std::shared_ptr<NodeHandle> makeHandle();
 
     explicit GenericObjectNode(const NodeHandle& handle);
 
@@ -32,14 +33,14 @@ public:
 protected:
     const gl::Mesh& mesh() override;
     void releaseMesh() override;
-    void cameraReadFromFile() override { m_cameraFromFile = true; }
+    void cameraChosen() override { m_cameraChosen = true; }
 
 private:
     static std::string describeMesh(const gl::Mesh& mesh, const MeshData& data);
 
     std::string m_file;
     std::string m_loaded;
-    bool m_cameraFromFile = false;
+    bool m_cameraChosen = false;  ///< by code, file or trackball: not framed over
     std::unique_ptr<gl::Mesh> m_mesh;
     std::string m_summary;  ///< describeMesh() of m_loaded
 };

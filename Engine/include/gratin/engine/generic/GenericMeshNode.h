@@ -34,10 +34,9 @@ public:
     std::string defaultSource(gl::ShaderStage stage) const override;
 
     const Camera& camera() const { return m_camera; }
+    /** @brief The camera chosen by code, a pipeline file or the user's trackball: a node that
+     *         frames what it draws keeps it (cameraChosen()). Marks the node dirty. */
     void setCamera(const Camera& camera);
-    /** @brief Told when a pipeline file gives the camera: a node that frames what it draws
-     *         keeps the file's camera instead. */
-    virtual void cameraReadFromFile() {}
 
     void apply() override;
     void clean() override;
@@ -49,6 +48,11 @@ protected:
     virtual const gl::Mesh& mesh() = 0;
     /** @brief Drops the GPU mesh (clean()). */
     virtual void releaseMesh() = 0;
+    /** @brief Told by every setCamera(), before its value is compared. */
+    virtual void cameraChosen() {}
+    /** @brief Sets the camera inside apply() (framing a mesh read by mesh()): this very run
+     *         draws with it, so the node is not marked dirty again. */
+    void frameCamera(const Camera& camera) { m_camera = camera; }
     std::vector<gl::ShaderSource> programSources() const override;
     std::optional<gl::ShaderMessage> stageSetError() const override;
 
