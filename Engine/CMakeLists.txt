@@ -14,6 +14,7 @@ find_package(glm REQUIRED)
 # files), edit (invertible graph edits), library (registry of built-in types, node library,
 # plugins). core is compiled on its own, without GL: gratin-core-check links it alone.
 add_library(GratinEngineCore OBJECT
+    src/core/Assignment.cpp
     src/core/Camera.cpp
     src/core/Curve.cpp
     src/core/Error.cpp

@@ -2,6 +2,7 @@
 
 #include "gratin/engine/library/EngineNodes.h"
 #include "gratin/nodes/GenericObjectNode.h"
+#include "gratin/nodes/ImageInputNode.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
 #include "gratin/nodes/TerrainLoaderNode.h"
@@ -10,6 +11,7 @@ namespace gratin::nodes {
 
 void registerBuiltinNodes(NodeRegistry& registry) {
     registerEngineNodes(registry);
+    registry.add(ImageInputNode::makeHandle());
     registry.add(ImageLoaderNode::makeHandle());
     registry.add(ImageSaverNode::makeHandle());
     registry.add(GenericObjectNode::makeHandle());

@@ -1,13 +1,16 @@
 # Built-in nodes, written against the same Node API a user plugin uses.
 
-# Gratin::Nodes: the image, mesh and terrain file nodes, linked into the tools.
+# Gratin::Nodes: the image, mesh and terrain file nodes, linked into the tools, and the Pipeline
+# that scripts use (it owns the context, the node types and the graph).
 add_library(GratinNodes SHARED
+    ImageInputNode.cpp
     ImageLoaderNode.cpp
     ImageSaverNode.cpp
     GenericObjectNode.cpp
     OutputFile.cpp
     TerrainLoaderNode.cpp
     BuiltinNodes.cpp
+    Pipeline.cpp
 )
 add_library(Gratin::Nodes ALIAS GratinNodes)
 set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes EXPORT_NAME Nodes)

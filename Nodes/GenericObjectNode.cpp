@@ -40,6 +40,11 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
 }
 
 void GenericObjectNode::setMeshFile(std::string path) {
+    if (m_given) {
+        m_given.reset();
+        m_mesh.reset();
+        m_cameraChosen = false;
+    }
     if (path == m_file) return;
     // Another mesh is framed anew (a saved camera fits the mesh it was saved with); the same file
     // named from another folder (Save As) keeps the camera, and so does the first file of a node
@@ -49,24 +54,43 @@ void GenericObjectNode::setMeshFile(std::string path) {
     markDirty();
 }
 
+void GenericObjectNode::setMeshData(MeshData mesh) {
+    checkMesh(mesh);
+    if (mesh.normals.empty()) computeNormals(mesh);
+    // Like another file: framed anew, unless a camera was chosen while the node had no mesh.
+    if (m_given || !m_file.empty()) m_cameraChosen = false;
+    m_given = std::make_unique<MeshData>(std::move(mesh));
+    m_file.clear();
+    m_mesh.reset();
+    m_loaded.clear();
+    markDirty();
+}
+
 const gl::Mesh& GenericObjectNode::mesh() {
+    if (m_given) {
+        if (!m_mesh) adopt(*m_given, "mesh given in code");
+        return *m_mesh;
+    }
     if (m_file.empty()) throw Error("no mesh file set");
     const std::string resolved = resolvePath(m_file);
     if (!m_mesh || resolved != m_loaded) {
-        const MeshData data = readers::readMesh(resolved);
-        m_mesh = std::make_unique<gl::Mesh>(data);
+        adopt(readers::readMesh(resolved), std::filesystem::path(resolved).filename().string());
         m_loaded = resolved;
-        m_summary = describeMesh(*m_mesh, data);
-        logInfo(std::filesystem::path(resolved).filename().string() + ": " + m_summary);
-        if (!m_cameraChosen) {
-            Camera framed = camera();
-            const auto [lo, hi] = bounds(data);
-            framed.fit(lo, hi);
-            frameCamera(framed);
-            m_cameraChosen = true;  // framed once; from now on the camera is the user's
-        }
     }
     return *m_mesh;
+}
+
+void GenericObjectNode::adopt(const MeshData& data, const std::string& source) {
+    m_mesh = std::make_unique<gl::Mesh>(data);
+    m_summary = describeMesh(*m_mesh, data);
+    logInfo(source + ": " + m_summary);
+    if (!m_cameraChosen) {
+        Camera framed = camera();
+        const auto [lo, hi] = bounds(data);
+        framed.fit(lo, hi);
+        frameCamera(framed);
+        m_cameraChosen = true;  // framed once; from now on the camera is the user's
+    }
 }
 
 std::string GenericObjectNode::describeMesh(const gl::Mesh& mesh, const MeshData& data) {
@@ -81,7 +105,8 @@ std::string GenericObjectNode::describeMesh(const gl::Mesh& mesh, const MeshData
 
 std::string GenericObjectNode::summary() const {
     // What was read: a mesh is read at the node's first run, never for a description.
-    return m_mesh && m_loaded == resolvePath(m_file) ? m_summary : std::string();
+    const bool current = m_given || m_loaded == resolvePath(m_file);
+    return m_mesh && current ? m_summary : std::string();
 }
 
 void GenericObjectNode::releaseMesh() {

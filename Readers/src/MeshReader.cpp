@@ -138,28 +138,6 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
                    " (supported: ." + join(meshFileExtensions(), ", .") + ")");
 }
 
-/**
- * Vertex normals of a mesh without them: the sum of the normals of the triangles around each
- * vertex, weighted by their areas (the cross product's length), normalised. The files' triangle
- * orientation is trusted (scans and CAD exports keep it consistent); a vertex of no triangle
- * gets +z.
- */
-void computeNormals(MeshData& mesh) {
-    mesh.normals.assign(mesh.positions.size(), glm::vec3(0.f));
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
-                                       mesh.positions[c] - mesh.positions[a]);
-        mesh.normals[a] += n;
-        mesh.normals[b] += n;
-        mesh.normals[c] += n;
-    }
-    for (glm::vec3& n : mesh.normals) {
-        const float length = glm::length(n);
-        n = length > 0.f ? n / length : glm::vec3(0.f, 0.f, 1.f);
-    }
-}
-
 }  // namespace
 
 const std::vector<std::string>& meshFileExtensions() {

@@ -23,3 +23,12 @@ target_compile_definitions(gratin-gl-tests PRIVATE
 # Under ctest a missing context is a failure, not a skip: CI must prove the GPU path.
 gtest_discover_tests(gratin-gl-tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GRATIN_REQUIRE_GL=1" LABELS gl)
+
+# The scripting API (gratin::Pipeline): each Pipeline makes its own context, so these tests run
+# apart from the shared context of gratin-gl-tests.
+add_executable(gratin-pipeline-tests PipelineGLTest.cpp)
+target_link_libraries(gratin-pipeline-tests PRIVATE Gratin::Nodes GTest::gtest_main)
+add_dependencies(gratin-pipeline-tests gratin-filters)
+target_compile_definitions(gratin-pipeline-tests PRIVATE
+    GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
+gtest_discover_tests(gratin-pipeline-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;scripting")

@@ -6,6 +6,7 @@
 
 #include "TestNodes.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/NodeRegistry.h"
 
 using namespace gratin;
 using namespace gratin::testing;
@@ -353,4 +354,26 @@ TEST(Graph, DirtyMarksMadeWhileEvaluatingWaitForTheNextEvaluation) {
     a.dirtyOnApply = nullptr;
     graph.evaluate();
     EXPECT_EQ(b.runs, 2);
+}
+
+TEST(NodeHandle, ANodeKeepsItsTypeAliveAfterTheHandleAndTheRegistryAreGone) {
+    // makeHandle()->createInstance() in one expression: the handle is a temporary.
+    NodeTypeInfo info;
+    info.id = "test.shared";
+    info.name = "Shared";
+    info.outputs = {"out"};
+    std::weak_ptr<NodeHandle> type;
+    std::unique_ptr<Node> node;
+    {
+        NodeRegistry registry;
+        std::shared_ptr<NodeHandle> handle = makeNodeHandle<CountingNode>(info);
+        type = handle;
+        registry.add(std::move(handle));
+        node = registry.create("test.shared", 1);
+    }
+    ASSERT_FALSE(type.expired()) << "the node shares its type";
+    EXPECT_EQ(node->typeInfo().id, "test.shared");
+    EXPECT_EQ(node->outputNames(), std::vector<std::string>{"out"});
+    node.reset();
+    EXPECT_TRUE(type.expired()) << "and lets it go with the last node";
 }

@@ -5,6 +5,7 @@
 
 #include "CommandLine.h"
 #include "FrameOutput.h"
+#include "gratin/engine/core/Assignment.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/core/Log.h"
@@ -55,35 +56,17 @@ const char* kHelp =
 /** NODE.PARAM=VALUE sets a parameter, NODE:SETTING=VALUE a setting. */
 void applyAssignment(Graph& graph, const std::string& assignment) {
     const auto eq = assignment.find('=');
-    const std::string target = assignment.substr(0, eq);
-    const auto colon = target.rfind(':');
-    const auto dot = colon == std::string::npos ? target.rfind('.') : colon;
-    if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 == target.size())
+    if (eq == std::string::npos)
         throw Error("--set expects NODE.PARAM=VALUE or NODE:SETTING=VALUE, got '" + assignment +
                     "'");
-    const std::string nodeName = target.substr(0, dot);
-    Node* node = findNodeByPath(graph, nodeName);
-    if (!node) throw Error("--set " + assignment + ": no node named '" + nodeName + "'");
-    const std::string name = target.substr(dot + 1);
-    std::string value = assignment.substr(eq + 1);
+    const std::string target = assignment.substr(0, eq);
     try {
-        if (colon != std::string::npos) {
-            // A file typed on the command line is relative to where the command runs.
-            const Setting& setting = node->settings().at(name);
-            if (setting.type() == SettingType::File && !value.empty())
-                value = std::filesystem::absolute(value).lexically_normal().string();
-            node->setSetting(name, value);
-            return;
-        }
-        // A constant given on the command line wins over the parameter's keyframes.
-        if (const Parameter* p = node->parameters().find(name); p && p->isAnimated()) {
-            for (int component : p->animatedComponents())
-                node->parameters().setCurve(name, component, Curve());
+        if (assign(graph, target, assignment.substr(eq + 1)))
             std::cerr << "gratin render: note: --set " << target << " replaces its keyframes\n";
-        }
-        node->parameters().setValueFromText(name, value);
     } catch (const Error& e) {
-        throw Error(e.message(), ErrorContext{.node = nodeName});
+        // What the node refused names the node; what names no node names the option.
+        if (!e.context().node.empty()) throw;
+        throw Error("--set " + assignment + ": " + e.message());
     }
 }
 

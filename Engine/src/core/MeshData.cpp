@@ -1,5 +1,6 @@
 #include "gratin/engine/core/MeshData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -15,6 +16,34 @@ glm::vec3 anyOrthogonal(glm::vec3 n) {
 }
 
 }  // namespace
+
+void checkMesh(const MeshData& mesh) {
+    const std::size_t n = mesh.positions.size();
+    if (n == 0 || mesh.indices.empty()) throw Error("a mesh needs vertices and triangles");
+    if (mesh.indices.size() % 3 != 0) throw Error("mesh indices must come three per triangle");
+    if ((!mesh.normals.empty() && mesh.normals.size() != n) ||
+        (!mesh.texcoords.empty() && mesh.texcoords.size() != n) ||
+        (!mesh.tangents.empty() && mesh.tangents.size() != n))
+        throw Error("a mesh needs one normal, texture coordinate and tangent per vertex, or none");
+    if (*std::max_element(mesh.indices.begin(), mesh.indices.end()) >= n)
+        throw Error("a mesh index refers to a vertex that does not exist");
+}
+
+void computeNormals(MeshData& mesh) {
+    mesh.normals.assign(mesh.positions.size(), glm::vec3(0.f));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
+                                       mesh.positions[c] - mesh.positions[a]);
+        mesh.normals[a] += n;
+        mesh.normals[b] += n;
+        mesh.normals[c] += n;
+    }
+    for (glm::vec3& n : mesh.normals) {
+        const float length = glm::length(n);
+        n = length > 0.f ? n / length : glm::vec3(0.f, 0.f, 1.f);
+    }
+}
 
 void computeTangents(MeshData& mesh) {
     const std::size_t n = mesh.positions.size();

@@ -22,15 +22,7 @@ Buffer attribute(const VertexArray& vao, GLuint location, const std::vector<T>& 
 
 Mesh::Mesh(const MeshData& data)
     : m_vertexCount(data.positions.size()), m_indexCount(data.indices.size()) {
-    const std::size_t n = data.positions.size();
-    if (n == 0 || data.indices.empty()) throw Error("a mesh needs vertices and triangles");
-    if (data.indices.size() % 3 != 0) throw Error("mesh indices must come three per triangle");
-    if ((!data.normals.empty() && data.normals.size() != n) ||
-        (!data.texcoords.empty() && data.texcoords.size() != n) ||
-        (!data.tangents.empty() && data.tangents.size() != n))
-        throw Error("a mesh needs one normal and one texture coordinate per vertex, or none");
-    if (*std::max_element(data.indices.begin(), data.indices.end()) >= n)
-        throw Error("a mesh index refers to a vertex that does not exist");
+    checkMesh(data);
     m_positions = attribute(m_vao, kPositionLocation, data.positions, 3);
     // Missing attributes read as constants: normal +z, texture coordinates 0.
     if (!data.normals.empty()) m_normals = attribute(m_vao, kNormalLocation, data.normals, 3);

@@ -24,7 +24,16 @@ public:
     explicit GenericObjectNode(const NodeHandle& handle);
 
     const std::string& meshFile() const { return m_file; }
+    /** @brief Draws the mesh of file @p path (the "mesh" setting); a mesh given before is
+     *         dropped. */
     void setMeshFile(std::string path);
+    /**
+     * @brief Draws @p mesh, given by a program, instead of a file (the "mesh" setting becomes
+     *        empty; a saved pipeline does not keep the mesh). Normals are computed when it has
+     *        none. Framed like a new file.
+     * @throws Error when the mesh cannot be drawn (see checkMesh()).
+     */
+    void setMeshData(MeshData mesh);
     std::size_t triangleCount() const { return m_mesh ? m_mesh->triangleCount() : 0; }
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
@@ -38,9 +47,13 @@ protected:
 private:
     static std::string describeMesh(const gl::Mesh& mesh, const MeshData& data);
 
+    /** Uploads @p data, says what it holds in the log (@p source names it) and frames it. */
+    void adopt(const MeshData& data, const std::string& source);
+
     std::string m_file;
     std::string m_loaded;
-    bool m_cameraChosen = false;  ///< by code, file or trackball: not framed over
+    std::unique_ptr<MeshData> m_given;  ///< setMeshData()'s, drawn instead of a file
+    bool m_cameraChosen = false;        ///< by code, file or trackball: not framed over
     std::unique_ptr<gl::Mesh> m_mesh;
     std::string m_summary;  ///< describeMesh() of m_loaded
 };

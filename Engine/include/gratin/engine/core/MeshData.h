@@ -19,6 +19,18 @@ struct MeshData {
     std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
+/** @brief Throws Error unless @p mesh can be drawn: vertices and whole triangles, attributes one
+ *         per vertex or none, and indices that name vertices. */
+void checkMesh(const MeshData& mesh);
+
+/**
+ * @brief Fills @p mesh.normals: the sum of the normals of the triangles around each vertex,
+ *        weighted by their areas (the cross product's length), normalised. The triangles'
+ *        orientation is trusted (scans and CAD exports keep it consistent); a vertex of no
+ *        triangle gets +z. Indices must be valid (checkMesh).
+ */
+void computeNormals(MeshData& mesh);
+
 /**
  * @brief Fills @p mesh.tangents (normals needed): with texture coordinates, the direction of
  *        increasing u on the surface (per triangle from its uv derivatives, summed at the

@@ -16,7 +16,8 @@ struct LibraryReport {
 /**
  * @brief Finds node types on disk (paper section 3, Extensibility): node files (.gratin-node:
  *        groups and exported generic nodes) and plugins (.so, see Plugin.h), in
- *          1. the built-in directory, ../lib/gratin/nodes from the running executable's folder
+ *          1. the built-in directory, gratin/nodes beside the engine library (lib/ of the build or
+ *             install tree: the same for gratin, the workbench and a user's program)
  *             (build/lib/gratin/nodes for build/bin/gratin; PREFIX/lib/gratin/nodes installed);
  *          2. the directories of the "node-path" line of the settings file
  *             ($XDG_CONFIG_HOME/gratin/settings.ini, else ~/.config/gratin/settings.ini);

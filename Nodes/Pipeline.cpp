@@ -1,0 +1,175 @@
+#include "gratin/Pipeline.h"
+
+#include "gratin/engine/core/Assignment.h"
+#include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/core/Text.h"
+#include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/library/NodeLibrary.h"
+#include "gratin/nodes/BuiltinNodes.h"
+#include "gratin/nodes/GenericObjectNode.h"
+#include "gratin/nodes/ImageInputNode.h"
+
+namespace gratin {
+namespace {
+
+std::string describe(const std::vector<EvaluationError::Failure>& failures) {
+    std::vector<std::string> lines;
+    for (const auto& f : failures) lines.push_back("node '" + f.node + "': " + f.message);
+    return (failures.size() == 1 ? "a node failed: " : "nodes failed: ") + join(lines, "; ");
+}
+
+struct PortName {
+    std::string node;
+    std::string port;  ///< empty: the node's only port
+};
+
+/** "node.port", or "node" alone. Node names may hold dots ("v1.2"): the port is after the
+ *  last one when that names a port, else the whole text is a node. */
+PortName splitPort(const Graph& graph, const std::string& text) {
+    if (graph.findNode(text)) return {text, ""};
+    const auto dot = text.rfind('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
+        throw Error("no node named '" + text + "' (ports are named \"node.port\")");
+    return {text.substr(0, dot), text.substr(dot + 1)};
+}
+
+/** The index of @p port among @p names, or the only one when @p port is empty. */
+int portIndex(const Node& node, const std::string& port, const std::vector<std::string>& names,
+              const char* kind) {
+    if (port.empty()) {
+        if (names.size() == 1) return 0;
+        throw Error("node '" + node.name() + "' has " + std::to_string(names.size()) + " " + kind +
+                    "s (" + join(names) + "): name one, \"" + node.name() + ".PORT\"");
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == port) return int(i);
+    throw Error("node '" + node.name() + "' has no " + kind + " '" + port + "' (its " + kind +
+                "s: " + (names.empty() ? "none" : join(names)) + ")");
+}
+
+}  // namespace
+
+EvaluationError::EvaluationError(std::vector<Failure> failures)
+    : Error(describe(failures)), m_failures(std::move(failures)) {}
+
+Pipeline::Pipeline() : Pipeline(Options{}) {}
+
+Pipeline::Pipeline(Options options) : m_context(gl::HeadlessContext::create(options.context)) {
+    loadTypes(options);
+    m_graph = std::make_unique<Graph>();
+}
+
+Pipeline::Pipeline(const std::string& file, Options options)
+    : m_context(gl::HeadlessContext::create(options.context)) {
+    loadTypes(options);
+    m_graph = loadPipeline(file, *m_registry);
+}
+
+Pipeline::~Pipeline() {
+    // The graph's textures, buffers and programs are deleted while their context is current.
+    if (!m_context) return;
+    m_context->makeCurrent();
+    if (m_graph) m_graph->releaseGpuResources();
+    m_graph.reset();
+}
+
+void Pipeline::loadTypes(const Options& options) {
+    m_registry = std::make_unique<NodeRegistry>();
+    nodes::registerBuiltinNodes(*m_registry);
+    if (options.nodeLibrary)
+        m_libraryErrors = NodeLibrary::load(*m_registry, NodeLibrary::searchPath()).errors;
+}
+
+Node& Pipeline::add(const std::string& typeId, const std::string& name) {
+    const NodeHandle* handle = m_registry->findLatest(typeId);
+    if (!handle) throw Error("unknown node type '" + typeId + "'");
+    // A script names nodes to find them again: a taken name is a mistake, not a new name.
+    if (m_graph->findNode(name)) throw Error("a node named '" + name + "' exists already");
+    const NodeId id = m_graph->addNode(handle->createInstance(), name);
+    return m_graph->node(id);
+}
+
+nodes::ImageInputNode& Pipeline::addImage(const std::string& name, Image image) {
+    auto& input = add<nodes::ImageInputNode>(name);
+    try {
+        input.setImage(std::move(image));
+    } catch (...) {
+        m_graph->removeNode(input.id());
+        throw;
+    }
+    return input;
+}
+
+nodes::GenericObjectNode& Pipeline::addMesh(const std::string& name, MeshData mesh) {
+    auto& object = add<nodes::GenericObjectNode>(name);
+    try {
+        object.setMeshData(std::move(mesh));
+    } catch (const Error& e) {
+        m_graph->removeNode(object.id());
+        throw Error(e.message(), ErrorContext{.node = name});
+    }
+    return object;
+}
+
+void Pipeline::remove(const std::string& name) {
+    m_context->makeCurrent();
+    std::unique_ptr<Node> removed = m_graph->removeNode(node(name).id());
+    removed->clean();  // the GL objects go now, with the context current
+}
+
+Node& Pipeline::node(const std::string& path) {
+    if (Node* found = findNodeByPath(*m_graph, path)) return *found;
+    throw Error("no node named '" + path + "'");
+}
+
+void Pipeline::connect(const std::string& from, const std::string& to) {
+    const PortName source = splitPort(*m_graph, from);
+    const PortName target = splitPort(*m_graph, to);
+    Node& producer = node(source.node);
+    Node& consumer = node(target.node);
+    m_graph->connect(
+        {producer.id(), portIndex(producer, source.port, producer.outputNames(), "output")},
+        {consumer.id(), portIndex(consumer, target.port, consumer.inputNames(), "input")});
+}
+
+void Pipeline::disconnect(const std::string& to) {
+    const PortName target = splitPort(*m_graph, to);
+    Node& consumer = node(target.node);
+    m_graph->disconnect(
+        {consumer.id(), portIndex(consumer, target.port, consumer.inputNames(), "input")});
+}
+
+void Pipeline::set(const std::string& target, const std::string& value) {
+    assign(*m_graph, target, value);
+}
+
+EvaluationStats Pipeline::evaluate() {
+    m_context->makeCurrent();
+    const EvaluationStats stats = m_graph->evaluate();
+    std::vector<EvaluationError::Failure> failures;
+    for (NodeId id : m_graph->nodeIds()) {
+        const Node& n = m_graph->node(id);
+        if (!n.error().empty()) failures.push_back({n.name(), n.error()});
+    }
+    if (!failures.empty()) throw EvaluationError(std::move(failures));
+    return stats;
+}
+
+Image Pipeline::render(const std::string& name, const std::string& port) {
+    Node& target = node(name);
+    const int index = portIndex(target, port, target.outputNames(), "output");
+    evaluate();
+    const gl::Texture2D* texture = target.outputTexture(index);
+    if (!texture)
+        throw Error("output '" + target.outputNames()[std::size_t(index)] +
+                        "' holds no image (a node that draws nothing)",
+                    ErrorContext{.node = name});
+    return gl::readbackImage(*texture);
+}
+
+void Pipeline::save(const std::string& file) const {
+    savePipeline(*m_graph, file);
+}
+
+}  // namespace gratin
