@@ -207,12 +207,40 @@ gratin_cli_test(nodes-lists-library-types 0 CMD ${gratin} nodes
     STDOUT "gratin.filter.gaussian-blur v1  Filter/Gaussian blur  \\([^)]*gratin-filters.so\\).*gratin.filter.sharpen v1")
 gratin_cli_test(help-nodes 0 CMD ${gratin} nodes --help STDOUT "GRATIN_NODE_PATH")
 
-# The installable package and an out-of-tree plugin built with find_package(Gratin).
+# The installable package: installed once (a fixture), then an out-of-tree plugin and the
+# numbered C++ examples are built against it with find_package(Gratin), as a user builds them.
+set(package_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
+add_test(NAME package.install
+         COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${package_prefix})
+set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP package)
 add_test(NAME package.out-of-tree-plugin
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DGRATIN=${gratin}
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${package_prefix} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package/plugin -DGRATIN=${gratin}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/OutOfTreePlugin.cmake)
-set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" TIMEOUT 300)
+set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" TIMEOUT 300
+                     FIXTURES_REQUIRED package)
+# gratin_cxx_example(NAME BASELINE [STDOUT regex] ARGS ...): Examples/Cxx/NAME, its image
+# ({output} in ARGS) compared with BASELINE.
+function(gratin_cxx_example name baseline)
+    cmake_parse_arguments(T "" "STDOUT" "ARGS" ${ARGN})
+    list(JOIN T_ARGS "%%" args)
+    set(stdout "")
+    if(T_STDOUT)
+        set(stdout "-DSTDOUT=${T_STDOUT}")
+    endif()
+    add_test(NAME example.cxx.${name}
+             COMMAND ${CMAKE_COMMAND} -DPREFIX=${package_prefix} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package/${name} -DGRATIN=${gratin}
+                     -DEXAMPLE=${name} "-DARGS=${args}" ${stdout}
+                     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/package/${name}.png
+                     -DBASELINE=${baseline} -DTHRESHOLD=0.005
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CxxExample.cmake)
+    set_tests_properties(example.cxx.${name} PROPERTIES LABELS "package;gl;example" TIMEOUT 300
+                         FIXTURES_REQUIRED package)
+endfunction()
+gratin_cxx_example(01-MeshGBufferLambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
+    STDOUT "moving the light re-ran 1 node"
+    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 256)
 gratin_regression_test(diffusion ${pipelines}/diffusion.gratin ${baselines}/diffusion.png)
 gratin_regression_test(color-transfer ${pipelines}/color-transfer.gratin ${baselines}/color-transfer.png)
 gratin_regression_test(fft-lowpass ${pipelines}/fft-lowpass.gratin ${baselines}/fft-lowpass.png)
