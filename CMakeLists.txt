@@ -29,10 +29,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # jsoncpp) are visible to Readers/ and to the tests alike. Only Readers/ and tests link it.
 # FiltersGeometry merges the blocks of a glTF scene; jsoncpp (VTK's, the one its glTF reader
 # uses) lets Readers/ check glTF files before VTK reads them.
-set(GRATIN_VTK_MODULES CommonCore CommonDataModel IOImage IOGeometry IOPLY IOXML IOLegacy FiltersCore
-                       FiltersGeometry jsoncpp)
+set(GRATIN_VTK_MODULES CommonCore CommonDataModel CommonExecutionModel IOImage IOGeometry IOPLY IOXML
+                       IOLegacy FiltersCore FiltersGeometry jsoncpp)
 # VTK's rendering, linked by the g-buffer benchmark only (it draws the baseline with VTK's mapper).
-set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2)
+# and by the tests of the VTK bridge (vtkImageViewer2, test images).
+set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2 InteractionImage InteractionStyle
+                                 ImagingSources FiltersSources)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
 # GDAL reads terrain rasters with their georeferencing and writes GeoTIFF (Readers/ only, and
 # the tests that compare with gdaldem).
@@ -48,6 +50,7 @@ add_subdirectory(Workbench)
 include(CMakePackageConfigHelpers)
 set(GRATIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Gratin)
 install(EXPORT GratinTargets NAMESPACE Gratin:: DESTINATION ${GRATIN_CMAKE_DIR})
+install(EXPORT GratinVtkTargets NAMESPACE Gratin:: DESTINATION ${GRATIN_CMAKE_DIR})
 configure_package_config_file(cmake/GratinConfig.cmake.in ${CMAKE_BINARY_DIR}/GratinConfig.cmake
                               INSTALL_DESTINATION ${GRATIN_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/GratinConfigVersion.cmake

@@ -19,6 +19,8 @@ target_include_directories(GratinNodes PUBLIC
 # Readers is public: the saver's settings name its GeoTIFF sample types.
 target_link_libraries(GratinNodes PUBLIC Gratin::Engine Gratin::Readers)
 
+add_subdirectory(Vtk)
+
 # The node library directory: plugins and node files found at run time (NodeLibrary), in the
 # build tree as in the installed tree, beside bin/.
 set(GRATIN_NODE_DIR ${CMAKE_BINARY_DIR}/lib/gratin/nodes)

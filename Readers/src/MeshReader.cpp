@@ -164,18 +164,40 @@ MeshData readMesh(const std::string& path) {
     triangles->Update();
     if (const std::string said = messages.text(); !said.empty() || reader->GetErrorCode() != 0)
         fail(path, "corrupt or unreadable mesh file" + (said.empty() ? "" : ": " + said));
-    vtkPolyData* poly = triangles->GetOutput();
-    if (!poly || poly->GetNumberOfPolys() == 0) fail(path, "the mesh has no triangles");
-
-    vtkPolyData* withNormals = poly;
     MeshData mesh;
-    const vtkIdType n = withNormals->GetNumberOfPoints();
-    vtkDataArray* normals = withNormals->GetPointData()->GetNormals();
-    vtkDataArray* tcoords = withNormals->GetPointData()->GetTCoords();
+    try {
+        mesh = meshFromPolyData(triangles->GetOutput(), false);
+    } catch (const Error& e) {
+        fail(path, e.message());
+    }
+    // glTF's texture coordinates start at the top-left of the image, Gratin's (and OpenGL's, and
+    // OBJ's) at the bottom-left; VTK passes them on unchanged.
+    if (gltf)
+        for (glm::vec2& t : mesh.texcoords) t.y = 1.f - t.y;
+    computeTangents(mesh);
+    return mesh;
+}
+
+MeshData meshFromPolyData(vtkPolyData* input, bool triangulate) {
+    if (!input) throw Error("no poly data given");
+    vtkSmartPointer<vtkPolyData> poly = input;
+    if (triangulate) {
+        vtkNew<vtkTriangleFilter> triangles;
+        triangles->SetInputData(input);
+        triangles->PassVertsOff();
+        triangles->PassLinesOff();
+        triangles->Update();
+        poly = triangles->GetOutput();
+    }
+    if (poly->GetNumberOfPolys() == 0) throw Error("the mesh has no triangles");
+    MeshData mesh;
+    const vtkIdType n = poly->GetNumberOfPoints();
+    vtkDataArray* normals = poly->GetPointData()->GetNormals();
+    vtkDataArray* tcoords = poly->GetPointData()->GetTCoords();
     mesh.positions.reserve(std::size_t(n));
     for (vtkIdType i = 0; i < n; ++i) {
         double p[3];
-        withNormals->GetPoint(i, p);
+        poly->GetPoint(i, p);
         mesh.positions.emplace_back(float(p[0]), float(p[1]), float(p[2]));
         if (normals) {
             const double* v = normals->GetTuple3(i);
@@ -186,21 +208,16 @@ MeshData readMesh(const std::string& path) {
             mesh.texcoords.emplace_back(float(t[0]), float(t[1]));
         }
     }
-    vtkCellArray* polys = withNormals->GetPolys();
+    vtkCellArray* polys = poly->GetPolys();
     mesh.indices.reserve(std::size_t(polys->GetNumberOfCells()) * 3);
     const vtkIdType* ids = nullptr;
     vtkIdType count = 0;
     for (polys->InitTraversal(); polys->GetNextCell(count, ids);) {
-        if (count != 3) continue;  // the triangle filter leaves only triangles
+        if (count != 3) continue;  // triangulated: only triangles are left
         for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(ids[k]));
     }
-    if (mesh.indices.empty()) fail(path, "the mesh has no triangles");
-    // glTF's texture coordinates start at the top-left of the image, Gratin's (and OpenGL's, and
-    // OBJ's) at the bottom-left; VTK passes them on unchanged.
-    if (gltf)
-        for (glm::vec2& t : mesh.texcoords) t.y = 1.f - t.y;
+    if (mesh.indices.empty()) throw Error("the mesh has no triangles");
     if (mesh.normals.empty()) computeNormals(mesh);
-    computeTangents(mesh);
     return mesh;
 }
 

@@ -5,6 +5,8 @@
 
 #include "gratin/engine/core/MeshData.h"
 
+class vtkPolyData;
+
 namespace gratin::readers {
 
 /**
@@ -19,6 +21,14 @@ namespace gratin::readers {
  *         holds no triangle.
  */
 MeshData readMesh(const std::string& path);
+
+/**
+ * @brief The triangles of VTK poly data (polygons and strips triangulated when @p triangulate;
+ *        vertices and lines dropped) with its point normals and texture coordinates, normals
+ *        computed when it has none. What readMesh() and the VTK bridge share.
+ * @throws Error when it holds no triangle.
+ */
+MeshData meshFromPolyData(vtkPolyData* poly, bool triangulate = true);
 
 /** @brief The extensions readMesh() accepts, lower case without dots: "obj", "ply" ... */
 const std::vector<std::string>& meshFileExtensions();

@@ -1,0 +1,205 @@
+#include "gratin/vtk/vtkGratinImageFilter.h"
+
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+#include "GlxContextGuard.h"
+#include "gratin/Pipeline.h"
+#include "gratin/engine/core/Text.h"
+#include "gratin/nodes/ImageInputNode.h"
+
+vtkStandardNewMacro(vtkGratinImageFilter);
+
+vtkGratinImageFilter::vtkGratinImageFilter() {
+    SetNumberOfInputPorts(0);
+    SetNumberOfOutputPorts(1);
+}
+
+vtkGratinImageFilter::~vtkGratinImageFilter() {
+    // The pipeline's GL objects are deleted in its own context; VTK's stays current after.
+    const gratin::GlxContextGuard guard;
+    m_pipeline.reset();
+}
+
+void vtkGratinImageFilter::PrintSelf(ostream& os, vtkIndent indent) {
+    Superclass::PrintSelf(os, indent);
+    os << indent << "FileName: " << m_fileName << "\n"
+       << indent << "OutputNode: " << m_outputNode << "\n"
+       << indent << "OutputPort: " << m_outputPort << "\n"
+       << indent << "InputNodes: " << gratin::join(m_inputNodes) << "\n";
+}
+
+gratin::Pipeline& vtkGratinImageFilter::GetPipeline() {
+    if (!m_pipeline) {
+        const gratin::GlxContextGuard guard;
+        m_pipeline = std::make_unique<gratin::Pipeline>();
+    }
+    return *m_pipeline;
+}
+
+void vtkGratinImageFilter::SetFileName(const char* file) {
+    const std::string name = file ? file : "";
+    if (name == m_fileName && m_pipeline) return;
+    m_fileName = name;
+    m_inputNodes.clear();
+    try {
+        const gratin::GlxContextGuard guard;
+        auto loaded = std::make_unique<gratin::Pipeline>(name);
+        m_pipeline = std::move(loaded);
+        for (gratin::NodeId id : m_pipeline->graph().nodeIds()) {
+            const gratin::Node& node = m_pipeline->graph().node(id);
+            if (node.typeInfo().id == gratin::nodes::ImageInputNode::kTypeId)
+                m_inputNodes.push_back(node.name());
+        }
+    } catch (const std::exception& e) {
+        vtkErrorMacro(<< e.what());
+    }
+    m_passedVersions.assign(m_inputNodes.size(), 0);
+    SetNumberOfInputPorts(int(m_inputNodes.size()));
+    Modified();
+}
+
+int vtkGratinImageFilter::AddInputImage(const char* node) {
+    gratin::Pipeline& pipeline = GetPipeline();
+    pipeline.add<gratin::nodes::ImageInputNode>(node ? node : "");
+    m_inputNodes.push_back(pipeline.graph().node(pipeline.graph().nodeIds().back()).name());
+    m_passedVersions.push_back(0);
+    SetNumberOfInputPorts(int(m_inputNodes.size()));
+    Modified();
+    return int(m_inputNodes.size()) - 1;
+}
+
+std::string vtkGratinImageFilter::GetInputNodeName(int port) const {
+    return port >= 0 && port < int(m_inputNodes.size()) ? m_inputNodes[std::size_t(port)] : "";
+}
+
+void vtkGratinImageFilter::SetOutputNode(const char* node) {
+    m_outputNode = node ? node : "";
+    Modified();
+}
+
+void vtkGratinImageFilter::SetOutputPort(const char* port) {
+    m_outputPort = port ? port : "";
+    Modified();
+}
+
+void vtkGratinImageFilter::SetParameter(const char* target, const char* value) {
+    try {
+        GetPipeline().set(target ? target : "", value ? value : "");
+        Modified();
+    } catch (const std::exception& e) {
+        vtkErrorMacro(<< e.what());
+    }
+}
+
+void vtkGratinImageFilter::SetParameter(const char* target, double value) {
+    SetParameter(target, gratin::formatDouble(value).c_str());
+}
+
+void vtkGratinImageFilter::SetOutputScalarTypeToFloat() {
+    m_encoding = gratin::VtkPixelEncoding::Float;
+    Modified();
+}
+
+void vtkGratinImageFilter::SetOutputScalarTypeToUnsignedChar() {
+    m_encoding = gratin::VtkPixelEncoding::Srgb8;
+    Modified();
+}
+
+int vtkGratinImageFilter::FillInputPortInformation(int, vtkInformation* info) {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    return 1;
+}
+
+std::string vtkGratinImageFilter::outputNode() const {
+    if (!m_outputNode.empty()) return m_outputNode;
+    const gratin::Graph& graph = m_pipeline->graph();
+    const std::vector<gratin::NodeId> sinks = graph.sinks();
+    if (sinks.size() == 1) return graph.node(sinks.front()).name();
+    std::vector<std::string> names;
+    for (gratin::NodeId id : sinks) names.push_back("'" + graph.node(id).name() + "'");
+    throw gratin::Error(sinks.empty()
+                            ? std::string("the pipeline has no nodes")
+                            : "the pipeline has several final nodes (" + gratin::join(names) +
+                                  "): choose one with SetOutputNode");
+}
+
+void vtkGratinImageFilter::passInputs(vtkInformationVector** inputs) {
+    for (std::size_t port = 0; port < m_inputNodes.size(); ++port) {
+        vtkImageData* image = vtkImageData::GetData(inputs[port]);
+        if (!image) throw gratin::Error("input port " + std::to_string(port) + " has no image");
+        if (image->GetMTime() == m_passedVersions[port]) continue;
+        try {
+            m_pipeline->node<gratin::nodes::ImageInputNode>(m_inputNodes[port])
+                .setImage(gratin::fromVtkImage(image));
+        } catch (const gratin::Error& e) {
+            throw gratin::Error("input port " + std::to_string(port) + ": " + e.message(),
+                                gratin::ErrorContext{.node = m_inputNodes[port]});
+        }
+        m_passedVersions[port] = image->GetMTime();
+    }
+}
+
+int vtkGratinImageFilter::RequestInformation(vtkInformation*, vtkInformationVector** inputs,
+                                             vtkInformationVector* output) {
+    try {
+        gratin::Pipeline& pipeline = GetPipeline();
+        const gratin::GlxContextGuard guard;
+        // The output's size follows the inputs' (Gratin's size rule): an input whose size
+        // changed gets a blank image of the new size, replaced by its data in RequestData.
+        for (std::size_t port = 0; port < m_inputNodes.size(); ++port) {
+            int extent[6];
+            inputs[port]->GetInformationObject(0)->Get(
+                vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+            const gratin::Size size{extent[1] - extent[0] + 1, extent[3] - extent[2] + 1};
+            auto& node = pipeline.node<gratin::nodes::ImageInputNode>(m_inputNodes[port]);
+            if (size.width > 0 && size.height > 0 &&
+                gratin::Size{node.image().width, node.image().height} != size) {
+                node.setImage(gratin::Image(size.width, size.height));
+                m_passedVersions[port] = 0;
+            }
+        }
+        pipeline.evaluate();
+        const gratin::Size size = pipeline.node(outputNode()).outputSize();
+        vtkInformation* info = output->GetInformationObject(0);
+        const int whole[6] = {0, size.width - 1, 0, size.height - 1, 0, 0};
+        info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
+        const int type =
+            m_encoding == gratin::VtkPixelEncoding::Float ? VTK_FLOAT : VTK_UNSIGNED_CHAR;
+        vtkDataObject::SetPointDataActiveScalarInfo(info, type, 4);
+        return 1;
+    } catch (const std::exception& e) {
+        vtkErrorMacro(<< e.what());
+        return 0;
+    }
+}
+
+int vtkGratinImageFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputs,
+                                              vtkInformationVector*) {
+    // Gratin filters whole images (a blur reads its neighbours): ask every input for all of it.
+    for (std::size_t port = 0; port < m_inputNodes.size(); ++port) {
+        vtkInformation* info = inputs[port]->GetInformationObject(0);
+        int extent[6];
+        info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+        info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+    }
+    return 1;
+}
+
+int vtkGratinImageFilter::RequestData(vtkInformation*, vtkInformationVector** inputs,
+                                      vtkInformationVector* output) {
+    try {
+        gratin::Pipeline& pipeline = GetPipeline();
+        const gratin::GlxContextGuard guard;
+        passInputs(inputs);
+        const gratin::Image result = pipeline.render(outputNode(), m_outputPort);
+        vtkImageData::GetData(output)->ShallowCopy(gratin::toVtkImage(result, m_encoding));
+        return 1;
+    } catch (const std::exception& e) {
+        vtkErrorMacro(<< e.what());
+        return 0;
+    }
+}
