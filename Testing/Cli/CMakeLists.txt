@@ -241,6 +241,8 @@ endfunction()
 gratin_cxx_example(01-MeshGBufferLambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
     STDOUT "moving the light re-ran 1 node"
     ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 256)
+gratin_cxx_example(02-VtkFilterInAPipeline ${baselines}/cxx-02-vtk-filter-in-a-pipeline.png
+    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png {output})
 gratin_regression_test(diffusion ${pipelines}/diffusion.gratin ${baselines}/diffusion.png)
 gratin_regression_test(color-transfer ${pipelines}/color-transfer.gratin ${baselines}/color-transfer.png)
 gratin_regression_test(fft-lowpass ${pipelines}/fft-lowpass.gratin ${baselines}/fft-lowpass.png)
