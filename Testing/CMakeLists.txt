@@ -52,6 +52,7 @@ add_dependencies(gratin-unit-tests GoodPlugin WrongAbiPlugin ThrowingPlugin NotA
 add_subdirectory(GL)
 add_subdirectory(Cli)
 add_subdirectory(Vtk)
+add_subdirectory(Python)
 add_subdirectory(Workbench)
 if(GRATIN_BUILD_BENCHMARKS)
     add_subdirectory(Benchmarks)

@@ -243,6 +243,31 @@ gratin_cxx_example(01-MeshGBufferLambert ${baselines}/cxx-01-mesh-gbuffer-lamber
     ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 256)
 gratin_cxx_example(02-VtkFilterInAPipeline ${baselines}/cxx-02-vtk-filter-in-a-pipeline.png
     ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png {output})
+# gratin_python_example(SCRIPT BASELINE [STDOUT regex] ARGS ...): Examples/Python/SCRIPT.py run
+# against the installed module.
+function(gratin_python_example name baseline)
+    cmake_parse_arguments(T "" "STDOUT" "ARGS" ${ARGN})
+    list(JOIN T_ARGS "%%" args)
+    set(stdout "")
+    if(T_STDOUT)
+        set(stdout "-DSTDOUT=${T_STDOUT}")
+    endif()
+    add_test(NAME example.python.${name}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+                     -DSITE=${package_prefix}/${GRATIN_PYTHON_SITE_DIR}
+                     -DSCRIPT=${CMAKE_SOURCE_DIR}/Examples/Python/${name}.py "-DARGS=${args}"
+                     ${stdout} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/package/${name}.png
+                     -DBASELINE=${baseline} -DTHRESHOLD=0.005 -DGRATIN=${gratin}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/PythonExample.cmake)
+    set_tests_properties(example.python.${name} PROPERTIES LABELS "package;gl;example;python"
+                         TIMEOUT 300 FIXTURES_REQUIRED package)
+endfunction()
+# The mirror of the C++ example: the same picture, so the same baseline.
+gratin_python_example(01_mesh_gbuffer_lambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
+    STDOUT "moving the light re-ran 1 node"
+    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 256)
+gratin_python_example(02_vtk_numpy ${baselines}/python-02-vtk-numpy.png
+    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png {output})
 gratin_regression_test(diffusion ${pipelines}/diffusion.gratin ${baselines}/diffusion.png)
 gratin_regression_test(color-transfer ${pipelines}/color-transfer.gratin ${baselines}/color-transfer.png)
 gratin_regression_test(fft-lowpass ${pipelines}/fft-lowpass.gratin ${baselines}/fft-lowpass.png)
