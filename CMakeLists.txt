@@ -34,7 +34,7 @@ set(GRATIN_VTK_MODULES CommonCore CommonDataModel CommonExecutionModel IOImage I
 # VTK's rendering, linked by the g-buffer benchmark only (it draws the baseline with VTK's mapper).
 # and by the tests of the VTK bridge (vtkImageViewer2, test images).
 set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2 InteractionImage InteractionStyle
-                                 ImagingSources FiltersSources)
+                                 ImagingSources FiltersSources RenderingAnnotation RenderingFreeType)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
 # GDAL reads terrain rasters with their georeferencing and writes GeoTIFF (Readers/ only, and
 # the tests that compare with gdaldem).

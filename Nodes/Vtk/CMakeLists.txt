@@ -1,12 +1,15 @@
-# Gratin::Vtk — the VTK bridge: Image <-> vtkImageData, vtkPolyData -> mesh, and
-# vtkGratinImageFilter (a Gratin pipeline as a VTK image filter). VTK is part of its API, so
-# it links VTK publicly; find_package(Gratin COMPONENTS Vtk) gives it (see GratinConfig).
-set(GRATIN_VTK_BRIDGE_MODULES CommonCore CommonDataModel CommonExecutionModel)
+# Gratin::Vtk — the VTK bridge: Image <-> vtkImageData, vtkPolyData -> mesh,
+# vtkGratinImageFilter (a Gratin pipeline as a VTK image filter) and the VTK scene node (a
+# renderer's props as a texture). VTK is part of its API, so it links VTK publicly;
+# find_package(Gratin COMPONENTS Vtk) gives it (see GratinConfig).
+set(GRATIN_VTK_BRIDGE_MODULES CommonCore CommonDataModel CommonExecutionModel RenderingCore
+                              RenderingOpenGL2)
 list(TRANSFORM GRATIN_VTK_BRIDGE_MODULES PREPEND VTK:: OUTPUT_VARIABLE bridge_vtk_targets)
 add_library(GratinVtk SHARED
-    GlxContextGuard.cpp
+    ContextGuards.cpp
     ImageConversion.cpp
     MeshConversion.cpp
+    VtkSceneNode.cpp
     vtkGratinImageFilter.cpp
 )
 add_library(Gratin::Vtk ALIAS GratinVtk)

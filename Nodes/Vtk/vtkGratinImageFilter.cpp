@@ -6,7 +6,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
-#include "GlxContextGuard.h"
+#include "ContextGuards.h"
 #include "gratin/Pipeline.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/nodes/ImageInputNode.h"

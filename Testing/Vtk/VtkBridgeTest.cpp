@@ -7,10 +7,13 @@
 #include <vtkImageCanvasSource2D.h>
 #include <vtkImageData.h>
 #include <vtkImageViewer2.h>
+#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -24,6 +27,7 @@
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/vtk/ImageConversion.h"
 #include "gratin/vtk/MeshConversion.h"
+#include "gratin/vtk/VtkSceneNode.h"
 #include "gratin/vtk/vtkGratinImageFilter.h"
 
 using namespace gratin;
@@ -239,6 +243,62 @@ TEST(VtkGratinImageFilter, FeedsAVtkImageViewerInARenderWindow) {
     grab->Modified();
     grab->Update();
     EXPECT_NEAR(fromVtkImage(grab->GetOutput()).pixel(24, 24)[0], 0.5f * red, 0.01f);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VtkSceneNode, CompositesAVtkScalarBarOverAGratinImage) {
+    ASSERT_TRUE(std::getenv("DISPLAY")) << "VTK's windows need X: run under xvfb-run -a";
+    Pipeline p;
+    p.setSize({240, 160});
+    p.addType(VtkSceneNode::makeHandle());
+    auto& scene = p.add<VtkSceneNode>("legend");
+    vtkNew<vtkLookupTable> colours;
+    colours->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
+    colours->SetRange(0, 3000);
+    colours->Build();
+    vtkNew<vtkScalarBarActor> bar;
+    bar->SetLookupTable(colours);
+    bar->SetTitle("metres");
+    bar->SetNumberOfLabels(4);
+    bar->SetPosition(0.78, 0.08);
+    bar->SetWidth(0.2);
+    bar->SetHeight(0.84);
+    scene.renderer()->AddActor2D(bar);
+
+    Image grey(240, 160);
+    for (std::size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = i % 4 == 3 ? 1.f : 0.2f;
+    p.addImage("map", grey);
+    auto& over = p.add<GenericImageNode>("over");
+    over.setPortNames({"scene", "under"}, {"composited"});
+    over.setSource(gl::ShaderStage::Fragment,
+                   "void main() {\n"
+                   "    vec4 s = texture(scene, texcoord);  // premultiplied\n"
+                   "    composited = s + (1.0 - s.a) * texture(under, texcoord);\n"
+                   "}\n");
+    p.connect("legend", "over.scene");
+    p.connect("map", "over.under");
+    const Image out = p.render("over");
+    writePng((fs::temp_directory_path() / "gratin-scene-node.png").string(), out);
+
+    EXPECT_NEAR(out.pixel(20, 80)[0], 0.2f, 1e-6f) << "transparent where VTK drew nothing";
+    // The bar's colours: red (high values) above blue (low values), in the right fifth.
+    int reddest = -1, bluest = -1;
+    float red = 0.f, blue = 0.f;
+    for (int y = 0; y < 160; ++y)
+        for (int x = 180; x < 240; ++x) {
+            const float* c = out.pixel(x, y);
+            if (c[0] - c[2] > red) red = c[0] - c[2], reddest = y;
+            if (c[2] - c[0] > blue) blue = c[2] - c[0], bluest = y;
+        }
+    EXPECT_GT(red, 0.5f);
+    EXPECT_GT(blue, 0.5f);
+    EXPECT_LT(reddest, bluest) << "the top row is the image's first";
+    EXPECT_EQ(p.evaluate().executed, 0);
+    scene.sceneChanged();
+    EXPECT_EQ(p.evaluate().executed, 2) << "the scene and what it feeds";
 }
 
 }  // namespace

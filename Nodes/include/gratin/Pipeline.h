@@ -73,6 +73,9 @@ public:
     Graph& graph() { return *m_graph; }
     const Graph& graph() const { return *m_graph; }
     const NodeRegistry& registry() const { return *m_registry; }
+    /** @brief Installs a node type of the program's own (or the VTK scene node's) for add().
+     *  @throws Error when that id and version are installed already. */
+    void addType(std::shared_ptr<NodeHandle> handle) { m_registry->add(std::move(handle)); }
     /** @brief Node files and plugins that did not load (the rest did). */
     const std::vector<std::string>& libraryErrors() const { return m_libraryErrors; }
 

@@ -1,4 +1,4 @@
-#include "GlxContextGuard.h"
+#include "ContextGuards.h"
 
 #include <epoxy/egl.h>
 #include <epoxy/glx.h>
@@ -19,6 +19,23 @@ GlxContextGuard::~GlxContextGuard() {
     if (m_context)
         glXMakeContextCurrent(static_cast<Display*>(m_display), m_draw, m_read,
                               static_cast<GLXContext>(m_context));
+}
+
+EglContextGuard::EglContextGuard()
+    : m_display(eglGetCurrentDisplay()),
+      m_draw(eglGetCurrentSurface(EGL_DRAW)),
+      m_read(eglGetCurrentSurface(EGL_READ)),
+      m_context(eglGetCurrentContext()) {
+    if (m_context)
+        eglMakeCurrent(static_cast<EGLDisplay>(m_display), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                       EGL_NO_CONTEXT);
+}
+
+EglContextGuard::~EglContextGuard() {
+    if (glXGetCurrentContext()) glXMakeContextCurrent(glXGetCurrentDisplay(), None, None, nullptr);
+    if (m_context)
+        eglMakeCurrent(static_cast<EGLDisplay>(m_display), static_cast<EGLSurface>(m_draw),
+                       static_cast<EGLSurface>(m_read), static_cast<EGLContext>(m_context));
 }
 
 }  // namespace gratin

@@ -23,4 +23,24 @@ private:
     void* m_context = nullptr;
 };
 
+/**
+ * @brief The other way round, for the length of VTK drawing inside a Gratin evaluation (the
+ *        VTK scene node): Gratin's current EGL context is put aside so VTK can make its GLX one
+ *        current; at the end the GLX context VTK left current is released and Gratin's made
+ *        current again, even when VTK's call throws.
+ */
+class EglContextGuard {
+public:
+    EglContextGuard();
+    ~EglContextGuard();
+    EglContextGuard(const EglContextGuard&) = delete;
+    EglContextGuard& operator=(const EglContextGuard&) = delete;
+
+private:
+    void* m_display = nullptr;
+    void* m_draw = nullptr;
+    void* m_read = nullptr;
+    void* m_context = nullptr;
+};
+
 }  // namespace gratin
