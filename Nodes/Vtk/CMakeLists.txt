@@ -9,6 +9,7 @@ add_library(GratinVtk SHARED
     ContextGuards.cpp
     ImageConversion.cpp
     MeshConversion.cpp
+    VtkCameraLink.cpp
     VtkSceneNode.cpp
     vtkGratinImageFilter.cpp
 )

@@ -245,6 +245,8 @@ gratin_cxx_example(02-VtkFilterInAPipeline ${baselines}/cxx-02-vtk-filter-in-a-p
     ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png {output})
 gratin_cxx_example(03-SceneNodeWithScalarBar ${baselines}/cxx-03-scene-node-with-scalar-bar.png
     ARGS ${pipelines}/relief-map.gratin {output})
+gratin_cxx_example(04-InteractiveCamera ${baselines}/cxx-04-interactive-camera.png
+    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 3)
 # gratin_python_example(SCRIPT BASELINE [STDOUT regex] ARGS ...): Examples/Python/SCRIPT.py run
 # against the installed module.
 function(gratin_python_example name baseline)

@@ -2,6 +2,7 @@
 // and in a VTK render window (under Xvfb: the GLX/EGL switch inside the filter).
 #include <gtest/gtest.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageCanvasSource2D.h>
@@ -21,12 +22,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <glm/geometric.hpp>
+#include <map>
 
 #include "gratin/Pipeline.h"
 #include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/vtk/ImageConversion.h"
 #include "gratin/vtk/MeshConversion.h"
+#include "gratin/vtk/VtkCameraLink.h"
 #include "gratin/vtk/VtkSceneNode.h"
 #include "gratin/vtk/vtkGratinImageFilter.h"
 
@@ -299,6 +304,67 @@ TEST(VtkSceneNode, CompositesAVtkScalarBarOverAGratinImage) {
     EXPECT_EQ(p.evaluate().executed, 0);
     scene.sceneChanged();
     EXPECT_EQ(p.evaluate().executed, 2) << "the scene and what it feeds";
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VtkCameraLink, CamerasConvertBothWays) {
+    Camera c;
+    c.target = {1.f, -2.f, 0.5f};
+    c.distance = 7.f;
+    c.yaw = 2.3f;
+    c.pitch = -0.4f;
+    c.fovY = 35.f;
+    vtkNew<vtkCamera> vtk;
+    toVtkCamera(c, vtk);
+    const Camera back = fromVtkCamera(vtk);
+    EXPECT_NEAR(back.distance, c.distance, 1e-4f);
+    EXPECT_NEAR(back.yaw, c.yaw, 1e-5f);
+    EXPECT_NEAR(back.pitch, c.pitch, 1e-5f);
+    EXPECT_NEAR(back.fovY, c.fovY, 1e-5f);
+    EXPECT_NEAR(glm::length(back.eye() - c.eye()), 0.f, 1e-4f);
+}
+
+/** Counts the applies of a graph's nodes, by name. */
+struct ApplyCounter final : ApplyObserver {
+    std::map<std::string, int> runs;
+    void beforeApply(const Node& node) override { ++runs[node.name()]; }
+    void afterApply(const Node&) override {}
+};
+
+TEST(VtkCameraLink, TurningTheVtkCameraReRunsWhatTheGratinCameraReaches) {
+    vtkNew<vtkGratinImageFilter> filter;
+    Pipeline& p = filter->GetPipeline();
+    p.setSize({32, 32});
+    MeshData mesh;
+    mesh.positions = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
+    mesh.indices = {0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2};
+    p.addMesh("mesh", mesh);
+    p.addImage("unrelated", ramp(4, 4));
+    buildInvert(p, "mesh");
+    filter->SetOutputNode("invert");
+    filter->SetOutputScalarTypeToFloat();
+    filter->Update();
+    const Image before = fromVtkImage(filter->GetOutput());
+
+    vtkNew<vtkCamera> camera;
+    VtkCameraLink link(camera, filter, "mesh");
+    link.pullFromGratin();
+    // The VTK camera starts where the node framed its mesh.
+    const Camera framed = p.node<GenericMeshNode>("mesh").camera();
+    EXPECT_NEAR(glm::length(fromVtkCamera(camera).eye() - framed.eye()), 0.f, 1e-4f);
+    EXPECT_NEAR(fromVtkCamera(camera).yaw, framed.yaw, 1e-6f);
+    ApplyCounter counter;
+    p.graph().setApplyObserver(&counter);
+    camera->Azimuth(40.0);  // what the trackball does on a drag
+    filter->Update();
+    p.graph().setApplyObserver(nullptr);
+    EXPECT_EQ(counter.runs, (std::map<std::string, int>{{"invert", 1}, {"mesh", 1}}));
+    const Image after = fromVtkImage(filter->GetOutput());
+    EXPECT_NE(after.pixels, before.pixels) << "the mesh turned";
+    EXPECT_NEAR(p.node<GenericMeshNode>("mesh").camera().yaw, fromVtkCamera(camera).yaw, 1e-6f);
 }
 
 }  // namespace

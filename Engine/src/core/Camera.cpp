@@ -8,11 +8,6 @@
 #include "gratin/engine/core/Text.h"
 
 namespace gratin {
-namespace {
-
-constexpr float kMaxPitch = 1.5607964f;  // pi/2 - 0.01: the view never flips over the pole
-
-}  // namespace
 
 glm::vec3 Camera::eye() const {
     const glm::vec3 direction(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),

@@ -12,6 +12,9 @@ namespace gratin {
  *        xy plane). It belongs to a node and is saved with it; the headless render uses it.
  */
 struct Camera {
+    /** @brief The largest |pitch|: pi/2 - 0.01, so the view never flips over the pole. */
+    static constexpr float kMaxPitch = 1.5607964f;
+
     glm::vec3 target{0.f};
     float distance = 3.f;
     float yaw = 0.6f;    ///< radians around z, 0 = looking along -x
