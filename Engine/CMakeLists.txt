@@ -41,6 +41,7 @@ add_library(GratinEngine SHARED
     $<TARGET_OBJECTS:GratinEngineCore>
     src/gl/DebugOutput.cpp
     src/gl/Framebuffer.cpp
+    src/gl/GlObject.cpp
     src/gl/FullscreenTriangle.cpp
     src/gl/GpuTransfer.cpp
     src/gl/HeadlessContext.cpp

@@ -5,7 +5,9 @@
 #include <filesystem>
 
 #include "gratin/Pipeline.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageInputNode.h"
@@ -193,6 +195,28 @@ TEST_F(PipelineTest, TwoPipelinesLiveSideBySideAndDieInAnyOrder) {
     EXPECT_FLOAT_EQ(b->render("s").pixel(3, 3)[0], rb.pixel(3, 3)[0]);
     b->remove("s");
     EXPECT_EQ(b->graph().nodeCount(), 1u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(GlObjectLifetime, AnObjectThatOutlivesItsContextIsAWarningNotAnAbort) {
+    // The raw API in the wrong order: a texture destroyed after its context.
+    gl::Texture2D texture(gl::NoCreate);
+    {
+        auto context = gl::HeadlessContext::create();
+        texture = gl::uploadImage(Image(2, 2));
+        ASSERT_TRUE(texture);
+    }
+    ASSERT_FALSE(gl::hasCurrentContext());
+    std::string warnings;
+    const LogSink previous = setLogSink([&](LogLevel level, const std::string& message) {
+        if (level == LogLevel::Warning) warnings += message;
+    });
+    texture = gl::Texture2D(gl::NoCreate);  // deletes the old one: no GL call, no abort
+    setLogSink(previous);
+    EXPECT_NE(warnings.find("destroyed with no GL context current"), std::string::npos) << warnings;
 }
 
 }  // namespace

@@ -13,6 +13,13 @@ struct NoCreateT {
 };
 inline constexpr NoCreateT NoCreate{};
 
+/** @brief True when the calling thread has a current GL context (EGL or GLX). */
+bool hasCurrentContext();
+/** @brief What a GL object does when it dies after its context: nothing to delete (the driver
+ *         freed it with the context), a warning in the log once, instead of a call into GL
+ *         without a context (which aborts inside libepoxy). */
+void reportObjectWithoutContext();
+
 /**
  * @brief Move-only owner of one GL object name. @p Traits provides `static void destroy(GLuint)`.
  *        A move empties the source, so each name is deleted exactly once.
@@ -42,7 +49,12 @@ public:
 protected:
     explicit GlObject(GLuint id) noexcept : m_id(id) {}
     void reset() {
-        if (m_id != 0) Traits::destroy(m_id);
+        if (m_id != 0) {
+            if (hasCurrentContext())
+                Traits::destroy(m_id);
+            else
+                reportObjectWithoutContext();
+        }
         m_id = 0;
     }
 
