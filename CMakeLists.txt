@@ -12,6 +12,7 @@ endif()
 
 option(GRATIN_BUILD_TESTS "Build the unit, GPU and CLI tests" ON)
 option(GRATIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GRATIN_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 
 # Designated initializers leave fields out on purpose; GCC 12 would warn for each.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

@@ -39,12 +39,14 @@ target_compile_features(GratinEngineCore PUBLIC cxx_std_20)
 
 add_library(GratinEngine SHARED
     $<TARGET_OBJECTS:GratinEngineCore>
+    src/gl/ContextSetAside.cpp
     src/gl/DebugOutput.cpp
     src/gl/Framebuffer.cpp
     src/gl/GlObject.cpp
     src/gl/FullscreenTriangle.cpp
     src/gl/GpuTransfer.cpp
     src/gl/HeadlessContext.cpp
+    src/gl/LoadedGlx.cpp
     src/gl/Mesh.cpp
     src/gl/NodeTimer.cpp
     src/gl/Program.cpp

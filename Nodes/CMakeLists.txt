@@ -20,7 +20,9 @@ target_include_directories(GratinNodes PUBLIC
 target_link_libraries(GratinNodes PUBLIC Gratin::Engine Gratin::Readers)
 
 add_subdirectory(Vtk)
-add_subdirectory(Python)
+if(GRATIN_BUILD_PYTHON)
+    add_subdirectory(Python)
+endif()
 
 # The node library directory: plugins and node files found at run time (NodeLibrary), in the
 # build tree as in the installed tree, beside bin/.

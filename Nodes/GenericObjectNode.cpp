@@ -39,11 +39,15 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 
+// The setters only say what to draw; the GPU mesh is replaced by mesh(), inside apply(), where
+// the node's context is current (a setter may run while another API's context is).
+
 void GenericObjectNode::setMeshFile(std::string path) {
     if (m_given) {
         m_given.reset();
-        m_mesh.reset();
+        m_loaded.clear();  // read the file at the next run
         m_cameraChosen = false;
+        markDirty();
     }
     if (path == m_file) return;
     // Another mesh is framed anew (a saved camera fits the mesh it was saved with); the same file
@@ -60,15 +64,17 @@ void GenericObjectNode::setMeshData(MeshData mesh) {
     // Like another file: framed anew, unless a camera was chosen while the node had no mesh.
     if (m_given || !m_file.empty()) m_cameraChosen = false;
     m_given = std::make_unique<MeshData>(std::move(mesh));
+    m_givenUploaded = false;
     m_file.clear();
-    m_mesh.reset();
     m_loaded.clear();
+    m_summary.clear();
     markDirty();
 }
 
 const gl::Mesh& GenericObjectNode::mesh() {
     if (m_given) {
-        if (!m_mesh) adopt(*m_given, "mesh given in code");
+        if (!m_mesh || !m_givenUploaded) adopt(*m_given, "mesh given in code");
+        m_givenUploaded = true;
         return *m_mesh;
     }
     if (m_file.empty()) throw Error("no mesh file set");
@@ -111,6 +117,7 @@ std::string GenericObjectNode::summary() const {
 
 void GenericObjectNode::releaseMesh() {
     m_mesh.reset();
+    m_givenUploaded = false;
     m_loaded.clear();
 }
 

@@ -1,8 +1,12 @@
 #include "gratin/Pipeline.h"
 
+#include <optional>
+
 #include "gratin/engine/core/Assignment.h"
 #include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/core/Log.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/gl/ContextSetAside.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/library/NodeLibrary.h"
@@ -50,18 +54,40 @@ int portIndex(const Node& node, const std::string& port, const std::vector<std::
 
 }  // namespace
 
+class Pipeline::CallScope {
+public:
+    explicit CallScope(Pipeline& pipeline) : m_pipeline(pipeline) {
+        if (m_pipeline.m_callDepth++ > 0) return;
+        if (m_pipeline.m_restoreCallersContext) m_callers.emplace();
+        if (m_pipeline.m_context) m_pipeline.m_context->makeCurrent();  // none while made
+    }
+    ~CallScope() { --m_pipeline.m_callDepth; }  // m_callers, if any, restores the caller's
+    CallScope(const CallScope&) = delete;
+    CallScope& operator=(const CallScope&) = delete;
+
+private:
+    Pipeline& m_pipeline;
+    std::optional<gl::ContextSetAside> m_callers;
+};
+
 EvaluationError::EvaluationError(std::vector<Failure> failures)
     : Error(describe(failures)), m_failures(std::move(failures)) {}
 
 Pipeline::Pipeline() : Pipeline(Options{}) {}
 
-Pipeline::Pipeline(Options options) : m_context(gl::HeadlessContext::create(options.context)) {
+Pipeline::Pipeline(Options options) : m_restoreCallersContext(options.restoreCallersContext) {
+    // The context is made current when it is made: inside the scope, so that a caller's
+    // context is given back. Plugins may make GL objects while they register.
+    const CallScope scope(*this);
+    m_context = gl::HeadlessContext::create(options.context);
     loadTypes(options);
     m_graph = std::make_unique<Graph>();
 }
 
 Pipeline::Pipeline(const std::string& file, Options options)
-    : m_context(gl::HeadlessContext::create(options.context)) {
+    : m_restoreCallersContext(options.restoreCallersContext) {
+    const CallScope scope(*this);
+    m_context = gl::HeadlessContext::create(options.context);
     loadTypes(options);
     m_graph = loadPipeline(file, *m_registry);
 }
@@ -69,8 +95,13 @@ Pipeline::Pipeline(const std::string& file, Options options)
 Pipeline::~Pipeline() {
     // The graph's textures, buffers and programs are deleted while their context is current.
     if (!m_context) return;
-    m_context->makeCurrent();
-    if (m_graph) m_graph->releaseGpuResources();
+    try {
+        const CallScope scope(*this);
+        if (m_graph) m_graph->releaseGpuResources();
+        m_graph.reset();
+    } catch (const std::exception& e) {
+        logWarning(std::string("a pipeline's GPU resources were not released: ") + e.what());
+    }
     m_graph.reset();
 }
 
@@ -113,8 +144,9 @@ nodes::GenericObjectNode& Pipeline::addMesh(const std::string& name, MeshData me
 }
 
 void Pipeline::remove(const std::string& name) {
-    m_context->makeCurrent();
-    std::unique_ptr<Node> removed = m_graph->removeNode(node(name).id());
+    const CallScope scope(*this);
+    Node& n = node(name);  // maybe inside a group: its own graph removes it
+    std::unique_ptr<Node> removed = n.graph()->removeNode(n.id());
     removed->clean();  // the GL objects go now, with the context current
 }
 
@@ -128,7 +160,11 @@ void Pipeline::connect(const std::string& from, const std::string& to) {
     const PortName target = splitPort(*m_graph, to);
     Node& producer = node(source.node);
     Node& consumer = node(target.node);
-    m_graph->connect(
+    if (producer.graph() != consumer.graph())
+        throw Error("'" + source.node + "' and '" + target.node +
+                    "' are not in the same graph: connect a group's inner nodes inside it, "
+                    "and the group by its ports outside");
+    producer.graph()->connect(
         {producer.id(), portIndex(producer, source.port, producer.outputNames(), "output")},
         {consumer.id(), portIndex(consumer, target.port, consumer.inputNames(), "input")});
 }
@@ -136,7 +172,7 @@ void Pipeline::connect(const std::string& from, const std::string& to) {
 void Pipeline::disconnect(const std::string& to) {
     const PortName target = splitPort(*m_graph, to);
     Node& consumer = node(target.node);
-    m_graph->disconnect(
+    consumer.graph()->disconnect(
         {consumer.id(), portIndex(consumer, target.port, consumer.inputNames(), "input")});
 }
 
@@ -145,7 +181,7 @@ void Pipeline::set(const std::string& target, const std::string& value) {
 }
 
 EvaluationStats Pipeline::evaluate() {
-    m_context->makeCurrent();
+    const CallScope scope(*this);
     const EvaluationStats stats = m_graph->evaluate();
     std::vector<EvaluationError::Failure> failures;
     for (NodeId id : m_graph->nodeIds()) {
@@ -159,6 +195,7 @@ EvaluationStats Pipeline::evaluate() {
 Image Pipeline::render(const std::string& name, const std::string& port) {
     Node& target = node(name);
     const int index = portIndex(target, port, target.outputNames(), "output");
+    const CallScope scope(*this);  // evaluation and readback in one
     evaluate();
     const gl::Texture2D* texture = target.outputTexture(index);
     if (!texture)

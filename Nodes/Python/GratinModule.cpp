@@ -10,6 +10,7 @@
 #include "gratin/Pipeline.h"
 #include "gratin/engine/core/ImageCompare.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
@@ -30,27 +31,14 @@ Image imageFromArray(const py::array& array) {
     if (array.ndim() != 2 && array.ndim() != 3)
         throw Error("an image array must be H x W or H x W x C, got " +
                     std::to_string(array.ndim()) + " dimensions");
-    const int h = int(array.shape(0)), w = int(array.shape(1));
-    const int c = array.ndim() == 3 ? int(array.shape(2)) : 1;
-    if (c < 1 || c > 4) throw Error("an image array has 1 to 4 channels, got " + std::to_string(c));
-    const bool srgb = py::dtype::of<std::uint8_t>().is(array.dtype());
     const FloatArray values = FloatArray::ensure(array);
     if (!values) throw Error("an image array must hold numbers");
-    const float* v = values.data();
-    const bool alpha = c == 2 || c == 4;
-    const int colours = alpha ? c - 1 : c;
-    Image image(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const float* in = v + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * c;
-            float* out = image.pixel(x, y);
-            float px[4] = {0.f, 0.f, 0.f, 1.f};
-            for (int k = 0; k < colours; ++k) px[k] = srgb ? srgbToLinear(in[k] / 255.f) : in[k];
-            if (alpha) px[3] = srgb ? in[c - 1] / 255.f : in[c - 1];
-            if (colours == 1) px[1] = px[2] = px[0];
-            std::copy_n(px, 4, out);
-        }
-    return image;
+    return imageFromInterleaved(
+        values.data(), std::size_t(values.size()),
+        {.width = int(array.shape(1)),
+         .height = int(array.shape(0)),
+         .channels = array.ndim() == 3 ? int(array.shape(2)) : 1,
+         .srgb8 = array.dtype().kind() == 'u' && array.dtype().itemsize() == 1});
 }
 
 /** H x W x 4 float32, top row first: a copy the caller owns. */
@@ -67,11 +55,15 @@ std::string valueText(const py::handle& value) {
     if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
     if (py::isinstance<py::int_>(value)) return std::to_string(value.cast<long long>());
     if (py::isinstance<py::float_>(value)) return formatDouble(value.cast<double>());
-    if (py::isinstance<py::sequence>(value) || py::isinstance<py::array>(value)) {
+    const bool array = py::isinstance<py::array>(value);
+    if (array && py::reinterpret_borrow<py::array>(value).ndim() == 0)
+        return valueText(value.attr("item")());  // a numpy scalar: np.float32(0.5)
+    if (py::isinstance<py::sequence>(value) || array) {
         std::vector<std::string> parts;
         for (const py::handle item : py::iter(value)) parts.push_back(valueText(item));
         return join(parts, " ");
     }
+    if (py::hasattr(value, "item")) return valueText(value.attr("item")());  // np.int64(3)
     throw Error("cannot use a " + std::string(py::str(value.get_type().attr("__name__"))) +
                 " as a value: give a number, a bool, a sequence of numbers or text");
 }
@@ -82,6 +74,12 @@ struct NodeRef {
     Pipeline* pipeline;
     std::string path;
     Node& get() const { return pipeline->node(path); }
+    GenericMeshNode& mesh() const {
+        Node& n = get();
+        if (auto* m = dynamic_cast<GenericMeshNode*>(&n)) return *m;
+        throw Error("node '" + path + "' (" + n.typeInfo().id +
+                    ") draws no mesh: it has no camera");
+    }
     GenericNode& generic() const {
         Node& n = get();
         if (auto* g = dynamic_cast<GenericNode*>(&n)) return *g;
@@ -146,8 +144,10 @@ MeshData meshFromArrays(const FloatArray& positions, const py::array_t<std::uint
 PYBIND11_MODULE(_gratin, m) {
     m.doc() = "Gratin: GPU shading pipelines of your own GLSL, scripted from Python.";
 
-    static py::exception<Error> error(m, "Error");
-    static py::exception<EvaluationError> evaluationError(m, "EvaluationError", error.ptr());
+    // Never destroyed: a static's destructor would release them after the interpreter ended.
+    static auto& error = *new py::exception<Error>(m, "Error");
+    static auto& evaluationError =
+        *new py::exception<EvaluationError>(m, "EvaluationError", error.ptr());
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
@@ -170,6 +170,31 @@ PYBIND11_MODULE(_gratin, m) {
         .def_property_readonly("outputs", [](const NodeRef& r) { return r.get().outputNames(); })
         .def_property_readonly("error", [](const NodeRef& r) { return r.get().error(); })
         .def_property_readonly("summary", [](const NodeRef& r) { return r.get().summary(); })
+        .def_property_readonly(
+            "output_size",
+            [](const NodeRef& r) {
+                const Size s = r.get().outputSize();
+                return py::make_tuple(s.width, s.height);
+            },
+            "(width, height) as last rendered, (0, 0) before the first evaluation.")
+        .def(
+            "metadata",
+            [](const NodeRef& r, int port) -> py::object {
+                const RasterMetadata* m = r.get().outputMetadata(port);
+                if (!m) return py::none();
+                py::dict d;
+                d["min"] = m->minValue;
+                d["max"] = m->maxValue;
+                d["unit"] = m->valueUnit;
+                d["cell_size"] = py::make_tuple(m->cellSizeMetres.x, m->cellSizeMetres.y);
+                d["z_factor"] = m->zFactor;
+                d["crs"] = m->crsWkt;
+                d["geotransform"] = m->geoTransform;
+                return d;
+            },
+            py::arg("port") = 0,
+            "What a data raster says about itself (a DEM's range, unit, cell size in metres, "
+            "CRS, geotransform), None for plain images.")
         .def_property_readonly(
             "parameters", [](const NodeRef& r) { return parameterValues(r.get()); },
             "Current values: a float, or a list for vectors and colours.")
@@ -229,6 +254,36 @@ PYBIND11_MODULE(_gratin, m) {
                 return r.generic().source(stageFromName(stage));
             },
             py::arg("stage"))
+        .def_property(
+            "camera",
+            [](const NodeRef& r) {
+                const Camera& c = r.mesh().camera();
+                py::dict d;
+                d["target"] = py::make_tuple(c.target.x, c.target.y, c.target.z);
+                d["distance"] = c.distance;
+                d["yaw"] = c.yaw;
+                d["pitch"] = c.pitch;
+                d["fov"] = c.fovY;
+                return d;
+            },
+            [](const NodeRef& r, const py::dict& d) {
+                Camera c = r.mesh().camera();
+                if (d.contains("target")) {
+                    const auto t = d["target"].cast<std::array<float, 3>>();
+                    c.target = {t[0], t[1], t[2]};
+                }
+                if (d.contains("distance")) c.distance = d["distance"].cast<float>();
+                if (d.contains("yaw")) c.yaw = d["yaw"].cast<float>();
+                if (d.contains("pitch"))
+                    c.pitch =
+                        std::clamp(d["pitch"].cast<float>(), -Camera::kMaxPitch, Camera::kMaxPitch);
+                if (d.contains("fov")) c.fovY = d["fov"].cast<float>();
+                if (!(c.distance > 0.f) || !(c.fovY > 0.f && c.fovY < 180.f))
+                    throw Error("a camera needs distance > 0 and 0 < fov < 180");
+                r.mesh().setCamera(c);
+            },
+            "A mesh node's trackball camera, z up: target, distance, yaw and pitch (radians), "
+            "fov (degrees). Setting a dict changes the keys it has.")
         .def(
             "set_keyframe",
             [](const NodeRef& r, const std::string& parameter, int frame, double value,
@@ -261,6 +316,8 @@ PYBIND11_MODULE(_gratin, m) {
         .def(py::init([](const std::optional<std::string>& file, bool nodeLibrary) {
                  PipelineOptions options;
                  options.nodeLibrary = nodeLibrary;
+                 // VTK's windows draw on the same thread between calls.
+                 options.restoreCallersContext = true;
                  return file ? std::make_unique<Pipeline>(*file, options)
                              : std::make_unique<Pipeline>(options);
              }),

@@ -6,7 +6,6 @@ set(GRATIN_VTK_BRIDGE_MODULES CommonCore CommonDataModel CommonExecutionModel Re
                               RenderingOpenGL2)
 list(TRANSFORM GRATIN_VTK_BRIDGE_MODULES PREPEND VTK:: OUTPUT_VARIABLE bridge_vtk_targets)
 add_library(GratinVtk SHARED
-    ContextGuards.cpp
     ImageConversion.cpp
     MeshConversion.cpp
     VtkCameraLink.cpp

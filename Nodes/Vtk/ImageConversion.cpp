@@ -7,8 +7,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <vector>
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/io/ImageFile.h"
@@ -62,35 +62,18 @@ Image fromVtkImage(vtkImageData* input) {
     vtkDataArray* scalars = input->GetPointData()->GetScalars();
     if (!scalars) throw Error("the VTK image has no point scalars");
     const int components = scalars->GetNumberOfComponents();
-    if (components < 1 || components > 4)
-        throw Error("the VTK image has " + std::to_string(components) +
-                    " components per pixel; 1 to 4 can be used");
-    const bool srgb = scalars->GetDataType() == VTK_UNSIGNED_CHAR;
-    std::array<float, 256> decode{};
-    if (srgb)
-        for (int i = 0; i < 256; ++i) decode[std::size_t(i)] = srgbToLinear(float(i) / 255.f);
-    Image image(dims[0], dims[1]);
-    for (int y = 0; y < dims[1]; ++y)
-        for (int x = 0; x < dims[0]; ++x) {
-            const vtkIdType id = vtkIdType(y) * dims[0] + x;
-            float v[4] = {0.f, 0.f, 0.f, 1.f};
-            for (int c = 0; c < components; ++c) v[c] = float(scalars->GetComponent(id, c));
-            const bool alpha = components == 2 || components == 4;
-            const int colours = alpha ? components - 1 : components;
-            if (srgb) {
-                for (int c = 0; c < colours; ++c)
-                    v[c] = decode[std::size_t(std::clamp(int(v[c]), 0, 255))];
-                if (alpha) v[components - 1] /= 255.f;
-            }
-            float* p = image.pixel(x, dims[1] - 1 - y);
-            if (colours == 1) {
-                p[0] = p[1] = p[2] = v[0];
-                p[3] = alpha ? v[1] : 1.f;
-            } else {
-                std::copy_n(v, 4, p);
-            }
-        }
-    return image;
+    std::vector<float> values(std::size_t(scalars->GetNumberOfTuples()) *
+                              std::size_t(std::max(components, 0)));
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+        for (int c = 0; c < components; ++c)
+            values[std::size_t(i) * std::size_t(components) + std::size_t(c)] =
+                float(scalars->GetComponent(i, c));
+    return imageFromInterleaved(values.data(), values.size(),
+                                {.width = dims[0],
+                                 .height = dims[1],
+                                 .channels = components,
+                                 .srgb8 = scalars->GetDataType() == VTK_UNSIGNED_CHAR,
+                                 .bottomRowFirst = true});
 }
 
 }  // namespace gratin

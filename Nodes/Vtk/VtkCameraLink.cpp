@@ -40,6 +40,18 @@ Camera fromVtkCamera(vtkCamera* vtk) {
     return camera;
 }
 
+namespace {
+
+/** The same view within float rounding: a VTK camera event that moved nothing (a new clipping
+ *  range) must not re-run the mesh pass. */
+bool sameView(const Camera& a, const Camera& b) {
+    const float tolerance = 1e-5f * std::max(a.distance, b.distance);
+    return glm::length(a.eye() - b.eye()) <= tolerance &&
+           glm::length(a.target - b.target) <= tolerance && std::abs(a.fovY - b.fovY) < 1e-4f;
+}
+
+}  // namespace
+
 struct VtkCameraLink::State {
     vtkSmartPointer<vtkCamera> camera;
     vtkSmartPointer<vtkGratinImageFilter> filter;
@@ -60,11 +72,16 @@ VtkCameraLink::VtkCameraLink(vtkCamera* camera, vtkGratinImageFilter* filter, st
     m_state->callback->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
         auto* state = static_cast<State*>(data);
         if (state->pulling) return;
-        const Camera now = fromVtkCamera(state->camera);
-        GenericMeshNode& node = state->meshNode();
-        if (now == node.camera()) return;
-        node.setCamera(now);
-        state->filter->Modified();
+        // Inside VTK's event loop: an error is a VTK warning, never an exception through it.
+        try {
+            const Camera now = fromVtkCamera(state->camera);
+            GenericMeshNode& node = state->meshNode();
+            if (sameView(now, node.camera())) return;
+            node.setCamera(now);
+            state->filter->Modified();
+        } catch (const std::exception& e) {
+            vtkGenericWarningMacro(<< "Gratin camera link: " << e.what());
+        }
     });
     m_state->observer = camera->AddObserver(vtkCommand::ModifiedEvent, m_state->callback);
 }
@@ -74,8 +91,9 @@ VtkCameraLink::~VtkCameraLink() {
 }
 
 void VtkCameraLink::pullFromGratin() {
+    const Camera camera = m_state->meshNode().camera();  // throws before anything changed
     m_state->pulling = true;
-    toVtkCamera(m_state->meshNode().camera(), m_state->camera);
+    toVtkCamera(camera, m_state->camera);
     m_state->pulling = false;
 }
 

@@ -7,8 +7,8 @@
 
 #include <cstdlib>
 
-#include "ContextGuards.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/gl/ContextSetAside.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
 
@@ -47,7 +47,7 @@ VtkSceneNode::VtkSceneNode(const NodeHandle& handle)
 
 VtkSceneNode::~VtkSceneNode() {
     // VTK's GL objects go in VTK's context, with Gratin's put aside meanwhile.
-    const EglContextGuard guard;
+    const gl::ContextSetAside gratinContext;
     m_vtk.reset();
 }
 
@@ -64,7 +64,7 @@ void VtkSceneNode::apply() {
     const Size size = resolveOutputSize();
     vtkNew<vtkFloatArray> pixels;
     {
-        const EglContextGuard guard;
+        const gl::ContextSetAside gratinContext;
         m_vtk->window->SetSize(size.width, size.height);
         m_vtk->window->Render();
         m_vtk->window->GetRGBAPixelData(0, 0, size.width - 1, size.height - 1, 0, pixels);

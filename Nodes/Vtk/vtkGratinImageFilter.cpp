@@ -6,23 +6,30 @@
 #include <vtkObjectFactory.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
-#include "ContextGuards.h"
 #include "gratin/Pipeline.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/nodes/ImageInputNode.h"
 
 vtkStandardNewMacro(vtkGratinImageFilter);
 
+namespace {
+
+/** Requests run inside VTK's renders: each Gratin call puts VTK's GLX context aside, makes
+ *  Gratin's EGL context current, and gives VTK's back at the end. */
+gratin::PipelineOptions pipelineOptions() {
+    gratin::PipelineOptions options;
+    options.restoreCallersContext = true;
+    return options;
+}
+
+}  // namespace
+
 vtkGratinImageFilter::vtkGratinImageFilter() {
     SetNumberOfInputPorts(0);
     SetNumberOfOutputPorts(1);
 }
 
-vtkGratinImageFilter::~vtkGratinImageFilter() {
-    // The pipeline's GL objects are deleted in its own context; VTK's stays current after.
-    const gratin::GlxContextGuard guard;
-    m_pipeline.reset();
-}
+vtkGratinImageFilter::~vtkGratinImageFilter() = default;
 
 void vtkGratinImageFilter::PrintSelf(ostream& os, vtkIndent indent) {
     Superclass::PrintSelf(os, indent);
@@ -33,10 +40,7 @@ void vtkGratinImageFilter::PrintSelf(ostream& os, vtkIndent indent) {
 }
 
 gratin::Pipeline& vtkGratinImageFilter::GetPipeline() {
-    if (!m_pipeline) {
-        const gratin::GlxContextGuard guard;
-        m_pipeline = std::make_unique<gratin::Pipeline>();
-    }
+    if (!m_pipeline) m_pipeline = std::make_unique<gratin::Pipeline>(pipelineOptions());
     return *m_pipeline;
 }
 
@@ -46,8 +50,7 @@ void vtkGratinImageFilter::SetFileName(const char* file) {
     m_fileName = name;
     m_inputNodes.clear();
     try {
-        const gratin::GlxContextGuard guard;
-        auto loaded = std::make_unique<gratin::Pipeline>(name);
+        auto loaded = std::make_unique<gratin::Pipeline>(name, pipelineOptions());
         m_pipeline = std::move(loaded);
         for (gratin::NodeId id : m_pipeline->graph().nodeIds()) {
             const gratin::Node& node = m_pipeline->graph().node(id);
@@ -55,6 +58,10 @@ void vtkGratinImageFilter::SetFileName(const char* file) {
                 m_inputNodes.push_back(node.name());
         }
     } catch (const std::exception& e) {
+        // Nothing half-loaded stays: the next SetFileName, even of the same file, loads again.
+        m_pipeline.reset();
+        m_fileName.clear();
+        m_inputNodes.clear();
         vtkErrorMacro(<< e.what());
     }
     m_passedVersions.assign(m_inputNodes.size(), 0);
@@ -147,7 +154,6 @@ int vtkGratinImageFilter::RequestInformation(vtkInformation*, vtkInformationVect
                                              vtkInformationVector* output) {
     try {
         gratin::Pipeline& pipeline = GetPipeline();
-        const gratin::GlxContextGuard guard;
         // The output's size follows the inputs' (Gratin's size rule): an input whose size
         // changed gets a blank image of the new size, replaced by its data in RequestData.
         for (std::size_t port = 0; port < m_inputNodes.size(); ++port) {
@@ -167,6 +173,23 @@ int vtkGratinImageFilter::RequestInformation(vtkInformation*, vtkInformationVect
         vtkInformation* info = output->GetInformationObject(0);
         const int whole[6] = {0, size.width - 1, 0, size.height - 1, 0, 0};
         info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
+        // Over the ground (or the slice) of the first input: its origin, and its spacing
+        // stretched to the output's number of points.
+        double origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
+        if (!m_inputNodes.empty()) {
+            vtkInformation* in = inputs[0]->GetInformationObject(0);
+            int extent[6];
+            in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+            if (in->Has(vtkDataObject::ORIGIN())) in->Get(vtkDataObject::ORIGIN(), origin);
+            if (in->Has(vtkDataObject::SPACING())) in->Get(vtkDataObject::SPACING(), spacing);
+            const int inPoints[2] = {extent[1] - extent[0] + 1, extent[3] - extent[2] + 1};
+            const int outPoints[2] = {size.width, size.height};
+            for (int axis = 0; axis < 2; ++axis)
+                if (outPoints[axis] > 1 && inPoints[axis] > 1)
+                    spacing[axis] *= double(inPoints[axis] - 1) / double(outPoints[axis] - 1);
+        }
+        info->Set(vtkDataObject::ORIGIN(), origin, 3);
+        info->Set(vtkDataObject::SPACING(), spacing, 3);
         const int type =
             m_encoding == gratin::VtkPixelEncoding::Float ? VTK_FLOAT : VTK_UNSIGNED_CHAR;
         vtkDataObject::SetPointDataActiveScalarInfo(info, type, 4);
@@ -193,10 +216,13 @@ int vtkGratinImageFilter::RequestData(vtkInformation*, vtkInformationVector** in
                                       vtkInformationVector* output) {
     try {
         gratin::Pipeline& pipeline = GetPipeline();
-        const gratin::GlxContextGuard guard;
         passInputs(inputs);
         const gratin::Image result = pipeline.render(outputNode(), m_outputPort);
-        vtkImageData::GetData(output)->ShallowCopy(gratin::toVtkImage(result, m_encoding));
+        vtkImageData* image = vtkImageData::GetData(output);
+        image->ShallowCopy(gratin::toVtkImage(result, m_encoding));
+        vtkInformation* info = output->GetInformationObject(0);
+        image->SetOrigin(info->Get(vtkDataObject::ORIGIN()));
+        image->SetSpacing(info->Get(vtkDataObject::SPACING()));
         return 1;
     } catch (const std::exception& e) {
         vtkErrorMacro(<< e.what());

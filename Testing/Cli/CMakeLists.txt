@@ -211,7 +211,8 @@ gratin_cli_test(help-nodes 0 CMD ${gratin} nodes --help STDOUT "GRATIN_NODE_PATH
 # numbered C++ examples are built against it with find_package(Gratin), as a user builds them.
 set(package_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
 add_test(NAME package.install
-         COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${package_prefix})
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${package_prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallPackage.cmake)
 set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP package)
 add_test(NAME package.out-of-tree-plugin
          COMMAND ${CMAKE_COMMAND} -DPREFIX=${package_prefix} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
@@ -219,59 +220,50 @@ add_test(NAME package.out-of-tree-plugin
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/OutOfTreePlugin.cmake)
 set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" TIMEOUT 300
                      FIXTURES_REQUIRED package)
-# gratin_cxx_example(NAME BASELINE [STDOUT regex] ARGS ...): Examples/Cxx/NAME, its image
-# ({output} in ARGS) compared with BASELINE.
-function(gratin_cxx_example name baseline)
+# gratin_example(cxx|python NAME BASELINE [STDOUT regex] ARGS ...): Examples/Cxx/NAME built
+# against the installed package, or Examples/Python/NAME.py run against the installed module;
+# its image ({output} in ARGS) compared with BASELINE.
+function(gratin_example language name baseline)
     cmake_parse_arguments(T "" "STDOUT" "ARGS" ${ARGN})
     list(JOIN T_ARGS "%%" args)
-    set(stdout "")
+    set(common "-DARGS=${args}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/package/${name}.png
+               -DBASELINE=${baseline} -DTHRESHOLD=0.005 -DGRATIN=${gratin})
     if(T_STDOUT)
-        set(stdout "-DSTDOUT=${T_STDOUT}")
+        list(APPEND common "-DSTDOUT=${T_STDOUT}")
     endif()
-    add_test(NAME example.cxx.${name}
-             COMMAND ${CMAKE_COMMAND} -DPREFIX=${package_prefix} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package/${name} -DGRATIN=${gratin}
-                     -DEXAMPLE=${name} "-DARGS=${args}" ${stdout}
-                     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/package/${name}.png
-                     -DBASELINE=${baseline} -DTHRESHOLD=0.005
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CxxExample.cmake)
-    set_tests_properties(example.cxx.${name} PROPERTIES LABELS "package;gl;example" TIMEOUT 300
-                         FIXTURES_REQUIRED package)
+    if(language STREQUAL "cxx")
+        set(run -DPREFIX=${package_prefix} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package/${name} -DEXAMPLE=${name}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/CxxExample.cmake)
+    else()
+        set(run -DPYTHON=${Python3_EXECUTABLE} -DSITE=${package_prefix}/${GRATIN_PYTHON_SITE_DIR}
+                -DSCRIPT=${CMAKE_SOURCE_DIR}/Examples/Python/${name}.py
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/PythonExample.cmake)
+    endif()
+    add_test(NAME example.${language}.${name} COMMAND ${CMAKE_COMMAND} ${common} ${run})
+    set_tests_properties(example.${language}.${name} PROPERTIES
+        LABELS "package;gl;example;${language}" TIMEOUT 300 FIXTURES_REQUIRED package)
 endfunction()
-gratin_cxx_example(01-MeshGBufferLambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
-    STDOUT "moving the light re-ran 1 node"
-    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 256)
-gratin_cxx_example(02-VtkFilterInAPipeline ${baselines}/cxx-02-vtk-filter-in-a-pipeline.png
-    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png {output})
-gratin_cxx_example(03-SceneNodeWithScalarBar ${baselines}/cxx-03-scene-node-with-scalar-bar.png
+set(statue ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp)
+set(cat ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png)
+gratin_example(cxx 01-MeshGBufferLambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
+    STDOUT "moving the light re-ran 1 node" ARGS ${statue} {output} 256)
+gratin_example(cxx 02-VtkFilterInAPipeline ${baselines}/cxx-02-vtk-filter-in-a-pipeline.png
+    ARGS ${cat} {output})
+gratin_example(cxx 03-SceneNodeWithScalarBar ${baselines}/cxx-03-scene-node-with-scalar-bar.png
     ARGS ${pipelines}/relief-map.gratin {output})
-gratin_cxx_example(04-InteractiveCamera ${baselines}/cxx-04-interactive-camera.png
-    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 3)
-# gratin_python_example(SCRIPT BASELINE [STDOUT regex] ARGS ...): Examples/Python/SCRIPT.py run
-# against the installed module.
-function(gratin_python_example name baseline)
-    cmake_parse_arguments(T "" "STDOUT" "ARGS" ${ARGN})
-    list(JOIN T_ARGS "%%" args)
-    set(stdout "")
-    if(T_STDOUT)
-        set(stdout "-DSTDOUT=${T_STDOUT}")
-    endif()
-    add_test(NAME example.python.${name}
-             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
-                     -DSITE=${package_prefix}/${GRATIN_PYTHON_SITE_DIR}
-                     -DSCRIPT=${CMAKE_SOURCE_DIR}/Examples/Python/${name}.py "-DARGS=${args}"
-                     ${stdout} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/package/${name}.png
-                     -DBASELINE=${baseline} -DTHRESHOLD=0.005 -DGRATIN=${gratin}
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/PythonExample.cmake)
-    set_tests_properties(example.python.${name} PROPERTIES LABELS "package;gl;example;python"
-                         TIMEOUT 300 FIXTURES_REQUIRED package)
-endfunction()
-# The mirror of the C++ example: the same picture, so the same baseline.
-gratin_python_example(01_mesh_gbuffer_lambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
-    STDOUT "moving the light re-ran 1 node"
-    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp {output} 256)
-gratin_python_example(02_vtk_numpy ${baselines}/python-02-vtk-numpy.png
-    ARGS ${CMAKE_SOURCE_DIR}/Testing/Data/chelsea-240.png {output})
+gratin_example(cxx 04-InteractiveCamera ${baselines}/cxx-04-interactive-camera.png
+    ARGS ${statue} {output} 3)
+if(GRATIN_BUILD_PYTHON)
+    # The Python mirrors of the C++ examples draw the same pictures: the same baselines.
+    gratin_example(python 01_mesh_gbuffer_lambert ${baselines}/cxx-01-mesh-gbuffer-lambert.png
+        STDOUT "moving the light re-ran 1 node" ARGS ${statue} {output} 256)
+    gratin_example(python 02_vtk_numpy ${baselines}/python-02-vtk-numpy.png ARGS ${cat} {output})
+    gratin_example(python 03_legend_over_relief ${baselines}/cxx-03-scene-node-with-scalar-bar.png
+        ARGS ${pipelines}/relief-map.gratin {output})
+    gratin_example(python 04_interactive_camera ${baselines}/cxx-04-interactive-camera.png
+        ARGS ${statue} {output} 3)
+endif()
 gratin_regression_test(diffusion ${pipelines}/diffusion.gratin ${baselines}/diffusion.png)
 gratin_regression_test(color-transfer ${pipelines}/color-transfer.gratin ${baselines}/color-transfer.png)
 gratin_regression_test(fft-lowpass ${pipelines}/fft-lowpass.gratin ${baselines}/fft-lowpass.png)

@@ -104,6 +104,18 @@ TEST_F(PipelineTest, AnImageFromMemoryGoesThroughAndComesBackTopRowFirst) {
     EXPECT_THROW(p.node<nodes::ImageInputNode>("photo").setImage(Image()), Error);
 }
 
+TEST_F(PipelineTest, RenderedImagesComeBackTopRowFirst) {
+    // Not a round trip (which a flip on both ways would pass): texcoord.y is 1 at the top.
+    Pipeline p;
+    p.setSize({3, 8});
+    auto& height = p.add<GenericImageNode>("height");
+    height.setPortNames({}, {"y"});
+    height.setSource(gl::ShaderStage::Fragment, "void main() { y = vec4(texcoord.y); }\n");
+    const Image out = p.render("height");
+    EXPECT_NEAR(out.pixel(1, 0)[0], 15.f / 16.f, 1e-6f) << "row 0 is the top one";
+    EXPECT_NEAR(out.pixel(1, 7)[0], 1.f / 16.f, 1e-6f);
+}
+
 TEST_F(PipelineTest, MistakesAreErrorsThatSayWhatAndWhere) {
     Pipeline p;
     p.addImage("photo", gradient(4, 4));

@@ -36,6 +36,26 @@ def test_a_numpy_image_goes_through_and_comes_back_top_row_first():
     np.testing.assert_allclose(out, 2 * image, atol=1e-5)
 
 
+def test_rendered_arrays_start_at_the_top_row():
+    # Not a round trip (which a flip on both ways would pass): texcoord.y is 1 at the top.
+    p = gratin.Pipeline()
+    p.size = (3, 8)
+    height = p.add("gratin.generic.image", "height")
+    height.set_ports([], ["y"])
+    height.set_source("fragment", "void main() { y = vec4(texcoord.y); }\n")
+    out = p.render("height")
+    assert out[0, 1, 0] == pytest.approx(15 / 16) and out[7, 1, 0] == pytest.approx(1 / 16)
+
+
+def test_numpy_scalars_are_values():
+    p = gratin.Pipeline()
+    p.add_image("photo", np.ones((2, 2), np.float32))
+    scaled(p).set("k", np.float32(0.5))
+    assert p.render("gain")[0, 0, 0] == pytest.approx(0.5)
+    p.set("gain.k", np.int64(2))
+    assert p.render("gain")[0, 0, 0] == pytest.approx(2.0)
+
+
 def test_eight_bit_arrays_are_srgb_and_grey_arrays_fill_rgb():
     p = gratin.Pipeline()
     p.add_image("photo", np.full((2, 3), 188, np.uint8))

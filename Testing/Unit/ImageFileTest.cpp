@@ -684,5 +684,31 @@ TEST_F(ImageFileTest, WriteReplacesAnExistingFile) {
     EXPECT_TRUE(temporaries().empty());
 }
 
+TEST(ImageFromInterleaved, GreyAlphaSrgbAndRowOrderAreAsDeclared) {
+    // 2x2, grey + alpha, 8-bit, VTK's row order: the first two values pairs are the bottom row.
+    const std::vector<float> values = {188, 255, 0, 0, 255, 128, 10, 51};
+    const Image image = imageFromInterleaved(
+        values.data(), values.size(),
+        {.width = 2, .height = 2, .channels = 2, .srgb8 = true, .bottomRowFirst = true});
+    EXPECT_NEAR(image.pixel(0, 1)[0], srgbToLinear(188.f / 255.f), 1e-7f) << "bottom row";
+    EXPECT_EQ(image.pixel(0, 1)[1], image.pixel(0, 1)[0]) << "grey fills G and B";
+    EXPECT_FLOAT_EQ(image.pixel(0, 1)[3], 1.f);
+    EXPECT_FLOAT_EQ(image.pixel(0, 0)[0], 1.f) << "the top row comes last";
+    EXPECT_NEAR(image.pixel(0, 0)[3], 128.f / 255.f, 1e-7f) << "alpha stays linear";
+    // Values as they are, top row first; a missing alpha is 1.
+    const std::vector<float> rgb = {1500.f, -2.f, 0.25f};
+    const Image dem =
+        imageFromInterleaved(rgb.data(), rgb.size(), {.width = 1, .height = 1, .channels = 3});
+    EXPECT_FLOAT_EQ(dem.pixel(0, 0)[0], 1500.f);
+    EXPECT_FLOAT_EQ(dem.pixel(0, 0)[1], -2.f);
+    EXPECT_FLOAT_EQ(dem.pixel(0, 0)[3], 1.f);
+    EXPECT_THROW(
+        imageFromInterleaved(rgb.data(), rgb.size(), {.width = 2, .height = 1, .channels = 3}),
+        Error);
+    EXPECT_THROW(
+        imageFromInterleaved(rgb.data(), rgb.size(), {.width = 1, .height = 1, .channels = 5}),
+        Error);
+}
+
 }  // namespace
 }  // namespace gratin

@@ -25,13 +25,13 @@ bool assign(Graph& graph, const std::string& target, const std::string& value) {
             node->setSetting(name, text);
             return false;
         }
-        bool replaced = false;
-        if (const Parameter* p = node->parameters().find(name); p && p->isAnimated()) {
-            for (int component : p->animatedComponents())
-                node->parameters().setCurve(name, component, Curve());
-            replaced = true;
-        }
-        node->parameters().setValueFromText(name, value);
+        // Parsed first: a value that does not fit leaves the keyframes as they were.
+        const Parameter& p = node->parameters().at(name);
+        const std::vector<double> components = p.parse(value);
+        const bool replaced = p.isAnimated();
+        for (int component : p.animatedComponents())
+            node->parameters().setCurve(name, component, Curve());
+        node->parameters().setValue(name, components);
         return replaced;
     } catch (const Error& e) {
         throw Error(e.message(), ErrorContext{.node = nodeName});

@@ -191,14 +191,20 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(Options options) {
 
 HeadlessContext::~HeadlessContext() {
     if (!m_egl) return;
-    eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    // Released only when it is the current one: another API's may be (a window's, restored
+    // by a Pipeline sharing its thread), and stays.
+    if (eglGetCurrentContext() == m_egl->context)
+        eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(m_egl->display, m_egl->context);
     // No eglTerminate: EGL hands out one display per device, shared by every context on it, and
     // terminating it would break another HeadlessContext still alive on the same device.
 }
 
 void HeadlessContext::makeCurrent() {
-    eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_egl->context);
+    if (eglMakeCurrent(m_egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_egl->context) != EGL_TRUE)
+        throw Error("cannot make the headless context current (" + eglErrorName(eglGetError()) +
+                    "): another API's context is current on this thread? (a GLX window: "
+                    "release it first)");
 }
 
 void HeadlessContext::releaseCurrent() {

@@ -1,5 +1,7 @@
 #include "gratin/engine/io/ImageFile.h"
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <system_error>
@@ -76,6 +78,37 @@ const std::vector<std::string>& writableImageExtensions() {
 float linearToSrgb(float linear) {
     const double v = linear;
     return float(v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055);
+}
+
+Image imageFromInterleaved(const float* values, std::size_t count,
+                           const InterleavedLayout& layout) {
+    const int c = layout.channels;
+    if (c < 1 || c > 4)
+        throw Error("an image has 1 to 4 channels per pixel, got " + std::to_string(c));
+    if (layout.width < 1 || layout.height < 1 ||
+        count != std::size_t(layout.width) * std::size_t(layout.height) * std::size_t(c))
+        throw Error("an image of " + std::to_string(layout.width) + "x" +
+                    std::to_string(layout.height) + " with " + std::to_string(c) +
+                    " channels needs that many values, got " + std::to_string(count));
+    const bool alpha = c == 2 || c == 4;
+    const int colours = alpha ? c - 1 : c;
+    std::array<float, 256> decode{};
+    if (layout.srgb8)
+        for (int i = 0; i < 256; ++i) decode[std::size_t(i)] = srgbToLinear(float(i) / 255.f);
+    Image image(layout.width, layout.height);
+    for (int y = 0; y < layout.height; ++y) {
+        const int row = layout.bottomRowFirst ? layout.height - 1 - y : y;
+        for (int x = 0; x < layout.width; ++x) {
+            const float* in =
+                values + (std::size_t(y) * std::size_t(layout.width) + std::size_t(x)) * c;
+            float* out = image.pixel(x, row);
+            for (int k = 0; k < colours; ++k)
+                out[k] = layout.srgb8 ? decode[std::size_t(std::clamp(int(in[k]), 0, 255))] : in[k];
+            if (colours == 1) out[1] = out[2] = out[0];
+            out[3] = alpha ? (layout.srgb8 ? in[c - 1] / 255.f : in[c - 1]) : 1.f;
+        }
+    }
+    return image;
 }
 
 float srgbToLinear(float encoded) {

@@ -38,6 +38,11 @@ struct PipelineOptions {
     /** Also the node files and plugins of NodeLibrary::searchPath() (the filters, the terrain
      *  nodes...); the types built into the engine and Nodes/ are always there. */
     bool nodeLibrary = true;
+    /** Share the thread with other APIs' contexts (VTK's windows, from Python where no one
+     *  calls releaseContext()): each call puts the context current on the thread aside, makes
+     *  the pipeline's current, and makes the caller's current again at the end (none if none
+     *  was). Without it the pipeline's context stays current between calls. */
+    bool restoreCallersContext = false;
 };
 
 /**
@@ -156,6 +161,9 @@ private:
                     " node, not the class asked for");
     }
     void loadTypes(const Options& options);
+    /** The context current for one call; the caller's made current again after the outermost
+     *  one when asked (PipelineOptions::restoreCallersContext). */
+    class CallScope;
 
     // Declared in the order of construction; destroyed backwards: the graph's GL objects go
     // while the context lives and is current.
@@ -163,6 +171,8 @@ private:
     std::unique_ptr<NodeRegistry> m_registry;
     std::vector<std::string> m_libraryErrors;
     std::unique_ptr<Graph> m_graph;
+    bool m_restoreCallersContext = false;
+    int m_callDepth = 0;
 };
 
 }  // namespace gratin

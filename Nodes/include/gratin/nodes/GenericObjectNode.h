@@ -53,6 +53,7 @@ private:
     std::string m_file;
     std::string m_loaded;
     std::unique_ptr<MeshData> m_given;  ///< setMeshData()'s, drawn instead of a file
+    bool m_givenUploaded = false;       ///< m_mesh holds m_given
     bool m_cameraChosen = false;        ///< by code, file or trackball: not framed over
     std::unique_ptr<gl::Mesh> m_mesh;
     std::string m_summary;  ///< describeMesh() of m_loaded

@@ -74,6 +74,22 @@ void writeImage(const std::string& path, const Image& image);
 /** @brief The extensions writeImage() accepts, lower case without dots: "exr", "png". */
 const std::vector<std::string>& writableImageExtensions();
 
+/** @brief How interleaved pixel values are laid out (imageFromInterleaved()). */
+struct InterleavedLayout {
+    int width = 0;
+    int height = 0;
+    int channels = 4;             ///< 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+    bool srgb8 = false;           ///< values 0..255: colour sRGB-encoded, alpha / 255
+    bool bottomRowFirst = false;  ///< VTK's order (and GL's); else top row first
+};
+
+/**
+ * @brief An RGBA image of interleaved values (a numpy array, a VTK array, decoded file rows):
+ *        grey fills R, G and B, a missing alpha is 1, 8-bit sRGB colour is decoded to linear.
+ * @throws Error for a channel count outside 1..4 or a size that does not match the values.
+ */
+Image imageFromInterleaved(const float* values, std::size_t count, const InterleavedLayout& layout);
+
 /**
  * @brief Linear to sRGB transfer function (IEC 61966-2-1), on one component in [0,1]. Outside
  *        that range the curve extends (linear segment below 0, power segment above 1).

@@ -17,8 +17,11 @@ class Pipeline;
  *        are the filter's input ports, in the order they were added, and one node's output is
  *        its output. The usual VTK semantics hold: SetInputConnection() on the ports, setters
  *        that call Modified(), Update() that re-runs only what changed (Gratin's own dirty
- *        tracking inside: a parameter edit re-runs what the parameter reaches, nothing is
- *        uploaded again unless an input changed).
+ *        tracking inside: a parameter edit re-runs what the parameter reaches, and an input is
+ *        uploaded again only when its VTK MTime changed). The output's size is the one Gratin
+ *        gives the output node: on the first update and when an input's size changes, it is
+ *        found by one evaluation on blank images of the new sizes. The output keeps the first
+ *        input's origin, and its spacing stretched to the output's size.
  *
  *     vtkNew<vtkPNGReader> reader;                     // any 2D image source
  *     vtkNew<vtkGratinImageFilter> shading;
