@@ -188,6 +188,42 @@ TEST_F(PipelineTest, AFileLoadsRendersAndSavesWithTheSameResultAsBuiltInCode) {
     }
 }
 
+TEST_F(PipelineTest, NodesInsideAGroupAreEditedInTheirOwnGraph) {
+    Pipeline p(std::string(GRATIN_EXAMPLES_DIR) + "/pipelines/sharpen.gratin");
+    const std::size_t outer = p.graph().nodeCount();
+    EXPECT_NE(p.node("sharpen/unsharp").name(), "");
+    // Across graphs is refused, naming why; nothing of the outer graph is touched.
+    try {
+        p.connect("photo", "sharpen/unsharp.image");
+        FAIL() << "an edge from outside into a group connected";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not in the same graph"), std::string::npos)
+            << e.what();
+    }
+    // Inside the group: its own graph loses the node, the outer graph keeps all of its own.
+    p.remove("sharpen/soften");
+    EXPECT_EQ(p.graph().nodeCount(), outer);
+    EXPECT_NE(p.graph().findNode("photo"), nullptr);
+    EXPECT_THROW(p.node("sharpen/soften"), Error);
+}
+
+TEST_F(PipelineTest, AValueThatDoesNotFitLeavesTheKeyframes) {
+    Pipeline p;
+    p.addImage("photo", gradient(2, 2));
+    auto& tint = addShading(p, "tint", "texture(img, texcoord) * gain");
+    Keyframe a, b;
+    a.time = 0.0;
+    a.value = 0.0;
+    b.time = 1.0;
+    b.value = 2.0;
+    tint.parameters().setCurve("gain", 0, Curve({a, b}));
+    EXPECT_THROW(p.set("tint.gain", "lots"), Error);
+    EXPECT_TRUE(tint.parameters().at("gain").isAnimated()) << "the curve survives a bad value";
+    p.set("tint.gain", "3");
+    EXPECT_FALSE(tint.parameters().at("gain").isAnimated()) << "a constant replaces it";
+    EXPECT_EQ(tint.parameters().at("gain").component(0), 3.0);
+}
+
 TEST_F(PipelineTest, TwoPipelinesLiveSideBySideAndDieInAnyOrder) {
     auto a = std::make_unique<Pipeline>();
     auto b = std::make_unique<Pipeline>();
