@@ -88,12 +88,12 @@ const gl::Mesh& GenericObjectNode::mesh() {
 
 void GenericObjectNode::adopt(const MeshData& data, const std::string& source) {
     m_mesh = std::make_unique<gl::Mesh>(data);
+    m_bounds = bounds(data);
     m_summary = describeMesh(*m_mesh, data);
     logInfo(source + ": " + m_summary);
     if (!m_cameraChosen) {
         Camera framed = camera();
-        const auto [lo, hi] = bounds(data);
-        framed.fit(lo, hi);
+        framed.fit(m_bounds.first, m_bounds.second);
         frameCamera(framed);
         m_cameraChosen = true;  // framed once; from now on the camera is the user's
     }
@@ -113,6 +113,11 @@ std::string GenericObjectNode::summary() const {
     // What was read: a mesh is read at the node's first run, never for a description.
     const bool current = m_given || m_loaded == resolvePath(m_file);
     return m_mesh && current ? m_summary : std::string();
+}
+
+std::optional<std::pair<glm::vec3, glm::vec3>> GenericObjectNode::meshBounds() const {
+    if (!m_mesh) return std::nullopt;
+    return m_bounds;
 }
 
 void GenericObjectNode::releaseMesh() {

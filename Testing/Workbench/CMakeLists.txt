@@ -35,6 +35,7 @@ foreach(test_function
         genericNodeSpecMakesANodeAndNamesWhatIsWrong
         aPluginNodeWithAFileGetsAPickerAndItsPathFollowsSaveAs
         undoWithTheStatueInThePipelineReadsNoFile
+        frameAllFramesTheMeshAndAnotherMeshIsFramedAnew
         aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue
         aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})

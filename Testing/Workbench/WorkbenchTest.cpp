@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -32,6 +33,7 @@
 #include "graph/GraphView.h"
 #include "graph/NodeLibraryPanel.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/Program.h"
@@ -50,6 +52,7 @@
 #include "viewer/ViewControls.h"
 #include "viewer/ViewSettings.h"
 #include "viewer/ViewerPanel.h"
+#include "viewer/ViewerWidget.h"
 
 using namespace gratin;
 using namespace gratin::workbench;
@@ -863,6 +866,55 @@ private slots:
         QCOMPARE(field->text().toStdString(), port);
         QCOMPARE(doc.node(proxy)->settings().at("port").text(), port);
         QVERIFY(!doc.undoStack().canUndo());
+    }
+
+    /** Issue 17: F (or the view's menu) frames the mesh again, undoably; another mesh file is
+     *  framed anew, so the view is not left black. */
+    void frameAllFramesTheMeshAndAnotherMeshIsFramedAnew() {
+        auto w = window(kExamples + "object.gratin");
+        Document& doc = w->document();
+        w->scene().selectNodes({"angel"});
+        settle();
+        auto* mesh = dynamic_cast<GenericMeshNode*>(doc.node("angel"));
+        QVERIFY(mesh && mesh->meshBounds());
+        ViewerWidget* viewer = w->viewer().viewer();
+        QCOMPARE(viewer->source().node, QString("angel"));
+        // Lost: the statue far off to the side, as after a wild pan.
+        Camera lost = mesh->camera();
+        lost.target += glm::vec3(5000.f, 0.f, 0.f);
+        doc.setCamera("angel", lost);
+        settle();
+        Camera framed = lost;
+        framed.fit(mesh->meshBounds()->first, mesh->meshBounds()->second);
+        viewer->setFocus();
+        QTest::keyClick(viewer, Qt::Key_F);
+        settle();
+        QCOMPARE(mesh->camera(), framed);
+        doc.undoStack().undo();
+        settle();
+        QCOMPARE(mesh->camera(), lost);
+        // The same from the menu of a right click that does not drag.
+        QTest::mouseClick(viewer, Qt::RightButton, {}, QPoint(40, 40));
+        settle();
+        auto* menu = viewer->findChild<QMenu*>("viewMenu");
+        QVERIFY(menu);
+        auto* frameAll = menu->findChild<QAction*>("frameAll");
+        QVERIFY(frameAll && frameAll->isEnabled());
+        frameAll->trigger();
+        menu->close();
+        settle();
+        QCOMPARE(mesh->camera(), framed);
+        // Another mesh, a thousand times smaller: framed anew, and drawn.
+        doc.setSetting("angel", "mesh", GRATIN_SOURCE_DIR "/Testing/Data/tetrahedron.obj");
+        settle();
+        QVERIFY2(mesh->camera().distance < 20.f,
+                 qPrintable(QString::number(mesh->camera().distance)));
+        doc.gpu().makeCurrent();
+        const Image shown = gl::readbackImage(*doc.texture("angel", 0));
+        int covered = 0;
+        for (std::size_t i = 3; i < shown.pixels.size(); i += 4) covered += shown.pixels[i] > 0.5f;
+        QVERIFY2(covered > int(shown.pixels.size() / 4) / 20, qPrintable(QString::number(covered)));
+        doc.undoStack().setClean();
     }
 
     /** Issue 10: with the statue in the pipeline, undo re-reads no file and recompiles nothing

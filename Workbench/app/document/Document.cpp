@@ -255,7 +255,8 @@ void Document::setSource(const QString& nodeName, gl::ShaderStage stage, const Q
         new SourceCommand(*this, nodeName, stage, generic->source(stage), code.toStdString()));
 }
 
-void Document::setCamera(const QString& nodeName, const Camera& camera, const QStringList& linked) {
+void Document::setCamera(const QString& nodeName, const Camera& camera, const QStringList& linked,
+                         const QString& label) {
     Cameras before, after;
     for (const QString& name : QStringList{nodeName} + linked) {
         auto* mesh = dynamic_cast<GenericMeshNode*>(&requireNode(name));
@@ -263,7 +264,7 @@ void Document::setCamera(const QString& nodeName, const Camera& camera, const QS
         before.insert(name, mesh->camera());
         after.insert(name, camera);
     }
-    m_undo.push(new CameraCommand(*this, nodeName, before, after));
+    m_undo.push(new CameraCommand(*this, nodeName, before, after, label));
 }
 
 void Document::setTimeline(const Timeline& timeline) {

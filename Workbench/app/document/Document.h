@@ -80,8 +80,10 @@ public:
     void setCurve(const QString& node, const QString& parameter, int component, const Curve& curve);
     void setSource(const QString& node, gl::ShaderStage stage, const QString& code);
     /** @brief Sets the camera of mesh node @p node, and of the mesh nodes @p linked (views of a
-     *         comparison), as one edit. */
-    void setCamera(const QString& node, const Camera& camera, const QStringList& linked = {});
+     *         comparison), as one edit. Drags merge into one undo step; @p label ("Frame %1")
+     *         names a step of its own that never merges. */
+    void setCamera(const QString& node, const Camera& camera, const QStringList& linked = {},
+                   const QString& label = {});
     void setTimeline(const Timeline& timeline);
     /** @brief Sets declared setting @p setting of node @p name from its text. */
     void setSetting(const QString& name, const QString& setting, const QString& value);

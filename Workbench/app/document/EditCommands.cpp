@@ -104,9 +104,12 @@ bool SourceCommand::sameTarget(const ValueCommand& other) const {
            static_cast<const SourceCommand&>(other).m_stage == m_stage;
 }
 
-CameraCommand::CameraCommand(Document& doc, QString node, Cameras before, Cameras after)
-    : ValueCommand(doc, QObject::tr("Move the camera of %1").arg(node), node, std::move(before),
-                   std::move(after)) {}
+CameraCommand::CameraCommand(Document& doc, QString node, Cameras before, Cameras after,
+                             QString label)
+    : ValueCommand(
+          doc, label.isEmpty() ? QObject::tr("Move the camera of %1").arg(node) : label.arg(node),
+          node, std::move(before), std::move(after)),
+      m_ownStep(!label.isEmpty()) {}
 
 void CameraCommand::set(const Cameras& cameras) {
     for (auto it = cameras.begin(); it != cameras.end(); ++it) {

@@ -137,9 +137,12 @@ private:
 using Cameras = QHash<QString, Camera>;
 class CameraCommand : public ValueCommand<Cameras, 4> {
 public:
-    CameraCommand(Document& doc, QString node, Cameras before, Cameras after);
+    /** @p label: a step of its own, never merged with the drags around it; empty: a drag. */
+    CameraCommand(Document& doc, QString node, Cameras before, Cameras after, QString label = {});
+    int id() const override { return m_ownStep ? -1 : ValueCommand::id(); }
 
 private:
+    bool m_ownStep;
     void set(const Cameras& cameras) override;
 };
 

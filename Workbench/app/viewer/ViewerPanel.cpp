@@ -27,7 +27,8 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
     m_probe->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto* fit = new QToolButton;
     fit->setText(tr("Fit"));
-    fit->setToolTip(tr("Fit the image in the view (F)"));
+    fit->setObjectName("fitView");
+    fit->setToolTip(tr("Fit the image in the view, or frame a mesh with its node's camera (F)"));
     auto* one = new QToolButton;
     one->setText(tr("1:1"));
     one->setToolTip(tr("One texel per screen pixel (1)"));
@@ -49,7 +50,7 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
     m_colourBar->hide();
 
     connect(m_selector, &SourceSelector::sourceChanged, m_viewer, &ViewerWidget::setSource);
-    connect(fit, &QToolButton::clicked, m_viewer, &ViewerWidget::fit);
+    connect(fit, &QToolButton::clicked, m_viewer, &ViewerWidget::fitView);
     connect(one, &QToolButton::clicked, m_viewer, &ViewerWidget::oneToOne);
     connect(m_settings, &ViewSettingsBar::settingsChanged, this, [this](const ViewSettings& s) {
         m_viewer->setSettings(s);

@@ -1,5 +1,6 @@
 #include "viewer/ViewerWidget.h"
 
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <cmath>
@@ -164,16 +165,49 @@ bool ViewerWidget::showsCamera() {
     return dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node)) != nullptr;
 }
 
-void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change) {
+void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change, const QString& step) {
     auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
     if (!mesh) return;
     Camera camera = mesh->camera();
     change(camera);
-    m_doc.setCamera(m_source.node, camera, m_cameraLinks ? m_cameraLinks() : QStringList());
+    m_doc.setCamera(m_source.node, camera, m_cameraLinks ? m_cameraLinks() : QStringList(), step);
+}
+
+void ViewerWidget::fitView() {
+    auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
+    if (!mesh) {
+        fit();
+        return;
+    }
+    if (const auto box = mesh->meshBounds())
+        changeCamera([&](Camera& c) { c.fit(box->first, box->second); }, tr("Frame %1"));
+}
+
+void ViewerWidget::showViewMenu(QPoint at) {
+    auto* menu = new QMenu(this);
+    menu->setObjectName("viewMenu");
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    auto add = [&](const QString& text, const QKeySequence& key, const char* name, auto slot) {
+        QAction* action = menu->addAction(text);
+        action->setShortcut(key);  // shown in the menu; the keys themselves are keyPressEvent's
+        action->setObjectName(name);
+        connect(action, &QAction::triggered, this, slot);
+        return action;
+    };
+    if (showsCamera()) {
+        auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
+        add(tr("Frame all"), QKeySequence(Qt::Key_F), "frameAll", &ViewerWidget::fitView)
+            ->setEnabled(mesh->meshBounds().has_value());
+    } else {
+        add(tr("Fit"), QKeySequence(Qt::Key_F), "fit", &ViewerWidget::fit);
+        add(tr("1:1"), QKeySequence(Qt::Key_1), "oneToOne", &ViewerWidget::oneToOne);
+    }
+    menu->popup(mapToGlobal(at));
 }
 
 void ViewerWidget::mousePressEvent(QMouseEvent* event) {
     m_lastMouse = event->position();
+    m_pressPosition = event->position();
     m_dragButton = event->button();
 }
 
@@ -195,7 +229,10 @@ void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
     emit probeMoved(*m_probeTexel);
 }
 
-void ViewerWidget::mouseReleaseEvent(QMouseEvent*) {
+void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
+    const bool click = (event->position() - m_pressPosition).manhattanLength() < 4.0;
+    if (event->button() == Qt::RightButton && m_dragButton == Qt::RightButton && click)
+        showViewMenu(event->position().toPoint());
     m_dragButton = Qt::NoButton;
 }
 
@@ -213,7 +250,7 @@ void ViewerWidget::wheelEvent(QWheelEvent* event) {
 
 void ViewerWidget::keyPressEvent(QKeyEvent* event) {
     if (event->key() == Qt::Key_F)
-        fit();
+        fitView();
     else if (event->key() == Qt::Key_1)
         oneToOne();
     else

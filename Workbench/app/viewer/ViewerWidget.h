@@ -34,7 +34,8 @@ struct ProbeSample {
  * @brief Shows one output of one node, drawn from the engine texture in this widget's context
  *        (same share group, no readback). Images: drag to pan, wheel to zoom at the cursor, F to
  *        fit, 1 for 1:1. Object and grid nodes: drag orbits their camera, right drag pans, wheel
- *        zooms — the camera belongs to the node and is saved with it. Hovering probes a texel
+ *        zooms, F frames the mesh — the camera belongs to the node and is saved with it. A right
+ *        click without a drag opens the view's menu. Hovering probes a texel
  *        (one 16-byte read of that texel). With a second output set, an A/B wipe shows it right
  *        of the wipe line.
  */
@@ -62,6 +63,12 @@ public:
     /** @brief Shows the whole output, and keeps doing so as the widget or output resizes. */
     void fit();
     void oneToOne();
+    /** @brief F, the Fit button and the menu's first item: a mesh node's camera frames its mesh
+     *         (undoably, with the linked views); an image is fitted. */
+    void fitView();
+    /** @brief The view's menu (a right click that does not drag): Frame all for a mesh node,
+     *         Fit and 1:1 for an image. */
+    void showViewMenu(QPoint at);
 
     /** @brief Probes level-0 texel coordinates @p texel (views of a comparison share it). */
     void probeAt(QPointF texel);
@@ -99,7 +106,9 @@ private:
     void applyView(QPointF centre, double zoom);
     void updateProbe();
     bool showsCamera();
-    void changeCamera(const std::function<void(Camera&)>& change);
+    /** Changes the shown mesh node's camera, and the linked views'; @p step names an undo
+     *  step of its own ("Frame all"), else the change merges with the drag it belongs to. */
+    void changeCamera(const std::function<void(Camera&)>& change, const QString& step = {});
 
     Document& m_doc;
     OutputRef m_source, m_wipeSource;
@@ -111,6 +120,7 @@ private:
     std::optional<QPointF> m_probeTexel;
     std::optional<ProbeSample> m_probe;
     QPointF m_lastMouse;
+    QPointF m_pressPosition;  // a right click that moved less than a few pixels opens the menu
     Qt::MouseButton m_dragButton = Qt::NoButton;
     std::function<QStringList()> m_cameraLinks;
 };

@@ -38,6 +38,7 @@ public:
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
     std::string summary() const override;
+    std::optional<std::pair<glm::vec3, glm::vec3>> meshBounds() const override;
 
 protected:
     const gl::Mesh& mesh() override;
@@ -56,7 +57,8 @@ private:
     bool m_givenUploaded = false;       ///< m_mesh holds m_given
     bool m_cameraChosen = false;        ///< by code, file or trackball: not framed over
     std::unique_ptr<gl::Mesh> m_mesh;
-    std::string m_summary;  ///< describeMesh() of m_loaded
+    std::string m_summary;                       ///< describeMesh() of m_loaded
+    std::pair<glm::vec3, glm::vec3> m_bounds{};  ///< of the mesh in m_mesh
 };
 
 }  // namespace gratin::nodes

@@ -22,6 +22,10 @@ public:
     int resolution() const { return m_resolution; }
     /** @brief Quads per side, 1 to kMaxResolution (throws Error otherwise). */
     void setResolution(int quadsPerSide);
+    /** @brief The flat grid's square; a displacement in the shaders is not known here. */
+    std::optional<std::pair<glm::vec3, glm::vec3>> meshBounds() const override {
+        return std::pair{glm::vec3(-1.f, -1.f, 0.f), glm::vec3(1.f, 1.f, 0.f)};
+    }
 
 protected:
     const gl::Mesh& mesh() override;

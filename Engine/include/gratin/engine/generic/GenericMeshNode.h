@@ -1,6 +1,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include "gratin/engine/core/Camera.h"
 #include "gratin/engine/generic/GenericNode.h"
@@ -37,6 +39,12 @@ public:
     /** @brief The camera chosen by code, a pipeline file or the user's trackball: a node that
      *         frames what it draws keeps it (cameraChosen()). Marks the node dirty. */
     void setCamera(const Camera& camera);
+    /** @brief What "Frame all" frames: the mesh's box before the shaders move it (lo, hi);
+     *         nullopt while the node has none (before its first run, or a kind that cannot
+     *         tell). */
+    virtual std::optional<std::pair<glm::vec3, glm::vec3>> meshBounds() const {
+        return std::nullopt;
+    }
 
     void apply() override;
     void clean() override;
