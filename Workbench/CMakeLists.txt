@@ -25,6 +25,7 @@ add_library(gratin-workbench-ui STATIC
     app/document/EditCommands.cpp
     app/document/FileSettings.cpp
     app/document/GpuContext.cpp
+    app/document/TemplateFiles.cpp
     app/graph/GraphItems.cpp
     app/graph/GraphScene.cpp
     app/graph/GraphView.cpp
@@ -54,6 +55,9 @@ set_target_properties(gratin-workbench-ui PROPERTIES AUTOMOC ON)
 # libepoxy must come before any GL header, and Qt's headers include GL's: first in every file.
 target_precompile_headers(gratin-workbench-ui PUBLIC <epoxy/gl.h>)
 target_include_directories(gratin-workbench-ui PUBLIC app PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# Pipelines under the shipped examples open as templates (Save goes to Save As).
+target_compile_definitions(gratin-workbench-ui PRIVATE
+    GRATIN_BUNDLED_EXAMPLES="${CMAKE_SOURCE_DIR}/Examples")
 target_link_libraries(gratin-workbench-ui PUBLIC Gratin::Engine Gratin::Nodes
                       Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 

@@ -23,6 +23,7 @@ foreach(test_function
         timingsArriveForEveryNode
         keyframeToggleAnimatesAParameter
         closingAsksBeforeLosingChanges
+        anExampleOpensAsATemplateAndSaveNeverOverwritesIt
         autosaveIsOfferedForRecoveryAfterACrash
         reloadUndoAndTimelineKeepWorkTimeAndSavedState
         aRecoveryThatFailsKeepsTheAutosave
@@ -37,7 +38,8 @@ foreach(test_function
         undoWithTheStatueInThePipelineReadsNoFile
         frameAllFramesTheMeshAndAnotherMeshIsFramedAnew
         aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue
-        aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile)
+        aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile
+        theViewerOpensOnThePipelinesResult)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.
     set_tests_properties(workbench.${test_function} PROPERTIES

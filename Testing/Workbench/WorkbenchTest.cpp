@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -318,6 +319,19 @@ private slots:
         QCOMPARE(gl::readbackImage(*reopened->document().texture(max, 0)).pixels, built.pixels);
     }
 
+    /** Issue 17: an opened pipeline is shown by its result, not by its first node; selecting a
+     *  node then shows it. */
+    void theViewerOpensOnThePipelinesResult() {
+        auto w = window(kExamples + "relief-map.gratin");
+        QCOMPARE(w->viewer().viewer()->source().node, QString("relief"));
+        w->scene().selectNodes({"hillshade"});
+        settle();
+        QCOMPARE(w->viewer().viewer()->source().node, QString("hillshade"));
+        QVERIFY(w->openFile(kExamples + "object.gratin"));
+        settle();
+        QCOMPARE(w->viewer().viewer()->source().node, QString("angel"));
+    }
+
     void aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile() {
         auto w = window(kExamples + "relief-map.gratin");
         w->scene().selectNodes({"dem"});
@@ -607,6 +621,51 @@ private slots:
         QVERIFY(!QSettings().value("window/state").toByteArray().isEmpty());
         auto next = window();
         QVERIFY(next->isVisible());
+    }
+
+    /** Issue 17: a shipped example opens as a template: Save (even Return in the prompt) goes to
+     *  Save As and never overwrites it; the prompt names the file; Save As has Ctrl+Shift+S. */
+    void anExampleOpensAsATemplateAndSaveNeverOverwritesIt() {
+        const QString example = kExamples + "blend.gratin";
+        QFile file(example);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray original = file.readAll();
+        file.close();
+        auto w = window(example);
+        QVERIFY(w->isTemplate());
+        QVERIFY(w->windowTitle().contains("example"));
+        w->document().setParameter("blend", "amount", {0.3});
+        settle();
+        // The prompt names the file; its default answer (Return) is Save, which asks for a new
+        // file: the dialog is closed without one, and the example is untouched.
+        QString asked;
+        auto* poll = new QTimer;
+        QObject::connect(poll, &QTimer::timeout, [poll, &asked] {
+            for (QWidget* top : QApplication::topLevelWidgets()) {
+                if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
+                    asked = box->text();
+                    QTest::keyClick(box, Qt::Key_Return);
+                } else if (auto* dialog = qobject_cast<QFileDialog*>(top);
+                           dialog && dialog->isVisible()) {
+                    dialog->reject();
+                    poll->stop();
+                    poll->deleteLater();
+                }
+            }
+        });
+        poll->start(20);
+        QVERIFY(!w->close());  // the save was not made: the window stays
+        QVERIFY2(asked.contains("blend.gratin is an example"), qPrintable(asked));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), original);
+        file.close();
+        auto* saveAs = w->findChild<QAction*>("saveAs");
+        QVERIFY(saveAs && saveAs->shortcuts().contains(QKeySequence("Ctrl+Shift+S")));
+        // Saved elsewhere, the pipeline is the user's: no template any more.
+        QTemporaryDir dir;
+        QVERIFY(w->saveFile(dir.filePath("mine.gratin")));
+        QVERIFY(!w->isTemplate());
+        QVERIFY(!w->windowTitle().contains("example"));
     }
 
     void autosaveIsOfferedForRecoveryAfterACrash() {

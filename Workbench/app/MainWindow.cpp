@@ -16,6 +16,7 @@
 
 #include "document/Autosave.h"
 #include "document/Document.h"
+#include "document/TemplateFiles.h"
 #include "graph/GraphItems.h"
 #include "graph/GraphScene.h"
 #include "graph/GraphView.h"
@@ -163,7 +164,10 @@ void MainWindow::createMenus() {
     m_recentMenu = file->addMenu(tr("Open &recent"));
     fillRecentMenu();
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
-    file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    QAction* saveAs = file->addAction(tr("Save &as…"), this, &MainWindow::saveAs);
+    saveAs->setObjectName("saveAs");
+    // Not every platform theme gives QKeySequence::SaveAs a key: Ctrl+Shift+S everywhere.
+    saveAs->setShortcuts({QKeySequence(tr("Ctrl+Shift+S"))});
     file->addSeparator();
     file->addAction(tr("&Preferences…"), this, &MainWindow::editSettings);
     file->addSeparator();
@@ -224,14 +228,20 @@ void MainWindow::selectionChanged(const QStringList& names) {
 void MainWindow::updateTitle() {
     const QString name =
         m_doc->filePath().isEmpty() ? tr("untitled") : QFileInfo(m_doc->filePath()).fileName();
-    setWindowTitle(QString("%1[*] — Gratin").arg(name));
+    setWindowTitle(m_template ? tr("%1[*] (example: Save makes a copy) — Gratin").arg(name)
+                              : QString("%1[*] — Gratin").arg(name));
     setWindowModified(m_doc->isModified());
 }
 
 bool MainWindow::maybeSave() {
     if (!m_doc->isModified()) return true;
+    const QString name =
+        m_doc->filePath().isEmpty() ? tr("untitled") : QFileInfo(m_doc->filePath()).fileName();
+    const QString question =
+        m_template ? tr("%1 is an example: save your changes to a new file?").arg(name)
+                   : tr("Save the changes to %1?").arg(name);
     const auto answer = QMessageBox::warning(
-        this, tr("Unsaved changes"), tr("The pipeline has unsaved changes. Save them?"),
+        this, tr("Unsaved changes"), question,
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save) return save();
     return answer == QMessageBox::Discard;
@@ -252,6 +262,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::newFile() {
     if (!maybeSave()) return;
     m_doc->newPipeline();
+    m_template = false;
+    updateTitle();
     m_doc->graph().setDefaultOutputSize(
         {m_settings.defaultOutputSize.width(), m_settings.defaultOutputSize.height()});
 }
@@ -266,6 +278,8 @@ void MainWindow::open() {
 bool MainWindow::openFile(const QString& path) {
     try {
         m_doc->open(path);
+        m_template = isTemplateFile(m_doc->filePath());
+        updateTitle();
         addRecent(m_doc->filePath());
         m_view->frameAll();
         report(tr("opened %1").arg(path));
@@ -280,6 +294,8 @@ bool MainWindow::openFile(const QString& path) {
 bool MainWindow::saveFile(const QString& path) {
     try {
         m_doc->save(path);
+        m_template = false;  // saved where the user chose: theirs now
+        updateTitle();
         addRecent(m_doc->filePath());
         report(tr("saved %1").arg(path));
         return true;
@@ -292,12 +308,15 @@ bool MainWindow::saveFile(const QString& path) {
 }
 
 bool MainWindow::save() {
-    return m_doc->filePath().isEmpty() ? saveAs() : saveFile(m_doc->filePath());
+    return m_doc->filePath().isEmpty() || m_template ? saveAs() : saveFile(m_doc->filePath());
 }
 
 bool MainWindow::saveAs() {
-    QString path =
-        QFileDialog::getSaveFileName(this, tr("Save pipeline"), m_doc->filePath(), kFileFilter);
+    // A template's copy is offered in the home folder, not beside the example.
+    const QString suggested = m_template
+                                  ? QDir::home().filePath(QFileInfo(m_doc->filePath()).fileName())
+                                  : m_doc->filePath();
+    QString path = QFileDialog::getSaveFileName(this, tr("Save pipeline"), suggested, kFileFilter);
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += ".gratin";
     return saveFile(path);

@@ -54,6 +54,8 @@ public:
     /** @brief Opens @p path; on error shows it (log, status bar) and keeps the current pipeline. */
     bool openFile(const QString& path);
     bool saveFile(const QString& path);
+    /** @brief The open pipeline is a shipped example or read-only: Save goes to Save As. */
+    bool isTemplate() const { return m_template; }
     /** @brief Offers the unsaved work of sessions that crashed. */
     void offerRecovery();
     /** @brief Shows the comparison view in front. */
@@ -95,6 +97,7 @@ private:
     template <class Edit>
     void tryEdit(Edit&& edit);
 
+    bool m_template = false;
     GpuContext& m_gpu;
     std::function<std::unique_ptr<NodeRegistry>()> m_loadTypes;
     std::unique_ptr<NodeRegistry> m_registry;

@@ -72,11 +72,22 @@ void SourceSelector::refill() {
     };
     add(m_doc.graph(), "");
     const int index = m_node->findText(current.node);
-    m_node->setCurrentIndex(index >= 0 ? index : (m_node->count() ? 0 : -1));
+    m_node->setCurrentIndex(index >= 0 ? index : resultIndex());
     fillOutputs();
     if (index >= 0) m_output->setCurrentIndex(std::min(current.port, m_output->count() - 1));
     m_filling = false;
     if (source() != current) emit sourceChanged(source());
+}
+
+int SourceSelector::resultIndex() const {
+    // The pipeline's result: its last final node (the one added last among those that feed
+    // nothing), else the first node.
+    const std::vector<NodeId> sinks = m_doc.graph().sinks();
+    for (auto it = sinks.rbegin(); it != sinks.rend(); ++it)
+        if (const int i = m_node->findText(QString::fromStdString(m_doc.graph().node(*it).name()));
+            i >= 0)
+            return i;
+    return m_node->count() ? 0 : -1;
 }
 
 void SourceSelector::fillOutputs() {

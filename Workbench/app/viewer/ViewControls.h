@@ -29,6 +29,9 @@ signals:
 private:
     void refill();
     void fillOutputs();
+    /** The entry of the pipeline's result, shown when the current one is gone (a pipeline was
+     *  opened): its last final node. */
+    int resultIndex() const;
 
     Document& m_doc;
     QComboBox* m_node;
