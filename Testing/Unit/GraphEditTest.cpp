@@ -94,6 +94,7 @@ TEST(GraphEdit, EveryEditHasAnExactInverseOnStableIds) {
          [](Pipeline& p) {
              return std::make_unique<GroupEdit>(std::vector<NodeId>{p.a, p.b});
          }},
+        {"rename", [](Pipeline& p) { return std::make_unique<RenameEdit>(p.c, "lighting"); }},
     };
     for (const auto& [what, make] : edits) {
         SCOPED_TRACE(what);

@@ -234,6 +234,15 @@ TEST(Graph, NamesAreUnique) {
     EXPECT_THROW(graph.renameNode(b, "Count"), Error);
     graph.renameNode(b, "other");
     EXPECT_EQ(graph.findNode("other"), &graph.node(b));
+    // Names that paths and --set could not name are refused; the node keeps its name.
+    for (const char* bad : {"", "a/b", "a:b", " lead", "trail "})
+        EXPECT_THROW(graph.renameNode(b, bad), Error) << bad;
+    EXPECT_EQ(graph.node(b).name(), "other");
+    // A copy of "lighting 2" is "lighting 3", not "lighting 2 2".
+    graph.renameNode(a, "lighting");
+    graph.renameNode(b, "lighting 2");
+    EXPECT_EQ(graph.node(graph.addNode(countingHandle(0).createInstance(), "lighting 2")).name(),
+              "lighting 3");
 }
 
 TEST(Graph, ExceptionInApplyIsRecordedAndTheRestRuns) {

@@ -39,7 +39,8 @@ foreach(test_function
         frameAllFramesTheMeshAndAnotherMeshIsFramedAnew
         aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue
         aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile
-        theViewerOpensOnThePipelinesResult)
+        theViewerOpensOnThePipelinesResult
+        aNodeIsRenamedFromItsNameFieldUndoably)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.
     set_tests_properties(workbench.${test_function} PROPERTIES

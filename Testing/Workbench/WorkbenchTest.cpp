@@ -319,6 +319,39 @@ private slots:
         QCOMPARE(gl::readbackImage(*reopened->document().texture(max, 0)).pixels, built.pixels);
     }
 
+    /** Issue 17: a node is renamed from its name field, undoably, and stays selected and shown;
+     *  a taken or unusable name is refused and the field shows the node's name again. */
+    void aNodeIsRenamedFromItsNameFieldUndoably() {
+        auto w = window(kExamples + "deferred-shading.gratin");
+        Document& doc = w->document();
+        w->scene().selectNodes({"lighting"});
+        settle();
+        auto* name = w->parameters().findChild<QLineEdit*>("nodeName");
+        QVERIFY(name && name->isVisible());
+        QCOMPARE(name->text(), QString("lighting"));
+        const std::size_t edges = doc.graph().connections().size();
+        name->setText("key light");
+        emit name->editingFinished();
+        settle();
+        QVERIFY(doc.node("key light") && !doc.node("lighting"));
+        QCOMPARE(doc.graph().connections().size(), edges);
+        QCOMPARE(w->parameters().node(), QString("key light"));
+        QCOMPARE(w->scene().selectedNodes(), QStringList{"key light"});
+        QCOMPARE(w->viewer().viewer()->source().node, QString("key light"));
+        for (const char* refused : {"gbuffer", "a/b", ""}) {
+            name->setText(refused);
+            emit name->editingFinished();
+            settle();
+            QCOMPARE(name->text(), QString("key light"));
+            QVERIFY(doc.node("key light"));
+        }
+        QVERIFY(doc.node("gbuffer"));
+        doc.undoStack().undo();
+        settle();
+        QVERIFY(doc.node("lighting") && !doc.node("key light"));
+        doc.undoStack().setClean();
+    }
+
     /** Issue 17: an opened pipeline is shown by its result, not by its first node; selecting a
      *  node then shows it. */
     void theViewerOpensOnThePipelinesResult() {

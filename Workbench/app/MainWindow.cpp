@@ -75,6 +75,9 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
         m_viewer->followSelection(name);
     });
     connect(m_parameters, &ParameterPanel::message, this, &MainWindow::report);
+    // A renamed node stays selected (and shown) under its new name.
+    connect(m_parameters, &ParameterPanel::renamed, this,
+            [this](const QString& path) { m_scene->selectNodes({path}); });
     connect(m_library, &NodeLibraryPanel::addRequested, this,
             [this](const std::string& id, int version) {
                 tryEdit([&] {

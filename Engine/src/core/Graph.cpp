@@ -80,7 +80,12 @@ NodeId Graph::addNode(std::unique_ptr<Node> node, const std::string& name) {
     std::string unique = name.empty() ? node->typeInfo().name : name;
     if (unique.empty()) unique = "node";
     if (findNode(unique)) {
-        const std::string stem = unique;
+        // "lighting 2" taken too: "lighting 3", not "lighting 2 2".
+        std::string stem = unique;
+        if (const auto space = stem.find_last_of(' ');
+            space != std::string::npos && space + 1 < stem.size() && space > 0 &&
+            stem.find_first_not_of("0123456789", space + 1) == std::string::npos)
+            stem.resize(space);
         int& suffix = m_nextSuffix.try_emplace(stem, 2).first->second;
         while (findNode(unique = stem + " " + std::to_string(suffix))) ++suffix;
     }
@@ -158,6 +163,13 @@ std::unique_ptr<Node> Graph::removeNode(NodeId id) {
 void Graph::renameNode(NodeId id, const std::string& name) {
     Node& n = node(id);
     if (name.empty()) throw Error("a node name cannot be empty");
+    if (name.find_first_of("/:") != std::string::npos)
+        throw Error(
+            "a node name cannot hold '/' (it separates groups in paths) or ':' (it names "
+            "settings on the command line): '" +
+            name + "'");
+    if (name.front() == ' ' || name.back() == ' ')
+        throw Error("a node name cannot begin or end with a space: '" + name + "'");
     if (const Node* other = findNode(name); other && other != &n)
         throw Error("another node is already named '" + name + "'");
     m_byName.erase(n.m_name);

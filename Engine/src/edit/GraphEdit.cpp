@@ -137,6 +137,15 @@ void DisconnectEdit::revert(Graph& graph) {
 
 // --- Values of one node or of the graph ------------------------------------------------------
 
+void RenameEdit::apply(Graph& graph) {
+    m_before = graph.node(m_node).name();
+    graph.renameNode(m_node, m_name);
+}
+
+void RenameEdit::revert(Graph& graph) {
+    graph.renameNode(m_node, m_before);
+}
+
 SetSettingEdit::SetSettingEdit(NodeId node, std::string name, std::string value)
     : m_node(node), m_name(std::move(name)), m_value(std::move(value)) {}
 

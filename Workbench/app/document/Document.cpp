@@ -283,6 +283,15 @@ void Document::setSetting(const QString& name, const QString& setting, const QSt
     emit nodeChanged(name);
 }
 
+QString Document::renameNode(const QString& path, const QString& name) {
+    Node& n = requireNode(path);
+    const QString group = groupPathOf(path);
+    if (name.toStdString() == n.name()) return path;
+    applyEdit(tr("Rename %1 to %2").arg(path, name),
+              std::make_unique<RenameEdit>(n.id(), name.toStdString()), group);
+    return group.isEmpty() ? name : group + "/" + name;
+}
+
 void Document::setSizeOverride(const QString& name, std::optional<Size> size) {
     Node& n = requireNode(name);
     if (size == n.sizeOverride()) return;

@@ -95,6 +95,9 @@ public:
                   const std::function<void(Node&)>& change);
     QString groupNodes(const QStringList& names);
     QStringList ungroupNode(const QString& name);
+    /** @brief Renames node @p path (undoable); returns its new path ("group/name" inside a
+     *         group). @throws Error for a name taken or not usable (see Graph::renameNode). */
+    QString renameNode(const QString& path, const QString& name);
     /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when
      *         their names are taken. Returns the new names. */
     QStringList paste(const std::string& text, QPointF offset);

@@ -9,6 +9,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
@@ -198,6 +199,7 @@ ParameterPanel::ParameterPanel(Document& doc, QWidget* parent)
     : QWidget(parent),
       m_doc(doc),
       m_title(new QLabel),
+      m_name(new QLineEdit),
       m_body(new QWidget),
       m_form(new QFormLayout(m_body)),
       m_auto(new QCheckBox(tr("Update automatically"))),
@@ -214,8 +216,26 @@ ParameterPanel::ParameterPanel(Document& doc, QWidget* parent)
     bottom->addWidget(m_apply);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
+    m_name->setObjectName("nodeName");
+    m_name->setPlaceholderText(tr("name"));
+    m_name->setToolTip(tr("The node's name: unique, without '/' or ':' (Return renames)"));
+    m_name->hide();
     layout->addWidget(m_title);
+    layout->addWidget(m_name);
     layout->addWidget(scroll, 1);
+    connect(m_name, &QLineEdit::editingFinished, this, [this] {
+        const QString wanted = m_name->text().trimmed();
+        const QString current = m_node.section('/', -1);
+        if (m_node.isEmpty() || wanted == current) return;
+        try {
+            const QString path = m_doc.renameNode(m_node, wanted);
+            m_node = path;
+            emit renamed(path);
+        } catch (const std::exception& e) {
+            emit message(tr("cannot rename %1: %2").arg(m_node, QString::fromUtf8(e.what())));
+            m_name->setText(current);  // the field shows the node's name again
+        }
+    });
     layout->addLayout(bottom);
     connect(m_auto, &QCheckBox::toggled, this, [this](bool on) {
         m_doc.setAutoUpdate(on);
@@ -266,10 +286,12 @@ void ParameterPanel::rebuild() {
     m_editors.clear();
     m_settings = nullptr;
     Node* n = m_doc.node(m_node);
+    m_name->setVisible(n != nullptr);
     if (!n) {
         m_title->setText(tr("Select a node to edit its parameters"));
         return;
     }
+    m_name->setText(m_node.section('/', -1));
     m_title->setText(QString("<b>%1</b> — %2")
                          .arg(m_node.toHtmlEscaped(), QString::fromStdString(n->typeInfo().name)));
     if (n->parameters().empty()) m_form->addRow(new QLabel(tr("This node has no parameters.")));

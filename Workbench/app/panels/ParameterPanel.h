@@ -5,6 +5,7 @@
 
 class QFormLayout;
 class QLabel;
+class QLineEdit;
 class QPushButton;
 class QCheckBox;
 class QSlider;
@@ -70,6 +71,8 @@ public:
 
 signals:
     void message(const QString& text);
+    /** @brief The node was renamed from its name field; @p path is its new path. */
+    void renamed(const QString& path);
 
 private:
     void rebuild();
@@ -79,6 +82,7 @@ private:
     Document& m_doc;
     QString m_node;
     QLabel* m_title;
+    QLineEdit* m_name;  ///< the node's name: edited here, renamed on Return or focus out
     QWidget* m_body;
     QFormLayout* m_form;
     QCheckBox* m_auto;

@@ -88,7 +88,8 @@ public:
      * @throws LogicError when @p from names no node or @p to is not free.
      */
     void reassignId(NodeId from, NodeId to);
-    /** @brief Renames; throws Error if another node has that name. */
+    /** @brief Renames; throws Error if another node has that name, or the name is empty, holds
+     *         '/' or ':', or begins or ends with a space. */
     void renameNode(NodeId id, const std::string& name);
 
     /**

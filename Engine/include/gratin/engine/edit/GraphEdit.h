@@ -84,6 +84,18 @@ private:
     std::vector<Connection> m_removed;
 };
 
+/** @brief Renames a node (Graph::renameNode's rules: unique, no '/' or ':'). */
+class RenameEdit final : public GraphEdit {
+public:
+    RenameEdit(NodeId node, std::string name) : m_node(node), m_name(std::move(name)) {}
+    void apply(Graph& graph) override;
+    void revert(Graph& graph) override;
+
+private:
+    NodeId m_node;
+    std::string m_name, m_before;
+};
+
 /** @brief Sets a declared setting from its text (see Node::setSetting). */
 class SetSettingEdit final : public GraphEdit {
 public:
