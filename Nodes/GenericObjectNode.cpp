@@ -89,7 +89,7 @@ const gl::Mesh& GenericObjectNode::mesh() {
 void GenericObjectNode::adopt(const MeshData& data, const std::string& source) {
     m_mesh = std::make_unique<gl::Mesh>(data);
     m_bounds = bounds(data);
-    m_summary = describeMesh(*m_mesh, data);
+    m_summary = describeMesh(*m_mesh, m_bounds);
     logInfo(source + ": " + m_summary);
     if (!m_cameraChosen) {
         Camera framed = camera();
@@ -99,8 +99,9 @@ void GenericObjectNode::adopt(const MeshData& data, const std::string& source) {
     }
 }
 
-std::string GenericObjectNode::describeMesh(const gl::Mesh& mesh, const MeshData& data) {
-    const auto [lo, hi] = bounds(data);
+std::string GenericObjectNode::describeMesh(const gl::Mesh& mesh,
+                                            const std::pair<glm::vec3, glm::vec3>& box) {
+    const auto& [lo, hi] = box;
     auto point = [](const glm::vec3& p) {
         return "(" + formatFloat(p.x) + ", " + formatFloat(p.y) + ", " + formatFloat(p.z) + ")";
     };

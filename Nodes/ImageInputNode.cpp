@@ -41,10 +41,7 @@ void ImageInputNode::apply() {
             "no image given: a program hands it in (images are not saved with the "
             "pipeline)");
     if (m_uploaded && m_texture) return;
-    if (m_texture && m_texture.size() == Size{m_image.width, m_image.height})
-        gl::uploadImage(m_texture, m_image);
-    else
-        m_texture = gl::uploadImage(m_image);
+    gl::replaceImage(m_texture, m_image);
     m_uploaded = true;
 }
 

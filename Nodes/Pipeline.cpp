@@ -57,9 +57,12 @@ int portIndex(const Node& node, const std::string& port, const std::vector<std::
 class Pipeline::CallScope {
 public:
     explicit CallScope(Pipeline& pipeline) : m_pipeline(pipeline) {
-        if (m_pipeline.m_callDepth++ > 0) return;
-        if (m_pipeline.m_restoreCallersContext) m_callers.emplace();
-        if (m_pipeline.m_context) m_pipeline.m_context->makeCurrent();  // none while made
+        if (m_pipeline.m_callDepth == 0) {
+            if (m_pipeline.m_restoreCallersContext) m_callers.emplace();
+            // None while it is made. If this throws, the depth stays as it was.
+            if (m_pipeline.m_context) m_pipeline.m_context->makeCurrent();
+        }
+        ++m_pipeline.m_callDepth;
     }
     ~CallScope() { --m_pipeline.m_callDepth; }  // m_callers, if any, restores the caller's
     CallScope(const CallScope&) = delete;
@@ -101,8 +104,8 @@ Pipeline::~Pipeline() {
         m_graph.reset();
     } catch (const std::exception& e) {
         logWarning(std::string("a pipeline's GPU resources were not released: ") + e.what());
+        m_graph.reset();  // its GL objects, without a context, are left to the driver
     }
-    m_graph.reset();
 }
 
 void Pipeline::loadTypes(const Options& options) {

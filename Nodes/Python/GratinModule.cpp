@@ -274,13 +274,14 @@ PYBIND11_MODULE(_gratin, m) {
                 }
                 if (d.contains("distance")) c.distance = d["distance"].cast<float>();
                 if (d.contains("yaw")) c.yaw = d["yaw"].cast<float>();
-                if (d.contains("pitch"))
-                    c.pitch =
-                        std::clamp(d["pitch"].cast<float>(), -Camera::kMaxPitch, Camera::kMaxPitch);
+                if (d.contains("pitch")) c.pitch = d["pitch"].cast<float>();
                 if (d.contains("fov")) c.fovY = d["fov"].cast<float>();
-                if (!(c.distance > 0.f) || !(c.fovY > 0.f && c.fovY < 180.f))
-                    throw Error("a camera needs distance > 0 and 0 < fov < 180");
-                r.mesh().setCamera(c);
+                // The rules of a camera in a file: finite, distance > 0, 0 < fov < 180, the
+                // pitch clamped short of the poles.
+                const std::optional<Camera> checked = Camera::parse(c.format());
+                if (!checked)
+                    throw Error("a camera needs finite values, distance > 0 and 0 < fov < 180");
+                r.mesh().setCamera(*checked);
             },
             "A mesh node's trackball camera, z up: target, distance, yaw and pitch (radians), "
             "fov (degrees). Setting a dict changes the keys it has.")

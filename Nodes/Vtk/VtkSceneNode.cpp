@@ -82,10 +82,7 @@ void VtkSceneNode::apply() {
             for (int c = 0; c < 3; ++c) out[c] = a > 0.f ? srgbToLinear(in[c] / a) * a : 0.f;
             out[3] = a;
         }
-    if (m_texture && m_texture.size() == size)
-        gl::uploadImage(m_texture, image);
-    else
-        m_texture = gl::uploadImage(image);
+    gl::replaceImage(m_texture, image);
 }
 
 void VtkSceneNode::clean() {

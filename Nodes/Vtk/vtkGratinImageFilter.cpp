@@ -14,6 +14,13 @@ vtkStandardNewMacro(vtkGratinImageFilter);
 
 namespace {
 
+/** The size of an input's whole extent, in points. */
+gratin::Size wholeSize(vtkInformation* input) {
+    int extent[6];
+    input->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    return {extent[1] - extent[0] + 1, extent[3] - extent[2] + 1};
+}
+
 /** Requests run inside VTK's renders: each Gratin call puts VTK's GLX context aside, makes
  *  Gratin's EGL context current, and gives VTK's back at the end. */
 gratin::PipelineOptions pipelineOptions() {
@@ -50,8 +57,7 @@ void vtkGratinImageFilter::SetFileName(const char* file) {
     m_fileName = name;
     m_inputNodes.clear();
     try {
-        auto loaded = std::make_unique<gratin::Pipeline>(name, pipelineOptions());
-        m_pipeline = std::move(loaded);
+        m_pipeline = std::make_unique<gratin::Pipeline>(name, pipelineOptions());
         for (gratin::NodeId id : m_pipeline->graph().nodeIds()) {
             const gratin::Node& node = m_pipeline->graph().node(id);
             if (node.typeInfo().id == gratin::nodes::ImageInputNode::kTypeId)
@@ -61,7 +67,6 @@ void vtkGratinImageFilter::SetFileName(const char* file) {
         // Nothing half-loaded stays: the next SetFileName, even of the same file, loads again.
         m_pipeline.reset();
         m_fileName.clear();
-        m_inputNodes.clear();
         vtkErrorMacro(<< e.what());
     }
     m_passedVersions.assign(m_inputNodes.size(), 0);
@@ -70,9 +75,8 @@ void vtkGratinImageFilter::SetFileName(const char* file) {
 }
 
 int vtkGratinImageFilter::AddInputImage(const char* node) {
-    gratin::Pipeline& pipeline = GetPipeline();
-    pipeline.add<gratin::nodes::ImageInputNode>(node ? node : "");
-    m_inputNodes.push_back(pipeline.graph().node(pipeline.graph().nodeIds().back()).name());
+    m_inputNodes.push_back(
+        GetPipeline().add<gratin::nodes::ImageInputNode>(node ? node : "").name());
     m_passedVersions.push_back(0);
     SetNumberOfInputPorts(int(m_inputNodes.size()));
     Modified();
@@ -124,14 +128,7 @@ int vtkGratinImageFilter::FillInputPortInformation(int, vtkInformation* info) {
 std::string vtkGratinImageFilter::outputNode() const {
     if (!m_outputNode.empty()) return m_outputNode;
     const gratin::Graph& graph = m_pipeline->graph();
-    const std::vector<gratin::NodeId> sinks = graph.sinks();
-    if (sinks.size() == 1) return graph.node(sinks.front()).name();
-    std::vector<std::string> names;
-    for (gratin::NodeId id : sinks) names.push_back("'" + graph.node(id).name() + "'");
-    throw gratin::Error(sinks.empty()
-                            ? std::string("the pipeline has no nodes")
-                            : "the pipeline has several final nodes (" + gratin::join(names) +
-                                  "): choose one with SetOutputNode");
+    return graph.node(graph.onlySink("choose one with SetOutputNode")).name();
 }
 
 void vtkGratinImageFilter::passInputs(vtkInformationVector** inputs) {
@@ -157,10 +154,7 @@ int vtkGratinImageFilter::RequestInformation(vtkInformation*, vtkInformationVect
         // The output's size follows the inputs' (Gratin's size rule): an input whose size
         // changed gets a blank image of the new size, replaced by its data in RequestData.
         for (std::size_t port = 0; port < m_inputNodes.size(); ++port) {
-            int extent[6];
-            inputs[port]->GetInformationObject(0)->Get(
-                vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-            const gratin::Size size{extent[1] - extent[0] + 1, extent[3] - extent[2] + 1};
+            const gratin::Size size = wholeSize(inputs[port]->GetInformationObject(0));
             auto& node = pipeline.node<gratin::nodes::ImageInputNode>(m_inputNodes[port]);
             if (size.width > 0 && size.height > 0 &&
                 gratin::Size{node.image().width, node.image().height} != size) {
@@ -178,11 +172,10 @@ int vtkGratinImageFilter::RequestInformation(vtkInformation*, vtkInformationVect
         double origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
         if (!m_inputNodes.empty()) {
             vtkInformation* in = inputs[0]->GetInformationObject(0);
-            int extent[6];
-            in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
             if (in->Has(vtkDataObject::ORIGIN())) in->Get(vtkDataObject::ORIGIN(), origin);
             if (in->Has(vtkDataObject::SPACING())) in->Get(vtkDataObject::SPACING(), spacing);
-            const int inPoints[2] = {extent[1] - extent[0] + 1, extent[3] - extent[2] + 1};
+            const gratin::Size inSize = wholeSize(in);
+            const int inPoints[2] = {inSize.width, inSize.height};
             const int outPoints[2] = {size.width, size.height};
             for (int axis = 0; axis < 2; ++axis)
                 if (outPoints[axis] > 1 && inPoints[axis] > 1)

@@ -1,7 +1,11 @@
-# The comparison of every image test (included by RenderAndCompare.cmake and CxxExample.cmake):
-# OUTPUT against BASELINE and its alternatives NAME_1.png, NAME_2.png ..., with GRATIN compare,
-# THRESHOLD (largest RMSE of one channel) and MAX_OUTLIERS (default 2). Returns on the first
-# match; fails naming the difference image otherwise, or when a file cannot be compared.
+# The comparison of every image test (included by RenderAndCompare.cmake, CxxExample.cmake and
+# PythonExample.cmake): OUTPUT against BASELINE and its alternatives NAME_1.png, NAME_2.png ...
+# with GRATIN compare, THRESHOLD (largest RMSE of one channel) and MAX_OUTLIERS (default 2).
+# Returns on the first match; fails when OUTPUT is missing, naming the difference image when it
+# differs, or when a file cannot be compared.
+if(NOT EXISTS ${OUTPUT})
+    message(FATAL_ERROR "nothing was written to ${OUTPUT}")
+endif()
 string(REGEX REPLACE "\\.[^.]*$" "-diff.png" diff ${OUTPUT})
 if(NOT DEFINED MAX_OUTLIERS)
     set(MAX_OUTLIERS 2)

@@ -75,13 +75,7 @@ Node& chooseNode(Graph& graph, const std::optional<std::string>& requested) {
         if (Node* node = graph.findNode(*requested)) return *node;
         throw Error("--node: no node named '" + *requested + "'");
     }
-    const std::vector<NodeId> sinks = graph.sinks();
-    if (sinks.size() == 1) return graph.node(sinks.front());
-    if (sinks.empty()) throw Error("the pipeline has no nodes");
-    std::vector<std::string> names;
-    for (NodeId id : sinks) names.push_back("'" + graph.node(id).name() + "'");
-    throw Error("the pipeline has several final nodes (" + join(names) +
-                "); choose one with --node");
+    return graph.node(graph.onlySink("choose one with --node"));
 }
 
 struct FrameRange {

@@ -6,6 +6,7 @@
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Log.h"
+#include "gratin/engine/core/Text.h"
 
 namespace gratin {
 
@@ -158,6 +159,15 @@ std::unique_ptr<Node> Graph::removeNode(NodeId id) {
     --m_liveCount;
     structureChanged();
     return node;
+}
+
+NodeId Graph::onlySink(const std::string& howToChoose) const {
+    const std::vector<NodeId> ends = sinks();
+    if (ends.size() == 1) return ends.front();
+    if (ends.empty()) throw Error("the pipeline has no nodes");
+    std::vector<std::string> names;
+    for (NodeId id : ends) names.push_back("'" + node(id).name() + "'");
+    throw Error("the pipeline has several final nodes (" + join(names) + "); " + howToChoose);
 }
 
 void Graph::renameNode(NodeId id, const std::string& name) {

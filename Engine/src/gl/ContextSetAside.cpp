@@ -7,10 +7,10 @@
 namespace gratin::gl {
 namespace {
 
-void releaseCurrent() {
+void releaseCurrent(const std::optional<LoadedGlx>& glx) {
     if (eglGetCurrentContext() != EGL_NO_CONTEXT)
         eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (const auto glx = loadedGlx(); glx && glx->getCurrentContext())
+    if (glx && glx->getCurrentContext())
         glx->makeContextCurrent(glx->getCurrentDisplay(), 0, 0, nullptr);
 }
 
@@ -21,23 +21,23 @@ ContextSetAside::ContextSetAside()
       m_eglDraw(eglGetCurrentSurface(EGL_DRAW)),
       m_eglRead(eglGetCurrentSurface(EGL_READ)),
       m_eglContext(eglGetCurrentContext()) {
-    if (const auto glx = loadedGlx(); glx && (m_glxContext = glx->getCurrentContext())) {
+    const std::optional<LoadedGlx> glx = loadedGlx();
+    if (glx && (m_glxContext = glx->getCurrentContext())) {
         m_glxDisplay = glx->getCurrentDisplay();
         m_glxDraw = glx->getCurrentDrawable();
         m_glxRead = glx->getCurrentReadDrawable();
     }
-    releaseCurrent();
+    releaseCurrent(glx);
 }
 
 ContextSetAside::~ContextSetAside() {
-    releaseCurrent();
-    if (m_glxContext) {
-        if (const auto glx = loadedGlx())
-            glx->makeContextCurrent(m_glxDisplay, m_glxDraw, m_glxRead, m_glxContext);
-    } else if (m_eglContext) {
+    const std::optional<LoadedGlx> glx = loadedGlx();  // VTK may have loaded GLX meanwhile
+    releaseCurrent(glx);
+    if (m_glxContext && glx)
+        glx->makeContextCurrent(m_glxDisplay, m_glxDraw, m_glxRead, m_glxContext);
+    else if (m_eglContext)
         eglMakeCurrent(static_cast<EGLDisplay>(m_eglDisplay), static_cast<EGLSurface>(m_eglDraw),
                        static_cast<EGLSurface>(m_eglRead), static_cast<EGLContext>(m_eglContext));
-    }
 }
 
 }  // namespace gratin::gl

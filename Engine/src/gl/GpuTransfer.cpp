@@ -45,6 +45,13 @@ void uploadImage(Texture2D& texture, const Image& image) {
     g_bytes += rows.size() * sizeof(float);
 }
 
+void replaceImage(Texture2D& texture, const Image& image) {
+    if (texture && texture.width() == image.width && texture.height() == image.height)
+        uploadImage(texture, image);
+    else
+        texture = uploadImage(image);
+}
+
 Image readbackImage(const Texture2D& texture, int level) {
     const int width = std::max(1, texture.width() >> level);
     const int height = std::max(1, texture.height() >> level);

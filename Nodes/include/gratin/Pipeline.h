@@ -59,8 +59,9 @@ struct PipelineOptions {
  *     gratin::Image image = p.render("lambert");
  *
  * The context is current on the creating thread between calls; a program that draws with
- * another API in between (VTK's windows) calls releaseContext() before and makeContextCurrent()
- * after. Every call that touches the GPU makes the context current itself.
+ * another API in between (VTK's windows) calls releaseContext() before, or makes the pipeline
+ * with PipelineOptions::restoreCallersContext. Every call that touches the GPU makes the
+ * context current itself.
  */
 class Pipeline {
 public:

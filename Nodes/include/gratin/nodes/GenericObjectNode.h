@@ -46,7 +46,8 @@ protected:
     void cameraChosen() override { m_cameraChosen = true; }
 
 private:
-    static std::string describeMesh(const gl::Mesh& mesh, const MeshData& data);
+    static std::string describeMesh(const gl::Mesh& mesh,
+                                    const std::pair<glm::vec3, glm::vec3>& box);
 
     /** Uploads @p data, says what it holds in the log (@p source names it) and frames it. */
     void adopt(const MeshData& data, const std::string& source);

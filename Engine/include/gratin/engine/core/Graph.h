@@ -122,6 +122,12 @@ public:
     const std::vector<Endpoint>& targets(NodeId id, int port) const;
     /** @brief Nodes with no edge leaving them (the results of the pipeline), in added order. */
     std::vector<NodeId> sinks() const;
+    /**
+     * @brief The pipeline's result when it has one: its only final node.
+     * @throws Error "the pipeline has no nodes", or naming the final nodes and ending with
+     *         @p howToChoose ("choose one with --node") when there are several.
+     */
+    NodeId onlySink(const std::string& howToChoose) const;
 
     /** @brief Topological list of the whole graph. */
     const std::vector<NodeId>& topologicalOrder();

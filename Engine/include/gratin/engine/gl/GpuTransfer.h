@@ -27,6 +27,9 @@ struct TransferStats {
 Texture2D uploadImage(const Image& image);
 /** @brief Replaces the contents of level 0 of @p texture (same size required). */
 void uploadImage(Texture2D& texture, const Image& image);
+/** @brief Puts @p image in @p texture: into its storage when the size is the same, else into a
+ *         new texture of the image's size (an input given again, a scene drawn again). */
+void replaceImage(Texture2D& texture, const Image& image);
 /** @brief Reads level @p level of an RGBA32F texture back to the CPU. */
 Image readbackImage(const Texture2D& texture, int level = 0);
 /** @brief Reads one texel of level @p level (texel (0, 0) is the bottom-left one, GL's
