@@ -16,6 +16,7 @@
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -94,6 +95,39 @@ void checkPlyLength(const std::string& path) {
     }
 }
 
+/**
+ * A binary STL says how many triangles it holds (at byte 80) and each takes 50 bytes: VTK reads
+ * a truncated one silently, with the triangles that are there. An ASCII STL ("solid", then
+ * "facet" lines) is left to VTK, which reports a cut facet.
+ */
+void checkBinaryStlLength(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[84] = {};
+    in.read(head, sizeof head);
+    const auto read = std::size_t(in.gcount());
+    std::string start(head, read);
+    in.seekg(0, std::ios::end);
+    const auto size = std::uint64_t(in.tellg());
+    // ASCII when it starts with "solid" and a "facet" comes soon after.
+    if (start.rfind("solid", 0) == 0) {
+        in.seekg(0);
+        std::string first(512, '\0');
+        in.read(first.data(), std::streamsize(first.size()));
+        first.resize(std::size_t(in.gcount()));
+        if (first.find("facet") != std::string::npos || size < 84) return;
+    }
+    if (read < 84)
+        fail(path, "truncated STL file: " + std::to_string(size) +
+                       " bytes, a binary "
+                       "STL needs at least 84");
+    std::uint32_t triangles = 0;
+    std::memcpy(&triangles, head + 80, sizeof triangles);  // little-endian, as x86 and ARM
+    const std::uint64_t needed = 84 + 50 * std::uint64_t(triangles);
+    if (size < needed)
+        fail(path, "truncated STL file: " + std::to_string(triangles) + " triangles declared (" +
+                       std::to_string(needed) + " bytes), " + std::to_string(size) + " found");
+}
+
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::string& path) {
     if (ext == ".obj") {
         auto r = vtkSmartPointer<vtkOBJReader>::New();
@@ -109,6 +143,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
     }
     if (ext == ".stl") {
         auto r = vtkSmartPointer<vtkSTLReader>::New();
+        checkBinaryStlLength(path);
         r->SetFileName(path.c_str());
         return r;
     }

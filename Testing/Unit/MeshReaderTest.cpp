@@ -69,6 +69,15 @@ TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
     const std::string points = (dir.path / "points.obj").string();
     std::ofstream(points) << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     expectError(points, "the mesh has no triangles");
+    // A binary STL cut in its triangles: 2 declared, 1 and a half there.
+    const std::string stl = (dir.path / "cut.stl").string();
+    {
+        std::string bytes(84 + 75, '\0');
+        bytes.replace(0, 6, "binary");
+        bytes[80] = 2;
+        std::ofstream(stl, std::ios::binary) << bytes;
+    }
+    expectError(stl, "truncated STL file: 2 triangles declared (184 bytes), 159 found");
     // The bunny cut after its header and a few vertices (its first 2000 bytes, committed).
     const std::string cut = std::string(GRATIN_TEST_DATA_DIR) + "/Bad/bunny-cut.ply";
     try {
