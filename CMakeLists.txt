@@ -40,6 +40,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_REND
 # GDAL reads terrain rasters with their georeferencing and writes GeoTIFF (Readers/ only, and
 # the tests that compare with gdaldem).
 find_package(GDAL 3.6 CONFIG REQUIRED)
+# zlib inflates compressed MetaImage and NRRD data to check it against the header (Readers/).
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(Engine)
 add_subdirectory(Readers)

@@ -24,6 +24,7 @@ add_library(GratinEngineCore OBJECT
     src/core/ImageCompare.cpp
     src/core/Log.cpp
     src/core/MeshData.cpp
+    src/core/VolumeData.cpp
     src/core/Node.cpp
     src/core/NodeRegistry.cpp
     src/core/Parameter.cpp
@@ -56,6 +57,7 @@ add_library(GratinEngine SHARED
     src/generic/GenericGridNode.cpp
     src/generic/GenericImageNode.cpp
     src/generic/GenericMeshNode.cpp
+    src/generic/GenericVolumeNode.cpp
     src/generic/GenericNode.cpp
     src/generic/GenericPingPongNode.cpp
     src/generic/GenericPyramidNode.cpp

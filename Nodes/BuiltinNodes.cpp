@@ -6,6 +6,8 @@
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
 #include "gratin/nodes/TerrainLoaderNode.h"
+#include "gratin/nodes/TransferFunctionNode.h"
+#include "gratin/nodes/VolumeNode.h"
 
 namespace gratin::nodes {
 
@@ -16,6 +18,8 @@ void registerBuiltinNodes(NodeRegistry& registry) {
     registry.add(ImageSaverNode::makeHandle());
     registry.add(GenericObjectNode::makeHandle());
     registry.add(TerrainLoaderNode::makeHandle());
+    registry.add(VolumeNode::makeHandle());
+    registry.add(TransferFunctionNode::makeHandle());
 }
 
 std::unique_ptr<NodeRegistry> loadNodeTypes(LibraryReport& report) {

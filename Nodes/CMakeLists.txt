@@ -9,6 +9,9 @@ add_library(GratinNodes SHARED
     GenericObjectNode.cpp
     OutputFile.cpp
     TerrainLoaderNode.cpp
+    TransferFunction.cpp
+    TransferFunctionNode.cpp
+    VolumeNode.cpp
     BuiltinNodes.cpp
     Pipeline.cpp
 )
@@ -18,6 +21,10 @@ target_include_directories(GratinNodes PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # Readers is public: the saver's settings name its GeoTIFF sample types.
 target_link_libraries(GratinNodes PUBLIC Gratin::Engine Gratin::Readers)
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedGlsl.cmake)
+gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/NodeShaders.h
+                  FILES ${CMAKE_CURRENT_SOURCE_DIR}/transferFunction.glsl)
+target_include_directories(GratinNodes PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 
 add_subdirectory(Vtk)
 if(GRATIN_BUILD_PYTHON)
@@ -28,7 +35,6 @@ endif()
 # build tree as in the installed tree, beside bin/.
 set(GRATIN_NODE_DIR ${CMAKE_BINARY_DIR}/lib/gratin/nodes)
 
-include(${PROJECT_SOURCE_DIR}/cmake/EmbedGlsl.cmake)
 gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
                   FILES ${CMAKE_CURRENT_SOURCE_DIR}/Filters/gaussianBlur.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/fftPass.glsl

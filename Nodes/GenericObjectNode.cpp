@@ -116,7 +116,7 @@ std::string GenericObjectNode::summary() const {
     return m_mesh && current ? m_summary : std::string();
 }
 
-std::optional<std::pair<glm::vec3, glm::vec3>> GenericObjectNode::meshBounds() const {
+std::optional<std::pair<glm::vec3, glm::vec3>> GenericObjectNode::sceneBounds() const {
     if (!m_mesh) return std::nullopt;
     return m_bounds;
 }

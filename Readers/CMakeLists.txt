@@ -1,6 +1,6 @@
 # Gratin::Readers — files to engine data through VTK's readers (no GL here): images (JPEG,
 # TIFF) and triangle meshes (OBJ, PLY, STL, VTP, legacy VTK, glTF); terrain rasters in and
-# GeoTIFF out through GDAL. Volumes to come.
+# GeoTIFF out through GDAL; volumes (VTI, MetaImage, NRRD, legacy VTK, SLC, NIfTI, DICOM).
 list(TRANSFORM GRATIN_VTK_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_targets)
 
 add_library(GratinReaders SHARED
@@ -11,6 +11,8 @@ add_library(GratinReaders SHARED
     src/MeshReader.cpp
     src/ReadCount.cpp
     src/TerrainReader.cpp
+    src/VolumeHeaderCheck.cpp
+    src/VolumeReader.cpp
     src/VtkMessages.cpp
 )
 add_library(Gratin::Readers ALIAS GratinReaders)
@@ -18,7 +20,7 @@ set_target_properties(GratinReaders PROPERTIES OUTPUT_NAME gratin-readers EXPORT
 target_include_directories(GratinReaders
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
-target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets} GDAL::GDAL)
+target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets} GDAL::GDAL ZLIB::ZLIB)
 vtk_module_autoinit(TARGETS GratinReaders MODULES ${gratin_vtk_targets})
 
 install(TARGETS GratinReaders EXPORT GratinTargets

@@ -29,9 +29,10 @@ add_executable(gratin-unit-tests
     Unit/MeshReaderTest.cpp
     Unit/GltfReaderTest.cpp
     Unit/TerrainReaderTest.cpp
+    Unit/VolumeReaderTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
-                      VTK::CommonDataModel GDAL::GDAL GTest::gtest_main)
+                      VTK::CommonDataModel GDAL::GDAL ZLIB::ZLIB GTest::gtest_main)
 vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDataModel)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"

@@ -10,7 +10,7 @@
 #include "gratin/Pipeline.h"
 #include "gratin/engine/core/ImageCompare.h"
 #include "gratin/engine/core/Text.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
@@ -74,11 +74,11 @@ struct NodeRef {
     Pipeline* pipeline;
     std::string path;
     Node& get() const { return pipeline->node(path); }
-    GenericMeshNode& mesh() const {
+    GenericCameraNode& mesh() const {
         Node& n = get();
-        if (auto* m = dynamic_cast<GenericMeshNode*>(&n)) return *m;
+        if (auto* m = dynamic_cast<GenericCameraNode*>(&n)) return *m;
         throw Error("node '" + path + "' (" + n.typeInfo().id +
-                    ") draws no mesh: it has no camera");
+                    ") has no camera (only mesh and volume nodes have one)");
     }
     GenericNode& generic() const {
         Node& n = get();

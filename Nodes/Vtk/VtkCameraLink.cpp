@@ -11,7 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "gratin/Pipeline.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/vtk/vtkGratinImageFilter.h"
 
 namespace gratin {
@@ -60,7 +60,9 @@ struct VtkCameraLink::State {
     unsigned long observer = 0;
     bool pulling = false;
 
-    GenericMeshNode& meshNode() const { return filter->GetPipeline().node<GenericMeshNode>(node); }
+    GenericCameraNode& meshNode() const {
+        return filter->GetPipeline().node<GenericCameraNode>(node);
+    }
 };
 
 VtkCameraLink::VtkCameraLink(vtkCamera* camera, vtkGratinImageFilter* filter, std::string meshNode)
@@ -75,7 +77,7 @@ VtkCameraLink::VtkCameraLink(vtkCamera* camera, vtkGratinImageFilter* filter, st
         // Inside VTK's event loop: an error is a VTK warning, never an exception through it.
         try {
             const Camera now = fromVtkCamera(state->camera);
-            GenericMeshNode& node = state->meshNode();
+            GenericCameraNode& node = state->meshNode();
             if (sameView(now, node.camera())) return;
             node.setCamera(now);
             state->filter->Modified();

@@ -32,3 +32,8 @@ add_dependencies(gratin-pipeline-tests gratin-filters)
 target_compile_definitions(gratin-pipeline-tests PRIVATE
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
 gtest_discover_tests(gratin-pipeline-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;scripting")
+
+# The volume kind and the transfer function, through the same Pipeline API.
+add_executable(gratin-volume-tests VolumeGLTest.cpp)
+target_link_libraries(gratin-volume-tests PRIVATE Gratin::Nodes GTest::gtest_main)
+gtest_discover_tests(gratin-volume-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;volume")

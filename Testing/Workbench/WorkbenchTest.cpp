@@ -968,7 +968,7 @@ private slots:
         w->scene().selectNodes({"angel"});
         settle();
         auto* mesh = dynamic_cast<GenericMeshNode*>(doc.node("angel"));
-        QVERIFY(mesh && mesh->meshBounds());
+        QVERIFY(mesh && mesh->sceneBounds());
         ViewerWidget* viewer = w->viewer().viewer();
         QCOMPARE(viewer->source().node, QString("angel"));
         // Lost: the statue far off to the side, as after a wild pan.
@@ -977,7 +977,7 @@ private slots:
         doc.setCamera("angel", lost);
         settle();
         Camera framed = lost;
-        framed.fit(mesh->meshBounds()->first, mesh->meshBounds()->second);
+        framed.fit(mesh->sceneBounds()->first, mesh->sceneBounds()->second);
         viewer->setFocus();
         QTest::keyClick(viewer, Qt::Key_F);
         settle();

@@ -8,7 +8,7 @@
 
 namespace gratin {
 
-GenericMeshNode::GenericMeshNode(const NodeHandle& handle) : GenericNode(handle) {}
+GenericMeshNode::GenericMeshNode(const NodeHandle& handle) : GenericCameraNode(handle) {}
 
 std::vector<gl::ShaderStage> GenericMeshNode::editableStages() const {
     return {gl::ShaderStage::Vertex, gl::ShaderStage::TessControl, gl::ShaderStage::TessEvaluation,
@@ -80,13 +80,6 @@ std::optional<gl::ShaderMessage> GenericMeshNode::stageSetError() const {
     return std::nullopt;
 }
 
-void GenericMeshNode::setCamera(const Camera& camera) {
-    cameraChosen();
-    if (camera == m_camera) return;
-    m_camera = camera;
-    markDirty();
-}
-
 void GenericMeshNode::apply() {
     const Size size = resolveOutputSize();
     m_targets.ensure(size, outputCount(), true);
@@ -95,8 +88,8 @@ void GenericMeshNode::apply() {
     const gl::Program* program = ensureProgram();
     if (!program) return;
     const glm::mat4 model(1.f);
-    const glm::mat4 view = m_camera.view();
-    const glm::mat4 proj = m_camera.projection(float(size.width) / float(size.height));
+    const glm::mat4 view = camera().view();
+    const glm::mat4 proj = camera().projection(float(size.width) / float(size.height));
     const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(view * model));
     program->setUniform("model", model);
     program->setUniform("view", view);

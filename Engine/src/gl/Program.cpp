@@ -194,6 +194,14 @@ void Program::setUniformVec3Array(const std::string& name, const float* xyz, int
     if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform3fv(id(), l, count, xyz);
 }
 
+void Program::setUniformFloatArray(const std::string& name, const float* values, int count) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform1fv(id(), l, count, values);
+}
+
+void Program::setUniformVec4Array(const std::string& name, const float* xyzw, int count) const {
+    if (const GLint l = uniformLocation(name); l >= 0) glProgramUniform4fv(id(), l, count, xyzw);
+}
+
 void Program::setUniform(const Parameter& p) const {
     const GLint l = uniformLocation(p.name());
     if (l < 0) return;  // declared but unused: the compiler removed it

@@ -7,9 +7,9 @@
 namespace gratin::gl {
 namespace {
 
-GLuint createTexture() {
+GLuint createTexture(GLenum target) {
     GLuint id = 0;
-    glCreateTextures(GL_TEXTURE_2D, 1, &id);
+    glCreateTextures(target, 1, &id);
     return id;
 }
 
@@ -30,7 +30,7 @@ GLint toGl(Wrap wrap) {
 }  // namespace
 
 Texture2D::Texture2D(int width, int height, GLenum internalFormat, int levels)
-    : GlObject(createTexture()),
+    : GlObject(createTexture(GL_TEXTURE_2D)),
       m_width(width),
       m_height(height),
       m_levels(levels),
@@ -54,6 +54,39 @@ void Texture2D::setFilter(Filter minify, Filter magnify) {
 void Texture2D::setWrap(Wrap wrap) {
     glTextureParameteri(id(), GL_TEXTURE_WRAP_S, toGl(wrap));
     glTextureParameteri(id(), GL_TEXTURE_WRAP_T, toGl(wrap));
+}
+
+Texture3D::Texture3D(int width, int height, int depth, GLenum internalFormat, std::size_t bytes)
+    : GlObject(createTexture(GL_TEXTURE_3D)),
+      m_width(width),
+      m_height(height),
+      m_depth(depth),
+      m_format(internalFormat) {
+    const std::string size =
+        std::to_string(width) + "x" + std::to_string(height) + "x" + std::to_string(depth);
+    if (width <= 0 || height <= 0 || depth <= 0) throw Error("invalid 3D texture size " + size);
+    while (glGetError() != GL_NO_ERROR) {
+    }  // earlier errors are not this allocation's
+    glTextureStorage3D(id(), 1, internalFormat, width, height, depth);
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw Error("the GPU could not allocate " + std::to_string(bytes / (1024 * 1024)) +
+                    " MiB for a " + size + " volume texture (GL_OUT_OF_MEMORY)");
+    setFilter(Filter::Linear);
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+}
+
+void Texture3D::setFilter(Filter filter) {
+    const GLint mode = filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR;
+    glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, mode);
+    glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, mode);
+}
+
+int max3DTextureSize() {
+    GLint size = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &size);
+    return int(size);
 }
 
 int maxTextureSize() {

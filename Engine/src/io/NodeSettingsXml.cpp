@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "gratin/engine/core/GroupNode.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 
 namespace gratin {
@@ -137,7 +137,7 @@ void writeRenderSettings(const GenericNode& node, pugi::xml_node& settings) {
     if (render.wrap != defaults.wrap) settings.append_attribute("wrap") = toString(render.wrap);
 }
 
-void readCamera(const SettingsReader& r, const pugi::xml_node& settings, GenericMeshNode& mesh) {
+void readCamera(const SettingsReader& r, const pugi::xml_node& settings, GenericCameraNode& mesh) {
     const pugi::xml_attribute a = settings.attribute("camera");
     if (!a) return;
     const auto camera = Camera::parse(a.value());
@@ -180,7 +180,7 @@ void readPortsAndShaders(const SettingsReader& r, const pugi::xml_node& settings
 }
 
 void readGeneric(const SettingsReader& r, const pugi::xml_node& settings, GenericNode& node) {
-    auto* mesh = dynamic_cast<GenericMeshNode*>(&node);
+    auto* mesh = dynamic_cast<GenericCameraNode*>(&node);
     std::vector<std::string> attributes = declaredNames(node);
     attributes.insert(attributes.end(), {"glsl"});
     attributes.insert(attributes.end(), std::begin(kRenderAttributes), std::end(kRenderAttributes));
@@ -197,7 +197,7 @@ void writeGeneric(const GenericNode& node, pugi::xml_node& settings) {
     settings.append_attribute("glsl") = node.glslVersion().c_str();
     writeRenderSettings(node, settings);
     writeDeclared(node, settings);
-    if (auto* mesh = dynamic_cast<const GenericMeshNode*>(&node))
+    if (auto* mesh = dynamic_cast<const GenericCameraNode*>(&node))
         settings.append_attribute("camera") = mesh->camera().format().c_str();
     for (const std::string& name : node.inputNames())
         settings.append_child("input").append_attribute("name") = name.c_str();

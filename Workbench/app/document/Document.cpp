@@ -9,7 +9,7 @@
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/edit/GraphEdit.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/PipelineFile.h"
 
@@ -259,7 +259,7 @@ void Document::setCamera(const QString& nodeName, const Camera& camera, const QS
                          const QString& label) {
     Cameras before, after;
     for (const QString& name : QStringList{nodeName} + linked) {
-        auto* mesh = dynamic_cast<GenericMeshNode*>(&requireNode(name));
+        auto* mesh = dynamic_cast<GenericCameraNode*>(&requireNode(name));
         if (!mesh) throw Error("node '" + name.toStdString() + "' has no camera");
         before.insert(name, mesh->camera());
         after.insert(name, camera);

@@ -4,7 +4,7 @@
 
 #include "document/Document.h"
 #include "gratin/engine/core/Log.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 
 namespace gratin::workbench {
@@ -113,7 +113,7 @@ CameraCommand::CameraCommand(Document& doc, QString node, Cameras before, Camera
 
 void CameraCommand::set(const Cameras& cameras) {
     for (auto it = cameras.begin(); it != cameras.end(); ++it) {
-        auto* mesh = dynamic_cast<GenericMeshNode*>(&m_doc.requireNode(it.key()));
+        auto* mesh = dynamic_cast<GenericCameraNode*>(&m_doc.requireNode(it.key()));
         if (!mesh) continue;
         mesh->setCamera(it.value());
         m_doc.nodeEdited(it.key());

@@ -8,7 +8,7 @@
 #include <QVBoxLayout>
 
 #include "document/Document.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "viewer/ViewControls.h"
 #include "viewer/ViewerWidget.h"
 
@@ -146,7 +146,7 @@ void ComparisonPanel::rebuild() {
             for (ViewerWidget* other : m_views) {
                 const QString node = other->source().node;
                 if (node != view->source().node && !linked.contains(node) &&
-                    dynamic_cast<GenericMeshNode*>(m_doc.node(node)))
+                    dynamic_cast<GenericCameraNode*>(m_doc.node(node)))
                     linked << node;
             }
             return linked;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "document/Document.h"
-#include "gratin/engine/generic/GenericMeshNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 
 namespace gratin::workbench {
@@ -162,11 +162,11 @@ void ViewerWidget::paintGL() {
 }
 
 bool ViewerWidget::showsCamera() {
-    return dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node)) != nullptr;
+    return dynamic_cast<GenericCameraNode*>(m_doc.node(m_source.node)) != nullptr;
 }
 
 void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change, const QString& step) {
-    auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
+    auto* mesh = dynamic_cast<GenericCameraNode*>(m_doc.node(m_source.node));
     if (!mesh) return;
     Camera camera = mesh->camera();
     change(camera);
@@ -174,12 +174,12 @@ void ViewerWidget::changeCamera(const std::function<void(Camera&)>& change, cons
 }
 
 void ViewerWidget::fitView() {
-    auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
+    auto* mesh = dynamic_cast<GenericCameraNode*>(m_doc.node(m_source.node));
     if (!mesh) {
         fit();
         return;
     }
-    if (const auto box = mesh->meshBounds())
+    if (const auto box = mesh->sceneBounds())
         changeCamera([&](Camera& c) { c.fit(box->first, box->second); }, tr("Frame %1"));
 }
 
@@ -195,9 +195,9 @@ void ViewerWidget::showViewMenu(QPoint at) {
         return action;
     };
     if (showsCamera()) {
-        auto* mesh = dynamic_cast<GenericMeshNode*>(m_doc.node(m_source.node));
+        auto* mesh = dynamic_cast<GenericCameraNode*>(m_doc.node(m_source.node));
         add(tr("Frame all"), QKeySequence(Qt::Key_F), "frameAll", &ViewerWidget::fitView)
-            ->setEnabled(mesh->meshBounds().has_value());
+            ->setEnabled(mesh->sceneBounds().has_value());
     } else {
         add(tr("Fit"), QKeySequence(Qt::Key_F), "fit", &ViewerWidget::fit);
         add(tr("1:1"), QKeySequence(Qt::Key_1), "oneToOne", &ViewerWidget::oneToOne);

@@ -38,7 +38,7 @@ public:
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
     std::string summary() const override;
-    std::optional<std::pair<glm::vec3, glm::vec3>> meshBounds() const override;
+    std::optional<std::pair<glm::vec3, glm::vec3>> sceneBounds() const override;
 
 protected:
     const gl::Mesh& mesh() override;

@@ -136,8 +136,9 @@ protected:
     const gl::Texture2D* inputTexture(int port) const;
     /** @brief Metadata of what feeds input @p port, nullptr when none or unconnected. */
     const RasterMetadata* inputMetadata(int port) const;
-    /** @brief Output size by policy: override, else first connected input's, else default. */
-    Size resolveOutputSize() const;
+    /** @brief Output size by policy: override, else first connected input's, else default (a
+     *         kind whose inputs are not pictures to follow may say otherwise). */
+    virtual Size resolveOutputSize() const;
     /** @brief The first input with something connected to it, -1 when none. */
     int firstConnectedInput() const;
     /** @brief Changes the ports (generic nodes); the graph drops edges of ports that vanished. */

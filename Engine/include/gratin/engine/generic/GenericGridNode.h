@@ -23,7 +23,7 @@ public:
     /** @brief Quads per side, 1 to kMaxResolution (throws Error otherwise). */
     void setResolution(int quadsPerSide);
     /** @brief The flat grid's square; a displacement in the shaders is not known here. */
-    std::optional<std::pair<glm::vec3, glm::vec3>> meshBounds() const override {
+    std::optional<std::pair<glm::vec3, glm::vec3>> sceneBounds() const override {
         return std::pair{glm::vec3(-1.f, -1.f, 0.f), glm::vec3(1.f, 1.f, 0.f)};
     }
 

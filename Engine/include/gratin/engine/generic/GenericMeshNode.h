@@ -4,8 +4,7 @@
 #include <optional>
 #include <utility>
 
-#include "gratin/engine/core/Camera.h"
-#include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/gl/Mesh.h"
 #include "gratin/engine/gl/RenderTargets.h"
 
@@ -15,7 +14,7 @@ namespace gratin {
  * @brief Base of the generic kinds that draw a triangle mesh (grid, object): the user's vertex,
  *        optional tessellation control and evaluation, optional geometry, and fragment
  *        shaders, the node's trackball camera, a depth test, and outputs that may form a
- *        g-buffer. Each kind supplies its mesh.
+ *        g-buffer. Each kind supplies its mesh; the camera is GenericCameraNode's.
  *
  * Vertex header: `layout(location = 0) in vec3 inVertex`, `layout(location = 1) in vec3
  * inNormal`, `layout(location = 2) in vec2 inTexcoord`, `layout(location = 3) in vec3
@@ -26,7 +25,7 @@ namespace gratin {
  * stages are the user's. With a tess-evaluation stage the triangles are drawn as patches of 3
  * vertices; a tess-control stage needs one.
  */
-class GenericMeshNode : public GenericNode {
+class GenericMeshNode : public GenericCameraNode {
 public:
     explicit GenericMeshNode(const NodeHandle& handle);
 
@@ -34,17 +33,6 @@ public:
     bool isOptionalStage(gl::ShaderStage stage) const override;
     std::string header(gl::ShaderStage stage) const override;
     std::string defaultSource(gl::ShaderStage stage) const override;
-
-    const Camera& camera() const { return m_camera; }
-    /** @brief The camera chosen by code, a pipeline file or the user's trackball: a node that
-     *         frames what it draws keeps it (cameraChosen()). Marks the node dirty. */
-    void setCamera(const Camera& camera);
-    /** @brief What "Frame all" frames: the mesh's box before the shaders move it (lo, hi);
-     *         nullopt while the node has none (before its first run, or a kind that cannot
-     *         tell). */
-    virtual std::optional<std::pair<glm::vec3, glm::vec3>> meshBounds() const {
-        return std::nullopt;
-    }
 
     void apply() override;
     void clean() override;
@@ -56,16 +44,10 @@ protected:
     virtual const gl::Mesh& mesh() = 0;
     /** @brief Drops the GPU mesh (clean()). */
     virtual void releaseMesh() = 0;
-    /** @brief Told by every setCamera(), before its value is compared. */
-    virtual void cameraChosen() {}
-    /** @brief Sets the camera inside apply() (framing a mesh read by mesh()): this very run
-     *         draws with it, so the node is not marked dirty again. */
-    void frameCamera(const Camera& camera) { m_camera = camera; }
     std::vector<gl::ShaderSource> programSources() const override;
     std::optional<gl::ShaderMessage> stageSetError() const override;
 
 private:
-    Camera m_camera;
     gl::RenderTargets m_targets;
 };
 

@@ -84,6 +84,10 @@ public:
     void setUniform(const std::string& name, const glm::mat4& v) const;
     /** @brief A vec3 array uniform from @p count consecutive x y z triples. */
     void setUniformVec3Array(const std::string& name, const float* xyz, int count) const;
+    /** @brief A float array uniform from @p count values. */
+    void setUniformFloatArray(const std::string& name, const float* values, int count) const;
+    /** @brief A vec4 array uniform from @p count consecutive x y z w quadruples. */
+    void setUniformVec4Array(const std::string& name, const float* xyzw, int count) const;
     /** @brief Parameter @p p as the uniform of its name and GLSL type (see glslType()). */
     void setUniform(const Parameter& p) const;
     /** @} */

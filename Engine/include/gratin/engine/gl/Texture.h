@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 #include "gratin/engine/core/Size.h"
 #include "gratin/engine/gl/GlObject.h"
 
@@ -45,8 +47,41 @@ private:
     GLenum m_format = 0;
 };
 
+/**
+ * @brief An immutable-storage 3D texture: a volume's voxels, owned by the node that reads the
+ *        volume (edges stay 2D). Filled once through gl::uploadVolume().
+ */
+class Texture3D : public GlObject<TextureTraits> {
+public:
+    explicit Texture3D(NoCreateT) noexcept : GlObject(NoCreate) {}
+    /** @brief Allocates width x height x depth of @p internalFormat (one level), clamped to
+     *         the edge, linearly filtered.
+     *  @throws Error when the GPU cannot allocate it (GL_OUT_OF_MEMORY), saying how much was
+     *          asked. */
+    Texture3D(int width, int height, int depth, GLenum internalFormat, std::size_t bytes);
+    Texture3D(Texture3D&&) noexcept = default;
+    Texture3D& operator=(Texture3D&&) noexcept = default;
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    int depth() const { return m_depth; }
+    GLenum internalFormat() const { return m_format; }
+
+    void setFilter(Filter filter);
+    void bind(GLuint unit) const { glBindTextureUnit(unit, id()); }
+
+private:
+    int m_width = 0;
+    int m_height = 0;
+    int m_depth = 0;
+    GLenum m_format = 0;
+};
+
 /** @brief The largest texture side the current context allows (GL_MAX_TEXTURE_SIZE), capped at
  *         kMaxTextureSize, the engine's own limit. */
 int maxTextureSize();
+
+/** @brief GL_MAX_3D_TEXTURE_SIZE of the current context: the largest side of a volume. */
+int max3DTextureSize();
 
 }  // namespace gratin::gl

@@ -1,0 +1,338 @@
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "SharedData.h"
+#include "TempDir.h"
+#include "gratin/engine/core/Error.h"
+#include "gratin/readers/VolumeReader.h"
+
+using namespace gratin;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path sharedVolumes() {
+    return gratin::testing::sharedDataDir() / "volumes";
+}
+
+const fs::path kData = GRATIN_TEST_DATA_DIR;
+
+std::vector<char> bytesOf(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write(const fs::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+void write(const fs::path& path, const std::vector<char>& bytes) {
+    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+std::vector<char> deflated(const std::vector<char>& bytes) {
+    uLongf size = compressBound(uLong(bytes.size()));
+    std::vector<char> out(size);
+    compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+              reinterpret_cast<const Bytef*>(bytes.data()), uLong(bytes.size()), 6);
+    out.resize(size);
+    return out;
+}
+
+/** Expects readVolume(@p path) to fail with a message naming @p file and holding @p fragment. */
+void expectError(const fs::path& path, const std::string& fragment, const std::string& file = "") {
+    try {
+        const VolumeData v = readers::readVolume(path.string());
+        ADD_FAILURE() << path << " read as " << describeVolume(v);
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(file.empty() ? path.filename().string() : file), std::string::npos)
+            << what;
+        EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+}
+
+const std::string kHeadHeader =
+    "NDims = 3\nDimSize = 48 62 42\nElementSpacing = 4 4 4\nElementType = MET_UCHAR\n";
+
+}  // namespace
+
+TEST(VolumeReader, TheCommittedMrHeadIsItsRawFileByteForByte) {
+    const VolumeData head = readers::readVolume((kData / "HeadMRVolume.mhd").string());
+    EXPECT_EQ(head.dims, (std::array<int, 3>{48, 62, 42}));
+    EXPECT_EQ(head.type, VoxelType::UInt8);
+    EXPECT_EQ(head.components, 1);
+    EXPECT_EQ(head.spacing, glm::vec3(4.f));
+    const std::vector<char> raw = bytesOf(kData / "HeadMRVolume.raw");
+    ASSERT_EQ(head.voxels.size(), raw.size());
+    EXPECT_TRUE(std::equal(raw.begin(), raw.end(), head.voxels.begin(),
+                           [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
+    ASSERT_EQ(head.ranges.size(), 1u);
+    EXPECT_EQ(head.ranges[0], glm::dvec2(0.0, 255.0));
+}
+
+TEST(VolumeReader, EverySharedVolumeWithItsSizeTypeSpacingAndRange) {
+    GRATIN_REQUIRE_SHARED_DATA(sharedVolumes());
+    struct Expected {
+        const char* file;
+        std::array<int, 3> dims;
+        VoxelType type;
+        glm::vec3 spacing;
+        glm::dvec2 range;
+    };
+    // What gratin/shared/data/SOURCES.md says each reader returned.
+    const Expected volumes[] = {
+        {"headsq/quarter.nhdr", {64, 64, 93}, VoxelType::Int16, {3.2f, 3.2f, 1.5f}, {0, 3926}},
+        {"ironProt.vtk", {68, 68, 68}, VoxelType::UInt8, {1, 1, 1}, {0, 255}},
+        {"HeadMRVolume.mhd", {48, 62, 42}, VoxelType::UInt8, {4, 4, 4}, {0, 255}},
+        {"hydrogen.vti", {64, 64, 64}, VoxelType::Float32, {1, 1, 1}, {0, 1}},
+        {"neghip.slc", {66, 66, 66}, VoxelType::UInt8, {1, 1, 1}, {0, 255}},
+        {"dicom-forearm-mr",
+         {512, 512, 3},
+         VoxelType::UInt16,
+         {0.9765625f, 0.9765625f, 12.f},
+         {0, 346}},
+        {"avg152T1_RL_nifti.nii.gz", {91, 109, 91}, VoxelType::UInt8, {2, 2, 2}, {0, 255}}};
+    for (const Expected& e : volumes) {
+        const VolumeData v = readers::readVolume((sharedVolumes() / e.file).string());
+        EXPECT_EQ(v.dims, e.dims) << e.file;
+        EXPECT_EQ(v.type, e.type) << e.file;
+        EXPECT_EQ(v.components, 1) << e.file;
+        for (int axis = 0; axis < 3; ++axis)
+            EXPECT_NEAR(v.spacing[axis], e.spacing[axis], 1e-6f) << e.file;
+        ASSERT_EQ(v.ranges.size(), 1u) << e.file;
+        EXPECT_NEAR(v.ranges[0].x, e.range.x, 1e-6) << e.file;
+        EXPECT_NEAR(v.ranges[0].y, e.range.y, 1e-6) << e.file;
+    }
+}
+
+TEST(VolumeReader, TheNrrdSliceFilesAreReadInOrderAndNIfTIIsPlacedByItsSform) {
+    GRATIN_REQUIRE_SHARED_DATA(sharedVolumes());
+    // headsq: 93 little-endian int16 slice files named by the header's pattern, in order, each
+    // slice in the file's row order (vtkNrrdReader alone flips the rows).
+    const VolumeData head = readers::readVolume((sharedVolumes() / "headsq/quarter.nhdr").string());
+    std::vector<char> slices;
+    for (int i = 1; i <= 93; ++i) {
+        const std::vector<char> slice =
+            bytesOf(sharedVolumes() / "headsq" / ("quarter." + std::to_string(i)));
+        slices.insert(slices.end(), slice.begin(), slice.end());
+    }
+    ASSERT_EQ(head.voxels.size(), slices.size());
+    EXPECT_TRUE(std::equal(slices.begin(), slices.end(), head.voxels.begin(),
+                           [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
+    // The MNI template's sform puts voxel (45, 63, 36) at the world origin.
+    const VolumeData brain =
+        readers::readVolume((sharedVolumes() / "avg152T1_RL_nifti.nii.gz").string());
+    EXPECT_EQ(brain.origin, glm::vec3(-90.f, -126.f, -72.f));
+    const glm::vec4 centre = brain.indexToWorld() * glm::vec4(45.f, 63.f, 36.f, 1.f);
+    EXPECT_EQ(glm::vec3(centre), glm::vec3(0.f));
+    // A DICOM file names its series: the folder is read.
+    const VolumeData arm =
+        readers::readVolume((sharedVolumes() / "dicom-forearm-mr" / "1-2.dcm").string());
+    EXPECT_EQ(arm.dims[2], 3);
+}
+
+TEST(VolumeReader, AnArrayIsChosenByNameAndAMissingOneListsThoseThere) {
+    gratin::testing::TempDir dir("volume-arrays");
+    // Two arrays, one with 3 components, and a direction that turns i onto +y.
+    write(dir.path / "two.vti",
+          "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+          "<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"1 2 3\" Spacing=\"0.5 2 1\" "
+          "Direction=\"0 -1 0 1 0 0 0 0 1\">\n"
+          "<Piece Extent=\"0 1 0 1 0 0\"><PointData Scalars=\"density\">\n"
+          "<DataArray type=\"Float64\" Name=\"density\" format=\"ascii\">0 1 2 3.5</DataArray>\n"
+          "<DataArray type=\"Int16\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">"
+          "1 2 3 -4 5 6 7 8 9 10 11 -12</DataArray>\n"
+          "</PointData><CellData></CellData></Piece></ImageData></VTKFile>\n");
+    const std::string file = (dir.path / "two.vti").string();
+    const VolumeData density = readers::readVolume(file);
+    EXPECT_EQ(density.arrayName, "density");
+    EXPECT_EQ(density.arrayNames, (std::vector<std::string>{"density", "velocity"}));
+    EXPECT_EQ(density.type, VoxelType::Float64);
+    EXPECT_EQ(density.ranges[0], glm::dvec2(0.0, 3.5));
+    EXPECT_EQ(density.origin, glm::vec3(1.f, 2.f, 3.f));
+    EXPECT_EQ(density.direction[0], glm::vec3(0.f, 1.f, 0.f)) << "i runs along +y";
+    EXPECT_EQ(density.direction[1], glm::vec3(-1.f, 0.f, 0.f));
+    const VolumeData velocity = readers::readVolume(file, "velocity");
+    EXPECT_EQ(velocity.components, 3);
+    EXPECT_EQ(velocity.type, VoxelType::Int16);
+    ASSERT_EQ(velocity.ranges.size(), 3u);
+    EXPECT_EQ(velocity.ranges[0], glm::dvec2(-4.0, 10.0));
+    EXPECT_EQ(velocity.ranges[2], glm::dvec2(-12.0, 9.0));
+    EXPECT_EQ(velocity.value(3, 2), -12.0);
+    try {
+        readers::readVolume(file, "pressure");
+        ADD_FAILURE();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no point array 'pressure' (the volume has "
+                                             "'density', 'velocity')"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(VolumeReader, UnsupportedTypesAndComponentCountsAreRefused) {
+    gratin::testing::TempDir dir("volume-types");
+    auto vti = [&](const std::string& name, const std::string& type, int components) {
+        std::string values;
+        for (int i = 0; i < 2 * components; ++i) values += std::to_string(i) + " ";
+        write(dir.path / name,
+              "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" "
+              "byte_order=\"LittleEndian\"><ImageData WholeExtent=\"0 1 0 0 0 0\" Origin=\"0 0 0\" "
+              "Spacing=\"1 1 1\"><Piece Extent=\"0 1 0 0 0 0\"><PointData><DataArray type=\"" +
+                  type + "\" Name=\"v\" NumberOfComponents=\"" + std::to_string(components) +
+                  "\" format=\"ascii\">" + values +
+                  "</DataArray></PointData><CellData></CellData></Piece></ImageData></VTKFile>\n");
+        return dir.path / name;
+    };
+    expectError(vti("int64.vti", "Int64", 1), "array 'v' is of type");
+    expectError(vti("five.vti", "Float32", 5), "array 'v' has 5 components; a volume has 1 to 4");
+    write(dir.path / "string.mhd", kHeadHeader.substr(0, kHeadHeader.find("ElementType")) +
+                                       "ElementType = MET_STRING\nElementDataFile = x.raw\n");
+    expectError(dir.path / "string.mhd", "unsupported ElementType 'MET_STRING'");
+    write(dir.path / "long.nhdr", "NRRD0004\ntype: int64\nsizes: 2 2 2\ndata file: x.raw\n");
+    expectError(dir.path / "long.nhdr", "unsupported NRRD type 'int64'");
+}
+
+TEST(VolumeReader, MetaImageDataThatDoesNotMatchItsHeaderIsAnErrorNamingTheField) {
+    gratin::testing::TempDir dir("volume-mhd");
+    const std::vector<char> raw = bytesOf(kData / "HeadMRVolume.raw");
+    // Truncated raw data.
+    write(dir.path / "cut.raw", std::vector<char>(raw.begin(), raw.begin() + 1000));
+    write(dir.path / "cut.mhd", kHeadHeader + "ElementDataFile = cut.raw\n");
+    expectError(dir.path / "cut.mhd",
+                "truncated volume data: DimSize 48 62 42 of MET_UCHAR needs 124992 bytes, "
+                "1000 bytes found",
+                "cut.raw");
+    // Dimensions larger than the data.
+    write(dir.path / "big.mhd",
+          "NDims = 3\nDimSize = 48 62 43\nElementType = MET_UCHAR\nElementDataFile = " +
+              (kData / "HeadMRVolume.raw").string() + "\n");
+    expectError(dir.path / "big.mhd", "needs 127968 bytes, 124992 bytes found", "HeadMRVolume.raw");
+    // A missing data file, named with the header's line.
+    write(dir.path / "lost.mhd", kHeadHeader + "ElementDataFile = lost.raw\n");
+    expectError(dir.path / "lost.mhd", "lost.mhd:5:");
+    expectError(dir.path / "lost.mhd", "ElementDataFile 'lost.raw' not found");
+    // Compressed data (.zraw) with the right CompressedDataSize reads as the raw file.
+    const std::vector<char> packed = deflated(raw);
+    write(dir.path / "head.zraw", packed);
+    const std::string compressed = kHeadHeader + "CompressedData = True\nCompressedDataSize = ";
+    write(dir.path / "packed.mhd",
+          compressed + std::to_string(packed.size()) + "\nElementDataFile = head.zraw\n");
+    const VolumeData head = readers::readVolume((dir.path / "packed.mhd").string());
+    EXPECT_TRUE(std::equal(raw.begin(), raw.end(), head.voxels.begin(),
+                           [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
+    // A CompressedDataSize too small (VTK would leave the last slices unfilled), or too large.
+    write(dir.path / "short.mhd",
+          compressed + std::to_string(packed.size() / 2) + "\nElementDataFile = head.zraw\n");
+    expectError(dir.path / "short.mhd", "the compressed data inflates to at least");
+    expectError(dir.path / "short.mhd", "is CompressedDataSize right?");
+    write(dir.path / "long.mhd",
+          compressed + std::to_string(packed.size() + 10) + "\nElementDataFile = head.zraw\n");
+    expectError(dir.path / "long.mhd",
+                "CompressedDataSize " + std::to_string(packed.size() + 10) + " is larger than the");
+    // Dimensions that do not match what the compressed data holds.
+    write(dir.path / "wrongdims.mhd",
+          "NDims = 3\nDimSize = 48 62 41\nElementType = MET_UCHAR\n"
+          "CompressedData = True\nElementDataFile = head.zraw\n");
+    expectError(dir.path / "wrongdims.mhd", "needs 122016 bytes");
+    // Inline data (.mha, LOCAL) cut short.
+    std::string mha = kHeadHeader + "ElementDataFile = LOCAL\n";
+    std::vector<char> inline_(mha.begin(), mha.end());
+    inline_.insert(inline_.end(), raw.begin(), raw.end() - 10);
+    write(dir.path / "inline.mha", inline_);
+    expectError(dir.path / "inline.mha", "124992 bytes, 124982 bytes found");
+}
+
+TEST(VolumeReader, NrrdDataThatDoesNotMatchItsHeaderIsAnErrorNamingTheFile) {
+    gratin::testing::TempDir dir("volume-nrrd");
+    const std::vector<char> raw = bytesOf(kData / "HeadMRVolume.raw");
+    const std::string header = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 48 62 42\n";
+    // Attached raw data, whole and cut.
+    std::string attached = header + "encoding: raw\n\n";
+    std::vector<char> whole(attached.begin(), attached.end());
+    whole.insert(whole.end(), raw.begin(), raw.end());
+    write(dir.path / "whole.nrrd", whole);
+    EXPECT_EQ(readers::readVolume((dir.path / "whole.nrrd").string()).voxels.size(), raw.size());
+    write(dir.path / "cut.nrrd", std::vector<char>(whole.begin(), whole.end() - 500));
+    expectError(dir.path / "cut.nrrd",
+                "truncated volume data: sizes 48 62 42 of uchar needs "
+                "124992 bytes, 124492 bytes found");
+    // gzip encoding: an incomplete stream.
+    std::vector<char> gz(raw.size() + 1000);
+    z_stream z{};
+    deflateInit2(&z, 6, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
+    z.avail_in = uInt(raw.size());
+    z.next_out = reinterpret_cast<Bytef*>(gz.data());
+    z.avail_out = uInt(gz.size());
+    deflate(&z, Z_FINISH);
+    gz.resize(z.total_out);
+    deflateEnd(&z);
+    std::string zipped = header + "encoding: gzip\n\n";
+    std::vector<char> good(zipped.begin(), zipped.end());
+    good.insert(good.end(), gz.begin(), gz.end());
+    write(dir.path / "zipped.nrrd", good);
+    EXPECT_EQ(readers::readVolume((dir.path / "zipped.nrrd").string()).voxels.size(), raw.size());
+    write(dir.path / "zipcut.nrrd", std::vector<char>(good.begin(), good.end() - gz.size() / 2));
+    expectError(dir.path / "zipcut.nrrd", "truncated volume data");
+    // A detached header whose slice list runs past the files there are.
+    if (fs::exists(sharedVolumes() / "headsq")) {
+        write(dir.path / "more.nhdr",
+              "NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 94\nendian: little\n"
+              "encoding: raw\ndata file: " +
+                  (sharedVolumes() / "headsq").string() + "/quarter.%d 1 94 1\n");
+        expectError(dir.path / "more.nhdr", "data file 'quarter.94' not found", "more.nhdr");
+    }
+    write(dir.path / "nofile.nhdr", header + "encoding: raw\ndata file: nothing.raw\n");
+    expectError(dir.path / "nofile.nhdr", "data file 'nothing.raw' not found");
+}
+
+TEST(VolumeReader, MissingAndUnknownFilesAreErrors) {
+    expectError(kData / "no-such-volume.vti", "no such file or folder");
+    expectError(kData / "tetrahedron.obj", "unknown volume file type '.obj'");
+    gratin::testing::TempDir dir("volume-empty-dicom");
+    write(dir.path / "notes.txt", "not an image\n");
+    try {
+        readers::readVolume(dir.path.string());
+        ADD_FAILURE() << "a folder without DICOM files read";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(dir.path.string()), std::string::npos) << e.what();
+    }
+}
+
+/** Every volume format cut at many lengths: an Error naming the file, or (where the cut left a
+ *  whole volume) a volume of the full size — never a crash or a half-filled volume. */
+TEST(VolumeReader, EveryFormatCutAtManyLengthsFailsCleanly) {
+    GRATIN_REQUIRE_SHARED_DATA(sharedVolumes());
+    gratin::testing::TempDir dir("volume-cuts");
+    const char* files[] = {"ironProt.vtk", "hydrogen.vti", "neghip.slc",
+                           "avg152T1_RL_nifti.nii.gz"};
+    for (const char* name : files) {
+        const std::vector<char> bytes = bytesOf(sharedVolumes() / name);
+        const VolumeData whole = readers::readVolume((sharedVolumes() / name).string());
+        std::vector<std::size_t> lengths = {0, 1, 10, 100, 255, 256, 300, 348, 352, 1000};
+        for (int i = 1; i < 40; ++i) lengths.push_back(bytes.size() * std::size_t(i) / 40);
+        for (std::size_t back : {1u, 2u, 7u, 64u}) lengths.push_back(bytes.size() - back);
+        for (std::size_t length : lengths) {
+            if (length >= bytes.size()) continue;
+            const fs::path cut = dir.path / ("cut-" + std::to_string(length) + "-" + name);
+            write(cut, std::vector<char>(bytes.begin(), bytes.begin() + std::ptrdiff_t(length)));
+            try {
+                const VolumeData v = readers::readVolume(cut.string());
+                EXPECT_EQ(v.dims, whole.dims) << name << " cut at " << length;
+                EXPECT_TRUE(v.voxels == whole.voxels)
+                    << name << " cut at " << length << " read with other voxels";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find(cut.filename().string()), std::string::npos)
+                    << e.what();
+            }
+        }
+    }
+}
