@@ -277,6 +277,11 @@ gratin_regression_test(figure9-minmax ${pipelines}/figure9-minmax.gratin ${basel
 gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin ${baselines}/figure7-quadratic.png)
 # Generic object node: a scanned statue read through Readers/ (VTK).
 gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png)
+# Volumes (gratin.generic.volume) through the transfer function: composite, projection,
+# isosurface shaded deferred, slices, and a mesh composited through its depth.
+foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite)
+    gratin_regression_test(${example} ${pipelines}/${example}.gratin ${baselines}/${example}.png)
+endforeach()
 # --set on a keyframed parameter replaces its keyframes (the render changes).
 gratin_cli_test(render-set-animated-parameter 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/flame.gratin
