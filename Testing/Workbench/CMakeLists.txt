@@ -37,6 +37,7 @@ foreach(test_function
         aPluginNodeWithAFileGetsAPickerAndItsPathFollowsSaveAs
         undoWithTheStatueInThePipelineReadsNoFile
         frameAllFramesTheMeshAndAnotherMeshIsFramedAnew
+        aVolumeIsOrbitedAndFramedLikeAMesh
         aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue
         aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile
         theViewerOpensOnThePipelinesResult

@@ -34,6 +34,7 @@
 #include "graph/GraphView.h"
 #include "graph/NodeLibraryPanel.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
@@ -1005,6 +1006,51 @@ private slots:
         const Image shown = gl::readbackImage(*doc.texture("angel", 0));
         int covered = 0;
         for (std::size_t i = 3; i < shown.pixels.size(); i += 4) covered += shown.pixels[i] > 0.5f;
+        QVERIFY2(covered > int(shown.pixels.size() / 4) / 20, qPrintable(QString::number(covered)));
+        doc.undoStack().setClean();
+    }
+
+    /** Issue 11: a volume node is orbited and framed in the viewer as a mesh node is, and another
+     *  volume file is framed anew. */
+    void aVolumeIsOrbitedAndFramedLikeAMesh() {
+        auto w = window(kExamples + "volume-dvr.gratin");
+        Document& doc = w->document();
+        w->scene().selectNodes({"head"});
+        settle();
+        auto* volume = dynamic_cast<GenericCameraNode*>(doc.node("head"));
+        QVERIFY(volume && volume->sceneBounds());
+        ViewerWidget* viewer = w->viewer().viewer();
+        QCOMPARE(viewer->source().node, QString("head"));
+        const Camera saved = volume->camera();
+        const QPoint from(60, 60), to(100, 70);
+        QTest::mousePress(viewer, Qt::LeftButton, {}, from);
+        QTest::mouseMove(viewer, (from + to) / 2);
+        QTest::mouseMove(viewer, to);
+        QTest::mouseRelease(viewer, Qt::LeftButton, {}, to);
+        settle();
+        QVERIFY(volume->camera().yaw != saved.yaw);
+        QVERIFY(volume->camera().pitch != saved.pitch);
+        doc.undoStack().undo();
+        settle();
+        QCOMPARE(volume->camera(), saved);
+        Camera lost = saved;
+        lost.target += glm::vec3(0.f, 0.f, 4000.f);
+        doc.setCamera("head", lost);
+        settle();
+        viewer->setFocus();
+        QTest::keyClick(viewer, Qt::Key_F);
+        settle();
+        Camera framed = lost;
+        framed.fit(volume->sceneBounds()->first, volume->sceneBounds()->second);
+        QCOMPARE(volume->camera(), framed);
+        // Another volume: the protein, 66 voxels of 1 where the head had 48 to 62 of 4.
+        doc.setSetting("head", "volume", GRATIN_SOURCE_DIR "/Testing/Data/neghip.slc");
+        settle();
+        QCOMPARE(volume->camera().target, glm::vec3(32.5f));
+        doc.gpu().makeCurrent();
+        const Image shown = gl::readbackImage(*doc.texture("head", 0));
+        int covered = 0;
+        for (std::size_t i = 3; i < shown.pixels.size(); i += 4) covered += shown.pixels[i] > 0.1f;
         QVERIFY2(covered > int(shown.pixels.size() / 4) / 20, qPrintable(QString::number(covered)));
         doc.undoStack().setClean();
     }
