@@ -32,10 +32,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # uses) lets Readers/ check glTF files before VTK reads them.
 set(GRATIN_VTK_MODULES CommonCore CommonDataModel CommonExecutionModel IOImage IOGeometry IOPLY IOXML
                        IOLegacy FiltersCore FiltersGeometry jsoncpp)
-# VTK's rendering, linked by the g-buffer benchmark only (it draws the baseline with VTK's mapper).
+# VTK's rendering, linked by the g-buffer and volume benchmarks (their baselines are VTK's mappers)
 # and by the tests of the VTK bridge (vtkImageViewer2, test images).
 set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2 InteractionImage InteractionStyle
-                                 ImagingSources FiltersSources RenderingAnnotation RenderingFreeType)
+                                 ImagingSources FiltersSources RenderingAnnotation RenderingFreeType
+                                 RenderingVolume RenderingVolumeOpenGL2)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
 # GDAL reads terrain rasters with their georeferencing and writes GeoTIFF (Readers/ only, and
 # the tests that compare with gdaldem).

@@ -25,6 +25,12 @@ target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::R
                       ${gratin_vtk_rendering} benchmark::benchmark)
 vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES ${gratin_vtk_rendering})
 
+# The volume node's composite ray marching against VTK's vtkGPUVolumeRayCastMapper (GLX: Xvfb).
+add_executable(gratin-bench-volume VolumeBenchmark.cpp VtkVolumeWindow.cpp BenchmarkContext.cpp)
+target_link_libraries(gratin-bench-volume PRIVATE gratin-test-support Gratin::Readers Gratin::Vtk
+                      ${gratin_vtk_rendering} benchmark::benchmark)
+vtk_module_autoinit(TARGETS gratin-bench-volume MODULES ${gratin_vtk_rendering})
+
 # Relief shading against gdaldem (GDAL's own code, in the same process).
 add_executable(gratin-bench-terrain TerrainBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
 target_link_libraries(gratin-bench-terrain PRIVATE gratin-test-support Gratin::Readers GDAL::GDAL
@@ -73,6 +79,11 @@ if(XVFB_RUN)
         ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-gbuffer>
         --benchmark_min_time=0 --mesh=${CMAKE_CURRENT_BINARY_DIR}/cut.ply --size=32x32)
     set_tests_properties(benchmark.smoke-fails-on-a-benchmark-error PROPERTIES WILL_FAIL TRUE)
+    # The committed protein, small: both draw it, and the pictures are compared.
+    gratin_benchmark_smoke(volume.smoke "benchmark;gl"
+        ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-volume>
+        --benchmark_min_time=0 --volume=${CMAKE_SOURCE_DIR}/Testing/Data/neghip.slc
+        --preset=viridis --size=96x96)
 else()
     message(WARNING "xvfb-run not found: the g-buffer benchmark's smoke test is not added (install xvfb)")
 endif()
