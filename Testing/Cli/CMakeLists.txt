@@ -278,8 +278,9 @@ gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin $
 # Generic object node: a scanned statue read through Readers/ (VTK).
 gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png)
 # Volumes (gratin.generic.volume) through the transfer function: composite, projection,
-# isosurface shaded deferred, slices, and a mesh composited through its depth.
-foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite)
+# isosurface shaded deferred, slices, a mesh composited through its depth, a velocity field.
+foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite
+                volume-vectors)
     gratin_regression_test(${example} ${pipelines}/${example}.gratin ${baselines}/${example}.png)
 endforeach()
 # --set on a keyframed parameter replaces its keyframes (the render changes).
