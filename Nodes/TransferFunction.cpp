@@ -98,6 +98,8 @@ const std::vector<TransferPoint>& transferPreset(const std::string& name) {
 
 glm::vec4 evaluateTransfer(const std::vector<TransferPoint>& points, float position) {
     if (points.empty()) return glm::vec4(0.f);
+    // As the node's shader: the first colour up to the first point, the last from the last.
+    if (position >= points.back().position) return points.back().color;
     if (position <= points.front().position) return points.front().color;
     for (std::size_t i = 1; i < points.size(); ++i) {
         const TransferPoint& a = points[i - 1];

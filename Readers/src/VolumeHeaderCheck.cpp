@@ -3,8 +3,8 @@
 #include <zlib.h>
 
 #include <cctype>
+#include <climits>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "gratin/engine/core/Error.h"
-#include "gratin/engine/core/Text.h"
 
 namespace gratin::readers {
 namespace {
@@ -26,30 +25,58 @@ namespace fs = std::filesystem;
                                       .line = line > 0 ? std::optional<int>(line) : std::nullopt});
 }
 
-std::string lowercase(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string trimmed(std::string s) {
+std::string trimmed(const std::string& s) {
     const auto first = s.find_first_not_of(" \t\r");
     const auto last = s.find_last_not_of(" \t\r");
     return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
 }
 
-/** The product of the whole numbers of @p text ("48 62 42"); 0 when one is not positive. */
-std::uint64_t product(const std::string& text, int& count) {
+std::string lowercase(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+/** A header's fields: value and line, by key. */
+struct Fields {
+    struct Field {
+        std::string value;
+        int line = 0;
+    };
+    std::map<std::string, Field> byKey;
+    const Field* find(const std::string& key) const {
+        const auto it = byKey.find(key);
+        return it == byKey.end() ? nullptr : &it->second;
+    }
+};
+
+/** The whole numbers of @p text ("48 62 42"), each from 1 to INT_MAX (VTK keeps sizes in ints),
+ *  and their product; nullopt when one is not such a number or the product overflows. */
+std::optional<std::uint64_t> sizeProduct(const std::string& text, int& count) {
     std::istringstream in(text);
     std::uint64_t total = 1;
-    long long n = 0;
+    std::string word;
     count = 0;
-    while (in >> n) {
-        if (n <= 0 || n > (1LL << 31)) return 0;
-        total *= std::uint64_t(n);
+    while (in >> word) {
+        std::size_t used = 0;
+        long long n = 0;
+        try {
+            n = std::stoll(word, &used);
+        } catch (const std::exception&) {
+            return std::nullopt;
+        }
+        if (used != word.size() || n < 1 || n > INT_MAX) return std::nullopt;
+        if (__builtin_mul_overflow(total, std::uint64_t(n), &total)) return std::nullopt;
         ++count;
     }
-    if (!in.eof()) return 0;
     return total;
+}
+
+/** @p a * @p b, failing with @p what when it overflows. */
+std::uint64_t times(std::uint64_t a, std::uint64_t b, const std::string& path, int line,
+                    const std::string& what) {
+    std::uint64_t product = 0;
+    if (__builtin_mul_overflow(a, b, &product)) fail(path, line, what + " is too large");
+    return product;
 }
 
 std::uint64_t fileSize(const fs::path& path) {
@@ -58,55 +85,123 @@ std::uint64_t fileSize(const fs::path& path) {
     return ec ? 0 : std::uint64_t(size);
 }
 
-std::vector<char> readBytes(const fs::path& path, std::uint64_t offset, std::uint64_t count) {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(std::streamoff(offset));
-    std::vector<char> bytes(count);
-    in.read(bytes.data(), std::streamsize(count));
-    bytes.resize(std::size_t(in.gcount()));
-    return bytes;
-}
-
-/** How many bytes @p data inflates to (zlib, or gzip when @p gzip); also how many input bytes
- *  the stream used and whether it ended. */
+/** What inflating a stretch of a file gave: the bytes out (counted up to a limit), the bytes
+ *  in that the streams used, whether the last stream ended, and whether the data is corrupt. */
 struct Inflated {
     std::uint64_t bytes = 0;
     std::uint64_t used = 0;
     bool ended = false;
     bool corrupt = false;
 };
-Inflated inflateCount(const std::vector<char>& data, bool gzip, std::uint64_t limit) {
+
+/**
+ * Inflates @p length bytes of @p path from @p offset (zlib, or gzip when @p gzip, whose
+ * members may follow each other), in chunks, stopping once more than @p limit bytes came out.
+ */
+Inflated inflateFile(const fs::path& path, std::uint64_t offset, std::uint64_t length, bool gzip,
+                     std::uint64_t limit) {
     Inflated result;
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(offset));
     z_stream z{};
     if (inflateInit2(&z, gzip ? 16 + MAX_WBITS : MAX_WBITS) != Z_OK) {
         result.corrupt = true;
         return result;
     }
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-    z.avail_in = uInt(data.size());
-    std::vector<Bytef> out(1 << 16);
-    for (;;) {
-        z.next_out = out.data();
-        z.avail_out = uInt(out.size());
+    std::vector<char> input(1 << 20);
+    std::vector<Bytef> output(1 << 16);
+    std::uint64_t left = length;
+    bool streamOpen = true;
+    while (result.bytes <= limit) {
+        if (z.avail_in == 0) {
+            if (left == 0 || !in) break;
+            in.read(input.data(), std::streamsize(std::min<std::uint64_t>(input.size(), left)));
+            const auto got = std::uint64_t(in.gcount());
+            if (got == 0) break;
+            left -= got;
+            z.next_in = reinterpret_cast<Bytef*>(input.data());
+            z.avail_in = uInt(got);
+        }
+        if (!streamOpen) {  // another gzip member follows the one that ended
+            if (!gzip) break;
+            inflateReset(&z);
+            streamOpen = true;
+            result.ended = false;
+        }
+        const uInt before = z.avail_in;
+        z.next_out = output.data();
+        z.avail_out = uInt(output.size());
         const int status = inflate(&z, Z_NO_FLUSH);
-        result.bytes += out.size() - z.avail_out;
+        result.bytes += output.size() - z.avail_out;
+        result.used += before - z.avail_in;
         if (status == Z_STREAM_END) {
             result.ended = true;
+            streamOpen = false;
+        } else if (status != Z_OK && status != Z_BUF_ERROR) {
+            result.corrupt = true;
             break;
         }
-        if (status != Z_OK || result.bytes > limit) {
-            result.corrupt = status != Z_OK && status != Z_BUF_ERROR;
-            break;
-        }
-        if (z.avail_in == 0 && z.avail_out != 0) break;  // input ran out
     }
-    result.used = data.size() - z.avail_in;
     inflateEnd(&z);
     return result;
 }
 
 std::string sizeText(std::uint64_t bytes) {
     return std::to_string(bytes) + " bytes";
+}
+
+/**
+ * The files of a NRRD slice pattern "format min max step": @p format holds literal text and
+ * exactly one integer conversion (%d, %i or %u, with an optional zero-padded width; %% for a
+ * percent sign); min, max and step are ints with step > 0, as vtkNrrdReader reads them.
+ * Anything else is an error: the format must never reach a printf unchecked.
+ */
+std::vector<std::string> patternFiles(const std::string& value, const std::string& path, int line) {
+    auto bad = [&](const std::string& why) -> std::vector<std::string> {
+        fail(path, line, "data file '" + value + "': " + why);
+    };
+    std::istringstream words(value);
+    std::string format;
+    long long first = 0, last = 0, step = 0;
+    if (!(words >> format >> first >> last >> step))
+        return bad("a numbered list is 'format min max step'");
+    if (first < INT_MIN || first > INT_MAX || last < INT_MIN || last > INT_MAX || step > INT_MAX)
+        return bad("min, max and step must be ints");
+    if (step <= 0) return bad("the step must be positive");
+    if ((last - first) / step > 100000) return bad("more than 100000 files");
+    std::string before, after;
+    int width = 0;
+    bool zero = false, found = false;
+    for (std::size_t i = 0; i < format.size(); ++i) {
+        if (format[i] != '%') {
+            (found ? after : before) += format[i];
+            continue;
+        }
+        if (i + 1 < format.size() && format[i + 1] == '%') {
+            (found ? after : before) += '%';
+            ++i;
+            continue;
+        }
+        if (found) return bad("the name has more than one number conversion");
+        std::size_t j = i + 1;
+        zero = j < format.size() && format[j] == '0';
+        while (j < format.size() && std::isdigit(static_cast<unsigned char>(format[j])))
+            width = width * 10 + (format[j++] - '0');
+        if (j >= format.size() || (format[j] != 'd' && format[j] != 'i' && format[j] != 'u') ||
+            width > 32)
+            return bad("the only conversion allowed is %d (with an optional width, %03d)");
+        found = true;
+        i = j;
+    }
+    if (!found) return bad("the name has no %d for the number");
+    std::vector<std::string> files;
+    for (long long n = first; n <= last; n += step) {
+        std::string digits = std::to_string(n < 0 ? -n : n);
+        if (int(digits.size()) < width)
+            digits.insert(0, std::size_t(width) - digits.size(), zero ? '0' : ' ');
+        files.push_back(before + (n < 0 ? "-" : "") + digits + after);
+    }
+    return files;
 }
 
 }  // namespace
@@ -118,7 +213,7 @@ void checkMetaImage(const std::string& path) {
         {"MET_CHAR", 1},  {"MET_UCHAR", 1},  {"MET_SHORT", 2},     {"MET_USHORT", 2},
         {"MET_INT", 4},   {"MET_UINT", 4},   {"MET_LONG", 4},      {"MET_ULONG", 4},
         {"MET_FLOAT", 4}, {"MET_DOUBLE", 8}, {"MET_LONG_LONG", 8}, {"MET_ULONG_LONG", 8}};
-    std::map<std::string, std::pair<std::string, int>> fields;  // value and line
+    Fields fields;
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
@@ -129,67 +224,80 @@ void checkMetaImage(const std::string& path) {
             fail(path, number, "not a MetaImage header line (no '='): " + trimmed(line));
         }
         const std::string key = trimmed(line.substr(0, equals));
-        fields[key] = {trimmed(line.substr(equals + 1)), number};
+        fields.byKey[key] = {trimmed(line.substr(equals + 1)), number};
         if (key == "ElementDataFile") break;  // the header's last field: the data may follow
         if (number > 1000) fail(path, number, "not a MetaImage header (no ElementDataFile)");
     }
     const std::uint64_t headerEnd = in.good() ? std::uint64_t(in.tellg()) : fileSize(path);
-    auto field = [&](const std::string& key) -> const std::pair<std::string, int>* {
-        const auto it = fields.find(key);
-        return it == fields.end() ? nullptr : &it->second;
-    };
-    const auto* dims = field("DimSize");
-    const auto* type = field("ElementType");
-    const auto* file = field("ElementDataFile");
+    const auto* dims = fields.find("DimSize");
+    const auto* type = fields.find("ElementType");
+    const auto* file = fields.find("ElementDataFile");
     if (!dims) fail(path, number, "the MetaImage header has no DimSize");
     if (!type) fail(path, number, "the MetaImage header has no ElementType");
     if (!file) fail(path, number, "the MetaImage header has no ElementDataFile");
     int axes = 0;
-    const std::uint64_t voxels = product(dims->first, axes);
-    if (voxels == 0 || axes < 1 || axes > 3)
-        fail(path, dims->second, "DimSize '" + dims->first + "' is not 1 to 3 positive sizes");
-    if (!kElementSizes.count(type->first))
-        fail(path, type->second, "unsupported ElementType '" + type->first + "'");
+    const std::optional<std::uint64_t> voxels = sizeProduct(dims->value, axes);
+    if (!voxels || axes < 1 || axes > 3)
+        fail(path, dims->line,
+             "DimSize '" + dims->value + "' is not 1 to 3 sizes from 1 to " +
+                 std::to_string(INT_MAX) + " (or their product is too large)");
+    if (const auto* n = fields.find("NDims"); n && n->value != std::to_string(axes))
+        fail(path, n->line,
+             "NDims = " + n->value + " but DimSize has " + std::to_string(axes) + " sizes");
+    if (!kElementSizes.count(type->value))
+        fail(path, type->line, "unsupported ElementType '" + type->value + "'");
     std::uint64_t channels = 1;
-    if (const auto* c = field("ElementNumberOfChannels")) {
+    if (const auto* c = fields.find("ElementNumberOfChannels")) {
         int n = 0;
-        channels = product(c->first, n);
-        if (n != 1 || channels < 1 || channels > 4)
-            fail(path, c->second,
-                 "ElementNumberOfChannels '" + c->first + "': a volume has 1 to 4 components");
+        const auto count = sizeProduct(c->value, n);
+        if (!count || n != 1 || *count > 4)
+            fail(path, c->line,
+                 "ElementNumberOfChannels '" + c->value + "': a volume has 1 to 4 components");
+        channels = *count;
     }
-    const std::uint64_t expected = voxels * channels * std::uint64_t(kElementSizes.at(type->first));
-    const std::string described = "DimSize " + dims->first + " of " + type->first +
+    const std::uint64_t expected =
+        times(*voxels * channels, std::uint64_t(kElementSizes.at(type->value)), path, dims->line,
+              "the volume of DimSize " + dims->value);
+    const std::string described = "DimSize " + dims->value + " of " + type->value +
                                   (channels > 1 ? " x" + std::to_string(channels) : "");
+    const auto* compressedField = fields.find("CompressedData");
+    // MetaIO's rule: a value starting with T, t or 1 is true.
+    const bool compressed = compressedField && !compressedField->value.empty() &&
+                            (compressedField->value[0] == 'T' || compressedField->value[0] == 't' ||
+                             compressedField->value[0] == '1');
+    const auto* compressedSize = fields.find("CompressedDataSize");
     // The data: after the header (LOCAL), or in one file beside it. Lists and patterns of slice
     // files are left to VTK.
     fs::path data;
     std::uint64_t offset = 0;
-    if (file->first == "LOCAL") {
+    const bool local = file->value == "LOCAL";
+    if (local) {
         data = path;
         offset = headerEnd;
-    } else if (file->first.find(' ') != std::string::npos || file->first == "LIST" ||
-               file->first.find('%') != std::string::npos) {
+        // MetaIO cannot find the end of inline compressed data without its size.
+        if (compressed && !compressedSize)
+            fail(path, compressedField->line,
+                 "inline compressed data (ElementDataFile = LOCAL) needs a CompressedDataSize");
+    } else if (file->value.find(' ') != std::string::npos || file->value == "LIST" ||
+               file->value.find('%') != std::string::npos) {
         return;
     } else {
-        data = fs::path(path).parent_path() / file->first;
+        data = fs::path(path).parent_path() / file->value;
         std::error_code ec;
         if (!fs::is_regular_file(data, ec))
-            fail(path, file->second,
-                 "ElementDataFile '" + file->first + "' not found (looked for " + data.string() +
+            fail(path, file->line,
+                 "ElementDataFile '" + file->value + "' not found (looked for " + data.string() +
                      ")");
     }
-    if (const auto* h = field("HeaderSize")) {
+    if (const auto* h = fields.find("HeaderSize"); h && !local) {
         long long skip = 0;
-        std::istringstream(h->first) >> skip;
+        std::istringstream(h->value) >> skip;
         if (skip > 0) offset += std::uint64_t(skip);
-        if (skip == -1) offset = fileSize(data) >= expected ? fileSize(data) - expected : 0;
+        if (skip == -1 && !compressed)  // the data is the file's last bytes
+            offset = fileSize(data) >= expected ? fileSize(data) - expected : 0;
     }
     const std::uint64_t available = fileSize(data) > offset ? fileSize(data) - offset : 0;
-    const auto* compressed = field("CompressedData");
-    const bool isCompressed =
-        compressed && (compressed->first == "True" || compressed->first == "true");
-    if (!isCompressed) {
+    if (!compressed) {
         if (available < expected)
             fail(data.string(), 0,
                  "truncated volume data: " + described + " needs " + sizeText(expected) + ", " +
@@ -197,27 +305,29 @@ void checkMetaImage(const std::string& path) {
         return;
     }
     std::uint64_t declared = available;
-    int declaredLine = compressed->second;
-    if (const auto* size = field("CompressedDataSize")) {
+    int declaredLine = compressedField->line;
+    if (compressedSize) {
         int n = 0;
-        declared = product(size->first, n);
-        declaredLine = size->second;
-        if (n != 1 || declared == 0)
-            fail(path, size->second, "CompressedDataSize '" + size->first + "' is not a size");
+        const auto size = sizeProduct(compressedSize->value, n);
+        declaredLine = compressedSize->line;
+        if (!size || n != 1)
+            fail(path, declaredLine,
+                 "CompressedDataSize '" + compressedSize->value + "' is not a size");
+        declared = *size;
         if (declared > available)
-            fail(path, size->second,
-                 "CompressedDataSize " + size->first + " is larger than the " +
+            fail(path, declaredLine,
+                 "CompressedDataSize " + compressedSize->value + " is larger than the " +
                      sizeText(available) + " of compressed data in " + data.filename().string());
     }
-    const Inflated inflated = inflateCount(readBytes(data, offset, declared), false, expected);
+    const Inflated inflated = inflateFile(data, offset, declared, false, expected);
     if (inflated.corrupt)
         fail(data.string(), 0, "corrupt compressed volume data (zlib cannot inflate it)");
     if (!inflated.ended || inflated.bytes != expected)
         fail(path, declaredLine,
              "the compressed data inflates to " + (inflated.ended ? "" : std::string("at least ")) +
                  sizeText(inflated.bytes) + ", " + described + " needs " + sizeText(expected) +
-                 (field("CompressedDataSize") ? " (is CompressedDataSize right?)" : ""));
-    if (field("CompressedDataSize") && inflated.used != declared)
+                 (compressedSize ? " (is CompressedDataSize right?)" : ""));
+    if (compressedSize && inflated.used != declared)
         fail(path, declaredLine,
              "CompressedDataSize " + std::to_string(declared) + " does not match the " +
                  sizeText(inflated.used) + " of the compressed stream");
@@ -227,11 +337,10 @@ void checkNrrd(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, 0, "cannot open the volume file");
     std::string line;
-    int number = 0;
     if (!std::getline(in, line) || line.rfind("NRRD", 0) != 0)
         fail(path, 1, "not a NRRD file (no 'NRRD000x' magic)");
-    number = 1;
-    std::map<std::string, std::pair<std::string, int>> fields;
+    int number = 1;
+    Fields fields;
     while (std::getline(in, line)) {
         ++number;
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -243,7 +352,10 @@ void checkNrrd(const std::string& path) {
         std::string value = trimmed(line.substr(colon + 1));
         if (!value.empty() && value[0] == '=') continue;  // a key/value pair, not a field
         if (key == "datafile") key = "data file";
-        fields[key] = {value, number};
+        if (key == "byteskip") key = "byte skip";
+        if (key == "lineskip") key = "line skip";
+        fields.byKey[key] = {value, number};
+        if (key == "data file" && value == "LIST") break;  // file names follow, one a line
         if (number > 1000) fail(path, number, "not a NRRD header (no blank line)");
     }
     const std::uint64_t headerEnd = in.good() ? std::uint64_t(in.tellg()) : fileSize(path);
@@ -275,65 +387,61 @@ void checkNrrd(const std::string& path) {
                                                           {"uint32_t", 4},
                                                           {"float", 4},
                                                           {"double", 8}};
-    auto field = [&](const std::string& key) -> const std::pair<std::string, int>* {
-        const auto it = fields.find(key);
-        return it == fields.end() ? nullptr : &it->second;
-    };
-    const auto* sizes = field("sizes");
-    const auto* type = field("type");
+    const auto* sizes = fields.find("sizes");
+    const auto* type = fields.find("type");
     if (!sizes) fail(path, number, "the NRRD header has no 'sizes' field");
     if (!type) fail(path, number, "the NRRD header has no 'type' field");
     int axes = 0;
-    const std::uint64_t elements = product(sizes->first, axes);
-    if (elements == 0 || axes < 1 || axes > 4)
-        fail(path, sizes->second, "sizes '" + sizes->first + "' are not 1 to 4 positive sizes");
-    if (!kTypeSizes.count(lowercase(type->first)))
-        fail(path, type->second, "unsupported NRRD type '" + type->first + "'");
-    const std::uint64_t expected = elements * std::uint64_t(kTypeSizes.at(lowercase(type->first)));
-    const std::string described = "sizes " + sizes->first + " of " + type->first;
-    const auto* encodingField = field("encoding");
-    const std::string encoding = encodingField ? lowercase(encodingField->first) : "raw";
+    const std::optional<std::uint64_t> elements = sizeProduct(sizes->value, axes);
+    if (!elements || axes < 1 || axes > 4)
+        fail(path, sizes->line,
+             "sizes '" + sizes->value + "' are not 1 to 4 sizes from 1 to " +
+                 std::to_string(INT_MAX) + " (or their product is too large)");
+    if (!kTypeSizes.count(lowercase(type->value)))
+        fail(path, type->line, "unsupported NRRD type '" + type->value + "'");
+    const std::uint64_t expected =
+        times(*elements, std::uint64_t(kTypeSizes.at(lowercase(type->value))), path, sizes->line,
+              "the volume of sizes " + sizes->value);
+    const std::string described = "sizes " + sizes->value + " of " + type->value;
+    const auto* encodingField = fields.find("encoding");
+    const std::string encoding = encodingField ? lowercase(encodingField->value) : "raw";
     const bool gzip = encoding == "gzip" || encoding == "gz";
-    if (encoding != "raw" && !gzip) return;  // ascii, hex, bzip2: left to VTK
-    std::uint64_t skip = 0;
-    if (const auto* s = field("byte skip")) {
-        long long n = 0;
-        std::istringstream(s->first) >> n;
-        if (n == -1 && !gzip)
-            skip = ~std::uint64_t(0);  // the data is the file's last bytes
-        else if (n > 0)
-            skip = std::uint64_t(n);
-    }
+    // VTK 9.1's reader reads the header's bytes as voxels for the others.
+    if (encoding != "raw" && !gzip)
+        fail(path, encodingField->line,
+             "NRRD encoding '" + encodingField->value + "' is not supported (raw or gzip)");
+    for (const char* skip : {"byte skip", "line skip"})
+        if (const auto* s = fields.find(skip); s && s->value != "0")
+            fail(path, s->line,
+                 std::string(skip) + " " + s->value +
+                     " is not supported (VTK's NRRD reader reads from the start of the data)");
     // The data files: the file itself (attached), one detached file, or a numbered list
     // ("quarter.%d 1 93 1"), each relative to the header's folder.
     const fs::path folder = fs::path(path).parent_path();
     std::vector<fs::path> files;
     std::uint64_t offset = 0;
-    const auto* dataFile = field("data file");
-    int dataLine = dataFile ? dataFile->second : 0;
+    const auto* dataFile = fields.find("data file");
+    const int dataLine = dataFile ? dataFile->line : 0;
     if (!dataFile) {
         files.push_back(path);
         offset = headerEnd;
-    } else if (dataFile->first == "LIST") {
+    } else if (dataFile->value == "LIST") {
         return;  // file names follow the header: left to VTK
-    } else if (dataFile->first.find('%') != std::string::npos) {
-        std::istringstream words(dataFile->first);
-        std::string format;
-        long long first = 0, last = 0, step = 0;
-        if (!(words >> format >> first >> last >> step) || step == 0 || (last - first) / step < 0 ||
-            (last - first) / step > 100000)
-            fail(path, dataLine,
-                 "data file '" + dataFile->first + "' is not 'format min max step'");
-        for (long long i = first; step > 0 ? i <= last : i >= last; i += step) {
-            char name[4096];
-            std::snprintf(name, sizeof name, format.c_str(), int(i));
+    } else if (dataFile->value.find(' ') != std::string::npos) {
+        for (const std::string& name : patternFiles(dataFile->value, path, dataLine))
             files.push_back(folder / name);
+        std::istringstream axisSizes(sizes->value);
+        std::string lastSize;
+        while (axisSizes >> lastSize) {
         }
+        if (std::to_string(files.size()) != lastSize)
+            fail(path, dataLine,
+                 std::to_string(files.size()) + " files for " + lastSize +
+                     " slices: VTK's NRRD reader reads one slice a file");
     } else {
-        files.push_back(folder / dataFile->first);
+        files.push_back(folder / dataFile->value);
     }
     std::uint64_t available = 0;
-    std::vector<char> compressed;
     for (const fs::path& file : files) {
         std::error_code ec;
         if (!fs::is_regular_file(file, ec))
@@ -341,22 +449,20 @@ void checkNrrd(const std::string& path) {
                  "data file '" + file.filename().string() + "' not found (looked for " +
                      file.string() + ")");
         const std::uint64_t size = fileSize(file);
-        const std::uint64_t start = skip == ~std::uint64_t(0) ? 0 : offset + skip;
+        const std::uint64_t bytes = size > offset ? size - offset : 0;
         if (gzip) {
-            const std::vector<char> bytes = readBytes(file, start, size > start ? size - start : 0);
-            compressed.insert(compressed.end(), bytes.begin(), bytes.end());
+            const Inflated inflated = inflateFile(file, offset, bytes, true, expected - available);
+            if (inflated.corrupt)
+                fail(path, encodingField->line,
+                     "corrupt gzip volume data in " + file.filename().string());
+            available += inflated.bytes;
         } else {
-            available += size > start ? size - start : 0;
+            available += bytes;
         }
-    }
-    if (gzip) {
-        const Inflated inflated = inflateCount(compressed, true, expected);
-        if (inflated.corrupt)
-            fail(path, encodingField->second, "corrupt gzip volume data (it cannot be inflated)");
-        available = inflated.bytes;
+        if (available >= expected) break;
     }
     if (available < expected)
-        fail(path, sizes->second,
+        fail(path, sizes->line,
              "truncated volume data: " + described + " needs " + sizeText(expected) + ", " +
                  sizeText(available) + " found" +
                  (files.size() > 1 ? " in " + std::to_string(files.size()) + " files" : ""));

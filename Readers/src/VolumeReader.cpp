@@ -17,7 +17,6 @@
 #include <vtkStructuredPointsReader.h>
 #include <vtkXMLImageDataReader.h>
 
-#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -136,18 +135,6 @@ void applyNiftiPlacement(vtkNIFTIImageReader& reader, VolumeData& volume) {
     }
 }
 
-/** Reverses the order of the rows (j) of every slice. */
-void flipRows(VolumeData& volume) {
-    const std::size_t row =
-        std::size_t(volume.dims[0]) * std::size_t(volume.components) * byteSize(volume.type);
-    const std::size_t rows = std::size_t(volume.dims[1]);
-    for (std::size_t k = 0; k < std::size_t(volume.dims[2]); ++k) {
-        std::uint8_t* slice = volume.voxels.data() + k * rows * row;
-        for (std::size_t j = 0; j < rows / 2; ++j)
-            std::swap_ranges(slice + j * row, slice + (j + 1) * row, slice + (rows - 1 - j) * row);
-    }
-}
-
 }  // namespace
 
 VolumeData volumeFromImageData(vtkImageData* image, const std::string& arrayName) {
@@ -225,9 +212,6 @@ VolumeData readVolume(const std::string& path, const std::string& arrayName) {
     }
     if (auto* nifti = vtkNIFTIImageReader::SafeDownCast(reader))
         applyNiftiPlacement(*nifti, volume);
-    // vtkNrrdReader flips the rows, as if the file were a picture stored top row first; a
-    // NRRD's first sample is index 0 of every axis, so the file's order is restored.
-    if (vtkNrrdReader::SafeDownCast(reader)) flipRows(volume);
     return volume;
 }
 

@@ -268,3 +268,23 @@ TEST(VolumeKind, TransferAtReadsTheRampExactlyAtItsTexels) {
         for (int c = 0; c < 4; ++c) EXPECT_NEAR(image.pixel(i, 0)[c], want[c], 1e-5f) << i;
     }
 }
+
+TEST(VolumeKind, AVolumeOneVoxelThickIsStillDrawn) {
+    // A single slice (a 2D MetaImage, one DICOM image): its box is the voxel's thickness.
+    Pipeline p;
+    p.setSize({32, 32});
+    auto& node = p.add<VolumeNode>("slice");
+    node.setVolumeData(makeVolume<std::uint8_t>(VoxelType::UInt8, {8, 8, 1}, 1,
+                                                [](std::size_t v, int) { return double(v % 7); }));
+    node.setSource(gl::ShaderStage::Fragment,
+                   "void main() {\n"
+                   "    Ray r = pixelRay();\n"
+                   "    color = vec4(r.tEnter < r.tExit ? 1.0 : 0.0);\n"
+                   "}\n");
+    const Image image = p.render("slice");
+    int hit = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) hit += image.pixels[i] > 0.5f;
+    EXPECT_GT(hit, 32 * 32 / 10) << "the rays that cross the slice's box enter it";
+    ASSERT_TRUE(node.sceneBounds());
+    EXPECT_FLOAT_EQ(node.sceneBounds()->second.z - node.sceneBounds()->first.z, 1.f);
+}

@@ -113,14 +113,19 @@ TEST(VolumeReader, EverySharedVolumeWithItsSizeTypeSpacingAndRange) {
 
 TEST(VolumeReader, TheNrrdSliceFilesAreReadInOrderAndNIfTIIsPlacedByItsSform) {
     GRATIN_REQUIRE_SHARED_DATA(sharedVolumes());
-    // headsq: 93 little-endian int16 slice files named by the header's pattern, in order, each
-    // slice in the file's row order (vtkNrrdReader alone flips the rows).
+    // headsq: 93 little-endian int16 slice files named by the header's pattern, in order. Its
+    // space is "3D-left-handed": VTK makes it right-handed by reversing the rows (j) of each
+    // slice, and Gratin keeps VTK's order.
     const VolumeData head = readers::readVolume((sharedVolumes() / "headsq/quarter.nhdr").string());
     std::vector<char> slices;
+    const std::size_t row = 64 * 2;
     for (int i = 1; i <= 93; ++i) {
         const std::vector<char> slice =
             bytesOf(sharedVolumes() / "headsq" / ("quarter." + std::to_string(i)));
-        slices.insert(slices.end(), slice.begin(), slice.end());
+        ASSERT_EQ(slice.size(), 64 * row);
+        for (std::size_t j = 64; j-- > 0;)
+            slices.insert(slices.end(), slice.begin() + std::ptrdiff_t(j * row),
+                          slice.begin() + std::ptrdiff_t((j + 1) * row));
     }
     ASSERT_EQ(head.voxels.size(), slices.size());
     EXPECT_TRUE(std::equal(slices.begin(), slices.end(), head.voxels.begin(),
@@ -259,7 +264,11 @@ TEST(VolumeReader, NrrdDataThatDoesNotMatchItsHeaderIsAnErrorNamingTheFile) {
     std::vector<char> whole(attached.begin(), attached.end());
     whole.insert(whole.end(), raw.begin(), raw.end());
     write(dir.path / "whole.nrrd", whole);
-    EXPECT_EQ(readers::readVolume((dir.path / "whole.nrrd").string()).voxels.size(), raw.size());
+    // No left-handed space: the file's order, byte for byte.
+    const VolumeData read = readers::readVolume((dir.path / "whole.nrrd").string());
+    ASSERT_EQ(read.voxels.size(), raw.size());
+    EXPECT_TRUE(std::equal(raw.begin(), raw.end(), read.voxels.begin(),
+                           [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
     write(dir.path / "cut.nrrd", std::vector<char>(whole.begin(), whole.end() - 500));
     expectError(dir.path / "cut.nrrd",
                 "truncated volume data: sizes 48 62 42 of uchar needs "
@@ -335,4 +344,110 @@ TEST(VolumeReader, EveryFormatCutAtManyLengthsFailsCleanly) {
             }
         }
     }
+}
+
+/** Headers written to hurt: a file-name pattern that is a printf format, sizes whose product
+ *  overflows, fields VTK's readers get wrong. Each is an error naming the field, or a correct
+ *  read; none crashes, hangs or reads garbage. */
+TEST(VolumeReader, HostileAndUnusualHeadersAreRefusedOrReadRight) {
+    gratin::testing::TempDir dir("volume-hostile");
+    const std::vector<char> raw = bytesOf(kData / "HeadMRVolume.raw");
+    const std::string nrrd = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 48 62 14\nencoding: ";
+    // Slice patterns: only one %d (with an optional width) ever reaches a file name.
+    for (const char* pattern : {"slice%s.raw 1 3 1", "slice%n.raw 1 3 1", "slice%d%d.raw 1 3 1",
+                                "slice%ld.raw 1 3 1", "slice.raw 1 3 1"}) {
+        write(dir.path / "p.nhdr", nrrd + "raw\ndata file: " + pattern + "\n");
+        expectError(dir.path / "p.nhdr", "data file '" + std::string(pattern) + "'");
+    }
+    write(dir.path / "p.nhdr",
+          nrrd + "raw\ndata file: x%d 9223372036854775806 9223372036854775807 1\n");
+    expectError(dir.path / "p.nhdr", "min, max and step must be ints");
+    write(dir.path / "p.nhdr", nrrd + "raw\ndata file: x%d 3 1 -1\n");
+    expectError(dir.path / "p.nhdr", "the step must be positive");
+    // Three slice files named with a zero-padded number, read in order; VTK reads one slice a
+    // file, so a list of blocks is refused.
+    const std::ptrdiff_t slice = 48 * 62;
+    for (int k = 0; k < 3; ++k)
+        write(dir.path / ("slice00" + std::to_string(k + 1) + ".raw"),
+              std::vector<char>(raw.begin() + k * slice, raw.begin() + (k + 1) * slice));
+    const std::string three =
+        "NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n"
+        "data file: slice%03d.raw 1 3 1\nsizes: 48 62 ";
+    write(dir.path / "three.nhdr", three + "3\n");
+    const VolumeData slices = readers::readVolume((dir.path / "three.nhdr").string());
+    ASSERT_EQ(slices.voxels.size(), std::size_t(3 * slice));
+    EXPECT_TRUE(std::equal(raw.begin(), raw.begin() + 3 * slice, slices.voxels.begin(),
+                           [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
+    write(dir.path / "blocks.nhdr", three + "1\n");
+    expectError(dir.path / "blocks.nhdr",
+                "3 files for 1 slices: VTK's NRRD reader reads one slice a file");
+    // Encodings and skips VTK 9.1 reads wrong.
+    write(dir.path / "ascii.nrrd", nrrd + "ascii\n\n1 2 3\n");
+    expectError(dir.path / "ascii.nrrd", "NRRD encoding 'ascii' is not supported (raw or gzip)");
+    write(dir.path / "skip.nhdr",
+          nrrd + "raw\nbyte skip: 16\ndata file: " + (kData / "HeadMRVolume.raw").string() + "\n");
+    expectError(dir.path / "skip.nhdr", "byte skip 16 is not supported");
+    // Sizes whose product overflows 64 bits, or too large for VTK's ints.
+    write(dir.path / "huge.mhd",
+          "NDims = 3\nDimSize = 769546 494770 48448661\n"
+          "ElementType = MET_UCHAR\nElementDataFile = LOCAL\nabcd");
+    expectError(dir.path / "huge.mhd", "(or their product is too large)");
+    write(dir.path / "wide.mhd",
+          "NDims = 3\nDimSize = 2147483648 1 1\n"
+          "ElementType = MET_UCHAR\nElementDataFile = LOCAL\nabcd");
+    expectError(dir.path / "wide.mhd", "DimSize '2147483648 1 1' is not 1 to 3 sizes");
+    write(dir.path / "dims.mhd",
+          "NDims = 2\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
+          "ElementDataFile = LOCAL\n" +
+              std::string(64, 'x'));
+    expectError(dir.path / "dims.mhd", "NDims = 2 but DimSize has 3 sizes");
+    // Inline data: compressed without its size (MetaIO would read zeros), and short data with
+    // HeaderSize = -1 (MetaIO would take header text for voxels).
+    const std::vector<char> packed = deflated(raw);
+    std::string header = kHeadHeader + "CompressedData = True\nElementDataFile = LOCAL\n";
+    std::vector<char> inlined(header.begin(), header.end());
+    inlined.insert(inlined.end(), packed.begin(), packed.end());
+    write(dir.path / "nosize.mha", inlined);
+    expectError(dir.path / "nosize.mha", "needs a CompressedDataSize");
+    header = kHeadHeader + "HeaderSize = -1\nElementDataFile = LOCAL\n";
+    std::vector<char> shortData(header.begin(), header.end());
+    shortData.insert(shortData.end(), raw.begin(), raw.begin() + 10);
+    write(dir.path / "short.mha", shortData);
+    expectError(dir.path / "short.mha", "124992 bytes, 10 bytes found");
+    // MetaIO's true is any value starting with T, t or 1.
+    write(dir.path / "head.zraw", packed);
+    write(dir.path / "upper.mhd", kHeadHeader + "CompressedData = TRUE\nCompressedDataSize = " +
+                                      std::to_string(packed.size()) +
+                                      "\nElementDataFile = head.zraw\n");
+    EXPECT_EQ(readers::readVolume((dir.path / "upper.mhd").string()).voxels.size(), raw.size());
+}
+
+TEST(VolumeReader, GzipNrrdDataMayBeSeveralMembersOrFiles) {
+    gratin::testing::TempDir dir("volume-gzip");
+    const std::vector<char> raw = bytesOf(kData / "HeadMRVolume.raw");
+    auto gzipped = [](const char* begin, const char* end) {
+        std::vector<char> out(std::size_t(end - begin) + 1024);
+        z_stream z{};
+        deflateInit2(&z, 6, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
+        z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(begin));
+        z.avail_in = uInt(end - begin);
+        z.next_out = reinterpret_cast<Bytef*>(out.data());
+        z.avail_out = uInt(out.size());
+        deflate(&z, Z_FINISH);
+        out.resize(z.total_out);
+        deflateEnd(&z);
+        return out;
+    };
+    // One file holding two gzip members, one after the other.
+    const char* half = raw.data() + raw.size() / 2;
+    std::vector<char> members = gzipped(raw.data(), half);
+    const std::vector<char> second = gzipped(half, raw.data() + raw.size());
+    members.insert(members.end(), second.begin(), second.end());
+    write(dir.path / "members.gz", members);
+    write(dir.path / "members.nhdr",
+          "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 48 62 42\n"
+          "encoding: gzip\ndata file: members.gz\n");
+    const VolumeData volume = readers::readVolume((dir.path / "members.nhdr").string());
+    EXPECT_TRUE(std::equal(raw.begin(), raw.end(), volume.voxels.begin(),
+                           [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
 }

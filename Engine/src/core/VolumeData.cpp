@@ -79,6 +79,11 @@ void checkVolume(const VolumeData& volume) {
     if (d[0] <= 0 || d[1] <= 0 || d[2] <= 0)
         throw Error("volume dimensions " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
                     std::to_string(d[2]) + " are not all positive");
+    std::size_t bytes = byteSize(volume.type);
+    for (int n : {d[0], d[1], d[2], volume.components})
+        if (__builtin_mul_overflow(bytes, std::size_t(n), &bytes))
+            throw Error("volume " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+                        std::to_string(d[2]) + " is too large to address");
     if (volume.components < 1 || volume.components > 4)
         throw Error("a volume has 1 to 4 components, not " + std::to_string(volume.components));
     if (volume.voxels.size() != volume.expectedBytes())
@@ -110,14 +115,23 @@ void computeRanges(VolumeData& volume) {
     }
 }
 
+std::pair<glm::vec3, glm::vec3> indexBox(const VolumeData& volume) {
+    glm::vec3 lo, hi;
+    for (int axis = 0; axis < 3; ++axis) {
+        const int n = volume.dims[std::size_t(axis)];
+        lo[axis] = n > 1 ? 0.f : -0.5f;
+        hi[axis] = n > 1 ? float(n - 1) : 0.5f;
+    }
+    return {lo, hi};
+}
+
 std::pair<glm::vec3, glm::vec3> bounds(const VolumeData& volume) {
     const glm::mat4 toWorld = volume.indexToWorld();
-    const glm::vec3 last(float(volume.dims[0] - 1), float(volume.dims[1] - 1),
-                         float(volume.dims[2] - 1));
+    const auto [first, last] = indexBox(volume);
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-lo);
     for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec3 index((corner & 1) ? last.x : 0.f, (corner & 2) ? last.y : 0.f,
-                              (corner & 4) ? last.z : 0.f);
+        const glm::vec3 index((corner & 1) ? last.x : first.x, (corner & 2) ? last.y : first.y,
+                              (corner & 4) ? last.z : first.z);
         const glm::vec3 p = glm::vec3(toWorld * glm::vec4(index, 1.f));
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);

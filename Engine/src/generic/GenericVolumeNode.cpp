@@ -23,8 +23,8 @@ uniform vec4 volumeMax;
 uniform mat4 worldToVolume;    // world -> texture coordinates (voxel centres at (i + 0.5) / n)
 uniform mat4 volumeToWorld;
 uniform mat3 volumeGradientToWorld;
-uniform vec3 volumeBoxLo;      // the box of voxel centres, in texture coordinates
-uniform vec3 volumeBoxHi;
+uniform vec3 volumeBoxLo;      // the box of voxel centres (a one-voxel axis: its thickness),
+uniform vec3 volumeBoxHi;      // in texture coordinates
 uniform mat4 view;
 uniform mat4 proj;
 uniform mat4 inverseViewProj;
@@ -183,6 +183,9 @@ void GenericVolumeNode::adoptVolume(const VolumeData& volume) {
     m_indexToWorld = volume.indexToWorld();
     m_dims = glm::vec3(float(volume.dims[0]), float(volume.dims[1]), float(volume.dims[2]));
     m_spacing = volume.spacing;
+    const auto [lo, hi] = indexBox(volume);  // texture coordinate of index i: (i + 0.5) / n
+    m_boxLo = (lo + 0.5f) / m_dims;
+    m_boxHi = (hi + 0.5f) / m_dims;
     m_components = volume.components;
     m_min = glm::vec4(0.f);
     m_max = glm::vec4(1.f);
@@ -231,8 +234,8 @@ void GenericVolumeNode::apply() {
     program->setUniform("worldToVolume", worldToVolume);
     program->setUniform("volumeToWorld", glm::inverse(worldToVolume));
     program->setUniform("volumeGradientToWorld", glm::inverseTranspose(glm::mat3(m_indexToWorld)));
-    program->setUniform("volumeBoxLo", 0.5f / m_dims);
-    program->setUniform("volumeBoxHi", 1.f - 0.5f / m_dims);
+    program->setUniform("volumeBoxLo", m_boxLo);
+    program->setUniform("volumeBoxHi", m_boxHi);
     program->setUniform("view", view);
     program->setUniform("proj", proj);
     program->setUniform("inverseViewProj", glm::inverse(proj * view));

@@ -90,6 +90,9 @@ VolumeFormat volumeFormat(const VolumeData& volume) {
     VolumeFormat format;
     format.pixelFormat = kPixelFormats[c];
     auto reaches = [&](double lowest) {  // SNORM cannot tell the type's minimum from the next
+        if (!volume.ranges.empty())
+            return std::any_of(volume.ranges.begin(), volume.ranges.end(),
+                               [&](const glm::dvec2& r) { return r.x == lowest; });
         const std::size_t count = volume.voxelCount() * std::size_t(volume.components);
         for (std::size_t i = 0; i < count; ++i)
             if (volume.element(i) == lowest) return true;

@@ -65,12 +65,15 @@ Texture3D::Texture3D(int width, int height, int depth, GLenum internalFormat, st
     const std::string size =
         std::to_string(width) + "x" + std::to_string(height) + "x" + std::to_string(depth);
     if (width <= 0 || height <= 0 || depth <= 0) throw Error("invalid 3D texture size " + size);
-    while (glGetError() != GL_NO_ERROR) {
+    for (int i = 0; i < 32 && glGetError() != GL_NO_ERROR; ++i) {
     }  // earlier errors are not this allocation's
     glTextureStorage3D(id(), 1, internalFormat, width, height, depth);
-    if (glGetError() == GL_OUT_OF_MEMORY)
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         throw Error("the GPU could not allocate " + std::to_string(bytes / (1024 * 1024)) +
-                    " MiB for a " + size + " volume texture (GL_OUT_OF_MEMORY)");
+                    " MiB for a " + size + " volume texture (" +
+                    (error == GL_OUT_OF_MEMORY ? std::string("GL_OUT_OF_MEMORY")
+                                               : "GL error " + std::to_string(error)) +
+                    ")");
     setFilter(Filter::Linear);
     glTextureParameteri(id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);

@@ -30,8 +30,8 @@ std::size_t byteSize(VoxelType type);
  *        reader produces and the volume kind uploads once into a 3D texture. No GL here.
  *
  * Voxel (i, j, k), its centre, lies at `origin + direction * (spacing * (i, j, k))` in world
- * units (VTK's convention: the box spans the voxel centres). Voxels are stored i fastest, then
- * j, then k, components interleaved, in the machine's byte order.
+ * units (VTK's convention: the box spans the voxel centres, see indexBox()). Voxels are stored i
+ * fastest, then j, then k, components interleaved, in the machine's byte order.
  */
 struct VolumeData {
     std::array<int, 3> dims{0, 0, 0};
@@ -74,7 +74,12 @@ void checkVolume(const VolumeData& volume);
  *         skipped; (0, 0) when every value is NaN). */
 void computeRanges(VolumeData& volume);
 
-/** @brief The axis-aligned world bounds of the box of voxel centres. */
+/** @brief The box drawn, in voxel indices: the voxel centres, 0 to n - 1 on each axis (VTK's
+ *         convention), except an axis of one voxel, which is that voxel's thickness (-0.5 to
+ *         0.5) so that a single slice is still drawn. */
+std::pair<glm::vec3, glm::vec3> indexBox(const VolumeData& volume);
+
+/** @brief The axis-aligned world bounds of indexBox(). */
 std::pair<glm::vec3, glm::vec3> bounds(const VolumeData& volume);
 
 /** @brief "64x64x93 int16, 1 component, spacing (3.2, 3.2, 1.5), range 0 to 3926". */

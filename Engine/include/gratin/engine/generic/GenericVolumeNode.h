@@ -88,6 +88,7 @@ private:
     glm::mat4 m_indexToWorld{1.f};
     glm::vec3 m_dims{1.f};
     glm::vec3 m_spacing{1.f};
+    glm::vec3 m_boxLo{0.f}, m_boxHi{1.f};  ///< indexBox(), in texture coordinates
     int m_components = 1;
     glm::vec4 m_min{0.f}, m_max{1.f};
     std::pair<glm::vec3, glm::vec3> m_bounds{};

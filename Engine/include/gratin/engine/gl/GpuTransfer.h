@@ -43,7 +43,9 @@ std::array<float, 4> readbackTexel(const Texture2D& texture, int x, int y, int l
  *        for signed data that does not reach -128 / -32768, which SNORM cannot tell from the
  *        next value); float32 stays R32F. 32-bit integers, float64, and signed data that reaches
  *        the type's minimum are converted to float32 on the way (exact up to 2^24). Two, three and
- *        four components use the RG, RGB and RGBA formats of the same kind.
+ *        four components use the RG, RGB and RGBA formats of the same kind. Whether signed data
+ *        reaches its minimum is read from volume.ranges when they are filled (computeRanges()),
+ *        else from the voxels.
  */
 struct VolumeFormat {
     GLenum internalFormat = 0;      ///< GL_R8, GL_RG16_SNORM, GL_R32F ...
