@@ -49,6 +49,7 @@ add_library(gratin-workbench-ui STATIC
     app/panels/SettingsDialog.cpp
     app/panels/ShaderPanel.cpp
     app/panels/TimingsPanel.cpp
+    app/panels/TransferFunctionEditor.cpp
     app/MainWindow.cpp
 )
 set_target_properties(gratin-workbench-ui PROPERTIES AUTOMOC ON)

@@ -38,6 +38,7 @@ foreach(test_function
         undoWithTheStatueInThePipelineReadsNoFile
         frameAllFramesTheMeshAndAnotherMeshIsFramedAnew
         aVolumeIsOrbitedAndFramedLikeAMesh
+        aTransferFunctionIsEditedOnItsCurveUndoably
         aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue
         aTerrainNodeShowsItsGeoreferencingAndFollowsANewFile
         theViewerOpensOnThePipelinesResult

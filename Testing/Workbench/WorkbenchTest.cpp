@@ -41,6 +41,7 @@
 #include "gratin/engine/gl/Program.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/BuiltinNodes.h"
+#include "gratin/nodes/TransferFunctionNode.h"
 #include "gratin/readers/ReadCount.h"
 #include "panels/AnimationPanel.h"
 #include "panels/CodeEditor.h"
@@ -50,6 +51,7 @@
 #include "panels/NodeSettingsEditor.h"
 #include "panels/ParameterPanel.h"
 #include "panels/ShaderPanel.h"
+#include "panels/TransferFunctionEditor.h"
 #include "viewer/ComparisonPanel.h"
 #include "viewer/ViewControls.h"
 #include "viewer/ViewSettings.h"
@@ -1052,6 +1054,58 @@ private slots:
         int covered = 0;
         for (std::size_t i = 3; i < shown.pixels.size(); i += 4) covered += shown.pixels[i] > 0.1f;
         QVERIFY2(covered > int(shown.pixels.size() / 4) / 20, qPrintable(QString::number(covered)));
+        doc.undoStack().setClean();
+    }
+
+    /** Issue 11: a transfer function is edited on its curve over the volume's histogram; each
+     *  gesture is one undo step, and editing a preset's points makes them the node's own. */
+    void aTransferFunctionIsEditedOnItsCurveUndoably() {
+        auto w = window(kExamples + "volume-dvr.gratin");
+        Document& doc = w->document();
+        w->scene().selectNodes({"ramp"});
+        settle();
+        auto editor = [&] {
+            auto* e = w->parameters().findChild<TransferFunctionEditor*>("transferFunctionEditor");
+            if (!e) qFatal("no transfer-function editor");
+            return e;
+        };
+        auto* ramp = dynamic_cast<nodes::TransferFunctionNode*>(doc.node("ramp"));
+        QVERIFY(ramp);
+        // The histogram counts every voxel of the MR head the ramp colours.
+        std::size_t voxels = 0;
+        for (std::size_t count : editor()->histogram()) voxels += count;
+        QCOMPARE(voxels, std::size_t(48 * 62 * 42));
+        // A preset, then a drag of its third point upwards: the points become the node's own.
+        doc.setSetting("ramp", "preset", "viridis");
+        settle();
+        const std::vector<nodes::TransferPoint> viridis = ramp->points();
+        const QString customPoints = QString::fromStdString(ramp->settings().at("points").text());
+        const QPoint from = editor()->handlePosition(2).toPoint();
+        QTest::mousePress(editor(), Qt::LeftButton, {}, from);
+        QTest::mouseMove(editor(), from - QPoint(0, 10));
+        QTest::mouseMove(editor(), from - QPoint(0, 25));
+        QTest::mouseRelease(editor(), Qt::LeftButton, {}, from - QPoint(0, 25));
+        settle();
+        QCOMPARE(QString::fromStdString(ramp->settings().at("preset").text()), QString("custom"));
+        QCOMPARE(ramp->points().size(), viridis.size());
+        QVERIFY(ramp->points()[2].color.a > viridis[2].color.a + 0.05f);
+        QCOMPARE(ramp->points()[1], viridis[1]);
+        doc.undoStack().undo();
+        settle();
+        QCOMPARE(QString::fromStdString(ramp->settings().at("preset").text()), QString("viridis"));
+        QCOMPARE(QString::fromStdString(ramp->settings().at("points").text()), customPoints);
+        // A double-click on the curve's area adds a point; a right-click on a handle removes it.
+        const QPointF a = editor()->handlePosition(0), b = editor()->handlePosition(1);
+        QTest::mouseDClick(editor(), Qt::LeftButton, {}, ((a + b) / 2).toPoint());
+        settle();
+        QCOMPARE(ramp->points().size(), viridis.size() + 1);
+        QTest::mouseClick(editor(), Qt::RightButton, {}, editor()->handlePosition(1).toPoint());
+        settle();
+        QCOMPARE(ramp->points().size(), viridis.size());
+        // A colour chosen for a point (what the colour dialog gives) is stored linear.
+        editor()->setPointColour(0, QColor(255, 0, 0));
+        settle();
+        QCOMPARE(ramp->points()[0].color, glm::vec4(1.f, 0.f, 0.f, ramp->points()[0].color.a));
         doc.undoStack().setClean();
     }
 

@@ -21,7 +21,9 @@
 #include "document/Document.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Parameter.h"
+#include "gratin/nodes/TransferFunctionNode.h"
 #include "panels/NodeSettingsEditor.h"
+#include "panels/TransferFunctionEditor.h"
 
 namespace gratin::workbench {
 
@@ -332,6 +334,12 @@ void ParameterPanel::rebuild() {
             }
             m_doc.undoStack().endMacro();
         });
+    }
+    // A transfer function is edited on its curve, over the histogram of its volume.
+    if (dynamic_cast<nodes::TransferFunctionNode*>(n)) {
+        auto* ramp = new TransferFunctionEditor(m_doc, m_node);
+        connect(ramp, &TransferFunctionEditor::message, this, &ParameterPanel::message);
+        m_form->addRow(ramp);
     }
     // The node's settings after its parameters, which are what one tweaks most.
     auto* group = new QGroupBox(tr("Settings"));
