@@ -12,6 +12,7 @@ add_library(GratinNodes SHARED
     TransferFunction.cpp
     TransferFunctionNode.cpp
     VolumeNode.cpp
+    VolumeProbe.cpp
     BuiltinNodes.cpp
     Pipeline.cpp
 )

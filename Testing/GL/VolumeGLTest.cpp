@@ -13,6 +13,7 @@
 #include "gratin/engine/gl/Texture.h"
 #include "gratin/nodes/TransferFunctionNode.h"
 #include "gratin/nodes/VolumeNode.h"
+#include "gratin/nodes/VolumeProbe.h"
 
 using namespace gratin;
 using nodes::TransferFunctionNode;
@@ -287,4 +288,42 @@ TEST(VolumeKind, AVolumeOneVoxelThickIsStillDrawn) {
     EXPECT_GT(hit, 32 * 32 / 10) << "the rays that cross the slice's box enter it";
     ASSERT_TRUE(node.sceneBounds());
     EXPECT_FLOAT_EQ(node.sceneBounds()->second.z - node.sceneBounds()->first.z, 1.f);
+}
+
+TEST(VolumeProbe, TheFirstVisibleVoxelUnderAPixelIsFoundOnTheCpuAsTheRayMeetsIt) {
+    // A cube of 200 in voxels 3 and 4 of every axis, in an empty 8^3 volume.
+    Pipeline p;
+    p.setSize({64, 48});
+    auto& node = p.add<VolumeNode>("cube");
+    node.setVolumeData(
+        makeVolume<std::uint8_t>(VoxelType::UInt8, {8, 8, 8}, 1, [](std::size_t v, int) {
+            const std::size_t i = v % 8, j = v / 8 % 8, k = v / 64;
+            return i >= 3 && i <= 4 && j >= 3 && j <= 4 && k >= 3 && k <= 4 ? 200.0 : 0.0;
+        }));
+    p.evaluate();  // frames the volume
+    const auto opacity = nodes::transferOpacity(node);
+    const auto centre = nodes::firstVisibleSample(node, {0.5f, 0.5f}, {64, 48}, opacity);
+    ASSERT_TRUE(centre);
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_GE(centre->voxel[axis], 3);
+        EXPECT_LE(centre->voxel[axis], 4);
+    }
+    EXPECT_EQ(centre->values.x, 200.f);
+    // The hit is on the cube's side facing the eye: nearer the eye than the cube's centre.
+    const glm::vec3 middle(3.5f);
+    EXPECT_LT(glm::length(centre->world - node.camera().eye()),
+              glm::length(middle - node.camera().eye()));
+    EXPECT_FALSE(nodes::firstVisibleSample(node, {0.02f, 0.02f}, {64, 48}, opacity))
+        << "a corner ray meets only zeros, or misses the box";
+    // Through a ramp opaque only between 0.3 and 0.6 of the range (0 to 200), nothing shows;
+    // its window moved to [0.5, 1.5], the cube's 200 (1 of the range) falls at 0.5: it shows.
+    auto& tf = p.add<TransferFunctionNode>("tf");
+    tf.setPreset("custom");
+    tf.setPointsText("0 1 1 1 0; 0.3 1 1 1 0; 0.31 1 1 1 1; 0.6 1 1 1 1; 0.61 1 1 1 0; 1 1 1 1 0");
+    p.connect("tf", "cube.transfer");
+    EXPECT_FALSE(
+        nodes::firstVisibleSample(node, {0.5f, 0.5f}, {64, 48}, nodes::transferOpacity(node)));
+    p.set("tf.window", "0.5 1.5");
+    EXPECT_TRUE(
+        nodes::firstVisibleSample(node, {0.5f, 0.5f}, {64, 48}, nodes::transferOpacity(node)));
 }

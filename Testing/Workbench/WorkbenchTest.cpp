@@ -1045,6 +1045,12 @@ private slots:
         Camera framed = lost;
         framed.fit(volume->sceneBounds()->first, volume->sceneBounds()->second);
         QCOMPARE(volume->camera(), framed);
+        // The probe says which voxel the centre's ray first meets, and its value.
+        const gl::Texture2D* output = doc.texture("head", 0);
+        viewer->probeAt(QPointF(output->width() / 2, output->height() / 2));
+        QVERIFY(viewer->probe());
+        QVERIFY2(viewer->probe()->volume.startsWith("volume: first visible voxel ("),
+                 qPrintable(viewer->probe()->volume));
         // Another volume: the protein, 66 voxels of 1 where the head had 48 to 62 of 4.
         doc.setSetting("head", "volume", GRATIN_SOURCE_DIR "/Testing/Data/neghip.slc");
         settle();

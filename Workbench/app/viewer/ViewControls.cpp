@@ -231,13 +231,15 @@ QString describeProbe(const std::optional<ProbeSample>& s) {
     if (!s) return QObject::tr("Hover the image to probe a texel");
     auto number = [](float v) { return QString::number(double(v), 'g', 7); };
     return QObject::tr("x %1  y %2  level %3   R %4  G %5  B %6  A %7   shown %8 %9 %10")
-        .arg(s->x)
-        .arg(s->y)
-        .arg(s->level)
-        .arg(number(s->value[0]), number(s->value[1]), number(s->value[2]), number(s->value[3]))
-        .arg(s->display[0], 0, 'f', 3)
-        .arg(s->display[1], 0, 'f', 3)
-        .arg(s->display[2], 0, 'f', 3);
+               .arg(s->x)
+               .arg(s->y)
+               .arg(s->level)
+               .arg(number(s->value[0]), number(s->value[1]), number(s->value[2]),
+                    number(s->value[3]))
+               .arg(s->display[0], 0, 'f', 3)
+               .arg(s->display[1], 0, 'f', 3)
+               .arg(s->display[2], 0, 'f', 3) +
+           (s->volume.isEmpty() ? QString() : "\n" + s->volume);
 }
 
 }  // namespace gratin::workbench

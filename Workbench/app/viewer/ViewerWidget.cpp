@@ -8,6 +8,8 @@
 #include "document/Document.h"
 #include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/nodes/VolumeNode.h"
+#include "gratin/nodes/VolumeProbe.h"
 
 namespace gratin::workbench {
 
@@ -89,6 +91,25 @@ void ViewerWidget::probeAt(QPointF texel) {
     update();
 }
 
+QString ViewerWidget::describeFirstHit(const nodes::VolumeNode& volume, QPointF texel, Size size) {
+    const glm::vec2 texcoord((float(std::floor(texel.x())) + 0.5f) / float(size.width),
+                             (float(std::floor(texel.y())) + 0.5f) / float(size.height));
+    const auto hit =
+        nodes::firstVisibleSample(volume, texcoord, size, nodes::transferOpacity(volume));
+    if (!hit) return tr("volume: nothing visible under the cursor");
+    QStringList values;
+    for (int c = 0; c < hit->components; ++c)
+        values << QString::number(double(hit->values[c]), 'g', 7);
+    return tr("volume: first visible voxel (%1, %2, %3) = %4 at (%5, %6, %7)")
+        .arg(hit->voxel.x)
+        .arg(hit->voxel.y)
+        .arg(hit->voxel.z)
+        .arg(values.join(' '))
+        .arg(double(hit->world.x), 0, 'g', 5)
+        .arg(double(hit->world.y), 0, 'g', 5)
+        .arg(double(hit->world.z), 0, 'g', 5);
+}
+
 void ViewerWidget::updateProbe() {
     std::optional<ProbeSample> sample;
     const gl::Texture2D* t = m_doc.texture(m_source.node, m_source.port);
@@ -107,6 +128,8 @@ void ViewerWidget::updateProbe() {
             s.level = level;
             s.value = gl::readbackTexel(*t, x, y, level);
             s.display = toneMap(s.value, m_settings);
+            if (auto* volume = dynamic_cast<const nodes::VolumeNode*>(m_doc.node(m_source.node)))
+                s.volume = describeFirstHit(*volume, *m_probeTexel, t->size());
             sample = s;
         }
     }

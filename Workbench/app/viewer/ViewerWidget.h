@@ -10,6 +10,10 @@
 #include "gratin/engine/core/Camera.h"
 #include "viewer/ViewSettings.h"
 
+namespace gratin::nodes {
+class VolumeNode;
+}
+
 namespace gratin::workbench {
 
 class Document;
@@ -28,6 +32,8 @@ struct ProbeSample {
     int level = 0;
     Rgba value{};    ///< as stored in the texture
     Rgba display{};  ///< after the view settings, in [0, 1]
+    /** A volume node's voxel at the first visible sample under the texel ("" for others). */
+    QString volume;
 };
 
 /**
@@ -105,6 +111,8 @@ private:
     QPointF texelAt(QPointF widgetPosition) const;
     void applyView(QPointF centre, double zoom);
     void updateProbe();
+    /** What the probe says of a volume node under level-0 texel @p texel of its @p size output. */
+    QString describeFirstHit(const nodes::VolumeNode& volume, QPointF texel, Size size);
     bool showsCamera();
     /** Changes the shown mesh node's camera, and the linked views'; @p step names an undo
      *  step of its own ("Frame all"), else the change merges with the drag it belongs to. */
