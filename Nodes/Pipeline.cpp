@@ -13,6 +13,7 @@
 #include "gratin/nodes/BuiltinNodes.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageInputNode.h"
+#include "gratin/nodes/VolumeNode.h"
 
 namespace gratin {
 namespace {
@@ -144,6 +145,17 @@ nodes::GenericObjectNode& Pipeline::addMesh(const std::string& name, MeshData me
         throw Error(e.message(), ErrorContext{.node = name});
     }
     return object;
+}
+
+nodes::VolumeNode& Pipeline::addVolume(const std::string& name, VolumeData volume) {
+    auto& node = add<nodes::VolumeNode>(name);
+    try {
+        node.setVolumeData(std::move(volume));
+    } catch (const Error& e) {
+        m_graph->removeNode(node.id());
+        throw Error(e.message(), ErrorContext{.node = name});
+    }
+    return node;
 }
 
 void Pipeline::remove(const std::string& name) {

@@ -15,6 +15,7 @@
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageInputNode.h"
+#include "gratin/nodes/VolumeNode.h"
 #include "gratin/readers/ImageReader.h"
 
 namespace py = pybind11;
@@ -105,6 +106,41 @@ py::dict parameterValues(const Node& node) {
         }
     }
     return values;
+}
+
+/** A numpy volume, k slowest and i fastest: (nz, ny, nx) or (nz, ny, nx, components). */
+VolumeData volumeFromArray(const py::array& voxels, const std::array<float, 3>& spacing,
+                           const std::array<float, 3>& origin) {
+    static const std::pair<char, std::pair<int, VoxelType>> kTypes[] = {
+        {'B', {1, VoxelType::UInt8}},   {'b', {1, VoxelType::Int8}},
+        {'H', {2, VoxelType::UInt16}},  {'h', {2, VoxelType::Int16}},
+        {'I', {4, VoxelType::UInt32}},  {'i', {4, VoxelType::Int32}},
+        {'f', {4, VoxelType::Float32}}, {'d', {8, VoxelType::Float64}}};
+    const auto contiguous = py::array::ensure(voxels, py::array::c_style);
+    if (!contiguous) throw Error("a volume must be a numpy array");
+    if (contiguous.ndim() != 3 && contiguous.ndim() != 4)
+        throw Error("a volume is a (nz, ny, nx) or (nz, ny, nx, components) array, not " +
+                    std::to_string(contiguous.ndim()) + "-dimensional");
+    VolumeData volume;
+    const char kind = contiguous.dtype().char_();
+    bool known = false;
+    for (const auto& [code, type] : kTypes)
+        if (code == kind && std::size_t(type.first) == std::size_t(contiguous.itemsize())) {
+            volume.type = type.second;
+            known = true;
+        }
+    if (!known)
+        throw Error(
+            "a volume's dtype is uint8, int8, uint16, int16, uint32, int32, float32 or "
+            "float64, not " +
+            std::string(py::str(contiguous.dtype())));
+    volume.dims = {int(contiguous.shape(2)), int(contiguous.shape(1)), int(contiguous.shape(0))};
+    volume.components = contiguous.ndim() == 4 ? int(contiguous.shape(3)) : 1;
+    volume.spacing = glm::vec3(spacing[0], spacing[1], spacing[2]);
+    volume.origin = glm::vec3(origin[0], origin[1], origin[2]);
+    const auto* bytes = static_cast<const std::uint8_t*>(contiguous.data());
+    volume.voxels.assign(bytes, bytes + contiguous.nbytes());
+    return volume;
 }
 
 MeshData meshFromArrays(const FloatArray& positions, const py::array_t<std::uint32_t>& triangles,
@@ -357,6 +393,17 @@ PYBIND11_MODULE(_gratin, m) {
             py::arg("normals") = py::none(), py::arg("texcoords") = py::none(),
             py::keep_alive<0, 1>(),
             "An object node drawing a mesh: N x 3 positions, M x 3 vertex indices.")
+        .def(
+            "add_volume",
+            [](Pipeline& p, const std::string& name, const py::array& voxels,
+               std::array<float, 3> spacing, std::array<float, 3> origin) {
+                return NodeRef{&p,
+                               p.addVolume(name, volumeFromArray(voxels, spacing, origin)).name()};
+            },
+            py::arg("name"), py::arg("voxels"), py::arg("spacing") = std::array<float, 3>{1, 1, 1},
+            py::arg("origin") = std::array<float, 3>{0, 0, 0}, py::keep_alive<0, 1>(),
+            "A volume node drawing a (nz, ny, nx) or (nz, ny, nx, components) array of voxels "
+            "(i fastest), spacing and origin in x, y, z.")
         .def(
             "node",
             [](Pipeline& p, const std::string& path) {

@@ -140,3 +140,34 @@ def test_images_read_write_and_compare(tmp_path):
     other[1, 2, 1] = 1.0
     d = gratin.compare(image, other)
     assert d["outliers"] == 1 and d["max"] == 1.0 and d["max_at"] == (2, 1, 1)
+
+
+def test_a_numpy_volume_is_sliced_back_exactly_with_its_x_fastest():
+    # 5 x 4 x 3 voxels (nz, ny, nx): the value tells each voxel's index.
+    z, y, x = np.meshgrid(np.arange(5), np.arange(4), np.arange(3), indexing="ij")
+    voxels = (100 * z + 10 * y + x).astype(np.uint16)
+    p = gratin.Pipeline()
+    p.size = (3, 4)
+    node = p.add_volume("volume", voxels, spacing=(0.5, 1, 2), origin=(1, 2, 3))
+    node.set_setting("filter", "nearest")
+    node.set_source(
+        "fragment",
+        "void main() {\n"
+        "    vec3 t = vec3(texcoord, 2.5 / 5.0);  // slice k = 2\n"
+        "    color = volumeValues((volumeToWorld * vec4(t, 1.0)).xyz);\n"
+        "}\n")
+    out = p.render("volume")
+    np.testing.assert_allclose(out[::-1, :, 0], voxels[2], atol=1e-3)  # rows come top first
+    assert "3x4x5 uint16" in node.summary and "R16" in node.summary
+    assert node.camera["target"] == pytest.approx([1 + 0.5, 2 + 1.5, 3 + 4])
+
+
+def test_a_volume_of_an_unsupported_dtype_or_shape_is_a_clear_error():
+    p = gratin.Pipeline()
+    with pytest.raises(gratin.Error, match="dtype is uint8, int8"):
+        p.add_volume("v", np.zeros((2, 2, 2), np.complex64))
+    with pytest.raises(gratin.Error, match="not 2-dimensional"):
+        p.add_volume("v", np.zeros((2, 2), np.float32))
+    with pytest.raises(gratin.Error, match="1 to 4 components"):
+        p.add_volume("v", np.zeros((2, 2, 2, 5), np.float32))
+    assert p.nodes == []

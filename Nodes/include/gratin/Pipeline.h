@@ -9,12 +9,14 @@
 #include "gratin/engine/core/Image.h"
 #include "gratin/engine/core/MeshData.h"
 #include "gratin/engine/core/NodeRegistry.h"
+#include "gratin/engine/core/VolumeData.h"
 #include "gratin/engine/gl/HeadlessContext.h"
 
 namespace gratin {
 
 namespace nodes {
 class GenericObjectNode;
+class VolumeNode;
 class ImageInputNode;
 }  // namespace nodes
 
@@ -100,6 +102,9 @@ public:
     /** @brief An object node drawing @p mesh with the default shaders (normals computed when
      *         missing; framed). @throws Error for a mesh that cannot be drawn. */
     nodes::GenericObjectNode& addMesh(const std::string& name, MeshData mesh);
+    /** @brief A volume node drawing @p volume with the default shader (composite through its
+     *         "transfer" input; framed). @throws Error for a volume that cannot be drawn. */
+    nodes::VolumeNode& addVolume(const std::string& name, VolumeData volume);
     /** @brief Removes node @p name and its edges. */
     void remove(const std::string& name);
 
