@@ -1,11 +1,14 @@
 #include "gratin/nodes/GenericObjectNode.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/Log.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/generic/ShaderHeader.h"
 #include "gratin/readers/MeshReader.h"
 
 namespace gratin::nodes {
@@ -24,8 +27,11 @@ std::shared_ptr<NodeHandle> GenericObjectNode::makeHandle() {
         "inNormal, inTexcoord and the camera's model, view, proj, normalMatrix, viewportSize;\n"
         "several outputs make a g-buffer (normals, depth, positions...). Optional tessellation\n"
         "control and evaluation stages (patches of 3 vertices) and geometry stage are used when\n"
-        "they hold code. A new node, or another mesh file, frames the mesh; the camera is saved\n"
-        "with the node.";
+        "they hold code. The file's other per-vertex arrays (a PLY's custom properties and\n"
+        "colours, VTP and VTK point arrays) are vertex attributes of their own names, from\n"
+        "location 4, each with NAME_range (its min and max); the 'attributes' setting chooses\n"
+        "which. A new node, or another mesh file, frames the mesh; the camera is saved with the\n"
+        "node.";
     info.outputs = {"color"};
     return makeNodeHandle<GenericObjectNode>(std::move(info));
 }
@@ -36,6 +42,12 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
                        .setHelp("the mesh file to draw")
                        .bindText([this] { return m_file; },
                                  [this](const std::string& path) { setMeshFile(path); }));
+    declareSetting(Setting::text("attributes")
+                       .setLabel("Attributes")
+                       .setHelp("the mesh's per-vertex arrays given to the vertex shader, by name "
+                                "(empty: all of them)")
+                       .bindText([this] { return m_attributeChoice; },
+                                 [this](const std::string& names) { setAttributeChoice(names); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 
@@ -55,6 +67,14 @@ void GenericObjectNode::setMeshFile(std::string path) {
     // whose camera was set in code before it had one.
     if (!m_file.empty() && resolvePath(path) != resolvePath(m_file)) m_cameraChosen = false;
     m_file = std::move(path);
+    markDirty();
+}
+
+void GenericObjectNode::setAttributeChoice(std::string names) {
+    if (names == m_attributeChoice) return;
+    m_attributeChoice = std::move(names);
+    m_loaded.clear();  // read again: the mesh on the GPU holds the arrays chosen before
+    m_givenUploaded = false;
     markDirty();
 }
 
@@ -86,10 +106,52 @@ const gl::Mesh& GenericObjectNode::mesh() {
     return *m_mesh;
 }
 
-void GenericObjectNode::adopt(const MeshData& data, const std::string& source) {
+void GenericObjectNode::adopt(MeshData data, const std::string& source) {
+    // The arrays chosen, in the file's order; "" chooses every one.
+    std::vector<std::string> chosen;
+    {
+        std::string names = m_attributeChoice;
+        std::replace(names.begin(), names.end(), ',', ' ');
+        std::istringstream words(names);
+        for (std::string name; words >> name;) chosen.push_back(name);
+    }
+    std::string there;
+    for (const VertexAttribute& a : data.attributes) there += (there.empty() ? "" : ", ") + a.name;
+    for (const std::string& name : chosen)
+        if (std::none_of(data.attributes.begin(), data.attributes.end(),
+                         [&](const VertexAttribute& a) { return a.name == name; }))
+            throw Error("the mesh has no vertex attribute '" + name + "' (it has " +
+                        (there.empty() ? std::string("none") : there) + ")");
+    if (!chosen.empty())
+        std::erase_if(data.attributes, [&](const VertexAttribute& a) {
+            return std::find(chosen.begin(), chosen.end(), a.name) == chosen.end();
+        });
+    if (data.attributes.size() > gl::Mesh::kMaxAttributes)
+        throw Error("the mesh has " + std::to_string(data.attributes.size()) +
+                    " vertex attributes (" + there + "); choose at most " +
+                    std::to_string(gl::Mesh::kMaxAttributes) + " in the 'attributes' setting");
+    std::vector<MeshAttribute> declared;
+    for (const VertexAttribute& a : data.attributes) {
+        std::string name = glslIdentifier(a.name);
+        while (std::any_of(declared.begin(), declared.end(),
+                           [&](const MeshAttribute& d) { return d.name == name; }))
+            name += "_";  // two file names that make the same identifier
+        declared.push_back({name, a.components, a.range});
+    }
+    if (declared != m_attributes) {
+        m_attributes = std::move(declared);
+        invalidateProgram();  // the vertex header declares them
+    }
     m_mesh = std::make_unique<gl::Mesh>(data);
     m_bounds = bounds(data);
     m_summary = describeMesh(*m_mesh, m_bounds);
+    for (std::size_t i = 0; i < m_attributes.size(); ++i)
+        m_summary += (i == 0 ? "; attributes " : ", ") + m_attributes[i].name +
+                     (m_attributes[i].components > 1
+                          ? " (" + std::to_string(m_attributes[i].components) + ")"
+                          : std::string()) +
+                     " " + formatFloat(m_attributes[i].range.x) + " to " +
+                     formatFloat(m_attributes[i].range.y);
     logInfo(source + ": " + m_summary);
     if (!m_cameraChosen) {
         Camera framed = camera();

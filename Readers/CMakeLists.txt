@@ -9,6 +9,7 @@ add_library(GratinReaders SHARED
     src/GltfCheck.cpp
     src/ImageReader.cpp
     src/MeshReader.cpp
+    src/PlyReader.cpp
     src/ReadCount.cpp
     src/TerrainReader.cpp
     src/VolumeHeaderCheck.cpp

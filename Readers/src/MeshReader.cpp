@@ -7,7 +7,6 @@
 #include <vtkGLTFReader.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -24,6 +23,7 @@
 #include <sstream>
 
 #include "GltfCheck.h"
+#include "PlyReader.h"
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
@@ -34,65 +34,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
     throw Error(message, ErrorContext{.file = path});
-}
-
-/**
- * vtkPLYReader does not stop on a truncated file (it loops on "unexpected end of file"), so
- * the body's size is checked against the header first: at least one line per element (ASCII),
- * or the bytes of the fixed-size properties plus one count byte per list (binary).
- */
-void checkPlyLength(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string line, format;
-    std::uint64_t elements = 0, minimumBytes = 0, current = 0;
-    std::uint64_t stride = 0;
-    auto closeElement = [&] { minimumBytes += current * stride; };
-    const std::map<std::string, int> sizes = {
-        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
-        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
-        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
-    while (std::getline(in, line)) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        std::istringstream words(line);
-        std::string word;
-        words >> word;
-        if (word == "format")
-            words >> format;
-        else if (word == "element") {
-            closeElement();
-            std::string name;
-            words >> name >> current;
-            elements += current;
-            stride = 0;
-        } else if (word == "property") {
-            std::string type;
-            words >> type;
-            if (type == "list") {
-                std::string countType;
-                words >> countType;
-                stride += std::uint64_t(sizes.count(countType) ? sizes.at(countType) : 1);
-            } else {
-                stride += std::uint64_t(sizes.count(type) ? sizes.at(type) : 0);
-            }
-        } else if (word == "end_header") {
-            closeElement();
-            break;
-        }
-    }
-    const auto bodyStart = in.tellg();
-    in.seekg(0, std::ios::end);
-    const auto body = std::uint64_t(in.tellg() - bodyStart);
-    if (format == "ascii") {
-        in.seekg(bodyStart);
-        std::uint64_t lines = 0;
-        while (lines < elements && std::getline(in, line)) ++lines;
-        if (lines < elements)
-            fail(path, "truncated PLY file: " + std::to_string(elements) + " elements declared, " +
-                           std::to_string(lines) + " lines found");
-    } else if (body < minimumBytes) {
-        fail(path, "truncated PLY file: at least " + std::to_string(minimumBytes) +
-                       " bytes of data declared, " + std::to_string(body) + " found");
-    }
 }
 
 /**
@@ -131,13 +72,6 @@ void checkBinaryStlLength(const std::string& path) {
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::string& path) {
     if (ext == ".obj") {
         auto r = vtkSmartPointer<vtkOBJReader>::New();
-        r->SetFileName(path.c_str());
-        return r;
-    }
-    if (ext == ".ply") {
-        auto r = vtkSmartPointer<vtkPLYReader>::New();
-        if (!r->CanReadFile(path.c_str())) fail(path, "not a PLY file (no 'ply' header)");
-        checkPlyLength(path);
         r->SetFileName(path.c_str());
         return r;
     }
@@ -190,6 +124,12 @@ MeshData readMesh(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         fail(path, "cannot open the mesh file: no such file");
+    if (ext == ".ply") {  // our reader: VTK's drops the custom properties
+        MeshData mesh = readPly(path);
+        if (mesh.normals.empty()) computeNormals(mesh);
+        computeTangents(mesh);
+        return mesh;
+    }
     auto reader = readerFor(ext, path);
     VtkMessages messages;
     vtkNew<vtkTriangleFilter> triangles;
@@ -252,6 +192,23 @@ MeshData meshFromPolyData(vtkPolyData* input, bool triangulate) {
         for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(ids[k]));
     }
     if (mesh.indices.empty()) throw Error("the mesh has no triangles");
+    // Every other numeric point array of 1 to 4 components: the scientist's data.
+    vtkPointData* data = poly->GetPointData();
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a) {
+        vtkDataArray* array = data->GetArray(a);
+        if (!array || array == normals || array == tcoords) continue;
+        const int components = array->GetNumberOfComponents();
+        if (components < 1 || components > 4) continue;
+        VertexAttribute attribute;
+        attribute.name = array->GetName() ? array->GetName() : "array" + std::to_string(a);
+        attribute.components = components;
+        attribute.values.reserve(std::size_t(n) * std::size_t(components));
+        for (vtkIdType i = 0; i < n; ++i)
+            for (int c = 0; c < components; ++c)
+                attribute.values.push_back(float(array->GetComponent(i, c)));
+        attribute.range = valueRange(attribute.values);
+        mesh.attributes.push_back(std::move(attribute));
+    }
     if (mesh.normals.empty()) computeNormals(mesh);
     return mesh;
 }

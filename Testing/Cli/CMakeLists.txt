@@ -279,6 +279,8 @@ gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin $
 gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png)
 # Volumes (gratin.generic.volume) through the transfer function: composite, projection,
 # isosurface shaded deferred, slices, a mesh composited through its depth, a velocity field.
+# A molecular surface coloured by the charge the PLY file carries per vertex, occlusion, outlines.
+gratin_regression_test(molecule-charge ${pipelines}/molecule-charge.gratin ${baselines}/molecule-charge.png)
 foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite
                 volume-vectors)
     gratin_regression_test(${example} ${pipelines}/${example}.gratin ${baselines}/${example}.png)

@@ -33,7 +33,8 @@ target_compile_definitions(gratin-pipeline-tests PRIVATE
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
 gtest_discover_tests(gratin-pipeline-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;scripting")
 
-# The volume kind and the transfer function, through the same Pipeline API.
-add_executable(gratin-volume-tests VolumeGLTest.cpp)
-target_link_libraries(gratin-volume-tests PRIVATE Gratin::Nodes GTest::gtest_main)
-gtest_discover_tests(gratin-volume-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;volume")
+# Scientists' data through the same Pipeline API: the volume kind and the transfer function,
+# a mesh's own per-vertex arrays.
+add_executable(gratin-data-tests VolumeGLTest.cpp MeshAttributesGLTest.cpp)
+target_link_libraries(gratin-data-tests PRIVATE gratin-test-support Gratin::Nodes GTest::gtest_main)
+gtest_discover_tests(gratin-data-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;data")

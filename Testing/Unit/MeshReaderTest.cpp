@@ -112,3 +112,97 @@ TEST(MeshData, TangentsFollowIncreasingUAndStayOrthogonalToTheNormals) {
     noNormals.normals.clear();
     EXPECT_THROW(computeTangents(noNormals), Error);
 }
+
+namespace {
+
+const VertexAttribute* attributeNamed(const MeshData& mesh, const std::string& name) {
+    for (const VertexAttribute& a : mesh.attributes)
+        if (a.name == name) return &a;
+    return nullptr;
+}
+
+}  // namespace
+
+TEST(MeshReader, PlyCustomPropertiesAndColoursBecomeVertexAttributes) {
+    GRATIN_REQUIRE_SHARED_DATA(sharedMeshes());
+    // A MaSIF molecular surface (ASCII): charge, hbond, hphob, iface per vertex, and normals.
+    const MeshData surface = readers::readMesh((sharedMeshes() / "masif_2V9T_B.ply").string());
+    ASSERT_EQ(surface.positions.size(), 4135u);
+    std::vector<std::string> names;
+    for (const VertexAttribute& a : surface.attributes) names.push_back(a.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"charge", "hbond", "hphob", "iface"}));
+    // The first vertex line: -5.557 -37.705 -29.04 -0.327437 -0.269839 4.2 0 0.0144633 ...
+    EXPECT_FLOAT_EQ(attributeNamed(surface, "charge")->values[0], -0.327437f);
+    EXPECT_FLOAT_EQ(attributeNamed(surface, "hphob")->values[0], 4.2f);
+    EXPECT_FLOAT_EQ(surface.positions[0].y, -37.705f);
+    EXPECT_FLOAT_EQ(surface.normals[0].x, 0.0144633f) << "the file's normals, not computed ones";
+    EXPECT_EQ(attributeNamed(surface, "hphob")->range, glm::vec2(-4.5f, 4.5f));
+    // The horse (binary big-endian): 8-bit colours as a 3-component attribute in [0, 1].
+    const MeshData horse = readers::readMesh((sharedMeshes() / "horse.ply").string());
+    const VertexAttribute* colour = attributeNamed(horse, "color");
+    ASSERT_TRUE(colour);
+    EXPECT_EQ(colour->components, 3);
+    EXPECT_EQ(colour->values.size(), horse.positions.size() * 3);
+    EXPECT_GE(colour->range.x, 0.f);
+    EXPECT_LE(colour->range.y, 1.f);
+    ASSERT_TRUE(attributeNamed(horse, "confidence"));
+}
+
+TEST(MeshReader, VtkPointArraysBecomeVertexAttributes) {
+    gratin::testing::TempDir dir("mesh-arrays");
+    std::ofstream(dir.path / "quad.vtk")
+        << "# vtk DataFile Version 3.0\nquad\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+           "0 0 0 1 0 0 1 1 0 0 1 0\nPOLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\n"
+           "SCALARS temperature float 1\nLOOKUP_TABLE default\n10 20 30 40\n"
+           "VECTORS flow float\n1 0 0 0 1 0 0 0 1 1 1 1\n";
+    const MeshData quad = readers::readMesh((dir.path / "quad.vtk").string());
+    EXPECT_EQ(quad.indices.size(), 6u);
+    const VertexAttribute* temperature = attributeNamed(quad, "temperature");
+    ASSERT_TRUE(temperature);
+    EXPECT_EQ(temperature->values, (std::vector<float>{10, 20, 30, 40}));
+    EXPECT_EQ(temperature->range, glm::vec2(10.f, 40.f));
+    const VertexAttribute* flow = attributeNamed(quad, "flow");
+    ASSERT_TRUE(flow);
+    EXPECT_EQ(flow->components, 3);
+}
+
+/** PLY cut at many lengths, ASCII and binary (the lesson of the face list that crashed VTK):
+ *  an error naming the file every time, never a crash or a mesh read short. */
+TEST(MeshReader, PlyCutAtManyLengthsOrWithBadIndicesFailsCleanly) {
+    GRATIN_REQUIRE_SHARED_DATA(sharedMeshes());
+    gratin::testing::TempDir dir("ply-cuts");
+    for (const char* name : {"masif_2V9T_B.ply", "horse.ply"}) {
+        std::ifstream in(sharedMeshes() / name, std::ios::binary);
+        const std::string bytes{std::istreambuf_iterator<char>(in),
+                                std::istreambuf_iterator<char>()};
+        std::vector<std::size_t> lengths = {0, 3, 20, 200, 400};
+        for (int i = 1; i < 50; ++i) lengths.push_back(bytes.size() * std::size_t(i) / 50);
+        for (std::size_t back : {1u, 2u, 5u, 13u}) lengths.push_back(bytes.size() - back);
+        for (std::size_t length : lengths) {
+            const fs::path cut = dir.path / ("cut-" + std::to_string(length) + ".ply");
+            std::ofstream(cut, std::ios::binary) << bytes.substr(0, length);
+            try {
+                const MeshData mesh = readers::readMesh(cut.string());
+                // Only a cut in the last face's trailing white space may still read whole.
+                EXPECT_EQ(mesh.indices.size() % 3, 0u);
+                EXPECT_GE(length, bytes.size() - 2) << name << " cut at " << length << " read";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find(cut.filename().string()), std::string::npos)
+                    << e.what();
+            }
+        }
+    }
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n0 1 0\n";
+    std::ofstream(dir.path / "index.ply") << header << "3 0 1 7\n";
+    expectError((dir.path / "index.ply").string(), "face 0 of 1 names vertex 7 of 3");
+    std::ofstream(dir.path / "count.ply") << header << "200 0 1 2\n";
+    expectError((dir.path / "count.ply").string(), "truncated PLY file: it ends in face 0 of 1");
+    std::ofstream(dir.path / "word.ply") << header << "3 0 one 2\n";
+    expectError((dir.path / "word.ply").string(), "not a number in face 0 of 1");
+    std::ofstream(dir.path / "type.ply") << "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                            "property quaternion x\nend_header\n";
+    expectError((dir.path / "type.ply").string(), "type.ply:4: unknown property type 'quaternion'");
+}

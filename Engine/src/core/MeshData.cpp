@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "gratin/engine/core/Error.h"
 
@@ -27,6 +28,27 @@ void checkMesh(const MeshData& mesh) {
         throw Error("a mesh needs one normal, texture coordinate and tangent per vertex, or none");
     if (*std::max_element(mesh.indices.begin(), mesh.indices.end()) >= n)
         throw Error("a mesh index refers to a vertex that does not exist");
+    for (std::size_t i = 0; i < mesh.attributes.size(); ++i) {
+        const VertexAttribute& a = mesh.attributes[i];
+        if (a.components < 1 || a.components > 4 ||
+            a.values.size() != n * std::size_t(a.components))
+            throw Error("vertex attribute '" + a.name + "' needs 1 to 4 values per vertex (" +
+                        std::to_string(a.values.size()) + " values for " + std::to_string(n) +
+                        " vertices)");
+        for (std::size_t j = 0; j < i; ++j)
+            if (mesh.attributes[j].name == a.name)
+                throw Error("two vertex attributes are named '" + a.name + "'");
+    }
+}
+
+glm::vec2 valueRange(const std::vector<float>& values) {
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    for (float v : values) {
+        if (std::isnan(v)) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    return lo <= hi ? glm::vec2(lo, hi) : glm::vec2(0.f);
 }
 
 void computeNormals(MeshData& mesh) {

@@ -20,8 +20,18 @@ bool GenericMeshNode::isOptionalStage(gl::ShaderStage stage) const {
 }
 
 std::string GenericMeshNode::header(gl::ShaderStage stage) const {
+    // The mesh's own attributes: their ranges for every stage, the attributes for the vertex one.
+    const std::vector<MeshAttribute> own = meshAttributes();
+    std::string ranges, attributes;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+        const char* type[] = {"float", "vec2", "vec3", "vec4"};
+        ranges += "uniform vec2 " + own[i].name + "_range;\n";
+        attributes += "layout(location = " + std::to_string(gl::Mesh::kFirstAttributeLocation + i) +
+                      ") in " + type[std::clamp(own[i].components, 1, 4) - 1] + " " + own[i].name +
+                      ";\n";
+    }
     const std::string common =
-        samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms();
+        samplerUniforms(inputNames()) + parameterUniforms(&parameters()) + timeUniforms() + ranges;
     // Any stage before the fragment one may do the final projection: all see the camera, and
     // the output's size in pixels (for screen-space tessellation levels).
     const std::string camera =
@@ -34,7 +44,7 @@ std::string GenericMeshNode::header(gl::ShaderStage stage) const {
                    "layout(location = 1) in vec3 inNormal;\n"
                    "layout(location = 2) in vec2 inTexcoord;\n"
                    "layout(location = 3) in vec3 inTangent;\n" +
-                   camera + common;
+                   attributes + camera + common;
         case gl::ShaderStage::TessControl:
         case gl::ShaderStage::TessEvaluation:
         case gl::ShaderStage::Geometry:
@@ -96,6 +106,7 @@ void GenericMeshNode::apply() {
     program->setUniform("proj", proj);
     program->setUniform("normalMatrix", normalMatrix);
     program->setUniform("viewportSize", glm::vec2(float(size.width), float(size.height)));
+    for (const MeshAttribute& a : meshAttributes()) program->setUniform(a.name + "_range", a.range);
     m_targets.bind();
     gl::applyDepthTest(renderSettings().depth);
     gl::applyBlend(renderSettings().blend);

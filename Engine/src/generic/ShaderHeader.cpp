@@ -1,6 +1,8 @@
 #include "gratin/engine/generic/ShaderHeader.h"
 
 #include <algorithm>
+#include <cctype>
+#include <set>
 
 namespace gratin {
 
@@ -39,6 +41,21 @@ std::string parameterUniforms(const ParameterSet* parameters) {
 
 std::string timeUniforms() {
     return "uniform float time;\nuniform int frame;\n";
+}
+
+std::string glslIdentifier(const std::string& name) {
+    static const std::set<std::string> kKeywords = {
+        "in",     "out",       "inout",     "uniform", "layout",  "float",  "int",
+        "uint",   "bool",      "vec2",      "vec3",    "vec4",    "mat3",   "mat4",
+        "void",   "if",        "else",      "for",     "while",   "do",     "return",
+        "break",  "const",     "true",      "false",   "flat",    "smooth", "discard",
+        "struct", "sampler2D", "sampler3D", "highp",   "mediump", "lowp",   "precision"};
+    std::string id = name.empty() ? std::string("a_") : name;
+    for (char& c : id)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+    if (std::isdigit(static_cast<unsigned char>(id[0])) || id.rfind("gl_", 0) == 0) id = "a_" + id;
+    if (kKeywords.count(id)) id += '_';
+    return id;
 }
 
 bool isReservedName(const std::string& name) {

@@ -9,9 +9,9 @@ namespace {
 
 template <class T>
 Buffer attribute(const VertexArray& vao, GLuint location, const std::vector<T>& values,
-                 GLint components) {
+                 GLint components, GLsizei stride = GLsizei(sizeof(T))) {
     Buffer buffer(values.size() * sizeof(T), values.data(), 0);
-    glVertexArrayVertexBuffer(vao.id(), location, buffer.id(), 0, GLsizei(sizeof(T)));
+    glVertexArrayVertexBuffer(vao.id(), location, buffer.id(), 0, stride);
     glVertexArrayAttribFormat(vao.id(), location, components, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(vao.id(), location, location);
     glEnableVertexArrayAttrib(vao.id(), location);
@@ -29,6 +29,16 @@ Mesh::Mesh(const MeshData& data)
     if (!data.texcoords.empty())
         m_texcoords = attribute(m_vao, kTexcoordLocation, data.texcoords, 2);
     if (!data.tangents.empty()) m_tangents = attribute(m_vao, kTangentLocation, data.tangents, 3);
+    if (data.attributes.size() > kMaxAttributes)
+        throw Error("a mesh has at most " + std::to_string(kMaxAttributes) +
+                    " vertex attributes besides positions, normals, texture coordinates and "
+                    "tangents, not " +
+                    std::to_string(data.attributes.size()));
+    for (std::size_t i = 0; i < data.attributes.size(); ++i) {
+        const VertexAttribute& a = data.attributes[i];
+        m_attributes.push_back(attribute(m_vao, kFirstAttributeLocation + GLuint(i), a.values,
+                                         a.components, GLsizei(sizeof(float)) * a.components));
+    }
     m_indices = Buffer(data.indices.size() * sizeof(std::uint32_t), data.indices.data(), 0);
     glVertexArrayElementBuffer(m_vao.id(), m_indices.id());
 }

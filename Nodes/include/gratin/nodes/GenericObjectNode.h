@@ -35,6 +35,12 @@ public:
      */
     void setMeshData(MeshData mesh);
     std::size_t triangleCount() const { return m_mesh ? m_mesh->triangleCount() : 0; }
+    /** @brief Which of the mesh's own per-vertex arrays reach the vertex shader (the
+     *         "attributes" setting): names separated by spaces or commas, "" for all of them
+     *         (up to gl::Mesh::kMaxAttributes). */
+    const std::string& attributeChoice() const { return m_attributeChoice; }
+    void setAttributeChoice(std::string names);
+    std::vector<MeshAttribute> meshAttributes() const override { return m_attributes; }
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
     std::string summary() const override;
@@ -49,10 +55,13 @@ private:
     static std::string describeMesh(const gl::Mesh& mesh,
                                     const std::pair<glm::vec3, glm::vec3>& box);
 
-    /** Uploads @p data, says what it holds in the log (@p source names it) and frames it. */
-    void adopt(const MeshData& data, const std::string& source);
+    /** Keeps only the attributes chosen (throws Error naming one the mesh does not have), then
+     *  uploads @p data, says what it holds in the log (@p source names it) and frames it. */
+    void adopt(MeshData data, const std::string& source);
 
     std::string m_file;
+    std::string m_attributeChoice;
+    std::vector<MeshAttribute> m_attributes;  ///< of the mesh in m_mesh, as the header declares
     std::string m_loaded;
     std::unique_ptr<MeshData> m_given;  ///< setMeshData()'s, drawn instead of a file
     bool m_givenUploaded = false;       ///< m_mesh holds m_given

@@ -4,10 +4,20 @@
 #include <glm/common.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace gratin {
+
+/** @brief A named per-vertex data array of a mesh (a molecule's charge, a scan's confidence,
+ *         colours): 1 to 4 floats per vertex, which the object node gives its vertex shader. */
+struct VertexAttribute {
+    std::string name;  ///< as the file names it
+    int components = 1;
+    std::vector<float> values;  ///< components per vertex, vertex after vertex
+    glm::vec2 range{0.f};       ///< the smallest and largest value of every component
+};
 
 /** @brief Triangle mesh data on the CPU: what readers produce and gl::Mesh uploads (no GL here). */
 struct MeshData {
@@ -16,8 +26,12 @@ struct MeshData {
     std::vector<glm::vec2> texcoords;  ///< empty or one per position
     std::vector<glm::vec3>
         tangents;  ///< empty or one per position (unit, orthogonal to the normal)
-    std::vector<std::uint32_t> indices;  ///< three per triangle
+    std::vector<std::uint32_t> indices;       ///< three per triangle
+    std::vector<VertexAttribute> attributes;  ///< the file's other per-vertex arrays
 };
+
+/** @brief The range of @p values (NaNs skipped); (0, 0) when there is none. */
+glm::vec2 valueRange(const std::vector<float>& values);
 
 /** @brief Throws Error unless @p mesh can be drawn: vertices and whole triangles, attributes one
  *         per vertex or none, and indices that name vertices. */

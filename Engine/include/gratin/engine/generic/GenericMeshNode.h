@@ -27,6 +27,16 @@ namespace gratin {
  */
 class GenericMeshNode : public GenericCameraNode {
 public:
+    /** @brief A vertex attribute the mesh brings besides the four fixed ones: the vertex header
+     *         declares `layout(location = 4 + i) in float|vec2|vec3|vec4 NAME;`, and every
+     *         stage's `uniform vec2 NAME_range;` (its smallest and largest value). */
+    struct MeshAttribute {
+        std::string name;  ///< a GLSL identifier (glslIdentifier() of the file's name)
+        int components = 1;
+        glm::vec2 range{0.f};
+        bool operator==(const MeshAttribute&) const = default;
+    };
+
     explicit GenericMeshNode(const NodeHandle& handle);
 
     std::vector<gl::ShaderStage> editableStages() const override;
@@ -39,8 +49,12 @@ public:
     const gl::Texture2D* outputTexture(int port) const override { return m_targets.texture(port); }
     Size outputSize() const override { return m_targets.size(); }
 
+    /** @brief The mesh's own attributes, in location order; none by default (the grid). */
+    virtual std::vector<MeshAttribute> meshAttributes() const { return {}; }
+
 protected:
-    /** @brief The mesh to draw, (re)built when its settings changed; throws Error if none. */
+    /** @brief The mesh to draw, (re)built when its settings changed; throws Error if none. A
+     *         mesh whose attributes differ from the last one's invalidates the program. */
     virtual const gl::Mesh& mesh() = 0;
     /** @brief Drops the GPU mesh (clean()). */
     virtual void releaseMesh() = 0;

@@ -30,6 +30,10 @@ std::string rangeUniform(const std::string& input);
 std::string parameterUniforms(const ParameterSet* parameters);
 /** @brief `uniform float time;` (seconds) and `uniform int frame;`, set from the graph. */
 std::string timeUniforms();
+/** @brief @p name made a GLSL identifier (a file's array name for the header): characters other
+ *         than letters, digits and '_' become '_', a leading digit or a reserved "gl_" prefix gets
+ *         'a_' before it, and a GLSL keyword gets '_' after it. */
+std::string glslIdentifier(const std::string& name);
 /** @brief Names the header declares itself, unusable for ports and parameters. */
 bool isReservedName(const std::string& name);
 /** @brief True when @p name is a metadata uniform of one of @p inputs (so no parameter's). */
