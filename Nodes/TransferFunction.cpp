@@ -6,17 +6,15 @@
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/ImageFile.h"
 
 namespace gratin::nodes {
 namespace {
 
 /** An sRGB 8-bit colour (as colour maps are published) to linear RGB, the engine's space. */
 glm::vec4 srgb(int r, int g, int b, float alpha) {
-    auto linear = [](int c) {
-        const float s = float(c) / 255.f;
-        return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
-    };
-    return {linear(r), linear(g), linear(b), alpha};
+    return {srgbToLinear(float(r) / 255.f), srgbToLinear(float(g) / 255.f),
+            srgbToLinear(float(b) / 255.f), alpha};
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "gratin/nodes/VolumeNode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -22,10 +23,11 @@ std::shared_ptr<NodeHandle> VolumeNode::makeHandle() {
         "a DICOM folder; relative to the pipeline's folder) into a 3D texture of the smallest\n"
         "exact format, uploaded once. Your fragment shader runs once per pixel with the header\n"
         "of Documentation/volumes.md: sampler3D volume, Ray pixelRay() (eye, direction, box\n"
-        "entry and exit), volumeValue/Normalized/Gradient(p) in world units, transferAt(tf, v),\n"
-        "windowDepth(p), stepSize and the camera's view and proj. The default shader composites\n"
-        "front to back through the 'transfer' input (a transfer-function node). A new node, or\n"
-        "another file, frames the volume; the camera is saved with the node.";
+        "entry and exit), raySteps(ray), volumeValue/Normalized/Gradient(p) in world units,\n"
+        "transferAt(tf, v), windowDepth(p), stepSize and the camera's view and proj. The default\n"
+        "shader composites front to back through the 'transfer' input (a transfer-function\n"
+        "node). A new node, or another file, frames the volume; the camera is saved with the\n"
+        "node.";
     info.inputs = {"transfer"};
     info.outputs = {"color"};
     return makeNodeHandle<VolumeNode>(std::move(info));
@@ -72,6 +74,7 @@ void VolumeNode::setVolumeData(VolumeData volume) {
     if (volume.ranges.empty()) computeRanges(volume);
     if (m_given || !m_file.empty()) frameNextVolume();
     m_data = std::make_unique<VolumeData>(std::move(volume));
+    m_histogram.clear();
     m_given = true;
     m_uploaded = false;
     m_file.clear();
@@ -88,6 +91,7 @@ void VolumeNode::updateVolume() {
         const std::string key = resolved + '\n' + m_array;
         if (!m_data || key != m_loaded) {
             m_data = std::make_unique<VolumeData>(readers::readVolume(resolved, m_array));
+            m_histogram.clear();
             m_loaded = key;
             m_uploaded = false;
         }
@@ -102,6 +106,19 @@ void VolumeNode::updateVolume() {
                 gl::formatName(format.internalFormat) + (format.converted ? " (converted)" : "") +
                 ", " + formatFloat(float(std::round(mib * 100.0) / 100.0)) + " MiB";
     logInfo(source + ": " + m_summary);
+}
+
+const std::vector<std::size_t>& VolumeNode::histogram() const {
+    if (!m_data || !m_histogram.empty() || m_data->ranges.empty()) return m_histogram;
+    m_histogram.assign(kHistogramBins, 0);
+    const double lo = m_data->ranges[0].x, span = std::max(m_data->ranges[0].y - lo, 1e-30);
+    for (std::size_t v = 0; v < m_data->voxelCount(); ++v) {
+        const double x = (m_data->value(v) - lo) / span;
+        if (!std::isnan(x))
+            m_histogram[std::size_t(std::clamp(int(x * kHistogramBins), 0, kHistogramBins - 1))] +=
+                1;
+    }
+    return m_histogram;
 }
 
 std::string VolumeNode::summary() const {

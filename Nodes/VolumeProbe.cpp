@@ -42,7 +42,10 @@ std::optional<VolumeHit> firstVisibleSample(const VolumeNode& node, glm::vec2 te
     const float step = voxel / float(node.samplesPerVoxel());
     const double lowest = volume->ranges[0].x;
     const double span = std::max(volume->ranges[0].y - lowest, 1e-30);
-    for (float t = enter; t <= exit; t += step) {
+    // An integer count, as the header's raySteps(): t += step would stall far from the eye.
+    const int steps = int(std::min(std::ceil((exit - enter) / step), 100000.f));
+    for (int i = 0; i <= steps; ++i) {
+        const float t = enter + float(i) * step;
         const glm::vec3 index = o + t * d;
         glm::ivec3 nearest;
         for (int axis = 0; axis < 3; ++axis)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 
 #include "gratin/Pipeline.h"
 #include "gratin/engine/core/ImageCompare.h"
@@ -121,6 +122,10 @@ VolumeData volumeFromArray(const py::array& voxels, const std::array<float, 3>& 
     if (contiguous.ndim() != 3 && contiguous.ndim() != 4)
         throw Error("a volume is a (nz, ny, nx) or (nz, ny, nx, components) array, not " +
                     std::to_string(contiguous.ndim()) + "-dimensional");
+    if (contiguous.dtype().byteorder() == (std::endian::native == std::endian::little ? '>' : '<'))
+        throw Error(
+            "a volume's voxels must be in the machine's byte order: convert them with "
+            "a.astype(a.dtype.newbyteorder('='))");
     VolumeData volume;
     const char kind = contiguous.dtype().char_();
     bool known = false;

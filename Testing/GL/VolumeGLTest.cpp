@@ -327,3 +327,20 @@ TEST(VolumeProbe, TheFirstVisibleVoxelUnderAPixelIsFoundOnTheCpuAsTheRayMeetsIt)
     EXPECT_TRUE(
         nodes::firstVisibleSample(node, {0.5f, 0.5f}, {64, 48}, nodes::transferOpacity(node)));
 }
+
+TEST(VolumeKind, NamesTheHeaderDeclaresAreRefusedForParametersAndPorts) {
+    Pipeline p;
+    auto& node = p.add<VolumeNode>("volume");
+    for (const char* name : {"eye", "view", "volume", "stepSize", "pixelRay", "raySteps"}) {
+        Parameter clash(name, ParameterType::Float);
+        try {
+            node.addUserParameter(clash);
+            ADD_FAILURE() << name;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("reserved by the header"), std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_THROW(node.setPortNames({"transfer", "eye"}, {"color"}), Error);
+    EXPECT_NO_THROW(node.addUserParameter(Parameter("gain", ParameterType::Float)));
+}

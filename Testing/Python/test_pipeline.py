@@ -170,4 +170,6 @@ def test_a_volume_of_an_unsupported_dtype_or_shape_is_a_clear_error():
         p.add_volume("v", np.zeros((2, 2), np.float32))
     with pytest.raises(gratin.Error, match="1 to 4 components"):
         p.add_volume("v", np.zeros((2, 2, 2, 5), np.float32))
+    with pytest.raises(gratin.Error, match="machine's byte order"):
+        p.add_volume("v", np.zeros((2, 2, 2), ">u2"))
     assert p.nodes == []

@@ -1100,6 +1100,18 @@ private slots:
         settle();
         QCOMPARE(QString::fromStdString(ramp->settings().at("preset").text()), QString("viridis"));
         QCOMPARE(QString::fromStdString(ramp->settings().at("points").text()), customPoints);
+        // A right-click during a drag is ignored: the drag goes on with the same points.
+        const std::size_t before = ramp->points().size();
+        const QPoint grab = editor()->handlePosition(1).toPoint();
+        QTest::mousePress(editor(), Qt::LeftButton, {}, grab);
+        QTest::mousePress(editor(), Qt::RightButton, {}, editor()->handlePosition(2).toPoint());
+        QTest::mouseMove(editor(), grab + QPoint(3, -8));
+        QTest::mouseRelease(editor(), Qt::RightButton, {}, grab + QPoint(3, -8));
+        QTest::mouseRelease(editor(), Qt::LeftButton, {}, grab + QPoint(3, -8));
+        settle();
+        QCOMPARE(ramp->points().size(), before);
+        doc.undoStack().undo();
+        settle();
         // A double-click on the curve's area adds a point; a right-click on a handle removes it.
         const QPointF a = editor()->handlePosition(0), b = editor()->handlePosition(1);
         QTest::mouseDClick(editor(), Qt::LeftButton, {}, ((a + b) / 2).toPoint());

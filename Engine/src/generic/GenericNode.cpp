@@ -25,12 +25,18 @@ void GenericNode::addUserParameter(Parameter parameter) {
     const std::string& n = parameter.name();
     if (!isGlslIdentifier(n))
         throw Error("parameter name '" + n + "' is not a usable GLSL identifier");
-    if (isReservedName(n)) throw Error("parameter name '" + n + "' is reserved by the header");
+    if (isReservedName(n) || isHeaderName(n))
+        throw Error("parameter name '" + n + "' is reserved by the header");
     if (inputIndex(n) >= 0 || outputIndex(n) >= 0)
         throw Error("parameter name '" + n + "' is also the name of a port");
     if (isInputMetadataName(n, inputNames()))
         throw Error("parameter name '" + n + "' is a metadata uniform of an input");
     parameters().add(std::move(parameter));
+}
+
+bool GenericNode::isHeaderName(const std::string& name) const {
+    const std::vector<std::string> names = headerNames();
+    return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 void GenericNode::removeUserParameter(const std::string& name) {
@@ -68,6 +74,8 @@ void GenericNode::setPortNames(std::vector<std::string> inputs, std::vector<std:
         for (const std::string& name : *names) {
             if (!isGlslIdentifier(name) || isReservedName(name))
                 throw Error("port name '" + name + "' is not a usable GLSL identifier");
+            if (isHeaderName(name))
+                throw Error("port name '" + name + "' is reserved by the header");
             if (!seen.insert(name).second) throw Error("port name '" + name + "' is used twice");
             if (isInputMetadataName(name, inputs))
                 throw Error("port name '" + name + "' is a metadata uniform of an input");

@@ -57,6 +57,13 @@ Ray pixelRay() {
     return ray;
 }
 
+// The samples of a ray: t = tEnter + i * stepSize for i < raySteps(ray) (at most 100000). An
+// integer count, because t += stepSize stops moving once t is 2^24 steps from the eye.
+int raySteps(Ray ray) {
+    return ray.tExit > ray.tEnter ? int(min(ceil((ray.tExit - ray.tEnter) / stepSize), 100000.0))
+                                  : 0;
+}
+
 vec3 worldToTexture(vec3 p) { return (worldToVolume * vec4(p, 1.0)).xyz; }
 vec4 volumeValues(vec3 p) { return texture(volume, worldToTexture(p)) * volumeScale; }
 float volumeValue(vec3 p) { return volumeValues(p).x; }
@@ -106,6 +113,39 @@ void GenericVolumeNode::declareMarchingSettings() {
                 }));
 }
 
+std::vector<std::string> GenericVolumeNode::headerNames() const {
+    return {"volume",
+            "volumeSize",
+            "volumeSpacing",
+            "volumeComponents",
+            "volumeScale",
+            "volumeMin",
+            "volumeMax",
+            "worldToVolume",
+            "volumeToWorld",
+            "volumeGradientToWorld",
+            "volumeBoxLo",
+            "volumeBoxHi",
+            "view",
+            "proj",
+            "inverseViewProj",
+            "eye",
+            "viewportSize",
+            "stepSize",
+            "voxelSize",
+            "Ray",
+            "pixelRay",
+            "raySteps",
+            "worldToTexture",
+            "volumeValues",
+            "volumeValue",
+            "volumeNormalized",
+            "volumeGradient",
+            "transferAt",
+            "windowDepth",
+            "rayDistanceAtDepth"};
+}
+
 std::vector<gl::ShaderStage> GenericVolumeNode::editableStages() const {
     return {gl::ShaderStage::Fragment};
 }
@@ -128,7 +168,8 @@ std::string GenericVolumeNode::defaultSource(gl::ShaderStage stage) const {
         "void main() {\n"
         "    Ray ray = pixelRay();\n"
         "    vec4 sum = vec4(0.0);\n"
-        "    for (float t = ray.tEnter; t < ray.tExit && sum.a < 0.99; t += stepSize) {\n"
+        "    for (int i = 0; i < raySteps(ray) && sum.a < 0.99; ++i) {\n"
+        "        float t = ray.tEnter + float(i) * stepSize;\n"
         "        float v = volumeNormalized(ray.origin + t * ray.direction);\n" +
         std::string(transfer ? "        vec4 c = transferAt(transfer, v);\n"
                              : "        vec4 c = vec4(v, v, v, 0.1 * v);\n") +
@@ -208,9 +249,9 @@ void GenericVolumeNode::init() {
 
 void GenericVolumeNode::apply() {
     const Size size = resolveOutputSize();
+    updateVolume();  // first: a bad file leaves the last good picture
     m_targets.ensure(size, outputCount());
     prepareTargets(m_targets, true);
-    updateVolume();
     const gl::Program* program = ensureProgram();
     if (!program) return;
     // Texture coordinates put voxel centre i at (i + 0.5) / n.

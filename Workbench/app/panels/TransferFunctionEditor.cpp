@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPointer>
 #include <algorithm>
 #include <cmath>
 
@@ -18,19 +19,6 @@ namespace gratin::workbench {
 namespace {
 
 constexpr double kHandleRadius = 5.0;
-
-/** The voxel counts of @p volume's first component over its range, in @p bins bins. */
-std::vector<std::size_t> histogramOf(const VolumeData& volume, int bins) {
-    std::vector<std::size_t> counts(std::size_t(bins), 0);
-    if (volume.ranges.empty()) return counts;
-    const double lo = volume.ranges[0].x, span = std::max(volume.ranges[0].y - lo, 1e-30);
-    for (std::size_t v = 0; v < volume.voxelCount(); ++v) {
-        const double x = (volume.value(v) - lo) / span;
-        if (std::isnan(x)) continue;
-        counts[std::size_t(std::clamp(int(x * bins), 0, bins - 1))] += 1;
-    }
-    return counts;
-}
 
 /** A linear colour as the screen shows it (sRGB). */
 QColor shown(const glm::vec4& c) {
@@ -56,12 +44,13 @@ void TransferFunctionEditor::reload() {
     auto* ramp = dynamic_cast<nodes::TransferFunctionNode*>(m_doc.node(m_node));
     if (!ramp) return;
     m_points = ramp->points();
+    // The histogram is the volume node's, counted once per volume it reads.
     m_histogram.clear();
     if (Graph* graph = ramp->graph())
         for (const Endpoint& target : graph->targets(ramp->id(), 0))
             if (auto* volume = dynamic_cast<const nodes::VolumeNode*>(&graph->node(target.node)))
-                if (const VolumeData* data = volume->volumeData()) {
-                    m_histogram = histogramOf(*data, kBins);
+                if (volume->volumeData()) {
+                    m_histogram = volume->histogram();
                     break;
                 }
     update();
@@ -126,6 +115,7 @@ void TransferFunctionEditor::paintEvent(QPaintEvent*) {
 }
 
 void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
+    if (m_dragged >= 0) return;  // one gesture at a time: another button during a drag waits
     const int hit = handleAt(event->position());
     if (event->button() == Qt::RightButton && hit >= 0 && m_points.size() > 2) {
         m_points.erase(m_points.begin() + hit);
@@ -149,8 +139,8 @@ void TransferFunctionEditor::mouseMoveEvent(QMouseEvent* event) {
     update();
 }
 
-void TransferFunctionEditor::mouseReleaseEvent(QMouseEvent*) {
-    if (m_dragged < 0) return;
+void TransferFunctionEditor::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_dragged < 0 || event->button() != Qt::LeftButton) return;
     m_dragged = -1;
     commit();
 }
@@ -159,8 +149,10 @@ void TransferFunctionEditor::mouseDoubleClickEvent(QMouseEvent* event) {
     const int hit = handleAt(event->position());
     if (hit >= 0) {
         const glm::vec4 c = m_points[std::size_t(hit)].color;
+        // The dialog runs its own event loop, in which the panel may rebuild and delete us.
+        const QPointer<TransferFunctionEditor> alive(this);
         const QColor chosen = QColorDialog::getColor(shown(c), this, tr("Colour of the point"));
-        if (chosen.isValid()) setPointColour(hit, chosen);
+        if (alive && chosen.isValid()) setPointColour(hit, chosen);
         return;
     }
     const QRectF a = curveArea();
@@ -179,16 +171,15 @@ void TransferFunctionEditor::mouseDoubleClickEvent(QMouseEvent* event) {
 void TransferFunctionEditor::setPointColour(int index, const QColor& colour) {
     glm::vec4& c = m_points.at(std::size_t(index)).color;
     // The dialog speaks sRGB; the ramp is linear.
-    auto linear = [](double s) {
-        return float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-    };
-    c = glm::vec4(linear(colour.redF()), linear(colour.greenF()), linear(colour.blueF()), c.a);
+    c = glm::vec4(srgbToLinear(float(colour.redF())), srgbToLinear(float(colour.greenF())),
+                  srgbToLinear(float(colour.blueF())), c.a);
     commit();
 }
 
 void TransferFunctionEditor::commit() {
     auto* ramp = dynamic_cast<nodes::TransferFunctionNode*>(m_doc.node(m_node));
     if (!ramp) return;
+    if (m_points == ramp->points()) return;  // a click that moved nothing is no edit
     try {
         m_doc.undoStack().beginMacro(tr("Edit the transfer function of %1").arg(m_node));
         m_doc.setSetting(m_node, "points",

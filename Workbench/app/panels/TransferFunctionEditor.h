@@ -21,13 +21,11 @@ class TransferFunctionEditor : public QWidget {
     Q_OBJECT
 
 public:
-    static constexpr int kBins = 128;
-
     TransferFunctionEditor(Document& doc, QString node, QWidget* parent = nullptr);
 
     const std::vector<nodes::TransferPoint>& points() const { return m_points; }
     /** @brief Voxel counts of the first volume node this ramp feeds, over its normalized range
-     *         (kBins bins); empty when it feeds none that has read its volume. */
+     *         (VolumeNode::histogram()); empty when it feeds none that has read its volume. */
     const std::vector<std::size_t>& histogram() const { return m_histogram; }
     /** @brief Gives point @p index colour @p colour (what the colour dialog does). */
     void setPointColour(int index, const QColor& colour);

@@ -34,6 +34,10 @@ public:
     void setVolumeData(VolumeData volume);
     /** @brief The voxels drawn (on the CPU); nullptr before the first run. */
     const VolumeData* volumeData() const { return m_data.get(); }
+    static constexpr int kHistogramBins = 128;
+    /** @brief Voxel counts of the first component over its range, in kHistogramBins bins:
+     *         counted once per volume (for the transfer-function editor); empty before. */
+    const std::vector<std::size_t>& histogram() const;
     /** @brief Dimensions, type, range, GPU format and memory of the volume read; "" before. */
     std::string summary() const override;
 
@@ -48,6 +52,7 @@ private:
     bool m_uploaded = false;  ///< m_data is on the GPU
     std::unique_ptr<VolumeData> m_data;
     std::string m_summary;
+    mutable std::vector<std::size_t> m_histogram;  ///< of m_data, empty until asked
 };
 
 }  // namespace gratin::nodes

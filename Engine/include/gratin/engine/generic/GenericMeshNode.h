@@ -43,6 +43,10 @@ public:
     bool isOptionalStage(gl::ShaderStage stage) const override;
     std::string header(gl::ShaderStage stage) const override;
     std::string defaultSource(gl::ShaderStage stage) const override;
+    std::vector<std::string> headerNames() const override {
+        return {"inVertex", "inNormal", "inTexcoord",   "inTangent",   "model",
+                "view",     "proj",     "normalMatrix", "viewportSize"};
+    }
 
     void apply() override;
     void clean() override;

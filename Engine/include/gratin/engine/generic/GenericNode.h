@@ -49,6 +49,9 @@ public:
     virtual bool isOptionalStage(gl::ShaderStage) const { return false; }
     /** @brief The generated header of @p stage (what comes before the user's code). */
     virtual std::string header(gl::ShaderStage stage) const = 0;
+    /** @brief Names the kind's header declares (uniforms, attributes, helper functions),
+     *         refused for parameters and ports like "texcoord" and "time". */
+    virtual std::vector<std::string> headerNames() const { return {}; }
     /** @brief The code a new node of this kind starts with, for the current ports. */
     virtual std::string defaultSource(gl::ShaderStage stage) const = 0;
 
@@ -109,6 +112,8 @@ protected:
     void invalidateProgram();
 
 private:
+    bool isHeaderName(const std::string& name) const;
+
     std::string m_glslVersion = "450 core";
     std::map<gl::ShaderStage, std::string> m_sources;
     gl::Program m_program{gl::NoCreate};

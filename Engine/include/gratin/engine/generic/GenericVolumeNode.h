@@ -36,6 +36,7 @@ public:
     std::vector<gl::ShaderStage> editableStages() const override;
     std::string header(gl::ShaderStage stage) const override;
     std::string defaultSource(gl::ShaderStage stage) const override;
+    std::vector<std::string> headerNames() const override;
 
     /** @brief Ray samples per voxel spacing (stepSize = smallest spacing / this), 1 to
      *         kMaxSamplesPerVoxel. */
