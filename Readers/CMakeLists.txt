@@ -7,6 +7,7 @@ add_library(GratinReaders SHARED
     src/GdalSupport.cpp
     src/GeoTiffWriter.cpp
     src/GltfCheck.cpp
+    src/LegacyVtkCheck.cpp
     src/ImageReader.cpp
     src/MeshReader.cpp
     src/PlyReader.cpp

@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "GltfCheck.h"
+#include "LegacyVtkCheck.h"
 #include "PlyReader.h"
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
@@ -88,6 +89,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
         return r;
     }
     if (ext == ".vtk") {
+        checkLegacyVtk(path);  // vtkPolyDataReader crashes on a file cut in its cells
         auto r = vtkSmartPointer<vtkPolyDataReader>::New();
         r->SetFileName(path.c_str());
         return r;
@@ -132,13 +134,18 @@ MeshData readMesh(const std::string& path) {
     }
     auto reader = readerFor(ext, path);
     VtkMessages messages;
+    // The reader alone first: a legacy VTK file cut in its cells leaves a broken cell array,
+    // on which the triangle filter crashed (found by cutting a file at many lengths).
+    reader->Update();
+    if (const std::string said = messages.text(); !said.empty() || reader->GetErrorCode() != 0)
+        fail(path, "corrupt or unreadable mesh file" + (said.empty() ? "" : ": " + said));
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputConnection(reader->GetOutputPort());
     triangles->PassVertsOff();
     triangles->PassLinesOff();
     triangles->Update();
-    if (const std::string said = messages.text(); !said.empty() || reader->GetErrorCode() != 0)
-        fail(path, "corrupt or unreadable mesh file" + (said.empty() ? "" : ": " + said));
+    if (const std::string said = messages.text(); !said.empty())
+        fail(path, "corrupt or unreadable mesh file: " + said);
     MeshData mesh;
     try {
         mesh = meshFromPolyData(triangles->GetOutput(), false);

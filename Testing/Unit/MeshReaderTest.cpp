@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -205,4 +206,49 @@ TEST(MeshReader, PlyCutAtManyLengthsOrWithBadIndicesFailsCleanly) {
     std::ofstream(dir.path / "type.ply") << "ply\nformat ascii 1.0\nelement vertex 3\n"
                                             "property quaternion x\nend_header\n";
     expectError((dir.path / "type.ply").string(), "type.ply:4: unknown property type 'quaternion'");
+}
+
+/** Every other mesh format cut at many lengths: an error naming the file, or a mesh read
+ *  whole (a cut in trailing text), never a crash or a hang. Which cuts still read, and with
+ *  what, is printed: an OBJ or a legacy VTK file cut between two whole faces is a smaller
+ *  valid file, which no reader can tell from one written that way. */
+TEST(MeshReader, EveryFormatCutAtManyLengthsFailsCleanlyOrReadsAValidMesh) {
+    GRATIN_REQUIRE_SHARED_DATA(sharedMeshes());
+    gratin::testing::TempDir dir("mesh-cuts");
+    // A legacy VTK file with a point array, written here.
+    std::ofstream(dir.path / "quad.vtk")
+        << "# vtk DataFile Version 3.0\nquad\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+           "0 0 0 1 0 0 1 1 0 0 1 0\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\nPOINT_DATA 4\n"
+           "SCALARS temperature float 1\nLOOKUP_TABLE default\n10 20 30 40\n";
+    const fs::path data = GRATIN_TEST_DATA_DIR;
+    const fs::path files[] = {data / "Angel_decimated.vtp",      data / "tetrahedron.obj",
+                              sharedMeshes() / "greatWhite.stl", dir.path / "quad.vtk",
+                              data / "sphere-ascii.vtk",         data / "sphere-binary.vtk"};
+    for (const fs::path& file : files) {
+        std::ifstream in(file, std::ios::binary);
+        const std::string bytes{std::istreambuf_iterator<char>(in),
+                                std::istreambuf_iterator<char>()};
+        const MeshData whole = readers::readMesh(file.string());
+        std::vector<std::size_t> lengths = {0, 1, 10, 84, 100};
+        for (int i = 1; i < 40; ++i) lengths.push_back(bytes.size() * std::size_t(i) / 40);
+        for (std::size_t back : {1u, 3u, 17u}) lengths.push_back(bytes.size() - back);
+        int read = 0;
+        for (std::size_t length : lengths) {
+            if (length >= bytes.size()) continue;
+            const fs::path cut =
+                dir.path / ("cut-" + std::to_string(length) + "-" + file.filename().string());
+            std::ofstream(cut, std::ios::binary) << bytes.substr(0, length);
+            try {
+                const MeshData mesh = readers::readMesh(cut.string());
+                ++read;
+                EXPECT_NO_THROW(checkMesh(mesh)) << cut;
+                EXPECT_LE(mesh.indices.size(), whole.indices.size()) << cut;
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find(cut.filename().string()), std::string::npos)
+                    << e.what();
+            }
+        }
+        std::printf("%s: %d of %zu cuts read as a valid smaller mesh\n", file.filename().c_str(),
+                    read, lengths.size());
+    }
 }

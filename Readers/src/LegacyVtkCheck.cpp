@@ -1,0 +1,200 @@
+#include "LegacyVtkCheck.h"
+
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "gratin/engine/core/Error.h"
+
+namespace gratin::readers {
+namespace {
+
+/** Bytes of one value of a legacy type in a BINARY file. */
+std::size_t binarySize(const std::string& type) {
+    static const std::map<std::string, std::size_t> kSizes = {
+        {"bit", 1},          {"unsigned_char", 1}, {"char", 1},          {"unsigned_short", 2},
+        {"short", 2},        {"unsigned_int", 4},  {"int", 4},           {"unsigned_long", 8},
+        {"long", 8},         {"float", 4},         {"double", 8},        {"vtkidtype", 8},
+        {"vtktypeint64", 8}, {"vtktypeint32", 4},  {"vtktypeuint64", 8}, {"vtktypeuint32", 4}};
+    std::string lower;
+    for (char c : type) lower += char(std::tolower(static_cast<unsigned char>(c)));
+    const auto it = kSizes.find(lower);
+    return it == kSizes.end() ? 0 : it->second;
+}
+
+/** Walks the body: header lines as words, then their values as words (ASCII) or bytes. */
+class Walker {
+public:
+    Walker(std::string path, std::vector<char> bytes)
+        : m_path(std::move(path)), m_bytes(std::move(bytes)) {}
+
+    [[noreturn]] void fail(const std::string& message) const {
+        throw Error("corrupt legacy VTK file: " + message, ErrorContext{.file = m_path});
+    }
+    bool atEnd() {
+        skipSpace();
+        return m_at >= m_bytes.size();
+    }
+    /** The rest of the current line, as words (a section's header). */
+    std::vector<std::string> line() {
+        skipSpace();
+        std::string text;
+        while (m_at < m_bytes.size() && m_bytes[m_at] != '\n') text += m_bytes[m_at++];
+        if (m_at < m_bytes.size()) ++m_at;  // the newline; binary data starts right after it
+        std::istringstream in(text);
+        std::vector<std::string> words;
+        for (std::string w; in >> w;) words.push_back(w);
+        return words;
+    }
+    /** Skips @p count values of @p type, saying @p what ran short. */
+    void values(std::uint64_t count, const std::string& type, bool binary,
+                const std::string& what) {
+        if (binary) {
+            const std::size_t size = binarySize(type);
+            if (size == 0) fail(what + ": unknown data type '" + type + "'");
+            const std::uint64_t bytes = count * size;
+            if (count != 0 && bytes / count != size) fail(what + ": too many values");
+            if (m_bytes.size() - m_at < bytes)
+                fail(what + " declares " + std::to_string(count) + " values (" +
+                     std::to_string(bytes) + " bytes), " + std::to_string(m_bytes.size() - m_at) +
+                     " bytes are left");
+            m_at += std::size_t(bytes);
+            return;
+        }
+        for (std::uint64_t i = 0; i < count; ++i) {
+            skipSpace();
+            const std::size_t start = m_at;
+            while (m_at < m_bytes.size() &&
+                   !std::isspace(static_cast<unsigned char>(m_bytes[m_at])))
+                ++m_at;
+            const std::string word(m_bytes.data() + start, m_at - start);
+            char* end = nullptr;
+            if (word.empty() ||
+                (std::strtod(word.c_str(), &end), end != word.c_str() + word.size()))
+                fail(what + " declares " + std::to_string(count) + " values, " + std::to_string(i) +
+                     " found");
+        }
+    }
+
+    /** The next word, without moving past it. */
+    std::string peekWord() {
+        skipSpace();
+        std::size_t end = m_at;
+        while (end < m_bytes.size() && !std::isspace(static_cast<unsigned char>(m_bytes[end])))
+            ++end;
+        return std::string(m_bytes.data() + m_at, end - m_at);
+    }
+
+private:
+    void skipSpace() {
+        while (m_at < m_bytes.size() && std::isspace(static_cast<unsigned char>(m_bytes[m_at])))
+            ++m_at;
+    }
+
+    std::string m_path;
+    std::vector<char> m_bytes;
+    std::size_t m_at = 0;
+};
+
+std::uint64_t number(const Walker& w, const std::vector<std::string>& words, std::size_t i) {
+    if (i >= words.size()) w.fail("'" + words[0] + "' lacks its counts");
+    std::size_t used = 0;
+    unsigned long long n = 0;
+    try {
+        n = std::stoull(words[i], &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != words[i].size() || words[i][0] == '-')
+        w.fail("'" + words[0] + "': '" + words[i] + "' is not a count");
+    return n;
+}
+
+}  // namespace
+
+void checkLegacyVtk(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    Walker w(path, std::move(bytes));
+    const std::vector<std::string> version = w.line();
+    if (version.size() < 2 || version[0] != "#" || version[1] != "vtk")
+        w.fail("no '# vtk DataFile' line");
+    w.line();  // the title
+    const std::vector<std::string> mode = w.line();
+    if (mode.empty() || (mode[0] != "ASCII" && mode[0] != "BINARY"))
+        w.fail("the third line is not ASCII or BINARY");
+    const bool binary = mode[0] == "BINARY";
+    const std::vector<std::string> dataset = w.line();
+    if (dataset.size() < 2 || dataset[0] != "DATASET" || dataset[1] != "POLYDATA")
+        return;  // other datasets are not meshes: vtkPolyDataReader refuses them itself
+    std::uint64_t attributeCount = 0;  // tuples of the current POINT_DATA / CELL_DATA
+    while (!w.atEnd()) {
+        const std::vector<std::string> header = w.line();
+        if (header.empty()) continue;
+        const std::string& key = header[0];
+        if (key == "POINTS") {
+            w.values(number(w, header, 1) * 3, header.size() > 2 ? header[2] : "float", binary,
+                     "POINTS");
+        } else if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
+                   key == "TRIANGLE_STRIPS") {
+            const std::uint64_t first = number(w, header, 1), second = number(w, header, 2);
+            if (w.peekWord() == "OFFSETS") {  // the 5.1 layout: offsets, then connectivity
+                for (const char* part : {"OFFSETS", "CONNECTIVITY"}) {
+                    const std::vector<std::string> array = w.line();
+                    if (array.size() < 2 || array[0] != part)
+                        w.fail(key + ": " + part + " expected");
+                    w.values(part == std::string("OFFSETS") ? first : second, array[1], binary,
+                             key + " " + part);
+                }
+            } else {  // before 5.1: for each cell, its point count and its points, as ints
+                w.values(second, "int", binary, key);
+            }
+        } else if (key == "POINT_DATA" || key == "CELL_DATA") {
+            attributeCount = number(w, header, 1);
+        } else if (key == "SCALARS") {
+            const std::uint64_t components = header.size() > 3 ? number(w, header, 3) : 1;
+            const std::vector<std::string> table = w.line();
+            if (table.empty() || table[0] != "LOOKUP_TABLE") w.fail("SCALARS without LOOKUP_TABLE");
+            w.values(attributeCount * components, header.size() > 2 ? header[2] : "float", binary,
+                     "SCALARS " + (header.size() > 1 ? header[1] : std::string()));
+        } else if (key == "LOOKUP_TABLE") {
+            w.values(number(w, header, 2) * 4, binary ? "unsigned_char" : "float", binary,
+                     "LOOKUP_TABLE");
+        } else if (key == "COLOR_SCALARS") {
+            w.values(attributeCount * number(w, header, 2), binary ? "unsigned_char" : "float",
+                     binary, "COLOR_SCALARS");
+        } else if (key == "VECTORS" || key == "NORMALS") {
+            w.values(attributeCount * 3, header.size() > 2 ? header[2] : "float", binary, key);
+        } else if (key == "TENSORS") {
+            w.values(attributeCount * 9, header.size() > 2 ? header[2] : "float", binary, key);
+        } else if (key == "TEXTURE_COORDINATES") {
+            w.values(attributeCount * number(w, header, 2), header.size() > 3 ? header[3] : "float",
+                     binary, key);
+        } else if (key == "FIELD") {
+            const std::uint64_t arrays = number(w, header, 2);
+            for (std::uint64_t i = 0; i < arrays; ++i) {
+                const std::vector<std::string> array = w.line();
+                if (array.size() < 4)
+                    w.fail("FIELD array " + std::to_string(i) + " lacks its counts");
+                w.values(number(w, array, 1) * number(w, array, 2), array[3], binary,
+                         "FIELD array '" + array[0] + "'");
+            }
+        } else if (key == "METADATA") {
+            // INFORMATION blocks, up to a blank line: VTK's own, not checked.
+            while (!w.atEnd()) {
+                const std::vector<std::string> meta = w.line();
+                if (meta.empty() || meta[0] == "POINT_DATA" || meta[0] == "CELL_DATA") break;
+            }
+            return;
+        } else {
+            return;  // a section this check does not know: left to VTK
+        }
+    }
+}
+
+}  // namespace gratin::readers
