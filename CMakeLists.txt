@@ -32,17 +32,22 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # uses) lets Readers/ check glTF files before VTK reads them.
 set(GRATIN_VTK_MODULES CommonCore CommonDataModel CommonExecutionModel IOImage IOGeometry IOPLY IOXML
                        IOLegacy FiltersCore FiltersGeometry jsoncpp)
+# vtkCurvatures, the reference the curvature tests compare with.
+set(GRATIN_VTK_TEST_MODULES FiltersGeneral)
 # VTK's rendering, linked by the g-buffer and volume benchmarks (their baselines are VTK's mappers)
 # and by the tests of the VTK bridge (vtkImageViewer2, test images).
 set(GRATIN_VTK_RENDERING_MODULES RenderingCore RenderingOpenGL2 InteractionImage InteractionStyle
                                  ImagingSources FiltersSources RenderingAnnotation RenderingFreeType
                                  RenderingVolume RenderingVolumeOpenGL2)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES})
+find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_RENDERING_MODULES}
+             ${GRATIN_VTK_TEST_MODULES})
 # GDAL reads terrain rasters with their georeferencing and writes GeoTIFF (Readers/ only, and
 # the tests that compare with gdaldem).
 find_package(GDAL 3.6 CONFIG REQUIRED)
 # zlib inflates compressed MetaImage and NRRD data to check it against the header (Readers/).
 find_package(ZLIB REQUIRED)
+# OpenMesh's halfedge structure for geometry processing on meshes (curvature; Readers/ only).
+find_package(OpenMesh REQUIRED)
 
 add_subdirectory(Engine)
 add_subdirectory(Readers)

@@ -9,6 +9,7 @@
 #include "gratin/engine/core/Log.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/generic/ShaderHeader.h"
+#include "gratin/readers/MeshCurvature.h"
 #include "gratin/readers/MeshReader.h"
 
 namespace gratin::nodes {
@@ -30,8 +31,8 @@ std::shared_ptr<NodeHandle> GenericObjectNode::makeHandle() {
         "they hold code. The file's other per-vertex arrays (a PLY's custom properties and\n"
         "colours, VTP and VTK point arrays) are vertex attributes of their own names, from\n"
         "location 4, each with NAME_range (its min and max); the 'attributes' setting chooses\n"
-        "which. A new node, or another mesh file, frames the mesh; the camera is saved with the\n"
-        "node.";
+        "which; 'curvature' adds meanCurvature, gaussianCurvature, k1 and k2. A new node, or\n"
+        "another mesh file, frames the mesh; the camera is saved with the node.";
     info.outputs = {"color"};
     return makeNodeHandle<GenericObjectNode>(std::move(info));
 }
@@ -48,7 +49,21 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
                                 "(empty: all of them)")
                        .bindText([this] { return m_attributeChoice; },
                                  [this](const std::string& names) { setAttributeChoice(names); }));
+    declareSetting(Setting::flag("curvature")
+                       .setLabel("Curvature")
+                       .setHelp("adds meanCurvature, gaussianCurvature, k1 and k2 (OpenMesh, "
+                                "Meyer et al.'s operators)")
+                       .bindFlag([this] { return m_curvature; },
+                                 [this](bool on) { setComputesCurvature(on); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
+}
+
+void GenericObjectNode::setComputesCurvature(bool on) {
+    if (on == m_curvature) return;
+    m_curvature = on;
+    m_loaded.clear();  // read again, with or without it
+    m_givenUploaded = false;
+    markDirty();
 }
 
 // The setters only say what to draw; the GPU mesh is replaced by mesh(), inside apply(), where
@@ -107,6 +122,7 @@ const gl::Mesh& GenericObjectNode::mesh() {
 }
 
 void GenericObjectNode::adopt(MeshData data, const std::string& source) {
+    if (m_curvature) readers::addCurvature(data);
     // The arrays chosen, in the file's order; "" chooses every one.
     std::vector<std::string> chosen;
     {

@@ -30,10 +30,13 @@ add_executable(gratin-unit-tests
     Unit/GltfReaderTest.cpp
     Unit/TerrainReaderTest.cpp
     Unit/VolumeReaderTest.cpp
+    Unit/MeshCurvatureTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
-                      VTK::CommonDataModel GDAL::GDAL ZLIB::ZLIB GTest::gtest_main)
-vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDataModel)
+                      VTK::CommonDataModel VTK::FiltersGeneral GDAL::GDAL ZLIB::ZLIB
+                      GTest::gtest_main)
+vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDataModel
+                    VTK::FiltersGeneral)
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")

@@ -281,6 +281,8 @@ gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png
 # isosurface shaded deferred, slices, a mesh composited through its depth, a velocity field.
 # A molecular surface coloured by the charge the PLY file carries per vertex, occlusion, outlines.
 gratin_regression_test(molecule-charge ${pipelines}/molecule-charge.gratin ${baselines}/molecule-charge.png)
+# The scanned statue coloured by the mean curvature the object node computes (OpenMesh).
+gratin_regression_test(statue-curvature ${pipelines}/statue-curvature.gratin ${baselines}/statue-curvature.png)
 foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite
                 volume-vectors)
     gratin_regression_test(${example} ${pipelines}/${example}.gratin ${baselines}/${example}.png)

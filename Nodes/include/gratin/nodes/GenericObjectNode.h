@@ -41,6 +41,10 @@ public:
     const std::string& attributeChoice() const { return m_attributeChoice; }
     void setAttributeChoice(std::string names);
     std::vector<MeshAttribute> meshAttributes() const override { return m_attributes; }
+    /** @brief Adds the curvature attributes meanCurvature, gaussianCurvature, k1, k2
+     *         (readers::addCurvature(), computed once per mesh read; the "curvature" setting). */
+    bool computesCurvature() const { return m_curvature; }
+    void setComputesCurvature(bool on);
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
     std::string summary() const override;
@@ -61,6 +65,7 @@ private:
 
     std::string m_file;
     std::string m_attributeChoice;
+    bool m_curvature = false;
     std::vector<MeshAttribute> m_attributes;  ///< of the mesh in m_mesh, as the header declares
     std::string m_loaded;
     std::unique_ptr<MeshData> m_given;  ///< setMeshData()'s, drawn instead of a file

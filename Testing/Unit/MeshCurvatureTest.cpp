@@ -1,0 +1,140 @@
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkCurvatures.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <map>
+#include <vector>
+
+#include "gratin/engine/core/Error.h"
+#include "gratin/readers/MeshCurvature.h"
+#include "gratin/readers/MeshReader.h"
+
+using namespace gratin;
+
+namespace {
+
+/** An icosahedron subdivided @p levels times onto the sphere of radius @p r (10242 vertices at
+ *  5 levels), triangles facing outwards. */
+MeshData icosphere(int levels, float r) {
+    const float t = (1.f + std::sqrt(5.f)) / 2.f;
+    MeshData m;
+    m.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    m.indices = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                 6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
+    for (int level = 0; level < levels; ++level) {
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> middles;
+        auto middle = [&](std::uint32_t a, std::uint32_t b) {
+            const auto key = std::minmax(a, b);
+            if (auto it = middles.find(key); it != middles.end()) return it->second;
+            m.positions.push_back((m.positions[a] + m.positions[b]) * 0.5f);
+            return middles[key] = std::uint32_t(m.positions.size() - 1);
+        };
+        std::vector<std::uint32_t> finer;
+        for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+            const std::uint32_t a = m.indices[i], b = m.indices[i + 1], c = m.indices[i + 2];
+            const std::uint32_t ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
+            finer.insert(finer.end(), {a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca});
+        }
+        m.indices = std::move(finer);
+    }
+    for (glm::vec3& p : m.positions) p = glm::normalize(p) * r;
+    return m;
+}
+
+const VertexAttribute& named(const MeshData& mesh, const std::string& name) {
+    for (const VertexAttribute& a : mesh.attributes)
+        if (a.name == name) return a;
+    throw Error("no attribute " + name);
+}
+
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+}  // namespace
+
+TEST(MeshCurvature, ASphereOfRadiusRHasMeanCurvatureOneOverRWithinOnePercent) {
+    const float r = 2.f;
+    MeshData sphere = icosphere(5, r);
+    ASSERT_EQ(sphere.positions.size(), 10242u);
+    readers::addCurvature(sphere);
+    const auto& h = named(sphere, "meanCurvature").values;
+    const auto& k = named(sphere, "gaussianCurvature").values;
+    const auto& k1 = named(sphere, "k1").values;
+    const auto& k2 = named(sphere, "k2").values;
+    double worstH = 0, worstK = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+        worstH = std::max(worstH, std::abs(h[i] * r - 1.0));
+        worstK = std::max(worstK, std::abs(k[i] * r * r - 1.0));
+        EXPECT_GE(k1[i], k2[i]);
+    }
+    EXPECT_LT(worstH, 0.01) << "every vertex, not only on average";
+    EXPECT_LT(worstK, 0.01);
+    // Turned inside out (triangles facing inwards), the mean curvature changes sign.
+    MeshData inside = icosphere(3, r);
+    for (std::size_t i = 0; i < inside.indices.size(); i += 3)
+        std::swap(inside.indices[i + 1], inside.indices[i + 2]);
+    readers::addCurvature(inside);
+    EXPECT_LT(named(inside, "meanCurvature").values[0], 0.f);
+}
+
+/** Against vtkCurvatures on a real scan: the same quantities by other discretizations. */
+TEST(MeshCurvature, AgreesWithVtkCurvaturesOnTheScannedStatue) {
+    MeshData angel = readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    readers::addCurvature(angel);
+    vtkNew<vtkPoints> points;
+    for (const glm::vec3& p : angel.positions) points->InsertNextPoint(p.x, p.y, p.z);
+    vtkNew<vtkCellArray> cells;
+    for (std::size_t t = 0; t < angel.indices.size(); t += 3) {
+        const vtkIdType ids[3] = {angel.indices[t], angel.indices[t + 1], angel.indices[t + 2]};
+        cells->InsertNextCell(3, ids);
+    }
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetPolys(cells);
+    for (const char* kind : {"meanCurvature", "gaussianCurvature"}) {
+        vtkNew<vtkCurvatures> curvatures;
+        curvatures->SetInputData(poly);
+        if (std::string(kind) == "meanCurvature")
+            curvatures->SetCurvatureTypeToMean();
+        else
+            curvatures->SetCurvatureTypeToGaussian();
+        curvatures->Update();
+        vtkDataArray* theirs = curvatures->GetOutput()->GetPointData()->GetScalars();
+        const auto& ours = named(angel, kind).values;
+        // Pearson correlation over the interior vertices, and the median relative difference.
+        double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+        std::vector<double> relative;
+        std::size_t count = 0;
+        for (vtkIdType i = 0; i < theirs->GetNumberOfTuples(); ++i) {
+            const double a = ours[std::size_t(i)], b = theirs->GetTuple1(i);
+            if (a == 0.0) continue;  // a boundary vertex
+            sa += a;
+            sb += b;
+            saa += a * a;
+            sbb += b * b;
+            sab += a * b;
+            relative.push_back(std::abs(a - b) / std::max(std::abs(b), 1e-12));
+            ++count;
+        }
+        const double n = double(count);
+        const double correlation =
+            (sab - sa * sb / n) / std::sqrt((saa - sa * sa / n) * (sbb - sb * sb / n));
+        std::printf(
+            "%s: correlation with vtkCurvatures %.4f, median relative difference %.4f "
+            "over %zu vertices\n",
+            kind, correlation, median(relative), count);
+        EXPECT_GT(correlation, 0.9) << kind;
+    }
+}
