@@ -19,14 +19,16 @@ vtk_module_autoinit(TARGETS gratin-bench-meshes MODULES VTK::IOGeometry VTK::IOP
 
 # The object node's g-buffer pass against VTK's vtkPolyDataMapper: the only target that links
 # VTK's rendering modules; VTK renders through GLX, so it runs under Xvfb.
-add_executable(gratin-bench-gbuffer GBufferBenchmark.cpp VtkMeshWindow.cpp BenchmarkContext.cpp)
+add_executable(gratin-bench-gbuffer GBufferBenchmark.cpp VtkMeshWindow.cpp VtkWindowSupport.cpp
+               BenchmarkContext.cpp)
 list(TRANSFORM GRATIN_VTK_RENDERING_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_rendering)
 target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::Readers VTK::CommonDataModel
                       ${gratin_vtk_rendering} benchmark::benchmark)
 vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES ${gratin_vtk_rendering})
 
 # The volume node's composite ray marching against VTK's vtkGPUVolumeRayCastMapper (GLX: Xvfb).
-add_executable(gratin-bench-volume VolumeBenchmark.cpp VtkVolumeWindow.cpp BenchmarkContext.cpp)
+add_executable(gratin-bench-volume VolumeBenchmark.cpp VtkVolumeWindow.cpp VtkWindowSupport.cpp
+               BenchmarkContext.cpp)
 target_link_libraries(gratin-bench-volume PRIVATE gratin-test-support Gratin::Readers Gratin::Vtk
                       ${gratin_vtk_rendering} benchmark::benchmark)
 vtk_module_autoinit(TARGETS gratin-bench-volume MODULES ${gratin_vtk_rendering})

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "VtkWindowSupport.h"
+
 namespace gratin::testing {
 
 struct VtkMeshWindow::Vtk {
@@ -55,12 +57,7 @@ void fill(vtkPolyData* poly, const MeshData& mesh) {
 
 VtkMeshWindow::VtkMeshWindow(const MeshData& mesh, Size size, const Camera& camera)
     : m_vtk(std::make_unique<Vtk>()), m_size(size) {
-    // Without a display VTK's X window aborts the process: say why instead.
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display)
-        throw std::runtime_error(
-            "VTK renders through GLX and needs an X display: DISPLAY is not set "
-            "(run under xvfb-run -a)");
+    requireXDisplay();  // without one, VTK's X window aborts the process
     fill(m_vtk->poly, mesh);
     m_vtk->mapper->SetInputData(m_vtk->poly);
     m_vtk->mapper->StaticOn();  // the data never changes: no pipeline check per frame
@@ -107,20 +104,7 @@ int VtkMeshWindow::coveredPixels() {
 }
 
 std::string VtkMeshWindow::renderer() {
-    // ReportCapabilities() lists "OpenGL vendor/version/renderer string:  ..." lines.
-    std::istringstream lines(m_vtk->window->ReportCapabilities());
-    std::string line, out;
-    for (const char* key : {"OpenGL renderer string:", "OpenGL version string:"}) {
-        lines.clear();
-        lines.seekg(0);
-        while (std::getline(lines, line))
-            if (line.rfind(key, 0) == 0) {
-                const std::string value =
-                    line.substr(line.find_first_not_of(' ', std::string(key).size()));
-                out += (out.empty() ? "" : ", ") + value;
-            }
-    }
-    return out;
+    return glRenderer(m_vtk->window, true);
 }
 
 }  // namespace gratin::testing

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "VtkWindowSupport.h"
 #include "gratin/vtk/VtkCameraLink.h"
 
 namespace gratin::testing {
@@ -64,11 +65,7 @@ int vtkTypeOf(VoxelType type) {
 VtkVolumeWindow::VtkVolumeWindow(const VolumeData& volume, const VolumeLook& look, Size size,
                                  const Camera& camera)
     : m_vtk(std::make_unique<Vtk>()), m_size(size) {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display)
-        throw std::runtime_error(
-            "VTK renders through GLX and needs an X display: DISPLAY is not set "
-            "(run under xvfb-run -a)");
+    requireXDisplay();
     if (volume.components != 1) throw std::runtime_error("the VTK baseline takes one component");
     Vtk& v = *m_vtk;
     v.image->SetDimensions(volume.dims[0], volume.dims[1], volume.dims[2]);
@@ -135,12 +132,7 @@ Image VtkVolumeWindow::pixels() {
 }
 
 std::string VtkVolumeWindow::renderer() {
-    std::istringstream lines(m_vtk->window->ReportCapabilities());
-    std::string line;
-    const std::string key = "OpenGL renderer string:";
-    while (std::getline(lines, line))
-        if (line.rfind(key, 0) == 0) return line.substr(line.find_first_not_of(' ', key.size()));
-    return "?";
+    return glRenderer(m_vtk->window);
 }
 
 }  // namespace gratin::testing
