@@ -12,9 +12,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
 
-#include <cstdlib>
-#include <sstream>
-#include <stdexcept>
 
 #include "VtkWindowSupport.h"
 

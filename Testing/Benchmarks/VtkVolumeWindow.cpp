@@ -15,9 +15,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
-#include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <stdexcept>
 
 #include "VtkWindowSupport.h"
