@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "gratin/engine/core/Error.h"
@@ -10,6 +11,7 @@
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/generic/ShaderHeader.h"
 #include "gratin/readers/MeshCurvature.h"
+#include "gratin/readers/MeshDecimation.h"
 #include "gratin/readers/MeshReader.h"
 
 namespace gratin::nodes {
@@ -31,7 +33,8 @@ std::shared_ptr<NodeHandle> GenericObjectNode::makeHandle() {
         "they hold code. The file's other per-vertex arrays (a PLY's custom properties and\n"
         "colours, VTP and VTK point arrays) are vertex attributes of their own names, from\n"
         "location 4, each with NAME_range (its min and max); the 'attributes' setting chooses\n"
-        "which; 'curvature' adds meanCurvature, gaussianCurvature, k1 and k2. A new node, or\n"
+        "which; 'curvature' adds meanCurvature, gaussianCurvature, k1 and k2; 'triangles'\n"
+        "decimates the mesh (OpenMesh, quadric error) to at most that many. A new node, or\n"
         "another mesh file, frames the mesh; the camera is saved with the node.";
     info.outputs = {"color"};
     return makeNodeHandle<GenericObjectNode>(std::move(info));
@@ -49,6 +52,12 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
                                 "(empty: all of them)")
                        .bindText([this] { return m_attributeChoice; },
                                  [this](const std::string& names) { setAttributeChoice(names); }));
+    declareSetting(Setting::integer("triangles", 0, std::numeric_limits<int>::max())
+                       .setLabel("Triangles")
+                       .setHelp("decimates the mesh to at most this many triangles (OpenMesh, "
+                                "quadric error); 0 keeps them all")
+                       .bindInteger([this] { return m_triangleTarget; },
+                                    [this](int n) { setTriangleTarget(n); }));
     declareSetting(Setting::flag("curvature")
                        .setLabel("Curvature")
                        .setHelp("adds meanCurvature, gaussianCurvature, k1 and k2 (OpenMesh, "
@@ -56,6 +65,15 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
                        .bindFlag([this] { return m_curvature; },
                                  [this](bool on) { setComputesCurvature(on); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
+}
+
+void GenericObjectNode::setTriangleTarget(int triangles) {
+    if (triangles < 0) throw Error("a triangle target is 0 (all of them) or more");
+    if (triangles == m_triangleTarget) return;
+    m_triangleTarget = triangles;
+    m_loaded.clear();  // read again and decimate to the new target
+    m_givenUploaded = false;
+    markDirty();
 }
 
 void GenericObjectNode::setComputesCurvature(bool on) {
@@ -122,6 +140,10 @@ const gl::Mesh& GenericObjectNode::mesh() {
 }
 
 void GenericObjectNode::adopt(MeshData data, const std::string& source) {
+    if (m_triangleTarget > 0 && data.indices.size() / 3 > std::size_t(m_triangleTarget)) {
+        data = readers::decimate(data, std::size_t(m_triangleTarget));
+        computeTangents(data);
+    }
     if (m_curvature) readers::addCurvature(data);
     // The arrays chosen, in the file's order; "" chooses every one.
     std::vector<std::string> chosen;

@@ -10,6 +10,7 @@ add_library(GratinReaders SHARED
     src/LegacyVtkCheck.cpp
     src/ImageReader.cpp
     src/MeshCurvature.cpp
+    src/MeshDecimation.cpp
     src/MeshReader.cpp
     src/PlyReader.cpp
     src/ReadCount.cpp
@@ -23,7 +24,7 @@ set_target_properties(GratinReaders PROPERTIES OUTPUT_NAME gratin-readers EXPORT
 target_include_directories(GratinReaders
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE src)
-target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets} GDAL::GDAL ZLIB::ZLIB OpenMeshCore)
+target_link_libraries(GratinReaders PUBLIC Gratin::Engine PRIVATE ${gratin_vtk_targets} GDAL::GDAL ZLIB::ZLIB OpenMeshCore OpenMeshTools)
 vtk_module_autoinit(TARGETS GratinReaders MODULES ${gratin_vtk_targets})
 
 install(TARGETS GratinReaders EXPORT GratinTargets

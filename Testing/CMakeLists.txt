@@ -30,7 +30,7 @@ add_executable(gratin-unit-tests
     Unit/GltfReaderTest.cpp
     Unit/TerrainReaderTest.cpp
     Unit/VolumeReaderTest.cpp
-    Unit/MeshCurvatureTest.cpp
+    Unit/MeshProcessingTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
                       VTK::CommonDataModel VTK::FiltersGeneral GDAL::GDAL ZLIB::ZLIB

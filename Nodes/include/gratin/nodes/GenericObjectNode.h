@@ -44,6 +44,10 @@ public:
     /** @brief Adds the curvature attributes meanCurvature, gaussianCurvature, k1, k2
      *         (readers::addCurvature(), computed once per mesh read; the "curvature" setting). */
     bool computesCurvature() const { return m_curvature; }
+    /** @brief Decimates the mesh read to at most @p triangles (readers::decimate(), once per
+     *         mesh read; the "triangles" setting); 0 keeps every triangle. */
+    int triangleTarget() const { return m_triangleTarget; }
+    void setTriangleTarget(int triangles);
     void setComputesCurvature(bool on);
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
@@ -66,6 +70,7 @@ private:
     std::string m_file;
     std::string m_attributeChoice;
     bool m_curvature = false;
+    int m_triangleTarget = 0;
     std::vector<MeshAttribute> m_attributes;  ///< of the mesh in m_mesh, as the header declares
     std::string m_loaded;
     std::unique_ptr<MeshData> m_given;  ///< setMeshData()'s, drawn instead of a file

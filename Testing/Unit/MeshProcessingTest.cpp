@@ -1,3 +1,4 @@
+// Geometry processing through OpenMesh: curvature against exact and VTK references, decimation.
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
 #include <vtkCurvatures.h>
@@ -11,10 +12,12 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/readers/MeshCurvature.h"
+#include "gratin/readers/MeshDecimation.h"
 #include "gratin/readers/MeshReader.h"
 
 using namespace gratin;
@@ -136,5 +139,44 @@ TEST(MeshCurvature, AgreesWithVtkCurvaturesOnTheScannedStatue) {
             "over %zu vertices\n",
             kind, correlation, median(relative), count);
         EXPECT_GT(correlation, 0.9) << kind;
+    }
+}
+
+TEST(MeshDecimation, TheStatueDecimatedKeepsItsShapeAndItsVerticesData) {
+    const MeshData angel =
+        readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    const MeshData small = readers::decimate(angel, 5000);
+    EXPECT_LE(small.indices.size() / 3, 5000u);
+    EXPECT_GE(small.indices.size() / 3, 4800u);
+    EXPECT_NO_THROW(checkMesh(small));
+    // The same shape: the bounds within 1 % of the diagonal.
+    const auto [lo, hi] = bounds(angel);
+    const auto [slo, shi] = bounds(small);
+    const float diagonal = glm::length(hi - lo);
+    EXPECT_LT(glm::length(slo - lo), 0.01f * diagonal);
+    EXPECT_LT(glm::length(shi - hi), 0.01f * diagonal);
+    // A target above the count changes nothing.
+    EXPECT_EQ(readers::decimate(angel, 1000000).indices, angel.indices);
+}
+
+TEST(MeshDecimation, EveryVertexLeftKeepsItsAttributeValues) {
+    // The committed molecular surface: the charge of each vertex left is its charge in the
+    // file, found by its position.
+    const MeshData surface =
+        readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/masif_2V9T_B.ply");
+    const MeshData small = readers::decimate(surface, 2000);
+    EXPECT_LE(small.indices.size() / 3, 2000u);
+    std::map<std::tuple<float, float, float>, float> chargeAt;
+    const auto& charges = named(surface, "charge").values;
+    for (std::size_t i = 0; i < surface.positions.size(); ++i)
+        chargeAt[{surface.positions[i].x, surface.positions[i].y, surface.positions[i].z}] =
+            charges[i];
+    const auto& kept = named(small, "charge").values;
+    ASSERT_EQ(kept.size(), small.positions.size());
+    for (std::size_t i = 0; i < small.positions.size(); ++i) {
+        const glm::vec3 p = small.positions[i];
+        ASSERT_TRUE(chargeAt.count({p.x, p.y, p.z}))
+            << "vertex " << i << " is not one of the file's";
+        EXPECT_EQ(kept[i], (chargeAt[{p.x, p.y, p.z}]));
     }
 }

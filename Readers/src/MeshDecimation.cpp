@@ -1,0 +1,69 @@
+#include "gratin/readers/MeshDecimation.h"
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <vector>
+
+#include "gratin/engine/core/Error.h"
+
+namespace gratin::readers {
+
+MeshData decimate(const MeshData& mesh, std::size_t triangles) {
+    checkMesh(mesh);
+    if (triangles >= mesh.indices.size() / 3) return mesh;
+    using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+    TriMesh tri;
+    std::vector<TriMesh::VertexHandle> handles;
+    handles.reserve(mesh.positions.size());
+    for (const glm::vec3& p : mesh.positions) handles.push_back(tri.add_vertex({p.x, p.y, p.z}));
+    // Which vertex of the mesh each of OpenMesh's is: its data follow it.
+    OpenMesh::VPropHandleT<int> original;
+    tri.add_property(original);
+    for (std::size_t i = 0; i < handles.size(); ++i) tri.property(original, handles[i]) = int(i);
+    omerr().disable();  // non-manifold faces are left out, without a line each
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        tri.add_face(handles[mesh.indices[t]], handles[mesh.indices[t + 1]],
+                     handles[mesh.indices[t + 2]]);
+    omerr().enable();
+    OpenMesh::Decimater::DecimaterT<TriMesh> decimater(tri);
+    OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
+    decimater.add(quadric);
+    decimater.module(quadric).unset_max_err();  // the count decides, not an error bound
+    decimater.initialize();
+    decimater.decimate_to_faces(0, triangles);
+    tri.garbage_collection();
+    // The vertices left, in their old order, and the faces between them.
+    MeshData out;
+    std::vector<int> newIndex(mesh.positions.size(), -1);
+    std::vector<std::size_t> kept;
+    for (const TriMesh::VertexHandle v : tri.vertices()) {
+        if (tri.is_isolated(v)) continue;
+        const int old = tri.property(original, v);
+        newIndex[std::size_t(old)] = int(kept.size());
+        kept.push_back(std::size_t(old));
+    }
+    for (std::size_t old : kept) {
+        out.positions.push_back(mesh.positions[old]);
+        if (!mesh.texcoords.empty()) out.texcoords.push_back(mesh.texcoords[old]);
+    }
+    for (const TriMesh::FaceHandle f : tri.faces())
+        for (const TriMesh::VertexHandle v : tri.fv_range(f))
+            out.indices.push_back(std::uint32_t(newIndex[std::size_t(tri.property(original, v))]));
+    for (const VertexAttribute& a : mesh.attributes) {
+        VertexAttribute copy{a.name, a.components, {}, {}};
+        for (std::size_t old : kept)
+            copy.values.insert(
+                copy.values.end(),
+                a.values.begin() + std::ptrdiff_t(old * std::size_t(a.components)),
+                a.values.begin() + std::ptrdiff_t((old + 1) * std::size_t(a.components)));
+        copy.range = valueRange(copy.values);
+        out.attributes.push_back(std::move(copy));
+    }
+    if (out.indices.empty()) throw Error("the decimated mesh has no triangles left");
+    computeNormals(out);
+    return out;
+}
+
+}  // namespace gratin::readers
