@@ -12,7 +12,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
 
-
 #include "VtkWindowSupport.h"
 
 namespace gratin::testing {
