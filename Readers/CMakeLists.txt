@@ -12,7 +12,9 @@ add_library(GratinReaders SHARED
     src/MeshCurvature.cpp
     src/MeshDecimation.cpp
     src/MeshReader.cpp
+    src/ObjCheck.cpp
     src/PlyReader.cpp
+    src/SlcCheck.cpp
     src/ReadCount.cpp
     src/TerrainReader.cpp
     src/VolumeHeaderCheck.cpp

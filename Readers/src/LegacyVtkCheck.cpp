@@ -81,6 +81,30 @@ public:
         }
     }
 
+    /** Reads @p count integers of @p type (big-endian in BINARY files, as VTK writes them). */
+    std::vector<std::int64_t> integers(std::uint64_t count, const std::string& type, bool binary,
+                                       const std::string& what) {
+        const std::size_t start = m_at;
+        values(count, type, binary, what);  // checks that they are there
+        std::vector<std::int64_t> out;
+        out.reserve(std::size_t(count));
+        if (binary) {
+            const std::size_t size = binarySize(type);
+            for (std::uint64_t i = 0; i < count; ++i) {
+                std::uint64_t v = 0;
+                for (std::size_t b = 0; b < size; ++b)
+                    v = (v << 8) | std::uint8_t(m_bytes[start + std::size_t(i) * size + b]);
+                if (size < 8 && (v >> (8 * size - 1)) & 1) v |= ~std::uint64_t(0) << (8 * size);
+                out.push_back(std::int64_t(v));
+            }
+        } else {
+            std::istringstream words(std::string(m_bytes.data() + start, m_at - start));
+            for (long long v; words >> v;) out.push_back(v);
+            if (out.size() != count) fail(what + ": values that are not integers");
+        }
+        return out;
+    }
+
     /** The next word, without moving past it. */
     std::string peekWord() {
         skipSpace();
@@ -133,26 +157,55 @@ void checkLegacyVtk(const std::string& path) {
     if (dataset.size() < 2 || dataset[0] != "DATASET" || dataset[1] != "POLYDATA")
         return;  // other datasets are not meshes: vtkPolyDataReader refuses them itself
     std::uint64_t attributeCount = 0;  // tuples of the current POINT_DATA / CELL_DATA
+    std::int64_t points = 0;
+    auto checkIds = [&](const std::vector<std::int64_t>& ids, std::size_t from, std::size_t to,
+                        const std::string& what) {
+        for (std::size_t i = from; i < to; ++i)
+            if (ids[i] < 0 || ids[i] >= points)
+                w.fail(what + " names point " + std::to_string(ids[i]) + " of " +
+                       std::to_string(points));
+    };
     while (!w.atEnd()) {
         const std::vector<std::string> header = w.line();
         if (header.empty()) continue;
         const std::string& key = header[0];
         if (key == "POINTS") {
+            points = std::int64_t(number(w, header, 1));
             w.values(number(w, header, 1) * 3, header.size() > 2 ? header[2] : "float", binary,
                      "POINTS");
         } else if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
                    key == "TRIANGLE_STRIPS") {
             const std::uint64_t first = number(w, header, 1), second = number(w, header, 2);
             if (w.peekWord() == "OFFSETS") {  // the 5.1 layout: offsets, then connectivity
-                for (const char* part : {"OFFSETS", "CONNECTIVITY"}) {
+                std::vector<std::int64_t> parts[2];
+                for (int part = 0; part < 2; ++part) {
+                    const std::string name = part == 0 ? "OFFSETS" : "CONNECTIVITY";
                     const std::vector<std::string> array = w.line();
-                    if (array.size() < 2 || array[0] != part)
-                        w.fail(key + ": " + part + " expected");
-                    w.values(part == std::string("OFFSETS") ? first : second, array[1], binary,
-                             key + " " + part);
+                    if (array.size() < 2 || array[0] != name)
+                        w.fail(key + ": " + name + " expected");
+                    parts[part] =
+                        w.integers(part == 0 ? first : second, array[1], binary, key + " " + name);
                 }
+                const auto& offsets = parts[0];
+                for (std::size_t i = 0; i < offsets.size(); ++i)
+                    if ((i == 0 && offsets[i] != 0) || (i > 0 && offsets[i] < offsets[i - 1]) ||
+                        offsets[i] > std::int64_t(second))
+                        w.fail(key + " OFFSETS do not rise from 0 to " + std::to_string(second));
+                if (!offsets.empty() && offsets.back() != std::int64_t(second))
+                    w.fail(key + " OFFSETS end at " + std::to_string(offsets.back()) + ", not " +
+                           std::to_string(second));
+                checkIds(parts[1], 0, parts[1].size(), key);
             } else {  // before 5.1: for each cell, its point count and its points, as ints
-                w.values(second, "int", binary, key);
+                const std::vector<std::int64_t> cells = w.integers(second, "int", binary, key);
+                std::size_t at = 0;
+                for (std::uint64_t cell = 0; cell < first && at < cells.size(); ++cell) {
+                    const std::int64_t n = cells[at];
+                    if (n < 0 || at + 1 + std::size_t(n) > cells.size())
+                        w.fail(key + ": cell " + std::to_string(cell) + " claims " +
+                               std::to_string(n) + " points, past the declared size");
+                    checkIds(cells, at + 1, at + 1 + std::size_t(n), key);
+                    at += 1 + std::size_t(n);
+                }
             }
         } else if (key == "POINT_DATA" || key == "CELL_DATA") {
             attributeCount = number(w, header, 1);

@@ -24,6 +24,7 @@
 
 #include "GltfCheck.h"
 #include "LegacyVtkCheck.h"
+#include "ObjCheck.h"
 #include "PlyReader.h"
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
@@ -72,6 +73,7 @@ void checkBinaryStlLength(const std::string& path) {
 
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::string& path) {
     if (ext == ".obj") {
+        checkObj(path);  // vtkOBJReader writes past its arrays for an index out of range
         auto r = vtkSmartPointer<vtkOBJReader>::New();
         r->SetFileName(path.c_str());
         return r;

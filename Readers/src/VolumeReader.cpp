@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 
+#include "SlcCheck.h"
 #include "VolumeHeaderCheck.h"
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
@@ -99,6 +100,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& kind, const std::stri
         checkNrrd(path);
         r = vtkSmartPointer<vtkNrrdReader>::New();
     } else if (kind == ".slc") {
+        checkSlc(path);  // vtkSLCReader's decoder writes past its buffer on a corrupt run
         r = vtkSmartPointer<vtkSLCReader>::New();
     } else if (kind == ".nii") {
         r = vtkSmartPointer<vtkNIFTIImageReader>::New();

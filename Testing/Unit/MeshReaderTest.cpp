@@ -252,3 +252,22 @@ TEST(MeshReader, EveryFormatCutAtManyLengthsFailsCleanlyOrReadsAValidMesh) {
                     read, lengths.size());
     }
 }
+
+/** Inputs that corrupted VTK's heap (found by flipping bytes): each is now an error. */
+TEST(MeshReader, IndicesOutOfRangeAreErrorsBeforeVtkReadsThem) {
+    gratin::testing::TempDir dir("mesh-indices");
+    // An OBJ face naming a fourth vertex of three (vtkOBJReader wrote past its arrays).
+    std::ofstream(dir.path / "face.obj") << "v 1 1 1\nv -1 -1 1\nv -1 1 -1\nf 1 2 4\n";
+    expectError((dir.path / "face.obj").string(), "face.obj:4: an index names vertex 4 of 3");
+    std::ofstream(dir.path / "normal.obj")
+        << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n";
+    expectError((dir.path / "normal.obj").string(), "an index names normal 2 of 1");
+    // A binary legacy VTK file whose connectivity names a point that is not there.
+    std::ifstream in(std::string(GRATIN_TEST_DATA_DIR) + "/sphere-binary.vtk", std::ios::binary);
+    std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::size_t at = bytes.find("CONNECTIVITY vtktypeint64\n");
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 26] = char(0x7f);  // the first id's high byte (big-endian)
+    std::ofstream(dir.path / "ids.vtk", std::ios::binary) << bytes;
+    expectError((dir.path / "ids.vtk").string(), "POLYGONS names point");
+}

@@ -451,3 +451,24 @@ TEST(VolumeReader, GzipNrrdDataMayBeSeveralMembersOrFiles) {
     EXPECT_TRUE(std::equal(raw.begin(), raw.end(), volume.voxels.begin(),
                            [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }));
 }
+
+/** A run-length encoded slice that decodes to more voxels than a slice has corrupted
+ *  vtkSLCReader's heap (found by flipping bytes of neghip.slc): it is an error now. */
+TEST(VolumeReader, AnSlcSliceThatDecodesWrongIsAnError) {
+    gratin::testing::TempDir dir("volume-slc");
+    const std::string header = std::string("11111\n2 2 1 8\n1 1 1\n0 0 0 1\n1 1 X") + "rgb";
+    auto slc = [&](const std::string& name, const std::string& runs) {
+        std::ofstream(dir.path / name, std::ios::binary)
+            << header << std::to_string(runs.size()) << " X" << runs;
+        return dir.path / name;
+    };
+    // 4 voxels of 7, then the end mark: a whole 2 x 2 slice.
+    const VolumeData good =
+        readers::readVolume(slc("good.slc", std::string("\x04\x07\x00", 3)).string());
+    EXPECT_EQ(good.voxels, (std::vector<std::uint8_t>{7, 7, 7, 7}));
+    expectError(slc("long.slc", std::string("\x7f\x05\x00", 3)),
+                "slice 0 of 1 decodes to more than its 4 voxels");
+    expectError(slc("short.slc", std::string("\x02\x05\x00", 3)), "decodes to 2 voxels, not 4");
+    expectError(slc("open.slc", std::string("\x84\x01\x02", 3)),
+                "a run reads past its compressed bytes");
+}
