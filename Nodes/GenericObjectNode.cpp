@@ -140,6 +140,7 @@ const gl::Mesh& GenericObjectNode::mesh() {
 }
 
 void GenericObjectNode::adopt(MeshData data, const std::string& source) {
+    checkMesh(data);  // before any state changes: a mesh that fails leaves the node as it was
     if (m_triangleTarget > 0 && data.indices.size() / 3 > std::size_t(m_triangleTarget)) {
         data = readers::decimate(data, std::size_t(m_triangleTarget));
         computeTangents(data);
@@ -169,11 +170,20 @@ void GenericObjectNode::adopt(MeshData data, const std::string& source) {
                     " vertex attributes (" + there + "); choose at most " +
                     std::to_string(gl::Mesh::kMaxAttributes) + " in the 'attributes' setting");
     std::vector<MeshAttribute> declared;
+    // A name the header, a port or a parameter already uses gets '_' after it, as does the
+    // second of two file names that make the same identifier.
+    const std::vector<std::string> header = headerNames();
+    auto taken = [&](const std::string& name) {
+        return std::find(header.begin(), header.end(), name) != header.end() ||
+               isReservedName(name) || inputIndex(name) >= 0 || outputIndex(name) >= 0 ||
+               parameters().find(name) || parameters().find(name + "_range") ||
+               isInputMetadataName(name, inputNames()) ||
+               std::any_of(declared.begin(), declared.end(),
+                           [&](const MeshAttribute& d) { return d.name == name; });
+    };
     for (const VertexAttribute& a : data.attributes) {
         std::string name = glslIdentifier(a.name);
-        while (std::any_of(declared.begin(), declared.end(),
-                           [&](const MeshAttribute& d) { return d.name == name; }))
-            name += "_";  // two file names that make the same identifier
+        while (taken(name)) name += "_";
         declared.push_back({name, a.components, a.range});
     }
     if (declared != m_attributes) {

@@ -136,7 +136,15 @@ std::uint64_t number(const Walker& w, const std::vector<std::string>& words, std
     }
     if (used != words[i].size() || words[i][0] == '-')
         w.fail("'" + words[0] + "': '" + words[i] + "' is not a count");
+    // Far above any real file, and low enough that count x components x 8 cannot overflow.
+    if (n > (1ull << 36)) w.fail("'" + words[0] + "': the count " + words[i] + " is too large");
     return n;
+}
+
+/** @p word in upper case: VTK reads keywords in any case. */
+std::string upper(std::string word) {
+    for (char& c : word) c = char(std::toupper(static_cast<unsigned char>(c)));
+    return word;
 }
 
 }  // namespace
@@ -150,14 +158,19 @@ void checkLegacyVtk(const std::string& path) {
         w.fail("no '# vtk DataFile' line");
     w.line();  // the title
     const std::vector<std::string> mode = w.line();
-    if (mode.empty() || (mode[0] != "ASCII" && mode[0] != "BINARY"))
+    if (mode.empty() || (upper(mode[0]) != "ASCII" && upper(mode[0]) != "BINARY"))
         w.fail("the third line is not ASCII or BINARY");
-    const bool binary = mode[0] == "BINARY";
+    const bool binary = upper(mode[0]) == "BINARY";
     const std::vector<std::string> dataset = w.line();
-    if (dataset.size() < 2 || dataset[0] != "DATASET" || dataset[1] != "POLYDATA")
+    if (dataset.size() < 2 || upper(dataset[0]) != "DATASET" || upper(dataset[1]) != "POLYDATA")
         return;  // other datasets are not meshes: vtkPolyDataReader refuses them itself
     std::uint64_t attributeCount = 0;  // tuples of the current POINT_DATA / CELL_DATA
     std::int64_t points = 0;
+    auto times = [&](std::uint64_t a, std::uint64_t b, const std::string& what) {
+        std::uint64_t product = 0;
+        if (__builtin_mul_overflow(a, b, &product)) w.fail(what + ": too many values");
+        return product;
+    };
     auto checkIds = [&](const std::vector<std::int64_t>& ids, std::size_t from, std::size_t to,
                         const std::string& what) {
         for (std::size_t i = from; i < to; ++i)
@@ -168,7 +181,7 @@ void checkLegacyVtk(const std::string& path) {
     while (!w.atEnd()) {
         const std::vector<std::string> header = w.line();
         if (header.empty()) continue;
-        const std::string& key = header[0];
+        const std::string key = upper(header[0]);
         if (key == "POINTS") {
             points = std::int64_t(number(w, header, 1));
             w.values(number(w, header, 1) * 3, header.size() > 2 ? header[2] : "float", binary,
@@ -197,8 +210,10 @@ void checkLegacyVtk(const std::string& path) {
                 checkIds(parts[1], 0, parts[1].size(), key);
             } else {  // before 5.1: for each cell, its point count and its points, as ints
                 const std::vector<std::int64_t> cells = w.integers(second, "int", binary, key);
+                // VTK imports every int of the size: walk them all, as exactly `first` cells.
                 std::size_t at = 0;
-                for (std::uint64_t cell = 0; cell < first && at < cells.size(); ++cell) {
+                std::uint64_t cell = 0;
+                for (; at < cells.size(); ++cell) {
                     const std::int64_t n = cells[at];
                     if (n < 0 || at + 1 + std::size_t(n) > cells.size())
                         w.fail(key + ": cell " + std::to_string(cell) + " claims " +
@@ -206,6 +221,9 @@ void checkLegacyVtk(const std::string& path) {
                     checkIds(cells, at + 1, at + 1 + std::size_t(n), key);
                     at += 1 + std::size_t(n);
                 }
+                if (cell != first)
+                    w.fail(key + " declares " + std::to_string(first) + " cells, its values hold " +
+                           std::to_string(cell));
             }
         } else if (key == "POINT_DATA" || key == "CELL_DATA") {
             attributeCount = number(w, header, 1);
@@ -213,35 +231,37 @@ void checkLegacyVtk(const std::string& path) {
             const std::uint64_t components = header.size() > 3 ? number(w, header, 3) : 1;
             const std::vector<std::string> table = w.line();
             if (table.empty() || table[0] != "LOOKUP_TABLE") w.fail("SCALARS without LOOKUP_TABLE");
-            w.values(attributeCount * components, header.size() > 2 ? header[2] : "float", binary,
+            w.values(times(attributeCount, components, "SCALARS"),
+                     header.size() > 2 ? header[2] : "float", binary,
                      "SCALARS " + (header.size() > 1 ? header[1] : std::string()));
         } else if (key == "LOOKUP_TABLE") {
             w.values(number(w, header, 2) * 4, binary ? "unsigned_char" : "float", binary,
                      "LOOKUP_TABLE");
         } else if (key == "COLOR_SCALARS") {
-            w.values(attributeCount * number(w, header, 2), binary ? "unsigned_char" : "float",
-                     binary, "COLOR_SCALARS");
+            w.values(times(attributeCount, number(w, header, 2), key),
+                     binary ? "unsigned_char" : "float", binary, "COLOR_SCALARS");
         } else if (key == "VECTORS" || key == "NORMALS") {
             w.values(attributeCount * 3, header.size() > 2 ? header[2] : "float", binary, key);
         } else if (key == "TENSORS") {
             w.values(attributeCount * 9, header.size() > 2 ? header[2] : "float", binary, key);
         } else if (key == "TEXTURE_COORDINATES") {
-            w.values(attributeCount * number(w, header, 2), header.size() > 3 ? header[3] : "float",
-                     binary, key);
+            w.values(times(attributeCount, number(w, header, 2), key),
+                     header.size() > 3 ? header[3] : "float", binary, key);
         } else if (key == "FIELD") {
             const std::uint64_t arrays = number(w, header, 2);
             for (std::uint64_t i = 0; i < arrays; ++i) {
                 const std::vector<std::string> array = w.line();
                 if (array.size() < 4)
                     w.fail("FIELD array " + std::to_string(i) + " lacks its counts");
-                w.values(number(w, array, 1) * number(w, array, 2), array[3], binary,
+                w.values(times(number(w, array, 1), number(w, array, 2), "FIELD"), array[3], binary,
                          "FIELD array '" + array[0] + "'");
             }
         } else if (key == "METADATA") {
             // INFORMATION blocks, up to a blank line: VTK's own, not checked.
             while (!w.atEnd()) {
                 const std::vector<std::string> meta = w.line();
-                if (meta.empty() || meta[0] == "POINT_DATA" || meta[0] == "CELL_DATA") break;
+                if (meta.empty() || upper(meta[0]) == "POINT_DATA" || upper(meta[0]) == "CELL_DATA")
+                    break;
             }
             return;
         } else {

@@ -34,7 +34,7 @@ MeshData decimate(const MeshData& mesh, std::size_t triangles) {
     decimater.initialize();
     decimater.decimate_to_faces(0, triangles);
     tri.garbage_collection();
-    // The vertices left, in their old order, and the faces between them.
+    // The vertices left (in OpenMesh's order after garbage collection), and their faces.
     MeshData out;
     std::vector<int> newIndex(mesh.positions.size(), -1);
     std::vector<std::size_t> kept;

@@ -35,6 +35,24 @@ std::optional<Type> typeNamed(const std::string& name) {
     return it == kTypes.end() ? std::nullopt : std::optional(it->second);
 }
 
+std::size_t sizeOf(Type type) {
+    switch (type) {
+        case Type::Int8:
+        case Type::UInt8:
+            return 1;
+        case Type::Int16:
+        case Type::UInt16:
+            return 2;
+        case Type::Int32:
+        case Type::UInt32:
+        case Type::Float32:
+            return 4;
+        case Type::Float64:
+            return 8;
+    }
+    return 1;
+}
+
 struct Property {
     std::string name;
     Type type = Type::Float32;
@@ -119,6 +137,9 @@ private:
     Format m_format;
     std::vector<char> m_bytes;
     std::size_t m_at;
+
+public:
+    std::uint64_t remaining() const { return m_bytes.size() - m_at; }
 };
 
 constexpr std::uint64_t kMaxElements = std::uint64_t(1) << 31;
@@ -268,6 +289,14 @@ MeshData readPly(const std::string& path) {
                 colourAttribute = int(mesh.attributes.size());
                 mesh.attributes.push_back({"color", alpha ? 4 : 3, {}, {}});
             }
+            // Enough bytes for the count before anything is allocated: a short header may
+            // declare two billion vertices.
+            std::uint64_t least = 0;
+            for (const Property& p : e.properties)
+                least += *format == Format::Ascii ? 2 : sizeOf(p.list ? p.countType : p.type);
+            if (body.remaining() / std::max<std::uint64_t>(least, 1) < e.count)
+                fail(0, "truncated PLY file: " + std::to_string(e.count) + " vertices declared, " +
+                            std::to_string(body.remaining()) + " bytes left");
             mesh.positions.resize(std::size_t(e.count));
             if (normals) mesh.normals.resize(std::size_t(e.count));
             if (uv[0]) mesh.texcoords.resize(std::size_t(e.count));
@@ -282,7 +311,7 @@ MeshData readPly(const std::string& path) {
                         continue;
                     }
                     const double n = body.next(p.countType, where);
-                    if (n < 0 || n > kMaxPolygon)
+                    if (!(n >= 0 && n <= kMaxPolygon) || n != std::floor(n))
                         fail(0, "a list of " + formatNumber(n) + " values in " + where);
                     for (int k = 0; k < int(n); ++k) body.next(p.type, where);
                 }
@@ -310,7 +339,9 @@ MeshData readPly(const std::string& path) {
                 }
             }
         } else {
-            // Faces (triangulated), and the elements read past.
+            // Faces (triangulated), and the elements read past (one without properties
+            // holds nothing to read, whatever its count).
+            if (e.properties.empty()) continue;
             int indexList = -1;
             if (faces)
                 for (std::size_t i = 0; i < e.properties.size(); ++i)
@@ -329,7 +360,7 @@ MeshData readPly(const std::string& path) {
                         continue;
                     }
                     const double n = body.next(p.countType, where);
-                    if (n < 0 || n > kMaxPolygon)
+                    if (!(n >= 0 && n <= kMaxPolygon) || n != std::floor(n))
                         fail(0, "a list of " + formatNumber(n) + " values in " + where);
                     polygon.clear();
                     for (int k = 0; k < int(n); ++k) {

@@ -1,6 +1,7 @@
 // A mesh's own per-vertex arrays in the shaders, as a program uses them: the MaSIF molecular
 // surface's charge, checked at every covered pixel against the file's values.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -100,4 +101,24 @@ TEST(MeshAttributes, TheChargeOfEachTriangleReachesTheFragmentsItCovers) {
                                    "hbond, hphob, iface)"),
               std::string::npos)
         << surface.error();
+}
+
+TEST(MeshAttributes, ArrayNamesTheHeaderUsesAreRenamedAndStillCompile) {
+    // Arrays called as the header's own names, a GLSL keyword and a reserved word.
+    const fs::path ply =
+        fs::temp_directory_path() / ("gratin-names-" + std::to_string(::getpid()) + ".ply");
+    std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                          "property float y\nproperty float z\nproperty float time\n"
+                          "property float view\nproperty float class\nproperty float sample\n"
+                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                          "0 0 0 1 2 3 4\n1 0 0 1 2 3 4\n0 1 0 1 2 3 4\n3 0 1 2\n";
+    Pipeline p;
+    p.setSize({16, 16});
+    auto& node = p.add<nodes::GenericObjectNode>("mesh");
+    node.setMeshFile(ply.string());
+    EXPECT_NO_THROW(p.evaluate()) << node.error();
+    std::vector<std::string> names;
+    for (const auto& a : node.meshAttributes()) names.push_back(a.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"time_", "view_", "class_", "sample_"}));
+    fs::remove(ply);
 }

@@ -271,3 +271,39 @@ TEST(MeshReader, IndicesOutOfRangeAreErrorsBeforeVtkReadsThem) {
     std::ofstream(dir.path / "ids.vtk", std::ios::binary) << bytes;
     expectError((dir.path / "ids.vtk").string(), "POLYGONS names point");
 }
+
+/** Headers written to hurt the checks themselves (found by a review). */
+TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
+    gratin::testing::TempDir dir("mesh-hostile");
+    // Two hundred million vertices declared over a few bytes: refused before allocating.
+    std::ofstream(dir.path / "many.ply") << "ply\nformat binary_little_endian 1.0\nelement vertex "
+                                            "200000000\nproperty float x\nproperty float y\n"
+                                            "property float z\nend_header\n0123456789";
+    expectError((dir.path / "many.ply").string(), "200000000 vertices declared");
+    // An element without properties, of any count, holds nothing to read.
+    std::ofstream(dir.path / "empty.ply")
+        << "ply\nformat ascii 1.0\nelement junk 2147483648\nelement vertex 3\nproperty float x\n"
+           "property float y\nproperty float z\nelement face 1\n"
+           "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    EXPECT_EQ(readers::readMesh((dir.path / "empty.ply").string()).indices.size(), 3u);
+    std::ofstream(dir.path / "nan.ply")
+        << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+           "end_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 1 2\n";
+    expectError((dir.path / "nan.ply").string(), "a list of nan values in face 0 of 1");
+    // Legacy VTK: keywords in lower case are VTK's too; a cell past the declared count; a
+    // count whose products would overflow.
+    const std::string head = "# vtk DataFile Version 3.0\nt\nascii\nDATASET POLYDATA\n";
+    std::ofstream(dir.path / "lower.vtk") << head
+                                          << "points 3 float\n0 0 0 1 0 0 0 1 0\n"
+                                             "polygons 1 4\n3 0 1 9\n";
+    expectError((dir.path / "lower.vtk").string(), "POLYGONS names point 9 of 3");
+    std::ofstream(dir.path / "cells.vtk") << head
+                                          << "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                                             "POLYGONS 1 8\n3 0 1 2\n3 0 1 99999999\n";
+    expectError((dir.path / "cells.vtk").string(), "POLYGONS names point 99999999 of 3");
+    std::ofstream(dir.path / "huge.vtk") << head
+                                         << "POINTS 6148914691236517206 float\n"
+                                            "0 0 0 1 0 0\n";
+    expectError((dir.path / "huge.vtk").string(), "the count 6148914691236517206 is too large");
+}

@@ -45,11 +45,21 @@ std::string timeUniforms() {
 
 std::string glslIdentifier(const std::string& name) {
     static const std::set<std::string> kKeywords = {
-        "in",     "out",       "inout",     "uniform", "layout",  "float",  "int",
-        "uint",   "bool",      "vec2",      "vec3",    "vec4",    "mat3",   "mat4",
-        "void",   "if",        "else",      "for",     "while",   "do",     "return",
-        "break",  "const",     "true",      "false",   "flat",    "smooth", "discard",
-        "struct", "sampler2D", "sampler3D", "highp",   "mediump", "lowp",   "precision"};
+        "in", "out", "inout", "uniform", "layout", "float", "int", "uint", "bool", "vec2", "vec3",
+        "vec4", "mat3", "mat4", "void", "if", "else", "for", "while", "do", "return", "break",
+        "const", "true", "false", "flat", "smooth", "discard", "struct", "sampler2D", "sampler3D",
+        "highp", "mediump", "lowp", "precision",
+        // the rest of GLSL 4.50's keywords and reserved words that a data array may be called
+        "attribute", "varying", "centroid", "sample", "patch", "noperspective", "invariant",
+        "precise", "buffer", "shared", "coherent", "volatile", "restrict", "readonly", "writeonly",
+        "subroutine", "switch", "case", "default", "continue", "double", "dvec2", "dvec3", "dvec4",
+        "ivec2", "ivec3", "ivec4", "uvec2", "uvec3", "uvec4", "bvec2", "bvec3", "bvec4", "mat2",
+        "dmat2", "dmat3", "dmat4", "common", "partition", "active", "asm", "class", "union", "enum",
+        "typedef", "template", "this", "resource", "goto", "inline", "noinline", "public", "static",
+        "extern", "external", "interface", "long", "short", "half", "fixed", "unsigned", "superp",
+        "input", "output", "hvec2", "hvec3", "hvec4", "fvec2", "fvec3", "fvec4", "filter", "sizeof",
+        "cast", "namespace", "using", "sampler1D", "samplerCube", "image1D", "image2D", "image3D",
+        "atomic_uint"};
     std::string id = name.empty() ? std::string("a_") : name;
     for (char& c : id)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
