@@ -58,8 +58,10 @@ case "${1:-}" in
         [ -d ../shared/data ] || echo "setup: ../shared/data not found: the tests on the shared" \
             "data sets (real meshes, HDR and photos) are skipped; see Testing/README.md"
         # Tests that need X (workbench widgets, VTK windows) get a virtual display. No test runs
-        # past its own TIMEOUT, or past 10 minutes when it has none.
-        xvfb-run -a -s "-screen 0 1280x1024x24" \
+        # past its own TIMEOUT, or past 10 minutes when it has none. -noreset: by default Xvfb
+        # resets when its last client leaves, and a test connecting meanwhile (ctest runs them
+        # in parallel) failed with "bad X server connection".
+        xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
             ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 600
         ;;
     *)

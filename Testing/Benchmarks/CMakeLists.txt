@@ -71,19 +71,19 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
     # The committed statue, small: once each, the counters show both drew it.
     gratin_benchmark_smoke(gbuffer.smoke "benchmark;gl"
-        ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-gbuffer>
+        ${XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:gratin-bench-gbuffer>
         --benchmark_min_time=0 --mesh=${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp
         --size=128x128)
     # A benchmark that reports an error (here: a mesh file cut after its header, which the
     # benchmarks turn into SkipWithError) fails the smoke test, though the program exits 0.
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cut.ply "ply\nformat ascii 1.0\nelement vertex 3\n")
     gratin_benchmark_smoke(smoke-fails-on-a-benchmark-error "benchmark;gl"
-        ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-gbuffer>
+        ${XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:gratin-bench-gbuffer>
         --benchmark_min_time=0 --mesh=${CMAKE_CURRENT_BINARY_DIR}/cut.ply --size=32x32)
     set_tests_properties(benchmark.smoke-fails-on-a-benchmark-error PROPERTIES WILL_FAIL TRUE)
     # The committed protein, small: both draw it, and the pictures are compared.
     gratin_benchmark_smoke(volume.smoke "benchmark;gl"
-        ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:gratin-bench-volume>
+        ${XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:gratin-bench-volume>
         --benchmark_min_time=0 --volume=${CMAKE_SOURCE_DIR}/Testing/Data/neghip.slc
         --preset=viridis --size=96x96)
 else()
