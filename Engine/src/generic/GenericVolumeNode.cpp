@@ -218,9 +218,9 @@ std::optional<gl::VolumeFormat> GenericVolumeNode::gpuFormat() const {
 }
 
 void GenericVolumeNode::adoptVolume(const VolumeData& volume) {
-    m_texture = gl::uploadVolume(volume);
+    m_format = gl::volumeFormat(volume);  // once: it may scan the voxels for SNORM's minimum
+    m_texture = gl::uploadVolume(volume, m_format);
     m_texture.setFilter(m_filter);
-    m_format = gl::volumeFormat(volume);
     m_indexToWorld = volume.indexToWorld();
     m_dims = glm::vec3(float(volume.dims[0]), float(volume.dims[1]), float(volume.dims[2]));
     m_spacing = volume.spacing;

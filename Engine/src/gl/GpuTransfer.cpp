@@ -179,7 +179,7 @@ const char* formatName(GLenum internalFormat) {
     }
 }
 
-Texture3D uploadVolume(const VolumeData& volume) {
+Texture3D uploadVolume(const VolumeData& volume, const VolumeFormat& format) {
     checkVolume(volume);
     const auto& d = volume.dims;
     const int limit = max3DTextureSize();
@@ -187,7 +187,6 @@ Texture3D uploadVolume(const VolumeData& volume) {
         throw Error("volume " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
                     std::to_string(d[2]) + " is larger than this GPU's 3D textures: " +
                     std::to_string(limit) + " voxels a side at most (GL_MAX_3D_TEXTURE_SIZE)");
-    const VolumeFormat format = volumeFormat(volume);
     const std::size_t bytes = volume.voxelCount() * format.bytesPerVoxel;
     if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
         GLint freeKiB = 0;  // NVIDIA says what is free; elsewhere the allocation itself tells

@@ -59,11 +59,12 @@ VolumeFormat volumeFormat(const VolumeData& volume);
 /** @brief GL's name of @p internalFormat: "R16", "R32F" ... (for logs and docs). */
 const char* formatName(GLenum internalFormat);
 /**
- * @brief Creates the 3D texture of @p volume (volumeFormat()); counted as one upload.
+ * @brief Creates the 3D texture of @p volume in @p format (volumeFormat() of it, which the
+ *        caller keeps for its uniforms); counted as one upload.
  * @throws Error when a side exceeds GL_MAX_3D_TEXTURE_SIZE, or the GPU cannot allocate it,
  *         saying what was asked and what the limit is.
  */
-Texture3D uploadVolume(const VolumeData& volume);
+Texture3D uploadVolume(const VolumeData& volume, const VolumeFormat& format);
 
 TransferStats transferStats();
 void resetTransferStats();
