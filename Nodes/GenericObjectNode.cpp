@@ -13,6 +13,7 @@
 #include "gratin/readers/MeshCurvature.h"
 #include "gratin/readers/MeshDecimation.h"
 #include "gratin/readers/MeshReader.h"
+#include "gratin/readers/MeshSmoothing.h"
 
 namespace gratin::nodes {
 
@@ -33,7 +34,8 @@ std::shared_ptr<NodeHandle> GenericObjectNode::makeHandle() {
         "they hold code. The file's other per-vertex arrays (a PLY's custom properties and\n"
         "colours, VTP and VTK point arrays) are vertex attributes of their own names, from\n"
         "location 4, each with NAME_range (its min and max); the 'attributes' setting chooses\n"
-        "which; 'curvature' adds meanCurvature, gaussianCurvature, k1 and k2; 'triangles'\n"
+        "which; 'curvature' adds meanCurvature, gaussianCurvature, k1, k2, k1Direction and\n"
+        "k2Direction; 'normalScales' adds smoothed normals normal1...normalN; 'triangles'\n"
         "decimates the mesh (OpenMesh, quadric error) to at most that many. A new node, or\n"
         "another mesh file, frames the mesh; the camera is saved with the node.";
     info.outputs = {"color"};
@@ -60,10 +62,18 @@ GenericObjectNode::GenericObjectNode(const NodeHandle& handle) : GenericMeshNode
                                     [this](int n) { setTriangleTarget(n); }));
     declareSetting(Setting::flag("curvature")
                        .setLabel("Curvature")
-                       .setHelp("adds meanCurvature, gaussianCurvature, k1 and k2 (OpenMesh, "
-                                "Meyer et al.'s operators)")
+                       .setHelp("adds meanCurvature, gaussianCurvature, k1, k2 and the principal "
+                                "directions k1Direction, k2Direction (OpenMesh, Meyer et al.'s "
+                                "operators)")
                        .bindFlag([this] { return m_curvature; },
                                  [this](bool on) { setComputesCurvature(on); }));
+    declareSetting(
+        Setting::integer("normalScales", 0, readers::kMaxNormalScales)
+            .setLabel("Normal scales")
+            .setHelp("adds this many smoothed copies of the normals, normal1 (finest) "
+                     "to normalN, each about twice as wide as the one before "
+                     "(OpenMesh one-ring averaging), for multi-scale shading")
+            .bindInteger([this] { return m_normalScales; }, [this](int n) { setNormalScales(n); }));
     for (gl::ShaderStage stage : editableStages()) setSource(stage, defaultSource(stage));
 }
 
@@ -72,6 +82,16 @@ void GenericObjectNode::setTriangleTarget(int triangles) {
     if (triangles == m_triangleTarget) return;
     m_triangleTarget = triangles;
     m_loaded.clear();  // read again and decimate to the new target
+    m_givenUploaded = false;
+    markDirty();
+}
+
+void GenericObjectNode::setNormalScales(int scales) {
+    if (scales < 0 || scales > readers::kMaxNormalScales)
+        throw Error("normal scales are 0 to " + std::to_string(readers::kMaxNormalScales));
+    if (scales == m_normalScales) return;
+    m_normalScales = scales;
+    m_loaded.clear();  // read again, with the new scales
     m_givenUploaded = false;
     markDirty();
 }
@@ -146,6 +166,7 @@ void GenericObjectNode::adopt(MeshData data, const std::string& source) {
         computeTangents(data);
     }
     if (m_curvature) readers::addCurvature(data);
+    readers::addSmoothedNormals(data, m_normalScales);
     // The arrays chosen, in the file's order; "" chooses every one.
     std::vector<std::string> chosen;
     {

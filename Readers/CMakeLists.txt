@@ -11,8 +11,10 @@ add_library(GratinReaders SHARED
     src/ImageReader.cpp
     src/MeshCurvature.cpp
     src/MeshDecimation.cpp
+    src/MeshSmoothing.cpp
     src/MeshReader.cpp
     src/ObjCheck.cpp
+    src/OpenMeshBridge.cpp
     src/PlyReader.cpp
     src/SlcCheck.cpp
     src/ReadCount.cpp

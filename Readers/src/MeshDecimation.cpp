@@ -1,11 +1,10 @@
 #include "gratin/readers/MeshDecimation.h"
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <vector>
 
+#include "OpenMeshBridge.h"
 #include "gratin/engine/core/Error.h"
 
 namespace gratin::readers {
@@ -13,20 +12,12 @@ namespace gratin::readers {
 MeshData decimate(const MeshData& mesh, std::size_t triangles) {
     checkMesh(mesh);
     if (triangles >= mesh.indices.size() / 3) return mesh;
-    using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
     TriMesh tri;
-    std::vector<TriMesh::VertexHandle> handles;
-    handles.reserve(mesh.positions.size());
-    for (const glm::vec3& p : mesh.positions) handles.push_back(tri.add_vertex({p.x, p.y, p.z}));
-    // Which vertex of the mesh each of OpenMesh's is: its data follow it.
+    toTriMesh(mesh, tri);  // non-manifold faces are left out
+    // Which vertex of the mesh each of OpenMesh's is: its data follow it through the collapses.
     OpenMesh::VPropHandleT<int> original;
     tri.add_property(original);
-    for (std::size_t i = 0; i < handles.size(); ++i) tri.property(original, handles[i]) = int(i);
-    omerr().disable();  // non-manifold faces are left out, without a line each
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-        tri.add_face(handles[mesh.indices[t]], handles[mesh.indices[t + 1]],
-                     handles[mesh.indices[t + 2]]);
-    omerr().enable();
+    for (const TriMesh::VertexHandle v : tri.vertices()) tri.property(original, v) = v.idx();
     OpenMesh::Decimater::DecimaterT<TriMesh> decimater(tri);
     OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
     decimater.add(quadric);

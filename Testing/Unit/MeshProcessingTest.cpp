@@ -12,6 +12,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
+#include <numbers>
 #include <tuple>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "gratin/readers/MeshCurvature.h"
 #include "gratin/readers/MeshDecimation.h"
 #include "gratin/readers/MeshReader.h"
+#include "gratin/readers/MeshSmoothing.h"
 
 using namespace gratin;
 
@@ -52,6 +54,28 @@ MeshData icosphere(int levels, float r) {
     }
     for (glm::vec3& p : m.positions) p = glm::normalize(p) * r;
     return m;
+}
+
+/** An open cylinder of radius @p r around the z axis, 64 around and 40 along its length 8 r,
+ *  triangles facing outwards. */
+MeshData cylinder(float r) {
+    const int around = 64, along = 40;
+    MeshData m;
+    for (int j = 0; j <= along; ++j)
+        for (int i = 0; i < around; ++i) {
+            const float a = 2.f * float(std::numbers::pi) * float(i) / float(around);
+            m.positions.push_back({r * std::cos(a), r * std::sin(a), 8.f * r * float(j) / along});
+        }
+    auto at = [&](int i, int j) { return std::uint32_t(j * around + i % around); };
+    for (int j = 0; j < along; ++j)
+        for (int i = 0; i < around; ++i)
+            m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j),
+                                               at(i + 1, j + 1), at(i, j + 1)});
+    return m;
+}
+
+glm::vec3 vec3At(const VertexAttribute& a, std::size_t i) {
+    return {a.values[3 * i], a.values[3 * i + 1], a.values[3 * i + 2]};
 }
 
 const VertexAttribute& named(const MeshData& mesh, const std::string& name) {
@@ -90,6 +114,62 @@ TEST(MeshCurvature, ASphereOfRadiusRHasMeanCurvatureOneOverRWithinOnePercent) {
         std::swap(inside.indices[i + 1], inside.indices[i + 2]);
     readers::addCurvature(inside);
     EXPECT_LT(named(inside, "meanCurvature").values[0], 0.f);
+}
+
+TEST(MeshCurvature, ACylindersPrincipalDirectionsGoAroundItAndAlongIt) {
+    const float r = 1.5f;
+    MeshData tube = cylinder(r);
+    readers::addCurvature(tube);
+    const auto& k1 = named(tube, "k1").values;
+    const auto& k2 = named(tube, "k2").values;
+    const VertexAttribute& d1 = named(tube, "k1Direction");
+    const VertexAttribute& d2 = named(tube, "k2Direction");
+    ASSERT_EQ(d1.components, 3);
+    std::size_t interior = 0;
+    for (std::size_t i = 0; i < tube.positions.size(); ++i) {
+        if (k1[i] == 0.f) continue;  // the two boundary rings
+        ++interior;
+        const glm::vec3 p = tube.positions[i];
+        const glm::vec3 around = glm::normalize(glm::vec3(-p.y, p.x, 0.f));
+        EXPECT_NEAR(k1[i] * r, 1.f, 0.01f) << "vertex " << i;
+        EXPECT_NEAR(k2[i] * r, 0.f, 0.01f) << "vertex " << i;
+        EXPECT_GT(std::abs(glm::dot(vec3At(d1, i), around)), 0.999f) << "vertex " << i;
+        EXPECT_GT(std::abs(vec3At(d2, i).z), 0.999f) << "vertex " << i;
+        EXPECT_NEAR(glm::length(vec3At(d1, i)), 1.f, 1e-4f);
+    }
+    EXPECT_EQ(interior, std::size_t(64 * 39));
+}
+
+TEST(MeshSmoothing, EachScaleTakesABumpySpheresNormalsCloserToTheSpheres) {
+    // A sphere whose radius wobbles over about seven edges: the finer scales keep some of the
+    // wobble, the coarser ones come ever closer to the radial normals of the smooth sphere, down
+    // to about 0.3 degrees, the bias of uniform weights on the icosphere's uneven one-rings.
+    MeshData bumpy = icosphere(4, 1.f);
+    for (glm::vec3& p : bumpy.positions)
+        p *= 1.f + 0.02f * std::sin(15.f * p.x) * std::sin(15.f * p.y) * std::sin(15.f * p.z);
+    computeNormals(bumpy);
+    readers::addSmoothedNormals(bumpy, readers::kMaxNormalScales);
+    auto meanAngleToRadial = [&](auto normalAt) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < bumpy.positions.size(); ++i)
+            sum += std::acos(std::clamp(
+                double(glm::dot(normalAt(i), glm::normalize(bumpy.positions[i]))), -1.0, 1.0));
+        return sum / double(bumpy.positions.size());
+    };
+    const double unsmoothed = meanAngleToRadial([&](std::size_t i) { return bumpy.normals[i]; });
+    double previous = unsmoothed;
+    for (int scale = 1; scale <= readers::kMaxNormalScales; ++scale) {
+        const VertexAttribute& smoothed = named(bumpy, "normal" + std::to_string(scale));
+        ASSERT_EQ(smoothed.components, 3);
+        const double angle = meanAngleToRadial([&](std::size_t i) { return vec3At(smoothed, i); });
+        std::printf("scale %d: mean angle to the radial normal %.5f (unsmoothed %.5f)\n", scale,
+                    angle, unsmoothed);
+        EXPECT_LT(angle, previous) << "scale " << scale;
+        previous = angle;
+    }
+    EXPECT_LT(previous, 0.1 * unsmoothed);
+    EXPECT_LT(previous, 0.006) << "the coarsest scale is the sphere's, within a third of a degree";
+    EXPECT_THROW(readers::addSmoothedNormals(bumpy, readers::kMaxNormalScales + 1), Error);
 }
 
 /** Against vtkCurvatures on a real scan: the same quantities by other discretizations. */

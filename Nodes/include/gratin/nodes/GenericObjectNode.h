@@ -41,14 +41,19 @@ public:
     const std::string& attributeChoice() const { return m_attributeChoice; }
     void setAttributeChoice(std::string names);
     std::vector<MeshAttribute> meshAttributes() const override { return m_attributes; }
-    /** @brief Adds the curvature attributes meanCurvature, gaussianCurvature, k1, k2
-     *         (readers::addCurvature(), computed once per mesh read; the "curvature" setting). */
+    /** @brief Adds the curvature attributes meanCurvature, gaussianCurvature, k1, k2,
+     *         k1Direction, k2Direction (readers::addCurvature(), computed once per mesh read;
+     *         the "curvature" setting). */
     bool computesCurvature() const { return m_curvature; }
     /** @brief Decimates the mesh read to at most @p triangles (readers::decimate(), once per
      *         mesh read; the "triangles" setting); 0 keeps every triangle. */
     int triangleTarget() const { return m_triangleTarget; }
     void setTriangleTarget(int triangles);
     void setComputesCurvature(bool on);
+    /** @brief Adds the smoothed normals normal1 … normalN (readers::addSmoothedNormals(), once
+     *         per mesh read; the "normalScales" setting), 0 to readers::kMaxNormalScales. */
+    int normalScales() const { return m_normalScales; }
+    void setNormalScales(int scales);
     /** @brief Vertex and triangle counts and bounds of the mesh read (also logged when read);
      *         "" before the first run. */
     std::string summary() const override;
@@ -71,6 +76,7 @@ private:
     std::string m_attributeChoice;
     bool m_curvature = false;
     int m_triangleTarget = 0;
+    int m_normalScales = 0;
     std::vector<MeshAttribute> m_attributes;  ///< of the mesh in m_mesh, as the header declares
     std::string m_loaded;
     std::unique_ptr<MeshData> m_given;  ///< setMeshData()'s, drawn instead of a file

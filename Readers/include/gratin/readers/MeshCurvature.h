@@ -5,15 +5,19 @@
 namespace gratin::readers {
 
 /**
- * @brief Adds per-vertex curvature to @p mesh as four vertex attributes: `meanCurvature` (H),
- *        `gaussianCurvature` (K), and the principal curvatures `k1` ≥ `k2`
- *        (H ± sqrt(max(H² − K, 0))), computed through OpenMesh's halfedge structure with the
- *        discrete operators of Meyer, Desbrun, Schröder and Barr ("Discrete
- *        Differential-Geometry Operators for Triangulated 2-Manifolds", 2003): H from the
- *        cotangent Laplace–Beltrami operator, K from the angle deficit, both over the mixed
- *        Voronoi area. H is positive where the surface bends away from its normals (a sphere of
- *        radius r with outward normals: H = 1/r, K = 1/r²). Boundary vertices, and vertices
- *        OpenMesh cannot place in a manifold (a non-manifold fan), get 0.
+ * @brief Adds per-vertex curvature to @p mesh as six vertex attributes: `meanCurvature` (H),
+ *        `gaussianCurvature` (K), the principal curvatures `k1` ≥ `k2`
+ *        (H ± sqrt(max(H² − K, 0))), and the principal directions `k1Direction` and
+ *        `k2Direction` (unit vectors of the tangent plane, k2Direction = n × k1Direction; their
+ *        sign is arbitrary, as a direction's is), computed through OpenMesh's halfedge structure
+ * with the discrete operators of Meyer, Desbrun, Schröder and Barr ("Discrete Differential-Geometry
+ * Operators for Triangulated 2-Manifolds", 2003): H from the cotangent Laplace–Beltrami operator, K
+ * from the angle deficit, both over the mixed Voronoi area. H is positive where the surface bends
+ * away from its normals (a sphere of radius r with outward normals: H = 1/r, K = 1/r²). The
+ * directions are the eigenvectors of the tangent-plane tensor fitted in least squares to the normal
+ * curvatures of the one-ring's edges (their section 4.2); at an umbilic (a sphere) any pair is
+ * right. Boundary vertices, and vertices OpenMesh cannot place in a manifold (a non-manifold fan),
+ * get 0.
  * @throws Error when the mesh cannot be drawn (checkMesh()).
  */
 void addCurvature(MeshData& mesh);
