@@ -279,10 +279,13 @@ gratin_regression_test(figure7-quadratic ${pipelines}/figure7-quadratic.gratin $
 gratin_regression_test(object ${pipelines}/object.gratin ${baselines}/object.png)
 # Volumes (gratin.generic.volume) through the transfer function: composite, projection,
 # isosurface shaded deferred, slices, a mesh composited through its depth, a velocity field.
-# A molecular surface coloured by the charge the PLY file carries per vertex, occlusion, outlines.
+# The biology example: a molecular surface coloured by the charge its PLY file carries per vertex,
+# with the library's screen-space occlusion and outlines.
 gratin_regression_test(molecule-charge ${pipelines}/molecule-charge.gratin ${baselines}/molecule-charge.png)
 # The scanned statue coloured by the mean curvature the object node computes (OpenMesh).
 gratin_regression_test(statue-curvature ${pipelines}/statue-curvature.gratin ${baselines}/statue-curvature.png)
+# The archeology example: Lambert, radiance scaling and exaggerated shading side by side.
+gratin_regression_test(statue-enhancement ${pipelines}/statue-enhancement.gratin ${baselines}/statue-enhancement.png)
 foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite
                 volume-vectors)
     gratin_regression_test(${example} ${pipelines}/${example}.gratin ${baselines}/${example}.png)
