@@ -14,7 +14,7 @@ PACKAGES=(
     libvtk9-dev libgdal-dev gdal-bin
     libopenmesh-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
     libgtest-dev libbenchmark-dev xvfb xauth ffmpeg clang-format
-    pybind11-dev python3-dev python3-numpy python3-pytest python3-vtk9
+    pybind11-dev python3-dev python3-numpy python3-pytest python3-vtk9 python3-matplotlib
 )
 BUILD_DIR=${GRATIN_BUILD_DIR:-build}
 DEFAULT_PIPELINE=Examples/pipelines/figure6-max.gratin

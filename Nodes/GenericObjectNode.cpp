@@ -238,7 +238,7 @@ std::string GenericObjectNode::describeMesh(const gl::Mesh& mesh,
     };
     return std::to_string(mesh.vertexCount()) + " vertices, " +
            std::to_string(mesh.triangleCount()) + " triangles, bounds " + point(lo) + " to " +
-           point(hi);
+           point(hi) + ", " + formatBytes(mesh.gpuBytes()) + " on the GPU";
 }
 
 std::string GenericObjectNode::summary() const {

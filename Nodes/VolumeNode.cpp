@@ -101,10 +101,9 @@ void VolumeNode::updateVolume() {
     adoptVolume(*m_data);
     m_uploaded = true;
     const gl::VolumeFormat format = *gpuFormat();
-    const double mib = double(m_data->voxelCount() * format.bytesPerVoxel) / (1024.0 * 1024.0);
     m_summary = describeVolume(*m_data) + "; on the GPU as " +
                 gl::formatName(format.internalFormat) + (format.converted ? " (converted)" : "") +
-                ", " + formatFloat(float(std::round(mib * 100.0) / 100.0)) + " MiB";
+                ", " + formatBytes(m_data->voxelCount() * format.bytesPerVoxel);
     logInfo(source + ": " + m_summary);
 }
 

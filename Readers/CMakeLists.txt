@@ -12,6 +12,7 @@ add_library(GratinReaders SHARED
     src/MeshCurvature.cpp
     src/MeshDecimation.cpp
     src/MeshSmoothing.cpp
+    src/MeshSubdivision.cpp
     src/MeshReader.cpp
     src/ObjCheck.cpp
     src/OpenMeshBridge.cpp

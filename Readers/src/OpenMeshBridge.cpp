@@ -23,6 +23,20 @@ std::size_t toTriMesh(const MeshData& mesh, TriMesh& tri, std::vector<bool>* pla
     return refused;
 }
 
+MeshData fromTriMesh(const TriMesh& tri) {
+    MeshData out;
+    out.positions.reserve(tri.n_vertices());
+    for (const TriMesh::VertexHandle v : tri.vertices()) {
+        const TriMesh::Point& p = tri.point(v);
+        out.positions.push_back({p[0], p[1], p[2]});
+    }
+    out.indices.reserve(3 * tri.n_faces());
+    for (const TriMesh::FaceHandle f : tri.faces())
+        for (const TriMesh::VertexHandle v : tri.fv_range(f))
+            out.indices.push_back(std::uint32_t(v.idx()));
+    return out;
+}
+
 void setAttribute(MeshData& mesh, const std::string& name, int components,
                   std::vector<float> values) {
     std::erase_if(mesh.attributes, [&](const VertexAttribute& a) { return a.name == name; });

@@ -19,6 +19,10 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
  */
 std::size_t toTriMesh(const MeshData& mesh, TriMesh& tri, std::vector<bool>* placed = nullptr);
 
+/** @brief The positions and triangles of @p tri (its vertices in OpenMesh's order, isolated
+ *         ones too), without normals or attributes. */
+MeshData fromTriMesh(const TriMesh& tri);
+
 /** @brief Replaces (or adds) the attribute @p name of @p mesh, its range computed. */
 void setAttribute(MeshData& mesh, const std::string& name, int components,
                   std::vector<float> values);

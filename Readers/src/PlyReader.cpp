@@ -66,6 +66,18 @@ struct Element {
     std::vector<Property> properties;
 };
 
+/** Which element is being read ("vertex 12 of 100"), put in words only for an error: a string
+ *  per element would cost more than reading it. */
+struct Where {
+    const std::string& element;
+    std::uint64_t index = 0;
+    std::uint64_t count = 0;
+
+    std::string text() const {
+        return element + " " + std::to_string(index) + " of " + std::to_string(count);
+    }
+};
+
 /** The body, read value by value: binary with every byte checked, or ASCII words. */
 class Body {
 public:
@@ -73,16 +85,16 @@ public:
         : m_path(std::move(path)), m_format(format), m_bytes(std::move(bytes)), m_at(start) {}
 
     /** The next value of @p type; @p where says what is being read, for the error. */
-    double next(Type type, const std::string& where) {
+    double next(Type type, const Where& where) {
         return m_format == Format::Ascii ? nextWord(where) : nextBinary(type, where);
     }
 
 private:
-    [[noreturn]] void truncated(const std::string& where) const {
-        throw Error("truncated PLY file: it ends in " + where, ErrorContext{.file = m_path});
+    [[noreturn]] void truncated(const Where& where) const {
+        throw Error("truncated PLY file: it ends in " + where.text(), ErrorContext{.file = m_path});
     }
 
-    double nextWord(const std::string& where) {
+    double nextWord(const Where& where) {
         while (m_at < m_bytes.size() && std::isspace(static_cast<unsigned char>(m_bytes[m_at])))
             ++m_at;
         if (m_at >= m_bytes.size()) truncated(where);
@@ -92,13 +104,13 @@ private:
         const auto [stop, error] = std::from_chars(begin, end, value);
         if (error != std::errc() ||
             (stop < end && !std::isspace(static_cast<unsigned char>(*stop))))
-            throw Error("not a number in " + where, ErrorContext{.file = m_path});
+            throw Error("not a number in " + where.text(), ErrorContext{.file = m_path});
         m_at = std::size_t(stop - m_bytes.data());
         return value;
     }
 
     template <class T>
-    double read(const std::string& where) {
+    double read(const Where& where) {
         if (m_bytes.size() - m_at < sizeof(T)) truncated(where);
         std::array<char, sizeof(T)> raw;
         std::memcpy(raw.data(), m_bytes.data() + m_at, sizeof(T));
@@ -111,7 +123,7 @@ private:
         return double(value);
     }
 
-    double nextBinary(Type type, const std::string& where) {
+    double nextBinary(Type type, const Where& where) {
         switch (type) {
             case Type::Int8:
                 return read<std::int8_t>(where);
@@ -301,9 +313,12 @@ MeshData readPly(const std::string& path) {
             if (normals) mesh.normals.resize(std::size_t(e.count));
             if (uv[0]) mesh.texcoords.resize(std::size_t(e.count));
             std::vector<double> values(e.properties.size());
+            // The properties' places, looked up once (a missing one is never read).
+            auto at = [&](const char* name) { return name && slot.count(name) ? slot[name] : 0; };
+            const int x = at("x"), y = at("y"), z = at("z"), nx = at("nx"), ny = at("ny"),
+                      nz = at("nz"), u = at(uv[0]), t = at(uv[1]);
             for (std::uint64_t v = 0; v < e.count; ++v) {
-                const std::string where =
-                    "vertex " + std::to_string(v) + " of " + std::to_string(e.count);
+                const Where where{e.name, v, e.count};
                 for (std::size_t i = 0; i < e.properties.size(); ++i) {
                     const Property& p = e.properties[i];
                     if (!p.list) {
@@ -312,15 +327,13 @@ MeshData readPly(const std::string& path) {
                     }
                     const double n = body.next(p.countType, where);
                     if (!(n >= 0 && n <= kMaxPolygon) || n != std::floor(n))
-                        fail(0, "a list of " + formatNumber(n) + " values in " + where);
+                        fail(0, "a list of " + formatNumber(n) + " values in " + where.text());
                     for (int k = 0; k < int(n); ++k) body.next(p.type, where);
                 }
-                auto value = [&](const char* name) {
-                    return float(values[std::size_t(slot[name])]);
-                };
-                mesh.positions[v] = {value("x"), value("y"), value("z")};
-                if (normals) mesh.normals[v] = {value("nx"), value("ny"), value("nz")};
-                if (uv[0]) mesh.texcoords[v] = {value(uv[0]), value(uv[1])};
+                auto value = [&](int i) { return float(values[std::size_t(i)]); };
+                mesh.positions[v] = {value(x), value(y), value(z)};
+                if (normals) mesh.normals[v] = {value(nx), value(ny), value(nz)};
+                if (uv[0]) mesh.texcoords[v] = {value(u), value(t)};
                 for (std::size_t i = 0; i < e.properties.size(); ++i)
                     if (attributeOf[i] >= 0)
                         mesh.attributes[std::size_t(attributeOf[i])].values.push_back(
@@ -350,9 +363,12 @@ MeshData readPly(const std::string& path) {
                         indexList = int(i);
             if (faces && !haveVertices) fail(0, "the faces come before the vertices");
             std::vector<std::uint32_t> polygon;
+            // Triangles mostly: three indices per face, reserved when the bytes left can hold
+            // that many triangles (4 bytes at least each), so at most 3 times the file's size.
+            if (faces && indexList >= 0 && body.remaining() / 4 >= e.count)
+                mesh.indices.reserve(std::size_t(3 * e.count));
             for (std::uint64_t f = 0; f < e.count; ++f) {
-                const std::string where =
-                    e.name + " " + std::to_string(f) + " of " + std::to_string(e.count);
+                const Where where{e.name, f, e.count};
                 for (std::size_t i = 0; i < e.properties.size(); ++i) {
                     const Property& p = e.properties[i];
                     if (!p.list) {
@@ -361,13 +377,13 @@ MeshData readPly(const std::string& path) {
                     }
                     const double n = body.next(p.countType, where);
                     if (!(n >= 0 && n <= kMaxPolygon) || n != std::floor(n))
-                        fail(0, "a list of " + formatNumber(n) + " values in " + where);
+                        fail(0, "a list of " + formatNumber(n) + " values in " + where.text());
                     polygon.clear();
                     for (int k = 0; k < int(n); ++k) {
                         const double index = body.next(p.type, where);
                         if (int(i) != indexList) continue;
                         if (index < 0 || index >= double(vertexCount) || index != std::floor(index))
-                            fail(0, where + " names vertex " + formatNumber(index) + " of " +
+                            fail(0, where.text() + " names vertex " + formatNumber(index) + " of " +
                                         std::to_string(vertexCount));
                         polygon.push_back(std::uint32_t(index));
                     }

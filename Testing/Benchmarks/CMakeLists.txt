@@ -23,8 +23,16 @@ add_executable(gratin-bench-gbuffer GBufferBenchmark.cpp VtkMeshWindow.cpp VtkWi
                BenchmarkContext.cpp)
 list(TRANSFORM GRATIN_VTK_RENDERING_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_rendering)
 target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::Readers VTK::CommonDataModel
-                      ${gratin_vtk_rendering} benchmark::benchmark)
-vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES ${gratin_vtk_rendering})
+                      VTK::IOPLY ${gratin_vtk_rendering} benchmark::benchmark)
+vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES VTK::IOPLY ${gratin_vtk_rendering})
+
+# Large scans (100 k to 10 M triangles, made by OpenMesh at start): Gratin against vtkPLYReader +
+# vtkPolyDataMapper (GLX: Xvfb). plot_large_meshes.py runs it and draws the figure.
+add_executable(gratin-bench-large-meshes LargeMeshBenchmark.cpp VtkMeshWindow.cpp
+               VtkWindowSupport.cpp BenchmarkContext.cpp)
+target_link_libraries(gratin-bench-large-meshes PRIVATE gratin-test-support Gratin::Readers
+                      VTK::CommonDataModel VTK::IOPLY ${gratin_vtk_rendering} benchmark::benchmark)
+vtk_module_autoinit(TARGETS gratin-bench-large-meshes MODULES VTK::IOPLY ${gratin_vtk_rendering})
 
 # The volume node's composite ray marching against VTK's vtkGPUVolumeRayCastMapper (GLX: Xvfb).
 add_executable(gratin-bench-volume VolumeBenchmark.cpp VtkVolumeWindow.cpp VtkWindowSupport.cpp
@@ -86,6 +94,13 @@ if(XVFB_RUN)
         ${XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:gratin-bench-volume>
         --benchmark_min_time=0 --volume=${CMAKE_SOURCE_DIR}/Testing/Data/neghip.slc
         --preset=viridis --size=96x96)
+    # The large-mesh curve, small: the plot script runs the benchmark (100 k triangles, three
+    # times) and draws its figure into the build folder (python3-matplotlib).
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    gratin_benchmark_smoke(large-meshes.smoke "benchmark;gl"
+        ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_large_meshes.py
+        --bench $<TARGET_FILE:gratin-bench-large-meshes>
+        -o ${CMAKE_CURRENT_BINARY_DIR}/large-meshes.png --triangles=100000 --size=128x128)
 else()
     message(WARNING "xvfb-run not found: the g-buffer benchmark's smoke test is not added (install xvfb)")
 endif()

@@ -6,11 +6,15 @@
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
+
+#include <chrono>
+#include <stdexcept>
 
 #include "VtkWindowSupport.h"
 
@@ -55,6 +59,24 @@ VtkMeshWindow::VtkMeshWindow(const MeshData& mesh, Size size, const Camera& came
     : m_vtk(std::make_unique<Vtk>()), m_size(size) {
     requireXDisplay();  // without one, VTK's X window aborts the process
     fill(m_vtk->poly, mesh);
+    setUp(camera);
+}
+
+VtkMeshWindow::VtkMeshWindow(const std::string& plyFile, Size size, const Camera& camera)
+    : m_vtk(std::make_unique<Vtk>()), m_size(size) {
+    requireXDisplay();
+    const auto start = std::chrono::steady_clock::now();
+    vtkNew<vtkPLYReader> reader;
+    reader->SetFileName(plyFile.c_str());
+    reader->Update();
+    m_readSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (reader->GetOutput()->GetNumberOfPolys() == 0)
+        throw std::runtime_error("vtkPLYReader read no triangles from " + plyFile);
+    m_vtk->poly->ShallowCopy(reader->GetOutput());
+    setUp(camera);
+}
+
+void VtkMeshWindow::setUp(const Camera& camera) {
     m_vtk->mapper->SetInputData(m_vtk->poly);
     m_vtk->mapper->StaticOn();  // the data never changes: no pipeline check per frame
     m_vtk->actor->SetMapper(m_vtk->mapper);
@@ -69,7 +91,7 @@ VtkMeshWindow::VtkMeshWindow(const MeshData& mesh, Size size, const Camera& came
     m_vtk->renderer->ResetCameraClippingRange();
     m_vtk->window->SetOffScreenRendering(1);
     m_vtk->window->SetMultiSamples(0);  // Gratin's targets are not multisampled either
-    m_vtk->window->SetSize(size.width, size.height);
+    m_vtk->window->SetSize(m_size.width, m_size.height);
     m_vtk->window->AddRenderer(m_vtk->renderer);
     m_vtk->window->Render();
 }

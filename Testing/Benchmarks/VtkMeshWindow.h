@@ -19,6 +19,11 @@ class VtkMeshWindow {
 public:
     /** @throws std::runtime_error when there is no X display to render with. */
     VtkMeshWindow(const MeshData& mesh, Size size, const Camera& camera);
+    /** @brief VTK's own path from a file: vtkPLYReader's output given to the mapper as it is
+     *         (no normals: VTK's shaders then shade by the triangles' own). readSeconds() tells
+     *         how long the reader took. @throws std::runtime_error without an X display, or
+     *         when the reader gives no triangles. */
+    VtkMeshWindow(const std::string& plyFile, Size size, const Camera& camera);
     ~VtkMeshWindow();
     VtkMeshWindow(const VtkMeshWindow&) = delete;
     VtkMeshWindow& operator=(const VtkMeshWindow&) = delete;
@@ -34,11 +39,15 @@ public:
     int coveredPixels();
     /** @brief VTK's context's GL_RENDERER and GL_VERSION. */
     std::string renderer();
+    double readSeconds() const { return m_readSeconds; }
 
 private:
     struct Vtk;
     std::unique_ptr<Vtk> m_vtk;
     Size m_size;
+    double m_readSeconds = 0.0;
+
+    void setUp(const Camera& camera);
 };
 
 }  // namespace gratin::testing

@@ -21,6 +21,7 @@
 #include "gratin/readers/MeshDecimation.h"
 #include "gratin/readers/MeshReader.h"
 #include "gratin/readers/MeshSmoothing.h"
+#include "gratin/readers/MeshSubdivision.h"
 
 using namespace gratin;
 
@@ -220,6 +221,21 @@ TEST(MeshCurvature, AgreesWithVtkCurvaturesOnTheScannedStatue) {
             kind, correlation, median(relative), count);
         EXPECT_GT(correlation, 0.9) << kind;
     }
+}
+
+TEST(MeshSubdivision, EachLoopStepQuadruplesTheTrianglesAndKeepsTheShape) {
+    const MeshData coarse = icosphere(1, 1.f);  // 80 triangles on the unit sphere
+    const MeshData fine = readers::subdivide(coarse, 3);
+    EXPECT_EQ(fine.indices.size() / 3, 80u * 64u);
+    EXPECT_EQ(fine.normals.size(), fine.positions.size());
+    EXPECT_NO_THROW(checkMesh(fine));
+    // Loop's limit surface lies inside the control mesh's vertices, near them: a sphere stays one.
+    for (const glm::vec3& p : fine.positions) {
+        EXPECT_LT(glm::length(p), 1.f + 1e-5f);
+        EXPECT_GT(glm::length(p), 0.85f);
+    }
+    EXPECT_EQ(readers::subdivide(coarse, 0).indices, coarse.indices);
+    EXPECT_THROW(readers::subdivide(coarse, 7), Error);
 }
 
 TEST(MeshDecimation, TheStatueDecimatedKeepsItsShapeAndItsVerticesData) {

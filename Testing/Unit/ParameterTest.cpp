@@ -2,6 +2,7 @@
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Parameter.h"
+#include "gratin/engine/core/Text.h"
 
 using namespace gratin;
 
@@ -87,4 +88,13 @@ TEST(ParameterSet, NotifiesChangesAndRefusesBadNames) {
     EXPECT_FALSE(isGlslIdentifier("gl_Position"));
     EXPECT_TRUE(isGlslIdentifier("gain2"));
     EXPECT_THROW(set.setValue("missing", {1}), Error);
+}
+
+TEST(Text, ByteCountsReadForPeopleWithThreeSignificantDigits) {
+    EXPECT_EQ(formatBytes(0), "0 B");
+    EXPECT_EQ(formatBytes(1023), "1023 B");
+    EXPECT_EQ(formatBytes(1024), "1 KiB");
+    EXPECT_EQ(formatBytes(12800), "12.5 KiB");
+    EXPECT_EQ(formatBytes(std::size_t(3.42 * 1024 * 1024)), "3.42 MiB");
+    EXPECT_EQ(formatBytes(std::size_t(5) << 30), "5 GiB");
 }

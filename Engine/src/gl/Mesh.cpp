@@ -43,6 +43,13 @@ Mesh::Mesh(const MeshData& data)
     glVertexArrayElementBuffer(m_vao.id(), m_indices.id());
 }
 
+std::size_t Mesh::gpuBytes() const {
+    std::size_t bytes = m_positions.size() + m_normals.size() + m_texcoords.size() +
+                        m_tangents.size() + m_indices.size();
+    for (const Buffer& attribute : m_attributes) bytes += attribute.size();
+    return bytes;
+}
+
 void Mesh::draw() const {
     drawElements(GL_TRIANGLES);
 }

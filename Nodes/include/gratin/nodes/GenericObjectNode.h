@@ -35,6 +35,8 @@ public:
      */
     void setMeshData(MeshData mesh);
     std::size_t triangleCount() const { return m_mesh ? m_mesh->triangleCount() : 0; }
+    /** @brief Bytes of GPU memory the mesh drawn holds (gl::Mesh::gpuBytes()). */
+    std::size_t meshGpuBytes() const { return m_mesh ? m_mesh->gpuBytes() : 0; }
     /** @brief Which of the mesh's own per-vertex arrays reach the vertex shader (the
      *         "attributes" setting): names separated by spaces or commas, "" for all of them
      *         (up to gl::Mesh::kMaxAttributes). */

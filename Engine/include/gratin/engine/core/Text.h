@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,8 @@ namespace gratin {
 /** @brief Shortest text that reads back as the same number. */
 std::string formatFloat(float value);
 std::string formatDouble(double value);
+/** @brief A byte count for people, three significant digits: "512 B", "12.5 KiB", "3.42 MiB". */
+std::string formatBytes(std::size_t bytes);
 /** @brief Parses a whole text as an int / a finite float or double; false when it is not one. */
 bool parseInt(const char* text, int& value);
 bool parseFloat(const char* text, float& value);

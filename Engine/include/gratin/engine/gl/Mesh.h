@@ -33,6 +33,8 @@ public:
 
     std::size_t vertexCount() const { return m_vertexCount; }
     std::size_t triangleCount() const { return m_indexCount / 3; }
+    /** @brief Bytes of GPU memory its buffers hold (vertex data and 32-bit indices). */
+    std::size_t gpuBytes() const;
     /** @brief Draws every triangle with the program and framebuffer currently bound. */
     void draw() const;
     /** @brief Draws every triangle as a patch of 3 vertices, for a program with tessellation
