@@ -286,6 +286,8 @@ gratin_regression_test(molecule-charge ${pipelines}/molecule-charge.gratin ${bas
 gratin_regression_test(statue-curvature ${pipelines}/statue-curvature.gratin ${baselines}/statue-curvature.png)
 # The archeology example: Lambert, radiance scaling and exaggerated shading side by side.
 gratin_regression_test(statue-enhancement ${pipelines}/statue-enhancement.gratin ${baselines}/statue-enhancement.png)
+# The lit-sphere variant: a MatCap painted in GLSL, and radiance scaling of it.
+gratin_regression_test(statue-matcap ${pipelines}/statue-matcap.gratin ${baselines}/statue-matcap.png)
 foreach(example volume-dvr volume-mip volume-isosurface volume-slices volume-mesh-composite
                 volume-vectors)
     gratin_regression_test(${example} ${pipelines}/${example}.gratin ${baselines}/${example}.png)
