@@ -73,14 +73,27 @@ gratin_cli_test(compare-missing-file 2 CMD ${gratin} compare ${baselines}/patter
 gratin_cli_test(compare-bad-threshold 2 CMD ${gratin} compare ${baselines}/pattern.png ${baselines}/pattern.png --threshold -1
     STDERR "--threshold expects a non-negative number")
 
-# Image regression against baselines that were looked at (Testing/Data/Baseline/).
+# Image regression against baselines that were looked at (Testing/Data/Baseline/):
+#   gratin_regression_test(NAME PIPELINE BASELINE [ARGS render-args...]
+#                          [THRESHOLD rmse] [MAX_OUTLIERS n] [REASON "why this picture needs it"])
+# Every test uses RMSE 0.005 per channel and 2 outlier pixels unless it gives its own tolerance,
+# which must come with its REASON (Testing/README.md).
 function(gratin_regression_test name pipeline baseline)
-    cmake_parse_arguments(T "" "" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "" "THRESHOLD;MAX_OUTLIERS;REASON" "ARGS" ${ARGN})
+    if((DEFINED T_THRESHOLD OR DEFINED T_MAX_OUTLIERS) AND NOT T_REASON)
+        message(FATAL_ERROR "regression.${name}: a tolerance of its own needs a REASON")
+    endif()
+    if(NOT DEFINED T_THRESHOLD)
+        set(T_THRESHOLD 0.005)
+    endif()
+    if(NOT DEFINED T_MAX_OUTLIERS)
+        set(T_MAX_OUTLIERS 2)
+    endif()
     list(JOIN T_ARGS "%%" args)
     add_test(NAME regression.${name}
              COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipeline}
                      -DBASELINE=${baseline} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/${name}.png
-                     -DTHRESHOLD=0.005 "-DARGS=${args}"
+                     -DTHRESHOLD=${T_THRESHOLD} -DMAX_OUTLIERS=${T_MAX_OUTLIERS} "-DARGS=${args}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake)
     set_tests_properties(regression.${name} PROPERTIES LABELS "regression;gl")
 endfunction()
@@ -135,6 +148,11 @@ gratin_cli_test(regression-without-defect-passes 0
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${CMAKE_SOURCE_DIR}/Testing/Data/local-defect.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/no-defect.png
         -DTHRESHOLD=0.005 "-DARGS=--set%%defect.side=0" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake)
+# A tolerance of the test's own reaches the comparison: the same 4x4 block passes when its 16
+# pixels are allowed.
+gratin_regression_test(local-defect-tolerated ${CMAKE_SOURCE_DIR}/Testing/Data/local-defect.gratin
+    ${baselines}/pattern.png ARGS --set defect.side=4 MAX_OUTLIERS 16
+    REASON "proves that a test's own tolerance is used: the 4x4 block is 16 outlier pixels")
 gratin_cli_test(regression-missing-baseline-is-an-error 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
         -DBASELINE=${baselines}/no-such-baseline.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/orphan.png

@@ -15,6 +15,7 @@
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/GenericObjectNode.h"
+#include "gratin/readers/MeshReader.h"
 
 using namespace gratin;
 using gl::ShaderStage;
@@ -367,6 +368,22 @@ TEST_F(MeshStagesTest, ObjectNodeDrawnAsPatchesOfItsTrianglesGivesTheSamePicture
                      "void main() { normalV = normalMatrix * inNormal; gl_Position = proj * view * "
                      "model * vec4(inVertex, 1.0); }\n");
     const Image triangles = render(graph, object);
+    // Independently of the patches: at the pixel of the vertex nearest the eye (nothing of the
+    // fine scan lies in front of it), the colour is that vertex's normal in view space.
+    const MeshData angel =
+        readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");
+    const Camera camera = object.camera();
+    const glm::vec3 eye = camera.eye();
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < angel.positions.size(); ++i)
+        if (glm::distance(angel.positions[i], eye) < glm::distance(angel.positions[nearest], eye))
+            nearest = i;
+    const glm::ivec2 at = pixelOf(camera, angel.positions[nearest]);
+    ASSERT_TRUE(covered(triangles, at));
+    const float* shown = triangles.pixel(at.x, at.y);
+    const glm::vec3 normal = glm::normalize(glm::vec3(shown[0], shown[1], shown[2]) * 2.f - 1.f);
+    EXPECT_GT(glm::dot(normal, glm::normalize(glm::mat3(camera.view()) * angel.normals[nearest])),
+              0.95f);
 
     // Level 1 keeps each triangle as it is; the evaluation stage projects instead.
     object.setSource(ShaderStage::Vertex,
