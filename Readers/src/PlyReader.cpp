@@ -364,9 +364,11 @@ MeshData readPly(const std::string& path) {
             if (faces && !haveVertices) fail(0, "the faces come before the vertices");
             std::vector<std::uint32_t> polygon;
             // Triangles mostly: three indices per face, reserved when the bytes left can hold
-            // that many triangles (4 bytes at least each), so at most 3 times the file's size.
+            // that many triangles (4 bytes at least each), and for at most 2^26 of them (768 MiB),
+            // since a hostile file's first face may already be wrong.
             if (faces && indexList >= 0 && body.remaining() / 4 >= e.count)
-                mesh.indices.reserve(std::size_t(3 * e.count));
+                mesh.indices.reserve(
+                    std::size_t(3 * std::min<std::uint64_t>(e.count, std::uint64_t(1) << 26)));
             for (std::uint64_t f = 0; f < e.count; ++f) {
                 const Where where{e.name, f, e.count};
                 for (std::size_t i = 0; i < e.properties.size(); ++i) {

@@ -33,8 +33,12 @@ def run_benchmark(program, extra):
         if not shutil.which("xvfb-run"):
             sys.exit("plot_large_meshes.py: no display and no xvfb-run to make one")
         command = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24 -noreset"] + command
-    subprocess.run(command, check=True)
-    return out
+    try:
+        subprocess.run(command, check=True)
+        with open(out) as f:
+            return json.load(f)
+    finally:
+        os.remove(out)
 
 
 def series(results):
@@ -61,10 +65,17 @@ def main():
     parser.add_argument("-o", "--output",
                         default=os.path.join(ROOT, "Documentation", "images", "large-meshes.png"))
     args, extra = parser.parse_known_args()
-    path = args.json or run_benchmark(args.bench, extra)
-    with open(path) as f:
-        results = json.load(f)
+    if args.json:
+        with open(args.json) as f:
+            results = json.load(f)
+    else:
+        results = run_benchmark(args.bench, extra)
     data = series(results)
+    # Only a comparison if both drew the same picture (rasterization may differ by a few pixels).
+    for (n, g), (_, v) in zip(data["Gratin"], data["VTK"]):
+        if abs(g["covered"] - v["covered"]) > 0.01 * max(g["covered"], 1):
+            sys.exit("plot_large_meshes.py: at %d triangles Gratin covers %d pixels, VTK %d: "
+                     "not the same view" % (n, g["covered"], v["covered"]))
     size = results["context"].get("size", "")
     figure, (load, frame) = plt.subplots(1, 2, figsize=(8, 3.3), dpi=100)
     style = {"Gratin": dict(color="#c0392b", marker="o"), "VTK": dict(color="#2c3e50", marker="s")}

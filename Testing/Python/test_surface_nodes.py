@@ -139,34 +139,38 @@ def test_ambient_occlusion_darkens_a_valley_and_leaves_a_plane_and_a_ridge_open(
 def test_exaggerated_shading_follows_its_formula():
     x, _ = grid()
     flat = np.dstack([np.zeros((SIZE, SIZE, 2)), np.ones((SIZE, SIZE))])
-    # Fine detail: the mesh normal tilts by +-0.1 in x, every smoother scale is flat.
-    tilt = np.where(x < 0, -0.1, 0.1)
+    # Fine detail: the mesh normal tilts by +-0.05 in x (12 * 0.05 is not clamped), every
+    # smoother scale is flat.
+    tilt = np.where(x < 0, -0.05, 0.05)
     fine = np.stack([tilt, np.zeros_like(x), np.ones_like(x)], -1)
     fine_n, _ = gbuffer(fine)
     flat_n, _ = gbuffer(flat)
     inputs = {"normal": fine_n, "normal1": flat_n, "normal2": flat_n, "normal3": flat_n}
     params = dict(azimuth=90.0, elevation=30.0, exaggeration=12.0, detail=-0.5, ambient=0.05,
                   albedo=[1.0, 1.0, 1.0, 1.0])
-    out = run("gratin.surface.exaggerated", inputs, **params)
     light = np.array([np.cos(np.radians(30)), 0.0, np.sin(np.radians(30))])  # from the right
 
-    def expected(n0):
+    def expected(n0, exaggeration):
         n = [n0 / np.linalg.norm(n0)] + [np.array([0.0, 0.0, 1.0])] * 3
         k = [2 ** (i * -0.5) for i in range(4)]
         total = 0.0
         for i in range(4):
             if i < 3:
                 t = light - light.dot(n[i + 1]) * n[i + 1]
-                c = np.clip(12 * n[i].dot(t / np.linalg.norm(t)), -1, 1)
+                c = np.clip(exaggeration * n[i].dot(t / np.linalg.norm(t)), -1, 1)
             else:
                 c = n[3].dot(light)
             total += k[i] * c
         return (0.05 + 0.95 * (0.5 + 0.5 * total / sum(k))) ** 2.2
 
     c = SIZE // 2
-    assert out[c, c + 8, 0] == pytest.approx(expected(np.array([0.1, 0, 1])), rel=1e-3)
-    assert out[c, c - 8, 0] == pytest.approx(expected(np.array([-0.1, 0, 1])), rel=1e-3)
-    assert out[c, c + 8, 0] > out[c, c - 8, 0], "the side facing the light is brighter"
+    for exaggeration in (12.0, 4.0):
+        params["exaggeration"] = exaggeration
+        out = run("gratin.surface.exaggerated", inputs, **params)
+        for column, side in ((c + 8, 0.05), (c - 8, -0.05)):
+            assert out[c, column, 0] == pytest.approx(
+                expected(np.array([side, 0, 1]), exaggeration), rel=1e-3)
+        assert out[c, c + 8, 0] > out[c, c - 8, 0], "the side facing the light is brighter"
 
 
 def test_matcap_looks_the_normal_up_on_the_sphere_picture():

@@ -363,6 +363,32 @@ TEST_F(ImageFileTest, PngRoundTripWithinHalfAByte) {
     EXPECT_TRUE(temporaries().empty());
 }
 
+TEST_F(ImageFileTest, PngAndExrCarryTextFieldsAndTheirPixelsUnchanged) {
+    // A pipeline's worth of text (compressed in the PNG), UTF-8, and an empty value.
+    std::string pipeline = "<?xml version=\"1.0\"?>\n<gratin>";
+    for (int i = 0; i < 5000; ++i) pipeline += "<node name=\"n" + std::to_string(i) + "\"/>\n";
+    pipeline += "</gratin>\n";
+    const ImageText text = {{"gratin.pipeline", pipeline},
+                            {"gratin.inputs", "statue:mesh\tÉtude/Angel.vtp\t3f2a"},
+                            {"gratin.frame", ""}};
+    const Image image = makeLdrImage(7, 5);
+    for (const char* name : {"text.png", "text.exr"}) {
+        const std::string file = path(name);
+        writeImage(file, image, text);
+        EXPECT_EQ(readImageText(file).size() >= text.size(), true) << name;
+        ImageText back, expected = text;
+        for (const auto& field : readImageText(file))
+            if (field.first.rfind("gratin.", 0) == 0) back.push_back(field);
+        if (std::string(name) == "text.exr") std::sort(expected.begin(), expected.end());
+        EXPECT_TRUE(back == expected) << name << ": " << back.size() << " fields back";
+        writeImage(path(std::string("plain-") + name), image);
+        EXPECT_EQ(readImage(file).pixels, readImage(path(std::string("plain-") + name)).pixels);
+    }
+    EXPECT_TRUE(readImageText(path("plain-text.png")).empty());
+    EXPECT_THROW(writePng(path("key.png"), image, {{std::string(80, 'k'), "v"}}), Error);
+    EXPECT_THROW(readImageText(path("missing.png")), Error);
+}
+
 TEST_F(ImageFileTest, PngKnownValues) {
     Image image(2, 1);
     float* p = image.pixel(0, 0);

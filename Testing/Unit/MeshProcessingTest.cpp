@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -57,7 +58,8 @@ MeshData icosphere(int levels, float r) {
     return m;
 }
 
-/** An open cylinder of radius @p r around the z axis, 64 around and 40 along its length 8 r,
+/** An open cylinder of radius @p r around the z axis, 64 vertices around and 41 rings along its
+ *  length 8 r,
  *  triangles facing outwards. */
 MeshData cylinder(float r) {
     const int around = 64, along = 40;
@@ -118,27 +120,36 @@ TEST(MeshCurvature, ASphereOfRadiusRHasMeanCurvatureOneOverRWithinOnePercent) {
 }
 
 TEST(MeshCurvature, ACylindersPrincipalDirectionsGoAroundItAndAlongIt) {
+    // Upright, and turned so that no tangent frame lines up with its axis (the fit's mixed
+    // term then matters).
     const float r = 1.5f;
-    MeshData tube = cylinder(r);
-    readers::addCurvature(tube);
-    const auto& k1 = named(tube, "k1").values;
-    const auto& k2 = named(tube, "k2").values;
-    const VertexAttribute& d1 = named(tube, "k1Direction");
-    const VertexAttribute& d2 = named(tube, "k2Direction");
-    ASSERT_EQ(d1.components, 3);
-    std::size_t interior = 0;
-    for (std::size_t i = 0; i < tube.positions.size(); ++i) {
-        if (k1[i] == 0.f) continue;  // the two boundary rings
-        ++interior;
-        const glm::vec3 p = tube.positions[i];
-        const glm::vec3 around = glm::normalize(glm::vec3(-p.y, p.x, 0.f));
-        EXPECT_NEAR(k1[i] * r, 1.f, 0.01f) << "vertex " << i;
-        EXPECT_NEAR(k2[i] * r, 0.f, 0.01f) << "vertex " << i;
-        EXPECT_GT(std::abs(glm::dot(vec3At(d1, i), around)), 0.999f) << "vertex " << i;
-        EXPECT_GT(std::abs(vec3At(d2, i).z), 0.999f) << "vertex " << i;
-        EXPECT_NEAR(glm::length(vec3At(d1, i)), 1.f, 1e-4f);
+    const glm::mat3 turns[] = {
+        glm::mat3(1.f),
+        glm::mat3(glm::rotate(glm::mat4(1.f), 0.7f, glm::normalize(glm::vec3(1.f, 2.f, 0.5f))))};
+    for (const glm::mat3& turn : turns) {
+        MeshData tube = cylinder(r);
+        for (glm::vec3& p : tube.positions) p = turn * p;
+        readers::addCurvature(tube);
+        const auto& k1 = named(tube, "k1").values;
+        const auto& k2 = named(tube, "k2").values;
+        const VertexAttribute& d1 = named(tube, "k1Direction");
+        const VertexAttribute& d2 = named(tube, "k2Direction");
+        ASSERT_EQ(d1.components, 3);
+        const glm::vec3 axis = turn * glm::vec3(0.f, 0.f, 1.f);
+        std::size_t interior = 0;
+        for (std::size_t i = 0; i < tube.positions.size(); ++i) {
+            if (k1[i] == 0.f) continue;  // the two boundary rings
+            ++interior;
+            const glm::vec3 local = glm::transpose(turn) * tube.positions[i];
+            const glm::vec3 around = turn * glm::normalize(glm::vec3(-local.y, local.x, 0.f));
+            EXPECT_NEAR(k1[i] * r, 1.f, 0.01f) << "vertex " << i;
+            EXPECT_NEAR(k2[i] * r, 0.f, 0.01f) << "vertex " << i;
+            EXPECT_GT(std::abs(glm::dot(vec3At(d1, i), around)), 0.999f) << "vertex " << i;
+            EXPECT_GT(std::abs(glm::dot(vec3At(d2, i), axis)), 0.999f) << "vertex " << i;
+            EXPECT_NEAR(glm::length(vec3At(d1, i)), 1.f, 1e-4f);
+        }
+        EXPECT_EQ(interior, std::size_t(64 * 39)) << "41 rings of 64, less the two boundaries";
     }
-    EXPECT_EQ(interior, std::size_t(64 * 39));
 }
 
 TEST(MeshSmoothing, EachScaleTakesABumpySpheresNormalsCloserToTheSpheres) {
@@ -236,6 +247,38 @@ TEST(MeshSubdivision, EachLoopStepQuadruplesTheTrianglesAndKeepsTheShape) {
     }
     EXPECT_EQ(readers::subdivide(coarse, 0).indices, coarse.indices);
     EXPECT_THROW(readers::subdivide(coarse, 7), Error);
+}
+
+TEST(MeshSubdivision, AFanOfSixtyFourAndAnUnusedVertexStayFinite) {
+    // A closed cone of 64 sides: its apex and the base's centre have valence 64, more than the
+    // weights OpenMesh tabulates by default; one vertex no triangle uses.
+    MeshData cone;
+    const int sides = 64;
+    for (int i = 0; i < sides; ++i) {
+        const float a = 2.f * float(std::numbers::pi) * float(i) / float(sides);
+        cone.positions.push_back({std::cos(a), std::sin(a), 0.f});
+    }
+    cone.positions.push_back({0.f, 0.f, 1.f});  // apex
+    cone.positions.push_back({0.f, 0.f, 0.f});  // base centre
+    cone.positions.push_back({9.f, 9.f, 9.f});  // unused
+    const auto apex = std::uint32_t(sides), centre = std::uint32_t(sides + 1);
+    for (int i = 0; i < sides; ++i) {
+        const auto a = std::uint32_t(i), b = std::uint32_t((i + 1) % sides);
+        cone.indices.insert(cone.indices.end(), {a, b, apex, b, a, centre});
+    }
+    const MeshData fine = readers::subdivide(cone, 2);
+    EXPECT_EQ(fine.indices.size() / 3, std::size_t(2 * sides * 16));
+    // Each step adds a vertex per edge: 66 + 192, then 258 + 768; the unused vertex is dropped.
+    EXPECT_EQ(fine.positions.size(), 1026u);
+    for (const glm::vec3& p : fine.positions)
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    // The old vertices keep their numbers: Loop's rule pulls the apex down towards its ring, on
+    // the axis, but not to the base.
+    const glm::vec3 top = fine.positions[apex];
+    EXPECT_NEAR(top.x, 0.f, 1e-5f);
+    EXPECT_NEAR(top.y, 0.f, 1e-5f);
+    EXPECT_GT(top.z, 0.5f);
+    EXPECT_LT(top.z, 1.f);
 }
 
 TEST(MeshDecimation, TheStatueDecimatedKeepsItsShapeAndItsVerticesData) {

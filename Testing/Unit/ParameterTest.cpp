@@ -97,4 +97,7 @@ TEST(Text, ByteCountsReadForPeopleWithThreeSignificantDigits) {
     EXPECT_EQ(formatBytes(12800), "12.5 KiB");
     EXPECT_EQ(formatBytes(std::size_t(3.42 * 1024 * 1024)), "3.42 MiB");
     EXPECT_EQ(formatBytes(std::size_t(5) << 30), "5 GiB");
+    EXPECT_EQ(formatBytes(1024000), "1000 KiB");  // not 1e+03
+    EXPECT_EQ(formatBytes(1048575), "1 MiB");
+    EXPECT_EQ(formatBytes(std::size_t(286.14 * 1024 * 1024)), "286 MiB");
 }

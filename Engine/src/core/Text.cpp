@@ -39,12 +39,14 @@ std::string formatBytes(std::size_t bytes) {
     static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB"};
     double value = double(bytes);
     int unit = 0;
-    while (value >= 1024.0 && unit < 4) {
+    while (value >= 1023.5 && unit < 4) {  // what would print as 1024 is the next unit
         value /= 1024.0;
         ++unit;
     }
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, unit == 0 ? "%.0f %s" : "%.3g %s", value, kUnits[unit]);
+    // %.3g would turn 1000 to 1023 into exponents: from 100 up, whole numbers.
+    std::snprintf(buffer, sizeof buffer, unit == 0 || value >= 100.0 ? "%.0f %s" : "%.3g %s", value,
+                  kUnits[unit]);
     return buffer;
 }
 

@@ -190,13 +190,15 @@ std::optional<RasterMetadata> extractMetadata(const Imf::Header& header) {
 }
 
 void writeExrFile(const std::string& path, const std::string& temporary,
-                  const std::vector<LayerView>& layers, const RasterMetadata* metadata) {
+                  const std::vector<LayerView>& layers, const RasterMetadata* metadata,
+                  const ImageText& text) {
     const int width = layers.front().image.width;
     const int height = layers.front().image.height;
 
     Imf::Header header(width, height);
     header.compression() = Imf::ZIP_COMPRESSION;
     if (metadata) insertMetadata(header, *metadata);
+    for (const auto& [key, value] : text) header.insert(key, Imf::StringAttribute(value));
     Imf::FrameBuffer frameBuffer;
     for (const LayerView& layer : layers) {
         const std::string prefix = layer.name.empty() ? "" : layer.name + ".";
@@ -226,7 +228,7 @@ void writeExrFile(const std::string& path, const std::string& temporary,
 }
 
 void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers,
-                    const RasterMetadata* metadata) {
+                    const RasterMetadata* metadata, const ImageText& text) {
     if (layers.empty()) fail(path, "no layers to write");
     std::set<std::string> names;
     for (const LayerView& layer : layers) {
@@ -241,7 +243,7 @@ void writeExrLayers(const std::string& path, const std::vector<LayerView>& layer
     }
     guarded(path, "cannot write EXR file", [&] {
         writeAtomically(path, [&](const std::string& temporary) {
-            writeExrFile(path, temporary, layers, metadata);
+            writeExrFile(path, temporary, layers, metadata, text);
         });
     });
 }
@@ -264,12 +266,29 @@ std::vector<std::string> exrLayerNames(const std::string& path) {
 }
 
 void writeExr(const std::string& path, const std::vector<ImageLayer>& layers,
-              const RasterMetadata* metadata) {
+              const RasterMetadata* metadata, const ImageText& text) {
     std::vector<LayerView> views;
     views.reserve(layers.size());
     for (const ImageLayer& layer : layers) views.push_back({layer.name, layer.image});
-    writeExrLayers(path, views, metadata);
+    writeExrLayers(path, views, metadata, text);
 }
+
+namespace imagefile {
+
+ImageText readExrText(const std::string& path) {
+    std::ifstream stream = openForReading(path);
+    return guarded(path, "cannot read EXR file", [&] {
+        Imf::StdIFStream input(stream, path.c_str());
+        Imf::InputFile file(input);
+        ImageText text;
+        for (auto it = file.header().begin(); it != file.header().end(); ++it)
+            if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+                text.emplace_back(it.name(), s->value());
+        return text;
+    });
+}
+
+}  // namespace imagefile
 
 std::optional<RasterMetadata> readExrMetadata(const std::string& path) {
     std::ifstream stream = openForReading(path);

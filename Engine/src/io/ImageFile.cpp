@@ -60,11 +60,19 @@ Image readImage(const std::string& path) {
     failUnknownExtension(path);
 }
 
-void writeImage(const std::string& path, const Image& image) {
+void writeImage(const std::string& path, const Image& image, const ImageText& text) {
     const std::string ext = lowercaseExtension(path);
     static const std::string unnamed;
-    if (ext == ".exr") return writeExrLayers(path, {LayerView{unnamed, image}});
-    if (ext == ".png") return writePng(path, image);
+    if (ext == ".exr") return writeExrLayers(path, {LayerView{unnamed, image}}, nullptr, text);
+    if (ext == ".png") return writePng(path, image, text);
+    failUnknownExtension(path);
+}
+
+ImageText readImageText(const std::string& path) {
+    const std::string ext = lowercaseExtension(path);
+    if (ext == ".exr") return readExrText(path);
+    if (ext == ".png")
+        return guarded(path, "cannot read PNG file", [&] { return readPngText(path); });
     failUnknownExtension(path);
 }
 

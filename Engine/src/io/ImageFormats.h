@@ -45,7 +45,9 @@ struct LayerView {
     const Image& image;
 };
 void writeExrLayers(const std::string& path, const std::vector<LayerView>& layers,
-                    const RasterMetadata* metadata = nullptr);
+                    const RasterMetadata* metadata = nullptr, const ImageText& text = {});
 Image readPng(const std::string& path);
+ImageText readPngText(const std::string& path);
+ImageText readExrText(const std::string& path);
 
 }  // namespace gratin::imagefile

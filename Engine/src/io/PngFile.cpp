@@ -41,9 +41,9 @@ struct PngLayout {
     std::size_t rowBytes = 0;
 };
 
+// The error pointer is the reader's or writer's message buffer (256 bytes).
 void pngError(png_structp png, png_const_charp message) {
-    auto* reader = static_cast<PngReader*>(png_get_error_ptr(png));
-    std::snprintf(reader->message, sizeof reader->message, "%s", message);
+    std::snprintf(static_cast<char*>(png_get_error_ptr(png)), 256, "%s", message);
     png_longjmp(png, 1);
 }
 
@@ -96,7 +96,8 @@ Image readPng(const std::string& path) {
         png_sig_cmp(signature, 0, sizeof signature) != 0)
         fail(path, "not a PNG file");
 
-    reader.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &reader, pngError, pngWarning);
+    reader.png =
+        png_create_read_struct(PNG_LIBPNG_VER_STRING, reader.message, pngError, pngWarning);
     if (reader.png) reader.info = png_create_info_struct(reader.png);
     if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
 
@@ -145,12 +146,80 @@ Image readPng(const std::string& path) {
 
 namespace {
 
+bool pngReadText(PngReader& reader, ImageText& text) {
+    if (setjmp(png_jmpbuf(reader.png))) return false;
+    png_init_io(reader.png, reader.file);
+    png_set_sig_bytes(reader.png, 8);
+    png_read_info(reader.png, reader.info);  // the chunks before the image data
+    png_textp chunks = nullptr;
+    const int count = png_get_text(reader.png, reader.info, &chunks, nullptr);
+    for (int i = 0; i < count; ++i)
+        text.emplace_back(chunks[i].key, std::string(chunks[i].text, chunks[i].compression > 0
+                                                                         ? chunks[i].itxt_length
+                                                                         : chunks[i].text_length));
+    return true;
+}
+
+}  // namespace
+
+ImageText readPngText(const std::string& path) {
+    PngReader reader;
+    reader.file = std::fopen(path.c_str(), "rb");
+    if (!reader.file) fail(path, "cannot open file for reading: " + errnoMessage(errno));
+    png_byte signature[8] = {};
+    if (std::fread(signature, 1, sizeof signature, reader.file) != sizeof signature ||
+        png_sig_cmp(signature, 0, sizeof signature) != 0)
+        fail(path, "not a PNG file");
+    reader.png =
+        png_create_read_struct(PNG_LIBPNG_VER_STRING, reader.message, pngError, pngWarning);
+    if (reader.png) reader.info = png_create_info_struct(reader.png);
+    if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
+    ImageText text;
+    if (!pngReadText(reader, text))
+        fail(path, std::string("cannot read PNG file: ") + reader.message);
+    return text;
+}
+
+namespace {
+
+struct PngWriter {
+    std::FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    char message[256] = {};
+
+    PngWriter() = default;
+    PngWriter(const PngWriter&) = delete;
+    PngWriter& operator=(const PngWriter&) = delete;
+    ~PngWriter() {
+        if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
+        if (file) std::fclose(file);
+    }
+};
+
+// 8-bit sRGB RGBA rows, with the text chunks before the image data (so that readPngText() need
+// not decode the pixels).
+bool pngWriteAll(PngWriter& writer, png_uint_32 width, png_uint_32 height, png_bytepp rows,
+                 png_textp chunks, int chunkCount) {
+    if (setjmp(png_jmpbuf(writer.png))) return false;
+    png_init_io(writer.png, writer.file);
+    png_set_IHDR(writer.png, writer.info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB_gAMA_and_cHRM(writer.png, writer.info, PNG_sRGB_INTENT_PERCEPTUAL);
+    if (chunkCount > 0) png_set_text(writer.png, writer.info, chunks, chunkCount);
+    png_write_info(writer.png, writer.info);
+    png_write_image(writer.png, rows);
+    png_write_end(writer.png, nullptr);
+    return true;
+}
+
 std::uint8_t toByte(float v) {
     if (std::isnan(v)) return 0;
     return std::uint8_t(std::lround(std::clamp(v, 0.f, 1.f) * 255.f));
 }
 
-void writePngFile(const std::string& path, const std::string& temporary, const Image& image) {
+void writePngFile(const std::string& path, const std::string& temporary, const Image& image,
+                  const ImageText& text) {
     std::vector<std::uint8_t> bytes(image.pixels.size());
     for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
         for (std::size_t c = 0; c < 3; ++c) {
@@ -161,18 +230,32 @@ void writePngFile(const std::string& path, const std::string& temporary, const I
         bytes[i + 3] = toByte(image.pixels[i + 3]);
     }
 
-    png_image png = {};
-    png.version = PNG_IMAGE_VERSION;
-    png.width = png_uint_32(image.width);
-    png.height = png_uint_32(image.height);
-    png.format = PNG_FORMAT_RGBA;
+    std::vector<png_bytep> rows(std::size_t(image.height));
+    for (int y = 0; y < image.height; ++y)
+        rows[std::size_t(y)] = bytes.data() + 4 * std::size_t(y) * std::size_t(image.width);
+    std::vector<png_text> chunks(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i].first.empty() || text[i].first.size() > 79)
+            fail(path, "a PNG text key has 1 to 79 characters: '" + text[i].first + "'");
+        chunks[i].compression = PNG_ITXT_COMPRESSION_zTXt;
+        chunks[i].key = const_cast<char*>(text[i].first.c_str());
+        chunks[i].text = const_cast<char*>(text[i].second.c_str());
+        chunks[i].itxt_length = text[i].second.size();
+    }
 
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) fail(path, "cannot create " + temporary + ": " + errnoMessage(errno));
-    const bool written = png_image_write_to_stdio(&png, file, 0, bytes.data(), 0, nullptr) != 0;
-    const int flushError = std::fflush(file) != 0 ? errno : 0;
-    const bool closed = std::fclose(file) == 0;
-    if (!written) fail(path, std::string("cannot write PNG file: ") + png.message);
+    PngWriter writer;
+    writer.file = std::fopen(temporary.c_str(), "wb");
+    if (!writer.file) fail(path, "cannot create " + temporary + ": " + errnoMessage(errno));
+    writer.png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, writer.message, pngError, pngWarning);
+    if (writer.png) writer.info = png_create_info_struct(writer.png);
+    if (!writer.png || !writer.info) fail(path, "cannot initialise libpng");
+    const bool written = pngWriteAll(writer, png_uint_32(image.width), png_uint_32(image.height),
+                                     rows.data(), chunks.data(), int(chunks.size()));
+    const int flushError = std::fflush(writer.file) != 0 ? errno : 0;
+    const bool closed = std::fclose(writer.file) == 0;
+    writer.file = nullptr;
+    if (!written) fail(path, std::string("cannot write PNG file: ") + writer.message);
     if (flushError || !closed)
         fail(path,
              "error writing " + temporary + (flushError ? ": " + errnoMessage(flushError) : ""));
@@ -183,11 +266,12 @@ void writePngFile(const std::string& path, const std::string& temporary, const I
 
 using namespace imagefile;
 
-void writePng(const std::string& path, const Image& image) {
+void writePng(const std::string& path, const Image& image, const ImageText& text) {
     checkImageForWriting(path, image, "");
     guarded(path, "cannot write PNG file", [&] {
-        writeAtomically(
-            path, [&](const std::string& temporary) { writePngFile(path, temporary, image); });
+        writeAtomically(path, [&](const std::string& temporary) {
+            writePngFile(path, temporary, image, text);
+        });
     });
 }
 

@@ -9,7 +9,8 @@ namespace gratin::readers {
  *        subdivider): each step splits every triangle into four and smooths the vertices, so the
  *        count grows by 4^levels. Used to make large meshes from a scan (the large-mesh
  *        benchmark). Texture coordinates and attributes are dropped, normals computed again.
- *        Non-manifold triangles, which OpenMesh cannot hold, are left out.
+ *        Non-manifold triangles, which OpenMesh cannot hold, are left out, and so are the
+ *        vertices no triangle uses: the vertices are renumbered.
  * @throws Error when the mesh cannot be drawn (checkMesh()), or @p levels is not 0 to 6.
  */
 MeshData subdivide(const MeshData& mesh, int levels);

@@ -2,12 +2,19 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gratin/engine/core/Image.h"
 #include "gratin/engine/core/RasterMetadata.h"
 
 namespace gratin {
+
+/** @brief Text an image file carries, as (key, value) pairs: PNG iTXt chunks (before the image
+ *         data, zlib-compressed; read back in order), EXR string attributes (read back sorted
+ *         by key, as OpenEXR keeps them). Gratin's provenance uses keys
+ *         "gratin.*" (Nodes/Provenance.h). */
+using ImageText = std::vector<std::pair<std::string, std::string>>;
 
 /**
  * @brief Reads an image file chosen by extension (.exr or .png, case-insensitive).
@@ -53,7 +60,7 @@ std::vector<std::string> exrLayerNames(const std::string& path);
  *         size, layers of different sizes, duplicate names, or any failure to write.
  */
 void writeExr(const std::string& path, const std::vector<ImageLayer>& layers,
-              const RasterMetadata* metadata = nullptr);
+              const RasterMetadata* metadata = nullptr, const ImageText& text = {});
 
 /**
  * @brief The georeferencing writeExr() stored in a file's header, nullopt when it has none.
@@ -67,10 +74,17 @@ std::optional<RasterMetadata> readExrMetadata(const std::string& path);
  * @brief Writes an 8-bit RGBA PNG: values clamped to [0,1], colour sRGB-encoded. Atomic.
  *        Bytes are rounded to nearest; NaN writes as 0 (alpha included).
  */
-void writePng(const std::string& path, const Image& image);
+void writePng(const std::string& path, const Image& image, const ImageText& text = {});
 
 /** @brief Writes @p image as EXR or PNG depending on the extension of @p path. */
-void writeImage(const std::string& path, const Image& image);
+void writeImage(const std::string& path, const Image& image, const ImageText& text = {});
+
+/**
+ * @brief The text of a PNG (tEXt, zTXt and iTXt chunks before the image data, in file order) or
+ *        EXR file (its string attributes, by key); empty when it has none.
+ * @throws Error naming the file when it is missing, not PNG or EXR, or corrupt.
+ */
+ImageText readImageText(const std::string& path);
 /** @brief The extensions writeImage() accepts, lower case without dots: "exr", "png". */
 const std::vector<std::string>& writableImageExtensions();
 
