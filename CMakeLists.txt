@@ -48,6 +48,8 @@ find_package(GDAL 3.6 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 # OpenMesh's halfedge structure for geometry processing on meshes (curvature; Readers/ only).
 find_package(OpenMesh REQUIRED)
+# SHA-256 of the input files a rendered image records (Nodes/Provenance.cpp).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_subdirectory(Engine)
 add_subdirectory(Readers)

@@ -66,6 +66,7 @@ add_library(GratinEngine SHARED
     src/generic/ShaderHeader.cpp
     src/io/AtomicFile.cpp
     src/io/ExrFile.cpp
+    src/io/FileSettings.cpp
     src/io/ImageFile.cpp
     src/io/LineIndex.cpp
     src/io/NodeFile.cpp

@@ -15,13 +15,15 @@ add_library(GratinNodes SHARED
     VolumeProbe.cpp
     BuiltinNodes.cpp
     Pipeline.cpp
+    Provenance.cpp
 )
 add_library(Gratin::Nodes ALIAS GratinNodes)
 set_target_properties(GratinNodes PROPERTIES OUTPUT_NAME gratin-nodes EXPORT_NAME Nodes)
 target_include_directories(GratinNodes PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # Readers is public: the saver's settings name its GeoTIFF sample types.
-target_link_libraries(GratinNodes PUBLIC Gratin::Engine Gratin::Readers)
+target_link_libraries(GratinNodes PUBLIC Gratin::Engine Gratin::Readers PRIVATE OpenSSL::Crypto)
+target_compile_definitions(GratinNodes PRIVATE GRATIN_VERSION="${PROJECT_VERSION}")
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedGlsl.cmake)
 gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/NodeShaders.h
                   FILES ${CMAKE_CURRENT_SOURCE_DIR}/transferFunction.glsl)

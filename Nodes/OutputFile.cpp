@@ -16,13 +16,14 @@ const std::vector<std::string>& outputFileExtensions() {
 }
 
 void writeOutputFile(const std::string& path, const std::vector<ImageLayer>& layers,
-                     const RasterMetadata* metadata, readers::TiffSamples samples) {
+                     const RasterMetadata* metadata, readers::TiffSamples samples,
+                     const ImageText& text) {
     if (layers.empty()) throw Error("nothing to write", ErrorContext{.file = path});
     const std::string ext = lowercaseExtension(path);
-    if (ext == ".exr") return writeExr(path, layers, metadata);
+    if (ext == ".exr") return writeExr(path, layers, metadata, text);
     if (ext == ".tif" || ext == ".tiff")
         return readers::writeGeoTiff(path, layers.front().image, metadata, samples);
-    if (ext == ".png") return writePng(path, layers.front().image);
+    if (ext == ".png") return writePng(path, layers.front().image, text);
     throw Error("cannot write '" + ext + "' files: write ." + join(outputFileExtensions(), ", ."),
                 ErrorContext{.file = path});
 }

@@ -6,6 +6,7 @@ add_executable(gratin
     cli/InfoCommand.cpp
     cli/CompareCommand.cpp
     cli/NodesCommand.cpp
+    cli/ExtractCommand.cpp
     cli/FrameOutput.cpp
 )
 target_link_libraries(gratin PRIVATE Gratin::Engine Gratin::Nodes)
@@ -23,7 +24,6 @@ add_library(gratin-workbench-ui STATIC
     app/document/Autosave.cpp
     app/document/Document.cpp
     app/document/EditCommands.cpp
-    app/document/FileSettings.cpp
     app/document/GpuContext.cpp
     app/document/TemplateFiles.cpp
     app/graph/GraphItems.cpp

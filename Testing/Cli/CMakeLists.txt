@@ -131,6 +131,20 @@ gratin_cli_test(geotiff-bad-samples 2
     CMD ${gratin} render ${pipelines}/relief-map.gratin --output x.tif --tiff int16
     STDERR "--tiff expects float32, uint8, uint8-gray, got 'int16'")
 
+# Provenance: extract + render and render IMAGE give the same pixels; changed and missing inputs
+# are named.
+add_test(NAME cli.provenance-round-trip
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/statue-curvature.gratin
+                 -DMESH=${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/provenance -P ${CMAKE_CURRENT_SOURCE_DIR}/Provenance.cmake)
+set_tests_properties(cli.provenance-round-trip PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+# Determinism: the same render in two processes is bit for bit the same (EXR, 32-bit floats).
+add_test(NAME cli.two-processes-render-the-same-bits
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin}
+                 "-DPIPELINES=${pipelines}/statue-enhancement.gratin;${pipelines}/volume-dvr.gratin;${pipelines}/flame.gratin"
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/Determinism.cmake)
+set_tests_properties(cli.two-processes-render-the-same-bits PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+
 # The regression check must be able to fail: a changed parameter or size is caught.
 gratin_cli_test(regression-catches-a-change 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin

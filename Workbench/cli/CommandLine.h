@@ -74,5 +74,6 @@ int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
 int runNodes(const std::vector<std::string>& args);
+int runExtract(const std::vector<std::string>& args);
 
 }  // namespace gratin::cli

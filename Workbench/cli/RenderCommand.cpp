@@ -15,14 +15,20 @@
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/OutputFile.h"
+#include "gratin/nodes/Provenance.h"
 
 namespace gratin::cli {
 namespace {
 
 const char* kHelp =
     "usage: gratin render PIPELINE [options]\n"
+    "       gratin render IMAGE [options]\n"
     "\n"
-    "Evaluates PIPELINE headless (EGL, no display needed) and writes one node's outputs.\n"
+    "Evaluates PIPELINE headless (EGL, no display needed) and writes one node's outputs. Every\n"
+    "PNG and EXR written carries its provenance: the pipeline, the --set values, the frame, the\n"
+    "node, Gratin's version, the renderer, and each input file with its SHA-256. Given such an\n"
+    "IMAGE instead, renders it again (same node, port, frame and size unless told otherwise;\n"
+    "default output IMAGE's name with -rerender) and names each input that moved or changed.\n"
     "\n"
     "options:\n"
     "  --node NAME          node to write (default: the pipeline's only node without outgoing\n"
@@ -107,7 +113,7 @@ FrameRange parseFrames(const std::string& text) {
 
 /** Writes one output of @p node (PNG, GeoTIFF), or every output as EXR layers. */
 void writeNodeImage(const Node& node, const std::string& path, int port,
-                    readers::TiffSamples samples) {
+                    readers::TiffSamples samples, const ImageText& provenance) {
     std::vector<ImageLayer> layers;
     if (lowercaseExtension(path) == ".exr") {
         for (int p = 0; p < node.outputCount(); ++p)
@@ -116,7 +122,20 @@ void writeNodeImage(const Node& node, const std::string& path, int port,
     } else {
         layers.push_back({"", gl::readbackImage(*node.outputTexture(port))});
     }
-    nodes::writeOutputFile(path, layers, node.outputMetadata(port), samples);
+    nodes::writeOutputFile(path, layers, node.outputMetadata(port), samples, provenance);
+}
+
+bool isImagePath(const std::string& path) {
+    const std::string ext = lowercaseExtension(path);
+    return ext == ".png" || ext == ".exr";
+}
+
+/** The provenance an image carries; an error naming the image when it has none. */
+nodes::Provenance provenanceOf(const std::string& image) {
+    auto provenance = nodes::Provenance::fromText(readImageText(image));
+    if (!provenance)
+        throw Error(image + " carries no pipeline (only images written by gratin render do)");
+    return *provenance;
 }
 
 }  // namespace
@@ -133,10 +152,19 @@ int runRender(const std::vector<std::string>& rawArgs) {
         if (args.has("--frame") && args.has("--frames"))
             throw Error("use --frame or --frames, not both");
         const std::string pipelinePath = args.positionals().front();
+        // An image written by gratin render stands for its pipeline and how it was rendered.
+        const std::optional<nodes::Provenance> from =
+            isImagePath(pipelinePath) ? std::optional(provenanceOf(pipelinePath)) : std::nullopt;
         const bool sequence = args.has("--frames");
         const std::string stem = std::filesystem::path(pipelinePath).stem().string();
-        const std::string output =
-            args.value("--output").value_or(stem + (sequence ? "-####.png" : ".png"));
+        const std::string defaultOutput =
+            from ? stem + "-rerender" + (sequence ? "-####" : "") + lowercaseExtension(pipelinePath)
+                 : stem + (sequence ? "-####.png" : ".png");
+        const std::string output = args.value("--output").value_or(defaultOutput);
+        namespace fs = std::filesystem;
+        if (from && fs::absolute(output).lexically_normal() ==
+                        fs::absolute(pipelinePath).lexically_normal())
+            throw Error("--output " + output + " would overwrite the image it renders again");
         const bool video = isVideoPath(output);
         const std::string ext = lowercaseExtension(output);
         const bool tiff = ext == ".tif" || ext == ".tiff";
@@ -157,8 +185,18 @@ int runRender(const std::vector<std::string>& rawArgs) {
         // The context first: it must outlive every GL object of the graph.
         auto context = gl::HeadlessContext::create();
         const auto registry = loadNodeTypes();
-        std::unique_ptr<Graph> graph = loadPipeline(pipelinePath, *registry);
-        if (auto sizeText = args.value("--size")) {
+        // Relative paths are the pipeline file's: the one the image was rendered from.
+        const std::string pipelineFile =
+            from ? (from->pipelineFile.empty() ? pipelinePath : from->pipelineFile)
+                 : fs::absolute(pipelinePath).lexically_normal().string();
+        std::unique_ptr<Graph> graph = from ? parsePipeline(from->pipeline, *registry, pipelineFile)
+                                            : loadPipeline(pipelinePath, *registry);
+        if (from)
+            for (const std::string& change : nodes::changedInputs(from->inputs, *graph))
+                std::cerr << "gratin render: " << pipelinePath << ": input " << change << '\n';
+        std::optional<std::string> sizeText = args.value("--size");
+        if (!sizeText && from && !from->size.empty()) sizeText = from->size;
+        if (sizeText) {
             const auto size = parseSize(*sizeText);
             if (!size)
                 throw Error("--size expects WxH, each between 1 and " +
@@ -174,13 +212,17 @@ int runRender(const std::vector<std::string>& rawArgs) {
         }
         for (const std::string& assignment : args.values("--set"))
             applyAssignment(*graph, assignment);
-        Node& target = chooseNode(*graph, args.value("--node"));
+        std::optional<std::string> nodeName = args.value("--node");
+        if (!nodeName && from) nodeName = from->node;
+        Node& target = chooseNode(*graph, nodeName);
         int port = 0;
         if (args.has("--port") && ext == ".exr")
             throw Error(
                 "--port chooses the output of a PNG or video; an EXR holds every output as a "
                 "layer");
-        if (auto portName = args.value("--port")) {
+        std::optional<std::string> portName = args.value("--port");
+        if (!portName && from && !from->port.empty() && ext != ".exr") portName = from->port;
+        if (portName) {
             port = target.outputIndex(*portName);
             if (port < 0)
                 throw Error("--port: node '" + target.name() + "' has no output '" + *portName +
@@ -188,6 +230,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
         }
 
         FrameRange frames{graph->frame(), graph->frame()};
+        if (from) frames = {from->frame, from->frame};
         if (auto f = args.value("--frame"))
             frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
         if (auto f = args.value("--frames")) frames = parseFrames(*f);
@@ -203,6 +246,17 @@ int runRender(const std::vector<std::string>& rawArgs) {
             LogSink sink;
             ~RestoreSink() { setLogSink(std::move(sink)); }
         } restore{previousSink};
+
+        nodes::Provenance provenance;
+        provenance.pipelineFile = pipelineFile;
+        if (from) provenance.assignments = from->assignments;
+        for (const std::string& assignment : args.values("--set"))
+            provenance.assignments.push_back(assignment);
+        provenance.node = target.name();
+        if (ext != ".exr") provenance.port = target.outputNames()[std::size_t(port)];
+        provenance.size = graph->defaultOutputSize().toString();
+        provenance.renderer = context->description();
+        provenance.inputs = nodes::recordInputs(*graph);
 
         int executed = 0;
         std::unique_ptr<VideoEncoder> encoder;
@@ -226,7 +280,10 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 encoder->addFrame(image);
             } else {
                 const std::string path = sequence ? framePath(output, frame) : output;
-                writeNodeImage(target, path, port, samples);
+                // The pipeline as evaluated: a camera framed at this run is part of it.
+                provenance.frame = frame;
+                provenance.pipeline = serializePipeline(*graph);
+                writeNodeImage(target, path, port, samples, provenance.toText());
                 std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
             }
             if (sequence) progress.frameDone(frame);

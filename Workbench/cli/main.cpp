@@ -1,4 +1,4 @@
-// gratin: the headless command-line tool (render, info, compare).
+// gratin: the headless command-line tool (render, info, compare, nodes, extract).
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,6 +12,8 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  render PIPELINE   evaluate a .gratin pipeline headless and write an EXR or PNG image\n"
+    "  render IMAGE      render again the pipeline an image written by gratin render carries\n"
+    "  extract IMAGE     give back the pipeline (and how it was rendered) an image carries\n"
     "  info PIPELINE     list the nodes, ports and parameters of a pipeline\n"
     "  compare A B       compare two images (RMSE, max difference, PSNR) for regression tests\n"
     "  nodes             list the installed node types (built-in, node files, plugins)\n"
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "info") return gratin::cli::runInfo(args);
     if (command == "compare") return gratin::cli::runCompare(args);
     if (command == "nodes") return gratin::cli::runNodes(args);
+    if (command == "extract") return gratin::cli::runExtract(args);
     std::cerr << "gratin: unknown command '" << command << "'\n\n" << kUsage;
     return gratin::cli::kError;
 }

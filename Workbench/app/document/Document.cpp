@@ -4,7 +4,7 @@
 #include <QFileInfo>
 
 #include "document/EditCommands.h"
-#include "document/FileSettings.h"
+#include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"

@@ -5,6 +5,7 @@
 
 #include "gratin/engine/core/Image.h"
 #include "gratin/engine/core/RasterMetadata.h"
+#include "gratin/engine/io/ImageFile.h"
 #include "gratin/readers/GeoTiffWriter.h"
 
 namespace gratin::nodes {
@@ -21,6 +22,7 @@ const std::vector<std::string>& outputFileExtensions();
  */
 void writeOutputFile(const std::string& path, const std::vector<ImageLayer>& layers,
                      const RasterMetadata* metadata,
-                     readers::TiffSamples samples = readers::TiffSamples::Float32);
+                     readers::TiffSamples samples = readers::TiffSamples::Float32,
+                     const ImageText& text = {});
 
 }  // namespace gratin::nodes

@@ -1,12 +1,18 @@
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace gratin {
-class Graph;
-}  // namespace gratin
 
-namespace gratin::workbench {
+class Graph;
+class Node;
+class Setting;
+
+/** @brief Calls @p visit with every non-empty file setting of @p graph's nodes (inside groups
+ *         too) and its node, in the graph's order. */
+void forEachFileSetting(const Graph& graph,
+                        const std::function<void(Node&, const Setting&)>& visit);
 
 /**
  * @brief Rewrites the relative file settings of @p graph's nodes (inside groups too; any node
@@ -18,4 +24,4 @@ void rebaseFileSettings(Graph& graph, const std::string& oldBase, const std::str
 /** @brief Makes the relative file settings of @p graph's nodes absolute, from @p base. */
 void makeFileSettingsAbsolute(Graph& graph, const std::string& base);
 
-}  // namespace gratin::workbench
+}  // namespace gratin

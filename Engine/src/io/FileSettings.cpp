@@ -1,29 +1,33 @@
-#include "document/FileSettings.h"
+#include "gratin/engine/io/FileSettings.h"
 
 #include <filesystem>
-#include <functional>
 
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/GroupNode.h"
 
-namespace gratin::workbench {
+namespace gratin {
 
 namespace fs = std::filesystem;
+
+void forEachFileSetting(const Graph& graph,
+                        const std::function<void(Node&, const Setting&)>& visit) {
+    for (NodeId id : graph.nodeIds()) {
+        Node& n = const_cast<Graph&>(graph).node(id);
+        if (auto* group = dynamic_cast<GroupNode*>(&n)) forEachFileSetting(group->inner(), visit);
+        for (const Setting& s : n.settings())
+            if (s.type() == SettingType::File && !s.text().empty()) visit(n, s);
+    }
+}
 
 namespace {
 
 /** Calls @p change with each relative file setting of the graph (groups too) and its node. */
 void forEachRelativeFile(
     Graph& graph, const std::function<void(Node&, const Setting&, const fs::path&)>& change) {
-    for (NodeId id : graph.nodeIds()) {
-        Node& n = graph.node(id);
-        if (auto* group = dynamic_cast<GroupNode*>(&n)) forEachRelativeFile(group->inner(), change);
-        for (const Setting& s : n.settings()) {
-            if (s.type() != SettingType::File) continue;
-            const fs::path file = s.text();
-            if (!file.empty() && file.is_relative()) change(n, s, file);
-        }
-    }
+    forEachFileSetting(graph, [&](Node& n, const Setting& s) {
+        const fs::path file = s.text();
+        if (file.is_relative()) change(n, s, file);
+    });
 }
 
 }  // namespace
@@ -46,4 +50,4 @@ void makeFileSettingsAbsolute(Graph& graph, const std::string& baseText) {
     });
 }
 
-}  // namespace gratin::workbench
+}  // namespace gratin

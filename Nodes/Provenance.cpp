@@ -1,0 +1,158 @@
+#include "gratin/nodes/Provenance.h"
+
+#include <openssl/evp.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/GroupNode.h"
+#include "gratin/engine/core/Text.h"
+
+namespace gratin::nodes {
+namespace {
+
+constexpr const char* kPrefix = "gratin.";
+
+/** Lines of @p text (no empty last line). */
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+}
+
+std::string joinLines(const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& item : items) out += item + "\n";
+    return out;
+}
+
+/** Calls @p visit with each read file setting of @p graph, its node path and its node. */
+void forEachInput(const Graph& graph, const std::string& prefix,
+                  const std::function<void(const std::string&, const Node&, const Setting&)>& visit) {
+    for (NodeId id : graph.nodeIds()) {
+        const Node& n = graph.node(id);
+        const std::string path = prefix + n.name();
+        if (const auto* group = dynamic_cast<const GroupNode*>(&n))
+            forEachInput(group->inner(), path + "/", visit);
+        for (const Setting& s : n.settings())
+            if (s.type() == SettingType::File && s.fileMode() == FileMode::Read && !s.text().empty())
+                visit(path, n, s);
+    }
+}
+
+}  // namespace
+
+std::string Provenance::gratinVersion() {
+    return GRATIN_VERSION;
+}
+
+ImageText Provenance::toText() const {
+    std::string inputLines;
+    for (const Input& i : inputs) inputLines += i.where + "\t" + i.given + "\t" + i.sha256 + "\n";
+    return {{"gratin.pipeline", pipeline},
+            {"gratin.pipeline-file", pipelineFile},
+            {"gratin.assignments", joinLines(assignments)},
+            {"gratin.frame", std::to_string(frame)},
+            {"gratin.node", node},
+            {"gratin.port", port},
+            {"gratin.size", size},
+            {"gratin.version", version},
+            {"gratin.renderer", renderer},
+            {"gratin.inputs", inputLines}};
+}
+
+std::optional<Provenance> Provenance::fromText(const ImageText& text) {
+    auto field = [&](const char* key) -> const std::string* {
+        for (const auto& [k, v] : text)
+            if (k == std::string(kPrefix) + key) return &v;
+        return nullptr;
+    };
+    const std::string* pipeline = field("pipeline");
+    if (!pipeline) return std::nullopt;
+    Provenance p;
+    p.pipeline = *pipeline;
+    auto get = [&](const char* key) { return field(key) ? *field(key) : std::string(); };
+    p.pipelineFile = get("pipeline-file");
+    p.assignments = lines(get("assignments"));
+    if (!parseInt(get("frame").c_str(), p.frame)) p.frame = 0;
+    p.node = get("node");
+    p.port = get("port");
+    p.size = get("size");
+    p.version = get("version");
+    p.renderer = get("renderer");
+    for (const std::string& line : lines(get("inputs"))) {
+        const auto first = line.find('\t'), last = line.rfind('\t');
+        if (first == std::string::npos || first == last) continue;
+        p.inputs.push_back({line.substr(0, first), line.substr(first + 1, last - first - 1),
+                            line.substr(last + 1)});
+    }
+    return p;
+}
+
+std::string sha256OfFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot read: " + std::string(std::strerror(errno)), ErrorContext{.file = path});
+    std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(),
+                                                                     EVP_MD_CTX_free);
+    if (!context || EVP_DigestInit_ex(context.get(), EVP_sha256(), nullptr) != 1)
+        throw Error("cannot start a SHA-256 digest", ErrorContext{.file = path});
+    std::array<char, 1 << 16> buffer;
+    while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0)
+        EVP_DigestUpdate(context.get(), buffer.data(), std::size_t(in.gcount()));
+    if (in.bad()) throw Error("read error", ErrorContext{.file = path});
+    unsigned char digest[EVP_MAX_MD_SIZE];
+    unsigned int length = 0;
+    EVP_DigestFinal_ex(context.get(), digest, &length);
+    static const char* const kHex = "0123456789abcdef";
+    std::string hex;
+    for (unsigned int i = 0; i < length; ++i) {
+        hex += kHex[digest[i] >> 4];
+        hex += kHex[digest[i] & 15];
+    }
+    return hex;
+}
+
+std::vector<Provenance::Input> recordInputs(const Graph& graph) {
+    std::vector<Provenance::Input> inputs;
+    forEachInput(graph, "", [&](const std::string& path, const Node& n, const Setting& s) {
+        std::string hash = "missing";
+        try {
+            hash = sha256OfFile(n.resolvePath(s.text()));
+        } catch (const Error&) {
+        }
+        inputs.push_back({path + ":" + s.name(), s.text(), hash});
+    });
+    return inputs;
+}
+
+std::vector<std::string> changedInputs(const std::vector<Provenance::Input>& recorded,
+                                       const Graph& graph) {
+    const std::vector<Provenance::Input> now = recordInputs(graph);
+    std::vector<std::string> changes;
+    for (const Provenance::Input& then : recorded) {
+        const auto it = std::find_if(now.begin(), now.end(), [&](const Provenance::Input& i) {
+            return i.where == then.where;
+        });
+        const std::string what = then.where + " '" + then.given + "'";
+        if (it == now.end())
+            changes.push_back(what + ": no longer in the pipeline");
+        else if (it->sha256 == "missing")
+            changes.push_back(what + ": missing now (the image was made from a file of sha256 " +
+                              then.sha256 + ")");
+        else if (it->given != then.given)
+            changes.push_back(what + ": now '" + it->given + "'");
+        else if (it->sha256 != then.sha256)
+            changes.push_back(what + ": changed since the image was made (sha256 " + then.sha256 +
+                              " then, " + it->sha256 + " now)");
+    }
+    return changes;
+}
+
+}  // namespace gratin::nodes

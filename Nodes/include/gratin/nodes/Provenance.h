@@ -1,0 +1,65 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gratin/engine/io/ImageFile.h"
+
+namespace gratin {
+class Graph;
+}  // namespace gratin
+
+namespace gratin::nodes {
+
+/**
+ * @brief What an image needs to be made again, carried in every PNG (iTXt) and EXR (string
+ *        attributes) that `gratin render` writes, under the keys "gratin.*": the scientist's
+ *        figure can be regenerated from the figure itself (`gratin render FIGURE.png`,
+ *        `gratin extract FIGURE.png`).
+ */
+struct Provenance {
+    /** @brief An input file as the pipeline names it, and the SHA-256 of its bytes then. */
+    struct Input {
+        std::string where;   ///< "node:setting", the node's path inside groups ("group/node")
+        std::string given;   ///< the setting's text, as the pipeline gives it
+        std::string sha256;  ///< hex; "missing" when it could not be read
+        bool operator==(const Input&) const = default;
+    };
+
+    std::string pipeline;      ///< serializePipeline() of what was rendered (--set applied)
+    std::string pipelineFile;  ///< its file, absolute: the base of relative paths ("" if none)
+    std::vector<std::string> assignments;  ///< the --set (and --vary) values, as given
+    int frame = 0;
+    std::string node;  ///< the node written
+    std::string port;  ///< its output in a PNG ("" in an EXR: every output is a layer)
+    std::string size;  ///< the default output size, "WxH"
+    std::string version = gratinVersion();
+    std::string renderer;  ///< the GL context's description
+    std::vector<Input> inputs;
+
+    ImageText toText() const;
+    /** @brief The provenance an image's text holds; nullopt without "gratin.pipeline". */
+    static std::optional<Provenance> fromText(const ImageText& text);
+
+    /** @brief Gratin's version, from CMake's project version. */
+    static std::string gratinVersion();
+};
+
+/** @brief Every file setting of @p graph's nodes (FileMode::Read, groups too), as given, with
+ *         the SHA-256 of the file it names now (resolved from each node's base folder). */
+std::vector<Provenance::Input> recordInputs(const Graph& graph);
+
+/**
+ * @brief One line for each input of @p recorded that is not the same in @p graph now: its file
+ *        missing, or changed (another hash), or named otherwise; "" when all are the same.
+ *        Each line names the node, the setting and the file.
+ */
+std::vector<std::string> changedInputs(const std::vector<Provenance::Input>& recorded,
+                                       const Graph& graph);
+
+/** @brief SHA-256 of the file's bytes, in lower-case hex. @throws Error naming the file when it
+ *         cannot be read. */
+std::string sha256OfFile(const std::string& path);
+
+}  // namespace gratin::nodes

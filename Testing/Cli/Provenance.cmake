@@ -1,0 +1,57 @@
+# Provenance: an image written by gratin render gives its pipeline back and renders again to the
+# same pixels; a moved or changed input is named; the same render in two processes is identical.
+#   GRATIN, PIPELINE (an example with a mesh input), MESH (the file it names), DIR (scratch)
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR}/work ${DIR}/elsewhere)
+
+function(run)
+    cmake_parse_arguments(R "" "EXIT;STDERR" "CMD" ${ARGN})
+    if(NOT DEFINED R_EXIT)
+        set(R_EXIT 0)
+    endif()
+    execute_process(COMMAND ${GRATIN} ${R_CMD} WORKING_DIRECTORY ${DIR}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT status EQUAL R_EXIT)
+        message(FATAL_ERROR "gratin ${R_CMD}: exit ${status}, expected ${R_EXIT}\n${out}${err}")
+    endif()
+    if(DEFINED R_STDERR AND NOT err MATCHES "${R_STDERR}")
+        message(FATAL_ERROR "gratin ${R_CMD}: stderr does not match '${R_STDERR}':\n${err}")
+    endif()
+    set(last_stderr "${err}" PARENT_SCOPE)
+endfunction()
+
+function(same a b)
+    run(CMD compare ${a} ${b} --threshold 0 --max-outliers 0)
+endfunction()
+
+# The pipeline and its mesh copied, so that the mesh can be changed; a --set to record.
+file(COPY ${MESH} DESTINATION ${DIR}/work)
+get_filename_component(mesh_name ${MESH} NAME)
+file(READ ${PIPELINE} text)
+string(REGEX REPLACE "mesh=\"[^\"]*\"" "mesh=\"${mesh_name}\"" text "${text}")
+file(WRITE ${DIR}/work/figure.gratin "${text}")
+foreach(ext png exr)
+    run(CMD render work/figure.gratin --set statue.saturation=0.4 --output fig.${ext})
+    # extract: the text, and a pipeline file elsewhere whose paths still reach the mesh
+    run(CMD extract fig.${ext} STDERR "--set statue.saturation=0.4.*input statue:mesh '${mesh_name}' sha256 [0-9a-f]+")
+    run(CMD extract fig.${ext} -o elsewhere/again-${ext}.gratin)
+    run(CMD render elsewhere/again-${ext}.gratin --output again.${ext})
+    same(fig.${ext} again.${ext})
+    # render IMAGE: the same node, size and frame, written beside it, never over it
+    run(CMD render fig.${ext})
+    same(fig.${ext} fig-rerender.${ext})
+    run(CMD render fig.${ext} --output fig.${ext} EXIT 2 STDERR "would overwrite the image")
+endforeach()
+# The --set is part of the pipeline recorded: without it the picture differs.
+run(CMD render work/figure.gratin --output plain.png)
+run(CMD compare fig.png plain.png --threshold 0 --max-outliers 0 EXIT 1)
+# A changed input is named, with both hashes; a missing one too, and the render then fails.
+file(APPEND ${DIR}/work/${mesh_name} "\n")
+run(CMD render fig.png --output changed.png
+    STDERR "input statue:mesh '${mesh_name}': changed since the image was made \\(sha256 [0-9a-f]+ then, [0-9a-f]+ now\\)")
+file(REMOVE ${DIR}/work/${mesh_name})
+run(CMD render fig.png --output gone.png EXIT 2 STDERR "input statue:mesh '${mesh_name}': missing now")
+# An image that gratin render did not write (compare's difference image) carries nothing.
+run(CMD compare fig.png plain.png --diff diff.png EXIT 1)
+run(CMD render diff.png EXIT 2 STDERR "diff.png carries no pipeline")
+run(CMD extract diff.png EXIT 2 STDERR "diff.png carries no pipeline")
