@@ -34,15 +34,17 @@ std::string joinLines(const std::vector<std::string>& items) {
 }
 
 /** Calls @p visit with each read file setting of @p graph, its node path and its node. */
-void forEachInput(const Graph& graph, const std::string& prefix,
-                  const std::function<void(const std::string&, const Node&, const Setting&)>& visit) {
+void forEachInput(
+    const Graph& graph, const std::string& prefix,
+    const std::function<void(const std::string&, const Node&, const Setting&)>& visit) {
     for (NodeId id : graph.nodeIds()) {
         const Node& n = graph.node(id);
         const std::string path = prefix + n.name();
         if (const auto* group = dynamic_cast<const GroupNode*>(&n))
             forEachInput(group->inner(), path + "/", visit);
         for (const Setting& s : n.settings())
-            if (s.type() == SettingType::File && s.fileMode() == FileMode::Read && !s.text().empty())
+            if (s.type() == SettingType::File && s.fileMode() == FileMode::Read &&
+                !s.text().empty())
                 visit(path, n, s);
     }
 }
@@ -59,6 +61,7 @@ ImageText Provenance::toText() const {
     return {{"gratin.pipeline", pipeline},
             {"gratin.pipeline-file", pipelineFile},
             {"gratin.assignments", joinLines(assignments)},
+            {"gratin.sweep", joinLines(sweep)},
             {"gratin.frame", std::to_string(frame)},
             {"gratin.node", node},
             {"gratin.port", port},
@@ -81,6 +84,7 @@ std::optional<Provenance> Provenance::fromText(const ImageText& text) {
     auto get = [&](const char* key) { return field(key) ? *field(key) : std::string(); };
     p.pipelineFile = get("pipeline-file");
     p.assignments = lines(get("assignments"));
+    p.sweep = lines(get("sweep"));
     if (!parseInt(get("frame").c_str(), p.frame)) p.frame = 0;
     p.node = get("node");
     p.port = get("port");
@@ -98,9 +102,11 @@ std::optional<Provenance> Provenance::fromText(const ImageText& text) {
 
 std::string sha256OfFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot read: " + std::string(std::strerror(errno)), ErrorContext{.file = path});
+    if (!in)
+        throw Error("cannot read: " + std::string(std::strerror(errno)),
+                    ErrorContext{.file = path});
     std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(),
-                                                                     EVP_MD_CTX_free);
+                                                                    EVP_MD_CTX_free);
     if (!context || EVP_DigestInit_ex(context.get(), EVP_sha256(), nullptr) != 1)
         throw Error("cannot start a SHA-256 digest", ErrorContext{.file = path});
     std::array<char, 1 << 16> buffer;

@@ -8,8 +8,12 @@ add_executable(gratin
     cli/NodesCommand.cpp
     cli/ExtractCommand.cpp
     cli/FrameOutput.cpp
+    cli/Sweep.cpp
+    cli/ContactSheet.cpp
 )
-target_link_libraries(gratin PRIVATE Gratin::Engine Gratin::Nodes)
+# FreeType renders the contact sheets' labels (with Debian's DejaVu fonts).
+find_package(Freetype REQUIRED)
+target_link_libraries(gratin PRIVATE Gratin::Engine Gratin::Nodes Freetype::Freetype)
 install(TARGETS gratin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_dependencies(gratin gratin-filters)
 

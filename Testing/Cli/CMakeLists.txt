@@ -138,6 +138,11 @@ add_test(NAME cli.provenance-round-trip
                  -DMESH=${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/provenance -P ${CMAKE_CURRENT_SOURCE_DIR}/Provenance.cmake)
 set_tests_properties(cli.provenance-round-trip PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+# Parameter sweeps and contact sheets.
+add_test(NAME cli.sweep-and-sheet
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/Sweep.cmake)
+set_tests_properties(cli.sweep-and-sheet PROPERTIES LABELS "cli;gl" TIMEOUT 120)
 # Determinism: the same render in two processes is bit for bit the same (EXR, 32-bit floats).
 add_test(NAME cli.two-processes-render-the-same-bits
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin}
@@ -204,7 +209,7 @@ add_test(NAME cli.sequence-frame-matches-single-render
 set_tests_properties(cli.sequence-frame-matches-single-render PROPERTIES LABELS "cli;gl")
 gratin_cli_test(render-frames-progress 0
     CMD ${gratin} render ${pipelines}/flame.gratin --frames 3-5 --size 32x48 --output "progress-##.png"
-    STDOUT "progress-03.png\n.*progress-04.png\n.*progress-05.png" STDERR "frame 5 \\(3/3\\)")
+    STDOUT "progress-03.png\n.*progress-04.png\n.*progress-05.png" STDERR "frame 5 \\(3/3, [0-9]+ s left\\)")
 gratin_cli_test(render-frames-bad-range 2 CMD ${gratin} render ${pipelines}/flame.gratin --frames 9-2
     STDERR "--frames 9-2: the last frame is before the first")
 gratin_cli_test(render-frame-and-frames 2 CMD ${gratin} render ${pipelines}/flame.gratin --frame 1 --frames 1-2

@@ -91,16 +91,22 @@ void VideoEncoder::finish() {
 
 Progress::Progress(int total) : m_total(total), m_terminal(::isatty(STDERR_FILENO) == 1) {}
 
-void Progress::frameDone(int frame) {
+void Progress::done(const std::string& what) {
     ++m_done;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    const double left = elapsed / m_done * (m_total - m_done);
     if (!m_terminal) {
-        std::fprintf(stderr, "frame %d (%d/%d)\n", frame, m_done, m_total);
+        std::fprintf(stderr, "%s (%d/%d, %.0f s left)\n", what.c_str(), m_done, m_total, left);
         return;
     }
     constexpr int kWidth = 40;
     const int filled = m_total > 0 ? m_done * kWidth / m_total : kWidth;
-    std::fprintf(stderr, "\r[%s%s] %d/%d frame %d", std::string(std::size_t(filled), '#').c_str(),
-                 std::string(std::size_t(kWidth - filled), '.').c_str(), m_done, m_total, frame);
+    // Padded, so that a shorter line covers the one before.
+    std::fprintf(stderr, "\r[%s%s] %d/%d, %.0f s left: %-40.40s",
+                 std::string(std::size_t(filled), '#').c_str(),
+                 std::string(std::size_t(kWidth - filled), '.').c_str(), m_done, m_total, left,
+                 what.c_str());
     std::fflush(stderr);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -38,19 +39,22 @@ private:
 };
 
 /**
- * @brief Frame progress on standard error: a bar redrawn in place on a terminal, one plain line
- *        per frame otherwise (logs, CI).
+ * @brief Progress of a batch (frames, variants) on standard error, with the time left at the
+ *        pace so far: a bar redrawn in place on a terminal, one plain line per image otherwise
+ *        (logs, CI).
  */
 class Progress {
 public:
     explicit Progress(int total);
-    void frameDone(int frame);
+    /** @brief One more image done; @p what names it ("frame 12, gain=0.5"). */
+    void done(const std::string& what);
     void finish();
 
 private:
     int m_total;
     int m_done = 0;
     bool m_terminal;
+    std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
 };
 
 }  // namespace gratin::cli

@@ -4,7 +4,9 @@
 #include <iostream>
 
 #include "CommandLine.h"
+#include "ContactSheet.h"
 #include "FrameOutput.h"
+#include "Sweep.h"
 #include "gratin/engine/core/Assignment.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Grouping.h"
@@ -57,7 +59,18 @@ const char* kHelp =
     "  --set NODE:SETTING=VALUE\n"
     "                       change a setting (see gratin info): --set statue:mesh=other.ply;\n"
     "                       a relative file is relative to the current directory\n"
-    "  --help               this text\n";
+    "  --vary NODE.PARAM=A,B,C\n"
+    "                       render every combination of the values of each --vary (also\n"
+    "                       NODE:SETTING; START:STOP:COUNT for COUNT evenly spaced numbers, as\n"
+    "                       0:1:5); each image's name carries its values: out-freq-2-gain-0.5.png\n"
+    "  --sheet SHEET.png    also lay the sweep out in a labelled grid: the first --vary along\n"
+    "                       the rows, the others down the columns (one sheet per frame)\n"
+    "  --resume             skip images that already exist (they are written atomically, so an\n"
+    "                       existing one is complete)\n"
+    "  --help               this text\n"
+    "\n"
+    "A frame or variant that fails does not stop the others: they are listed at the end, and\n"
+    "the exit status is 2.\n";
 
 /** NODE.PARAM=VALUE sets a parameter, NODE:SETTING=VALUE a setting. */
 void applyAssignment(Graph& graph, const std::string& assignment) {
@@ -135,6 +148,13 @@ nodes::Provenance provenanceOf(const std::string& image) {
     auto provenance = nodes::Provenance::fromText(readImageText(image));
     if (!provenance)
         throw Error(image + " carries no pipeline (only images written by gratin render do)");
+    if (!provenance->sweep.empty()) {
+        std::string again;
+        for (const std::string& vary : provenance->sweep) again += " --vary '" + vary + "'";
+        throw Error(image + " is a contact sheet: run its sweep again with gratin render " +
+                    provenance->pipelineFile + again +
+                    " --sheet SHEET.png (or render one of its images)");
+    }
     return *provenance;
 }
 
@@ -144,8 +164,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
     const CommandSpec spec{"render",
                            kHelp,
                            {"--node", "--output", "--port", "--size", "--set", "--frame",
-                            "--frames", "--fps", "--tiff"},
-                           {},
+                            "--frames", "--fps", "--tiff", "--vary", "--sheet"},
+                           {"--resume"},
                            1,
                            "one PIPELINE file"};
     return runCommand(spec, rawArgs, [](const Arguments& args) {
@@ -258,44 +278,117 @@ int runRender(const std::vector<std::string>& rawArgs) {
         provenance.renderer = context->description();
         provenance.inputs = nodes::recordInputs(*graph);
 
+        // A sweep: every combination of the --vary values, each written under its own name.
+        std::vector<Variation> variations;
+        for (const std::string& text : args.values("--vary"))
+            variations.push_back(parseVariation(text));
+        const std::optional<std::string> sheetPath = args.value("--sheet");
+        if (!variations.empty() && video)
+            throw Error("a sweep (--vary) writes images, not a video");
+        if (sheetPath && variations.empty()) throw Error("--sheet lays out the images of --vary");
+        if (sheetPath && lowercaseExtension(*sheetPath) != ".png")
+            throw Error("--sheet writes a .png, got '" + *sheetPath + "'");
+        const bool resume = args.has("--resume");
+        const auto choices = combinations(variations);
+        std::vector<bool> noted(variations.size(), false);
+
         int executed = 0;
+        std::vector<std::string> failures;
         std::unique_ptr<VideoEncoder> encoder;
-        Progress progress(frames.last - frames.first + 1);
+        Progress progress(int(std::size_t(frames.last - frames.first + 1) * choices.size()));
+        const bool showProgress = sequence || choices.size() > 1;
         for (; frame <= frames.last; ++frame) {
-            graph->setFrame(frame);
-            const EvaluationStats stats = graph->evaluate();
-            executed += stats.executed;
-            // A batch render must not pass a broken image off as a result.
-            if (stats.failed > 0)
-                throw Error("frame " + std::to_string(frame) + ": " + std::to_string(stats.failed) +
-                            " node(s) failed; nothing written for this frame");
-            for (int p = 0; p < target.outputCount(); ++p)
-                if (!target.outputTexture(p))
-                    throw Error("node '" + target.name() + "' produced no image");
-            if (video) {
-                const Image image = gl::readbackImage(*target.outputTexture(port));
-                if (!encoder)
-                    encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
-                                                             graph->timeline().fps);
-                encoder->addFrame(image);
-            } else {
-                const std::string path = sequence ? framePath(output, frame) : output;
-                // The pipeline as evaluated: a camera framed at this run is part of it.
-                provenance.frame = frame;
-                provenance.pipeline = serializePipeline(*graph);
-                writeNodeImage(target, path, port, samples, provenance.toText());
-                std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
+            std::vector<Image> cells;
+            std::vector<std::string> labels;
+            for (const auto& choice : choices) {
+                const std::string path =
+                    variantPath(sequence ? framePath(output, frame) : output, variations, choice);
+                const std::string what = (sequence ? "frame " + std::to_string(frame) : "") +
+                                         (sequence && !variations.empty() ? ", " : "") +
+                                         label(variations, choice);
+                labels.push_back(label(variations, choice, "\n"));
+                try {
+                    // Written atomically: an existing file is a complete one.
+                    if (resume && !video && std::filesystem::exists(path)) {
+                        if (sheetPath) cells.push_back(readImage(path));
+                        if (showProgress) progress.done(what + " (already there)");
+                        continue;
+                    }
+                    const std::vector<std::string> set = assignments(variations, choice);
+                    for (std::size_t i = 0; i < set.size(); ++i) {
+                        const auto eq = set[i].find('=');
+                        if (assign(*graph, set[i].substr(0, eq), set[i].substr(eq + 1)) &&
+                            !noted[i])
+                            std::cerr << "gratin render: note: --vary " << variations[i].target
+                                      << " replaces its keyframes\n";
+                        noted[i] = true;
+                    }
+                    graph->setFrame(frame);
+                    const EvaluationStats stats = graph->evaluate();
+                    executed += stats.executed;
+                    // A batch render must not pass a broken image off as a result.
+                    if (stats.failed > 0)
+                        throw Error(std::to_string(stats.failed) +
+                                    " node(s) failed; nothing written for this frame");
+                    for (int p = 0; p < target.outputCount(); ++p)
+                        if (!target.outputTexture(p))
+                            throw Error("node '" + target.name() + "' produced no image");
+                    if (video) {
+                        const Image image = gl::readbackImage(*target.outputTexture(port));
+                        if (!encoder)
+                            encoder = std::make_unique<VideoEncoder>(
+                                output, image.width, image.height, graph->timeline().fps);
+                        encoder->addFrame(image);
+                    } else {
+                        // The pipeline as evaluated: a camera framed at this run is part of it.
+                        nodes::Provenance variant = provenance;
+                        variant.frame = frame;
+                        variant.pipeline = serializePipeline(*graph);
+                        variant.assignments.insert(variant.assignments.end(), set.begin(),
+                                                   set.end());
+                        writeNodeImage(target, path, port, samples, variant.toText());
+                        std::cout << std::filesystem::absolute(path).lexically_normal().string()
+                                  << '\n';
+                        if (sheetPath)
+                            cells.push_back(gl::readbackImage(*target.outputTexture(port)));
+                    }
+                } catch (const Error& e) {
+                    // A video cannot skip a frame; images go on with the next one.
+                    if (video) throw Error("frame " + std::to_string(frame) + ": " + e.message());
+                    failures.push_back((what.empty() ? "frame " + std::to_string(frame) : what) +
+                                       ": " + e.message());
+                    if (sheetPath) cells.emplace_back(1, 1);  // an empty cell keeps the grid
+                }
+                if (showProgress) progress.done(what);
             }
-            if (sequence) progress.frameDone(frame);
+            if (sheetPath) {
+                const std::string sheet = sequence ? framePath(*sheetPath, frame) : *sheetPath;
+                // The sheet records the pipeline before the sweep and the sweep itself.
+                nodes::Provenance whole = provenance;
+                whole.frame = frame;
+                whole.pipeline = serializePipeline(*graph);
+                for (const std::string& text : args.values("--vary")) whole.sweep.push_back(text);
+                writePng(sheet, contactSheet(cells, labels, int(variations.front().values.size())),
+                         whole.toText());
+                std::cout << std::filesystem::absolute(sheet).lexically_normal().string() << '\n';
+            }
         }
-        if (sequence) progress.finish();
+        if (showProgress) progress.finish();
         if (encoder) {
             encoder->finish();
             std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
         }
         std::cerr << "rendered node '" << target.name() << "' (" << target.outputSize().toString()
-                  << ", " << (frames.last - frames.first + 1) << " frame(s), " << executed
-                  << " node runs) with " << context->description() << '\n';
+                  << ", " << (frames.last - frames.first + 1) << " frame(s)"
+                  << (choices.size() > 1 ? ", " + std::to_string(choices.size()) + " variants" : "")
+                  << ", " << executed << " node runs) with " << context->description() << '\n';
+        if (!failures.empty()) {
+            std::cerr << "gratin render: " << failures.size() << " of "
+                      << std::size_t(frames.last - frames.first + 1) * choices.size()
+                      << " image(s) failed:\n";
+            for (const std::string& failure : failures) std::cerr << "  " << failure << '\n';
+            return kError;
+        }
         return kSuccess;
     });
 }

@@ -4,13 +4,13 @@
 #include <QFileInfo>
 
 #include "document/EditCommands.h"
-#include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
+#include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/PipelineFile.h"
 
 namespace gratin::workbench {

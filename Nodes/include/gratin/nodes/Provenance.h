@@ -29,7 +29,8 @@ struct Provenance {
 
     std::string pipeline;      ///< serializePipeline() of what was rendered (--set applied)
     std::string pipelineFile;  ///< its file, absolute: the base of relative paths ("" if none)
-    std::vector<std::string> assignments;  ///< the --set (and --vary) values, as given
+    std::vector<std::string> assignments;  ///< the --set values, and a variant's --vary values
+    std::vector<std::string> sweep;        ///< a contact sheet's --vary options ("" otherwise)
     int frame = 0;
     std::string node;  ///< the node written
     std::string port;  ///< its output in a PNG ("" in an EXR: every output is a layer)
