@@ -67,7 +67,7 @@ configure_package_config_file(cmake/GratinConfig.cmake.in ${CMAKE_BINARY_DIR}/Gr
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/GratinConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/GratinConfig.cmake ${CMAKE_BINARY_DIR}/GratinConfigVersion.cmake
-              cmake/GratinPlugin.cmake
+              cmake/GratinPlugin.cmake cmake/GratinImageTest.cmake cmake/GratinImageTestRun.cmake
         DESTINATION ${GRATIN_CMAKE_DIR})
 
 if(GRATIN_BUILD_TESTS)

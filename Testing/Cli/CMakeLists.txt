@@ -131,6 +131,17 @@ gratin_cli_test(geotiff-bad-samples 2
     CMD ${gratin} render ${pipelines}/relief-map.gratin --output x.tif --tiff int16
     STDERR "--tiff expects float32, uint8, uint8-gray, got 'int16'")
 
+# compare's own thresholds: the largest difference and the channels' means fail on their own.
+gratin_cli_test(compare-max-fails 1
+    CMD ${gratin} compare ${baselines}/blend.png ${baselines}/blend-wipe.png --threshold 1 --max 0.4
+    STDOUT "channel B  RMSE 0.095[0-9]*  mean 0.063[0-9]*  max 0.498.*FAIL \\(a difference of 0.498[0-9]* > 0.4\\)")
+gratin_cli_test(compare-mean-fails 1
+    CMD ${gratin} compare ${baselines}/blend.png ${baselines}/blend-wipe.png --threshold 1 --mean 0.1
+    STDOUT "FAIL \\(a channel's mean difference 0.129[0-9]* > 0.1\\)")
+gratin_cli_test(compare-loose-limits-pass 0
+    CMD ${gratin} compare ${baselines}/blend.png ${baselines}/blend-wipe.png --threshold 1 --max 0.5
+        --mean 0.2 STDOUT "PASS \\(every channel's RMSE <= 1, differences <= 0.5, means <= 0.2\\)")
+
 # Provenance: extract + render and render IMAGE give the same pixels; changed and missing inputs
 # are named.
 add_test(NAME cli.provenance-round-trip
@@ -256,6 +267,13 @@ add_test(NAME package.out-of-tree-plugin
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package/plugin -DGRATIN=${gratin}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/OutOfTreePlugin.cmake)
 set_tests_properties(package.out-of-tree-plugin PROPERTIES LABELS "package;gl" TIMEOUT 300
+                     FIXTURES_REQUIRED package)
+# A user's own image tests (gratin_add_image_test), out of tree against the installed package.
+add_test(NAME package.user-image-tests
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${package_prefix} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package/image-tests
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/UserImageTests.cmake)
+set_tests_properties(package.user-image-tests PROPERTIES LABELS "package;gl" TIMEOUT 300
                      FIXTURES_REQUIRED package)
 # gratin_example(cxx|python NAME BASELINE [STDOUT regex] ARGS ...): Examples/Cxx/NAME built
 # against the installed package, or Examples/Python/NAME.py run against the installed module;

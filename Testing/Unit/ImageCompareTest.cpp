@@ -127,5 +127,27 @@ TEST(ImageCompare, DifferenceImage) {
     EXPECT_EQ(differenceImage(a, b).pixel(1, 0)[0], 0.5f);
 }
 
+TEST(ImageCompare, AMaskLimitsTheComparisonAndEveryChannelHasItsMeanAndMax) {
+    Image a(4, 2), b(4, 2), mask(4, 2);
+    for (float& v : a.pixels) v = 0.5f;
+    b = a;
+    b.pixel(3, 1)[1] = 0.9f;  // one green component far off, outside the mask
+    b.pixel(0, 0)[0] = 0.6f;  // one red component a little off, inside it
+    for (int x = 0; x < 3; ++x) mask.pixel(x, 0)[0] = mask.pixel(x, 1)[0] = 1.f;
+    const ImageDifference all = compareImages(a, b);
+    EXPECT_EQ(all.pixels, 8);
+    EXPECT_NEAR(all.channelMax[1], 0.4, 1e-6);
+    EXPECT_NEAR(all.channelMean[0], 0.1 / 8, 1e-6);
+    const ImageDifference masked = compareImages(a, b, kDefaultOutlierThreshold, &mask);
+    EXPECT_EQ(masked.pixels, 6);
+    EXPECT_EQ(masked.channelMax[1], 0.0) << "the green difference is outside the mask";
+    EXPECT_EQ(masked.outliers, 0);
+    EXPECT_NEAR(masked.channelMax[0], 0.1, 1e-6);
+    EXPECT_NEAR(masked.channelMean[0], 0.1 / 6, 1e-6);
+    EXPECT_NEAR(masked.maxAbs, 0.1, 1e-6);
+    const Image small(2, 2);
+    EXPECT_THROW(compareImages(a, b, kDefaultOutlierThreshold, &small), Error);
+}
+
 }  // namespace
 }  // namespace gratin

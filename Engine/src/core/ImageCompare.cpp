@@ -52,20 +52,31 @@ double ImageDifference::worstChannelRmse() const {
     return *std::max_element(channelRmse.begin(), channelRmse.end());
 }
 
-ImageDifference compareImages(const Image& a, const Image& b, double outlierThreshold) {
+ImageDifference compareImages(const Image& a, const Image& b, double outlierThreshold,
+                              const Image* mask) {
     checkComparable(a, b);
+    if (mask) checkComparable(a, *mask);
     ImageDifference result;
-    double sumOfSquares = 0.0;
-    std::array<double, 4> channelSums{};
+    double sumOfSquares = 0.0, sum = 0.0;
+    std::array<double, 4> channelSums{}, channelAbs{};
     for (int y = 0; y < a.height; ++y) {
         const float* pa = a.pixel(0, y);
         const float* pb = b.pixel(0, y);
         for (int x = 0; x < a.width; ++x) {
+            if (mask && !(mask->pixel(x, y)[0] > 0.5f)) {
+                pa += 4;
+                pb += 4;
+                continue;
+            }
+            ++result.pixels;
             bool outlier = false;
             for (int c = 0; c < 4; ++c, ++pa, ++pb) {
                 const double d = componentDifference(*pa, *pb);
                 sumOfSquares += d * d;
+                sum += d;
                 channelSums[std::size_t(c)] += d * d;
+                channelAbs[std::size_t(c)] += d;
+                result.channelMax[std::size_t(c)] = std::max(result.channelMax[std::size_t(c)], d);
                 outlier = outlier || d > outlierThreshold;
                 // Strictly greater: the first pixel in reading order wins ties.
                 if (d > result.maxAbs) {
@@ -78,10 +89,13 @@ ImageDifference compareImages(const Image& a, const Image& b, double outlierThre
             result.outliers += outlier ? 1 : 0;
         }
     }
-    const double count = double(a.pixels.size());
+    const double count = 4.0 * result.pixels;
     result.rmse = count > 0 ? std::sqrt(sumOfSquares / count) : 0.0;
-    for (std::size_t c = 0; c < 4; ++c)
+    result.mean = count > 0 ? sum / count : 0.0;
+    for (std::size_t c = 0; c < 4; ++c) {
         result.channelRmse[c] = count > 0 ? std::sqrt(channelSums[c] / (count / 4)) : 0.0;
+        result.channelMean[c] = count > 0 ? channelAbs[c] / (count / 4) : 0.0;
+    }
     result.psnr = result.rmse > 0 ? 20.0 * std::log10(1.0 / result.rmse)
                                   : std::numeric_limits<double>::infinity();
     return result;
