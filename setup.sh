@@ -11,7 +11,7 @@ PACKAGES=(
     cmake ninja-build g++ pkg-config
     libepoxy-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 mesa-utils
     libglm-dev libeigen3-dev libpugixml-dev libopenexr-dev libpng-dev zlib1g-dev
-    libvtk9-dev libgdal-dev gdal-bin libssl-dev libfreetype-dev
+    libvtk9-dev libgdal-dev gdal-bin libssl-dev libfreetype-dev libopenmpi-dev openmpi-bin
     libopenmesh-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
     libgtest-dev libbenchmark-dev xvfb xauth ffmpeg clang-format
     pybind11-dev python3-dev python3-numpy python3-pytest python3-vtk9 python3-matplotlib

@@ -10,10 +10,19 @@ add_executable(gratin
     cli/FrameOutput.cpp
     cli/Sweep.cpp
     cli/ContactSheet.cpp
+    cli/Distribution.cpp
 )
 # FreeType renders the contact sheets' labels (with Debian's DejaVu fonts).
 find_package(Freetype REQUIRED)
 target_link_libraries(gratin PRIVATE Gratin::Engine Gratin::Nodes Freetype::Freetype)
+# Open MPI (Debian's libopenmpi-dev) splits batch renders between the ranks of mpirun.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+    target_link_libraries(gratin PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(gratin PRIVATE GRATIN_HAVE_MPI)
+else()
+    message(WARNING "MPI not found: gratin render will not split work under mpirun (install libopenmpi-dev)")
+endif()
 install(TARGETS gratin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_dependencies(gratin gratin-filters)
 

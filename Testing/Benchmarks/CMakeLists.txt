@@ -48,6 +48,17 @@ target_link_libraries(gratin-bench-terrain PRIVATE gratin-test-support Gratin::R
 target_compile_definitions(gratin-bench-terrain PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 
+# Batch rendering over processes (mpirun ranks) against llvmpipe's own threads.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+    add_executable(gratin-bench-batch BatchBenchmark.cpp)
+    target_link_libraries(gratin-bench-batch PRIVATE benchmark::benchmark)
+    target_compile_definitions(gratin-bench-batch PRIVATE
+        GRATIN_EXECUTABLE="$<TARGET_FILE:gratin>" GRATIN_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+        GRATIN_FLAME="${CMAKE_SOURCE_DIR}/Examples/pipelines/flame.gratin")
+    add_dependencies(gratin-bench-batch gratin)
+endif()
+
 # gratin_benchmark_smoke(NAME LABELS COMMAND...): one run through RunSmoke.cmake, which fails on
 # an error reported by a benchmark or on a run of no benchmark at all.
 function(gratin_benchmark_smoke name labels)
@@ -63,6 +74,10 @@ gratin_benchmark_smoke(scheduling.smoke benchmark
     $<TARGET_FILE:gratin-bench-scheduling> --benchmark_min_time=0.01)
 gratin_benchmark_smoke(terrain.smoke benchmark
     $<TARGET_FILE:gratin-bench-terrain> --benchmark_min_time=0 --benchmark_filter=/0/)
+if(TARGET gratin-bench-batch)
+    gratin_benchmark_smoke(batch.smoke "benchmark;gl"
+        $<TARGET_FILE:gratin-bench-batch> --frames=2 --size=32x48)
+endif()
 gratin_benchmark_smoke(pipeline.smoke benchmark
     $<TARGET_FILE:gratin-bench-pipeline> --benchmark_min_time=0 --benchmark_filter=/64/)
 # The smoke check can fail: a filter that matches nothing is a failure, not a pass.

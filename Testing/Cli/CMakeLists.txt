@@ -154,6 +154,15 @@ add_test(NAME cli.sweep-and-sheet
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/Sweep.cmake)
 set_tests_properties(cli.sweep-and-sheet PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+# Distribution: mpirun ranks and job-array shards write what one process writes.
+find_package(MPI COMPONENTS CXX)
+add_test(NAME cli.distributed-renders-equal-the-single-one
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/flame.gratin
+                 "-DMPIEXEC=$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>"
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/distribution
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/Distribution.cmake)
+set_tests_properties(cli.distributed-renders-equal-the-single-one PROPERTIES LABELS "cli;gl"
+                     TIMEOUT 180)
 # Determinism: the same render in two processes is bit for bit the same (EXR, 32-bit floats).
 add_test(NAME cli.two-processes-render-the-same-bits
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin}

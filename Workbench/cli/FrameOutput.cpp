@@ -91,8 +91,8 @@ void VideoEncoder::finish() {
 
 Progress::Progress(int total) : m_total(total), m_terminal(::isatty(STDERR_FILENO) == 1) {}
 
-void Progress::done(const std::string& what) {
-    ++m_done;
+void Progress::done(const std::string& what, int count) {
+    m_done += count;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
     const double left = elapsed / m_done * (m_total - m_done);

@@ -46,8 +46,9 @@ private:
 class Progress {
 public:
     explicit Progress(int total);
-    /** @brief One more image done; @p what names it ("frame 12, gain=0.5"). */
-    void done(const std::string& what);
+    /** @brief @p count more images done (every rank's, in a distributed render); @p what names
+     *         one ("frame 12, gain=0.5"). */
+    void done(const std::string& what, int count = 1);
     void finish();
 
 private:

@@ -5,6 +5,7 @@
 
 #include "CommandLine.h"
 #include "ContactSheet.h"
+#include "Distribution.h"
 #include "FrameOutput.h"
 #include "Sweep.h"
 #include "gratin/engine/core/Assignment.h"
@@ -67,6 +68,11 @@ const char* kHelp =
     "                       the rows, the others down the columns (one sheet per frame)\n"
     "  --resume             skip images that already exist (they are written atomically, so an\n"
     "                       existing one is complete)\n"
+    "  --shard K/N          render only the images of index K modulo N (0 <= K < N; frames, then\n"
+    "                       variants), for a job array; Slurm's SLURM_ARRAY_TASK_ID and\n"
+    "                       SLURM_ARRAY_TASK_COUNT give it when set. Under mpirun the ranks\n"
+    "                       share the images so, each on its own GPU (GRATIN_EGL_DEVICE=N\n"
+    "                       chooses one), and rank 0 reports progress and writes the sheets\n"
     "  --help               this text\n"
     "\n"
     "A frame or variant that fails does not stop the others: they are listed at the end, and\n"
@@ -164,7 +170,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
     const CommandSpec spec{"render",
                            kHelp,
                            {"--node", "--output", "--port", "--size", "--set", "--frame",
-                            "--frames", "--fps", "--tiff", "--vary", "--sheet"},
+                            "--frames", "--fps", "--tiff", "--vary", "--sheet", "--shard"},
                            {"--resume"},
                            1,
                            "one PIPELINE file"};
@@ -202,8 +208,20 @@ int runRender(const std::vector<std::string>& rawArgs) {
             samples = *parsed;
         }
 
+        // Which images are this process's (mpirun, a job array), and its GPU.
+        const Distribution distribution(args.value("--shard"));
+        if (distribution.distributed() && video)
+            throw Error(
+                "a video is encoded by one process: to split the work, render images "
+                "(--output out-####.png) and encode them after");
+        if (distribution.distributed() && !distribution.usesMpi() && args.has("--sheet"))
+            throw Error(
+                "--sheet with a shard: once every shard is done, make the sheet with the "
+                "same command, --resume and no shard (it renders nothing that exists)");
         // The context first: it must outlive every GL object of the graph.
-        auto context = gl::HeadlessContext::create();
+        gl::HeadlessContext::Options contextOptions;
+        contextOptions.gpu = distribution.localRank();
+        auto context = gl::HeadlessContext::create(contextOptions);
         const auto registry = loadNodeTypes();
         // Relative paths are the pipeline file's: the one the image was rendered from.
         const std::string pipelineFile =
@@ -291,104 +309,136 @@ int runRender(const std::vector<std::string>& rawArgs) {
         const bool resume = args.has("--resume");
         const auto choices = combinations(variations);
         std::vector<bool> noted(variations.size(), false);
+        auto imagePath = [&](int f, const std::vector<std::size_t>& choice) {
+            return variantPath(sequence ? framePath(output, f) : output, variations, choice);
+        };
+        auto describe = [&](int f, const std::vector<std::size_t>& choice) {
+            const std::string what = label(variations, choice);
+            return sequence ? "frame " + std::to_string(f) + (what.empty() ? "" : ", " + what)
+                            : what;
+        };
 
         int executed = 0;
         std::vector<std::string> failures;
         std::unique_ptr<VideoEncoder> encoder;
-        Progress progress(int(std::size_t(frames.last - frames.first + 1) * choices.size()));
-        const bool showProgress = sequence || choices.size() > 1;
-        for (; frame <= frames.last; ++frame) {
-            std::vector<Image> cells;
-            std::vector<std::string> labels;
-            for (const auto& choice : choices) {
-                const std::string path =
-                    variantPath(sequence ? framePath(output, frame) : output, variations, choice);
-                const std::string what = (sequence ? "frame " + std::to_string(frame) : "") +
-                                         (sequence && !variations.empty() ? ", " : "") +
-                                         label(variations, choice);
-                labels.push_back(label(variations, choice, "\n"));
+        // One image: the variant's values set, the frame evaluated, the file written.
+        auto renderImage = [&](int f, const std::vector<std::size_t>& choice) {
+            const std::string path = imagePath(f, choice);
+            // Written atomically: an existing file is a complete one.
+            if (resume && !video && std::filesystem::exists(path))
+                return std::string(" (already there)");
+            const std::vector<std::string> set = assignments(variations, choice);
+            for (std::size_t i = 0; i < set.size(); ++i) {
+                const auto eq = set[i].find('=');
+                if (assign(*graph, set[i].substr(0, eq), set[i].substr(eq + 1)) && !noted[i])
+                    std::cerr << "gratin render: note: --vary " << variations[i].target
+                              << " replaces its keyframes\n";
+                noted[i] = true;
+            }
+            frame = f;
+            graph->setFrame(f);
+            const EvaluationStats stats = graph->evaluate();
+            executed += stats.executed;
+            // A batch render must not pass a broken image off as a result.
+            if (stats.failed > 0)
+                throw Error(std::to_string(stats.failed) +
+                            " node(s) failed; nothing written for this frame");
+            for (int p = 0; p < target.outputCount(); ++p)
+                if (!target.outputTexture(p))
+                    throw Error("node '" + target.name() + "' produced no image");
+            if (video) {
+                const Image image = gl::readbackImage(*target.outputTexture(port));
+                if (!encoder)
+                    encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
+                                                             graph->timeline().fps);
+                encoder->addFrame(image);
+                return std::string();
+            }
+            // The pipeline as evaluated: a camera framed at this run is part of it.
+            nodes::Provenance variant = provenance;
+            variant.frame = f;
+            variant.pipeline = serializePipeline(*graph);
+            variant.assignments.insert(variant.assignments.end(), set.begin(), set.end());
+            writeNodeImage(target, path, port, samples, variant.toText());
+            std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
+            return std::string();
+        };
+
+        // Every image has an index (frame, then variant); this process renders its share, in
+        // rounds that every MPI rank goes through together, so that rank 0 can count them all.
+        const std::size_t frameCount = std::size_t(frames.last - frames.first + 1);
+        const std::size_t total = frameCount * choices.size();
+        std::size_t mine = 0;
+        for (std::size_t n = 0; n < total; ++n) mine += distribution.mine(n) ? 1 : 0;
+        const bool reports = distribution.rank() == 0 || !distribution.usesMpi();
+        const bool showProgress = reports && total > 1;
+        Progress progress(int(distribution.usesMpi() ? total : mine));
+        const std::size_t size = std::size_t(distribution.size());
+        for (std::size_t round = 0; round * size < total; ++round) {
+            const std::size_t n = round * size + std::size_t(distribution.rank());
+            std::string what;
+            long done = 0;
+            if (n < total) {
+                const int f = frames.first + int(n / choices.size());
+                const auto& choice = choices[n % choices.size()];
+                what = describe(f, choice);
                 try {
-                    // Written atomically: an existing file is a complete one.
-                    if (resume && !video && std::filesystem::exists(path)) {
-                        if (sheetPath) cells.push_back(readImage(path));
-                        if (showProgress) progress.done(what + " (already there)");
-                        continue;
-                    }
-                    const std::vector<std::string> set = assignments(variations, choice);
-                    for (std::size_t i = 0; i < set.size(); ++i) {
-                        const auto eq = set[i].find('=');
-                        if (assign(*graph, set[i].substr(0, eq), set[i].substr(eq + 1)) &&
-                            !noted[i])
-                            std::cerr << "gratin render: note: --vary " << variations[i].target
-                                      << " replaces its keyframes\n";
-                        noted[i] = true;
-                    }
-                    graph->setFrame(frame);
-                    const EvaluationStats stats = graph->evaluate();
-                    executed += stats.executed;
-                    // A batch render must not pass a broken image off as a result.
-                    if (stats.failed > 0)
-                        throw Error(std::to_string(stats.failed) +
-                                    " node(s) failed; nothing written for this frame");
-                    for (int p = 0; p < target.outputCount(); ++p)
-                        if (!target.outputTexture(p))
-                            throw Error("node '" + target.name() + "' produced no image");
-                    if (video) {
-                        const Image image = gl::readbackImage(*target.outputTexture(port));
-                        if (!encoder)
-                            encoder = std::make_unique<VideoEncoder>(
-                                output, image.width, image.height, graph->timeline().fps);
-                        encoder->addFrame(image);
-                    } else {
-                        // The pipeline as evaluated: a camera framed at this run is part of it.
-                        nodes::Provenance variant = provenance;
-                        variant.frame = frame;
-                        variant.pipeline = serializePipeline(*graph);
-                        variant.assignments.insert(variant.assignments.end(), set.begin(),
-                                                   set.end());
-                        writeNodeImage(target, path, port, samples, variant.toText());
-                        std::cout << std::filesystem::absolute(path).lexically_normal().string()
-                                  << '\n';
-                        if (sheetPath)
-                            cells.push_back(gl::readbackImage(*target.outputTexture(port)));
-                    }
+                    what += renderImage(f, choice);
                 } catch (const Error& e) {
                     // A video cannot skip a frame; images go on with the next one.
-                    if (video) throw Error("frame " + std::to_string(frame) + ": " + e.message());
-                    failures.push_back((what.empty() ? "frame " + std::to_string(frame) : what) +
-                                       ": " + e.message());
-                    if (sheetPath) cells.emplace_back(1, 1);  // an empty cell keeps the grid
+                    if (video) throw Error("frame " + std::to_string(f) + ": " + e.message());
+                    failures.push_back((what.empty() ? "frame " + std::to_string(f) : what) + ": " +
+                                       e.message());
                 }
-                if (showProgress) progress.done(what);
+                done = 1;
             }
-            if (sheetPath) {
-                const std::string sheet = sequence ? framePath(*sheetPath, frame) : *sheetPath;
-                // The sheet records the pipeline before the sweep and the sweep itself.
-                nodes::Provenance whole = provenance;
-                whole.frame = frame;
-                whole.pipeline = serializePipeline(*graph);
-                for (const std::string& text : args.values("--vary")) whole.sweep.push_back(text);
-                writePng(sheet, contactSheet(cells, labels, int(variations.front().values.size())),
-                         whole.toText());
-                std::cout << std::filesystem::absolute(sheet).lexically_normal().string() << '\n';
-            }
+            done = distribution.sumOnRoot(done);
+            if (showProgress && done > 0)
+                progress.done(what + (distribution.usesMpi() ? " (all ranks)" : ""), int(done));
         }
         if (showProgress) progress.finish();
         if (encoder) {
             encoder->finish();
             std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
         }
-        std::cerr << "rendered node '" << target.name() << "' (" << target.outputSize().toString()
-                  << ", " << (frames.last - frames.first + 1) << " frame(s)"
-                  << (choices.size() > 1 ? ", " + std::to_string(choices.size()) + " variants" : "")
-                  << ", " << executed << " node runs) with " << context->description() << '\n';
+        // Sheets from the files, once every process has written its images.
+        distribution.barrier();
+        if (sheetPath && reports)
+            for (int f = frames.first; f <= frames.last; ++f) {
+                std::vector<Image> cells;
+                std::vector<std::string> labels;
+                for (const auto& choice : choices) {
+                    const std::string path = imagePath(f, choice);
+                    cells.push_back(std::filesystem::exists(path) ? readImage(path) : Image(1, 1));
+                    labels.push_back(label(variations, choice, "\n"));
+                }
+                const std::string sheet = sequence ? framePath(*sheetPath, f) : *sheetPath;
+                // The sheet records the pipeline before the sweep and the sweep itself.
+                nodes::Provenance whole = provenance;
+                whole.frame = f;
+                whole.pipeline = serializePipeline(*graph);
+                whole.sweep = args.values("--vary");
+                writePng(sheet, contactSheet(cells, labels, int(variations.front().values.size())),
+                         whole.toText());
+                std::cout << std::filesystem::absolute(sheet).lexically_normal().string() << '\n';
+            }
+        if (reports)
+            std::cerr << "rendered node '" << target.name() << "' ("
+                      << target.outputSize().toString() << ", " << frameCount << " frame(s)"
+                      << (choices.size() > 1 ? ", " + std::to_string(choices.size()) + " variants"
+                                             : "")
+                      << (distribution.distributed()
+                              ? ", " + std::to_string(mine) + " image(s) here, " +
+                                    distribution.describe()
+                              : "")
+                      << ", " << executed << " node runs) with " << context->description() << '\n';
         if (!failures.empty()) {
-            std::cerr << "gratin render: " << failures.size() << " of "
-                      << std::size_t(frames.last - frames.first + 1) * choices.size()
-                      << " image(s) failed:\n";
+            std::cerr << "gratin render: "
+                      << (distribution.distributed() ? distribution.describe() + ": " : "")
+                      << failures.size() << " of " << mine << " image(s) failed:\n";
             for (const std::string& failure : failures) std::cerr << "  " << failure << '\n';
-            return kError;
         }
+        if (distribution.anyOf(!failures.empty())) return kError;
         return kSuccess;
     });
 }

@@ -3,6 +3,7 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -27,6 +28,8 @@ struct Candidate {
     std::string label;
     EGLenum platform;
     void* nativeDisplay;
+    int eglIndex = -1;  ///< the device's number in eglQueryDevicesEXT()'s list
+    bool gpu = false;
 };
 
 std::string eglErrorName(EGLint error) {
@@ -82,7 +85,7 @@ std::vector<Candidate> deviceCandidates(std::string& notes) {
         const char* ext = eglQueryDeviceStringEXT(devices[std::size_t(i)], EGL_EXTENSIONS);
         const bool isSoftware = hasExtension(ext, "EGL_MESA_device_software");
         Candidate c{"EGL device " + std::to_string(i) + (isSoftware ? " (Mesa software)" : ""),
-                    EGL_PLATFORM_DEVICE_EXT, devices[std::size_t(i)]};
+                    EGL_PLATFORM_DEVICE_EXT, devices[std::size_t(i)], i, !isSoftware};
         (isSoftware ? software : hardware).push_back(c);
     }
     if (count == 0) notes += "  EGL device platform: no devices\n";
@@ -170,6 +173,21 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(Options options) {
         candidates.push_back({"Mesa surfaceless", EGL_PLATFORM_SURFACELESS_MESA, nullptr});
     else
         notes += "  Mesa surfaceless platform: not offered by this EGL\n";
+
+    // The device asked for goes first: by EGL's number, or the GPU of this process's index.
+    auto first = candidates.end();
+    if (const char* env = std::getenv("GRATIN_EGL_DEVICE")) {
+        first = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+            return c.eglIndex >= 0 && std::to_string(c.eglIndex) == env;
+        });
+        if (first == candidates.end())
+            notes += std::string("  GRATIN_EGL_DEVICE=") + env + ": no such EGL device\n";
+    } else if (const auto gpus = std::count_if(candidates.begin(), candidates.end(),
+                                               [](const Candidate& c) { return c.gpu; });
+               gpus > 1) {
+        first = candidates.begin() + std::max(options.gpu, 0) % gpus;  // the GPUs come first
+    }
+    if (first != candidates.end()) std::rotate(candidates.begin(), first, first + 1);
 
     for (const Candidate& c : candidates) {
         EGLDisplay display = EGL_NO_DISPLAY;

@@ -7,9 +7,10 @@ namespace gratin::gl {
 
 /**
  * @brief An OpenGL 4.5 core context made through EGL without any window system: the EGL device
- *        platform first (a real GPU preferred over Mesa's software device), then Mesa's
- *        surfaceless platform (llvmpipe). Never the default display, which goes to X when
- *        DISPLAY is set. Used by the CLI, the tests, benchmarks and scripted examples.
+ *        platform first (a real GPU preferred over Mesa's software device; Options::gpu and
+ *        GRATIN_EGL_DEVICE choose among several), then Mesa's surfaceless platform (llvmpipe).
+ * Never the default display, which goes to X when DISPLAY is set. Used by the CLI, the tests,
+ * benchmarks and scripted examples.
  */
 class HeadlessContext {
 public:
@@ -17,6 +18,11 @@ public:
         /** @brief Create a debug context and route KHR_debug messages to the engine log.
          *         Defaults to on in debug builds or when GRATIN_GL_DEBUG=1 is set. */
         bool debug = defaultDebug();
+        /** @brief Which GPU, when there are several (one per process of a distributed render:
+         *         its local rank): the GPUs of the device platform in EGL's order, this one
+         *         modulo their count first. GRATIN_EGL_DEVICE=N, when set, puts EGL device N
+         *         (EGL's own numbering, software device included) first instead. */
+        int gpu = 0;
     };
 
     /**
