@@ -1,6 +1,7 @@
 #include "Distribution.h"
 
 #include <cstdlib>
+#include <iostream>
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
@@ -90,6 +91,15 @@ bool Distribution::anyOf(bool value) const {
     }
 #endif
     return value;
+}
+
+void Distribution::abort(const std::string& why) const {
+    std::cerr << "gratin render: " << describe() << ": " << why << "\n";
+    std::cerr.flush();
+#ifdef GRATIN_HAVE_MPI
+    if (m_mpi) MPI_Abort(MPI_COMM_WORLD, 2);
+#endif
+    std::exit(2);
 }
 
 void Distribution::barrier() const {

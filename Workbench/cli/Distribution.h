@@ -44,6 +44,8 @@ public:
     bool anyOf(bool value) const;
     /** @brief Waits for every MPI rank. */
     void barrier() const;
+    /** @brief Says @p why on standard error, then stops every MPI rank (exit status 2). */
+    [[noreturn]] void abort(const std::string& why) const;
 
 private:
     int m_rank = 0;

@@ -210,236 +210,250 @@ int runRender(const std::vector<std::string>& rawArgs) {
 
         // Which images are this process's (mpirun, a job array), and its GPU.
         const Distribution distribution(args.value("--shard"));
-        if (distribution.distributed() && video)
-            throw Error(
-                "a video is encoded by one process: to split the work, render images "
-                "(--output out-####.png) and encode them after");
-        if (distribution.distributed() && !distribution.usesMpi() && args.has("--sheet"))
-            throw Error(
-                "--sheet with a shard: once every shard is done, make the sheet with the "
-                "same command, --resume and no shard (it renders nothing that exists)");
-        // The context first: it must outlive every GL object of the graph.
-        gl::HeadlessContext::Options contextOptions;
-        contextOptions.gpu = distribution.localRank();
-        auto context = gl::HeadlessContext::create(contextOptions);
-        const auto registry = loadNodeTypes();
-        // Relative paths are the pipeline file's: the one the image was rendered from.
-        const std::string pipelineFile =
-            from ? (from->pipelineFile.empty() ? pipelinePath : from->pipelineFile)
-                 : fs::absolute(pipelinePath).lexically_normal().string();
-        std::unique_ptr<Graph> graph = from ? parsePipeline(from->pipeline, *registry, pipelineFile)
-                                            : loadPipeline(pipelinePath, *registry);
-        if (from)
-            for (const std::string& change : nodes::changedInputs(from->inputs, *graph))
-                std::cerr << "gratin render: " << pipelinePath << ": input " << change << '\n';
-        std::optional<std::string> sizeText = args.value("--size");
-        if (!sizeText && from && !from->size.empty()) sizeText = from->size;
-        if (sizeText) {
-            const auto size = parseSize(*sizeText);
-            if (!size)
-                throw Error("--size expects WxH, each between 1 and " +
-                            std::to_string(kMaxTextureSize) + ", got '" + *sizeText + "'");
-            graph->setDefaultOutputSize(*size);
-        }
-        if (auto fpsText = args.value("--fps")) {
-            Timeline timeline = graph->timeline();
-            timeline.fps = std::strtod(fpsText->c_str(), nullptr);
-            if (!(timeline.fps > 0))
-                throw Error("--fps expects a positive number, got '" + *fpsText + "'");
-            graph->setTimeline(timeline);
-        }
-        for (const std::string& assignment : args.values("--set"))
-            applyAssignment(*graph, assignment);
-        std::optional<std::string> nodeName = args.value("--node");
-        if (!nodeName && from) nodeName = from->node;
-        Node& target = chooseNode(*graph, nodeName);
-        int port = 0;
-        if (args.has("--port") && ext == ".exr")
-            throw Error(
-                "--port chooses the output of a PNG or video; an EXR holds every output as a "
-                "layer");
-        std::optional<std::string> portName = args.value("--port");
-        if (!portName && from && !from->port.empty() && ext != ".exr") portName = from->port;
-        if (portName) {
-            port = target.outputIndex(*portName);
-            if (port < 0)
-                throw Error("--port: node '" + target.name() + "' has no output '" + *portName +
-                            "'");
-        }
-
-        FrameRange frames{graph->frame(), graph->frame()};
-        if (from) frames = {from->frame, from->frame};
-        if (auto f = args.value("--frame"))
-            frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
-        if (auto f = args.value("--frames")) frames = parseFrames(*f);
-
-        // Node errors reach the log from the graph; say where they happened.
-        int frame = frames.first;
-        const LogSink previousSink = setLogSink([&](LogLevel level, const std::string& message) {
-            if (level >= LogLevel::Warning)
-                std::cerr << "gratin render: " << pipelinePath << ": frame " << frame << ": "
-                          << message << '\n';
-        });
-        struct RestoreSink {
-            LogSink sink;
-            ~RestoreSink() { setLogSink(std::move(sink)); }
-        } restore{previousSink};
-
-        nodes::Provenance provenance;
-        provenance.pipelineFile = pipelineFile;
-        if (from) provenance.assignments = from->assignments;
-        for (const std::string& assignment : args.values("--set"))
-            provenance.assignments.push_back(assignment);
-        provenance.node = target.name();
-        if (ext != ".exr") provenance.port = target.outputNames()[std::size_t(port)];
-        provenance.size = graph->defaultOutputSize().toString();
-        provenance.renderer = context->description();
-        provenance.inputs = nodes::recordInputs(*graph);
-
-        // A sweep: every combination of the --vary values, each written under its own name.
-        std::vector<Variation> variations;
-        for (const std::string& text : args.values("--vary"))
-            variations.push_back(parseVariation(text));
-        const std::optional<std::string> sheetPath = args.value("--sheet");
-        if (!variations.empty() && video)
-            throw Error("a sweep (--vary) writes images, not a video");
-        if (sheetPath && variations.empty()) throw Error("--sheet lays out the images of --vary");
-        if (sheetPath && lowercaseExtension(*sheetPath) != ".png")
-            throw Error("--sheet writes a .png, got '" + *sheetPath + "'");
-        const bool resume = args.has("--resume");
-        const auto choices = combinations(variations);
-        std::vector<bool> noted(variations.size(), false);
-        auto imagePath = [&](int f, const std::vector<std::size_t>& choice) {
-            return variantPath(sequence ? framePath(output, f) : output, variations, choice);
-        };
-        auto describe = [&](int f, const std::vector<std::size_t>& choice) {
-            const std::string what = label(variations, choice);
-            return sequence ? "frame " + std::to_string(f) + (what.empty() ? "" : ", " + what)
-                            : what;
-        };
-
-        int executed = 0;
-        std::vector<std::string> failures;
-        std::unique_ptr<VideoEncoder> encoder;
-        // One image: the variant's values set, the frame evaluated, the file written.
-        auto renderImage = [&](int f, const std::vector<std::size_t>& choice) {
-            const std::string path = imagePath(f, choice);
-            // Written atomically: an existing file is a complete one.
-            if (resume && !video && std::filesystem::exists(path))
-                return std::string(" (already there)");
-            const std::vector<std::string> set = assignments(variations, choice);
-            for (std::size_t i = 0; i < set.size(); ++i) {
-                const auto eq = set[i].find('=');
-                if (assign(*graph, set[i].substr(0, eq), set[i].substr(eq + 1)) && !noted[i])
-                    std::cerr << "gratin render: note: --vary " << variations[i].target
-                              << " replaces its keyframes\n";
-                noted[i] = true;
+        try {
+            if (distribution.distributed() && video)
+                throw Error(
+                    "a video is encoded by one process: to split the work, render images "
+                    "(--output out-####.png) and encode them after");
+            if (distribution.distributed() && !distribution.usesMpi() && args.has("--sheet"))
+                throw Error(
+                    "--sheet with a shard: once every shard is done, make the sheet with the "
+                    "same command, --resume and no shard (it renders nothing that exists)");
+            // The context first: it must outlive every GL object of the graph.
+            gl::HeadlessContext::Options contextOptions;
+            contextOptions.gpu = distribution.localRank();
+            auto context = gl::HeadlessContext::create(contextOptions);
+            const auto registry = loadNodeTypes();
+            // Relative paths are the pipeline file's: the one the image was rendered from.
+            const std::string pipelineFile =
+                from ? (from->pipelineFile.empty() ? pipelinePath : from->pipelineFile)
+                     : fs::absolute(pipelinePath).lexically_normal().string();
+            std::unique_ptr<Graph> graph =
+                from ? parsePipeline(from->pipeline, *registry, pipelineFile)
+                     : loadPipeline(pipelinePath, *registry);
+            if (from)
+                for (const std::string& change : nodes::changedInputs(from->inputs, *graph))
+                    std::cerr << "gratin render: " << pipelinePath << ": input " << change << '\n';
+            std::optional<std::string> sizeText = args.value("--size");
+            if (!sizeText && from && !from->size.empty()) sizeText = from->size;
+            if (sizeText) {
+                const auto size = parseSize(*sizeText);
+                if (!size)
+                    throw Error("--size expects WxH, each between 1 and " +
+                                std::to_string(kMaxTextureSize) + ", got '" + *sizeText + "'");
+                graph->setDefaultOutputSize(*size);
             }
-            frame = f;
-            graph->setFrame(f);
-            const EvaluationStats stats = graph->evaluate();
-            executed += stats.executed;
-            // A batch render must not pass a broken image off as a result.
-            if (stats.failed > 0)
-                throw Error(std::to_string(stats.failed) +
-                            " node(s) failed; nothing written for this frame");
-            for (int p = 0; p < target.outputCount(); ++p)
-                if (!target.outputTexture(p))
-                    throw Error("node '" + target.name() + "' produced no image");
-            if (video) {
-                const Image image = gl::readbackImage(*target.outputTexture(port));
-                if (!encoder)
-                    encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
-                                                             graph->timeline().fps);
-                encoder->addFrame(image);
+            if (auto fpsText = args.value("--fps")) {
+                Timeline timeline = graph->timeline();
+                timeline.fps = std::strtod(fpsText->c_str(), nullptr);
+                if (!(timeline.fps > 0))
+                    throw Error("--fps expects a positive number, got '" + *fpsText + "'");
+                graph->setTimeline(timeline);
+            }
+            for (const std::string& assignment : args.values("--set"))
+                applyAssignment(*graph, assignment);
+            std::optional<std::string> nodeName = args.value("--node");
+            if (!nodeName && from) nodeName = from->node;
+            Node& target = chooseNode(*graph, nodeName);
+            int port = 0;
+            if (args.has("--port") && ext == ".exr")
+                throw Error(
+                    "--port chooses the output of a PNG or video; an EXR holds every output as a "
+                    "layer");
+            std::optional<std::string> portName = args.value("--port");
+            if (!portName && from && !from->port.empty() && ext != ".exr") portName = from->port;
+            if (portName) {
+                port = target.outputIndex(*portName);
+                if (port < 0)
+                    throw Error("--port: node '" + target.name() + "' has no output '" + *portName +
+                                "'");
+            }
+
+            FrameRange frames{graph->frame(), graph->frame()};
+            if (from) frames = {from->frame, from->frame};
+            if (auto f = args.value("--frame"))
+                frames = {parseInteger("--frame", *f), parseInteger("--frame", *f)};
+            if (auto f = args.value("--frames")) frames = parseFrames(*f);
+
+            // Node errors reach the log from the graph; say where they happened.
+            int frame = frames.first;
+            const LogSink previousSink =
+                setLogSink([&](LogLevel level, const std::string& message) {
+                    if (level >= LogLevel::Warning)
+                        std::cerr << "gratin render: " << pipelinePath << ": frame " << frame
+                                  << ": " << message << '\n';
+                });
+            struct RestoreSink {
+                LogSink sink;
+                ~RestoreSink() { setLogSink(std::move(sink)); }
+            } restore{previousSink};
+
+            nodes::Provenance provenance;
+            provenance.pipelineFile = pipelineFile;
+            if (from) provenance.assignments = from->assignments;
+            for (const std::string& assignment : args.values("--set"))
+                provenance.assignments.push_back(assignment);
+            provenance.node = target.name();
+            if (ext != ".exr") provenance.port = target.outputNames()[std::size_t(port)];
+            provenance.size = graph->defaultOutputSize().toString();
+            provenance.renderer = context->description();
+            provenance.inputs = nodes::recordInputs(*graph);
+
+            // A sweep: every combination of the --vary values, each written under its own name.
+            std::vector<Variation> variations;
+            for (const std::string& text : args.values("--vary"))
+                variations.push_back(parseVariation(text));
+            const std::optional<std::string> sheetPath = args.value("--sheet");
+            if (!variations.empty() && video)
+                throw Error("a sweep (--vary) writes images, not a video");
+            if (sheetPath && variations.empty())
+                throw Error("--sheet lays out the images of --vary");
+            if (sheetPath && lowercaseExtension(*sheetPath) != ".png")
+                throw Error("--sheet writes a .png, got '" + *sheetPath + "'");
+            const bool resume = args.has("--resume");
+            const auto choices = combinations(variations);
+            std::vector<bool> noted(variations.size(), false);
+            auto imagePath = [&](int f, const std::vector<std::size_t>& choice) {
+                return variantPath(sequence ? framePath(output, f) : output, variations, choice);
+            };
+            auto describe = [&](int f, const std::vector<std::size_t>& choice) {
+                const std::string what = label(variations, choice);
+                return sequence ? "frame " + std::to_string(f) + (what.empty() ? "" : ", " + what)
+                                : what;
+            };
+
+            int executed = 0;
+            std::vector<std::string> failures;
+            std::unique_ptr<VideoEncoder> encoder;
+            // One image: the variant's values set, the frame evaluated, the file written.
+            auto renderImage = [&](int f, const std::vector<std::size_t>& choice) {
+                const std::string path = imagePath(f, choice);
+                // Written atomically: an existing file is a complete one.
+                if (resume && !video && std::filesystem::exists(path))
+                    return std::string(" (already there)");
+                const std::vector<std::string> set = assignments(variations, choice);
+                for (std::size_t i = 0; i < set.size(); ++i) {
+                    const auto eq = set[i].find('=');
+                    if (assign(*graph, set[i].substr(0, eq), set[i].substr(eq + 1)) && !noted[i])
+                        std::cerr << "gratin render: note: --vary " << variations[i].target
+                                  << " replaces its keyframes\n";
+                    noted[i] = true;
+                }
+                frame = f;
+                graph->setFrame(f);
+                const EvaluationStats stats = graph->evaluate();
+                executed += stats.executed;
+                // A batch render must not pass a broken image off as a result.
+                if (stats.failed > 0)
+                    throw Error(std::to_string(stats.failed) +
+                                " node(s) failed; nothing written for this frame");
+                for (int p = 0; p < target.outputCount(); ++p)
+                    if (!target.outputTexture(p))
+                        throw Error("node '" + target.name() + "' produced no image");
+                if (video) {
+                    const Image image = gl::readbackImage(*target.outputTexture(port));
+                    if (!encoder)
+                        encoder = std::make_unique<VideoEncoder>(output, image.width, image.height,
+                                                                 graph->timeline().fps);
+                    encoder->addFrame(image);
+                    return std::string();
+                }
+                // The pipeline as evaluated: a camera framed at this run is part of it.
+                nodes::Provenance variant = provenance;
+                variant.frame = f;
+                variant.pipeline = serializePipeline(*graph);
+                variant.assignments.insert(variant.assignments.end(), set.begin(), set.end());
+                writeNodeImage(target, path, port, samples, variant.toText());
+                std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
                 return std::string();
-            }
-            // The pipeline as evaluated: a camera framed at this run is part of it.
-            nodes::Provenance variant = provenance;
-            variant.frame = f;
-            variant.pipeline = serializePipeline(*graph);
-            variant.assignments.insert(variant.assignments.end(), set.begin(), set.end());
-            writeNodeImage(target, path, port, samples, variant.toText());
-            std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
-            return std::string();
-        };
+            };
 
-        // Every image has an index (frame, then variant); this process renders its share, in
-        // rounds that every MPI rank goes through together, so that rank 0 can count them all.
-        const std::size_t frameCount = std::size_t(frames.last - frames.first + 1);
-        const std::size_t total = frameCount * choices.size();
-        std::size_t mine = 0;
-        for (std::size_t n = 0; n < total; ++n) mine += distribution.mine(n) ? 1 : 0;
-        const bool reports = distribution.rank() == 0 || !distribution.usesMpi();
-        const bool showProgress = reports && total > 1;
-        Progress progress(int(distribution.usesMpi() ? total : mine));
-        const std::size_t size = std::size_t(distribution.size());
-        for (std::size_t round = 0; round * size < total; ++round) {
-            const std::size_t n = round * size + std::size_t(distribution.rank());
-            std::string what;
-            long done = 0;
-            if (n < total) {
-                const int f = frames.first + int(n / choices.size());
-                const auto& choice = choices[n % choices.size()];
-                what = describe(f, choice);
-                try {
-                    what += renderImage(f, choice);
-                } catch (const Error& e) {
-                    // A video cannot skip a frame; images go on with the next one.
-                    if (video) throw Error("frame " + std::to_string(f) + ": " + e.message());
-                    failures.push_back((what.empty() ? "frame " + std::to_string(f) : what) + ": " +
-                                       e.message());
+            // Every image has an index (frame, then variant); this process renders its share, in
+            // rounds that every MPI rank goes through together, so that rank 0 can count them all.
+            const std::size_t frameCount = std::size_t(frames.last - frames.first + 1);
+            const std::size_t total = frameCount * choices.size();
+            std::size_t mine = 0;
+            for (std::size_t n = 0; n < total; ++n) mine += distribution.mine(n) ? 1 : 0;
+            const bool reports = distribution.rank() == 0 || !distribution.usesMpi();
+            const bool showProgress = reports && total > 1;
+            Progress progress(int(distribution.usesMpi() ? total : mine));
+            const std::size_t size = std::size_t(distribution.size());
+            for (std::size_t round = 0; round * size < total; ++round) {
+                const std::size_t n = round * size + std::size_t(distribution.rank());
+                std::string what;
+                long done = 0;
+                if (n < total) {
+                    const int f = frames.first + int(n / choices.size());
+                    const auto& choice = choices[n % choices.size()];
+                    what = describe(f, choice);
+                    try {
+                        what += renderImage(f, choice);
+                    } catch (const Error& e) {
+                        // A video cannot skip a frame; images go on with the next one.
+                        if (video) throw Error("frame " + std::to_string(f) + ": " + e.message());
+                        failures.push_back((what.empty() ? "frame " + std::to_string(f) : what) +
+                                           ": " + e.message());
+                    }
+                    done = 1;
                 }
-                done = 1;
+                done = distribution.sumOnRoot(done);
+                if (showProgress && done > 0)
+                    progress.done(what + (distribution.usesMpi() ? " (all ranks)" : ""), int(done));
             }
-            done = distribution.sumOnRoot(done);
-            if (showProgress && done > 0)
-                progress.done(what + (distribution.usesMpi() ? " (all ranks)" : ""), int(done));
-        }
-        if (showProgress) progress.finish();
-        if (encoder) {
-            encoder->finish();
-            std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
-        }
-        // Sheets from the files, once every process has written its images.
-        distribution.barrier();
-        if (sheetPath && reports)
-            for (int f = frames.first; f <= frames.last; ++f) {
-                std::vector<Image> cells;
-                std::vector<std::string> labels;
-                for (const auto& choice : choices) {
-                    const std::string path = imagePath(f, choice);
-                    cells.push_back(std::filesystem::exists(path) ? readImage(path) : Image(1, 1));
-                    labels.push_back(label(variations, choice, "\n"));
+            if (showProgress) progress.finish();
+            if (encoder) {
+                encoder->finish();
+                std::cout << std::filesystem::absolute(output).lexically_normal().string() << '\n';
+            }
+            // Sheets from the files, once every process has written its images.
+            distribution.barrier();
+            if (sheetPath && reports)
+                for (int f = frames.first; f <= frames.last; ++f) {
+                    std::vector<Image> cells;
+                    std::vector<std::string> labels;
+                    for (const auto& choice : choices) {
+                        const std::string path = imagePath(f, choice);
+                        cells.push_back(std::filesystem::exists(path) ? readImage(path)
+                                                                      : Image(1, 1));
+                        labels.push_back(label(variations, choice, "\n"));
+                    }
+                    const std::string sheet = sequence ? framePath(*sheetPath, f) : *sheetPath;
+                    // The sheet records the pipeline before the sweep and the sweep itself.
+                    nodes::Provenance whole = provenance;
+                    whole.frame = f;
+                    whole.pipeline = serializePipeline(*graph);
+                    whole.sweep = args.values("--vary");
+                    writePng(sheet,
+                             contactSheet(cells, labels, int(variations.front().values.size())),
+                             whole.toText());
+                    std::cout << std::filesystem::absolute(sheet).lexically_normal().string()
+                              << '\n';
                 }
-                const std::string sheet = sequence ? framePath(*sheetPath, f) : *sheetPath;
-                // The sheet records the pipeline before the sweep and the sweep itself.
-                nodes::Provenance whole = provenance;
-                whole.frame = f;
-                whole.pipeline = serializePipeline(*graph);
-                whole.sweep = args.values("--vary");
-                writePng(sheet, contactSheet(cells, labels, int(variations.front().values.size())),
-                         whole.toText());
-                std::cout << std::filesystem::absolute(sheet).lexically_normal().string() << '\n';
+            if (reports)
+                std::cerr << "rendered node '" << target.name() << "' ("
+                          << target.outputSize().toString() << ", " << frameCount << " frame(s)"
+                          << (choices.size() > 1
+                                  ? ", " + std::to_string(choices.size()) + " variants"
+                                  : "")
+                          << (distribution.distributed()
+                                  ? ", " + std::to_string(mine) + " image(s) here, " +
+                                        distribution.describe()
+                                  : "")
+                          << ", " << executed << " node runs) with " << context->description()
+                          << '\n';
+            if (!failures.empty()) {
+                std::cerr << "gratin render: "
+                          << (distribution.distributed() ? distribution.describe() + ": " : "")
+                          << failures.size() << " of " << mine << " image(s) failed:\n";
+                for (const std::string& failure : failures) std::cerr << "  " << failure << '\n';
             }
-        if (reports)
-            std::cerr << "rendered node '" << target.name() << "' ("
-                      << target.outputSize().toString() << ", " << frameCount << " frame(s)"
-                      << (choices.size() > 1 ? ", " + std::to_string(choices.size()) + " variants"
-                                             : "")
-                      << (distribution.distributed()
-                              ? ", " + std::to_string(mine) + " image(s) here, " +
-                                    distribution.describe()
-                              : "")
-                      << ", " << executed << " node runs) with " << context->description() << '\n';
-        if (!failures.empty()) {
-            std::cerr << "gratin render: "
-                      << (distribution.distributed() ? distribution.describe() + ": " : "")
-                      << failures.size() << " of " << mine << " image(s) failed:\n";
-            for (const std::string& failure : failures) std::cerr << "  " << failure << '\n';
+            if (distribution.anyOf(!failures.empty())) return kError;
+            return kSuccess;
+        } catch (const std::exception& e) {
+            // The other ranks may wait in a collective call this one will never make.
+            if (distribution.usesMpi()) distribution.abort(e.what());
+            throw;
         }
-        if (distribution.anyOf(!failures.empty())) return kError;
-        return kSuccess;
     });
 }
 
