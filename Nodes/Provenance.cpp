@@ -5,6 +5,7 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -125,13 +126,22 @@ std::string sha256OfFile(const std::string& path) {
     return hex;
 }
 
-std::vector<Provenance::Input> recordInputs(const Graph& graph) {
+std::vector<Provenance::Input> recordInputs(const Graph& graph,
+                                            std::map<std::string, std::string>* hashes) {
     std::vector<Provenance::Input> inputs;
     forEachInput(graph, "", [&](const std::string& path, const Node& n, const Setting& s) {
+        const std::string file = n.resolvePath(s.text());
         std::string hash = "missing";
-        try {
-            hash = sha256OfFile(n.resolvePath(s.text()));
-        } catch (const Error&) {
+        if (hashes && hashes->count(file)) {
+            hash = hashes->at(file);
+        } else {
+            std::error_code error;
+            // Never a device or a fifo that an image's pipeline names: /dev/zero never ends.
+            if (std::filesystem::is_regular_file(file, error)) try {
+                    hash = sha256OfFile(file);
+                } catch (const Error&) {
+                }
+            if (hashes) (*hashes)[file] = hash;
         }
         inputs.push_back({path + ":" + s.name(), s.text(), hash});
     });

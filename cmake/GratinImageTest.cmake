@@ -6,7 +6,7 @@
 # and a difference image (x10) in the build tree, naming both in the failure message.
 # Thresholds as `gratin compare`: RMSE of the worst channel (default 0.005), the largest
 # difference, the worst channel's mean difference, the pixels off by more than 0.25 (default 2),
-# a mask of the pixels compared.
+# a mask of the pixels compared (its red channel not black).
 # New or changed baselines: look at the render, then promote it, either for one run
 #   GRATIN_PROMOTE_BASELINES=1 ctest -R name
 # or for every run while configured with -DGRATIN_PROMOTE_BASELINES=ON: the test then copies
@@ -35,7 +35,7 @@ function(gratin_add_image_test)
     set(render_args "")
     foreach(option NODE PORT SIZE FRAME)
         string(TOLOWER ${option} flag)
-        if(T_${option})
+        if(NOT "${T_${option}}" STREQUAL "")  # 0 is a value (FRAME 0)
             list(APPEND render_args --${flag} ${T_${option}})
         endif()
     endforeach()
@@ -43,19 +43,20 @@ function(gratin_add_image_test)
         list(APPEND render_args --set ${assignment})
     endforeach()
     set(compare_args --threshold 0.005 --max-outliers 2)
-    if(T_RMSE)
+    # 0 is a threshold too (an exact test): only an absent option takes the default.
+    if(NOT "${T_RMSE}" STREQUAL "")
         list(APPEND compare_args --threshold ${T_RMSE})
     endif()
-    if(T_MAX_OUTLIERS)
+    if(NOT "${T_MAX_OUTLIERS}" STREQUAL "")
         list(APPEND compare_args --max-outliers ${T_MAX_OUTLIERS})
     endif()
     foreach(option MAX MEAN)
         string(TOLOWER ${option} flag)
-        if(T_${option})
+        if(NOT "${T_${option}}" STREQUAL "")
             list(APPEND compare_args --${flag} ${T_${option}})
         endif()
     endforeach()
-    if(T_MASK)
+    if(NOT "${T_MASK}" STREQUAL "")
         get_filename_component(mask ${T_MASK} ABSOLUTE)
         list(APPEND compare_args --mask ${mask})
     endif()

@@ -15,6 +15,9 @@ gratin_add_image_test(NAME rings PIPELINE rings.gratin BASELINE baselines/rings.
 # that runs this project expects this one to fail, with its render and difference named).
 gratin_add_image_test(NAME rings-changed PIPELINE rings.gratin BASELINE baselines/rings.png
                       SIZE 64x64 SET rings.frequency=13)
+# Exact: the same pixels, at frame 0 (0 is a threshold and a frame, not "unset").
+gratin_add_image_test(NAME rings-exact PIPELINE rings.gratin BASELINE baselines/rings.png
+                      SIZE 64x64 FRAME 0 RMSE 0 MAX 0 MAX_OUTLIERS 0)
 # Its own thresholds, and only the centre compared.
 gratin_add_image_test(NAME rings-centre PIPELINE rings.gratin BASELINE baselines/rings.png
                       SIZE 64x64 RMSE 0.01 MAX 0.05 MEAN 0.01 MASK baselines/centre-mask.png)

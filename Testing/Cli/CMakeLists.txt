@@ -147,6 +147,7 @@ gratin_cli_test(compare-loose-limits-pass 0
 add_test(NAME cli.provenance-round-trip
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/statue-curvature.gratin
                  -DMESH=${CMAKE_SOURCE_DIR}/Testing/Data/Angel_decimated.vtp
+                 -DSAVER=${pipelines}/save.gratin
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/provenance -P ${CMAKE_CURRENT_SOURCE_DIR}/Provenance.cmake)
 set_tests_properties(cli.provenance-round-trip PROPERTIES LABELS "cli;gl" TIMEOUT 120)
 # Parameter sweeps and contact sheets.

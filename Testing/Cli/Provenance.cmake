@@ -1,6 +1,7 @@
 # Provenance: an image written by gratin render gives its pipeline back and renders again to the
 # same pixels; a moved or changed input is named; the same render in two processes is identical.
-#   GRATIN, PIPELINE (an example with a mesh input), MESH (the file it names), DIR (scratch)
+#   GRATIN, PIPELINE (an example with a mesh input), MESH (the file it names), SAVER (a
+#   pipeline with a saver node), DIR (scratch)
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR}/work ${DIR}/elsewhere)
 
@@ -51,6 +52,12 @@ run(CMD render fig.png --output changed.png
     STDERR "input statue:mesh '${mesh_name}': changed since the image was made \\(sha256 [0-9a-f]+ then, [0-9a-f]+ now\\)")
 file(REMOVE ${DIR}/work/${mesh_name})
 run(CMD render fig.png --output gone.png EXIT 2 STDERR "input statue:mesh '${mesh_name}': missing now")
+# A pipeline that writes files (a saver node) is not run from an image unless allowed.
+file(COPY ${SAVER} DESTINATION ${DIR}/work)  # its saver writes beside it, not into the sources
+get_filename_component(saver_name ${SAVER} NAME)
+run(CMD render work/${saver_name} --output saver.png)
+run(CMD render saver.png --output again-saver.png EXIT 2
+    STDERR "writes files \\(node 'save' file waves-##.png\\): render it with --allow-writes")
 # An image that gratin render did not write (compare's difference image) carries nothing.
 run(CMD compare fig.png plain.png --diff diff.png EXIT 1)
 run(CMD render diff.png EXIT 2 STDERR "diff.png carries no pipeline")

@@ -133,7 +133,7 @@ TEST(ImageCompare, AMaskLimitsTheComparisonAndEveryChannelHasItsMeanAndMax) {
     b = a;
     b.pixel(3, 1)[1] = 0.9f;  // one green component far off, outside the mask
     b.pixel(0, 0)[0] = 0.6f;  // one red component a little off, inside it
-    for (int x = 0; x < 3; ++x) mask.pixel(x, 0)[0] = mask.pixel(x, 1)[0] = 1.f;
+    for (int x = 0; x < 3; ++x) mask.pixel(x, 0)[0] = mask.pixel(x, 1)[0] = 0.2f;  // any grey
     const ImageDifference all = compareImages(a, b);
     EXPECT_EQ(all.pixels, 8);
     EXPECT_NEAR(all.channelMax[1], 0.4, 1e-6);

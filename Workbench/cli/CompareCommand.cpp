@@ -28,7 +28,8 @@ const char* kHelp =
     "  --threshold T          largest RMSE of any one channel that passes (default 0.001)\n"
     "  --max M                also fail when some component differs by more than M\n"
     "  --mean E               also fail when a channel's mean absolute difference is above E\n"
-    "  --mask FILE            compare only where FILE's red channel is above 0.5 (same size)\n"
+    "  --mask FILE            compare only where FILE's red channel is not black (same size);\n"
+    "                         a mask that leaves no pixel fails\n"
     "  --max-outliers N       also fail when more than N pixels differ by more than D (a small\n"
     "                         block far off, which an RMSE averages away); default: no limit\n"
     "  --outlier-threshold D  what an outlier differs by (default 0.25)\n"
@@ -110,6 +111,10 @@ int runCompare(const std::vector<std::string>& rawArgs) {
         if (auto diff = args.value("--diff"))
             writeImage(*diff, differenceImage(a, b, float(scale)));
         bool pass = true;
+        if (mask && d.pixels == 0) {
+            std::cout << "FAIL (the mask leaves no pixel to compare)\n";
+            pass = false;
+        }
         if (d.worstChannelRmse() > threshold) {
             std::cout << "FAIL (channel " << channels[worst] << " RMSE > " << threshold << ")\n";
             pass = false;

@@ -120,6 +120,10 @@ std::vector<std::string> linesOf(const std::string& text) {
 
 }  // namespace
 
+void checkLabelFont() {
+    const Font font;
+}
+
 Image contactSheet(const std::vector<Image>& cells, const std::vector<std::string>& labels,
                    int columns) {
     if (cells.empty()) throw Error("a contact sheet needs at least one image");

@@ -18,6 +18,9 @@ inline constexpr const char* kLabelFont = "/usr/share/fonts/truetype/dejavu/Deja
  *        Cells of different sizes each take the largest cell's room.
  * @throws Error when there are no cells, or the font cannot be read.
  */
+/** @brief Throws the Error contactSheet() would if the labels' font cannot be read. */
+void checkLabelFont();
+
 Image contactSheet(const std::vector<Image>& cells, const std::vector<std::string>& labels,
                    int columns);
 

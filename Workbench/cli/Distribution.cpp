@@ -22,14 +22,19 @@ int environmentInteger(const char* name, int fallback) {
 }  // namespace
 
 Distribution::Distribution(const std::optional<std::string>& shard) {
-    const bool launchedByMpirun = environmentInteger("OMPI_COMM_WORLD_SIZE", 1) > 1;
+    // Open MPI's mpirun, a PMIx launcher (srun with Open MPI), MPICH's Hydra.
+    const bool launchedByMpirun = environmentInteger("OMPI_COMM_WORLD_SIZE", 1) > 1 ||
+                                  environmentInteger("PMIX_SIZE", 1) > 1 ||
+                                  environmentInteger("PMI_SIZE", 1) > 1;
     if (launchedByMpirun) {
         if (shard) throw Error("--shard splits a job array; under mpirun the ranks split the work");
 #ifdef GRATIN_HAVE_MPI
         MPI_Init(nullptr, nullptr);
         MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
         MPI_Comm_size(MPI_COMM_WORLD, &m_size);
-        m_localRank = environmentInteger("OMPI_COMM_WORLD_LOCAL_RANK", m_rank);
+        m_localRank = environmentInteger(
+            "OMPI_COMM_WORLD_LOCAL_RANK",
+            environmentInteger("MPI_LOCALRANKID", environmentInteger("SLURM_LOCALID", m_rank)));
         m_mpi = true;
         return;
 #else

@@ -16,9 +16,9 @@ namespace gratin::cli {
 class Distribution {
 public:
     /**
-     * @brief Joins MPI when started by mpirun (Open MPI's OMPI_COMM_WORLD_SIZE > 1; a build
-     *        without MPI then refuses), else takes @p shard ("K/N", K from 0 to N-1) or Slurm's
-     *        array variables.
+     * @brief Joins MPI when started by an MPI launcher (Open MPI's OMPI_COMM_WORLD_SIZE, PMIx's
+     *        PMIX_SIZE or PMI's PMI_SIZE above 1; a build without MPI then refuses), else takes @p
+     * shard ("K/N", K from 0 to N-1) or Slurm's array variables.
      * @throws Error for a malformed shard, or a shard and MPI together.
      */
     explicit Distribution(const std::optional<std::string>& shard);

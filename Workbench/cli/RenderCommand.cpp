@@ -2,6 +2,7 @@
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "CommandLine.h"
 #include "ContactSheet.h"
@@ -15,6 +16,7 @@
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
+#include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/OutputFile.h"
@@ -68,6 +70,8 @@ const char* kHelp =
     "                       the rows, the others down the columns (one sheet per frame)\n"
     "  --resume             skip images that already exist (they are written atomically, so an\n"
     "                       existing one is complete)\n"
+    "  --allow-writes       let the pipeline an IMAGE carries write files (a saver node);\n"
+    "                       refused otherwise, since an image may come from anyone\n"
     "  --shard K/N          render only the images of index K modulo N (0 <= K < N; frames, then\n"
     "                       variants), for a job array; Slurm's SLURM_ARRAY_TASK_ID and\n"
     "                       SLURM_ARRAY_TASK_COUNT give it when set. Under mpirun the ranks\n"
@@ -155,13 +159,29 @@ nodes::Provenance provenanceOf(const std::string& image) {
     if (!provenance)
         throw Error(image + " carries no pipeline (only images written by gratin render do)");
     if (!provenance->sweep.empty()) {
-        std::string again;
+        std::string again = " --node " + provenance->node + " --size " + provenance->size +
+                            " --frame " + std::to_string(provenance->frame);
+        for (const std::string& set : provenance->assignments) again += " --set '" + set + "'";
         for (const std::string& vary : provenance->sweep) again += " --vary '" + vary + "'";
         throw Error(image + " is a contact sheet: run its sweep again with gratin render " +
                     provenance->pipelineFile + again +
                     " --sheet SHEET.png (or render one of its images)");
     }
     return *provenance;
+}
+
+/** Whether the existing image @p path is the one about to be rendered, by its provenance. */
+bool sameImage(const std::string& path, const nodes::Provenance& render,
+               const std::vector<std::string>& assignments, int frame) {
+    try {
+        const auto recorded = nodes::Provenance::fromText(readImageText(path));
+        return recorded && recorded->pipelineFile == render.pipelineFile &&
+               recorded->assignments == assignments && recorded->node == render.node &&
+               recorded->port == render.port && recorded->size == render.size &&
+               recorded->frame == frame;
+    } catch (const Error&) {
+        return false;  // unreadable, or a format without provenance: rendered again
+    }
 }
 
 }  // namespace
@@ -171,7 +191,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                            kHelp,
                            {"--node", "--output", "--port", "--size", "--set", "--frame",
                             "--frames", "--fps", "--tiff", "--vary", "--sheet", "--shard"},
-                           {"--resume"},
+                           {"--resume", "--allow-writes"},
                            1,
                            "one PIPELINE file"};
     return runCommand(spec, rawArgs, [](const Arguments& args) {
@@ -231,9 +251,20 @@ int runRender(const std::vector<std::string>& rawArgs) {
             std::unique_ptr<Graph> graph =
                 from ? parsePipeline(from->pipeline, *registry, pipelineFile)
                      : loadPipeline(pipelinePath, *registry);
-            if (from)
+            if (from) {
+                // An image may come from anyone: its pipeline writes no file unless allowed.
+                std::string writes;
+                forEachFileSetting(*graph, [&](Node& n, const Setting& s) {
+                    if (s.fileMode() == FileMode::Write)
+                        writes += (writes.empty() ? "" : ", ") +
+                                  ("node '" + n.name() + "' " + s.name() + " " + s.text());
+                });
+                if (!writes.empty() && !args.has("--allow-writes"))
+                    throw Error("the pipeline " + pipelinePath + " writes files (" + writes +
+                                "): render it with --allow-writes if you trust it");
                 for (const std::string& change : nodes::changedInputs(from->inputs, *graph))
                     std::cerr << "gratin render: " << pipelinePath << ": input " << change << '\n';
+            }
             std::optional<std::string> sizeText = args.value("--size");
             if (!sizeText && from && !from->size.empty()) sizeText = from->size;
             if (sizeText) {
@@ -253,7 +284,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
             for (const std::string& assignment : args.values("--set"))
                 applyAssignment(*graph, assignment);
             std::optional<std::string> nodeName = args.value("--node");
-            if (!nodeName && from) nodeName = from->node;
+            if (!nodeName && from && !from->node.empty()) nodeName = from->node;
             Node& target = chooseNode(*graph, nodeName);
             int port = 0;
             if (args.has("--port") && ext == ".exr")
@@ -297,12 +328,19 @@ int runRender(const std::vector<std::string>& rawArgs) {
             if (ext != ".exr") provenance.port = target.outputNames()[std::size_t(port)];
             provenance.size = graph->defaultOutputSize().toString();
             provenance.renderer = context->description();
-            provenance.inputs = nodes::recordInputs(*graph);
+            std::map<std::string, std::string> hashes;  // the inputs', by file, for every image
+            provenance.inputs = nodes::recordInputs(*graph, &hashes);
+            // The pipeline before the sweep: what a contact sheet records.
+            const std::string basePipeline = serializePipeline(*graph);
 
             // A sweep: every combination of the --vary values, each written under its own name.
             std::vector<Variation> variations;
-            for (const std::string& text : args.values("--vary"))
+            for (const std::string& text : args.values("--vary")) {
                 variations.push_back(parseVariation(text));
+                for (std::size_t i = 0; i + 1 < variations.size(); ++i)
+                    if (variations[i].target == variations.back().target)
+                        throw Error("--vary " + variations.back().target + " is given twice");
+            }
             const std::optional<std::string> sheetPath = args.value("--sheet");
             if (!variations.empty() && video)
                 throw Error("a sweep (--vary) writes images, not a video");
@@ -310,12 +348,38 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 throw Error("--sheet lays out the images of --vary");
             if (sheetPath && lowercaseExtension(*sheetPath) != ".png")
                 throw Error("--sheet writes a .png, got '" + *sheetPath + "'");
+            // What the sheet needs, checked before the batch rather than after it.
+            if (sheetPath && tiff)
+                throw Error("--sheet reads the images back: write .png or .exr, not GeoTIFF");
+            if (sheetPath) {
+                checkLabelFont();
+                const auto folder = fs::absolute(*sheetPath).parent_path();
+                if (!fs::is_directory(folder))
+                    throw Error("--sheet " + *sheetPath + ": no folder " + folder.string());
+            }
             const bool resume = args.has("--resume");
             const auto choices = combinations(variations);
             std::vector<bool> noted(variations.size(), false);
             auto imagePath = [&](int f, const std::vector<std::size_t>& choice) {
                 return variantPath(sequence ? framePath(output, f) : output, variations, choice);
             };
+            // Every image's own file: two variants whose values read the same in a name, or an
+            // image over the one rendered again, are refused before anything is written.
+            {
+                std::map<std::string, std::string> seen;
+                for (int f = frames.first; f <= frames.last; ++f)
+                    for (const auto& choice : choices) {
+                        const std::string path = imagePath(f, choice);
+                        const std::string key = fs::absolute(path).lexically_normal().string();
+                        if (from && fs::absolute(pipelinePath).lexically_normal() == key)
+                            throw Error(path + " would overwrite the image it renders again");
+                        if (auto it = seen.find(key); it != seen.end())
+                            throw Error("--vary: '" + it->second + "' and '" +
+                                        label(variations, choice) + "' would both be written to " +
+                                        path + ": give values that differ in a file name");
+                        seen[key] = label(variations, choice);
+                    }
+            }
             auto describe = [&](int f, const std::vector<std::size_t>& choice) {
                 const std::string what = label(variations, choice);
                 return sequence ? "frame " + std::to_string(f) + (what.empty() ? "" : ", " + what)
@@ -328,10 +392,17 @@ int runRender(const std::vector<std::string>& rawArgs) {
             // One image: the variant's values set, the frame evaluated, the file written.
             auto renderImage = [&](int f, const std::vector<std::size_t>& choice) {
                 const std::string path = imagePath(f, choice);
-                // Written atomically: an existing file is a complete one.
-                if (resume && !video && std::filesystem::exists(path))
-                    return std::string(" (already there)");
                 const std::vector<std::string> set = assignments(variations, choice);
+                std::vector<std::string> expected = provenance.assignments;
+                expected.insert(expected.end(), set.begin(), set.end());
+                // Written atomically: an existing file is a complete one; it is kept when its
+                // provenance says it is this image (pipeline file, values, node, size, frame).
+                if (resume && !video && fs::exists(path)) {
+                    if (sameImage(path, provenance, expected, f))
+                        return std::string(" (already there)");
+                    std::cerr << "gratin render: " << path
+                              << " was made otherwise: rendered again\n";
+                }
                 for (std::size_t i = 0; i < set.size(); ++i) {
                     const auto eq = set[i].find('=');
                     if (assign(*graph, set[i].substr(0, eq), set[i].substr(eq + 1)) && !noted[i])
@@ -362,7 +433,9 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 nodes::Provenance variant = provenance;
                 variant.frame = f;
                 variant.pipeline = serializePipeline(*graph);
-                variant.assignments.insert(variant.assignments.end(), set.begin(), set.end());
+                variant.assignments = expected;
+                variant.inputs =
+                    nodes::recordInputs(*graph, &hashes);  // a --vary may change a file
                 writeNodeImage(target, path, port, samples, variant.toText());
                 std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
                 return std::string();
@@ -388,11 +461,13 @@ int runRender(const std::vector<std::string>& rawArgs) {
                     what = describe(f, choice);
                     try {
                         what += renderImage(f, choice);
-                    } catch (const Error& e) {
+                    } catch (const std::exception& e) {
                         // A video cannot skip a frame; images go on with the next one.
-                        if (video) throw Error("frame " + std::to_string(f) + ": " + e.message());
+                        const Error* error = dynamic_cast<const Error*>(&e);
+                        const std::string why = error ? error->message() : e.what();
+                        if (video) throw Error("frame " + std::to_string(f) + ": " + why);
                         failures.push_back((what.empty() ? "frame " + std::to_string(f) : what) +
-                                           ": " + e.message());
+                                           ": " + why);
                     }
                     done = 1;
                 }
@@ -421,7 +496,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                     // The sheet records the pipeline before the sweep and the sweep itself.
                     nodes::Provenance whole = provenance;
                     whole.frame = f;
-                    whole.pipeline = serializePipeline(*graph);
+                    whole.pipeline = basePipeline;
                     whole.sweep = args.values("--vary");
                     writePng(sheet,
                              contactSheet(cells, labels, int(variations.front().values.size())),

@@ -63,7 +63,7 @@ ImageDifference compareImages(const Image& a, const Image& b, double outlierThre
         const float* pa = a.pixel(0, y);
         const float* pb = b.pixel(0, y);
         for (int x = 0; x < a.width; ++x) {
-            if (mask && !(mask->pixel(x, y)[0] > 0.5f)) {
+            if (mask && !(mask->pixel(x, y)[0] > 0.f)) {
                 pa += 4;
                 pb += 4;
                 continue;

@@ -1,5 +1,6 @@
 #include "gratin/engine/io/AtomicFile.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,6 +15,12 @@ void writeAtomically(const std::string& path,
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     try {
         write(temporary);
+        // On the disk before the rename: after a power cut the file is the old one or the new
+        // one, never an empty one under the new name.
+        if (const int fd = ::open(temporary.c_str(), O_RDONLY); fd >= 0) {
+            ::fsync(fd);
+            ::close(fd);
+        }
         std::error_code ec;
         std::filesystem::rename(temporary, path, ec);
         if (ec) throw Error("cannot replace the file: " + ec.message(), ErrorContext{.file = path});

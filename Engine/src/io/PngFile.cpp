@@ -18,6 +18,9 @@ namespace {
 // PNG. libpng reports errors by longjmp; the functions calling setjmp keep only trivially
 // destructible locals, and every C++ object lives in their callers.
 
+// The largest text chunk read back (libpng's own limit is 8 MiB).
+constexpr png_alloc_size_t kMaxTextBytes = png_alloc_size_t(32) << 20;
+
 struct PngReader {
     std::FILE* file = nullptr;
     png_structp png = nullptr;
@@ -174,6 +177,9 @@ ImageText readPngText(const std::string& path) {
         png_create_read_struct(PNG_LIBPNG_VER_STRING, reader.message, pngError, pngWarning);
     if (reader.png) reader.info = png_create_info_struct(reader.png);
     if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
+    // An image from anywhere: at most 64 text chunks of 32 MiB each are decompressed.
+    png_set_chunk_cache_max(reader.png, 64);
+    png_set_chunk_malloc_max(reader.png, kMaxTextBytes);
     ImageText text;
     if (!pngReadText(reader, text))
         fail(path, std::string("cannot read PNG file: ") + reader.message);
@@ -237,6 +243,9 @@ void writePngFile(const std::string& path, const std::string& temporary, const I
     for (std::size_t i = 0; i < text.size(); ++i) {
         if (text[i].first.empty() || text[i].first.size() > 79)
             fail(path, "a PNG text key has 1 to 79 characters: '" + text[i].first + "'");
+        if (text[i].second.size() >= kMaxTextBytes)
+            fail(path, "the text '" + text[i].first + "' is larger than readPngText() reads (" +
+                           std::to_string(kMaxTextBytes >> 20) + " MiB)");
         chunks[i].compression = PNG_ITXT_COMPRESSION_zTXt;
         chunks[i].key = const_cast<char*>(text[i].first.c_str());
         chunks[i].text = const_cast<char*>(text[i].second.c_str());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,8 +49,11 @@ struct Provenance {
 };
 
 /** @brief Every file setting of @p graph's nodes (FileMode::Read, groups too), as given, with
- *         the SHA-256 of the file it names now (resolved from each node's base folder). */
-std::vector<Provenance::Input> recordInputs(const Graph& graph);
+ *         the SHA-256 of the file it names now (resolved from each node's base folder; only a
+ *         regular file is read: a device or a fifo is recorded as "missing"). @p hashes, when
+ *         given, keeps the hashes by resolved path across calls (a sweep's variants). */
+std::vector<Provenance::Input> recordInputs(const Graph& graph,
+                                            std::map<std::string, std::string>* hashes = nullptr);
 
 /**
  * @brief One line for each input of @p recorded that is not the same in @p graph now: its file

@@ -36,8 +36,8 @@ inline constexpr double kDefaultOutlierThreshold = 0.25;
  * against anything that is not NaN differs by 1e30, so that it fails any threshold while the
  * RMSE and PSNR stay finite. Ties for the largest difference go to the first in reading order
  * (top row first, then x, then channel). With @p mask (of the same size), only the pixels
- * where its red channel is above 0.5 are compared; every figure is over them (0 when there are
- * none).
+ * where its red channel is not 0 (black) are compared; every figure is over them (0 when there
+ * are none: see ImageDifference::pixels).
  * @throws Error when the sizes differ (the message gives both sizes).
  */
 ImageDifference compareImages(const Image& a, const Image& b,
