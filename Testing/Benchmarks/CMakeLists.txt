@@ -19,7 +19,7 @@ vtk_module_autoinit(TARGETS gratin-bench-meshes MODULES VTK::IOGeometry VTK::IOP
 
 # The object node's g-buffer pass against VTK's vtkPolyDataMapper: the only target that links
 # VTK's rendering modules; VTK renders through GLX, so it runs under Xvfb.
-add_executable(gratin-bench-gbuffer GBufferBenchmark.cpp VtkMeshWindow.cpp VtkWindowSupport.cpp
+add_executable(gratin-bench-gbuffer GBufferBenchmark.cpp MeshBenchmarkSupport.cpp VtkMeshWindow.cpp VtkWindowSupport.cpp
                BenchmarkContext.cpp)
 list(TRANSFORM GRATIN_VTK_RENDERING_MODULES PREPEND VTK:: OUTPUT_VARIABLE gratin_vtk_rendering)
 target_link_libraries(gratin-bench-gbuffer PRIVATE gratin-test-support Gratin::Readers VTK::CommonDataModel
@@ -28,7 +28,7 @@ vtk_module_autoinit(TARGETS gratin-bench-gbuffer MODULES VTK::IOPLY ${gratin_vtk
 
 # Large scans (100 k to 10 M triangles, made by OpenMesh at start): Gratin against vtkPLYReader +
 # vtkPolyDataMapper (GLX: Xvfb). plot_large_meshes.py runs it and draws the figure.
-add_executable(gratin-bench-large-meshes LargeMeshBenchmark.cpp VtkMeshWindow.cpp
+add_executable(gratin-bench-large-meshes LargeMeshBenchmark.cpp MeshBenchmarkSupport.cpp VtkMeshWindow.cpp
                VtkWindowSupport.cpp BenchmarkContext.cpp)
 target_link_libraries(gratin-bench-large-meshes PRIVATE gratin-test-support Gratin::Readers
                       VTK::CommonDataModel VTK::IOPLY ${gratin_vtk_rendering} benchmark::benchmark)

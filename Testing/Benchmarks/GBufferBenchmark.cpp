@@ -20,6 +20,7 @@
 
 #include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
+#include "MeshBenchmarkSupport.h"
 #include "VtkMeshWindow.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/GpuTransfer.h"
@@ -30,38 +31,18 @@ using namespace gratin;
 
 namespace {
 
+using testing::coveredPixels;
+using testing::EngineContextBack;
+using testing::kGBufferFragment;
+using testing::kGBufferVertex;
+using testing::median;
+
 struct Options {
     std::string mesh = (std::filesystem::path(GRATIN_SHARED_DATA_DIR) / "meshes" / "horse.ply")
                            .lexically_normal()
                            .string();
     Size size{1920, 1080};
 };
-
-// A g-buffer of view-space normals and positions, as Examples/pipelines/deferred-shading.gratin.
-const char* kGBufferVertex =
-    "out vec3 normalV;\n"
-    "out vec3 positionV;\n"
-    "void main() {\n"
-    "    normalV = normalMatrix * inNormal;\n"
-    "    vec4 p = view * model * vec4(inVertex, 1.0);\n"
-    "    positionV = p.xyz;\n"
-    "    gl_Position = proj * p;\n"
-    "}\n";
-const char* kGBufferFragment =
-    "in vec3 normalV;\n"
-    "in vec3 positionV;\n"
-    "void main() {\n"
-    "    normal = vec4(normalize(normalV), 1.0);\n"
-    "    position = vec4(positionV, 1.0);\n"
-    "}\n";
-
-int coveredPixels(const gl::Texture2D& texture) {
-    const Image image = gl::readbackImage(texture);
-    int covered = 0;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) covered += image.pixel(x, y)[3] > 0.5f;
-    return covered;
-}
 
 /** @brief One object node in a graph, drawing @p options' mesh with one or two outputs. */
 struct ObjectScene {
@@ -99,12 +80,6 @@ void BM_GratinObjectNode(benchmark::State& state, const Options& options, bool g
     state.SkipWithError(e.what());
 }
 
-/** @brief Makes the engine's context current again when it goes out of scope: GL objects of the
- *         engine declared before it are then deleted in their own context. */
-struct EngineContextBack {
-    ~EngineContextBack() { testing::benchmarkContext().makeCurrent(); }
-};
-
 /** @brief VTK drawing the same triangles and normals Gratin draws, through the camera its node
  *         framed them with; with @p meshVisible false, what a Render() costs besides the mesh. */
 void runVtk(benchmark::State& state, const Options& options, bool meshVisible) try {
@@ -131,11 +106,6 @@ void runVtk(benchmark::State& state, const Options& options, bool meshVisible) t
                                 .c_str());
 } catch (const std::exception& e) {
     state.SkipWithError(e.what());
-}
-
-double median(std::vector<double> values) {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
 }
 
 /**

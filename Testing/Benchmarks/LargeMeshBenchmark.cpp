@@ -25,6 +25,7 @@
 
 #include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
+#include "MeshBenchmarkSupport.h"
 #include "VtkMeshWindow.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/GpuTransfer.h"
@@ -38,6 +39,12 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+using testing::coveredPixels;
+using testing::EngineContextBack;
+using testing::kGBufferFragment;
+using testing::kGBufferVertex;
+using testing::median;
 
 struct Options {
     std::string mesh =
@@ -53,31 +60,8 @@ struct LargeMesh {
     Camera camera;
 };
 
-// A g-buffer of view-space normals and positions, as Examples/pipelines/deferred-shading.gratin.
-const char* kGBufferVertex =
-    "out vec3 normalV;\n"
-    "out vec3 positionV;\n"
-    "void main() {\n"
-    "    normalV = normalMatrix * inNormal;\n"
-    "    vec4 p = view * model * vec4(inVertex, 1.0);\n"
-    "    positionV = p.xyz;\n"
-    "    gl_Position = proj * p;\n"
-    "}\n";
-const char* kGBufferFragment =
-    "in vec3 normalV;\n"
-    "in vec3 positionV;\n"
-    "void main() {\n"
-    "    normal = vec4(normalize(normalV), 1.0);\n"
-    "    position = vec4(positionV, 1.0);\n"
-    "}\n";
-
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> values) {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
 }
 
 /** @brief The resident memory of this process now, in MiB (/proc/self/statm). */
@@ -118,19 +102,6 @@ LargeMesh makeLargeMesh(const MeshData& scan, std::size_t target, const fs::path
     const auto [lo, hi] = bounds(mesh);
     large.camera.fit(lo, hi);
     return large;
-}
-
-/** @brief Makes the engine's context current again when it goes out of scope. */
-struct EngineContextBack {
-    ~EngineContextBack() { testing::benchmarkContext().makeCurrent(); }
-};
-
-int coveredPixels(const gl::Texture2D& texture) {
-    const Image image = gl::readbackImage(texture);
-    int covered = 0;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) covered += image.pixel(x, y)[3] > 0.5f;
-    return covered;
 }
 
 /**

@@ -5,21 +5,7 @@
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR}/work ${DIR}/elsewhere)
 
-function(run)
-    cmake_parse_arguments(R "" "EXIT;STDERR" "CMD" ${ARGN})
-    if(NOT DEFINED R_EXIT)
-        set(R_EXIT 0)
-    endif()
-    execute_process(COMMAND ${GRATIN} ${R_CMD} WORKING_DIRECTORY ${DIR}
-                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT status EQUAL R_EXIT)
-        message(FATAL_ERROR "gratin ${R_CMD}: exit ${status}, expected ${R_EXIT}\n${out}${err}")
-    endif()
-    if(DEFINED R_STDERR AND NOT err MATCHES "${R_STDERR}")
-        message(FATAL_ERROR "gratin ${R_CMD}: stderr does not match '${R_STDERR}':\n${err}")
-    endif()
-    set(last_stderr "${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/RunGratin.cmake)
 
 function(same a b)
     run(CMD compare ${a} ${b} --threshold 0 --max-outliers 0)

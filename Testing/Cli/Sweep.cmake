@@ -5,20 +5,7 @@
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 
-function(run)
-    cmake_parse_arguments(R "" "EXIT;STDERR" "CMD" ${ARGN})
-    if(NOT DEFINED R_EXIT)
-        set(R_EXIT 0)
-    endif()
-    execute_process(COMMAND ${GRATIN} ${R_CMD} WORKING_DIRECTORY ${DIR}
-                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT status EQUAL R_EXIT)
-        message(FATAL_ERROR "gratin ${R_CMD}: exit ${status}, expected ${R_EXIT}\n${out}${err}")
-    endif()
-    if(DEFINED R_STDERR AND NOT err MATCHES "${R_STDERR}")
-        message(FATAL_ERROR "gratin ${R_CMD}: stderr does not match '${R_STDERR}':\n${err}")
-    endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/RunGratin.cmake)
 
 # 3 x 2 variants, a range and a list (a vector value with spaces), and their sheet.
 run(CMD render ${PIPELINE} --size 96x64 --output sweep.png --vary rings.frequency=4:12:3

@@ -81,6 +81,20 @@ bool pngReadLayout(PngReader& reader, PngLayout& layout) {
     return true;
 }
 
+/** Opens @p path, checks its signature and makes libpng's structures, or fails naming it. */
+void openPng(const std::string& path, PngReader& reader) {
+    reader.file = std::fopen(path.c_str(), "rb");
+    if (!reader.file) fail(path, "cannot open file for reading: " + errnoMessage(errno));
+    png_byte signature[8] = {};
+    if (std::fread(signature, 1, sizeof signature, reader.file) != sizeof signature ||
+        png_sig_cmp(signature, 0, sizeof signature) != 0)
+        fail(path, "not a PNG file");
+    reader.png =
+        png_create_read_struct(PNG_LIBPNG_VER_STRING, reader.message, pngError, pngWarning);
+    if (reader.png) reader.info = png_create_info_struct(reader.png);
+    if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
+}
+
 bool pngReadRows(PngReader& reader, png_bytepp rows) {
     if (setjmp(png_jmpbuf(reader.png))) return false;
     // The chunks after the image data are not read: they carry nothing we use.
@@ -92,17 +106,7 @@ bool pngReadRows(PngReader& reader, png_bytepp rows) {
 
 Image readPng(const std::string& path) {
     PngReader reader;
-    reader.file = std::fopen(path.c_str(), "rb");
-    if (!reader.file) fail(path, "cannot open file for reading: " + errnoMessage(errno));
-    png_byte signature[8] = {};
-    if (std::fread(signature, 1, sizeof signature, reader.file) != sizeof signature ||
-        png_sig_cmp(signature, 0, sizeof signature) != 0)
-        fail(path, "not a PNG file");
-
-    reader.png =
-        png_create_read_struct(PNG_LIBPNG_VER_STRING, reader.message, pngError, pngWarning);
-    if (reader.png) reader.info = png_create_info_struct(reader.png);
-    if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
+    openPng(path, reader);
 
     PngLayout layout;
     if (!pngReadLayout(reader, layout))
@@ -167,16 +171,7 @@ bool pngReadText(PngReader& reader, ImageText& text) {
 
 ImageText readPngText(const std::string& path) {
     PngReader reader;
-    reader.file = std::fopen(path.c_str(), "rb");
-    if (!reader.file) fail(path, "cannot open file for reading: " + errnoMessage(errno));
-    png_byte signature[8] = {};
-    if (std::fread(signature, 1, sizeof signature, reader.file) != sizeof signature ||
-        png_sig_cmp(signature, 0, sizeof signature) != 0)
-        fail(path, "not a PNG file");
-    reader.png =
-        png_create_read_struct(PNG_LIBPNG_VER_STRING, reader.message, pngError, pngWarning);
-    if (reader.png) reader.info = png_create_info_struct(reader.png);
-    if (!reader.png || !reader.info) fail(path, "cannot initialise libpng");
+    openPng(path, reader);
     // An image from anywhere: at most 64 text chunks of 32 MiB each are decompressed.
     png_set_chunk_cache_max(reader.png, 64);
     png_set_chunk_malloc_max(reader.png, kMaxTextBytes);
