@@ -37,6 +37,7 @@ foreach(test_function
         aPluginNodeWithAFileGetsAPickerAndItsPathFollowsSaveAs
         undoWithTheStatueInThePipelineReadsNoFile
         frameAllFramesTheMeshAndAnotherMeshIsFramedAnew
+        variantsOfAParameterFillTheComparisonInOneUndoStep
         aVolumeIsOrbitedAndFramedLikeAMesh
         aTransferFunctionIsEditedOnItsCurveUndoably
         aRefusedSettingIsReportedAndTheFieldShowsTheNodesValue

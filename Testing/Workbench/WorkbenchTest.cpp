@@ -1014,6 +1014,36 @@ private slots:
 
     /** Issue 11: a volume node is orbited and framed in the viewer as a mesh node is, and another
      *  volume file is framed anew. */
+    void variantsOfAParameterFillTheComparisonInOneUndoStep() {
+        auto w = window();
+        QVERIFY(w->openFile(kExamples + "pattern.gratin"));
+        settle();
+        Document& doc = w->document();
+        w->compareVariants("rings", "frequency", {"4", "30"});
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 3);
+        const QList<SourceSelector*> selectors = w->comparison().selectors();
+        QCOMPARE(int(selectors.size()), 3);
+        QCOMPARE(selectors[0]->source().node, QString("rings"));
+        const double expected[] = {12.0, 4.0, 30.0};  // the original keeps its value
+        for (int i = 0; i < 3; ++i) {
+            const Node* shown = doc.node(selectors[i]->source().node);
+            QVERIFY(shown);
+            QCOMPARE(shown->parameters().find("frequency")->component(0), expected[i]);
+        }
+        const QList<ViewerWidget*> views = w->comparison().views();
+        QVERIFY(views[0]->grabFramebuffer() != views[1]->grabFramebuffer());
+        QVERIFY(views[1]->grabFramebuffer() != views[2]->grabFramebuffer());
+        // One undo step takes every copy away.
+        doc.undoStack().undo();
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 1);
+        // A value that is not a number adds nothing.
+        w->compareVariants("rings", "frequency", {"8", "high"});
+        settle();
+        QCOMPARE(int(doc.graph().nodeCount()), 1);
+    }
+
     void aVolumeIsOrbitedAndFramedLikeAMesh() {
         auto w = window(kExamples + "volume-dvr.gratin");
         Document& doc = w->document();

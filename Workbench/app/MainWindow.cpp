@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -33,6 +34,7 @@
 #include "panels/ShaderPanel.h"
 #include "panels/TimingsPanel.h"
 #include "viewer/ComparisonPanel.h"
+#include "viewer/ViewControls.h"
 #include "viewer/ViewerPanel.h"
 
 namespace gratin::workbench {
@@ -218,6 +220,7 @@ void MainWindow::createMenus() {
                         &Document::evaluateNow);
     pipeline->addAction(tr("&Play / pause"), QKeySequence(tr("Ctrl+P")), this,
                         [this] { m_animation->setPlaying(!m_animation->isPlaying()); });
+    pipeline->addAction(tr("Compare &variants..."), this, &MainWindow::compareVariantsOfSelection);
 }
 
 void MainWindow::selectionChanged(const QStringList& names) {
@@ -380,6 +383,48 @@ void MainWindow::offerRecovery() {
 void MainWindow::showComparison() {
     m_comparisonDock->show();
     m_comparisonDock->raise();
+}
+
+void MainWindow::compareVariants(const QString& node, const QString& parameter,
+                                 const QStringList& values) {
+    QStringList copies;
+    tryEdit([&] { copies = m_doc->addVariants(node, parameter, values.mid(0, 3)); });
+    if (copies.isEmpty()) return;
+    m_comparison->setMode(ComparisonPanel::Mode::Grid);
+    m_comparison->setViewCount(int(copies.size()) + 1);
+    const QStringList shown = QStringList{node} + copies;
+    for (int i = 0; i < shown.size() && i < m_comparison->selectors().size(); ++i)
+        m_comparison->selectors()[i]->setSource({shown[i], 0});
+    showComparison();
+}
+
+void MainWindow::compareVariantsOfSelection() {
+    const QStringList selected = m_scene->selectedNodes();
+    Node* node = selected.size() == 1 ? m_doc->node(selected.front()) : nullptr;
+    if (!node || node->parameters().size() == 0) {
+        statusBar()->showMessage(tr("Compare variants: select one node that has parameters"), 5000);
+        return;
+    }
+    QStringList names;
+    for (std::size_t i = 0; i < node->parameters().size(); ++i)
+        names << QString::fromStdString(node->parameters()[i].name());
+    bool ok = false;
+    const QString parameter =
+        QInputDialog::getItem(this, tr("Compare variants"),
+                              tr("Parameter of %1:").arg(selected.front()), names, 0, false, &ok);
+    if (!ok) return;
+    const Parameter* p = node->parameters().find(parameter.toStdString());
+    const double lo = p->minimum(), hi = p->maximum();
+    const QString suggested = QStringLiteral("%1, %2, %3").arg(lo).arg((lo + hi) / 2).arg(hi);
+    const QString text = QInputDialog::getText(
+        this, tr("Compare variants"),
+        tr("Values of %1 (up to three, separated by commas; a vector's components by spaces):")
+            .arg(parameter),
+        QLineEdit::Normal, suggested, &ok);
+    if (!ok) return;
+    QStringList values;
+    for (const QString& value : text.split(',', Qt::SkipEmptyParts)) values << value.trimmed();
+    compareVariants(selected.front(), parameter, values);
 }
 
 void MainWindow::copySelection() {

@@ -60,6 +60,13 @@ public:
     void offerRecovery();
     /** @brief Shows the comparison view in front. */
     void showComparison();
+    /** @brief Compare variants: copies of @p node for up to three @p values of @p parameter
+     *         (Document::addVariants(), one undo step), shown beside the original in the
+     *         comparison view. Errors go to the status bar and the log. */
+    void compareVariants(const QString& node, const QString& parameter, const QStringList& values);
+    /** @brief Asks which parameter of the selected node, and which values (its range's ends and
+     *         middle by default), then compareVariants(). */
+    void compareVariantsOfSelection();
 
     /** @name Edit actions (menus, shortcuts and tests) */
     void copySelection();

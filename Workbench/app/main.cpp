@@ -1,5 +1,6 @@
 // gratin-workbench: the Qt6 workbench. Usage:
-//   gratin-workbench [PIPELINE] [--select NODE] [--compare A,B[,C,D]] [--probe X,Y] [--size WxH]
+//   gratin-workbench [PIPELINE] [--select NODE] [--compare A,B[,C,D]]
+//                    [--compare-variants NODE.PARAM=A,B,C] [--probe X,Y] [--size WxH]
 //                    [--exposure EV] [--tone clamp|reinhard|aces] [--false-colour MIN,MAX]
 //                    [--screenshot FILE [--screenshot-width W]]
 // --screenshot renders the window once the pipeline has been evaluated, writes it as PNG and
@@ -50,6 +51,9 @@ int main(int argc, char** argv) {
     parser.addOptions(
         {{"screenshot", "Write the window to FILE (PNG) and quit.", "FILE"},
          {"compare", "Compare the outputs of nodes A,B (NODE or NODE:PORT).", "A,B"},
+         {"compare-variants",
+          "Compare the node with copies of it for up to three values of one parameter.",
+          "NODE.PARAM=A,B,C"},
          {"screenshot-width", "Scale the screenshot to W pixels wide.", "W"},
          {"exposure", "Viewer exposure in stops.", "EV"},
          {"tone", "Viewer tone operator: clamp, reinhard or aces.", "OP"},
@@ -79,6 +83,13 @@ int main(int argc, char** argv) {
             if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
         }
         if (parser.isSet("select")) window.scene().selectNodes({parser.value("select")});
+        if (parser.isSet("compare-variants")) {
+            const QString text = parser.value("compare-variants");
+            const int dot = int(text.indexOf('.')), eq = int(text.indexOf('='));
+            if (dot > 0 && eq > dot)
+                window.compareVariants(text.left(dot), text.mid(dot + 1, eq - dot - 1),
+                                       text.mid(eq + 1).split(',', Qt::SkipEmptyParts));
+        }
         if (parser.isSet("compare")) {
             const QStringList outputs = parser.value("compare").split(',');
             window.comparison().setViewCount(int(outputs.size()));

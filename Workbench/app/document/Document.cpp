@@ -353,6 +353,49 @@ QStringList Document::paste(const std::string& pasted, QPointF offset) {
     return names;
 }
 
+QStringList Document::addVariants(const QString& name, const QString& parameter,
+                                  const QStringList& values) {
+    Node* original = m_graph->findNode(name.toStdString());
+    if (!original) throw Error("no node named '" + name.toStdString() + "'");
+    if (!original->parameters().find(parameter.toStdString()))
+        throw Error("node '" + name.toStdString() + "' has no parameter '" +
+                    parameter.toStdString() + "'");
+    std::vector<std::vector<double>> parsed;
+    for (const QString& value : values) {
+        std::vector<double> components;
+        for (const QString& word : value.split(' ', Qt::SkipEmptyParts)) {
+            bool ok = false;
+            components.push_back(word.toDouble(&ok));
+            if (!ok) throw Error("'" + value.toStdString() + "' is not a number");
+        }
+        if (components.empty()) throw Error("an empty value");
+        parsed.push_back(std::move(components));
+    }
+    // Where the original's inputs come from, to feed every copy the same way.
+    std::vector<std::pair<int, Endpoint>> sources;
+    for (int port = 0; port < original->inputCount(); ++port)
+        if (auto from = m_graph->source(original->id(), port)) sources.emplace_back(port, *from);
+    const std::string text = copy({name});
+    m_undo.beginMacro(tr("Compare variants of %1.%2").arg(name, parameter));
+    QStringList copies;
+    try {
+        for (std::size_t i = 0; i < parsed.size(); ++i) {
+            const QString variant = paste(text, QPointF(0.0, 140.0 * double(i + 1))).front();
+            for (const auto& [port, from] : sources)
+                connectPorts(QString::fromStdString(m_graph->node(from.node).name()), from.port,
+                             variant, port);
+            setParameter(variant, parameter, parsed[i]);
+            copies << variant;
+        }
+    } catch (...) {
+        m_undo.endMacro();
+        m_undo.undo();  // all or nothing
+        throw;
+    }
+    m_undo.endMacro();
+    return copies;
+}
+
 void Document::setFrame(int frame) {
     if (frame == m_graph->frame()) return;
     m_gpu.makeCurrent();

@@ -101,6 +101,15 @@ public:
     /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when
      *         their names are taken. Returns the new names. */
     QStringList paste(const std::string& text, QPointF offset);
+    /**
+     * @brief Copies of top-level node @p name, one for each of @p values of its parameter
+     *        @p parameter (a value's components separated by spaces), fed by the same inputs and
+     *        placed below it, as one edit: the variants a comparison shows side by side.
+     *        Returns the copies' names. @throws Error for an unknown node or parameter, or a
+     *        value that does not fit the parameter (nothing is then added).
+     */
+    QStringList addVariants(const QString& name, const QString& parameter,
+                            const QStringList& values);
     /** @} */
     /** @brief Pipeline text holding @p names and the edges between them (for the clipboard). */
     std::string copy(const QStringList& names) const;
