@@ -11,6 +11,7 @@ add_executable(gratin
     cli/Sweep.cpp
     cli/ContactSheet.cpp
     cli/Distribution.cpp
+    cli/Watchdog.cpp
 )
 # FreeType renders the contact sheets' labels (with Debian's DejaVu fonts).
 find_package(Freetype REQUIRED)

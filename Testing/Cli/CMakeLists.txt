@@ -49,6 +49,15 @@ gratin_cli_test(render-set-unknown-parameter 2
 gratin_cli_test(render-set-wrong-type 2
     CMD ${gratin} render ${pipelines}/pattern.gratin --set rings.frequency=high --output x.png
     STDERR "node 'rings': parameter 'frequency' of type float expects 1 number")
+# --timeout ends a render that runs too long, naming the node; a generous one changes nothing.
+gratin_cli_test(render-timeout-names-the-node 2
+    CMD ${gratin} render ${bad}/endless-shader.gratin --timeout 2 --output endless.png
+    STDERR "timed out after 2 s: node 'forever' was running")
+gratin_cli_test(render-timeout-not-reached 0
+    CMD ${gratin} render ${bad}/endless-shader.gratin --timeout 60 --size 16x16 --output ends.png)
+gratin_cli_test(render-timeout-bad-value 2
+    CMD ${gratin} render ${bad}/endless-shader.gratin --timeout soon
+    STDERR "--timeout expects a number of seconds above 0, got 'soon'")
 gratin_cli_test(render-several-sinks 2 CMD ${gratin} render ${bad}/two-sinks.gratin --output x.png
     STDERR "several final nodes \\('a', 'b'\\); choose one with --node")
 add_executable(exr-layers exr-layers.cpp)

@@ -9,6 +9,7 @@
 #include "Distribution.h"
 #include "FrameOutput.h"
 #include "Sweep.h"
+#include "Watchdog.h"
 #include "gratin/engine/core/Assignment.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Grouping.h"
@@ -70,6 +71,9 @@ const char* kHelp =
     "                       the rows, the others down the columns (one sheet per frame)\n"
     "  --resume             skip images that already exist (they are written atomically, so an\n"
     "                       existing one is complete)\n"
+    "  --timeout SECONDS    end the render when it runs longer, naming the node that was\n"
+    "                       running (a shader that never ends); exit status 2. Each node's GPU\n"
+    "                       work is then waited for at its end\n"
     "  --allow-writes       let the pipeline an IMAGE carries write files (a saver node);\n"
     "                       refused otherwise, since an image may come from anyone\n"
     "  --shard K/N          render only the images of index K modulo N (0 <= K < N; frames, then\n"
@@ -187,13 +191,14 @@ bool sameImage(const std::string& path, const nodes::Provenance& render,
 }  // namespace
 
 int runRender(const std::vector<std::string>& rawArgs) {
-    const CommandSpec spec{"render",
-                           kHelp,
-                           {"--node", "--output", "--port", "--size", "--set", "--frame",
-                            "--frames", "--fps", "--tiff", "--vary", "--sheet", "--shard"},
-                           {"--resume", "--allow-writes"},
-                           1,
-                           "one PIPELINE file"};
+    const CommandSpec spec{
+        "render",
+        kHelp,
+        {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps",
+         "--tiff", "--vary", "--sheet", "--shard", "--timeout"},
+        {"--resume", "--allow-writes"},
+        1,
+        "one PIPELINE file"};
     return runCommand(spec, rawArgs, [](const Arguments& args) {
         if (args.has("--frame") && args.has("--frames"))
             throw Error("use --frame or --frames, not both");
@@ -330,6 +335,20 @@ int runRender(const std::vector<std::string>& rawArgs) {
             provenance.renderer = context->description();
             std::map<std::string, std::string> hashes;  // the inputs', by file, for every image
             provenance.inputs = nodes::recordInputs(*graph, &hashes);
+            // --timeout: the whole render's time, the node running when it ends named.
+            std::unique_ptr<Watchdog> watchdog;
+            if (auto text = args.value("--timeout")) {
+                double seconds = 0.0;
+                if (!parseDouble(text->c_str(), seconds) || !(seconds > 0))
+                    throw Error("--timeout expects a number of seconds above 0, got '" + *text +
+                                "'");
+                watchdog = std::make_unique<Watchdog>(seconds, pipelinePath);
+                graph->setApplyObserver(watchdog.get());
+            }
+            struct ObserverOff {
+                Graph& graph;
+                ~ObserverOff() { graph.setApplyObserver(nullptr); }
+            } observerOff{*graph};
             // The pipeline before the sweep: what a contact sheet records.
             const std::string basePipeline = serializePipeline(*graph);
 
@@ -411,6 +430,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                     noted[i] = true;
                 }
                 frame = f;
+                if (watchdog) watchdog->doing("frame " + std::to_string(f) + " was being prepared");
                 graph->setFrame(f);
                 const EvaluationStats stats = graph->evaluate();
                 executed += stats.executed;
@@ -421,6 +441,9 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 for (int p = 0; p < target.outputCount(); ++p)
                     if (!target.outputTexture(p))
                         throw Error("node '" + target.name() + "' produced no image");
+                if (watchdog)
+                    watchdog->doing("frame " + std::to_string(f) + ": node '" + target.name() +
+                                    "' was being read back and written");
                 if (video) {
                     const Image image = gl::readbackImage(*target.outputTexture(port));
                     if (!encoder)
