@@ -8,23 +8,21 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
-#include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Text.h"
+#include "gratin/engine/io/FileSettings.h"
 
 namespace gratin::nodes {
 namespace {
 
 constexpr const char* kPrefix = "gratin.";
 
-/** Lines of @p text (no empty last line). */
+/** Lines of @p text, each ended by '\n' as joinLines() writes them (no empty last line). */
 std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) out.push_back(line);
+    std::vector<std::string> out = split(text, '\n');
+    if (out.back().empty()) out.pop_back();
     return out;
 }
 
@@ -32,22 +30,6 @@ std::string joinLines(const std::vector<std::string>& items) {
     std::string out;
     for (const std::string& item : items) out += item + "\n";
     return out;
-}
-
-/** Calls @p visit with each read file setting of @p graph, its node path and its node. */
-void forEachInput(
-    const Graph& graph, const std::string& prefix,
-    const std::function<void(const std::string&, const Node&, const Setting&)>& visit) {
-    for (NodeId id : graph.nodeIds()) {
-        const Node& n = graph.node(id);
-        const std::string path = prefix + n.name();
-        if (const auto* group = dynamic_cast<const GroupNode*>(&n))
-            forEachInput(group->inner(), path + "/", visit);
-        for (const Setting& s : n.settings())
-            if (s.type() == SettingType::File && s.fileMode() == FileMode::Read &&
-                !s.text().empty())
-                visit(path, n, s);
-    }
 }
 
 }  // namespace
@@ -129,7 +111,8 @@ std::string sha256OfFile(const std::string& path) {
 std::vector<Provenance::Input> recordInputs(const Graph& graph,
                                             std::map<std::string, std::string>* hashes) {
     std::vector<Provenance::Input> inputs;
-    forEachInput(graph, "", [&](const std::string& path, const Node& n, const Setting& s) {
+    forEachFileSetting(graph, [&](const std::string& path, Node& n, const Setting& s) {
+        if (s.fileMode() != FileMode::Read) return;
         const std::string file = n.resolvePath(s.text());
         std::string hash = "missing";
         if (hashes && hashes->count(file)) {

@@ -28,6 +28,7 @@
 #include "MeshBenchmarkSupport.h"
 #include "VtkMeshWindow.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/Size.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/readers/MeshDecimation.h"
@@ -214,13 +215,13 @@ bool parseOptions(int& argc, char** argv, Options& options) {
                 options.triangles.push_back(std::size_t(n));
             }
         } else if (arg.rfind("--size=", 0) == 0) {
-            if (std::sscanf(arg.c_str() + 7, "%dx%d", &options.size.width, &options.size.height) !=
-                    2 ||
-                !options.size.valid()) {
+            const auto size = parseSize(arg.substr(7));
+            if (!size) {
                 std::fprintf(stderr, "gratin-bench-large-meshes: --size expects WxH, got '%s'\n",
                              arg.c_str() + 7);
                 return false;
             }
+            options.size = *size;
         } else {
             rest.push_back(argv[i]);
         }

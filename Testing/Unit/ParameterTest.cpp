@@ -101,3 +101,10 @@ TEST(Text, ByteCountsReadForPeopleWithThreeSignificantDigits) {
     EXPECT_EQ(formatBytes(1048575), "1 MiB");
     EXPECT_EQ(formatBytes(std::size_t(286.14 * 1024 * 1024)), "286 MiB");
 }
+
+TEST(Text, SplitIsJoinsInverseAndKeepsEmptyPieces) {
+    EXPECT_EQ(split("a,,b", ','), (std::vector<std::string>{"a", "", "b"}));
+    EXPECT_EQ(split("", ','), (std::vector<std::string>{""}));
+    EXPECT_EQ(split("x\n", '\n'), (std::vector<std::string>{"x", ""}));
+    EXPECT_EQ(join(split("4,8,12", ','), ","), "4,8,12");
+}

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "gratin/engine/core/Error.h"
+#include "gratin/engine/core/Text.h"
 
 namespace gratin::cli {
 namespace {
@@ -109,15 +110,6 @@ void drawText(Image& image, Font& font, const std::vector<char32_t>& codes, int 
     }
 }
 
-std::vector<std::string> linesOf(const std::string& text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    for (std::size_t at; (at = text.find('\n', start)) != std::string::npos; start = at + 1)
-        lines.push_back(text.substr(start, at - start));
-    lines.push_back(text.substr(start));
-    return lines;
-}
-
 }  // namespace
 
 void checkLabelFont() {
@@ -135,7 +127,8 @@ Image contactSheet(const std::vector<Image>& cells, const std::vector<std::strin
         cellHeight = std::max(cellHeight, cell.height);
     }
     std::size_t lineCount = 1;
-    for (const std::string& text : labels) lineCount = std::max(lineCount, linesOf(text).size());
+    for (const std::string& text : labels)
+        lineCount = std::max(lineCount, split(text, '\n').size());
     const int band = int(lineCount) * kLineHeight + 4;
     const int pitchX = cellWidth + kPadding, pitchY = cellHeight + band + kPadding;
     Image sheet(kPadding + columns * pitchX, kPadding + rows * pitchY);
@@ -148,7 +141,7 @@ Image contactSheet(const std::vector<Image>& cells, const std::vector<std::strin
         const int x0 = kPadding + int(n) % columns * pitchX;
         const int y0 = kPadding + int(n) / columns * pitchY;
         const std::vector<std::string> lines =
-            n < labels.size() ? linesOf(labels[n]) : std::vector<std::string>();
+            n < labels.size() ? split(labels[n], '\n') : std::vector<std::string>();
         for (std::size_t k = 0; k < lines.size(); ++k)
             drawText(sheet, font, fitted(font, lines[k], cellWidth), x0,
                      y0 + kFontPixels + int(k) * kLineHeight);

@@ -259,10 +259,10 @@ int runRender(const std::vector<std::string>& rawArgs) {
             if (from) {
                 // An image may come from anyone: its pipeline writes no file unless allowed.
                 std::string writes;
-                forEachFileSetting(*graph, [&](Node& n, const Setting& s) {
+                forEachFileSetting(*graph, [&](const std::string& path, Node&, const Setting& s) {
                     if (s.fileMode() == FileMode::Write)
                         writes += (writes.empty() ? "" : ", ") +
-                                  ("node '" + n.name() + "' " + s.name() + " " + s.text());
+                                  ("node '" + path + "' " + s.name() + " " + s.text());
                 });
                 if (!writes.empty() && !args.has("--allow-writes"))
                     throw Error("the pipeline " + pipelinePath + " writes files (" + writes +

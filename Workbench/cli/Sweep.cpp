@@ -9,15 +9,6 @@
 namespace gratin::cli {
 namespace {
 
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    std::size_t start = 0;
-    for (std::size_t at; (at = text.find(separator, start)) != std::string::npos; start = at + 1)
-        parts.push_back(text.substr(start, at - start));
-    parts.push_back(text.substr(start));
-    return parts;
-}
-
 /** The parameter's or setting's own name: after the last '.' or ':' of the target. */
 std::string shortName(const std::string& target) {
     const auto at = target.find_last_of(".:");

@@ -81,6 +81,15 @@ std::string framePath(const std::string& pattern, int frame) {
     return pattern.substr(0, pattern.size() - ext.size()) + "-" + padded(frame, 4) + ext;
 }
 
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (std::size_t at; (at = text.find(separator, start)) != std::string::npos; start = at + 1)
+        parts.push_back(text.substr(start, at - start));
+    parts.push_back(text.substr(start));
+    return parts;
+}
+
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
     std::string out;
     for (const std::string& item : items) {

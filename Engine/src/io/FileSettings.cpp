@@ -9,14 +9,27 @@ namespace gratin {
 
 namespace fs = std::filesystem;
 
-void forEachFileSetting(const Graph& graph,
-                        const std::function<void(Node&, const Setting&)>& visit) {
+namespace {
+
+void visitFileSettings(
+    const Graph& graph, const std::string& prefix,
+    const std::function<void(const std::string&, Node&, const Setting&)>& visit) {
     for (NodeId id : graph.nodeIds()) {
         Node& n = const_cast<Graph&>(graph).node(id);
-        if (auto* group = dynamic_cast<GroupNode*>(&n)) forEachFileSetting(group->inner(), visit);
+        const std::string path = prefix + n.name();
+        if (auto* group = dynamic_cast<GroupNode*>(&n))
+            visitFileSettings(group->inner(), path + "/", visit);
         for (const Setting& s : n.settings())
-            if (s.type() == SettingType::File && !s.text().empty()) visit(n, s);
+            if (s.type() == SettingType::File && !s.text().empty()) visit(path, n, s);
     }
+}
+
+}  // namespace
+
+void forEachFileSetting(
+    const Graph& graph,
+    const std::function<void(const std::string& path, Node&, const Setting&)>& visit) {
+    visitFileSettings(graph, "", visit);
 }
 
 namespace {
@@ -24,7 +37,7 @@ namespace {
 /** Calls @p change with each relative file setting of the graph (groups too) and its node. */
 void forEachRelativeFile(
     Graph& graph, const std::function<void(Node&, const Setting&, const fs::path&)>& change) {
-    forEachFileSetting(graph, [&](Node& n, const Setting& s) {
+    forEachFileSetting(graph, [&](const std::string&, Node& n, const Setting& s) {
         const fs::path file = s.text();
         if (file.is_relative()) change(n, s, file);
     });

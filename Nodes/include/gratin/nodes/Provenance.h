@@ -57,7 +57,7 @@ std::vector<Provenance::Input> recordInputs(const Graph& graph,
 
 /**
  * @brief One line for each input of @p recorded that is not the same in @p graph now: its file
- *        missing, or changed (another hash), or named otherwise; "" when all are the same.
+ *        missing, or changed (another hash), or named otherwise; none when all are the same.
  *        Each line names the node, the setting and the file.
  */
 std::vector<std::string> changedInputs(const std::vector<Provenance::Input>& recorded,

@@ -18,6 +18,9 @@ bool parseDouble(const char* text, double& value);
 
 /** @brief "a, b, c" (or with another separator). */
 std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
+/** @brief The pieces of @p text between each @p separator, empty ones included: join's inverse
+ *         ("a,,b" → a, "", b; "" → one empty piece). */
+std::vector<std::string> split(const std::string& text, char separator);
 
 /**
  * @brief File name of @p frame in a sequence: a run of '#' in @p pattern becomes the frame number

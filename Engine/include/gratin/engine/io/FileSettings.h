@@ -10,9 +10,10 @@ class Node;
 class Setting;
 
 /** @brief Calls @p visit with every non-empty file setting of @p graph's nodes (inside groups
- *         too) and its node, in the graph's order. */
-void forEachFileSetting(const Graph& graph,
-                        const std::function<void(Node&, const Setting&)>& visit);
+ *         too), its node and the node's path ("group/node"), in the graph's order. */
+void forEachFileSetting(
+    const Graph& graph,
+    const std::function<void(const std::string& path, Node&, const Setting&)>& visit);
 
 /**
  * @brief Rewrites the relative file settings of @p graph's nodes (inside groups too; any node
