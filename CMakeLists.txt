@@ -13,9 +13,26 @@ endif()
 option(GRATIN_BUILD_TESTS "Build the unit, GPU and CLI tests" ON)
 option(GRATIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRATIN_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
+option(GRATIN_BUILD_WORKBENCH "Build the Qt6 workbench (the command-line tool is always built)" ON)
 
 # Designated initializers leave fields out on purpose; GCC 12 would warn for each.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+# Sanitizer and fuzzing builds (CMakePresets.json: "sanitize", "fuzz"; Documentation/reliability.md).
+option(GRATIN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRATIN_FUZZ "Build the libFuzzer targets of Testing/Fuzz (clang; implies GRATIN_SANITIZE)" OFF)
+if(GRATIN_SANITIZE OR GRATIN_FUZZ)
+    # A UB report stops the program, so tests fail on it rather than print and pass.
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRATIN_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "GRATIN_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 # The node library is lib/gratin/nodes beside bin/ in the build and install trees alike, so the
@@ -46,6 +63,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${GRATIN_VTK_MODULES} ${GRATIN_VTK_REND
 find_package(GDAL 3.6 CONFIG REQUIRED)
 # zlib inflates compressed MetaImage and NRRD data to check it against the header (Readers/).
 find_package(ZLIB REQUIRED)
+# libjpeg decodes JPEG photos (Readers/; vtkJPEGReader leaks on corrupt files).
+find_package(JPEG REQUIRED)
 # OpenMesh's halfedge structure for geometry processing on meshes (curvature; Readers/ only).
 find_package(OpenMesh REQUIRED)
 # SHA-256 of the input files a rendered image records (Nodes/Provenance.cpp).
@@ -73,4 +92,7 @@ install(FILES ${CMAKE_BINARY_DIR}/GratinConfig.cmake ${CMAKE_BINARY_DIR}/GratinC
 if(GRATIN_BUILD_TESTS)
     enable_testing()
     add_subdirectory(Testing)
+elseif(GRATIN_FUZZ)
+    enable_testing()
+    add_subdirectory(Testing/Fuzz)
 endif()

@@ -53,6 +53,7 @@ add_library(GratinEngine SHARED
     src/gl/Program.cpp
     src/gl/RenderTargets.cpp
     src/gl/Texture.cpp
+    src/gl/TextureMemory.cpp
     src/generic/FullscreenGenericNode.cpp
     src/generic/GenericGridNode.cpp
     src/generic/GenericImageNode.cpp
@@ -74,6 +75,7 @@ add_library(GratinEngine SHARED
     src/io/PipelineFile.cpp
     src/io/PipelineXml.cpp
     src/io/PngFile.cpp
+    src/io/WriteAccess.cpp
     src/edit/GraphEdit.cpp
     src/library/EngineNodes.cpp
     src/library/NodeLibrary.cpp

@@ -4,6 +4,7 @@
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
+#include "gratin/engine/io/WriteAccess.h"
 #include "gratin/nodes/OutputFile.h"
 
 namespace gratin::nodes {
@@ -70,6 +71,7 @@ void ImageSaverNode::apply() {
     const gl::Texture2D* input = inputTexture(0);
     if (!input) throw Error("input 'image' is not connected");
     const std::string path = resolvedFile(graph() ? graph()->frame() : 0);
+    checkWriteAllowed(*this, path);
     writeOutputFile(path, {ImageLayer{"", gl::readbackImage(*input)}}, inputMetadata(0),
                     m_tiffSamples);
     m_lastWritten = path;

@@ -31,6 +31,7 @@ add_executable(gratin-unit-tests
     Unit/TerrainReaderTest.cpp
     Unit/VolumeReaderTest.cpp
     Unit/MeshProcessingTest.cpp
+    Unit/WriteAccessTest.cpp
 )
 target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
                       VTK::CommonDataModel VTK::FiltersGeneral GDAL::GDAL ZLIB::ZLIB
@@ -40,7 +41,7 @@ vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDa
 target_compile_definitions(gratin-unit-tests PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
     GRATIN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/Examples")
-gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(gratin-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 # Where the shared data must be (CI sets GRATIN_REQUIRE_SHARED_DATA=1), a missing data set fails
 # the tests that need it instead of skipping them.
 add_test(NAME shared-data.missing-fails-when-required
@@ -59,7 +60,10 @@ add_subdirectory(Vtk)
 if(GRATIN_BUILD_PYTHON)
     add_subdirectory(Python)
 endif()
-add_subdirectory(Workbench)
+if(GRATIN_BUILD_WORKBENCH)
+    add_subdirectory(Workbench)
+endif()
+add_subdirectory(Fuzz)
 if(GRATIN_BUILD_BENCHMARKS)
     add_subdirectory(Benchmarks)
 endif()

@@ -1,7 +1,8 @@
-# The headless command-line tool.
-add_executable(gratin
-    cli/main.cpp
+# The headless command-line tool: its commands in a static library (the CLI fuzzer parses with
+# them), and main().
+add_library(gratin-cli STATIC
     cli/CommandLine.cpp
+    cli/RenderOptions.cpp
     cli/RenderCommand.cpp
     cli/InfoCommand.cpp
     cli/CompareCommand.cpp
@@ -13,20 +14,26 @@ add_executable(gratin
     cli/Distribution.cpp
     cli/Watchdog.cpp
 )
+target_include_directories(gratin-cli PUBLIC cli)
 # FreeType renders the contact sheets' labels (with Debian's DejaVu fonts).
 find_package(Freetype REQUIRED)
-target_link_libraries(gratin PRIVATE Gratin::Engine Gratin::Nodes Freetype::Freetype)
+target_link_libraries(gratin-cli PUBLIC Gratin::Engine Gratin::Nodes PRIVATE Freetype::Freetype)
 # Open MPI (Debian's libopenmpi-dev) splits batch renders between the ranks of mpirun.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-    target_link_libraries(gratin PRIVATE MPI::MPI_CXX)
-    target_compile_definitions(gratin PRIVATE GRATIN_HAVE_MPI)
+    target_link_libraries(gratin-cli PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(gratin-cli PRIVATE GRATIN_HAVE_MPI)
 else()
     message(WARNING "MPI not found: gratin render will not split work under mpirun (install libopenmpi-dev)")
 endif()
+add_executable(gratin cli/main.cpp)
+target_link_libraries(gratin PRIVATE gratin-cli)
 install(TARGETS gratin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_dependencies(gratin gratin-filters)
 
+if(NOT GRATIN_BUILD_WORKBENCH)
+    return()
+endif()
 # The Qt6 workbench: its widgets in a static library (the Qt tests drive them), and the
 # application. app/document: the open pipeline, its undo commands, files and GPU context;
 # app/graph: the node editor and the node library; app/viewer: the viewer and the comparison;
@@ -37,6 +44,7 @@ gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/WorkbenchShaders.h
 add_library(gratin-workbench-ui STATIC
     app/document/Autosave.cpp
     app/document/Document.cpp
+    app/document/EvaluationWatch.cpp
     app/document/EditCommands.cpp
     app/document/GpuContext.cpp
     app/document/TemplateFiles.cpp

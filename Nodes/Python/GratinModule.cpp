@@ -14,6 +14,7 @@
 #include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/io/WriteAccess.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageInputNode.h"
 #include "gratin/nodes/VolumeNode.h"
@@ -482,6 +483,9 @@ PYBIND11_MODULE(_gratin, m) {
             writeImage(path, imageFromArray(image));
         },
         py::arg("path"), py::arg("image"), "Writes EXR (float) or PNG (8-bit sRGB).");
+    m.def("allow_writes_inside", &allowWritesInside, py::arg("folder"),
+          "Lets the saver nodes of pipelines loaded from files write inside folder too (they "
+          "write only inside the pipeline's folder otherwise).");
     m.def(
         "compare",
         [](const py::array& a, const py::array& b, double outlierThreshold) {

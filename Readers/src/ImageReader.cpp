@@ -3,7 +3,6 @@
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
-#include <vtkJPEGReader.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
@@ -11,6 +10,7 @@
 
 #include <filesystem>
 
+#include "JpegFile.h"
 #include "VtkMessages.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
@@ -25,7 +25,7 @@ namespace {
 }
 
 /** VTK image data as an RGBA float image (rows top-first). */
-Image toImage(vtkImageData* data, const std::string& path, bool rowsBottomFirst) {
+Image toImage(vtkImageData* data, const std::string& path) {
     int dims[3];
     data->GetDimensions(dims);
     vtkDataArray* scalars = data->GetPointData()->GetScalars();
@@ -44,7 +44,7 @@ Image toImage(vtkImageData* data, const std::string& path, bool rowsBottomFirst)
     for (int y = 0; y < dims[1]; ++y)
         for (int x = 0; x < dims[0]; ++x) {
             const vtkIdType id = vtkIdType(y) * dims[0] + x;
-            float* out = image.pixel(x, rowsBottomFirst ? dims[1] - 1 - y : y);
+            float* out = image.pixel(x, y);
             float c[4];
             for (int k = 0; k < components; ++k) c[k] = float(scalars->GetComponent(id, k) * scale);
             auto colour = [&](float v) { return isFloat ? v : srgbToLinear(v); };
@@ -59,8 +59,7 @@ Image toImage(vtkImageData* data, const std::string& path, bool rowsBottomFirst)
     return image;
 }
 
-Image readWithVtk(vtkImageReader2* reader, const std::string& path, const char* format,
-                  bool rowsBottomFirst) {
+Image readWithVtk(vtkImageReader2* reader, const std::string& path, const char* format) {
     VtkMessages messages;
     if (!reader->CanReadFile(path.c_str())) {
         const std::string said = messages.text();
@@ -73,7 +72,7 @@ Image readWithVtk(vtkImageReader2* reader, const std::string& path, const char* 
     if (reader->GetErrorCode() != 0 || !said.empty())
         fail(path, std::string("corrupt or unsupported ") + format + " file" +
                        (said.empty() ? "" : ": " + said));
-    return toImage(reader->GetOutput(), path, rowsBottomFirst);
+    return toImage(reader->GetOutput(), path);
 }
 
 }  // namespace
@@ -94,14 +93,11 @@ Image readImageFile(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         fail(path, "cannot open the image file: no such file");
-    if (ext == ".jpg" || ext == ".jpeg") {
-        vtkNew<vtkJPEGReader> reader;  // rows bottom-first, VTK's convention
-        return readWithVtk(reader, path, "JPEG", true);
-    }
+    if (ext == ".jpg" || ext == ".jpeg") return readJpeg(path);
     // VTK 9.1's TIFF reader keeps a top-left TIFF's rows in file order (checked against the same
     // picture as PNG: Testing/Data/chelsea-48.tif), so no flip.
     vtkNew<vtkTIFFReader> reader;
-    return readWithVtk(reader, path, "TIFF", false);
+    return readWithVtk(reader, path, "TIFF");
 }
 
 }  // namespace gratin::readers

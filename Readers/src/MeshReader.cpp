@@ -15,6 +15,7 @@
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,8 +41,10 @@ namespace {
 
 /**
  * A binary STL says how many triangles it holds (at byte 80) and each takes 50 bytes: VTK reads
- * a truncated one silently, with the triangles that are there. An ASCII STL ("solid", then
- * "facet" lines) is left to VTK, which reports a cut facet.
+ * a truncated one silently, with the triangles that are there, and allocates for the count
+ * first (gigabytes for a bad one). An ASCII STL ("solid", text only, then "facet" lines) is left
+ * to VTK, which reports a cut facet. VTK takes a file with a few binary bytes among the first
+ * 256 for binary, whatever its first word: only text that is text throughout is ASCII here.
  */
 void checkBinaryStlLength(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -51,13 +54,17 @@ void checkBinaryStlLength(const std::string& path) {
     std::string start(head, read);
     in.seekg(0, std::ios::end);
     const auto size = std::uint64_t(in.tellg());
-    // ASCII when it starts with "solid" and a "facet" comes soon after.
+    // ASCII when it starts with "solid", holds only text, and a "facet" comes soon after.
     if (start.rfind("solid", 0) == 0) {
+        in.clear();
         in.seekg(0);
         std::string first(512, '\0');
         in.read(first.data(), std::streamsize(first.size()));
         first.resize(std::size_t(in.gcount()));
-        if (first.find("facet") != std::string::npos || size < 84) return;
+        const bool text = std::all_of(first.begin(), first.end(), [](char c) {
+            return (c >= 0x20 && c < 0x7f) || c == '\n' || c == '\r' || c == '\t';
+        });
+        if (text && (first.find("facet") != std::string::npos || size < 84)) return;
     }
     if (read < 84)
         fail(path, "truncated STL file: " + std::to_string(size) +

@@ -48,6 +48,12 @@ target_link_libraries(gratin-bench-terrain PRIVATE gratin-test-support Gratin::R
 target_compile_definitions(gratin-bench-terrain PRIVATE
     GRATIN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 
+# Soak: the animated example for 10,000 frames, its memory and GL objects at the start and end.
+add_executable(gratin-bench-soak SoakBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
+target_link_libraries(gratin-bench-soak PRIVATE gratin-test-support benchmark::benchmark)
+target_compile_definitions(gratin-bench-soak PRIVATE
+    GRATIN_FLAME="${CMAKE_SOURCE_DIR}/Examples/pipelines/flame.gratin")
+
 # Batch rendering over processes (mpirun ranks) against llvmpipe's own threads.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
@@ -78,6 +84,8 @@ if(TARGET gratin-bench-batch)
     gratin_benchmark_smoke(batch.smoke "benchmark;gl"
         $<TARGET_FILE:gratin-bench-batch> --frames=2 --size=32x48)
 endif()
+gratin_benchmark_smoke(soak.smoke benchmark
+    $<TARGET_FILE:gratin-bench-soak> --benchmark_filter=/100/)
 gratin_benchmark_smoke(pipeline.smoke benchmark
     $<TARGET_FILE:gratin-bench-pipeline> --benchmark_min_time=0 --benchmark_filter=/64/)
 # The smoke check can fail: a filter that matches nothing is a failure, not a pass.

@@ -32,7 +32,20 @@ gratin_cli_test(unknown-command 2 CMD ${gratin} paint STDERR "unknown command 'p
 gratin_cli_test(info 0 CMD ${gratin} info ${pipelines}/figure6-max.gratin
     STDOUT "node 'max'  gratin.generic.image v1.*input  img2  <- img2.image")
 gratin_cli_test(info-missing-file 2 CMD ${gratin} info ${bad}/does-not-exist.gratin
-    STDERR "does-not-exist.gratin: cannot open")
+    STDERR "does-not-exist.gratin: no such pipeline file")
+gratin_cli_test(render-a-directory 2 CMD ${gratin} render ${bad} --output dir.png
+    STDERR "Bad: is a directory, not a pipeline file")
+gratin_cli_test(render-a-mesh-as-a-pipeline 2
+    CMD ${gratin} render ${CMAKE_SOURCE_DIR}/Testing/Data/tetrahedron.obj --output obj.png
+    STDERR "tetrahedron.obj: not a Gratin pipeline: the file is not XML")
+# Resource limits: outputs past the texture budget fail with the bytes asked for, naming the node.
+gratin_cli_test(render-past-the-memory-budget 2
+    CMD ${gratin} render ${pipelines}/pattern.gratin --size 16384x16384 --memory-budget 1G
+        --output big.png
+    STDERR "node 'rings': cannot allocate 4 GiB for a 16384x16384 RGBA32F texture: [^\n]* the budget is 1 GiB")
+gratin_cli_test(render-bad-memory-budget 2
+    CMD ${gratin} render ${pipelines}/pattern.gratin --memory-budget lots --output b.png
+    STDERR "--memory-budget expects a size such as 512M or 2G, got 'lots'")
 gratin_cli_test(info-unknown-type 2 CMD ${gratin} info ${bad}/unknown-type.gratin
     STDERR "unknown-type.gratin:3: <node>: node 'typo': unknown node type 'gratin.generic.imag'")
 gratin_cli_test(render-malformed 2 CMD ${gratin} render ${bad}/malformed.gratin --output bad.png
@@ -159,6 +172,12 @@ add_test(NAME cli.provenance-round-trip
                  -DSAVER=${pipelines}/save.gratin
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/provenance -P ${CMAKE_CURRENT_SOURCE_DIR}/Provenance.cmake)
 set_tests_properties(cli.provenance-round-trip PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+# Untrusted pipelines: saver nodes write only where the user said.
+add_test(NAME cli.writes-stay-inside-the-allowed-folders
+         COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DSAVER=${pipelines}/save.gratin
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/write-access
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/WriteAccess.cmake)
+set_tests_properties(cli.writes-stay-inside-the-allowed-folders PROPERTIES LABELS "cli;gl" TIMEOUT 120)
 # Parameter sweeps and contact sheets.
 add_test(NAME cli.sweep-and-sheet
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin

@@ -14,6 +14,7 @@ add_executable(gratin-gl-tests
     HeadlessContextGLTest.cpp
     UndoCountersGLTest.cpp
     TerrainGLTest.cpp
+    LeakSoakGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support Gratin::Readers GDAL::GDAL
                       GTest::gtest_main)

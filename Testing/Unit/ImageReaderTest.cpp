@@ -113,7 +113,7 @@ TEST(ImageReader, BadFilesAreErrorsNamingTheFile) {
     expectError((dir.path / "missing.jpg").string(), "no such file");
     const std::string text = (dir.path / "text.jpg").string();
     std::ofstream(text) << "this is not a JPEG";
-    expectError(text, "not a readable JPEG file");
+    expectError(text, "corrupt or unsupported JPEG file: Not a JPEG file");
     const std::string tiff = (dir.path / "text.tiff").string();
     std::ofstream(tiff) << "II*\0garbage";
     expectError(tiff, "TIFF file");

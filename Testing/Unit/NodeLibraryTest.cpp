@@ -223,3 +223,28 @@ TEST(NodeLibrary, SearchPathHasTheBuiltInDirThenSettingsThenEnvironment) {
     EXPECT_EQ(dirs[2], "/also");
     EXPECT_EQ(dirs[3], "/from/env");
 }
+
+namespace {
+
+bool isMapped(const std::string& library) {
+    std::ifstream maps("/proc/self/maps");
+    for (std::string line; std::getline(maps, line);)
+        if (line.find(library) != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST(NodeLibrary, APipelineCannotLoadALibrary) {
+    // A hostile pipeline names a plugin file, as a type, a node file or a setting: it is a name
+    // that matches no installed type, and nothing is loaded (plugins come only from the node path).
+    const std::string library = plugin("GoodPlugin");
+    ASSERT_TRUE(fs::exists(library));
+    ASSERT_FALSE(isMapped(library));
+    auto registry = freshRegistry();
+    const std::string text = "<gratin format=\"1\">\n  <node type=\"" + library +
+                             "\" version=\"1\" name=\"evil\" x=\"0\" y=\"0\" />\n</gratin>\n";
+    expectError([&] { parsePipeline(text, *registry, "/tmp/evil.gratin"); },
+                "unknown node type '" + library + "'");
+    EXPECT_FALSE(isMapped(library));
+}

@@ -144,6 +144,33 @@ TEST(PipelineFile, MissingFileIsAnError) {
     }
 }
 
+TEST(PipelineFile, WhatIsNotAPipelineFileSaysWhatItIs) {
+    auto expectMessage = [](const std::string& path, const std::string& message) {
+        try {
+            loadPipeline(path, registry());
+            ADD_FAILURE() << path << " loaded";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.context().file, path);
+            EXPECT_EQ(e.message(), message);
+        }
+    };
+    const fs::path dir = fs::path(::testing::TempDir()) / "not-a-pipeline";
+    fs::create_directories(dir / "folder.gratin");
+    expectMessage((dir / "folder.gratin").string(), "is a directory, not a pipeline file");
+    expectMessage((dir / "absent.gratin").string(), "no such pipeline file");
+    auto write = [&](const std::string& name, const std::string& bytes) {
+        std::ofstream(dir / name, std::ios::binary) << bytes;
+        return (dir / name).string();
+    };
+    expectMessage(write("empty.gratin", " \n"), "not a Gratin pipeline: the file is empty");
+    expectMessage(write("mesh.gratin", "ply\nformat ascii 1.0\n"),
+                  "not a Gratin pipeline: the file is not XML");
+    expectMessage(write("image.gratin", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)),
+                  "not a Gratin pipeline: the file is not XML (it holds binary data)");
+    expectMessage(write("other.gratin", "<svg/>"),
+                  "not a Gratin pipeline: the root element is <svg>, expected <gratin>");
+}
+
 TEST(PipelineFile, MalformedXml) {
     expectLoadError(replaced(kValid, "<connection from", "<connection <from"), 22, "",
                     "malformed XML");

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -8,6 +7,7 @@
 #include "ContactSheet.h"
 #include "Distribution.h"
 #include "FrameOutput.h"
+#include "RenderOptions.h"
 #include "Sweep.h"
 #include "Watchdog.h"
 #include "gratin/engine/core/Assignment.h"
@@ -17,74 +17,16 @@
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
+#include "gratin/engine/gl/TextureMemory.h"
 #include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
+#include "gratin/engine/io/WriteAccess.h"
 #include "gratin/nodes/OutputFile.h"
 #include "gratin/nodes/Provenance.h"
 
 namespace gratin::cli {
 namespace {
-
-const char* kHelp =
-    "usage: gratin render PIPELINE [options]\n"
-    "       gratin render IMAGE [options]\n"
-    "\n"
-    "Evaluates PIPELINE headless (EGL, no display needed) and writes one node's outputs. Every\n"
-    "PNG and EXR written carries its provenance: the pipeline, the --set values, the frame, the\n"
-    "node, Gratin's version, the renderer, and each input file with its SHA-256. Given such an\n"
-    "IMAGE instead, renders it again (same node, port, frame and size unless told otherwise;\n"
-    "default output IMAGE's name with -rerender) and names each input that moved or changed.\n"
-    "\n"
-    "options:\n"
-    "  --node NAME          node to write (default: the pipeline's only node without outgoing\n"
-    "                       connection)\n"
-    "  --output FILE        .exr (32-bit float, every output of the node as a layer), .png\n"
-    "                       (8-bit sRGB, one output) or .tif (GeoTIFF, one output); EXR and\n"
-    "                       GeoTIFF keep a terrain's georeferencing; default: PIPELINE's name\n"
-    "                       with .png\n"
-    "  --tiff SAMPLES       GeoTIFF samples: float32, data, one band (R; nodata -9999 where\n"
-    "                       A = 0; the default); uint8, colour, RGBA sRGB; uint8-gray, one byte\n"
-    "                       band (R, sRGB; nodata 0), as gdaldem hillshade writes\n"
-    "  --port NAME          output written to a PNG, GeoTIFF or video (default: the node's first\n"
-    "                       output)\n"
-    "  --size WxH           default output size of nodes without input (e.g. 1920x1080)\n"
-    "  --frame N            render frame N (default: the frame saved in the pipeline)\n"
-    "  --frames A-B         render frames A to B: an image sequence (a run of '#' in FILE is\n"
-    "                       the frame number, else '-NNNN' goes before the extension), or a\n"
-    "                       video when FILE ends in .mp4, .mkv, .webm, .mov or .gif (needs "
-    "ffmpeg)\n"
-    "  --fps F              frame rate (default: the pipeline's); time = frame / F seconds\n"
-    "  --set NODE.PARAM=VALUE\n"
-    "                       set a parameter before rendering (repeatable); VALUE as in the\n"
-    "                       pipeline file, components separated by spaces: --set 'tint.c=1 0 0 "
-    "1';\n"
-    "                       a node inside a group is GROUP/NODE: --set 'blur/x.radius=3'\n"
-    "  --set NODE:SETTING=VALUE\n"
-    "                       change a setting (see gratin info): --set statue:mesh=other.ply;\n"
-    "                       a relative file is relative to the current directory\n"
-    "  --vary NODE.PARAM=A,B,C\n"
-    "                       render every combination of the values of each --vary (also\n"
-    "                       NODE:SETTING; START:STOP:COUNT for COUNT evenly spaced numbers, as\n"
-    "                       0:1:5); each image's name carries its values: out-freq-2-gain-0.5.png\n"
-    "  --sheet SHEET.png    also lay the sweep out in a labelled grid: the first --vary along\n"
-    "                       the rows, the others down the columns (one sheet per frame)\n"
-    "  --resume             skip images that already exist (they are written atomically, so an\n"
-    "                       existing one is complete)\n"
-    "  --timeout SECONDS    end the render when it runs longer, naming the node that was\n"
-    "                       running (a shader that never ends); exit status 2. Each node's GPU\n"
-    "                       work is then waited for at its end\n"
-    "  --allow-writes       let the pipeline an IMAGE carries write files (a saver node);\n"
-    "                       refused otherwise, since an image may come from anyone\n"
-    "  --shard K/N          render only the images of index K modulo N (0 <= K < N; frames, then\n"
-    "                       variants), for a job array; Slurm's SLURM_ARRAY_TASK_ID and\n"
-    "                       SLURM_ARRAY_TASK_COUNT give it when set. Under mpirun the ranks\n"
-    "                       share the images so, each on its own GPU (GRATIN_EGL_DEVICE=N\n"
-    "                       chooses one), and rank 0 reports progress and writes the sheets\n"
-    "  --help               this text\n"
-    "\n"
-    "A frame or variant that fails does not stop the others: they are listed at the end, and\n"
-    "the exit status is 2.\n";
 
 /** NODE.PARAM=VALUE sets a parameter, NODE:SETTING=VALUE a setting. */
 void applyAssignment(Graph& graph, const std::string& assignment) {
@@ -109,33 +51,6 @@ Node& chooseNode(Graph& graph, const std::optional<std::string>& requested) {
         throw Error("--node: no node named '" + *requested + "'");
     }
     return graph.node(graph.onlySink("choose one with --node"));
-}
-
-struct FrameRange {
-    int first;
-    int last;
-};
-
-int parseInteger(const std::string& option, const std::string& text) {
-    int value = 0;
-    auto r = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty())
-        throw Error(option + " expects an integer, got '" + text + "'");
-    return value;
-}
-
-/** "A-B" with A <= B (A may be negative: "-10-20"); a single "N" is the range N-N. */
-FrameRange parseFrames(const std::string& text) {
-    const auto dash = text.find('-', 1);
-    if (dash == std::string::npos) {
-        const int frame = parseInteger("--frames", text);
-        return {frame, frame};
-    }
-    const FrameRange range{parseInteger("--frames", text.substr(0, dash)),
-                           parseInteger("--frames", text.substr(dash + 1))};
-    if (range.last < range.first)
-        throw Error("--frames " + text + ": the last frame is before the first");
-    return range;
 }
 
 /** Writes one output of @p node (PNG, GeoTIFF), or every output as EXR layers. */
@@ -191,15 +106,7 @@ bool sameImage(const std::string& path, const nodes::Provenance& render,
 }  // namespace
 
 int runRender(const std::vector<std::string>& rawArgs) {
-    const CommandSpec spec{
-        "render",
-        kHelp,
-        {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps",
-         "--tiff", "--vary", "--sheet", "--shard", "--timeout"},
-        {"--resume", "--allow-writes"},
-        1,
-        "one PIPELINE file"};
-    return runCommand(spec, rawArgs, [](const Arguments& args) {
+    return runCommand(renderCommandSpec(), rawArgs, [](const Arguments& args) {
         if (args.has("--frame") && args.has("--frames"))
             throw Error("use --frame or --frames, not both");
         const std::string pipelinePath = args.positionals().front();
@@ -216,6 +123,13 @@ int runRender(const std::vector<std::string>& rawArgs) {
         if (from && fs::absolute(output).lexically_normal() ==
                         fs::absolute(pipelinePath).lexically_normal())
             throw Error("--output " + output + " would overwrite the image it renders again");
+        // Saver nodes write beside the pipeline, beside the output, and where the user allows.
+        allowWritesInside(fs::absolute(output).parent_path().string());
+        for (const std::string& folder : args.values("--allow-write")) {
+            if (!fs::is_directory(folder))
+                throw Error("--allow-write " + folder + ": no such folder");
+            allowWritesInside(folder);
+        }
         const bool video = isVideoPath(output);
         const std::string ext = lowercaseExtension(output);
         const bool tiff = ext == ".tif" || ext == ".tiff";
@@ -248,6 +162,13 @@ int runRender(const std::vector<std::string>& rawArgs) {
             gl::HeadlessContext::Options contextOptions;
             contextOptions.gpu = distribution.localRank();
             auto context = gl::HeadlessContext::create(contextOptions);
+            if (auto text = args.value("--memory-budget")) {
+                const auto bytes = gl::parseByteSize(*text);
+                if (!bytes)
+                    throw Error("--memory-budget expects a size such as 512M or 2G, got '" + *text +
+                                "'");
+                gl::setTextureBudget(bytes);
+            }
             const auto registry = loadNodeTypes();
             // Relative paths are the pipeline file's: the one the image was rendered from.
             const std::string pipelineFile =
@@ -338,11 +259,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
             // --timeout: the whole render's time, the node running when it ends named.
             std::unique_ptr<Watchdog> watchdog;
             if (auto text = args.value("--timeout")) {
-                double seconds = 0.0;
-                if (!parseDouble(text->c_str(), seconds) || !(seconds > 0))
-                    throw Error("--timeout expects a number of seconds above 0, got '" + *text +
-                                "'");
-                watchdog = std::make_unique<Watchdog>(seconds, pipelinePath);
+                watchdog =
+                    std::make_unique<Watchdog>(parseSeconds("--timeout", *text), pipelinePath);
                 graph->setApplyObserver(watchdog.get());
             }
             struct ObserverOff {

@@ -100,6 +100,11 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 }
 
 std::string readFileText(const std::string& path, const std::string& what) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error("is a directory, not a " + what, ErrorContext{.file = path});
+    if (!std::filesystem::exists(path, ec))
+        throw Error("no such " + what, ErrorContext{.file = path});
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error("cannot open the " + what, ErrorContext{.file = path});
     std::ostringstream text;

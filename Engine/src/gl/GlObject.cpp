@@ -16,6 +16,26 @@ bool hasCurrentContext() {
     return glx && glx->getCurrentContext() != nullptr;
 }
 
+namespace {
+
+std::atomic<long> liveCounts[kGlObjectKinds];
+
+}  // namespace
+
+long liveGlObjects(GlObjectKind kind) {
+    return liveCounts[int(kind)].load();
+}
+
+long liveGlObjects() {
+    long total = 0;
+    for (const std::atomic<long>& count : liveCounts) total += count.load();
+    return total;
+}
+
+void countGlObject(GlObjectKind kind, int delta) {
+    liveCounts[int(kind)] += delta;
+}
+
 void reportObjectWithoutContext() {
     static std::atomic<bool> reported{false};
     if (reported.exchange(true)) return;

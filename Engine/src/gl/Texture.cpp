@@ -27,6 +27,25 @@ GLint toGl(Wrap wrap) {
     return GL_CLAMP_TO_EDGE;
 }
 
+std::string formatName(GLenum format) {
+    switch (format) {
+        case GL_RGBA32F:
+            return "RGBA32F";
+        case GL_RGBA16F:
+            return "RGBA16F";
+        case GL_RG32F:
+            return "RG32F";
+        case GL_R32F:
+            return "R32F";
+        case GL_RGBA8:
+            return "RGBA8";
+        case GL_DEPTH_COMPONENT32F:
+            return "depth";
+        default:
+            return "format " + std::to_string(format);
+    }
+}
+
 }  // namespace
 
 Texture2D::Texture2D(int width, int height, GLenum internalFormat, int levels)
@@ -37,7 +56,14 @@ Texture2D::Texture2D(int width, int height, GLenum internalFormat, int levels)
       m_format(internalFormat) {
     if (width <= 0 || height <= 0 || levels <= 0)
         throw Error("invalid texture size " + std::to_string(width) + "x" + std::to_string(height));
+    const std::size_t bytes = textureBytes(width, height, 1, internalFormat, levels);
+    const std::string what = "a " + std::to_string(width) + "x" + std::to_string(height) + " " +
+                             formatName(internalFormat) + " texture" +
+                             (levels > 1 ? " with " + std::to_string(levels) + " levels" : "");
+    m_reservation = TextureReservation(bytes, what);
+    clearGlErrors();
     glTextureStorage2D(id(), levels, internalFormat, width, height);
+    checkAllocation(bytes, what);
     setFilter(Filter::Linear, Filter::Linear);
     setWrap(Wrap::ClampToEdge);
 }
@@ -65,15 +91,11 @@ Texture3D::Texture3D(int width, int height, int depth, GLenum internalFormat, st
     const std::string size =
         std::to_string(width) + "x" + std::to_string(height) + "x" + std::to_string(depth);
     if (width <= 0 || height <= 0 || depth <= 0) throw Error("invalid 3D texture size " + size);
-    for (int i = 0; i < 32 && glGetError() != GL_NO_ERROR; ++i) {
-    }  // earlier errors are not this allocation's
+    const std::string what = "a " + size + " volume texture";
+    m_reservation = TextureReservation(bytes, what);
+    clearGlErrors();  // earlier errors are not this allocation's
     glTextureStorage3D(id(), 1, internalFormat, width, height, depth);
-    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
-        throw Error("the GPU could not allocate " + std::to_string(bytes / (1024 * 1024)) +
-                    " MiB for a " + size + " volume texture (" +
-                    (error == GL_OUT_OF_MEMORY ? std::string("GL_OUT_OF_MEMORY")
-                                               : "GL error " + std::to_string(error)) +
-                    ")");
+    checkAllocation(bytes, what);
     setFilter(Filter::Linear);
     glTextureParameteri(id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);

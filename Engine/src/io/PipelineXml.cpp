@@ -269,11 +269,22 @@ std::string documentText(const pugi::xml_document& doc) {
 pugi::xml_node openDocument(pugi::xml_document& doc, const std::string& text,
                             const std::string& fileName, const char* root, const char* what,
                             int newestFormat) {
+    const std::string where = fileName.empty() ? "<pipeline>" : fileName;
+    // A file that is not XML at all (an image, a mesh, an empty file) says so, rather than
+    // what the XML parser makes of its first bytes.
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    const bool binary = text.find('\0') < 4096;
+    if (first == std::string::npos)
+        throw Error(std::string("not a Gratin ") + what + ": the file is empty",
+                    ErrorContext{.file = where});
+    if ((text[first] != '<' && text.compare(first, 3, "\xef\xbb\xbf") != 0) || binary)
+        throw Error(std::string("not a Gratin ") + what + ": the file is not XML" +
+                        (binary ? " (it holds binary data)" : ""),
+                    ErrorContext{.file = where});
     const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
     if (!parsed)
         throw Error(std::string("malformed XML: ") + parsed.description(),
-                    ErrorContext{.file = fileName.empty() ? "<pipeline>" : fileName,
-                                 .line = LineIndex(text).lineAt(parsed.offset)});
+                    ErrorContext{.file = where, .line = LineIndex(text).lineAt(parsed.offset)});
     const XmlReader r(text, fileName);
     pugi::xml_node element = doc.document_element();
     if (std::string(element.name()) != root)

@@ -7,6 +7,7 @@
 namespace gratin::gl {
 
 struct BufferTraits {
+    static constexpr GlObjectKind kind = GlObjectKind::Buffer;
     static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
 };
 

@@ -8,6 +8,7 @@
 namespace gratin::gl {
 
 struct FramebufferTraits {
+    static constexpr GlObjectKind kind = GlObjectKind::Framebuffer;
     static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
 

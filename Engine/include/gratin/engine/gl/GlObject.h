@@ -20,9 +20,22 @@ bool hasCurrentContext();
  *         without a context (which aborts inside libepoxy). */
 void reportObjectWithoutContext();
 
+/** @brief The kinds of GL object the wrappers own. */
+enum class GlObjectKind { Texture, Program, Framebuffer, Buffer, VertexArray };
+inline constexpr int kGlObjectKinds = 5;
+
+/** @brief GL objects of @p kind owned by wrappers now, in the whole process: what leak tests
+ *         compare before and after (a texture per output, a program per node...). */
+long liveGlObjects(GlObjectKind kind);
+/** @brief Every kind's liveGlObjects(), added. */
+long liveGlObjects();
+/** @brief Counts one more (@p delta = 1) or one less (-1) live object (GlObject does). */
+void countGlObject(GlObjectKind kind, int delta);
+
 /**
  * @brief Move-only owner of one GL object name. @p Traits provides `static void destroy(GLuint)`.
- *        A move empties the source, so each name is deleted exactly once.
+ *        A move empties the source, so each name is deleted exactly once. @p Traits::kind
+ *        is what the object counts as (liveGlObjects()).
  */
 template <class Traits>
 class GlObject {
@@ -44,16 +57,22 @@ public:
     explicit operator bool() const { return m_id != 0; }
 
     /** @brief Gives up ownership without deleting the GL object. */
-    GLuint release() { return std::exchange(m_id, 0); }
+    GLuint release() {
+        if (m_id != 0) countGlObject(Traits::kind, -1);
+        return std::exchange(m_id, 0);
+    }
 
 protected:
-    explicit GlObject(GLuint id) noexcept : m_id(id) {}
+    explicit GlObject(GLuint id) noexcept : m_id(id) {
+        if (m_id != 0) countGlObject(Traits::kind, 1);
+    }
     void reset() {
         if (m_id != 0) {
             if (hasCurrentContext())
                 Traits::destroy(m_id);
             else
                 reportObjectWithoutContext();
+            countGlObject(Traits::kind, -1);
         }
         m_id = 0;
     }

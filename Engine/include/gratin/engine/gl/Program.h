@@ -47,6 +47,7 @@ struct ShaderMessage {
 std::vector<ShaderMessage> parseShaderLog(ShaderStage stage, const std::string& log);
 
 struct ProgramTraits {
+    static constexpr GlObjectKind kind = GlObjectKind::Program;
     static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 

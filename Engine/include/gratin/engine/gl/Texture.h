@@ -4,10 +4,12 @@
 
 #include "gratin/engine/core/Size.h"
 #include "gratin/engine/gl/GlObject.h"
+#include "gratin/engine/gl/TextureMemory.h"
 
 namespace gratin::gl {
 
 struct TextureTraits {
+    static constexpr GlObjectKind kind = GlObjectKind::Texture;
     static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
 
@@ -23,7 +25,9 @@ enum class Wrap { ClampToEdge, Repeat, MirroredRepeat, ClampToBorder };
 class Texture2D : public GlObject<TextureTraits> {
 public:
     explicit Texture2D(NoCreateT) noexcept : GlObject(NoCreate) {}
-    /** @brief Allocates width x height with @p levels mipmap levels (1 = no mipmaps). */
+    /** @brief Allocates width x height with @p levels mipmap levels (1 = no mipmaps).
+     *  @throws Error saying how much was asked when it would pass the texture budget or the
+     *          GPU cannot allocate it (see TextureMemory.h). */
     Texture2D(int width, int height, GLenum internalFormat = GL_RGBA32F, int levels = 1);
     Texture2D(Texture2D&&) noexcept = default;
     Texture2D& operator=(Texture2D&&) noexcept = default;
@@ -45,6 +49,7 @@ private:
     int m_height = 0;
     int m_levels = 0;
     GLenum m_format = 0;
+    TextureReservation m_reservation;
 };
 
 /**
@@ -56,8 +61,8 @@ public:
     explicit Texture3D(NoCreateT) noexcept : GlObject(NoCreate) {}
     /** @brief Allocates width x height x depth of @p internalFormat (one level), clamped to
      *         the edge, linearly filtered.
-     *  @throws Error when the GPU cannot allocate it (GL_OUT_OF_MEMORY), saying how much was
-     *          asked. */
+     *  @throws Error saying how much was asked when it would pass the texture budget or the
+     *          GPU cannot allocate it (GL_OUT_OF_MEMORY). */
     Texture3D(int width, int height, int depth, GLenum internalFormat, std::size_t bytes);
     Texture3D(Texture3D&&) noexcept = default;
     Texture3D& operator=(Texture3D&&) noexcept = default;
@@ -75,6 +80,7 @@ private:
     int m_height = 0;
     int m_depth = 0;
     GLenum m_format = 0;
+    TextureReservation m_reservation;
 };
 
 /** @brief The largest texture side the current context allows (GL_MAX_TEXTURE_SIZE), capped at

@@ -5,6 +5,7 @@
 namespace gratin::gl {
 
 struct VertexArrayTraits {
+    static constexpr GlObjectKind kind = GlObjectKind::VertexArray;
     static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 

@@ -1,0 +1,48 @@
+// EXR, PNG, JPEG and TIFF reading (and the text chunks and attributes provenance reads), the
+// format chosen from the file's magic number.
+
+#include "FuzzSupport.h"
+#include "ReaderChecks.h"
+#include "gratin/engine/io/ImageFile.h"
+#include "gratin/readers/ImageReader.h"
+
+namespace {
+
+std::string fileName(std::string_view bytes, std::uint8_t fallback) {
+    auto startsWith = [&](std::string_view prefix) {
+        return bytes.substr(0, prefix.size()) == prefix;
+    };
+    if (startsWith("\x89PNG")) return "input.png";
+    if (startsWith("\x76\x2f\x31\x01")) return "input.exr";
+    if (startsWith("\xff\xd8")) return "input.jpg";
+    if (startsWith("II*") || startsWith("MM")) return "input.tif";
+    static const char* const kAny[] = {"input.png", "input.exr", "input.jpg", "input.tif"};
+    return kAny[fallback % 4];
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace gratin;
+    const std::string_view bytes = fuzzing::text(data, size);
+    const std::string path = fuzzing::writeInput(bytes, fileName(bytes, size ? data[size - 1] : 0));
+    try {
+        fuzzing::checkImage(readers::readImageFile(path), path);
+    } catch (const Error&) {
+    }
+    const std::string ext = path.substr(path.size() - 3);
+    if (ext == "png" || ext == "exr") {
+        try {
+            readImageText(path);
+        } catch (const Error&) {
+        }
+    }
+    if (ext == "exr") {
+        try {
+            for (const std::string& layer : exrLayerNames(path))
+                fuzzing::checkImage(readExrLayer(path, layer), path + " layer '" + layer + "'");
+        } catch (const Error&) {
+        }
+    }
+    return 0;
+}
