@@ -25,6 +25,9 @@ foreach(test_function
         closingAsksBeforeLosingChanges
         anExampleOpensAsATemplateAndSaveNeverOverwritesIt
         autosaveIsOfferedForRecoveryAfterACrash
+        anEditSurvivesAKill9
+        codeIsAutosavedBeforeItRuns
+        aNodePastTheEvaluationLimitIsReportedAndNamedForRecovery
         reloadUndoAndTimelineKeepWorkTimeAndSavedState
         aRecoveryThatFailsKeepsTheAutosave
         probeReadsTheShownTexelOfAMipLevel

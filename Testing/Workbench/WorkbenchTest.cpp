@@ -1,4 +1,6 @@
 // Qt Test suite of the workbench: drives the real widgets under a display (Xvfb in ctest).
+#include <signal.h>
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QClipboard>
@@ -15,6 +17,8 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
+#include <QProcess>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -24,6 +28,9 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <atomic>
+#include <cstdio>
+#include <thread>
 
 #include "MainWindow.h"
 #include "document/Autosave.h"
@@ -91,6 +98,34 @@ void answerNextMessageBox(QMessageBox::StandardButton button) {
         }
     });
     poll->start(20);
+}
+
+const char* kEditedCode =
+    "// edited before the kill\nvoid main() { blended = texture(a, texcoord).bgra; }\n";
+
+/** The killed process of anEditSurvivesAKill9 (GRATIN_EDIT_AND_WAIT=1): the workbench opens
+ *  blend, edits a parameter and the code (each autosaved before it runs), says READY once the
+ *  autosave holds both, and waits to be killed. */
+int editAndWait(GpuContext& gpu) {
+    MainWindow w(gpu, loadTypes);
+    w.resize(1000, 700);
+    if (!w.openFile(kExamples + "blend.gratin")) return 3;
+    w.show();
+    Document& doc = w.document();
+    doc.setParameter("blend", "amount", {0.875});
+    doc.setSource("blend", gl::ShaderStage::Fragment, kEditedCode);
+    const QString autosave = w.autosave().file();
+    const bool saved = QTest::qWaitFor(
+        [&] {
+            QFile file(autosave);
+            const QByteArray text = file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+            return text.contains("edited before the kill") && text.contains("0.875");
+        },
+        20000);
+    if (!saved) return 4;
+    std::printf("READY\n");
+    std::fflush(stdout);
+    return QApplication::exec();  // until SIGKILL
 }
 
 }  // namespace
@@ -733,6 +768,115 @@ private slots:
         w->document().undoStack().setClean();
     }
 
+    void anEditSurvivesAKill9() {
+        // The workbench in a process of its own, killed for real once its edits are made.
+        QProcess child;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("GRATIN_EDIT_AND_WAIT", "1");
+        child.setProcessEnvironment(env);
+        child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        child.start(QCoreApplication::applicationFilePath(), {});
+        QVERIFY(child.waitForStarted());
+        QVERIFY2(QTest::qWaitFor(
+                     [&] {
+                         child.waitForReadyRead(100);
+                         return child.peek(64).contains("READY") ||
+                                child.state() == QProcess::NotRunning;
+                     },
+                     60000),
+                 "the workbench did not make its edits");
+        QVERIFY2(child.state() == QProcess::Running,
+                 qPrintable(QString("it exited with %1").arg(child.exitCode())));
+        ::kill(pid_t(child.processId()), SIGKILL);
+        QVERIFY(child.waitForFinished(10000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+
+        // Started again, the workbench offers the autosave and recovers both edits.
+        QCOMPARE(Autosave::pending().size(), 1);
+        auto w = window();
+        answerNextMessageBox(QMessageBox::Yes);
+        w->offerRecovery();
+        settle();
+        Document& doc = w->document();
+        QCOMPARE(doc.node("blend")->parameters().at("amount").component(0), 0.875);
+        QCOMPARE(dynamic_cast<GenericNode*>(doc.node("blend"))->source(gl::ShaderStage::Fragment),
+                 std::string(kEditedCode));
+        QVERIFY(doc.isModified());
+        QVERIFY(doc.filePath().endsWith("blend.gratin"));
+        QVERIFY(doc.autoUpdate());  // nothing was running past the limit
+        doc.undoStack().setClean();
+    }
+
+    void codeIsAutosavedBeforeItRuns() {
+        auto w = window(kExamples + "blend.gratin");
+        Document& doc = w->document();
+        doc.setSource("blend", gl::ShaderStage::Fragment, kEditedCode);
+        QVERIFY(doc.evaluationPending());  // not run yet, and already on disk
+        QFile file(w->autosave().file());
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.readAll().contains("edited before the kill"));
+        file.close();
+        settle();
+        doc.undoStack().setClean();
+    }
+
+    void aNodePastTheEvaluationLimitIsReportedAndNamedForRecovery() {
+        QSettings().setValue("evaluationLimitSeconds", 0.1);
+        auto w = window(kExamples + "blend.gratin");
+        QSettings().remove("evaluationLimitSeconds");
+        Document& doc = w->document();
+        QCOMPARE(doc.watch().limitSeconds(), 0.1);
+        doc.setSizeOverride("blend", Size{256, 256});
+        settle();
+        // A slow shader; while it runs (the UI thread is held), its name appears beside the
+        // autosave, and goes when it ends.
+        const QString marker = w->autosave().file().chopped(7) + ".running";
+        std::atomic<bool> seen{false}, stop{false};
+        std::thread poll([&] {
+            while (!stop && !seen) {
+                QFile file(marker);
+                if (file.open(QIODevice::ReadOnly) && file.readAll().startsWith("blend\n"))
+                    seen = true;
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            }
+        });
+        doc.setSource("blend", gl::ShaderStage::Fragment,
+                      "void main() { vec4 s = vec4(0); for (int i = 0; i < 3000; ++i)\n"
+                      "  s += sin(texture(a, texcoord) * float(i)); blended = s; }\n");
+        settle();
+        stop = true;
+        poll.join();
+        QVERIFY(seen);
+        QVERIFY(!QFile::exists(marker));
+        QVERIFY2(w->log().toPlainText().contains(QRegularExpression(
+                     "node 'blend' took [0-9.]+ s to evaluate, past the 0.1 s limit")),
+                 qPrintable(w->log().toPlainText()));
+
+        // Left behind by a session that ended meanwhile, the marker is named at recovery,
+        // and automatic updates stay off.
+        const QString crashed = Autosave::directory() + "/999999997.gratin";
+        QFile::remove(crashed);
+        QVERIFY(QFile::copy(w->autosave().file(), crashed));
+        QFile running(Autosave::directory() + "/999999997.running");
+        QVERIFY(running.open(QIODevice::WriteOnly));
+        running.write("blend\n0.1\n");
+        running.close();
+        doc.undoStack().setClean();
+        w.reset();
+        const QList<Recovery> pending = Autosave::pending();
+        QCOMPARE(pending.size(), 1);
+        QVERIFY(pending.front().running);
+        QCOMPARE(pending.front().running->node, std::string("blend"));
+        auto again = window();
+        answerNextMessageBox(QMessageBox::Yes);
+        again->offerRecovery();
+        settle();
+        QVERIFY(!again->document().autoUpdate());
+        QVERIFY(again->document().needsApply());
+        QVERIFY(Autosave::pending().isEmpty());
+        again->document().undoStack().setClean();
+    }
+
     void reloadUndoAndTimelineKeepWorkTimeAndSavedState() {
         auto w = window(kExamples + "blend.gratin");
         Document& doc = w->document();
@@ -1243,6 +1387,7 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName("gratin-tests");
     QApplication::setApplicationName("workbench");
     GpuContext gpu;
+    if (qEnvironmentVariableIsSet("GRATIN_EDIT_AND_WAIT")) return editAndWait(gpu);
     WorkbenchTest test(gpu);
     return QTest::qExec(&test, argc, argv);
 }

@@ -352,10 +352,19 @@ void MainWindow::fillRecentMenu() {
 void MainWindow::offerRecovery() {
     for (const Recovery& r : Autosave::pending()) {
         const QString what = r.originalPath.isEmpty() ? tr("an unsaved pipeline") : r.originalPath;
+        // A node that ran too long may be why the session ended: it is not run again at once.
+        const QString running =
+            r.running ? tr("\n\nIt was evaluating node '%1' for more than %2 s when it ended: "
+                           "automatic updates stay off until you turn them on again, so that "
+                           "you can fix that node first.")
+                            .arg(QString::fromStdString(r.running->node))
+                            .arg(r.running->seconds)
+                      : QString();
         const auto answer = QMessageBox::question(
             this, tr("Recover unsaved work"),
             tr("Gratin did not close properly. Recover the changes to %1 autosaved at %2?")
-                .arg(what, r.savedAt.toString()),
+                    .arg(what, r.savedAt.toString()) +
+                running,
             QMessageBox::Yes | QMessageBox::No);
         if (answer != QMessageBox::Yes) {
             Autosave::discard(r);
@@ -365,6 +374,7 @@ void MainWindow::offerRecovery() {
         try {
             if (!file.open(QIODevice::ReadOnly))
                 throw Error("cannot read " + r.autosaveFile.toStdString());
+            if (r.running) m_doc->setAutoUpdate(false);
             m_doc->openText(file.readAll().toStdString(), r.originalPath);
         } catch (const Error& e) {
             // The autosave stays for another try (a plugin that is missing now, say).

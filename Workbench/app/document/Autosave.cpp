@@ -26,10 +26,16 @@ bool processRuns(qint64 pid) {
                        QFileInfo::exists(QString("/proc/%1").arg(pid)));
 }
 
-/** Removes an autosave and its origin file. */
+/** The marker of a node that ran past the evaluation limit (see EvaluationWatch). */
+QString runningFile(const QString& autosaveFile) {
+    return autosaveFile.chopped(int(QString(".gratin").size())) + ".running";
+}
+
+/** Removes an autosave, its origin file and its marker. */
 void removeFiles(const QString& autosaveFile) {
     QFile::remove(autosaveFile);
     QFile::remove(originFile(autosaveFile));
+    QFile::remove(runningFile(autosaveFile));
 }
 
 }  // namespace
@@ -43,6 +49,13 @@ Autosave::Autosave(Document& doc, int intervalMs, QObject* parent)
     connect(&doc, &Document::modifiedChanged, this, [this](bool modified) {
         if (!modified) saveNow();  // saved: the autosave is no longer needed
     });
+    // New code may never end (a loop on a software renderer): the work is kept before it runs,
+    // and a node that runs too long is named beside it for the recovery.
+    // (Written whatever the saved state: during the edit's first run, the undo stack does not
+    // count it yet.)
+    connect(&doc, &Document::codeChanged, this, &Autosave::write);
+    QDir().mkpath(directory());
+    doc.watch().setMarkerFile(runningFile(m_file).toStdString());
     m_timer.start();
 }
 
@@ -60,6 +73,10 @@ void Autosave::saveNow() {
         removeFiles(m_file);
         return;
     }
+    write();
+}
+
+void Autosave::write() {
     try {
         QDir().mkpath(directory());
         writeFileAtomically(originFile(m_file).toStdString(), m_doc.filePath().toStdString());
@@ -79,7 +96,9 @@ QList<Recovery> Autosave::pending() {
         QFile origin(originFile(info.absoluteFilePath()));
         QString originalPath;
         if (origin.open(QIODevice::ReadOnly)) originalPath = QString::fromUtf8(origin.readAll());
-        out.append({info.absoluteFilePath(), originalPath, info.lastModified()});
+        out.append(
+            {info.absoluteFilePath(), originalPath, info.lastModified(),
+             EvaluationWatch::readMarker(runningFile(info.absoluteFilePath()).toStdString())});
     }
     std::sort(out.begin(), out.end(),
               [](const Recovery& a, const Recovery& b) { return a.savedAt > b.savedAt; });

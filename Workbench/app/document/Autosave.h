@@ -4,6 +4,9 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <optional>
+
+#include "document/EvaluationWatch.h"
 
 namespace gratin::workbench {
 
@@ -14,6 +17,8 @@ struct Recovery {
     QString autosaveFile;  ///< the pipeline text as last autosaved
     QString originalPath;  ///< the file it belongs to ("" for a pipeline never saved)
     QDateTime savedAt;
+    /** @brief The node that was running past the evaluation limit when the session ended. */
+    std::optional<RunningNode> running;
 };
 
 /**
@@ -40,6 +45,8 @@ public:
     const QString& file() const { return m_file; }
 
 private:
+    void write();
+
     Document& m_doc;
     QTimer m_timer;
     QString m_file;

@@ -2,11 +2,15 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QSettings>
+#include <cmath>
 
 #include "document/EditCommands.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/core/Grouping.h"
+#include "gratin/engine/core/Log.h"
+#include "gratin/engine/core/Text.h"
 #include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/generic/GenericNode.h"
@@ -16,7 +20,10 @@
 namespace gratin::workbench {
 
 Document::Document(GpuContext& gpu, const NodeRegistry& registry, QObject* parent)
-    : QObject(parent), m_gpu(gpu), m_registry(&registry) {
+    : QObject(parent),
+      m_gpu(gpu),
+      m_registry(&registry),
+      m_watch(m_timer, QSettings().value("evaluationLimitSeconds", 5.0).toDouble()) {
     m_clock.start();
     m_timingPoll.setInterval(50);
     connect(&m_timingPoll, &QTimer::timeout, this, &Document::collectTimings);
@@ -53,7 +60,7 @@ void Document::replaceGraph(std::unique_ptr<Graph> graph) {
     if (m_graph) m_graph->setApplyObserver(nullptr);
     m_timer.reset();
     m_graph = std::move(graph);
-    m_graph->setApplyObserver(&m_timer);
+    m_graph->setApplyObserver(&m_watch);
     emit structureChanged();
     requestEvaluation();
 }
@@ -409,8 +416,17 @@ void Document::nodeEdited(const QString& name) {
     requestEvaluation();
 }
 
+void Document::codeEdited(const QString& name) {
+    m_watch.expectNewCode();
+    emit codeChanged(name);  // before nodeEdited's evaluation, which is queued
+    nodeEdited(name);
+}
+
 void Document::setAutoUpdate(bool on) {
-    m_autoUpdate = on;
+    if (on != m_autoUpdate) {
+        m_autoUpdate = on;
+        emit autoUpdateChanged(on);
+    }
     if (on && m_needsApply) requestEvaluation();
 }
 
@@ -433,6 +449,10 @@ void Document::evaluateNow() {
     cpu.start();
     m_graph->evaluate();
     m_lastEvaluationMs = double(cpu.nsecsElapsed()) * 1e-6;
+    for (const RunningNode& slow : m_watch.evaluationEnded())
+        logWarning("node '" + slow.node + "' took " +
+                   formatDouble(std::round(slow.seconds * 10) / 10) + " s to evaluate, past the " +
+                   formatDouble(m_watch.limitSeconds()) + " s limit (a loop that runs too long?)");
     m_gpu.publishFrame();
     m_needsApply = false;
     const qint64 now = m_clock.elapsed();

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "document/EvaluationWatch.h"
 #include "document/GpuContext.h"
 #include "gratin/engine/core/Camera.h"
 #include "gratin/engine/core/Curve.h"
@@ -129,6 +130,9 @@ public:
     bool evaluationPending() const { return m_evaluationQueued; }
     void evaluateNow();
     const gl::NodeTimer& timer() const { return m_timer; }
+    /** @brief Watches for nodes that run past the evaluation limit (QSettings
+     *         "evaluationLimitSeconds", 5 by default). */
+    EvaluationWatch& watch() { return m_watch; }
     /** @brief Evaluations during the last second. */
     double framesPerSecond() const;
     /** @brief CPU time of the last evaluate() (issuing the GPU work). */
@@ -145,6 +149,10 @@ signals:
     void frameChanged(int frame);
     void filePathChanged(const QString& path);
     void modifiedChanged(bool modified);
+    /** A node's shader code changed (an edit, its undo or redo): emitted before the new code
+     *  is evaluated, so that the work can be autosaved first. */
+    void codeChanged(const QString& name);
+    void autoUpdateChanged(bool on);
 
 private:
     friend class GraphEditCommand;
@@ -166,6 +174,7 @@ private:
     void replaceGraph(std::unique_ptr<Graph> graph);
     Node& requireNode(const QString& path);
     void nodeEdited(const QString& name);
+    void codeEdited(const QString& name);
     void collectTimings();
 
     GpuContext& m_gpu;
@@ -174,6 +183,7 @@ private:
     QUndoStack m_undo;
     QString m_filePath;
     gl::NodeTimer m_timer;
+    EvaluationWatch m_watch;
     bool m_autoUpdate = true;
     bool m_needsApply = false;
     bool m_evaluationQueued = false;

@@ -96,7 +96,7 @@ void SourceCommand::set(const std::string& code) {
     auto* generic = dynamic_cast<GenericNode*>(&m_doc.requireNode(m_node));
     if (!generic) return;
     generic->setSource(m_stage, code);
-    m_doc.nodeEdited(m_node);
+    m_doc.codeEdited(m_node);
 }
 
 bool SourceCommand::sameTarget(const ValueCommand& other) const {

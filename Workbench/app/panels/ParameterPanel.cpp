@@ -12,6 +12,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QToolButton>
@@ -244,6 +245,11 @@ ParameterPanel::ParameterPanel(Document& doc, QWidget* parent)
         m_apply->setEnabled(!on && m_doc.needsApply());
     });
     connect(m_apply, &QPushButton::clicked, this, [this] { m_doc.evaluateNow(); });
+    connect(&doc, &Document::autoUpdateChanged, this, [this](bool on) {
+        const QSignalBlocker quiet(m_auto);
+        m_auto->setChecked(on);
+        m_apply->setEnabled(!on && m_doc.needsApply());
+    });
     connect(&doc, &Document::nodeChanged, this, [this](const QString& name) {
         if (name == m_node) refreshValues();
         m_apply->setEnabled(!m_doc.autoUpdate() && m_doc.needsApply());
