@@ -1,12 +1,15 @@
 #include "JpegFile.h"
 
-// jpeglib.h needs FILE and size_t declared first.
-#include <jpeglib.h>
-
 #include <csetjmp>
-#include <cstdio>
 #include <memory>
 #include <vector>
+
+// jpeglib.h needs FILE and size_t declared before it.
+// clang-format off
+#include <cstdio>
+#include <jpeglib.h>
+#include <jerror.h>
+// clang-format on
 
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Size.h"
@@ -30,7 +33,9 @@ struct ErrorManager {
 }
 
 void onMessage(j_common_ptr info, int level) {
-    if (level < 0) onError(info);  // a warning: data cut short or corrupt
+    // A file cut short is an error (libjpeg would fill the rest with grey); other warnings
+    // (extraneous bytes before a marker...) are what photos often have, and are let pass.
+    if (level < 0 && info->err->msg_code == JWRN_JPEG_EOF) onError(info);
 }
 
 }  // namespace
@@ -56,15 +61,25 @@ Image readJpeg(const std::string& path) {
     jpeg_create_decompress(&info);
     jpeg_stdio_src(&info, file);
     jpeg_read_header(&info, TRUE);
-    info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
+    // Before decompressing: a progressive file reserves its whole image at the start.
+    if (info.image_width > unsigned(kMaxTextureSize) ||
+        info.image_height > unsigned(kMaxTextureSize))
+        fail(std::to_string(info.image_width) + "x" + std::to_string(info.image_height) +
+             " is larger than the largest texture (" + std::to_string(kMaxTextureSize) +
+             " pixels across)");
+    // CMYK (print files; Adobe's are stored inverted) is converted below, as libjpeg does not.
+    const bool cmyk = info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK;
+    info.out_color_space = cmyk ? JCS_CMYK : info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
     jpeg_start_decompress(&info);
     const int width = int(info.output_width), height = int(info.output_height);
     const int channels = info.output_components;
-    if (width > kMaxTextureSize || height > kMaxTextureSize)
-        fail(std::to_string(width) + "x" + std::to_string(height) +
-             " is larger than the largest texture (" + std::to_string(kMaxTextureSize) +
-             " pixels across)");
-    samples->resize(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+    const bool inverted = cmyk && info.saw_Adobe_marker;
+    try {
+        samples->resize(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+    } catch (const std::bad_alloc&) {
+        fail("not enough memory for a " + std::to_string(width) + "x" + std::to_string(height) +
+             " image");
+    }
     while (info.output_scanline < info.output_height) {
         JSAMPROW row = samples->data() + std::size_t(info.output_scanline) * std::size_t(width) *
                                              std::size_t(channels);
@@ -81,8 +96,15 @@ Image readJpeg(const std::string& path) {
                 samples->data() +
                 (std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels);
             float* out = image.pixel(x, y);
-            for (int k = 0; k < 3; ++k)
-                out[k] = srgbToLinear(float(in[channels == 1 ? 0 : k]) / 255.f);
+            for (int k = 0; k < 3; ++k) {
+                float value = float(in[channels == 1 ? 0 : k]) / 255.f;
+                if (cmyk) {  // colour = (1 - ink) (1 - black)
+                    const float ink = inverted ? 1.f - value : value;
+                    const float black = inverted ? 1.f - in[3] / 255.f : in[3] / 255.f;
+                    value = (1.f - ink) * (1.f - black);
+                }
+                out[k] = srgbToLinear(value);
+            }
             out[3] = 1.f;
         }
     return image;

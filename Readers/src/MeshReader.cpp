@@ -42,30 +42,23 @@ namespace {
 /**
  * A binary STL says how many triangles it holds (at byte 80) and each takes 50 bytes: VTK reads
  * a truncated one silently, with the triangles that are there, and allocates for the count
- * first (gigabytes for a bad one). An ASCII STL ("solid", text only, then "facet" lines) is left
- * to VTK, which reports a cut facet. VTK takes a file with a few binary bytes among the first
- * 256 for binary, whatever its first word: only text that is text throughout is ASCII here.
+ * first (gigabytes for a bad one). VTK 9.1 chooses binary or ASCII as
+ * vtksys::SystemTools::DetectFileType does: binary when 5% or more of the first 256 bytes are not
+ * text, whatever the first word. The same rule here decides whether the count is checked; an
+ * ASCII STL is left to VTK, which reports a cut facet.
  */
 void checkBinaryStlLength(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    char head[84] = {};
+    char head[256] = {};
     in.read(head, sizeof head);
     const auto read = std::size_t(in.gcount());
-    std::string start(head, read);
+    in.clear();  // a file shorter than 256 bytes set failbit
     in.seekg(0, std::ios::end);
     const auto size = std::uint64_t(in.tellg());
-    // ASCII when it starts with "solid", holds only text, and a "facet" comes soon after.
-    if (start.rfind("solid", 0) == 0) {
-        in.clear();
-        in.seekg(0);
-        std::string first(512, '\0');
-        in.read(first.data(), std::streamsize(first.size()));
-        first.resize(std::size_t(in.gcount()));
-        const bool text = std::all_of(first.begin(), first.end(), [](char c) {
-            return (c >= 0x20 && c < 0x7f) || c == '\n' || c == '\r' || c == '\t';
-        });
-        if (text && (first.find("facet") != std::string::npos || size < 84)) return;
-    }
+    const auto text = std::count_if(head, head + read, [](char c) {
+        return (c >= 0x20 && c < 0x7f) || c == '\n' || c == '\r' || c == '\t';
+    });
+    if (read > 0 && double(read - std::size_t(text)) / double(read) < 0.05) return;  // ASCII
     if (read < 84)
         fail(path, "truncated STL file: " + std::to_string(size) +
                        " bytes, a binary "

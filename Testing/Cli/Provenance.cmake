@@ -44,6 +44,10 @@ get_filename_component(saver_name ${SAVER} NAME)
 run(CMD render work/${saver_name} --output saver.png)
 run(CMD render saver.png --output again-saver.png EXIT 2
     STDERR "writes files \\(node 'save' file waves-##.png\\): render it with --allow-writes")
+# Allowed, it writes only where this command says: not into the folder the image names.
+run(CMD render saver.png --output elsewhere/again-saver.png --allow-writes EXIT 2
+    STDERR "node 'save': refusing to write")
+run(CMD render saver.png --output elsewhere/again-saver.png --allow-writes --allow-write work)
 # An image that gratin render did not write (compare's difference image) carries nothing.
 run(CMD compare fig.png plain.png --diff diff.png EXIT 1)
 run(CMD render diff.png EXIT 2 STDERR "diff.png carries no pipeline")

@@ -57,10 +57,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::istringstream lines{std::string(fuzzing::text(data, size))};
     for (std::string line; std::getline(lines, line);) arguments.push_back(line);
     const cli::CommandSpec& spec = cli::renderCommandSpec();
+    std::optional<cli::Arguments> parsed;
     try {
-        useValues(cli::Arguments(arguments, spec.valueOptions, spec.flags));
+        parsed.emplace(arguments, spec.valueOptions, spec.flags);
     } catch (const std::invalid_argument&) {
-        // an unknown option or one without its value
+        return 0;  // an unknown option or one without its value
+    }
+    try {
+        useValues(*parsed);
     } catch (const Error&) {
     }
     return 0;

@@ -16,20 +16,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/** The scratch folder, in memory where /dev/shm exists (libFuzzer writes thousands a second). */
+/** The scratch folder, in memory where /dev/shm exists (libFuzzer writes thousands a second),
+ *  removed when the process ends. */
+struct ScratchFolder {
+    fs::path path;
+    ScratchFolder()
+        : path((fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path()) /
+               ("gratin-fuzz-" + std::to_string(::getpid()))) {
+        fs::create_directories(path);
+    }
+    ~ScratchFolder() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+};
+
 const fs::path& scratchFolder() {
-    static const fs::path folder = [] {
-        const fs::path base =
-            fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
-        fs::path dir = base / ("gratin-fuzz-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-        std::atexit([] {
-            std::error_code ignored;
-            fs::remove_all(scratchFolder(), ignored);
-        });
-        return dir;
-    }();
-    return folder;
+    static const ScratchFolder folder;
+    return folder.path;
 }
 
 }  // namespace

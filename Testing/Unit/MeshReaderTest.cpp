@@ -79,6 +79,21 @@ TEST(MeshReader, BadFilesAreErrorsNamingTheFile) {
         std::ofstream(stl, std::ios::binary) << bytes;
     }
     expectError(stl, "truncated STL file: 2 triangles declared (184 bytes), 159 found");
+    // Starting with "solid" does not make a file ASCII: VTK reads binary past a few binary
+    // bytes, and allocates for the count (found by fuzzing: 16 GB).
+    const std::string disguised = (dir.path / "disguised.stl").string();
+    {
+        std::string bytes = "solid t\n" + std::string(12, '\0') + "facet normal 0 0 1\n";
+        bytes.resize(105, ' ');
+        bytes.replace(80, 4, "cet\n");
+        std::ofstream(disguised, std::ios::binary) << bytes;
+    }
+    expectError(disguised, "truncated STL file: 175400291 triangles declared");
+    // An ASCII STL named in UTF-8 is ASCII still.
+    const std::string named = (dir.path / "named.stl").string();
+    std::ofstream(named) << "solid Gr\xc3\xa4ber\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                            "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid\n";
+    EXPECT_EQ(readers::readMesh(named).indices.size(), 3u);
     // The bunny cut after its header and a few vertices (its first 2000 bytes, committed).
     const std::string cut = std::string(GRATIN_TEST_DATA_DIR) + "/Bad/bunny-cut.ply";
     try {

@@ -167,6 +167,10 @@ TEST(PipelineFile, WhatIsNotAPipelineFileSaysWhatItIs) {
                   "not a Gratin pipeline: the file is not XML");
     expectMessage(write("image.gratin", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)),
                   "not a Gratin pipeline: the file is not XML (it holds binary data)");
+    // UTF-16 is XML: it gets past the check to the root element.
+    const std::string utf16("\xff\xfe<\0s\0v\0g\0/\0>\0", 14);
+    expectMessage(write("utf16.gratin", utf16),
+                  "not a Gratin pipeline: the root element is <svg>, expected <gratin>");
     expectMessage(write("other.gratin", "<svg/>"),
                   "not a Gratin pipeline: the root element is <svg>, expected <gratin>");
 }

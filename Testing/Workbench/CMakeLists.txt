@@ -27,6 +27,7 @@ foreach(test_function
         autosaveIsOfferedForRecoveryAfterACrash
         anEditSurvivesAKill9
         codeIsAutosavedBeforeItRuns
+        aSaverOutsideThePipelinesFolderIsAskedAbout
         aNodePastTheEvaluationLimitIsReportedAndNamedForRecovery
         reloadUndoAndTimelineKeepWorkTimeAndSavedState
         aRecoveryThatFailsKeepsTheAutosave

@@ -807,6 +807,25 @@ private slots:
         doc.undoStack().setClean();
     }
 
+    void aSaverOutsideThePipelinesFolderIsAskedAbout() {
+        QTemporaryDir dir;
+        QDir(dir.path()).mkpath("work");
+        QDir(dir.path()).mkpath("outside");
+        const QString pipeline = dir.filePath("work/save.gratin");
+        QVERIFY(QFile::copy(kExamples + "save.gratin", pipeline));
+        auto w = window(pipeline);
+        Document& doc = w->document();
+        QVERIFY(QFile::exists(dir.filePath("work/waves-00.png")));  // beside it: no question
+        // Outside: refused, then asked about once the evaluation is over; allowed, written.
+        answerNextMessageBox(QMessageBox::Yes);
+        doc.setSetting("save", "file", "../outside/w-##.png");
+        settle();
+        QVERIFY(QTest::qWaitFor([&] { return QFile::exists(dir.filePath("outside/w-00.png")); },
+                                10000));
+        QVERIFY(w->log().toPlainText().contains("refusing to write"));
+        doc.undoStack().setClean();
+    }
+
     void codeIsAutosavedBeforeItRuns() {
         auto w = window(kExamples + "blend.gratin");
         Document& doc = w->document();

@@ -25,6 +25,7 @@
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/GroupNode.h"
 #include "gratin/engine/io/NodeFile.h"
+#include "gratin/engine/io/WriteAccess.h"
 #include "gratin/engine/library/NodeLibrary.h"
 #include "panels/AnimationPanel.h"
 #include "panels/GenericNodeDialog.h"
@@ -89,6 +90,9 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
     connect(m_library, &NodeLibraryPanel::reloadRequested, this, &MainWindow::reloadLibrary);
     connect(m_doc, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    // Asked once the evaluation is over, from the event loop (not inside the evaluation).
+    connect(m_doc, &Document::evaluated, this,
+            [this] { QTimer::singleShot(0, this, &MainWindow::askAboutRefusedWrites); });
     connect(m_log, &LogPanel::errorLogged, this,
             [this](const QString& m) { statusBar()->showMessage(m, 6000); });
     statusBar()->showMessage(tr("OpenGL %1").arg(gpu.description()), 5000);
@@ -349,6 +353,27 @@ void MainWindow::fillRecentMenu() {
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
+void MainWindow::askAboutRefusedWrites() {
+    for (const RefusedWrite& refused : takeRefusedWrites()) {
+        const QString folder = QString::fromStdString(refused.folder);
+        if (m_declinedWriteFolders.contains(folder)) continue;
+        const auto answer = QMessageBox::question(
+            this, tr("Write outside the pipeline's folder?"),
+            tr("Node '%1' would write %2, outside the folder of the pipeline. A pipeline from "
+               "elsewhere could write anywhere, so that is refused unless you allow it.\n\n"
+               "Allow pipelines to write inside %3 until Gratin closes?")
+                .arg(QString::fromStdString(refused.node), QString::fromStdString(refused.path),
+                     folder),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes) {
+            m_declinedWriteFolders.insert(folder);
+            continue;
+        }
+        allowWritesInside(refused.folder);
+        m_doc->runAgain(QString::fromStdString(refused.node));
+    }
+}
+
 void MainWindow::offerRecovery() {
     for (const Recovery& r : Autosave::pending()) {
         const QString what = r.originalPath.isEmpty() ? tr("an unsaved pipeline") : r.originalPath;
@@ -374,8 +399,14 @@ void MainWindow::offerRecovery() {
         try {
             if (!file.open(QIODevice::ReadOnly))
                 throw Error("cannot read " + r.autosaveFile.toStdString());
-            if (r.running) m_doc->setAutoUpdate(false);
-            m_doc->openText(file.readAll().toStdString(), r.originalPath);
+            const std::string text = file.readAll().toStdString();
+            if (r.running) m_doc->setAutoUpdate(false);  // before the open evaluates it
+            try {
+                m_doc->openText(text, r.originalPath);
+            } catch (const Error&) {
+                if (r.running) m_doc->setAutoUpdate(true);
+                throw;
+            }
         } catch (const Error& e) {
             // The autosave stays for another try (a plugin that is missing now, say).
             m_log->append(LogLevel::Error,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QSet>
 #include <memory>
 
 #include "gratin/engine/core/NodeRegistry.h"
@@ -67,6 +68,10 @@ public:
     /** @brief Asks which parameter of the selected node, and which values (its range's ends and
      *         middle by default), then compareVariants(). */
     void compareVariantsOfSelection();
+    /** @brief Asks, once per folder, about the writes the last evaluation refused (a saver
+     *         writing outside the pipeline's folder): allowed, the folder stays writable for the
+     *         session and the saver runs again. */
+    void askAboutRefusedWrites();
 
     /** @name Edit actions (menus, shortcuts and tests) */
     void copySelection();
@@ -125,6 +130,7 @@ private:
     QDockWidget* m_viewerDock = nullptr;
     QDockWidget* m_comparisonDock = nullptr;
     std::function<void()> m_arrangeDocks;
+    QSet<QString> m_declinedWriteFolders;
 };
 
 }  // namespace gratin::workbench

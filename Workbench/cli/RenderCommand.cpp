@@ -178,7 +178,9 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 from ? parsePipeline(from->pipeline, *registry, pipelineFile)
                      : loadPipeline(pipelinePath, *registry);
             if (from) {
-                // An image may come from anyone: its pipeline writes no file unless allowed.
+                // An image may come from anyone: its pipeline writes no file unless allowed,
+                // and never into the folder the image names as its pipeline's.
+                trustPipelineFolders(false);
                 std::string writes;
                 forEachFileSetting(*graph, [&](const std::string& path, Node&, const Setting& s) {
                     if (s.fileMode() == FileMode::Write)

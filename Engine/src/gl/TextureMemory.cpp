@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <fstream>
 #include <mutex>
 
 #include "gratin/engine/core/Error.h"
@@ -50,11 +51,28 @@ std::size_t texelBytes(GLenum format) {
     }
 }
 
+/** The memory this process may use: the machine's, or less under a cgroup (a container, a batch
+ *  job's allocation), where the OOM killer acts at the cgroup's limit. */
+std::optional<std::size_t> usableMemory() {
+    std::optional<std::size_t> memory;
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && pageSize > 0) memory = std::size_t(pages) * std::size_t(pageSize);
+    for (const char* limitFile : {"/sys/fs/cgroup/memory.max",  // cgroup v2
+                                  "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+        std::ifstream in(limitFile);
+        unsigned long long limit = 0;
+        if (in >> limit && limit > 0 && (!memory || limit < *memory)) memory = std::size_t(limit);
+    }
+    return memory;
+}
+
 std::optional<std::size_t> defaultBudget() {
     const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const std::string name = renderer ? renderer : "";
-    if (name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos)
-        return std::size_t(::sysconf(_SC_PHYS_PAGES)) * std::size_t(::sysconf(_SC_PAGESIZE)) / 2;
+    if (name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos) {
+        const auto memory = usableMemory();
+        return memory ? std::optional(*memory / 2) : std::nullopt;
+    }
     if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
         GLint kilobytes = 0;
         glGetIntegerv(0x9048 /* GPU_MEMORY_INFO_TOTAL_AVAILABLE_MEMORY_NVX */, &kilobytes);
@@ -116,21 +134,23 @@ std::optional<std::size_t> parseByteSize(const std::string& text) {
     }
     if (unit != 1) number.pop_back();
     double value = 0.0;
-    if (!parseDouble(number.c_str(), value) || !(value > 0) || value * double(unit) > 1e18)
-        return std::nullopt;
+    if (!parseDouble(number.c_str(), value) || !(value * double(unit) >= 1.0) ||
+        value * double(unit) > 1e18)
+        return std::nullopt;  // not a number, less than a byte, or more than any machine has
     return std::size_t(std::llround(value * double(unit)));
 }
 
 TextureReservation::TextureReservation(std::size_t bytes, const std::string& what) {
-    if (const auto budget = textureBudget()) {
-        const std::size_t held = liveBytes.load();
-        if (held + bytes > *budget)
+    const auto budget = textureBudget();
+    // Checked and added in one step: two threads (two contexts) cannot both pass.
+    std::size_t held = liveBytes.load();
+    do {
+        if (budget && (bytes > *budget || held > *budget - bytes))
             throw Error("cannot allocate " + formatBytes(bytes) + " for " + what + ": " +
                         formatBytes(held) + " of textures are held already, and the budget is " +
                         formatBytes(*budget) +
                         " (smaller outputs, fewer nodes, or gratin render --memory-budget)");
-    }
-    liveBytes += bytes;
+    } while (!liveBytes.compare_exchange_weak(held, held + bytes));
     m_bytes = bytes;
 }
 

@@ -14,6 +14,10 @@ void writeAtomically(const std::string& path,
                      const std::function<void(const std::string&)>& write) {
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     try {
+        // Whatever has the temporary's name (a symbolic link planted beside the output, say)
+        // goes first: the writers open the name, and would follow a link outside the folder.
+        std::error_code absent;
+        std::filesystem::remove(temporary, absent);
         write(temporary);
         // On the disk before the rename: after a power cut the file is the old one or the new
         // one, never an empty one under the new name.

@@ -92,6 +92,10 @@ std::shared_ptr<NodeHandle> loadNodeFile(const std::string& path, const NodeRegi
             r.fail(stored, e.message());
         }
     }
+    // Nodes take their first ports from the type they report: the stored class's until the
+    // probe below tells the file's (a stored node without <settings> keeps the class's).
+    info.inputs = base->info().inputs;
+    info.outputs = base->info().outputs;
     auto handle =
         std::make_shared<NodeFileHandle>(info, base->shared_from_this(), std::move(text), registry);
     // One instance now: it checks the whole file and tells the ports.

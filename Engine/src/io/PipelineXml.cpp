@@ -273,11 +273,17 @@ pugi::xml_node openDocument(pugi::xml_document& doc, const std::string& text,
     // A file that is not XML at all (an image, a mesh, an empty file) says so, rather than
     // what the XML parser makes of its first bytes.
     const std::size_t first = text.find_first_not_of(" \t\r\n");
-    const bool binary = text.find('\0') < 4096;
+    // UTF-16 and UTF-32 (with or without a byte order mark) hold NULs and are XML: pugixml
+    // reads them.
+    const bool wide = text.rfind("\xff\xfe", 0) == 0 || text.rfind("\xfe\xff", 0) == 0 ||
+                      text.rfind(std::string("<\0", 2), 0) == 0 ||
+                      text.rfind(std::string("\0<", 2), 0) == 0 ||
+                      text.rfind(std::string("\0\0", 2), 0) == 0;
+    const bool binary = !wide && text.find('\0') < 4096;
     if (first == std::string::npos)
         throw Error(std::string("not a Gratin ") + what + ": the file is empty",
                     ErrorContext{.file = where});
-    if ((text[first] != '<' && text.compare(first, 3, "\xef\xbb\xbf") != 0) || binary)
+    if (!wide && ((text[first] != '<' && text.compare(first, 3, "\xef\xbb\xbf") != 0) || binary))
         throw Error(std::string("not a Gratin ") + what + ": the file is not XML" +
                         (binary ? " (it holds binary data)" : ""),
                     ErrorContext{.file = where});

@@ -44,6 +44,8 @@ Autosave::Autosave(Document& doc, int intervalMs, QObject* parent)
     : QObject(parent),
       m_doc(doc),
       m_file(directory() + QString("/%1.gratin").arg(QCoreApplication::applicationPid())) {
+    // Files of an earlier process that had this process id are not this session's.
+    removeFiles(m_file);
     m_timer.setInterval(intervalMs);
     connect(&m_timer, &QTimer::timeout, this, &Autosave::saveNow);
     connect(&doc, &Document::modifiedChanged, this, [this](bool modified) {

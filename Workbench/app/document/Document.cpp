@@ -430,6 +430,11 @@ void Document::setAutoUpdate(bool on) {
     if (on && m_needsApply) requestEvaluation();
 }
 
+void Document::runAgain(const QString& path) {
+    if (Node* n = node(path)) n->markDirty();
+    requestEvaluation();
+}
+
 void Document::requestEvaluation() {
     if (!m_autoUpdate) {
         m_needsApply = true;

@@ -126,6 +126,8 @@ public:
     bool needsApply() const { return m_needsApply; }
     /** @brief Evaluates at the next turn of the event loop (several edits, one evaluation). */
     void requestEvaluation();
+    /** @brief Runs node @p path again at the next evaluation (a saver allowed to write now). */
+    void runAgain(const QString& path);
     /** @brief True while an evaluation is requested and has not run yet. */
     bool evaluationPending() const { return m_evaluationQueued; }
     void evaluateNow();

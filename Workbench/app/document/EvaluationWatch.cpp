@@ -1,5 +1,7 @@
 #include "document/EvaluationWatch.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +12,10 @@
 namespace gratin::workbench {
 
 EvaluationWatch::EvaluationWatch(gl::NodeTimer& timer, double limitSeconds)
-    : m_timer(timer), m_limit(limitSeconds), m_thread([this] { watch(); }) {}
+    : m_timer(timer),
+      // A setting from a file: a limit of 0, NaN or days would make the watch useless or wrong.
+      m_limit(std::isfinite(limitSeconds) ? std::clamp(limitSeconds, 0.05, 3600.0) : 5.0),
+      m_thread([this] { watch(); }) {}
 
 EvaluationWatch::~EvaluationWatch() {
     {
@@ -22,8 +27,11 @@ EvaluationWatch::~EvaluationWatch() {
 }
 
 void EvaluationWatch::setMarkerFile(const std::string& path) {
-    std::lock_guard lock(m_mutex);
-    m_markerFile = path;
+    {
+        std::lock_guard lock(m_mutex);
+        m_markerFile = path;
+    }
+    m_wake.notify_all();
 }
 
 void EvaluationWatch::beforeApply(const Node& node) {
