@@ -254,6 +254,9 @@ private:
                 const std::string what =
                     "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
                 const Json::Value& attributes = primitives[p]["attributes"];
+                // vtkGLTFDocumentLoader dereferences the positions it assumes (found by fuzzing).
+                if (!attributes.isObject() || !attributes.isMember("POSITION"))
+                    fail(m_path, what + " has no POSITION attribute");
                 for (const std::string& name : attributes.getMemberNames())
                     index(attributes[name], "accessors", what + " attribute " + name);
                 if (primitives[p].isMember("indices"))

@@ -64,8 +64,18 @@ Variation parseVariation(const std::string& text) {
 std::vector<std::vector<std::size_t>> combinations(const std::vector<Variation>& variations) {
     std::vector<std::vector<std::size_t>> all{std::vector<std::size_t>(variations.size(), 0)};
     if (variations.empty()) return all;
+    // Each combination is a render: a product past a million is a mistake, not a batch (and
+    // would take the memory of its list first: found by fuzzing).
+    constexpr std::size_t kMaxCombinations = 1000000;
     std::size_t total = 1;
-    for (const Variation& v : variations) total *= v.values.size();
+    std::string product;
+    for (const Variation& v : variations) {
+        product += (product.empty() ? "" : " x ") + std::to_string(v.values.size());
+        if (v.values.size() > kMaxCombinations / total)
+            throw Error("--vary: " + product + "... combinations, more than " +
+                        std::to_string(kMaxCombinations) + ": fewer values, or several sweeps");
+        total *= v.values.size();
+    }
     all.clear();
     for (std::size_t n = 0; n < total; ++n) {
         std::vector<std::size_t> choice;

@@ -24,6 +24,7 @@ Variation parseVariation(const std::string& text);
  *        chosen in each variation, the first variation varying fastest (so that it runs along
  *        a sheet's rows, the second down its columns). One empty combination when there is no
  *        variation.
+ * @throws Error when there would be more than a million combinations.
  */
 std::vector<std::vector<std::size_t>> combinations(const std::vector<Variation>& variations);
 
