@@ -2,27 +2,20 @@
 // workbench left playing does. Reports the resident memory and the live GL objects after the
 // first frame and after the last: a leak shows as growth (Documentation/reliability.md).
 #include <benchmark/benchmark.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <fstream>
 
 #include "BenchmarkContext.h"
 #include "BuiltinRegistry.h"
+#include "ProcessMemory.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/GlObject.h"
 #include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
+using gratin::testing::residentMiB;
 
 namespace {
-
-double residentMiB() {
-    std::ifstream statm("/proc/self/statm");
-    long size = 0, resident = 0;
-    statm >> size >> resident;
-    return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
 
 void BM_AnimatedExampleSoak(benchmark::State& state) {
     testing::benchmarkContext();

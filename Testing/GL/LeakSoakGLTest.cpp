@@ -3,12 +3,11 @@
 // within a stated bound (Documentation/reliability.md).
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <fstream>
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
+#include "ProcessMemory.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/generic/GenericImageNode.h"
@@ -17,16 +16,9 @@
 #include "gratin/engine/io/PipelineFile.h"
 
 using namespace gratin;
+using gratin::testing::residentMiB;
 
 namespace {
-
-/** Resident memory of this process, in MiB (/proc/self/statm). */
-double residentMiB() {
-    std::ifstream statm("/proc/self/statm");
-    long size = 0, resident = 0;
-    statm >> size >> resident;
-    return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
 
 std::unique_ptr<Node> generic(const std::string& body, std::vector<std::string> inputs) {
     auto node = gratin::testing::builtinRegistry().create(GenericImageNode::kTypeId, 1);
@@ -123,6 +115,8 @@ TEST(LeakSoak, TenThousandEditsOfNodesEdgesAndGroupsLeaveNoGlObjectBehind) {
     ASSERT_EQ(graph.evaluate().failed, 0);
     EXPECT_EQ(gl::liveGlObjects(), objectsBefore)
         << "before: " << before << "\nafter: " << liveObjects();
+    ::testing::Test::RecordProperty("resident_growth_kib",
+                                    int((residentMiB() - residentBefore) * 1024));
     EXPECT_LT(residentMiB() - residentBefore, kResidentGrowthMiB)
         << residentBefore << " MiB before, " << residentMiB() << " MiB after";
 }
@@ -141,6 +135,8 @@ TEST(LeakSoak, AThousandReloadsOfAPipelineLeaveNoGlObjectBehind) {
         ASSERT_EQ(gl::liveGlObjects(), objectsBefore) << "reload " << i << ": " << liveObjects();
         if (i == 0) residentAfterFirst = residentMiB();
     }
+    ::testing::Test::RecordProperty("resident_growth_kib",
+                                    int((residentMiB() - residentAfterFirst) * 1024));
     EXPECT_LT(residentMiB() - residentAfterFirst, kResidentGrowthMiB)
         << residentAfterFirst << " MiB after the first load, " << residentMiB() << " MiB after";
 }
