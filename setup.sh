@@ -87,7 +87,7 @@ case "${1:-}" in
             LSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/lsan.supp print_suppressions=0" \
             UBSAN_OPTIONS="print_stacktrace=1 halt_on_error=1" \
             ctest --test-dir "$SANITIZE_DIR" --output-on-failure -j "$(nproc)" --timeout 900 \
-            -L "unit|gl|cli|fuzz-replay" -LE "vtk|x11"
+            -L "unit|gl|cli|fuzz-replay" -LE "vtk|x11" -E "^(example\.|Vtk)"  # these need X
         ;;
     *)
         echo "usage: $0 run|test|sanitize" >&2

@@ -22,13 +22,18 @@ public:
     const std::string& failures() const { return m_failures; }
     /** @brief Forgets the failures so far (those of opening a file whose open succeeded: an
      *         unreadable .aux.xml beside it, say), so that later checks see only their own. */
-    void clear() { m_failures.clear(); }
+    void clear() {
+        m_failures.clear();
+        m_count = 0;
+    }
     /** @brief @p fallback followed by GDAL's own failure messages, when it gave any. */
     std::string explain(const std::string& fallback) const;
 
 private:
     static void handle(int errorClass, int code, const char* message);
+    static constexpr int kKept = 5;  ///< messages kept; the rest are counted
     std::string m_failures;
+    long m_count = 0;
 };
 
 }  // namespace gratin::readers

@@ -245,6 +245,19 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
     const int width = GDALGetRasterXSize(dataset.get());
     const int height = GDALGetRasterYSize(dataset.get());
     if (width <= 0 || height <= 0) fail(path, "the raster has no pixels");
+    // A text grid holds each value as at least a digit and a separator. GDAL reads a cut one
+    // line after line, going back over the lines before each missing one: minutes for a few
+    // bytes that declare thousands of rows (found by fuzzing).
+    const std::string shortName = GDALGetDriverShortName(driver);
+    if (shortName == "AAIGrid" || shortName == "GRASSASCIIGrid") {
+        const std::uint64_t needed = 2 * std::uint64_t(width) * std::uint64_t(height);
+        const std::uint64_t size = std::filesystem::file_size(path);
+        if (size < needed)
+            fail(path, "the grid declares " + std::to_string(height) + " rows of " +
+                           std::to_string(width) + " values (at least " + std::to_string(needed) +
+                           " bytes as text), the file has " + std::to_string(size) +
+                           ": it is cut short");
+    }
     terrain.fileSize = {width, height};
     const int d = options.decimation;
     const Size size{(width + d - 1) / d, (height + d - 1) / d};

@@ -399,6 +399,12 @@ void checkNrrd(const std::string& path) {
                  std::to_string(INT_MAX) + " (or their product is too large)");
     if (!kTypeSizes.count(lowercase(type->value)))
         fail(path, type->line, "unsupported NRRD type '" + type->value + "'");
+    // VTK's reader reads past its buffers without a dimension that matches (found by fuzzing).
+    const auto* dimension = fields.find("dimension");
+    if (!dimension) fail(path, number, "the NRRD header has no 'dimension' field");
+    if (dimension->value != std::to_string(axes))
+        fail(path, dimension->line,
+             "dimension " + dimension->value + " for " + std::to_string(axes) + " sizes");
     const std::uint64_t expected =
         times(*elements, std::uint64_t(kTypeSizes.at(lowercase(type->value))), path, sizes->line,
               "the volume of sizes " + sizes->value);

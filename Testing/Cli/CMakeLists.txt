@@ -192,6 +192,13 @@ add_test(NAME cli.distributed-renders-equal-the-single-one
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/Distribution.cmake)
 set_tests_properties(cli.distributed-renders-equal-the-single-one PROPERTIES LABELS "cli;gl"
                      TIMEOUT 180)
+if(GRATIN_SANITIZE)
+    # Open MPI's components are loaded with dlopen and closed by MPI_Finalize: what they leave
+    # has stacks LeakSanitizer cannot name ("unknown module"), so no suppression can match it.
+    # Leaks are checked in every other test; the rendering code is that of the one-process runs.
+    set_tests_properties(cli.distributed-renders-equal-the-single-one PROPERTIES
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
 # Determinism: the same render in two processes is bit for bit the same (EXR, 32-bit floats).
 add_test(NAME cli.two-processes-render-the-same-bits
          COMMAND ${CMAKE_COMMAND} -DGRATIN=${gratin}

@@ -127,7 +127,8 @@ TEST_F(GenericKindsTest, DefaultPyramidIsAMeanPyramidAndLevelsRunInTheChosenOrde
     counter.setOrder(GenericPyramidNode::Order::CoarseToFine);
     graph.connect(input, 0, counter.id(), 0);
     ASSERT_EQ(graph.evaluate().failed, 0) << counter.error();
-    const float* finest = gl::readbackImage(*counter.outputTexture(0), 0).pixel(5, 2);
+    const Image level0 = gl::readbackImage(*counter.outputTexture(0), 0);
+    const float* finest = level0.pixel(5, 2);
     EXPECT_EQ(finest[0], 3.f) << "three coarser levels came first";
     EXPECT_EQ(finest[1], 0.f);
     EXPECT_EQ(finest[2], 4.f);

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "ProcessMemory.h"
@@ -39,7 +38,14 @@ std::string liveObjects() {
 
 // The bound on growth: the driver's and the allocator's caches, not the graph's size; a leak of
 // one 16x16 RGBA32F texture and one program per iteration would pass it within a few thousand.
+// AddressSanitizer keeps freed memory in quarantine (256 MiB), so under it only the GL objects
+// are compared.
 constexpr double kResidentGrowthMiB = 64.0;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kResidentMemoryMeaningful = false;
+#else
+constexpr bool kResidentMemoryMeaningful = true;
+#endif
 
 }  // namespace
 
@@ -117,8 +123,10 @@ TEST(LeakSoak, TenThousandEditsOfNodesEdgesAndGroupsLeaveNoGlObjectBehind) {
         << "before: " << before << "\nafter: " << liveObjects();
     ::testing::Test::RecordProperty("resident_growth_kib",
                                     int((residentMiB() - residentBefore) * 1024));
-    EXPECT_LT(residentMiB() - residentBefore, kResidentGrowthMiB)
-        << residentBefore << " MiB before, " << residentMiB() << " MiB after";
+    if (kResidentMemoryMeaningful) {
+        EXPECT_LT(residentMiB() - residentBefore, kResidentGrowthMiB)
+            << residentBefore << " MiB before, " << residentMiB() << " MiB after";
+    }
 }
 
 TEST(LeakSoak, AThousandReloadsOfAPipelineLeaveNoGlObjectBehind) {
@@ -137,6 +145,8 @@ TEST(LeakSoak, AThousandReloadsOfAPipelineLeaveNoGlObjectBehind) {
     }
     ::testing::Test::RecordProperty("resident_growth_kib",
                                     int((residentMiB() - residentAfterFirst) * 1024));
-    EXPECT_LT(residentMiB() - residentAfterFirst, kResidentGrowthMiB)
-        << residentAfterFirst << " MiB after the first load, " << residentMiB() << " MiB after";
+    if (kResidentMemoryMeaningful) {
+        EXPECT_LT(residentMiB() - residentAfterFirst, kResidentGrowthMiB)
+            << residentAfterFirst << " MiB after the first load, " << residentMiB() << " MiB after";
+    }
 }
