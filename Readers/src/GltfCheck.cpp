@@ -230,9 +230,12 @@ private:
                 fail(m_path,
                      what + ": unknown componentType or type '" + a["type"].asString() + "'");
             const std::int64_t count = integer(a, "count", what);
-            if (a.isMember("bufferView"))
-                fits(a["bufferView"], integer(a, "byteOffset", what, 0), count, componentSize * n,
-                     true, what);
+            // glTF allows an accessor of zeros without a buffer view; VTK 9.1's loader reads
+            // through the view it assumes (found by fuzzing).
+            if (!a.isMember("bufferView"))
+                fail(m_path, what + " has no bufferView (VTK's glTF reader needs one)");
+            fits(a["bufferView"], integer(a, "byteOffset", what, 0), count, componentSize * n, true,
+                 what);
             if (!a.isMember("sparse")) continue;
             const Json::Value& sparse = a["sparse"];
             const std::int64_t changed = integer(sparse, "count", what + " (sparse)");
@@ -303,7 +306,13 @@ void checkGltf(const std::string& path) {
     if (!Json::parseFromStream(builder, json, &root, &errors))
         fail(path, "corrupt glTF file, its JSON does not parse: " + oneLine(errors));
     if (!root.isObject()) fail(path, "corrupt glTF file: the JSON is not an object");
-    Checker(path, root, parts).run();
+    try {
+        Checker(path, root, parts).run();
+    } catch (const Json::Exception& e) {
+        // jsoncpp throws where a value is not of the kind asked for (a member of a number, say):
+        // the file has a wrong structure somewhere (found by fuzzing).
+        fail(path, std::string("corrupt glTF file: ") + oneLine(e.what()));
+    }
 }
 
 }  // namespace gratin::readers

@@ -337,7 +337,8 @@ void checkNrrd(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, 0, "cannot open the volume file");
     std::string line;
-    if (!std::getline(in, line) || line.rfind("NRRD", 0) != 0)
+    if (!std::getline(in, line) || line.rfind("NRRD", 0) != 0 ||
+        line.find('\0') != std::string::npos)
         fail(path, 1, "not a NRRD file (no 'NRRD000x' magic)");
     int number = 1;
     Fields fields;
@@ -345,10 +346,18 @@ void checkNrrd(const std::string& path) {
         ++number;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) break;  // the data follows (attached header)
+        // A header is text: VTK's reader looks for its end in a C string, and loops for ever
+        // past a NUL (found by fuzzing).
+        if (line.find('\0') != std::string::npos)
+            fail(path, number, "a NUL byte in the NRRD header (is the file damaged?)");
         if (line[0] == '#') continue;
         const auto colon = line.find(':');
         if (colon == std::string::npos) fail(path, number, "not a NRRD field line: " + line);
-        std::string key = lowercase(trimmed(line.substr(0, colon)));
+        std::string key = trimmed(line.substr(0, colon));
+        // VTK reads field names as the format spells them, in lower case (found by fuzzing:
+        // "sizEs" left it without sizes).
+        if (key != lowercase(key))
+            fail(path, number, "field '" + key + "': NRRD field names are lower case");
         std::string value = trimmed(line.substr(colon + 1));
         if (!value.empty() && value[0] == '=') continue;  // a key/value pair, not a field
         if (key == "datafile") key = "data file";

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "ImageFormats.h"
+#include "gratin/engine/core/Size.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/io/AtomicFile.h"
 
@@ -51,6 +52,18 @@ std::string joinLayerNames(const std::vector<std::string>& names) {
     return text.empty() ? "none" : text;
 }
 
+/** Refuses a data window no texture holds (each side at most kMaxTextureSize): a header of a few
+ *  bytes may declare billions of pixels, which would be allocated before reading. */
+void checkDataWindow(const std::string& path, const Imath::Box2i& dw) {
+    const std::int64_t width = std::int64_t(dw.max.x) - dw.min.x + 1;
+    const std::int64_t height = std::int64_t(dw.max.y) - dw.min.y + 1;
+    if (width <= 0 || height <= 0 || width > kMaxTextureSize || height > kMaxTextureSize)
+        throw Error("unsupported data window size " + std::to_string(width) + "x" +
+                        std::to_string(height) + " (at most " + std::to_string(kMaxTextureSize) +
+                        " a side, the largest texture)",
+                    ErrorContext{.file = path});
+}
+
 // Luminance/chroma files (Y, RY, BY, chroma subsampled) need OpenEXR's own reconstruction; they
 // are half precision by nature, so going through Imf::Rgba loses nothing.
 Image readExrLuminanceChroma(const std::string& path, const std::string& layer) {
@@ -58,6 +71,7 @@ Image readExrLuminanceChroma(const std::string& path, const std::string& layer) 
     Imf::StdIFStream input(stream, path.c_str());
     Imf::RgbaInputFile file(input, layer);
     const Imath::Box2i dw = file.dataWindow();
+    checkDataWindow(path, dw);
     const int width = dw.max.x - dw.min.x + 1;
     const int height = dw.max.y - dw.min.y + 1;
     Imf::Array2D<Imf::Rgba> rgba(height, width);
@@ -123,10 +137,9 @@ Image readExr(const std::string& path, const std::string& requestedLayer, bool f
         }
 
         const Imath::Box2i dw = header.dataWindow();
+        checkDataWindow(path, dw);
         const std::int64_t width = std::int64_t(dw.max.x) - dw.min.x + 1;
         const std::int64_t height = std::int64_t(dw.max.y) - dw.min.y + 1;
-        if (width <= 0 || height <= 0 || width * height > kMaxPixels)
-            fail(path, "unsupported data window size " + sizeText(width, height));
 
         Image image(static_cast<int>(width), static_cast<int>(height));
         Imf::FrameBuffer frameBuffer;
