@@ -22,6 +22,7 @@ add_library(GratinReaders SHARED
     src/ReadCount.cpp
     src/TerrainReader.cpp
     src/VolumeHeaderCheck.cpp
+    src/VtkXmlCheck.cpp
     src/VolumeReader.cpp
     src/VtkMessages.cpp
 )

@@ -28,6 +28,7 @@
 #include "ObjCheck.h"
 #include "PlyReader.h"
 #include "VtkMessages.h"
+#include "VtkXmlCheck.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/readers/ReadCount.h"
@@ -85,6 +86,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
         return r;
     }
     if (ext == ".vtp") {
+        checkVtkXml(path);  // vtkXMLDataParser allocates what a block header says
         auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
         if (!r->CanReadFile(path.c_str())) fail(path, "not a VTK XML poly data file");
         r->SetFileName(path.c_str());
@@ -109,6 +111,26 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& ext, const std::strin
     fail(path, (ext.empty() ? std::string("no file extension")
                             : "unsupported mesh file type '" + ext + "'") +
                    " (supported: ." + join(meshFileExtensions(), ", .") + ")");
+}
+
+/**
+ * Fails when a cell of @p poly names a point it does not have. VTK's glTF loader keeps the
+ * indices the file gives, and the triangle filter and the normals then read past the points
+ * (found by fuzzing).
+ */
+void checkPointIds(vtkPolyData& poly) {
+    const vtkIdType points = poly.GetNumberOfPoints();
+    for (vtkCellArray* cells : {poly.GetPolys(), poly.GetStrips()}) {
+        const vtkIdType* ids = nullptr;
+        vtkIdType count = 0;
+        vtkIdType cell = 0;
+        for (cells->InitTraversal(); cells->GetNextCell(count, ids); ++cell)
+            for (vtkIdType k = 0; k < count; ++k)
+                if (ids[k] < 0 || ids[k] >= points)
+                    throw Error("face " + std::to_string(cell + 1) + " refers to vertex " +
+                                std::to_string(ids[k]) + ", but the mesh has " +
+                                std::to_string(points) + " vertices");
+    }
 }
 
 }  // namespace
@@ -141,6 +163,12 @@ MeshData readMesh(const std::string& path) {
     reader->Update();
     if (const std::string said = messages.text(); !said.empty() || reader->GetErrorCode() != 0)
         fail(path, "corrupt or unreadable mesh file" + (said.empty() ? "" : ": " + said));
+    try {
+        if (auto* poly = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0)))
+            checkPointIds(*poly);
+    } catch (const Error& e) {
+        fail(path, e.message());
+    }
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputConnection(reader->GetOutputPort());
     triangles->PassVertsOff();
@@ -164,6 +192,7 @@ MeshData readMesh(const std::string& path) {
 
 MeshData meshFromPolyData(vtkPolyData* input, bool triangulate) {
     if (!input) throw Error("no poly data given");
+    checkPointIds(*input);
     vtkSmartPointer<vtkPolyData> poly = input;
     if (triangulate) {
         vtkNew<vtkTriangleFilter> triangles;

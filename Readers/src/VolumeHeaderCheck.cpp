@@ -2,12 +2,16 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -278,8 +282,14 @@ void checkMetaImage(const std::string& path) {
         if (compressed && !compressedSize)
             fail(path, compressedField->line,
                  "inline compressed data (ElementDataFile = LOCAL) needs a CompressedDataSize");
-    } else if (file->value.find(' ') != std::string::npos || file->value == "LIST" ||
-               file->value.find('%') != std::string::npos) {
+    } else if (file->value.rfind("LIST", 0) == 0) {
+        return;  // the file names follow the header
+    } else if (file->value.find('%') != std::string::npos) {
+        // MetaIO leaks its stream on each data file it cannot open (found by fuzzing): the
+        // pattern's files must be there; their sizes are left to VTK.
+        for (const std::string& name : patternFiles(file->value, path, file->line))
+            if (std::error_code ec; !fs::is_regular_file(fs::path(path).parent_path() / name, ec))
+                fail(path, file->line, "ElementDataFile '" + name + "' not found");
         return;
     } else {
         data = fs::path(path).parent_path() / file->value;
@@ -481,6 +491,106 @@ void checkNrrd(const std::string& path) {
              "truncated volume data: " + described + " needs " + sizeText(expected) + ", " +
                  sizeText(available) + " found" +
                  (files.size() > 1 ? " in " + std::to_string(files.size()) + " files" : ""));
+}
+
+namespace {
+
+/** A NIfTI header's fields that say how many bytes of voxels follow, and where. */
+struct NiftiHeader {
+    int version = 0;  // 1 or 2
+    std::int64_t dims[8] = {};
+    int datatype = 0;
+    double voxelOffset = 0;
+};
+
+/** The number of type @p T at @p offset of @p bytes, byte-swapped when @p swap. */
+template <typename T>
+T fieldAt(const unsigned char* bytes, std::size_t offset, bool swap) {
+    unsigned char raw[sizeof(T)];
+    std::memcpy(raw, bytes + offset, sizeof(T));
+    if (swap) std::reverse(raw, raw + sizeof(T));
+    T value;
+    std::memcpy(&value, raw, sizeof(T));
+    return value;
+}
+
+/** The header of @p path, read through zlib so that .nii.gz and .nii read alike. */
+NiftiHeader readNiftiHeader(const std::string& path) {
+    const std::unique_ptr<gzFile_s, int (*)(gzFile)> file(gzopen(path.c_str(), "rb"), gzclose);
+    if (!file) fail(path, 0, "cannot open the volume file");
+    unsigned char bytes[540] = {};
+    const int got = gzread(file.get(), bytes, sizeof(bytes));
+    if (got < 348)
+        fail(path, 0,
+             "not a NIfTI volume: " + std::to_string(std::max(got, 0)) +
+                 " bytes, shorter than a NIfTI header (348)");
+    const auto size = fieldAt<std::int32_t>(bytes, 0, false);
+    const bool swap = size != 348 && size != 540;
+    NiftiHeader header;
+    const auto sizeField = fieldAt<std::int32_t>(bytes, 0, swap);
+    if (sizeField == 348 && std::memcmp(bytes + 344, "n+1\0", 4) == 0) {
+        header.version = 1;
+        for (int i = 0; i < 8; ++i) header.dims[i] = fieldAt<std::int16_t>(bytes, 40 + 2 * i, swap);
+        header.datatype = fieldAt<std::int16_t>(bytes, 70, swap);
+        header.voxelOffset = fieldAt<float>(bytes, 108, swap);
+    } else if (sizeField == 540 && got == 540 && std::memcmp(bytes + 4, "n+2\0", 4) == 0) {
+        header.version = 2;
+        for (int i = 0; i < 8; ++i) header.dims[i] = fieldAt<std::int64_t>(bytes, 16 + 8 * i, swap);
+        header.datatype = fieldAt<std::int16_t>(bytes, 12, swap);
+        header.voxelOffset = double(fieldAt<std::int64_t>(bytes, 168, swap));
+    } else {
+        fail(path, 0,
+             "not a single-file NIfTI volume (no 348-byte header with magic 'n+1' or 540-byte "
+             "header with 'n+2'; an Analyze or .hdr/.img pair is not read)");
+    }
+    return header;
+}
+
+}  // namespace
+
+void checkNifti(const std::string& path) {
+    const NiftiHeader header = readNiftiHeader(path);
+    // Bytes a voxel of each data type VTK reads (complex as two components).
+    static const std::map<int, int> kVoxelBytes = {
+        {2, 1},   {4, 2},   {8, 4},   {16, 4},   {32, 8},   {64, 8},    {128, 3},
+        {256, 1}, {512, 2}, {768, 4}, {1024, 8}, {1280, 8}, {1792, 16}, {2304, 4}};
+    const auto type = kVoxelBytes.find(header.datatype);
+    if (type == kVoxelBytes.end())
+        fail(path, 0, "unsupported NIfTI datatype " + std::to_string(header.datatype));
+    const std::int64_t axes = header.dims[0];
+    if (axes < 1 || axes > 7)
+        fail(path, 0, "NIfTI dim[0] is " + std::to_string(axes) + ", not 1 to 7");
+    std::uint64_t expected = std::uint64_t(type->second);
+    std::string sizes;
+    for (int i = 1; i <= axes; ++i) {
+        const std::int64_t n = header.dims[i];
+        if (n < 1 || n > INT_MAX)
+            fail(path, 0,
+                 "NIfTI dim[" + std::to_string(i) + "] is " + std::to_string(n) + ", not 1 to " +
+                     std::to_string(INT_MAX));
+        sizes += (i > 1 ? " " : "") + std::to_string(n);
+        expected = times(expected, std::uint64_t(n), path, 0, "the volume of sizes " + sizes);
+    }
+    const double offset = header.voxelOffset;
+    const double headerBytes = header.version == 1 ? 348 : 540;
+    if (!(offset >= headerBytes) || offset > double(std::numeric_limits<std::int64_t>::max() / 2))
+        fail(path, 0, "NIfTI vox_offset " + std::to_string(offset) + " is not past the header");
+    const auto start = std::uint64_t(offset);
+    std::uint64_t needed = 0;
+    if (__builtin_add_overflow(start, expected, &needed))
+        fail(path, 0, "the volume of sizes " + sizes + " is too large");
+    const bool gzip = fs::path(path).extension() == ".gz";
+    std::uint64_t available = fileSize(path);
+    if (gzip) {
+        const Inflated inflated = inflateFile(path, 0, available, true, needed);
+        if (inflated.corrupt) fail(path, 0, "corrupt gzip data in the NIfTI volume");
+        available = inflated.bytes;
+    }
+    if (available < needed)
+        fail(path, 0,
+             "truncated volume data: NIfTI sizes " + sizes + " need " + sizeText(expected) +
+                 " from byte " + std::to_string(start) + ", " +
+                 sizeText(available > start ? available - start : 0) + " found");
 }
 
 }  // namespace gratin::readers

@@ -18,6 +18,10 @@ void checkMetaImage(const std::string& path);
 /** @brief A .nhdr / .nrrd header: sizes, type, encoding (raw, gzip), data file (one file or a
  *         numbered list), byte skip. */
 void checkNrrd(const std::string& path);
+/** @brief A single-file NIfTI-1 or NIfTI-2 volume (.nii, or .nii.gz inflated as it is read):
+ *         magic, dimensions, data type, voxel offset, and the voxel bytes the file holds.
+ *         vtkNIFTIImageReader allocates what the header declares, before it reads. */
+void checkNifti(const std::string& path);
 /** @} */
 
 }  // namespace gratin::readers

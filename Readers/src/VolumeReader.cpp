@@ -24,6 +24,7 @@
 #include "SlcCheck.h"
 #include "VolumeHeaderCheck.h"
 #include "VtkMessages.h"
+#include "VtkXmlCheck.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/readers/ReadCount.h"
@@ -75,6 +76,7 @@ std::string kindOf(const std::string& path) {
 /** The reader for @p kind with its file set, after the header checks VTK does not make. */
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& kind, const std::string& path) {
     if (kind == ".vti") {
+        checkVtkXml(path);  // vtkXMLDataParser allocates what a block header says
         auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
         r->SetFileName(path.c_str());
         return r;
@@ -103,6 +105,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& kind, const std::stri
         checkSlc(path);  // vtkSLCReader's decoder writes past its buffer on a corrupt run
         r = vtkSmartPointer<vtkSLCReader>::New();
     } else if (kind == ".nii") {
+        checkNifti(path);  // the VTK reader allocates what the header declares (found by fuzzing)
         r = vtkSmartPointer<vtkNIFTIImageReader>::New();
     } else {
         fail(path, "unknown volume file type '" + kind +

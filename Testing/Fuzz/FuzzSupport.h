@@ -18,6 +18,12 @@ inline std::string_view text(const std::uint8_t* data, std::size_t size) {
     return {reinterpret_cast<const char*>(data), size};
 }
 
+/** @brief Whether @p bytes start with @p prefix: the targets choose formats by magic numbers
+ *         (write one holding a NUL as a "..."sv literal, or it stops there). */
+inline bool startsWith(std::string_view bytes, std::string_view prefix) {
+    return bytes.substr(0, prefix.size()) == prefix;
+}
+
 /**
  * @brief Writes the input to a file named @p name in this process's scratch folder (removed at
  *        exit) and returns its path: the readers take paths, and choose formats by extension.

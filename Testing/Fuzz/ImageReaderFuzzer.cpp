@@ -9,13 +9,11 @@
 namespace {
 
 std::string fileName(std::string_view bytes, std::uint8_t fallback) {
-    auto startsWith = [&](std::string_view prefix) {
-        return bytes.substr(0, prefix.size()) == prefix;
-    };
-    if (startsWith("\x89PNG")) return "input.png";
-    if (startsWith("\x76\x2f\x31\x01")) return "input.exr";
-    if (startsWith("\xff\xd8")) return "input.jpg";
-    if (startsWith("II*") || startsWith("MM")) return "input.tif";
+    using gratin::fuzzing::startsWith;
+    if (startsWith(bytes, "\x89PNG")) return "input.png";
+    if (startsWith(bytes, "\x76\x2f\x31\x01")) return "input.exr";
+    if (startsWith(bytes, "\xff\xd8")) return "input.jpg";
+    if (startsWith(bytes, "II*") || startsWith(bytes, "MM")) return "input.tif";
     static const char* const kAny[] = {"input.png", "input.exr", "input.jpg", "input.tif"};
     return kAny[fallback % 4];
 }

@@ -8,9 +8,7 @@
 
 namespace {
 
-bool startsWith(std::string_view bytes, std::string_view prefix) {
-    return bytes.substr(0, prefix.size()) == prefix;
-}
+using gratin::fuzzing::startsWith;
 
 std::string fileName(std::string_view bytes) {
     const std::size_t first = bytes.find_first_not_of(" \t\r\n");

@@ -8,11 +8,9 @@
 namespace {
 
 std::string fileName(std::string_view bytes) {
-    auto startsWith = [&](std::string_view prefix) {
-        return bytes.substr(0, prefix.size()) == prefix;
-    };
-    if (startsWith("II*") || startsWith("MM")) return "input.tif";
-    if (startsWith("ncols") || startsWith("NCOLS")) return "input.asc";
+    using gratin::fuzzing::startsWith;
+    if (startsWith(bytes, "II*") || startsWith(bytes, "MM")) return "input.tif";
+    if (startsWith(bytes, "ncols") || startsWith(bytes, "NCOLS")) return "input.asc";
     // SRTM tiles are named by their corner and are 1201² or 3601² big-endian samples.
     if (bytes.size() == 2 * 1201 * 1201 || bytes.size() == 2 * 3601 * 3601) return "N45E006.hgt";
     return "input.dem";

@@ -9,14 +9,17 @@
 namespace {
 
 std::string fileName(std::string_view bytes) {
-    auto startsWith = [&](std::string_view prefix) {
-        return bytes.substr(0, prefix.size()) == prefix;
-    };
-    if (startsWith("NRRD")) return "input.nrrd";
-    if (startsWith("\x1f\x8b")) return "input.nii.gz";
-    if (startsWith("\x5c\x01\x00\x00") || startsWith("\x00\x00\x01\x5c")) return "input.nii";
-    if (startsWith("# vtk")) return "input.vtk";
-    if (startsWith("<")) return "input.vti";
+    using gratin::fuzzing::startsWith;
+    using namespace std::string_view_literals;
+    if (startsWith(bytes, "NRRD")) return "input.nrrd";
+    if (startsWith(bytes, "\x1f\x8b")) return "input.nii.gz";
+    // NIfTI-1 and NIfTI-2 header sizes (348, 540), either byte order. Without the sv suffix
+    // the big-endian prefixes were empty and every other input was read as NIfTI.
+    for (std::string_view size :
+         {"\x5c\x01\x00\x00"sv, "\x00\x00\x01\x5c"sv, "\x1c\x02\x00\x00"sv, "\x00\x00\x02\x1c"sv})
+        if (startsWith(bytes, size)) return "input.nii";
+    if (startsWith(bytes, "# vtk")) return "input.vtk";
+    if (startsWith(bytes, "<")) return "input.vti";
     if (bytes.find('=') != std::string_view::npos && bytes.find('=') < 64) return "input.mha";
     return "input.slc";
 }

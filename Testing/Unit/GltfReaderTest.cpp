@@ -202,6 +202,14 @@ TEST(GltfReader, BrokenFilesAreErrorsNamingTheFileAndTheFault) {
     expectError(write(dir, "cut.glb", cutGlb.substr(0, cutGlb.size() - 8)),
                 "truncated binary glTF file");
 
+    // VTK's loader passes indices on as they are: one past the vertices reached the normals
+    // (found by fuzzing). The scene's two quads are merged into 8 vertices.
+    QuadScene farIndex;
+    farIndex.buffer[128 + 10] = 9;  // the last index of the first quad's second triangle
+    expectError(write(dir, "index.gltf", farIndex.json()),
+                "face 2 refers to vertex 9, but the mesh has 8 vertices");
+    expectError(write(dir, "index.glb", glb(farIndex)), "face 2 refers to vertex 9");
+
     QuadScene points;
     points.mode = R"(, "mode": 0)";
     expectError(write(dir, "points.gltf", points.json()), "the mesh has no triangles");

@@ -184,6 +184,25 @@ TEST(MeshSmoothing, EachScaleTakesABumpySpheresNormalsCloserToTheSpheres) {
     EXPECT_THROW(readers::addSmoothedNormals(bumpy, readers::kMaxNormalScales + 1), Error);
 }
 
+/** Poly data handed over by a script is checked as a file's is: a cell naming a point that is
+ *  not there is an error, not a read past the points. */
+TEST(MeshFromPolyData, ACellNamingAMissingPointIsAnError) {
+    vtkNew<vtkPoints> points;
+    for (int i = 0; i < 3; ++i) points->InsertNextPoint(i, i % 2, 0);
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType ids[4] = {0, 1, 2, 7};
+    cells->InsertNextCell(4, ids);
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetPolys(cells);
+    try {
+        readers::meshFromPolyData(poly);
+        ADD_FAILURE() << "a quad naming point 7 of 3 was converted";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "face 1 refers to vertex 7, but the mesh has 3 vertices");
+    }
+}
+
 /** Against vtkCurvatures on a real scan: the same quantities by other discretizations. */
 TEST(MeshCurvature, AgreesWithVtkCurvaturesOnTheScannedStatue) {
     MeshData angel = readers::readMesh(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -321,4 +322,29 @@ TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
                                          << "POINTS 6148914691236517206 float\n"
                                             "0 0 0 1 0 0\n";
     expectError((dir.path / "huge.vtk").string(), "the count 6148914691236517206 is too large");
+}
+
+/** A compressed array's header declares its blocks: vtkXMLDataParser allocates what it says
+ *  (a fuzzed .vti asked for 8 GB). More blocks, or more compressed bytes, than the file holds
+ *  are refused, inline (base64) as in the statue's .vtp. */
+TEST(MeshReader, VtpBlockHeadersPastTheirDataAreErrorsNamingTheArray) {
+    gratin::testing::TempDir dir("vtp-blocks");
+    std::ifstream in(std::string(GRATIN_TEST_DATA_DIR) + "/Angel_decimated.vtp", std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::size_t array = bytes.find("<DataArray");
+    const std::size_t data = bytes.find_first_not_of(" \n", bytes.find('>', array) + 1);
+    ASSERT_NE(data, std::string::npos);
+    const int line =
+        int(std::count(bytes.begin(), bytes.begin() + std::ptrdiff_t(array), '\n')) + 1;
+    // "////" is three 0xff bytes: at least 16,777,215 blocks.
+    std::string blocks = bytes;
+    blocks.replace(data, 4, "////");
+    std::ofstream(dir.path / "blocks.vtp", std::ios::binary) << blocks;
+    expectError((dir.path / "blocks.vtp").string(),
+                ":" + std::to_string(line) + ": DataArray 'Points': its header declares");
+    // The first block's compressed size (the fourth word) made far too large.
+    std::string sizes = bytes;
+    sizes.replace(data + 16, 4, "////");
+    std::ofstream(dir.path / "sizes.vtp", std::ios::binary) << sizes;
+    expectError((dir.path / "sizes.vtp").string(), "compressed bytes, but");
 }

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <array>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -224,6 +227,12 @@ TEST(VolumeReader, MetaImageDataThatDoesNotMatchItsHeaderIsAnErrorNamingTheField
     write(dir.path / "lost.mhd", kHeadHeader + "ElementDataFile = lost.raw\n");
     expectError(dir.path / "lost.mhd", "lost.mhd:5:");
     expectError(dir.path / "lost.mhd", "ElementDataFile 'lost.raw' not found");
+    // A name with a space is a name, and a pattern's files must be there (MetaIO leaked its
+    // stream on each it could not open).
+    write(dir.path / "space.mhd", kHeadHeader + "ElementDataFile = lost head.raw\n");
+    expectError(dir.path / "space.mhd", "ElementDataFile 'lost head.raw' not found");
+    write(dir.path / "pattern.mhd", kHeadHeader + "ElementDataFile = slice%02d.raw 1 42 1\n");
+    expectError(dir.path / "pattern.mhd", "ElementDataFile 'slice01.raw' not found");
     // Compressed data (.zraw) with the right CompressedDataSize reads as the raw file.
     const std::vector<char> packed = deflated(raw);
     write(dir.path / "head.zraw", packed);
@@ -471,4 +480,82 @@ TEST(VolumeReader, AnSlcSliceThatDecodesWrongIsAnError) {
     expectError(slc("short.slc", std::string("\x02\x05\x00", 3)), "decodes to 2 voxels, not 4");
     expectError(slc("open.slc", std::string("\x84\x01\x02", 3)),
                 "a run reads past its compressed bytes");
+}
+
+namespace {
+
+/** A single-file NIfTI-1 volume of 2 x 2 x 2 uint8 voxels 1..8, little-endian. */
+std::vector<char> smallNifti() {
+    std::vector<char> bytes(352 + 8, 0);
+    auto put16 = [&](std::size_t at, std::int16_t v) { std::memcpy(&bytes[at], &v, 2); };
+    const std::int32_t size = 348;
+    std::memcpy(&bytes[0], &size, 4);
+    put16(40, 3);
+    for (int i = 1; i <= 7; ++i) put16(40 + 2 * std::size_t(i), i <= 3 ? 2 : 1);
+    put16(70, 2);  // DT_UINT8
+    put16(72, 8);  // bitpix
+    for (int i = 0; i < 4; ++i) {
+        const float one = 1.f;
+        std::memcpy(&bytes[76 + 4 * std::size_t(i)], &one, 4);  // pixdim
+    }
+    const float offset = 352.f;
+    std::memcpy(&bytes[108], &offset, 4);
+    std::memcpy(&bytes[344], "n+1", 4);
+    for (int i = 0; i < 8; ++i) bytes[352 + std::size_t(i)] = char(i + 1);
+    return bytes;
+}
+
+}  // namespace
+
+/** NIfTI headers that declare what the file does not hold: vtkNIFTIImageReader allocates what
+ *  a header says before it reads (a fuzzed header with data type 2570 aborted the process). */
+TEST(VolumeReader, NiftiHeadersThatDoNotMatchTheirDataAreErrorsNamingTheField) {
+    gratin::testing::TempDir dir("volume-nifti");
+    const std::vector<char> good = smallNifti();
+    write(dir.path / "good.nii", good);
+    const VolumeData v = readers::readVolume((dir.path / "good.nii").string());
+    EXPECT_EQ(v.dims, (std::array<int, 3>{2, 2, 2}));
+    EXPECT_EQ(v.voxels, (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8}));
+    gzFile gz = gzopen((dir.path / "good.nii.gz").string().c_str(), "wb");
+    gzwrite(gz, good.data(), unsigned(good.size()));
+    gzclose(gz);
+    EXPECT_EQ(readers::readVolume((dir.path / "good.nii.gz").string()).voxels, v.voxels);
+
+    auto changed = [&](const std::string& name, std::size_t at, const void* value,
+                       std::size_t size) {
+        std::vector<char> bytes = good;
+        std::memcpy(&bytes[at], value, size);
+        write(dir.path / name, bytes);
+        return dir.path / name;
+    };
+    const std::int16_t unknownType = 2570, zero = 0, eight = 8, negative = -2, big = 3;
+    expectError(changed("type.nii", 70, &unknownType, 2), "unsupported NIfTI datatype 2570");
+    expectError(changed("dim0.nii", 40, &zero, 2), "dim[0] is 0, not 1 to 7");
+    expectError(changed("dim8.nii", 40, &eight, 2), "dim[0] is 8, not 1 to 7");
+    expectError(changed("dim2.nii", 44, &negative, 2), "dim[2] is -2");
+    expectError(changed("more.nii", 46, &big, 2),
+                "NIfTI sizes 2 2 3 need 12 bytes from byte 352, 8 bytes found");
+    const float early = 100.f, nan = std::nanf(""), far = 1e30f;
+    for (float offset : {early, nan, far})
+        expectError(changed("offset.nii", 108, &offset, 4), "vox_offset");
+    expectError(changed("magic.nii", 344, "ni1", 4), "not a single-file NIfTI volume");
+    std::vector<char> cut(good.begin(), good.begin() + 356);
+    write(dir.path / "cut.nii", cut);
+    expectError(dir.path / "cut.nii", "8 bytes from byte 352, 4 bytes found");
+    write(dir.path / "short.nii", std::vector<char>(good.begin(), good.begin() + 200));
+    expectError(dir.path / "short.nii", "shorter than a NIfTI header");
+}
+
+/** The appended form of the check above (MeshReader's test has the inline one): a .vti whose
+ *  first array declares 2^31 blocks over 46 KB (a fuzzed file asked VTK for 8 GB). */
+TEST(VolumeReader, VtiBlockHeadersPastTheirDataAreErrorsNamingTheArray) {
+    gratin::testing::TempDir dir("vti-blocks");
+    std::vector<char> bytes = bytesOf(kData / "abc-flow.vti");
+    const std::string text(bytes.begin(), bytes.end());
+    const std::size_t data = text.find('_', text.find("<AppendedData")) + 1;
+    const std::uint32_t blocks = 0x7fffffff;
+    std::memcpy(&bytes[data], &blocks, 4);
+    write(dir.path / "blocks.vti", bytes);
+    expectError(dir.path / "blocks.vti", "its header declares 2147483647 compressed blocks");
+    EXPECT_NO_THROW(readers::readVolume((kData / "abc-flow.vti").string()));
 }
