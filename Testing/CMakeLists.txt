@@ -33,7 +33,7 @@ add_executable(gratin-unit-tests
     Unit/MeshProcessingTest.cpp
     Unit/WriteAccessTest.cpp
 )
-target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage
+target_link_libraries(gratin-unit-tests PRIVATE gratin-test-support Gratin::Readers VTK::IOImage VTK::IOXML
                       VTK::CommonDataModel VTK::FiltersGeneral GDAL::GDAL ZLIB::ZLIB
                       GTest::gtest_main)
 vtk_module_autoinit(TARGETS gratin-unit-tests MODULES VTK::IOImage VTK::CommonDataModel

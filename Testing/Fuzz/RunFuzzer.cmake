@@ -27,7 +27,10 @@ execute_process(COMMAND ${FUZZER} -max_total_time=${seconds} ${options} ${CORPUS
 string(REGEX MATCH "stat::number_of_executed_units: *([0-9]+)" ignored "${log}")
 set(executions "${CMAKE_MATCH_1}")
 string(REGEX MATCHALL "cov: [0-9]+ ft: [0-9]+" progress "${log}")
-list(GET progress -1 last)
+set(last "")
+if(progress)  # none when libFuzzer stops before its first report
+    list(GET progress -1 last)
+endif()
 string(REGEX MATCH "cov: ([0-9]+) ft: ([0-9]+)" ignored "${last}")
 file(GLOB corpus_files ${CORPUS}/*)
 list(LENGTH corpus_files corpus_size)

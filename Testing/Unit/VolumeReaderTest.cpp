@@ -1,4 +1,17 @@
 #include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
 #include <zlib.h>
 
 #include <array>
@@ -12,6 +25,7 @@
 #include "SharedData.h"
 #include "TempDir.h"
 #include "gratin/engine/core/Error.h"
+#include "gratin/readers/MeshReader.h"
 #include "gratin/readers/VolumeReader.h"
 
 using namespace gratin;
@@ -557,5 +571,88 @@ TEST(VolumeReader, VtiBlockHeadersPastTheirDataAreErrorsNamingTheArray) {
     std::memcpy(&bytes[data], &blocks, 4);
     write(dir.path / "blocks.vti", bytes);
     expectError(dir.path / "blocks.vti", "its header declares 2147483647 compressed blocks");
+    // Without its compressor the block header reads as a byte count: far too few bytes, on
+    // which VTK fails and leaks the array (found by fuzzing).
+    std::string uncompressed = text;
+    const std::string compressor = R"( compressor="vtkZLibDataCompressor")";
+    ASSERT_NE(uncompressed.find(compressor), std::string::npos);
+    uncompressed.erase(uncompressed.find(compressor), compressor.size());
+    write(dir.path / "count.vti", uncompressed);
+    expectError(dir.path / "count.vti", "bytes, but the array needs 165888");
     EXPECT_NO_THROW(readers::readVolume((kData / "abc-flow.vti").string()));
+}
+
+/** The checks of VTK XML files refuse no file VTK writes: every data mode, compressor, header
+ *  type and a block size that makes many blocks, for an image with point and cell data, and
+ *  for the statue's poly data with a point array, cell data and field data. */
+TEST(VolumeReader, EveryWayVtkWritesXmlFilesReadsBack) {
+    gratin::testing::TempDir dir("vtk-xml-modes");
+    const std::string image = (kData / "abc-flow.vti").string();
+    vtkNew<vtkXMLImageDataReader> imageReader;
+    imageReader->SetFileName(image.c_str());
+    imageReader->Update();
+    vtkImageData* flow = imageReader->GetOutput();
+    vtkNew<vtkFloatArray> cellValues;
+    cellValues->SetName("cellValues");
+    cellValues->SetNumberOfValues(flow->GetNumberOfCells());
+    for (vtkIdType i = 0; i < flow->GetNumberOfCells(); ++i) cellValues->SetValue(i, float(i));
+    flow->GetCellData()->AddArray(cellValues);
+    const VolumeData original = readers::readVolume(image);
+
+    vtkNew<vtkXMLPolyDataReader> polyReader;
+    const std::string statue = (kData / "Angel_decimated.vtp").string();
+    polyReader->SetFileName(statue.c_str());
+    polyReader->Update();
+    vtkPolyData* angel = polyReader->GetOutput();
+    vtkNew<vtkIntArray> faceIds;
+    faceIds->SetName("faceIds");
+    faceIds->SetNumberOfValues(angel->GetNumberOfCells());
+    for (vtkIdType i = 0; i < angel->GetNumberOfCells(); ++i) faceIds->SetValue(i, int(i));
+    angel->GetCellData()->AddArray(faceIds);
+    vtkNew<vtkDoubleArray> note;
+    note->SetName("scale");
+    note->InsertNextValue(2.5);
+    angel->GetFieldData()->AddArray(note);
+    const std::size_t triangles = readers::readMesh(statue).indices.size();
+
+    int written = 0;
+    for (int mode : {vtkXMLWriter::Ascii, vtkXMLWriter::Binary, vtkXMLWriter::Appended})
+        for (bool encoded : {false, true})
+            for (int compressor :
+                 {vtkXMLWriter::NONE, vtkXMLWriter::ZLIB, vtkXMLWriter::LZ4, vtkXMLWriter::LZMA})
+                for (int header : {vtkXMLWriter::UInt32, vtkXMLWriter::UInt64}) {
+                    if (mode != vtkXMLWriter::Appended && encoded) continue;
+                    const std::string name =
+                        "m" + std::to_string(mode) + "e" + std::to_string(encoded) + "c" +
+                        std::to_string(compressor) + "h" + std::to_string(header);
+                    auto configure = [&](vtkXMLWriter& w, const std::string& file) {
+                        w.SetFileName(file.c_str());
+                        w.SetDataMode(mode);
+                        w.SetEncodeAppendedData(encoded);
+                        w.SetCompressorType(compressor);
+                        w.SetHeaderType(header);
+                        w.SetBlockSize(4096);  // many blocks, and a short last one
+                        ASSERT_EQ(w.Write(), 1) << file;
+                    };
+                    const std::string vti = (dir.path / (name + ".vti")).string();
+                    vtkNew<vtkXMLImageDataWriter> imageWriter;
+                    imageWriter->SetInputData(flow);
+                    configure(*imageWriter, vti);
+                    const std::string vtp = (dir.path / (name + ".vtp")).string();
+                    vtkNew<vtkXMLPolyDataWriter> polyWriter;
+                    polyWriter->SetInputData(angel);
+                    configure(*polyWriter, vtp);
+                    try {
+                        const VolumeData v = readers::readVolume(vti);
+                        EXPECT_EQ(v.dims, original.dims) << name;
+                        // ASCII keeps six digits: the same floats only in the binary modes.
+                        if (mode != vtkXMLWriter::Ascii)
+                            EXPECT_TRUE(v.voxels == original.voxels) << name;
+                        EXPECT_EQ(readers::readMesh(vtp).indices.size(), triangles) << vtp;
+                    } catch (const Error& e) {
+                        ADD_FAILURE() << e.what();
+                    }
+                    ++written;
+                }
+    EXPECT_EQ(written, 32);
 }
