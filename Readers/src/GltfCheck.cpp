@@ -2,10 +2,12 @@
 
 #include <vtk_jsoncpp.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -260,12 +262,50 @@ private:
                 // vtkGLTFDocumentLoader dereferences the positions it assumes (found by fuzzing).
                 if (!attributes.isObject() || !attributes.isMember("POSITION"))
                     fail(m_path, what + " has no POSITION attribute");
-                for (const std::string& name : attributes.getMemberNames())
+                for (const std::string& name : attributes.getMemberNames()) {
                     index(attributes[name], "accessors", what + " attribute " + name);
-                if (primitives[p].isMember("indices"))
+                    expectKind(attributes[name], name, what + " attribute " + name);
+                }
+                if (primitives[p].isMember("indices")) {
                     index(primitives[p]["indices"], "accessors", what + " indices");
+                    expectKind(primitives[p]["indices"], "indices", what + " indices");
+                }
             }
         }
+    }
+
+    /**
+     * Fails unless the accessor @p v has a type and component type that glTF allows for
+     * @p use (an attribute's name, or "indices"). VTK's loader reads each as the kind it
+     * expects: positions read as indices crashed it (found by fuzzing). Attributes of other
+     * names (an application's "_TEMPERATURE") may be of any kind.
+     */
+    void expectKind(const Json::Value& v, const std::string& use, const std::string& what) const {
+        struct Kind {
+            std::vector<std::string> types;
+            std::vector<std::int64_t> components;
+        };
+        constexpr std::int64_t kByte = 5121, kShort = 5123, kInt = 5125, kFloat = 5126;
+        static const std::map<std::string, Kind> kKinds = {
+            {"indices", {{"SCALAR"}, {kByte, kShort, kInt}}},
+            {"POSITION", {{"VEC3"}, {kFloat}}},
+            {"NORMAL", {{"VEC3"}, {kFloat}}},
+            {"TANGENT", {{"VEC4"}, {kFloat}}},
+            {"TEXCOORD", {{"VEC2"}, {kFloat, kByte, kShort}}},
+            {"COLOR", {{"VEC3", "VEC4"}, {kFloat, kByte, kShort}}},
+            {"JOINTS", {{"VEC4"}, {kByte, kShort}}},
+            {"WEIGHTS", {{"VEC4"}, {kFloat, kByte, kShort}}}};
+        const auto kind = kKinds.find(use.substr(0, use.find('_')));
+        if (kind == kKinds.end()) return;
+        const Json::Value& accessor = m_root["accessors"][v.asUInt()];
+        const std::string type = accessor["type"].asString();
+        const std::int64_t component = accessor["componentType"].asInt64();
+        const auto& k = kind->second;
+        if (std::find(k.types.begin(), k.types.end(), type) == k.types.end() ||
+            std::find(k.components.begin(), k.components.end(), component) == k.components.end())
+            fail(m_path, what + ": accessor " + std::to_string(v.asUInt()) + " is " + type +
+                             " of componentType " + std::to_string(component) +
+                             ", which glTF does not allow there");
     }
 
     void checkNodesAndScenes() {

@@ -210,6 +210,13 @@ TEST(GltfReader, BrokenFilesAreErrorsNamingTheFileAndTheFault) {
                 "face 2 refers to vertex 9, but the mesh has 8 vertices");
     expectError(write(dir, "index.glb", glb(farIndex)), "face 2 refers to vertex 9");
 
+    // Indices read from the positions' accessor crashed VTK's loader (found by fuzzing).
+    std::string positionsAsIndices = QuadScene().json();
+    positionsAsIndices.replace(positionsAsIndices.find(R"("indices": 3)"), 12, R"("indices": 0)");
+    expectError(write(dir, "kinds.gltf", positionsAsIndices),
+                "mesh 0 primitive 0 indices: accessor 0 is VEC3 of componentType 5126, which glTF "
+                "does not allow there");
+
     QuadScene points;
     points.mode = R"(, "mode": 0)";
     expectError(write(dir, "points.gltf", points.json()), "the mesh has no triangles");
