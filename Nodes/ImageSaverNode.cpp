@@ -6,6 +6,7 @@
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/WriteAccess.h"
 #include "gratin/nodes/OutputFile.h"
+#include "gratin/nodes/Provenance.h"
 
 namespace gratin::nodes {
 
@@ -72,8 +73,13 @@ void ImageSaverNode::apply() {
     if (!input) throw Error("input 'image' is not connected");
     const std::string path = resolvedFile(graph() ? graph()->frame() : 0);
     checkWriteAllowed(*this, path);
+    // PNG and EXR carry how to make the image again (Provenance.h); a GeoTIFF does not.
+    const std::string ext = lowercaseExtension(path);
+    const ImageText provenance = ext == ".png" || ext == ".exr"
+                                     ? provenanceOfSaver(*this, &m_inputHashes).toText()
+                                     : ImageText{};
     writeOutputFile(path, {ImageLayer{"", gl::readbackImage(*input)}}, inputMetadata(0),
-                    m_tiffSamples);
+                    m_tiffSamples, provenance);
     m_lastWritten = path;
 }
 

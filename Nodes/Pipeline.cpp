@@ -13,6 +13,8 @@
 #include "gratin/nodes/BuiltinNodes.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageInputNode.h"
+#include "gratin/nodes/OutputFile.h"
+#include "gratin/nodes/Provenance.h"
 #include "gratin/nodes/VolumeNode.h"
 
 namespace gratin {
@@ -218,6 +220,20 @@ Image Pipeline::render(const std::string& name, const std::string& port) {
                         "' holds no image (a node that draws nothing)",
                     ErrorContext{.node = name});
     return gl::readbackImage(*texture);
+}
+
+void Pipeline::writeImage(const std::string& file, const std::string& name,
+                          const std::string& port) {
+    const Image image = render(name, port);
+    const Node& target = node(name);
+    const int index = portIndex(target, port, target.outputNames(), "output");
+    const CallScope scope(*this);
+    const std::string ext = lowercaseExtension(file);
+    const ImageText provenance = ext == ".png" || ext == ".exr"
+                                     ? nodes::provenanceOfOutput(target, index).toText()
+                                     : ImageText{};
+    nodes::writeOutputFile(file, {ImageLayer{"", image}}, target.outputMetadata(index),
+                           readers::TiffSamples::Float32, provenance);
 }
 
 void Pipeline::save(const std::string& file) const {

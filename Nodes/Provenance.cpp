@@ -1,5 +1,6 @@
 #include "gratin/nodes/Provenance.h"
 
+#include <epoxy/gl.h>
 #include <openssl/evp.h>
 
 #include <array>
@@ -13,6 +14,7 @@
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/io/FileSettings.h"
+#include "gratin/engine/io/PipelineFile.h"
 
 namespace gratin::nodes {
 namespace {
@@ -51,7 +53,8 @@ ImageText Provenance::toText() const {
             {"gratin.size", size},
             {"gratin.version", version},
             {"gratin.renderer", renderer},
-            {"gratin.inputs", inputLines}};
+            {"gratin.inputs", inputLines},
+            {"gratin.written-by", writtenBy}};
 }
 
 std::optional<Provenance> Provenance::fromText(const ImageText& text) {
@@ -74,6 +77,7 @@ std::optional<Provenance> Provenance::fromText(const ImageText& text) {
     p.size = get("size");
     p.version = get("version");
     p.renderer = get("renderer");
+    p.writtenBy = get("written-by");
     for (const std::string& line : lines(get("inputs"))) {
         const auto first = line.find('\t'), last = line.rfind('\t');
         if (first == std::string::npos || first == last) continue;
@@ -114,21 +118,62 @@ std::vector<Provenance::Input> recordInputs(const Graph& graph,
     forEachFileSetting(graph, [&](const std::string& path, Node& n, const Setting& s) {
         if (s.fileMode() != FileMode::Read) return;
         const std::string file = n.resolvePath(s.text());
+        namespace fs = std::filesystem;
+        std::error_code error;
+        // Never a device or a fifo that an image's pipeline names: /dev/zero never ends.
+        const bool regular = fs::is_regular_file(file, error);
+        const std::string key =
+            regular
+                ? file + "\n" + std::to_string(fs::file_size(file, error)) + "\n" +
+                      std::to_string(fs::last_write_time(file, error).time_since_epoch().count())
+                : file;
         std::string hash = "missing";
-        if (hashes && hashes->count(file)) {
-            hash = hashes->at(file);
+        if (hashes && hashes->count(key)) {
+            hash = hashes->at(key);
         } else {
-            std::error_code error;
-            // Never a device or a fifo that an image's pipeline names: /dev/zero never ends.
-            if (std::filesystem::is_regular_file(file, error)) try {
+            if (regular) try {
                     hash = sha256OfFile(file);
                 } catch (const Error&) {
                 }
-            if (hashes) (*hashes)[file] = hash;
+            if (hashes) (*hashes)[key] = hash;
         }
         inputs.push_back({path + ":" + s.name(), s.text(), hash});
     });
     return inputs;
+}
+
+std::string nodePath(const Node& node) {
+    std::string path = node.name();
+    for (const Graph* g = node.graph(); g && g->group(); g = g->group()->graph())
+        path = g->group()->name() + "/" + path;
+    return path;
+}
+
+Provenance provenanceOfOutput(const Node& node, int port,
+                              std::map<std::string, std::string>* hashes) {
+    const Graph* top = node.graph();
+    if (!top) throw Error("node '" + node.name() + "' is in no pipeline");
+    while (top->group() && top->group()->graph()) top = top->group()->graph();
+    Provenance p;
+    p.pipeline = serializePipeline(*top);
+    p.pipelineFile = top->pipelineFile();
+    p.frame = top->frame();
+    p.node = nodePath(node);
+    p.port = node.outputNames().at(std::size_t(port));
+    p.size = top->defaultOutputSize().toString();
+    p.renderer = std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) +
+                 ", " + reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    p.inputs = recordInputs(*top, hashes);
+    return p;
+}
+
+Provenance provenanceOfSaver(const Node& saver, std::map<std::string, std::string>* hashes) {
+    const Graph* graph = saver.graph();
+    const std::optional<Endpoint> source = graph ? graph->source(saver.id(), 0) : std::nullopt;
+    if (!source) throw Error("input 'image' is not connected");
+    Provenance p = provenanceOfOutput(graph->node(source->node), source->port, hashes);
+    p.writtenBy = nodePath(saver);
+    return p;
 }
 
 std::vector<std::string> changedInputs(const std::vector<Provenance::Input>& recorded,

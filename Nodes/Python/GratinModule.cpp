@@ -17,6 +17,7 @@
 #include "gratin/engine/io/WriteAccess.h"
 #include "gratin/nodes/GenericObjectNode.h"
 #include "gratin/nodes/ImageInputNode.h"
+#include "gratin/nodes/Provenance.h"
 #include "gratin/nodes/VolumeNode.h"
 #include "gratin/readers/ImageReader.h"
 
@@ -471,6 +472,10 @@ PYBIND11_MODULE(_gratin, m) {
             },
             py::arg("node"), py::arg("port") = "",
             "Evaluates and returns the output as an H x W x 4 float32 array, top row first.")
+        .def("write_image", &Pipeline::writeImage, py::arg("file"), py::arg("node"),
+             py::arg("port") = "",
+             "Renders and writes the output (EXR, PNG, GeoTIFF) with its provenance: "
+             "`gratin render FILE` makes it again.")
         .def("save", &Pipeline::save, py::arg("file"));
 
     m.def(
@@ -483,6 +488,30 @@ PYBIND11_MODULE(_gratin, m) {
             writeImage(path, imageFromArray(image));
         },
         py::arg("path"), py::arg("image"), "Writes EXR (float) or PNG (8-bit sRGB).");
+    m.def(
+        "image_provenance",
+        [](const std::string& path) -> py::object {
+            const auto p = nodes::Provenance::fromText(readImageText(path));
+            if (!p) return py::none();
+            py::dict d;
+            d["pipeline"] = p->pipeline;
+            d["pipeline_file"] = p->pipelineFile;
+            d["assignments"] = p->assignments;
+            d["frame"] = p->frame;
+            d["node"] = p->node;
+            d["port"] = p->port;
+            d["size"] = p->size;
+            d["version"] = p->version;
+            d["renderer"] = p->renderer;
+            d["written_by"] = p->writtenBy;
+            py::list inputs;
+            for (const auto& i : p->inputs)
+                inputs.append(py::make_tuple(i.where, i.given, i.sha256));
+            d["inputs"] = inputs;
+            return d;
+        },
+        py::arg("path"),
+        "What a PNG or EXR that Gratin wrote records to make it again (a dict), or None.");
     m.def("allow_writes_inside", &allowWritesInside, py::arg("folder"),
           "Lets the saver nodes of pipelines loaded from files write inside folder too (they "
           "write only inside the pipeline's folder otherwise).");

@@ -143,8 +143,8 @@ std::optional<std::uint64_t> arrayBytes(const std::string& file, std::size_t tag
             }
         // A cell count that is not there is 0; the points' count must be there.
         auto count = [&](const char* name) -> std::optional<std::uint64_t> {
-            const auto n = numbers(attribute(pieceTag, name).value_or(
-                std::string(name) == "NumberOfPoints" ? "" : "0"));
+            const auto n = numbers(attribute(pieceTag, name)
+                                       .value_or(std::string(name) == "NumberOfPoints" ? "" : "0"));
             if (!n || n->size() != 1 || (*n)[0] < 0) return std::nullopt;
             return std::uint64_t((*n)[0]);
         };

@@ -42,6 +42,22 @@ run(CMD render fig.png --output gone.png EXIT 2 STDERR "input statue:mesh '${mes
 file(COPY ${SAVER} DESTINATION ${DIR}/work)  # its saver writes beside it, not into the sources
 get_filename_component(saver_name ${SAVER} NAME)
 run(CMD render work/${saver_name} --output saver.png)
+# What a saver writes carries its provenance too, with the saver named: rendered again without
+# it (so nothing is written again, and no --allow-writes is needed), to the same pixels, at the
+# frame it was written (the waves move), in PNG and EXR.
+file(READ ${SAVER} saver_text)
+string(REPLACE "waves-##.png" "waves-##.exr" saver_text "${saver_text}")
+file(WRITE ${DIR}/work/save-exr.gratin "${saver_text}")
+run(CMD render work/${saver_name} --frame 3 --output saver-3.png)
+run(CMD render work/save-exr.gratin --frame 3 --output saver-3.png)
+foreach(ext png exr)
+    run(CMD extract work/waves-03.${ext}
+        STDERR "node 'waves', port 'waves', frame 3, size 256x128.written by the saver node 'save'")
+    run(CMD render work/waves-03.${ext} --output saved-again.${ext})
+    same(work/waves-03.${ext} saved-again.${ext})
+    run(CMD render work/waves-03.${ext} --frame 0 --output saved-frame-0.${ext})
+    run(CMD compare work/waves-03.${ext} saved-frame-0.${ext} --threshold 0 --max-outliers 0 EXIT 1)
+endforeach()
 run(CMD render saver.png --output again-saver.png EXIT 2
     STDERR "writes files \\(node 'save' file waves-##.png\\): render it with --allow-writes")
 # Allowed, it writes only where this command says: not into the folder the image names.

@@ -9,10 +9,13 @@
 #include "GlTestContext.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Graph.h"
+#include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 #include "gratin/nodes/ImageSaverNode.h"
+#include "gratin/nodes/Provenance.h"
 
 using namespace gratin;
 namespace fs = std::filesystem;
@@ -380,4 +383,30 @@ TEST_F(BuiltinNodesTest, FftOfOnePixelIsThePixel) {
     graph.connect(source, 0, fft, 0);
     ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(fft).error();
     EXPECT_EQ(gl::readbackImage(*graph.node(fft).outputTexture(0)).pixels, image.pixels);
+}
+
+/** A saver's image records how to make it again: its pipeline (the top graph's, from inside a
+ *  group), the node feeding it by path, the frame, and the saver itself. */
+TEST_F(BuiltinNodesTest, ASaverInsideAGroupRecordsThePipelineAndTheNodeFeedingIt) {
+    Image image(4, 3);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i) * 0.25f;
+    Graph graph;
+    graph.setBaseDirectory(m_dir.string());
+    const NodeId source = addImage(graph, image, "src");
+    const NodeId saver = add(graph, nodes::ImageSaverNode::kTypeId, "save");
+    dynamic_cast<nodes::ImageSaverNode&>(graph.node(saver)).setFile("grouped-##.png");
+    graph.connect(source, 0, saver, 0);
+    groupNodes(graph, {source, saver}, "figure");
+    graph.setFrame(4);
+    ASSERT_EQ(graph.evaluate().failed, 0);
+    const auto recorded =
+        nodes::Provenance::fromText(readImageText((m_dir / "grouped-04.png").string()));
+    ASSERT_TRUE(recorded);
+    EXPECT_EQ(recorded->node, "figure/src");
+    EXPECT_EQ(recorded->port, findNodeByPath(graph, "figure/src")->outputNames()[0]);
+    EXPECT_EQ(recorded->writtenBy, "figure/save");
+    EXPECT_EQ(recorded->frame, 4);
+    EXPECT_EQ(recorded->pipeline, serializePipeline(graph));
+    EXPECT_EQ(recorded->pipelineFile, "") << "a graph built in code has no file";
+    EXPECT_NE(recorded->renderer.find("OpenGL"), std::string::npos);
 }

@@ -173,3 +173,27 @@ def test_a_volume_of_an_unsupported_dtype_or_shape_is_a_clear_error():
     with pytest.raises(gratin.Error, match="machine's byte order"):
         p.add_volume("v", np.zeros((2, 2, 2), ">u2"))
     assert p.nodes == []
+
+
+def test_a_scripts_images_carry_their_pipeline(tmp_path):
+    p = gratin.Pipeline(os.path.join(EXAMPLES, "pipelines", "pattern.gratin"))
+    sink = p.nodes[-1]
+    p.frame = 2
+    for ext in ("png", "exr"):
+        path = str(tmp_path / ("figure." + ext))
+        p.write_image(path, sink)
+        recorded = gratin.image_provenance(path)
+        assert recorded["node"] == sink and recorded["frame"] == 2
+        assert recorded["pipeline_file"].endswith("pattern.gratin")
+        assert recorded["written_by"] == ""
+        assert "OpenGL" in recorded["renderer"]
+        # The pipeline recorded renders the same pixels.
+        again = tmp_path / ("again-" + ext + ".gratin")
+        again.write_text(recorded["pipeline"])
+        q = gratin.Pipeline(str(again))
+        q.frame = 2
+        assert gratin.compare(q.render(sink), gratin.read_image(path))["max"] <= (
+            0.0 if ext == "exr" else 0.01)  # a PNG keeps 8-bit sRGB
+    plain = str(tmp_path / "plain.png")
+    gratin.write_image(plain, np.zeros((2, 2, 4), np.float32))
+    assert gratin.image_provenance(plain) is None

@@ -46,8 +46,10 @@
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/Program.h"
+#include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/BuiltinNodes.h"
+#include "gratin/nodes/Provenance.h"
 #include "gratin/nodes/TransferFunctionNode.h"
 #include "gratin/readers/ReadCount.h"
 #include "panels/AnimationPanel.h"
@@ -816,6 +818,13 @@ private slots:
         auto w = window(pipeline);
         Document& doc = w->document();
         QVERIFY(QFile::exists(dir.filePath("work/waves-00.png")));  // beside it: no question
+        // What the workbench's saver writes can be made again: it names this pipeline.
+        const auto recorded = nodes::Provenance::fromText(
+            readImageText(dir.filePath("work/waves-00.png").toStdString()));
+        QVERIFY(recorded);
+        QCOMPARE(QString::fromStdString(recorded->pipelineFile),
+                 QFileInfo(pipeline).absoluteFilePath());
+        QCOMPARE(recorded->writtenBy, std::string("save"));
         // Outside: refused, then asked about once the evaluation is over; allowed, written.
         answerNextMessageBox(QMessageBox::Yes);
         doc.setSetting("save", "file", "../outside/w-##.png");

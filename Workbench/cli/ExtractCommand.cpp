@@ -34,12 +34,17 @@ int runExtract(const std::vector<std::string>& rawArgs) {
         const std::string image = args.positionals().front();
         const auto provenance = nodes::Provenance::fromText(readImageText(image));
         if (!provenance)
-            throw Error(image + " carries no pipeline (only images written by gratin render do)");
+            throw Error(image +
+                        " carries no pipeline (only images written by gratin render or a saver "
+                        "node do)");
         const nodes::Provenance& p = *provenance;
         std::cerr << "rendered by Gratin " << p.version << " with " << p.renderer << "\n"
                   << "pipeline file: " << p.pipelineFile << "\n"
                   << "node '" << p.node << "'" << (p.port.empty() ? "" : ", port '" + p.port + "'")
                   << ", frame " << p.frame << ", size " << p.size << "\n";
+        if (!p.writtenBy.empty())
+            std::cerr << "written by the saver node '" << p.writtenBy
+                      << "' (gratin render IMAGE renders without it)\n";
         for (const std::string& assignment : p.assignments)
             std::cerr << "--set " << assignment << "\n";
         const auto registry = loadNodeTypes();

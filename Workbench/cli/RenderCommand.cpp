@@ -47,17 +47,18 @@ void applyAssignment(Graph& graph, const std::string& assignment) {
 
 Node& chooseNode(Graph& graph, const std::optional<std::string>& requested) {
     if (requested) {
-        if (Node* node = graph.findNode(*requested)) return *node;
+        if (Node* node = findNodeByPath(graph, *requested)) return *node;
         throw Error("--node: no node named '" + *requested + "'");
     }
     return graph.node(graph.onlySink("choose one with --node"));
 }
 
-/** Writes one output of @p node (PNG, GeoTIFF), or every output as EXR layers. */
+/** Writes one output of @p node (PNG, GeoTIFF, and EXR when @p onePort), or every output as EXR
+ *  layers. */
 void writeNodeImage(const Node& node, const std::string& path, int port,
-                    readers::TiffSamples samples, const ImageText& provenance) {
+                    readers::TiffSamples samples, const ImageText& provenance, bool onePort) {
     std::vector<ImageLayer> layers;
-    if (lowercaseExtension(path) == ".exr") {
+    if (lowercaseExtension(path) == ".exr" && !onePort) {
         for (int p = 0; p < node.outputCount(); ++p)
             layers.push_back({node.outputCount() == 1 ? "" : node.outputNames()[std::size_t(p)],
                               gl::readbackImage(*node.outputTexture(p))});
@@ -76,7 +77,9 @@ bool isImagePath(const std::string& path) {
 nodes::Provenance provenanceOf(const std::string& image) {
     auto provenance = nodes::Provenance::fromText(readImageText(image));
     if (!provenance)
-        throw Error(image + " carries no pipeline (only images written by gratin render do)");
+        throw Error(image +
+                    " carries no pipeline (only images written by gratin render or a saver node "
+                    "do)");
     if (!provenance->sweep.empty()) {
         std::string again = " --node " + provenance->node + " --size " + provenance->size +
                             " --frame " + std::to_string(provenance->frame);
@@ -87,6 +90,21 @@ nodes::Provenance provenanceOf(const std::string& image) {
                     " --sheet SHEET.png (or render one of its images)");
     }
     return *provenance;
+}
+
+/** Takes the saver node at @p path out of @p graph, its readers fed by what fed it: an image a
+ *  saver wrote is made again without being written again. */
+void removeSaver(Graph& graph, const std::string& path) {
+    Node* saver = findNodeByPath(graph, path);
+    if (!saver || !saver->graph())
+        throw Error("the image names a saver node '" + path + "' that its pipeline does not have");
+    Graph& inner = *saver->graph();
+    const NodeId id = saver->id();
+    const std::optional<Endpoint> source = inner.source(id, 0);
+    const std::vector<Endpoint> readers = inner.targets(id, 0);
+    inner.removeNode(id);
+    if (source)
+        for (const Endpoint& reader : readers) inner.connect(*source, reader);
 }
 
 /** Whether the existing image @p path is the one about to be rendered, by its provenance. */
@@ -177,6 +195,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
             std::unique_ptr<Graph> graph =
                 from ? parsePipeline(from->pipeline, *registry, pipelineFile)
                      : loadPipeline(pipelinePath, *registry);
+            if (from && !from->writtenBy.empty()) removeSaver(*graph, from->writtenBy);
             if (from) {
                 // An image may come from anyone: its pipeline writes no file unless allowed,
                 // and never into the folder the image names as its pipeline's.
@@ -215,12 +234,15 @@ int runRender(const std::vector<std::string>& rawArgs) {
             if (!nodeName && from && !from->node.empty()) nodeName = from->node;
             Node& target = chooseNode(*graph, nodeName);
             int port = 0;
-            if (args.has("--port") && ext == ".exr")
+            // A saver's EXR holds the one output it was given.
+            const bool onePort = from && !from->writtenBy.empty();
+            if (args.has("--port") && ext == ".exr" && !onePort)
                 throw Error(
                     "--port chooses the output of a PNG or video; an EXR holds every output as a "
                     "layer");
             std::optional<std::string> portName = args.value("--port");
-            if (!portName && from && !from->port.empty() && ext != ".exr") portName = from->port;
+            if (!portName && from && !from->port.empty() && (ext != ".exr" || onePort))
+                portName = from->port;
             if (portName) {
                 port = target.outputIndex(*portName);
                 if (port < 0)
@@ -252,8 +274,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
             if (from) provenance.assignments = from->assignments;
             for (const std::string& assignment : args.values("--set"))
                 provenance.assignments.push_back(assignment);
-            provenance.node = target.name();
-            if (ext != ".exr") provenance.port = target.outputNames()[std::size_t(port)];
+            provenance.node = nodes::nodePath(target);
+            if (ext != ".exr" || onePort) provenance.port = target.outputNames()[std::size_t(port)];
             provenance.size = graph->defaultOutputSize().toString();
             provenance.renderer = context->description();
             std::map<std::string, std::string> hashes;  // the inputs', by file, for every image
@@ -379,7 +401,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                 variant.assignments = expected;
                 variant.inputs =
                     nodes::recordInputs(*graph, &hashes);  // a --vary may change a file
-                writeNodeImage(target, path, port, samples, variant.toText());
+                writeNodeImage(target, path, port, samples, variant.toText(), onePort);
                 std::cout << std::filesystem::absolute(path).lexically_normal().string() << '\n';
                 return std::string();
             };

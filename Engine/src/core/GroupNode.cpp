@@ -66,6 +66,7 @@ GroupNode::GroupNode(const NodeHandle& handle) : Node(handle), m_inner(std::make
 GroupNode::~GroupNode() = default;
 
 void GroupNode::adoptInner() {
+    m_inner->m_group = this;
     // An edit inside makes the group dirty outside; a mark made while the group itself runs
     // its inner graph is remembered and passed on when it is done.
     m_inner->setDirtyCallback([this] {

@@ -23,8 +23,11 @@ std::unique_ptr<Graph> parsePipeline(const std::string& text, const NodeRegistry
     XmlReader r(text, fileName);
 
     auto graph = std::make_unique<Graph>();
-    if (!fileName.empty())
-        graph->setBaseDirectory(std::filesystem::absolute(fileName).parent_path().string());
+    if (!fileName.empty()) {
+        const std::filesystem::path file = std::filesystem::absolute(fileName).lexically_normal();
+        graph->setBaseDirectory(file.parent_path().string());
+        graph->setPipelineFile(file.string());
+    }
     if (root.attribute("width") || root.attribute("height")) {
         try {
             graph->setDefaultOutputSize(

@@ -12,9 +12,21 @@ from ._gratin import (  # noqa: F401
     EvaluationError,
     Node,
     Pipeline,
+    allow_writes_inside,
     compare,
+    image_provenance,
     read_image,
     write_image,
 )
 
-__all__ = ["Error", "EvaluationError", "Node", "Pipeline", "compare", "read_image", "write_image"]
+__all__ = [
+    "Error",
+    "EvaluationError",
+    "Node",
+    "Pipeline",
+    "allow_writes_inside",
+    "compare",
+    "image_provenance",
+    "read_image",
+    "write_image",
+]

@@ -148,6 +148,13 @@ public:
      * @throws EvaluationError, or Error naming the node or port.
      */
     Image render(const std::string& node, const std::string& port = "");
+    /**
+     * @brief render(), written to @p file (EXR, PNG or GeoTIFF by its extension) with the
+     *        provenance `gratin render` writes (the pipeline, its inputs' hashes, the frame):
+     *        `gratin render FILE` makes the figure again. Relative paths are the process's.
+     * @throws EvaluationError, or Error naming the node, the port or the file.
+     */
+    void writeImage(const std::string& file, const std::string& node, const std::string& port = "");
     /** @} */
 
     /** @brief Writes the pipeline as a .gratin file (images and meshes given in code are not

@@ -111,6 +111,7 @@ void Document::save(const QString& path) {
         throw;
     }
     m_filePath = QFileInfo(path).absoluteFilePath();
+    m_graph->setPipelineFile(m_filePath.toStdString());
     m_undo.setClean();
     emit filePathChanged(m_filePath);
 }

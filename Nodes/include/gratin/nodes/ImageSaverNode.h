@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -42,6 +43,7 @@ private:
     std::string m_file;
     readers::TiffSamples m_tiffSamples = readers::TiffSamples::Float32;
     std::string m_lastWritten;
+    std::map<std::string, std::string> m_inputHashes;  // the provenance's, across frames
 };
 
 }  // namespace gratin::nodes

@@ -9,6 +9,7 @@
 
 namespace gratin {
 class Graph;
+class Node;
 }  // namespace gratin
 
 namespace gratin::nodes {
@@ -39,6 +40,9 @@ struct Provenance {
     std::string version = gratinVersion();
     std::string renderer;  ///< the GL context's description
     std::vector<Input> inputs;
+    /** @brief The saver node that wrote the image ("" when gratin render did): re-rendering
+     *         leaves it out, so that the image is made again, not written again. */
+    std::string writtenBy;
 
     ImageText toText() const;
     /** @brief The provenance an image's text holds; nullopt without "gratin.pipeline". */
@@ -48,10 +52,31 @@ struct Provenance {
     static std::string gratinVersion();
 };
 
+/**
+ * @brief What an image of output @p port of @p node records: the pipeline it is part of (the
+ *        top graph, even from inside a group), its file, frame and size, the node by path
+ *        ("group/node" inside groups) and the output, the inputs' hashes (kept in @p hashes
+ *        by file, size and time) and the current GL context's renderer. A script's images
+ *        (Pipeline::writeImage) record this.
+ */
+Provenance provenanceOfOutput(const Node& node, int port,
+                              std::map<std::string, std::string>* hashes = nullptr);
+
+/**
+ * @brief What a saver node's image records: provenanceOfOutput() of the output feeding
+ *        @p saver, and the saver itself as writtenBy.
+ * @throws Error when the saver's input is not connected.
+ */
+Provenance provenanceOfSaver(const Node& saver, std::map<std::string, std::string>* hashes);
+
+/** @brief The path of @p node from the top graph: "group/inner/node". */
+std::string nodePath(const Node& node);
+
 /** @brief Every file setting of @p graph's nodes (FileMode::Read, groups too), as given, with
  *         the SHA-256 of the file it names now (resolved from each node's base folder; only a
  *         regular file is read: a device or a fifo is recorded as "missing"). @p hashes, when
- *         given, keeps the hashes by resolved path across calls (a sweep's variants). */
+ *         given, keeps the hashes across calls (a sweep's variants, a saver's frames), by
+ *         resolved path, size and modification time, so that a changed file is read again. */
 std::vector<Provenance::Input> recordInputs(const Graph& graph,
                                             std::map<std::string, std::string>* hashes = nullptr);
 

@@ -176,6 +176,12 @@ public:
     /** @brief Directory against which nodes resolve relative file paths. */
     const std::string& baseDirectory() const { return m_baseDirectory; }
     void setBaseDirectory(std::string directory) { m_baseDirectory = std::move(directory); }
+    /** @brief The pipeline file this graph was read from or saved to, absolute ("" for one
+     *         built in code and not saved): what the provenance of an image names. */
+    const std::string& pipelineFile() const { return m_pipelineFile; }
+    void setPipelineFile(std::string file) { m_pipelineFile = std::move(file); }
+    /** @brief The group node whose inner graph this is; nullptr for a pipeline's own graph. */
+    const Node* group() const { return m_group; }
 
     /** @brief Calls clean() on every initialised node (needs the GL context current). */
     void releaseGpuResources();
@@ -187,6 +193,7 @@ public:
 
 private:
     friend class Node;
+    friend class GroupNode;  // sets m_group
     struct Entry;
     Entry& entry(NodeId id);
     const Entry& entry(NodeId id) const;
@@ -217,6 +224,8 @@ private:
     Timeline m_timeline;
     int m_frame = 0;
     std::string m_baseDirectory;
+    std::string m_pipelineFile;
+    const Node* m_group = nullptr;
 };
 
 }  // namespace gratin
