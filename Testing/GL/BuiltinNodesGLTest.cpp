@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <tuple>
 
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
@@ -45,6 +46,18 @@ protected:
         return graph.addNode(registry().create(type, 1), name);
     }
     static const NodeRegistry& registry() { return gratin::testing::builtinRegistry(); }
+    /** A 4 x 3 ramp loaded by node "src" into @p graph (based in the scratch folder), and a
+     *  saver "save" of it to @p file; returns their ids and the ramp. */
+    std::tuple<NodeId, NodeId, Image> addSavedRamp(Graph& graph, const std::string& file) {
+        Image image(4, 3);
+        for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i) * 0.25f;
+        graph.setBaseDirectory(m_dir.string());
+        const NodeId source = addImage(graph, image, "src");
+        const NodeId saver = add(graph, nodes::ImageSaverNode::kTypeId, "save");
+        dynamic_cast<nodes::ImageSaverNode&>(graph.node(saver)).setFile(file);
+        graph.connect(source, 0, saver, 0);
+        return {source, saver, image};
+    }
 
     fs::path m_dir;
 };
@@ -105,14 +118,8 @@ TEST_F(BuiltinNodesTest, GaussianBlurWithoutInputIsANodeError) {
 }
 
 TEST_F(BuiltinNodesTest, SaverWritesEachFrameAndPassesItsInputOn) {
-    Image image(4, 3);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i) * 0.25f;
     Graph graph;
-    graph.setBaseDirectory(m_dir.string());
-    const NodeId source = addImage(graph, image, "src");
-    const NodeId saver = add(graph, nodes::ImageSaverNode::kTypeId, "save");
-    dynamic_cast<nodes::ImageSaverNode&>(graph.node(saver)).setFile("out-##.exr");
-    graph.connect(source, 0, saver, 0);
+    const auto [source, saver, image] = addSavedRamp(graph, "out-##.exr");
     graph.setFrame(7);
     ASSERT_EQ(graph.evaluate().failed, 0) << graph.node(saver).error();
     EXPECT_EQ(readImage((m_dir / "out-07.exr").string()).pixels, image.pixels);
@@ -388,14 +395,8 @@ TEST_F(BuiltinNodesTest, FftOfOnePixelIsThePixel) {
 /** A saver's image records how to make it again: its pipeline (the top graph's, from inside a
  *  group), the node feeding it by path, the frame, and the saver itself. */
 TEST_F(BuiltinNodesTest, ASaverInsideAGroupRecordsThePipelineAndTheNodeFeedingIt) {
-    Image image(4, 3);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i) * 0.25f;
     Graph graph;
-    graph.setBaseDirectory(m_dir.string());
-    const NodeId source = addImage(graph, image, "src");
-    const NodeId saver = add(graph, nodes::ImageSaverNode::kTypeId, "save");
-    dynamic_cast<nodes::ImageSaverNode&>(graph.node(saver)).setFile("grouped-##.png");
-    graph.connect(source, 0, saver, 0);
+    const auto [source, saver, image] = addSavedRamp(graph, "grouped-##.png");
     groupNodes(graph, {source, saver}, "figure");
     graph.setFrame(4);
     ASSERT_EQ(graph.evaluate().failed, 0);
