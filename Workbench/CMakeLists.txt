@@ -43,6 +43,7 @@ gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/WorkbenchShaders.h
                   FILES ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/textureDisplay.glsl)
 add_library(gratin-workbench-ui STATIC
     app/document/Autosave.cpp
+    app/document/DataFileNodes.cpp
     app/document/Document.cpp
     app/document/EvaluationWatch.cpp
     app/document/EditCommands.cpp

@@ -22,12 +22,14 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <QUrl>
 #include <atomic>
 #include <cstdio>
 #include <thread>
@@ -81,6 +83,9 @@ std::unique_ptr<NodeRegistry> loadTypes() {
 
 /** Clicks @p button of the next message box as soon as it is open (looked for every 20 ms,
  *  however late it comes; given up after 30 s, when the test's own timeout is near). */
+/** The text of the last message box answered by answerNextMessageBox(). */
+QString lastAnsweredMessage;
+
 void answerNextMessageBox(QMessageBox::StandardButton button) {
     auto* poll = new QTimer;
     auto* clock = new QElapsedTimer;
@@ -90,6 +95,7 @@ void answerNextMessageBox(QMessageBox::StandardButton button) {
         for (QWidget* w : QApplication::topLevelWidgets()) {
             auto* box = qobject_cast<QMessageBox*>(w);
             if (answered || !box || !box->isVisible() || !box->button(button)) continue;
+            lastAnsweredMessage = box->text();
             box->button(button)->click();
             answered = true;
         }
@@ -832,6 +838,76 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return QFile::exists(dir.filePath("outside/w-00.png")); },
                                 10000));
         QVERIFY(w->log().toPlainText().contains("refusing to write"));
+        doc.undoStack().setClean();
+    }
+
+    /** A mesh file dropped on the graph, as a file manager drops it: an object node drawing a
+     *  g-buffer and a shading node after it, framed and drawn, in one undo step. */
+    void droppingAMeshMakesAShadedObjectInOneUndoStep() {
+        auto w = window();
+        Document& doc = w->document();
+        const QString mesh =
+            QFileInfo(GRATIN_SOURCE_DIR "/Testing/Data/Angel_decimated.vtp").absoluteFilePath();
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(mesh)});
+        QWidget* viewport = w->graphView().viewport();
+        QDragEnterEvent enter(QPoint(60, 60), Qt::CopyAction, &data, Qt::LeftButton,
+                              Qt::NoModifier);
+        QApplication::sendEvent(viewport, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(60, 60), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport, &drop);
+        settle();
+        Node* object = doc.node("mesh");
+        QVERIFY(object);
+        QCOMPARE(QString::fromStdString(object->settings().at("mesh").text()), mesh);
+        QVERIFY(doc.node("shading"));
+        QCOMPARE(doc.undoStack().undoText(), QString("Add Angel_decimated.vtp"));
+        // Drawn: the statue's pixels lit, the background transparent.
+        const Image shaded = gl::readbackImage(*doc.texture("shading", 0));
+        int surface = 0, background = 0;
+        for (std::size_t i = 3; i < shaded.pixels.size(); i += 4)
+            (shaded.pixels[i] > 0.5f ? surface : background)++;
+        QVERIFY2(surface > 100 && background > 100,
+                 qPrintable(QString("%1 surface, %2 background").arg(surface).arg(background)));
+        doc.undoStack().undo();
+        QVERIFY(!doc.node("mesh") && !doc.node("shading"));
+        // A file no node reads says so.
+        QMimeData text;
+        text.setUrls({QUrl::fromLocalFile(GRATIN_SOURCE_DIR "/README.md")});
+        QDragEnterEvent enterOther(QPoint(60, 60), Qt::CopyAction, &text, Qt::LeftButton,
+                                   Qt::NoModifier);
+        QApplication::sendEvent(viewport, &enterOther);
+        QDropEvent other(QPointF(60, 60), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport, &other);
+        QVERIFY(w->log().toPlainText().contains("no node reads README.md"));
+        doc.undoStack().setClean();
+    }
+
+    /** File ▸ Open on an image offers to add it; on a file that is not a pipeline it explains
+     *  itself in a dialog, and the open pipeline is kept. */
+    void openingADataFileOffersItsNodesAndAnythingElseExplainsItself() {
+        auto w = window(kExamples + "blend.gratin");
+        Document& doc = w->document();
+        const QString before = doc.filePath();
+        const QString image =
+            QFileInfo(GRATIN_SOURCE_DIR "/Testing/Data/chelsea-48.png").absoluteFilePath();
+        answerNextMessageBox(QMessageBox::Yes);
+        w->openChosenFile(image);
+        QVERIFY(lastAnsweredMessage.contains("chelsea-48.png is a data file, not a pipeline"));
+        QCOMPARE(doc.filePath(), before);
+        const QStringList selected = w->scene().selectedNodes();
+        QCOMPARE(selected.size(), 1);
+        const Node* loader = doc.node(selected.front());
+        QCOMPARE(loader->typeInfo().id, std::string("gratin.image.load"));
+        QCOMPARE(QString::fromStdString(loader->settings().at("file").text()), image);
+        doc.undoStack().setClean();  // no unsaved-changes prompt before the next file
+        const std::string text = doc.text();
+        answerNextMessageBox(QMessageBox::Ok);
+        w->openChosenFile(GRATIN_SOURCE_DIR "/README.md");
+        QVERIFY(lastAnsweredMessage.contains("not a Gratin pipeline"));
+        QVERIFY(lastAnsweredMessage.contains("drop it on the graph"));
+        QCOMPARE(doc.text(), text);
         doc.undoStack().setClean();
     }
 

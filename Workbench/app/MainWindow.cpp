@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QClipboard>
 #include <QCloseEvent>
@@ -16,6 +17,7 @@
 #include <QTimer>
 
 #include "document/Autosave.h"
+#include "document/DataFileNodes.h"
 #include "document/Document.h"
 #include "document/TemplateFiles.h"
 #include "graph/GraphItems.h"
@@ -43,6 +45,10 @@ namespace gratin::workbench {
 namespace {
 constexpr int kMaxRecent = 8;
 const char* kFileFilter = "Gratin pipelines (*.gratin);;All files (*)";
+const char* kOpenFilter =
+    "Gratin pipelines (*.gratin);;Data files: images, meshes, volumes, terrains (*.exr *.png "
+    "*.jpg *.jpeg *.tif *.tiff *.obj *.ply *.stl *.vtp *.vtk *.gltf *.glb *.vti *.mhd *.mha "
+    "*.nhdr *.nrrd *.slc *.nii *.gz *.asc *.dem *.hgt);;All files (*)";
 }  // namespace
 
 MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegistry>()> loadTypes,
@@ -270,7 +276,10 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::newFile() {
-    if (!maybeSave()) return;
+    if (maybeSave()) startNewPipeline();
+}
+
+void MainWindow::startNewPipeline() {
     m_doc->newPipeline();
     m_template = false;
     updateTitle();
@@ -279,10 +288,35 @@ void MainWindow::newFile() {
 }
 
 void MainWindow::open() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(), kOpenFilter);
+    if (!path.isEmpty()) openChosenFile(path);
+}
+
+void MainWindow::openChosenFile(const QString& path) {
+    const QString name = QFileInfo(path).fileName();
+    const bool pipeline = path.endsWith(".gratin", Qt::CaseInsensitive);
+    if (!pipeline && !readersOf(m_doc->registry(), path.toStdString()).empty()) {
+        QMessageBox box(QMessageBox::Question, tr("Open %1").arg(name),
+                        tr("%1 is a data file, not a pipeline. Add the nodes that show it to this "
+                           "pipeline, or start a new pipeline with them?")
+                            .arg(name),
+                        QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, this);
+        box.button(QMessageBox::Yes)->setText(tr("Add to this pipeline"));
+        box.button(QMessageBox::No)->setText(tr("New pipeline"));
+        box.setDefaultButton(QMessageBox::Yes);
+        const int answer = box.exec();
+        if (answer == QMessageBox::Cancel || (answer == QMessageBox::No && !maybeSave())) return;
+        if (answer == QMessageBox::No) startNewPipeline();
+        m_view->addDataFiles({path}, m_view->placementPoint());  // selected, so shown
+        return;
+    }
     if (!maybeSave()) return;
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Open pipeline"), QString(), kFileFilter);
-    if (!path.isEmpty()) openFile(path);
+    if (openFile(path)) return;
+    QMessageBox::warning(this, tr("Cannot open %1").arg(name),
+                         m_lastOpenError + tr("\n\nGratin opens pipelines (.gratin files). Images, "
+                                              "meshes, volumes and terrains are opened by the "
+                                              "nodes that read them: open one, or drop it on the "
+                                              "graph."));
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -297,6 +331,7 @@ bool MainWindow::openFile(const QString& path) {
     } catch (const std::exception& e) {
         const QString message = tr("cannot open %1: %2").arg(path, QString::fromUtf8(e.what()));
         m_log->append(LogLevel::Error, message);
+        m_lastOpenError = message;
         return false;
     }
 }

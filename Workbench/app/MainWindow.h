@@ -54,6 +54,13 @@ public:
 
     /** @brief Opens @p path; on error shows it (log, status bar) and keeps the current pipeline. */
     bool openFile(const QString& path);
+    /**
+     * @brief What File ▸ Open does with the file the user chose: a data file (an image, mesh,
+     *        volume or terrain) is offered to this pipeline or a new one, through the nodes
+     *        that read it; a pipeline is opened (after the unsaved-changes prompt); a file that
+     *        is neither is explained in a dialog.
+     */
+    void openChosenFile(const QString& path);
     bool saveFile(const QString& path);
     /** @brief The open pipeline is a shipped example or read-only: Save goes to Save As. */
     bool isTemplate() const { return m_template; }
@@ -94,6 +101,7 @@ private:
     void createDocks();
     bool maybeSave();
     void newFile();
+    void startNewPipeline();  // without asking about unsaved changes
     void open();
     bool save();
     bool saveAs();
@@ -131,6 +139,7 @@ private:
     QDockWidget* m_comparisonDock = nullptr;
     std::function<void()> m_arrangeDocks;
     QSet<QString> m_declinedWriteFolders;
+    QString m_lastOpenError;  // openFile()'s, for openChosenFile()'s dialog
 };
 
 }  // namespace gratin::workbench

@@ -16,6 +16,7 @@
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/PipelineFile.h"
+#include "gratin/nodes/GenericObjectNode.h"
 
 namespace gratin::workbench {
 
@@ -358,6 +359,30 @@ QStringList Document::paste(const std::string& pasted, QPointF offset) {
     const auto& edit = applyEdit(tr("Paste"), std::make_unique<AddNodesEdit>(*incoming));
     QStringList names;
     for (NodeId id : edit.ids()) names << QString::fromStdString(m_graph->node(id).name());
+    return names;
+}
+
+QStringList Document::addDataFile(const QString& path, const DataFileReader& reader,
+                                  QPointF position) {
+    const QFileInfo info(path);
+    const std::string file = info.absoluteFilePath().toStdString();
+    m_gpu.makeCurrent();
+    m_undo.beginMacro(tr("Add %1").arg(info.fileName()));
+    QStringList names;
+    try {
+        if (reader.typeId == nodes::GenericObjectNode::kTypeId) {
+            names = paste(meshViewerNodes(file), position);
+        } else {
+            std::unique_ptr<Node> node = m_registry->create(reader.typeId, reader.version);
+            node->setSetting(reader.setting, file);
+            names << addNode(std::move(node), position);
+        }
+    } catch (...) {
+        m_undo.endMacro();
+        m_undo.undo();
+        throw;
+    }
+    m_undo.endMacro();
     return names;
 }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "document/DataFileNodes.h"
 #include "document/EvaluationWatch.h"
 #include "document/GpuContext.h"
 #include "gratin/engine/core/Camera.h"
@@ -102,6 +103,13 @@ public:
     /** @brief Adds the nodes of pipeline text (the clipboard), moved by @p offset; renamed when
      *         their names are taken. Returns the new names. */
     QStringList paste(const std::string& text, QPointF offset);
+    /**
+     * @brief Adds what shows the data file @p path at @p position, as one undo step ("Add
+     *        angel.vtp"): for a mesh read by the object node, a g-buffer and a shading node
+     *        (meshViewerNodes()); otherwise @p reader's node with its file set. Returns the
+     *        names added, the node that shows the data last.
+     */
+    QStringList addDataFile(const QString& path, const DataFileReader& reader, QPointF position);
     /**
      * @brief Copies of top-level node @p name, one for each of @p values of its parameter
      *        @p parameter (a value's components separated by spaces), fed by the same inputs and

@@ -1,6 +1,8 @@
 #include "graph/GraphView.h"
 
 #include <QCompleter>
+#include <QFileInfo>
+#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
@@ -9,6 +11,7 @@
 #include <QScrollBar>
 #include <QStringListModel>
 #include <QTimer>
+#include <QUrl>
 
 #include "document/Document.h"
 #include "graph/GraphItems.h"
@@ -220,15 +223,66 @@ void GraphView::showQuickAdd() {
     connect(box, &QLineEdit::editingFinished, box, &QObject::deleteLater);
 }
 
+namespace {
+
+/** The local files a drag carries. */
+QStringList localFiles(const QMimeData& data) {
+    QStringList files;
+    for (const QUrl& url : data.urls())
+        if (url.isLocalFile()) files << url.toLocalFile();
+    return files;
+}
+
+}  // namespace
+
 void GraphView::dragEnterEvent(QDragEnterEvent* event) {
-    if (event->mimeData()->hasFormat(kNodeTypeMime)) event->acceptProposedAction();
+    if (event->mimeData()->hasFormat(kNodeTypeMime) || !localFiles(*event->mimeData()).isEmpty())
+        event->acceptProposedAction();
 }
 
 void GraphView::dragMoveEvent(QDragMoveEvent* event) {
-    if (event->mimeData()->hasFormat(kNodeTypeMime)) event->acceptProposedAction();
+    if (event->mimeData()->hasFormat(kNodeTypeMime) || !localFiles(*event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+QStringList GraphView::addDataFiles(const QStringList& paths, QPointF at) {
+    QStringList added;
+    for (const QString& path : paths) {
+        const std::vector<DataFileReader> readers = readersOf(m_doc.registry(), path.toStdString());
+        if (readers.empty()) {
+            emit message(tr("no node reads %1 (not an image, mesh, volume or terrain file)")
+                             .arg(QFileInfo(path).fileName()));
+            continue;
+        }
+        const DataFileReader* reader = &readers.front();
+        if (readers.size() > 1) {
+            QStringList labels;
+            for (const DataFileReader& r : readers) labels << QString::fromStdString(r.label);
+            bool ok = false;
+            const QString chosen = QInputDialog::getItem(
+                this, tr("Open %1").arg(QFileInfo(path).fileName()),
+                tr("Which kind of data is %1?").arg(QFileInfo(path).fileName()), labels, 0, false,
+                &ok);
+            if (!ok) continue;
+            reader = &readers[std::size_t(labels.indexOf(chosen))];
+        }
+        try {
+            added << m_doc.addDataFile(path, *reader, at);
+            at += QPointF(0.0, 140.0);
+        } catch (const Error& e) {
+            emit message(QString::fromUtf8(e.what()));
+        }
+    }
+    if (!added.isEmpty()) m_scene.selectNodes(added);
+    return added;
 }
 
 void GraphView::dropEvent(QDropEvent* event) {
+    if (const QStringList files = localFiles(*event->mimeData()); !files.isEmpty()) {
+        if (!addDataFiles(files, mapToScene(event->position().toPoint())).isEmpty())
+            event->acceptProposedAction();
+        return;
+    }
     const QStringList parts = QString::fromUtf8(event->mimeData()->data(kNodeTypeMime)).split('\n');
     if (parts.size() != 2) return;
     try {

@@ -18,7 +18,8 @@ inline constexpr const char* kNodeTypeMime = "application/x-gratin-node-type";
 /**
  * @brief The pipeline panel: the graph scene on an OpenGL viewport (so thumbnails draw engine
  *        textures), connecting by dragging between ports, dropping node types from the library,
- *        a quick-add box (Tab), wheel zoom and middle-button pan.
+ *        a quick-add box (Tab), dropping data files (images, meshes, volumes, terrains), wheel
+ *        zoom and middle-button pan.
  */
 class GraphView : public QGraphicsView {
     Q_OBJECT
@@ -36,6 +37,13 @@ public:
     void frameAll();
     /** @brief Opens the quick-add box at the mouse position. */
     void showQuickAdd();
+    /**
+     * @brief Adds the nodes that show each data file of @p paths at @p at (and below), each
+     *        its own undo step, and selects them (Document::addDataFile). A file two kinds of
+     *        node read (.vtk, .tif) asks which; one that no node reads is reported through
+     *        message(). Returns the names added.
+     */
+    QStringList addDataFiles(const QStringList& paths, QPointF at);
 
 signals:
     void message(const QString& text);
