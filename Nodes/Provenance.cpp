@@ -15,6 +15,7 @@
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/PipelineFile.h"
+#include "gratin/nodes/ImageSaverNode.h"
 
 namespace gratin::nodes {
 namespace {
@@ -161,8 +162,10 @@ Provenance provenanceOfOutput(const Node& node, int port,
     p.node = nodePath(node);
     p.port = node.outputNames().at(std::size_t(port));
     p.size = top->defaultOutputSize().toString();
-    p.renderer = std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) +
-                 ", " + reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    p.renderer = version && renderer ? std::string("OpenGL ") + version + ", " + renderer
+                                     : "unknown (no current GL context)";
     p.inputs = recordInputs(*top, hashes);
     return p;
 }
@@ -171,7 +174,14 @@ Provenance provenanceOfSaver(const Node& saver, std::map<std::string, std::strin
     const Graph* graph = saver.graph();
     const std::optional<Endpoint> source = graph ? graph->source(saver.id(), 0) : std::nullopt;
     if (!source) throw Error("input 'image' is not connected");
-    Provenance p = provenanceOfOutput(graph->node(source->node), source->port, hashes);
+    // Through savers before this one: they pass their input on, and write when they run.
+    std::optional<Endpoint> feeding = source;
+    while (graph->node(feeding->node).typeInfo().id == ImageSaverNode::kTypeId) {
+        const auto before = graph->source(feeding->node, 0);
+        if (!before) break;
+        feeding = before;
+    }
+    Provenance p = provenanceOfOutput(graph->node(feeding->node), feeding->port, hashes);
     p.writtenBy = nodePath(saver);
     return p;
 }

@@ -35,6 +35,13 @@ std::string trimmed(const std::string& s) {
     return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
 }
 
+std::vector<std::string> wordsOf(const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> words;
+    for (std::string word; in >> word;) words.push_back(word);
+    return words;
+}
+
 std::string lowercase(std::string s) {
     for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
@@ -274,7 +281,7 @@ void checkMetaImage(const std::string& path) {
     // files are left to VTK.
     fs::path data;
     std::uint64_t offset = 0;
-    const bool local = file->value == "LOCAL";
+    const bool local = lowercase(file->value) == "local";  // MetaIO takes LOCAL, Local, local
     if (local) {
         data = path;
         offset = headerEnd;
@@ -284,10 +291,26 @@ void checkMetaImage(const std::string& path) {
                  "inline compressed data (ElementDataFile = LOCAL) needs a CompressedDataSize");
     } else if (file->value.rfind("LIST", 0) == 0) {
         return;  // the file names follow the header
-    } else if (file->value.find('%') != std::string::npos) {
+    } else if (const std::vector<std::string> words = wordsOf(file->value);
+               file->value.find('%') != std::string::npos && words.size() <= 4) {
         // MetaIO leaks its stream on each data file it cannot open (found by fuzzing): the
-        // pattern's files must be there; their sizes are left to VTK.
-        for (const std::string& name : patternFiles(file->value, path, file->line))
+        // pattern's files must be there; their sizes are left to VTK. MetaIO's form is
+        // "format [min [max [step]]]", min 1 and max the last size by default, at most one
+        // file a slice; with three words its step is 0, and it divides by it.
+        if (words.size() == 3)
+            fail(path, file->line,
+                 "ElementDataFile '" + file->value +
+                     "': a numbered list needs its step after min and max");
+        std::istringstream sizes(dims->value);
+        std::string slices;
+        while (sizes >> slices) {
+        }
+        const std::string pattern = words[0] + " " + (words.size() > 1 ? words[1] : "1") + " " +
+                                    (words.size() > 2 ? words[2] : slices) + " " +
+                                    (words.size() > 3 ? words[3] : "1");
+        std::vector<std::string> names = patternFiles(pattern, path, file->line);
+        if (names.size() > std::stoull(slices)) names.resize(std::stoull(slices));
+        for (const std::string& name : names)
             if (std::error_code ec; !fs::is_regular_file(fs::path(path).parent_path() / name, ec))
                 fail(path, file->line, "ElementDataFile '" + name + "' not found");
         return;
@@ -579,7 +602,10 @@ void checkNifti(const std::string& path) {
     std::uint64_t needed = 0;
     if (__builtin_add_overflow(start, expected, &needed))
         fail(path, 0, "the volume of sizes " + sizes + " is too large");
-    const bool gzip = fs::path(path).extension() == ".gz";
+    // Gzipped or not by content, as zlib (and so VTK) tells them apart.
+    char magic[2] = {};
+    std::ifstream(path, std::ios::binary).read(magic, 2);
+    const bool gzip = magic[0] == '\x1f' && magic[1] == '\x8b';
     std::uint64_t available = fileSize(path);
     if (gzip) {
         const Inflated inflated = inflateFile(path, 0, available, true, needed);

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -7,10 +8,10 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <zlib.h>
 
@@ -247,6 +248,27 @@ TEST(VolumeReader, MetaImageDataThatDoesNotMatchItsHeaderIsAnErrorNamingTheField
     expectError(dir.path / "space.mhd", "ElementDataFile 'lost head.raw' not found");
     write(dir.path / "pattern.mhd", kHeadHeader + "ElementDataFile = slice%02d.raw 1 42 1\n");
     expectError(dir.path / "pattern.mhd", "ElementDataFile 'slice01.raw' not found");
+    // MetaIO's own pattern forms read (its min and max by default, at most a file a slice);
+    // three words, whose step MetaIO takes as 0, are refused; "local" is LOCAL.
+    const std::ptrdiff_t slice = 48 * 62;
+    for (int k = 1; k <= 3; ++k)
+        write(dir.path / ("slice" + std::to_string(k) + ".raw"),
+              std::vector<char>(raw.begin() + (k - 1) * slice, raw.begin() + k * slice));
+    const std::string three = "NDims = 3\nDimSize = 48 62 3\nElementType = MET_UCHAR\n";
+    for (const char* pattern : {"slice%d.raw", "slice%d.raw 1", "slice%d.raw 1 10 1"}) {
+        write(dir.path / "slices.mhd", three + "ElementDataFile = " + pattern + "\n");
+        const VolumeData v = readers::readVolume((dir.path / "slices.mhd").string());
+        EXPECT_TRUE(std::equal(raw.begin(), raw.begin() + 3 * slice, v.voxels.begin(),
+                               [](char a, std::uint8_t b) { return std::uint8_t(a) == b; }))
+            << pattern;
+    }
+    write(dir.path / "slices.mhd", three + "ElementDataFile = slice%d.raw 1 3\n");
+    expectError(dir.path / "slices.mhd", "a numbered list needs its step");
+    std::string lowerLocal = three + "ElementDataFile = local\n";
+    lowerLocal.append(raw.begin(), raw.begin() + 3 * slice);
+    write(dir.path / "local.mha", lowerLocal);
+    EXPECT_EQ(readers::readVolume((dir.path / "local.mha").string()).voxels.size(),
+              std::size_t(3 * slice));
     // Compressed data (.zraw) with the right CompressedDataSize reads as the raw file.
     const std::vector<char> packed = deflated(raw);
     write(dir.path / "head.zraw", packed);
@@ -580,11 +602,62 @@ TEST(VolumeReader, VtiBlockHeadersPastTheirDataAreErrorsNamingTheArray) {
     write(dir.path / "count.vti", uncompressed);
     expectError(dir.path / "count.vti", "bytes, but the array needs 165888");
     EXPECT_NO_THROW(readers::readVolume((kData / "abc-flow.vti").string()));
+
+    // Block headers VTK divides by, or reads past (found by a review): a block size of 0, a
+    // last block larger than the others, no blocks but a last one.
+    auto withWord = [&](const std::string& name, int index, std::uint32_t value) {
+        std::vector<char> changed = bytesOf(kData / "abc-flow.vti");
+        std::memcpy(&changed[data + 4 * std::size_t(index)], &value, 4);
+        write(dir.path / name, changed);
+        return dir.path / name;
+    };
+    std::uint32_t blockSize = 0;
+    std::memcpy(&blockSize, &bytes[data + 4], 4);
+    expectError(withWord("zero.vti", 1, 0), "do not make blocks");
+    expectError(withWord("last.vti", 2, blockSize + 1), "do not make blocks");
+    expectError(withWord("none.vti", 0, 0), "it has no blocks but a last block size");
+    // The check reads attributes as VTK's parser does: a space before '=' is still the format.
+    std::string spaced = text;
+    spaced.replace(spaced.find("format=\"appended\""), 17, "format =\"appended\"");
+    spaced.replace(spaced.find('_', spaced.find("<AppendedData")) + 1, 4,
+                   std::string("\xff\xff\xff\x7f", 4));
+    write(dir.path / "spaced.vti", spaced);
+    expectError(dir.path / "spaced.vti", "compressed blocks, but");
+}
+
+/** Inline base64 in one stream, as a hand-written file may hold it (no white space, the byte
+ *  count and the values encoded together): read, not refused. */
+TEST(VolumeReader, CompactInlineBase64IsRead) {
+    gratin::testing::TempDir dir("vti-compact");
+    std::string raw(4, '\0');
+    const std::uint32_t count = 8;
+    std::memcpy(raw.data(), &count, 4);
+    for (int i = 0; i < 8; ++i) raw.push_back(char(10 * i));
+    static const char* const kAlphabet =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string encoded;
+    for (std::size_t i = 0; i < raw.size(); i += 3) {
+        std::uint32_t group = 0;
+        for (std::size_t k = 0; k < 3; ++k)
+            group = (group << 8) | (i + k < raw.size() ? std::uint8_t(raw[i + k]) : 0u);
+        for (int k = 0; k < 4; ++k)
+            encoded += i * 8 + std::size_t(k) * 6 < raw.size() * 8
+                           ? kAlphabet[(group >> (18 - 6 * k)) & 63]
+                           : '=';
+    }
+    write(dir.path / "compact.vti",
+          R"(<VTKFile type="ImageData" version="0.1" byte_order="LittleEndian">)"
+          R"(<ImageData WholeExtent="0 1 0 1 0 1" Origin="0 0 0" Spacing="1 1 1">)"
+          R"(<Piece Extent="0 1 0 1 0 1"><PointData Scalars="v">)"
+          R"(<DataArray type="UInt8" Name="v" format="binary">)" +
+              encoded + "</DataArray></PointData></Piece></ImageData></VTKFile>\n");
+    const VolumeData v = readers::readVolume((dir.path / "compact.vti").string());
+    EXPECT_EQ(v.voxels, (std::vector<std::uint8_t>{0, 10, 20, 30, 40, 50, 60, 70}));
 }
 
 /** The checks of VTK XML files refuse no file VTK writes: every data mode, compressor, header
  *  type and a block size that makes many blocks, for an image with point and cell data, and
- *  for the statue's poly data with a point array, cell data and field data. */
+ *  for a poly data with point and cell arrays and field data. */
 TEST(VolumeReader, EveryWayVtkWritesXmlFilesReadsBack) {
     gratin::testing::TempDir dir("vtk-xml-modes");
     const std::string image = (kData / "abc-flow.vti").string();
@@ -599,11 +672,29 @@ TEST(VolumeReader, EveryWayVtkWritesXmlFilesReadsBack) {
     flow->GetCellData()->AddArray(cellValues);
     const VolumeData original = readers::readVolume(image);
 
-    vtkNew<vtkXMLPolyDataReader> polyReader;
-    const std::string statue = (kData / "Angel_decimated.vtp").string();
-    polyReader->SetFileName(statue.c_str());
-    polyReader->Update();
-    vtkPolyData* angel = polyReader->GetOutput();
+    // A wavy sheet of 40 x 40 vertices, with a point array: a poly data of many blocks.
+    vtkNew<vtkPolyData> sheet;
+    vtkPolyData* angel = sheet;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> height;
+    height->SetName("height");
+    vtkNew<vtkCellArray> cells;
+    const int n = 40;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const float z = std::sin(0.3f * float(i)) * std::cos(0.2f * float(j));
+            points->InsertNextPoint(i, j, z);
+            height->InsertNextValue(z);
+            if (i + 1 < n && j + 1 < n) {
+                const vtkIdType a = j * n + i;
+                const vtkIdType first[3] = {a, a + 1, a + n + 1}, second[3] = {a, a + n + 1, a + n};
+                cells->InsertNextCell(3, first);
+                cells->InsertNextCell(3, second);
+            }
+        }
+    sheet->SetPoints(points);
+    sheet->SetPolys(cells);
+    sheet->GetPointData()->AddArray(height);
     vtkNew<vtkIntArray> faceIds;
     faceIds->SetName("faceIds");
     faceIds->SetNumberOfValues(angel->GetNumberOfCells());
@@ -613,7 +704,7 @@ TEST(VolumeReader, EveryWayVtkWritesXmlFilesReadsBack) {
     note->SetName("scale");
     note->InsertNextValue(2.5);
     angel->GetFieldData()->AddArray(note);
-    const std::size_t triangles = readers::readMesh(statue).indices.size();
+    const std::size_t triangles = std::size_t(3 * 2 * (n - 1) * (n - 1));
 
     int written = 0;
     for (int mode : {vtkXMLWriter::Ascii, vtkXMLWriter::Binary, vtkXMLWriter::Appended})
@@ -646,8 +737,9 @@ TEST(VolumeReader, EveryWayVtkWritesXmlFilesReadsBack) {
                         const VolumeData v = readers::readVolume(vti);
                         EXPECT_EQ(v.dims, original.dims) << name;
                         // ASCII keeps six digits: the same floats only in the binary modes.
-                        if (mode != vtkXMLWriter::Ascii)
+                        if (mode != vtkXMLWriter::Ascii) {
                             EXPECT_TRUE(v.voxels == original.voxels) << name;
+                        }
                         EXPECT_EQ(readers::readMesh(vtp).indices.size(), triangles) << vtp;
                     } catch (const Error& e) {
                         ADD_FAILURE() << e.what();

@@ -22,6 +22,7 @@
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/engine/io/WriteAccess.h"
+#include "gratin/nodes/ImageSaverNode.h"
 #include "gratin/nodes/OutputFile.h"
 #include "gratin/nodes/Provenance.h"
 
@@ -96,7 +97,7 @@ nodes::Provenance provenanceOf(const std::string& image) {
  *  saver wrote is made again without being written again. */
 void removeSaver(Graph& graph, const std::string& path) {
     Node* saver = findNodeByPath(graph, path);
-    if (!saver || !saver->graph())
+    if (!saver || !saver->graph() || saver->typeInfo().id != nodes::ImageSaverNode::kTypeId)
         throw Error("the image names a saver node '" + path + "' that its pipeline does not have");
     Graph& inner = *saver->graph();
     const NodeId id = saver->id();
@@ -234,8 +235,9 @@ int runRender(const std::vector<std::string>& rawArgs) {
             if (!nodeName && from && !from->node.empty()) nodeName = from->node;
             Node& target = chooseNode(*graph, nodeName);
             int port = 0;
-            // A saver's EXR holds the one output it was given.
-            const bool onePort = from && !from->writtenBy.empty();
+            // An EXR that records one output (a saver's, a script's, a re-render of either) is
+            // made again with that output alone; gratin render's own EXRs record none.
+            const bool onePort = from && !from->port.empty();
             if (args.has("--port") && ext == ".exr" && !onePort)
                 throw Error(
                     "--port chooses the output of a PNG or video; an EXR holds every output as a "

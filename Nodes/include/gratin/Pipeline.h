@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -184,6 +185,7 @@ private:
     std::unique_ptr<NodeRegistry> m_registry;
     std::vector<std::string> m_libraryErrors;
     std::unique_ptr<Graph> m_graph;
+    std::map<std::string, std::string> m_inputHashes;  // writeImage()'s, across calls
     bool m_restoreCallersContext = false;
     int m_callDepth = 0;
 };

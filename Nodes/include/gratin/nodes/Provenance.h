@@ -56,7 +56,7 @@ struct Provenance {
  * @brief What an image of output @p port of @p node records: the pipeline it is part of (the
  *        top graph, even from inside a group), its file, frame and size, the node by path
  *        ("group/node" inside groups) and the output, the inputs' hashes (kept in @p hashes
- *        by file, size and time) and the current GL context's renderer. A script's images
+ *        by file, size and time) and the renderer of the GL context, which must be current. A script's images
  *        (Pipeline::writeImage) record this.
  */
 Provenance provenanceOfOutput(const Node& node, int port,
@@ -64,7 +64,8 @@ Provenance provenanceOfOutput(const Node& node, int port,
 
 /**
  * @brief What a saver node's image records: provenanceOfOutput() of the output feeding
- *        @p saver, and the saver itself as writtenBy.
+ *        @p saver (through any savers before it, which pass their input on), and the saver
+ *        itself as writtenBy.
  * @throws Error when the saver's input is not connected.
  */
 Provenance provenanceOfSaver(const Node& saver, std::map<std::string, std::string>* hashes);
