@@ -56,8 +56,8 @@ struct Provenance {
  * @brief What an image of output @p port of @p node records: the pipeline it is part of (the
  *        top graph, even from inside a group), its file, frame and size, the node by path
  *        ("group/node" inside groups) and the output, the inputs' hashes (kept in @p hashes
- *        by file, size and time) and the renderer of the GL context, which must be current. A script's images
- *        (Pipeline::writeImage) record this.
+ *        by file, size and time) and the renderer of the GL context, which must be current. A
+ * script's images (Pipeline::writeImage) record this.
  */
 Provenance provenanceOfOutput(const Node& node, int port,
                               std::map<std::string, std::string>* hashes = nullptr);
