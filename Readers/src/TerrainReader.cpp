@@ -241,6 +241,23 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
         terrain.warnings.push_back("band 1 of " + std::to_string(bands) + " read as elevation");
     GDALRasterBandH band = GDALGetRasterBand(dataset.get(), 1);
     terrain.sampleType = GDALGetDataTypeName(GDALGetRasterDataType(band));
+    // Bands interleaved by pixel are decoded together: band 1 of a block costs every band's
+    // bytes (an 877-byte TIFF of 5,632 bands made GDAL decode 1.1 GB; found by fuzzing).
+    if (const char* interleave =
+            GDALGetMetadataItem(dataset.get(), "INTERLEAVE", "IMAGE_STRUCTURE");
+        bands > 1 && interleave && std::string_view(interleave) == "PIXEL") {
+        int blockWidth = 0, blockHeight = 0;
+        GDALGetBlockSize(band, &blockWidth, &blockHeight);
+        const double block = double(blockWidth) * double(blockHeight) * double(bands) *
+                             double(GDALGetDataTypeSizeBytes(GDALGetRasterDataType(band)));
+        constexpr double kLargestBlock = 256.0 * 1024 * 1024;
+        if (block > kLargestBlock)
+            fail(path, std::to_string(bands) + " bands interleaved by pixel in blocks of " +
+                           std::to_string(blockWidth) + " x " + std::to_string(blockHeight) +
+                           ": reading band 1 would decode " +
+                           std::to_string(std::uint64_t(block / (1024 * 1024))) +
+                           " MiB a block (at most 256 MiB)");
+    }
 
     const int width = GDALGetRasterXSize(dataset.get());
     const int height = GDALGetRasterYSize(dataset.get());

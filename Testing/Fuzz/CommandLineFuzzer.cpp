@@ -2,6 +2,7 @@
 // list, then each value by its option's parser, as far as a render goes before it needs a
 // context: --set on a small graph, --vary up to the names of the files of its combinations.
 
+#include <algorithm>
 #include <sstream>
 
 #include "Distribution.h"
@@ -39,6 +40,13 @@ void useValues(const cli::Arguments& args) {
     std::vector<cli::Variation> variations;
     for (const std::string& vary : args.values("--vary"))
         variations.push_back(cli::parseVariation(vary));
+    // The product alone past 4096: combinations() refuses past a million without building
+    // them, and below builds up to a million lists, seconds under ASan for a valid sweep (a
+    // "finding" that was the target's own cost).
+    std::size_t product = 1;
+    for (const cli::Variation& v : variations)
+        product = v.values.empty() ? 0 : std::min<std::size_t>(product * v.values.size(), 1u << 30);
+    if (product > 4096 && product <= 1000000) return;
     const auto choices = cli::combinations(variations);
     for (std::size_t i = 0; i < choices.size() && i < 64; ++i) {
         for (const std::string& set : cli::assignments(variations, choices[i])) {

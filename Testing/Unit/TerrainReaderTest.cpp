@@ -248,6 +248,25 @@ TEST(TerrainReader, ARasterLargerThanTheTextureLimitSaysTheLimitAndTheDecimation
               84);
 }
 
+/** Bands interleaved by pixel are decoded together: a sparse GeoTIFF of 2,048 such bands
+ *  (a few KB) would make GDAL decode 512 MiB to read band 1 (found by fuzzing). */
+TEST(TerrainReader, ManyBandsInterleavedByPixelAreRefusedBeforeDecoding) {
+    gratin::testing::TempDir dir("terrain-bands");
+    const std::string path = (dir.path / "bands.tif").string();
+    GDALAllRegister();
+    char interleave[] = "INTERLEAVE=PIXEL", sparse[] = "SPARSE_OK=TRUE", tiled[] = "TILED=YES",
+         across[] = "BLOCKXSIZE=256", down[] = "BLOCKYSIZE=256";
+    char* options[] = {interleave, sparse, tiled, across, down, nullptr};
+    GDALDatasetH created = GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), 256, 256, 2048,
+                                      GDT_Float32, options);
+    ASSERT_NE(created, nullptr);
+    GDALClose(created);
+    const std::string message = errorOf(path);
+    EXPECT_NE(message.find("bands.tif"), std::string::npos) << message;
+    EXPECT_NE(message.find("2048 bands interleaved by pixel"), std::string::npos) << message;
+    EXPECT_NE(message.find("would decode 512 MiB a block"), std::string::npos) << message;
+}
+
 TEST(TerrainReader, BadFilesGetErrorsNamingTheFile) {
     gratin::testing::TempDir dir("terrain-bad");
     EXPECT_NE(errorOf((dir.path / "missing.tif").string()).find("no such file"), std::string::npos);
