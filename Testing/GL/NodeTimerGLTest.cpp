@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "BuiltinRegistry.h"
 #include "GlTestContext.h"
 #include "gratin/engine/gl/NodeTimer.h"
@@ -53,6 +55,33 @@ TEST(NodeTimer, OnlyNodesThatRanAgainGetNewSamples) {
     EXPECT_EQ(timer.timing(order.front())->samples, 1u);
     timer.reset();
     EXPECT_FALSE(timer.timing(last));
+}
+
+/** The medians are of the last kRecent runs: a node run 20 times has the median of its last
+ *  16 measurements, GPU and CPU, whatever its first runs cost. */
+TEST(NodeTimer, MediansAreOfTheLastRuns) {
+    GRATIN_REQUIRE_CONTEXT();
+    auto graph = figure6();
+    gl::NodeTimer timer;
+    graph->setApplyObserver(&timer);
+    const NodeId last = graph->topologicalOrder().back();
+    std::vector<double> gpu, cpu;
+    for (int run = 0; run < 20; ++run) {
+        graph->markDirty(last);
+        graph->evaluate();
+        glFinish();
+        timer.collect();
+        gpu.push_back(timer.timing(last)->gpuMilliseconds);
+        cpu.push_back(timer.timing(last)->cpuMilliseconds);
+    }
+    auto median = [](std::vector<double> values) {
+        values.erase(values.begin(), values.end() - std::ptrdiff_t(gl::NodeTimer::kRecent));
+        std::sort(values.begin(), values.end());
+        return 0.5 * (values[values.size() / 2 - 1] + values[values.size() / 2]);
+    };
+    EXPECT_EQ(timer.timing(last)->gpuMedianMilliseconds, median(gpu));
+    EXPECT_EQ(timer.timing(last)->cpuMedianMilliseconds, median(cpu));
+    EXPECT_EQ(timer.timing(last)->samples, 20u);
 }
 
 TEST(NodeTimer, NothingIsTimedWithoutObserver) {

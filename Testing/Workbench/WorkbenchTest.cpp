@@ -663,6 +663,10 @@ private slots:
         for (NodeId id : doc.graph().nodeIds()) QVERIFY(doc.timer().timing(id));
         auto* table = w->findChild<QTableWidget*>("timings");
         QCOMPARE(table->rowCount(), int(doc.graph().nodeCount()));
+        // The median of the recent runs beside the last one, GPU and CPU.
+        QCOMPARE(table->columnCount(), 6);
+        QVERIFY(table->horizontalHeaderItem(2)->toolTip().contains("median of the last 16"));
+        QCOMPARE(table->horizontalHeaderItem(3)->text(), QString("GPU last"));
     }
 
     void keyframeToggleAnimatesAParameter() {

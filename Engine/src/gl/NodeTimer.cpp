@@ -1,6 +1,23 @@
 #include "gratin/engine/gl/NodeTimer.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace gratin::gl {
+namespace {
+
+/** Adds @p value to the last measurements @p recent (at most NodeTimer::kRecent) and returns
+ *  their median (the mean of the middle two for an even count). */
+double pushAndMedian(std::deque<double>& recent, double value) {
+    recent.push_back(value);
+    if (recent.size() > NodeTimer::kRecent) recent.pop_front();
+    std::vector<double> sorted(recent.begin(), recent.end());
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
+
+}  // namespace
 
 NodeTimer::~NodeTimer() {
     reset();
@@ -32,7 +49,9 @@ void NodeTimer::afterApply(const Node& node) {
     const auto cpu = std::chrono::steady_clock::now() - m_cpuStart;
     const GLuint end = takeQuery();
     glQueryCounter(end, GL_TIMESTAMP);
-    m_timings[node.id()].cpuMilliseconds = std::chrono::duration<double, std::milli>(cpu).count();
+    NodeTiming& t = m_timings[node.id()];
+    t.cpuMilliseconds = std::chrono::duration<double, std::milli>(cpu).count();
+    t.cpuMedianMilliseconds = pushAndMedian(m_recent[node.id()].cpu, t.cpuMilliseconds);
     m_pending.push_back({node.id(), m_runningQuery, end});
     m_running.reset();
 }
@@ -50,6 +69,7 @@ int NodeTimer::collect() {
         glGetQueryObjectui64v(p.end, GL_QUERY_RESULT, &end);
         NodeTiming& t = m_timings[p.node];
         t.gpuMilliseconds = end > start ? double(end - start) * 1e-6 : 0.0;
+        t.gpuMedianMilliseconds = pushAndMedian(m_recent[p.node].gpu, t.gpuMilliseconds);
         ++t.samples;
         m_free.push_back(p.start);
         m_free.push_back(p.end);
@@ -72,6 +92,7 @@ void NodeTimer::reset() {
     }
     m_pending.clear();
     m_timings.clear();
+    m_recent.clear();
     m_running.reset();
 }
 

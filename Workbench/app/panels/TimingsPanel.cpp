@@ -24,8 +24,13 @@ public:
 
 TimingsPanel::TimingsPanel(Document& doc, QWidget* parent) : QTableWidget(parent), m_doc(doc) {
     setObjectName("timings");
-    setColumnCount(4);
-    setHorizontalHeaderLabels({tr("Node"), tr("Type"), tr("GPU ms"), tr("CPU ms")});
+    // The medians first: two identical shaders showed 7.17 and 0.04 ms in their last runs.
+    setColumnCount(6);
+    const QString median = tr("median of the last %1 runs").arg(gl::NodeTimer::kRecent);
+    setHorizontalHeaderLabels(
+        {tr("Node"), tr("Type"), tr("GPU ms"), tr("GPU last"), tr("CPU ms"), tr("CPU last")});
+    for (int column : {2, 4}) horizontalHeaderItem(column)->setToolTip(median);
+    for (int column : {3, 5}) horizontalHeaderItem(column)->setToolTip(tr("the last run"));
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     verticalHeader()->hide();
     setEditTriggers(NoEditTriggers);
@@ -48,13 +53,16 @@ void TimingsPanel::refresh() {
         setItem(row, 0, new QTableWidgetItem(QString::fromStdString(graph.node(id).name())));
         setItem(row, 1,
                 new QTableWidgetItem(QString::fromStdString(graph.node(id).typeInfo().name)));
-        setItem(row, 2, new NumberItem(t->gpuMilliseconds));
-        setItem(row, 3, new NumberItem(t->cpuMilliseconds));
-        gpu += t->gpuMilliseconds;
-        cpu += t->cpuMilliseconds;
+        setItem(row, 2, new NumberItem(t->gpuMedianMilliseconds));
+        setItem(row, 3, new NumberItem(t->gpuMilliseconds));
+        setItem(row, 4, new NumberItem(t->cpuMedianMilliseconds));
+        setItem(row, 5, new NumberItem(t->cpuMilliseconds));
+        gpu += t->gpuMedianMilliseconds;
+        cpu += t->cpuMedianMilliseconds;
     }
     setSortingEnabled(true);
-    setToolTip(tr("Last run of each node: %1 ms GPU, %2 ms CPU in all")
+    setToolTip(tr("Each node's median of its last %1 runs: %2 ms GPU, %3 ms CPU in all")
+                   .arg(gl::NodeTimer::kRecent)
                    .arg(gpu, 0, 'f', 3)
                    .arg(cpu, 0, 'f', 3));
 }

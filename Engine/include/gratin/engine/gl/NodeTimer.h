@@ -12,11 +12,15 @@
 
 namespace gratin::gl {
 
-/** @brief Last measured cost of one node's apply(). */
+/** @brief Measured cost of one node's apply(): the last run's, and the median of the last
+ *         NodeTimer::kRecent runs, which a slow first run (the shader's compile) or a stray
+ *         one does not move. */
 struct NodeTiming {
     double gpuMilliseconds = 0.0;  ///< GPU time between the start and end of apply() (timestamps)
     double cpuMilliseconds = 0.0;  ///< wall time apply() took on the calling thread
-    std::uint64_t samples = 0;     ///< GPU measurements received so far
+    double gpuMedianMilliseconds = 0.0;
+    double cpuMedianMilliseconds = 0.0;
+    std::uint64_t samples = 0;  ///< GPU measurements received so far
 };
 
 /**
@@ -27,6 +31,9 @@ struct NodeTiming {
  */
 class NodeTimer final : public ApplyObserver {
 public:
+    /** @brief How many of the last runs the medians are of. */
+    static constexpr std::size_t kRecent = 16;
+
     NodeTimer() = default;
     ~NodeTimer() override;
     NodeTimer(const NodeTimer&) = delete;
@@ -55,6 +62,10 @@ private:
     std::vector<GLuint> m_free;
     std::deque<Pending> m_pending;
     std::unordered_map<NodeId, NodeTiming> m_timings;
+    struct Recent {
+        std::deque<double> gpu, cpu;  // the last kRecent measurements, oldest first
+    };
+    std::unordered_map<NodeId, Recent> m_recent;
     std::optional<NodeId> m_running;
     GLuint m_runningQuery = 0;
     std::chrono::steady_clock::time_point m_cpuStart;
