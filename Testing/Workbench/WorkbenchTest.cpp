@@ -81,11 +81,11 @@ std::unique_ptr<NodeRegistry> loadTypes() {
     return nodes::loadNodeTypes(report);
 }
 
-/** Clicks @p button of the next message box as soon as it is open (looked for every 20 ms,
- *  however late it comes; given up after 30 s, when the test's own timeout is near). */
 /** The text of the last message box answered by answerNextMessageBox(). */
 QString lastAnsweredMessage;
 
+/** Clicks @p button of the next message box as soon as it is open (looked for every 20 ms,
+ *  however late it comes; given up after 30 s, when the test's own timeout is near). */
 void answerNextMessageBox(QMessageBox::StandardButton button) {
     auto* poll = new QTimer;
     auto* clock = new QElapsedTimer;
@@ -884,6 +884,7 @@ private slots:
         QApplication::sendEvent(viewport, &enterOther);
         QDropEvent other(QPointF(60, 60), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(viewport, &other);
+        settle();  // the nodes are added after the drop
         QVERIFY(w->log().toPlainText().contains("no node reads README.md"));
         doc.undoStack().setClean();
     }
@@ -896,6 +897,7 @@ private slots:
         const QString before = doc.filePath();
         const QString image =
             QFileInfo(GRATIN_SOURCE_DIR "/Testing/Data/chelsea-48.png").absoluteFilePath();
+        lastAnsweredMessage.clear();
         answerNextMessageBox(QMessageBox::Yes);
         w->openChosenFile(image);
         QVERIFY(lastAnsweredMessage.contains("chelsea-48.png is a data file, not a pipeline"));
@@ -907,6 +909,7 @@ private slots:
         QCOMPARE(QString::fromStdString(loader->settings().at("file").text()), image);
         doc.undoStack().setClean();  // no unsaved-changes prompt before the next file
         const std::string text = doc.text();
+        lastAnsweredMessage.clear();
         answerNextMessageBox(QMessageBox::Ok);
         w->openChosenFile(GRATIN_SOURCE_DIR "/README.md");
         QVERIFY(lastAnsweredMessage.contains("not a Gratin pipeline"));

@@ -295,7 +295,7 @@ void MainWindow::open() {
 void MainWindow::openChosenFile(const QString& path) {
     const QString name = QFileInfo(path).fileName();
     const bool pipeline = path.endsWith(".gratin", Qt::CaseInsensitive);
-    if (!pipeline && !readersOf(m_doc->registry(), path.toStdString()).empty()) {
+    if (!pipeline && !m_doc->readersOf(path).empty()) {
         QMessageBox box(QMessageBox::Question, tr("Open %1").arg(name),
                         tr("%1 is a data file, not a pipeline. Add the nodes that show it to this "
                            "pipeline, or start a new pipeline with them?")
@@ -305,9 +305,12 @@ void MainWindow::openChosenFile(const QString& path) {
         box.button(QMessageBox::No)->setText(tr("New pipeline"));
         box.setDefaultButton(QMessageBox::Yes);
         const int answer = box.exec();
-        if (answer == QMessageBox::Cancel || (answer == QMessageBox::No && !maybeSave())) return;
+        if (answer == QMessageBox::Cancel) return;
+        // Which node first: cancelling that question must not have replaced the pipeline.
+        const std::optional<DataFileReader> reader = m_view->chooseReader(path);
+        if (!reader || (answer == QMessageBox::No && !maybeSave())) return;
         if (answer == QMessageBox::No) startNewPipeline();
-        m_view->addDataFiles({path}, m_view->placementPoint());  // selected, so shown
+        m_view->addDataFile(path, *reader, m_view->placementPoint());  // selected, so shown
         return;
     }
     if (!maybeSave()) return;

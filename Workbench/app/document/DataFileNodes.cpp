@@ -1,6 +1,7 @@
 #include "document/DataFileNodes.h"
 
 #include <algorithm>
+#include <map>
 #include <memory>
 
 #include "gratin/engine/core/Node.h"
@@ -9,29 +10,19 @@
 namespace gratin::workbench {
 namespace {
 
-/** @p text with the five XML special characters escaped, for an attribute value. */
+/** @p text escaped for an XML attribute value: the five special characters, and tab and line
+ *  ends, which the parser would make spaces. */
 std::string xmlEscaped(const std::string& text) {
+    static const std::map<char, const char*> kEntities = {
+        {'&', "&amp;"},   {'<', "&lt;"},  {'>', "&gt;"},   {'"', "&quot;"},
+        {'\'', "&apos;"}, {'\t', "&#9;"}, {'\n', "&#10;"}, {'\r', "&#13;"}};
     std::string out;
     for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&apos;";
-                break;
-            default:
-                out += c;
-        }
+        const auto entity = kEntities.find(c);
+        if (entity == kEntities.end())
+            out += c;
+        else
+            out += entity->second;
     }
     return out;
 }
@@ -41,8 +32,15 @@ std::string xmlEscaped(const std::string& text) {
 std::vector<DataFileReader> readersOf(const NodeRegistry& registry, const std::string& path) {
     const std::string dotted = lowercaseExtension(path);
     const std::string ext = dotted.empty() ? "" : dotted.substr(1);
+    // "gz" stands for ".nii.gz" in the volume readers' list, not for any gzipped file.
+    if (ext == "gz" && lowercaseExtension(path.substr(0, path.size() - 3)) != ".nii") return {};
+    // Built-in types first: a plugin or node-file type whose id sorts before them must not
+    // take their files.
+    std::vector<const NodeHandle*> handles = registry.handles();
+    std::stable_partition(handles.begin(), handles.end(),
+                          [](const NodeHandle* h) { return h->info().library.empty(); });
     std::vector<DataFileReader> found;
-    for (const NodeHandle* handle : registry.handles()) {
+    for (const NodeHandle* handle : handles) {
         const NodeTypeInfo& info = handle->info();
         if (registry.findLatest(info.id) != handle) continue;  // one version of each type
         std::unique_ptr<Node> node;

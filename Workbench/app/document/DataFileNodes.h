@@ -20,8 +20,10 @@ struct DataFileReader {
 /**
  * @brief The node types of @p registry that read @p path, found from their declared file
  *        settings (read mode, the file's extension among theirs; ".nii.gz" as one), one per
- *        file kind: a new reader costs a declaration, not workbench code. Several for an
- *        extension two kinds share (.vtk: mesh or volume; .tif: image or terrain).
+ *        file kind, built-in types first: a new reader costs a declaration, not workbench code.
+ *        Several for an extension two kinds share (.vtk: mesh or volume; .tif: image or
+ *        terrain). Each type is made once to read its settings: call with the engine's context
+ *        current.
  */
 std::vector<DataFileReader> readersOf(const NodeRegistry& registry, const std::string& path);
 

@@ -362,6 +362,11 @@ QStringList Document::paste(const std::string& pasted, QPointF offset) {
     return names;
 }
 
+std::vector<DataFileReader> Document::readersOf(const QString& path) {
+    m_gpu.makeCurrent();
+    return workbench::readersOf(*m_registry, path.toStdString());
+}
+
 QStringList Document::addDataFile(const QString& path, const DataFileReader& reader,
                                   QPointF position) {
     const QFileInfo info(path);

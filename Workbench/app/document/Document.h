@@ -110,6 +110,8 @@ public:
      *        names added, the node that shows the data last.
      */
     QStringList addDataFile(const QString& path, const DataFileReader& reader, QPointF position);
+    /** @brief readersOf() @p path in this document's registry, with its context current. */
+    std::vector<DataFileReader> readersOf(const QString& path);
     /**
      * @brief Copies of top-level node @p name, one for each of @p values of its parameter
      *        @p parameter (a value's components separated by spaces), fed by the same inputs and

@@ -245,33 +245,43 @@ void GraphView::dragMoveEvent(QDragMoveEvent* event) {
         event->acceptProposedAction();
 }
 
+std::optional<DataFileReader> GraphView::chooseReader(const QString& path) {
+    const QString name = QFileInfo(path).fileName();
+    const std::vector<DataFileReader> readers = m_doc.readersOf(path);
+    if (readers.empty()) {
+        emit message(tr("no node reads %1 (not an image, mesh, volume or terrain file)").arg(name));
+        return std::nullopt;
+    }
+    if (readers.size() == 1) return readers.front();
+    QStringList labels;
+    for (const DataFileReader& r : readers) labels << QString::fromStdString(r.label);
+    bool ok = false;
+    const QString chosen =
+        QInputDialog::getItem(this, tr("Open %1").arg(name),
+                              tr("Which kind of data is %1?").arg(name), labels, 0, false, &ok);
+    if (!ok) return std::nullopt;
+    return readers[std::size_t(labels.indexOf(chosen))];
+}
+
+QStringList GraphView::addDataFile(const QString& path, const DataFileReader& reader, QPointF at) {
+    try {
+        const QStringList added = m_doc.addDataFile(path, reader, at);
+        m_scene.selectNodes(added);
+        return added;
+    } catch (const std::exception& e) {
+        emit message(tr("cannot add %1: %2").arg(QFileInfo(path).fileName(), e.what()));
+        return {};
+    }
+}
+
 QStringList GraphView::addDataFiles(const QStringList& paths, QPointF at) {
     QStringList added;
     for (const QString& path : paths) {
-        const std::vector<DataFileReader> readers = readersOf(m_doc.registry(), path.toStdString());
-        if (readers.empty()) {
-            emit message(tr("no node reads %1 (not an image, mesh, volume or terrain file)")
-                             .arg(QFileInfo(path).fileName()));
-            continue;
-        }
-        const DataFileReader* reader = &readers.front();
-        if (readers.size() > 1) {
-            QStringList labels;
-            for (const DataFileReader& r : readers) labels << QString::fromStdString(r.label);
-            bool ok = false;
-            const QString chosen = QInputDialog::getItem(
-                this, tr("Open %1").arg(QFileInfo(path).fileName()),
-                tr("Which kind of data is %1?").arg(QFileInfo(path).fileName()), labels, 0, false,
-                &ok);
-            if (!ok) continue;
-            reader = &readers[std::size_t(labels.indexOf(chosen))];
-        }
-        try {
-            added << m_doc.addDataFile(path, *reader, at);
-            at += QPointF(0.0, 140.0);
-        } catch (const Error& e) {
-            emit message(QString::fromUtf8(e.what()));
-        }
+        const std::optional<DataFileReader> reader = chooseReader(path);
+        if (!reader) continue;
+        const QStringList nodes = addDataFile(path, *reader, at);
+        if (!nodes.isEmpty()) at += QPointF(0.0, 140.0);
+        added << nodes;
     }
     if (!added.isEmpty()) m_scene.selectNodes(added);
     return added;
@@ -279,8 +289,12 @@ QStringList GraphView::addDataFiles(const QStringList& paths, QPointF at) {
 
 void GraphView::dropEvent(QDropEvent* event) {
     if (const QStringList files = localFiles(*event->mimeData()); !files.isEmpty()) {
-        if (!addDataFiles(files, mapToScene(event->position().toPoint())).isEmpty())
-            event->acceptProposedAction();
+        // Copied, never moved; the nodes are added once the drag is over, so that a question
+        // (which kind of data?) does not run inside the drop.
+        event->setDropAction(Qt::CopyAction);
+        event->accept();
+        const QPointF at = mapToScene(event->position().toPoint());
+        QTimer::singleShot(0, this, [this, files, at] { addDataFiles(files, at); });
         return;
     }
     const QStringList parts = QString::fromUtf8(event->mimeData()->data(kNodeTypeMime)).split('\n');

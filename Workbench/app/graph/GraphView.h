@@ -2,6 +2,9 @@
 
 #include <QGraphicsView>
 #include <QTimer>
+#include <optional>
+
+#include "document/DataFileNodes.h"
 
 class QGraphicsPathItem;
 class QLabel;
@@ -44,6 +47,12 @@ public:
      *        message(). Returns the names added.
      */
     QStringList addDataFiles(const QStringList& paths, QPointF at);
+    /** @brief The node type that reads @p path: the only one, or the one the user chooses
+     *         (a dialog); nullopt when none reads it (reported) or the user cancels. */
+    std::optional<DataFileReader> chooseReader(const QString& path);
+    /** @brief Adds the nodes that show @p path, read by @p reader, at @p at and selects them;
+     *         an error is reported through message(). */
+    QStringList addDataFile(const QString& path, const DataFileReader& reader, QPointF at);
 
 signals:
     void message(const QString& text);
