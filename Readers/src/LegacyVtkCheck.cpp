@@ -147,6 +147,31 @@ std::string upper(std::string word) {
     return word;
 }
 
+/** The section keyword @p word stands for, as VTK reads it: any case, and any word that starts
+ *  with the keyword ("FIELDPOINTS" is a FIELD to vtkPolyDataReader; found by fuzzing). */
+std::string keyword(const std::string& word) {
+    static const char* const kKeywords[] = {"TEXTURE_COORDINATES",
+                                            "TRIANGLE_STRIPS",
+                                            "COLOR_SCALARS",
+                                            "LOOKUP_TABLE",
+                                            "POINT_DATA",
+                                            "CELL_DATA",
+                                            "POLYGONS",
+                                            "VERTICES",
+                                            "METADATA",
+                                            "SCALARS",
+                                            "VECTORS",
+                                            "NORMALS",
+                                            "TENSORS",
+                                            "POINTS",
+                                            "LINES",
+                                            "FIELD"};
+    const std::string up = upper(word);
+    for (const char* k : kKeywords)
+        if (up.rfind(k, 0) == 0) return k;
+    return up;
+}
+
 }  // namespace
 
 void checkLegacyVtk(const std::string& path) {
@@ -181,7 +206,7 @@ void checkLegacyVtk(const std::string& path) {
     while (!w.atEnd()) {
         const std::vector<std::string> header = w.line();
         if (header.empty()) continue;
-        const std::string key = upper(header[0]);
+        const std::string key = keyword(header[0]);
         if (key == "POINTS") {
             points = std::int64_t(number(w, header, 1));
             w.values(number(w, header, 1) * 3, header.size() > 2 ? header[2] : "float", binary,
@@ -260,7 +285,8 @@ void checkLegacyVtk(const std::string& path) {
             // INFORMATION blocks, up to a blank line: VTK's own, not checked.
             while (!w.atEnd()) {
                 const std::vector<std::string> meta = w.line();
-                if (meta.empty() || upper(meta[0]) == "POINT_DATA" || upper(meta[0]) == "CELL_DATA")
+                if (meta.empty() || keyword(meta[0]) == "POINT_DATA" ||
+                    keyword(meta[0]) == "CELL_DATA")
                     break;
             }
             return;

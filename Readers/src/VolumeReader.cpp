@@ -215,8 +215,15 @@ VolumeData readVolume(const std::string& path, const std::string& arrayName) {
     } catch (const Error& e) {
         fail(path, e.message());
     }
-    if (auto* nifti = vtkNIFTIImageReader::SafeDownCast(reader))
+    if (auto* nifti = vtkNIFTIImageReader::SafeDownCast(reader)) {
         applyNiftiPlacement(*nifti, volume);
+        // A qform or sform that is not a placement (found by fuzzing: a singular one).
+        try {
+            checkVolume(volume);
+        } catch (const Error& e) {
+            fail(path, "its NIfTI qform/sform does not place the volume: " + e.message());
+        }
+    }
     return volume;
 }
 

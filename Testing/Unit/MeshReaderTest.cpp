@@ -322,6 +322,10 @@ TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
                                          << "POINTS 6148914691236517206 float\n"
                                             "0 0 0 1 0 0\n";
     expectError((dir.path / "huge.vtk").string(), "the count 6148914691236517206 is too large");
+    // VTK takes a word that starts with a keyword for the keyword: a FIELD here (its crash
+    // found by fuzzing).
+    std::ofstream(dir.path / "prefix.vtk") << head << "FIELDPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+    expectError((dir.path / "prefix.vtk").string(), "FIELDPOINTS");
 }
 
 /** A compressed array's header declares its blocks: vtkXMLDataParser allocates what it says
