@@ -216,6 +216,28 @@ void checkVtkXml(const std::string& path) {
             if (start > 0 && std::uint64_t(start) <= file.size())
                 appended = std::string_view(file).substr(std::size_t(start));
         }
+    // An image's pieces lie inside its whole extent: VTK reads the part of one that is, fails
+    // on the rest and leaks the arrays it made (found by fuzzing).
+    for (int i = 0; i < root->GetNumberOfNestedElements(); ++i) {
+        vtkXMLDataElement* image = root->GetNestedElement(i);
+        int whole[6];
+        if (std::string_view(image->GetName() ? image->GetName() : "") != "ImageData" ||
+            image->GetVectorAttribute("WholeExtent", 6, whole) != 6)
+            continue;
+        for (int j = 0; j < image->GetNumberOfNestedElements(); ++j) {
+            vtkXMLDataElement* piece = image->GetNestedElement(j);
+            int extent[6];
+            if (piece->GetVectorAttribute("Extent", 6, extent) != 6) continue;
+            for (int axis = 0; axis < 3; ++axis)
+                if (extent[2 * axis] < whole[2 * axis] ||
+                    extent[2 * axis + 1] > whole[2 * axis + 1])
+                    throw Error("Piece " + std::to_string(j + 1) + ": its Extent '" +
+                                    std::string(attribute(*piece, "Extent")) +
+                                    "' is not inside the WholeExtent '" +
+                                    std::string(attribute(*image, "WholeExtent")) + "'",
+                                ErrorContext{.file = path});
+        }
+    }
     std::vector<vtkXMLDataElement*> arrays;
     collectArrays(*root, arrays);
     // Lines counted once, forward: the arrays come in the file's order.

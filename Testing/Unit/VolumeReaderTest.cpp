@@ -623,6 +623,12 @@ TEST(VolumeReader, VtiBlockHeadersPastTheirDataAreErrorsNamingTheArray) {
                    std::string("\xff\xff\xff\x7f", 4));
     write(dir.path / "spaced.vti", spaced);
     expectError(dir.path / "spaced.vti", "compressed blocks, but");
+    // A piece outside the whole extent: VTK reads part of it and leaks (found by fuzzing).
+    std::string outside = text;
+    outside.replace(outside.find("WholeExtent=\"0 23 0 23 0 23\""), 29,
+                    "WholeExtent=\"0 23 0 23 0 0\" ");
+    write(dir.path / "outside.vti", outside);
+    expectError(dir.path / "outside.vti", "is not inside the WholeExtent '0 23 0 23 0 0'");
 }
 
 /** Inline base64 in one stream, as a hand-written file may hold it (no white space, the byte
