@@ -74,10 +74,8 @@ void ImageSaverNode::apply() {
     const std::string path = resolvedFile(graph() ? graph()->frame() : 0);
     checkWriteAllowed(*this, path);
     // PNG and EXR carry how to make the image again (Provenance.h); a GeoTIFF does not.
-    const std::string ext = lowercaseExtension(path);
-    const ImageText provenance = ext == ".png" || ext == ".exr"
-                                     ? provenanceOfSaver(*this, &m_inputHashes).toText()
-                                     : ImageText{};
+    const ImageText provenance =
+        holdsProvenance(path) ? provenanceOfSaver(*this, &m_inputHashes).toText() : ImageText{};
     writeOutputFile(path, {ImageLayer{"", gl::readbackImage(*input)}}, inputMetadata(0),
                     m_tiffSamples, provenance);
     m_lastWritten = path;

@@ -228,9 +228,8 @@ void Pipeline::writeImage(const std::string& file, const std::string& name,
     const Node& target = node(name);
     const int index = portIndex(target, port, target.outputNames(), "output");
     const CallScope scope(*this);
-    const std::string ext = lowercaseExtension(file);
     const ImageText provenance =
-        ext == ".png" || ext == ".exr"
+        nodes::holdsProvenance(file)
             ? nodes::provenanceOfOutput(target, index, &m_inputHashes).toText()
             : ImageText{};
     nodes::writeOutputFile(file, {ImageLayer{"", image}}, target.outputMetadata(index),

@@ -143,6 +143,11 @@ std::vector<Provenance::Input> recordInputs(const Graph& graph,
     return inputs;
 }
 
+bool holdsProvenance(const std::string& path) {
+    const std::string ext = lowercaseExtension(path);
+    return ext == ".png" || ext == ".exr";
+}
+
 std::string nodePath(const Node& node) {
     std::string path = node.name();
     for (const Graph* g = node.graph(); g && g->group(); g = g->group()->graph())

@@ -69,11 +69,6 @@ void writeNodeImage(const Node& node, const std::string& path, int port,
     nodes::writeOutputFile(path, layers, node.outputMetadata(port), samples, provenance);
 }
 
-bool isImagePath(const std::string& path) {
-    const std::string ext = lowercaseExtension(path);
-    return ext == ".png" || ext == ".exr";
-}
-
 /** The provenance an image carries; an error naming the image when it has none. */
 nodes::Provenance provenanceOf(const std::string& image) {
     auto provenance = nodes::Provenance::fromText(readImageText(image));
@@ -131,7 +126,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
         const std::string pipelinePath = args.positionals().front();
         // An image written by gratin render stands for its pipeline and how it was rendered.
         const std::optional<nodes::Provenance> from =
-            isImagePath(pipelinePath) ? std::optional(provenanceOf(pipelinePath)) : std::nullopt;
+            nodes::holdsProvenance(pipelinePath) ? std::optional(provenanceOf(pipelinePath))
+                                                 : std::nullopt;
         const bool sequence = args.has("--frames");
         const std::string stem = std::filesystem::path(pipelinePath).stem().string();
         const std::string defaultOutput =
@@ -243,8 +239,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                     "--port chooses the output of a PNG or video; an EXR holds every output as a "
                     "layer");
             std::optional<std::string> portName = args.value("--port");
-            if (!portName && from && !from->port.empty() && (ext != ".exr" || onePort))
-                portName = from->port;
+            if (!portName && onePort) portName = from->port;
             if (portName) {
                 port = target.outputIndex(*portName);
                 if (port < 0)

@@ -70,6 +70,9 @@ Provenance provenanceOfOutput(const Node& node, int port,
  */
 Provenance provenanceOfSaver(const Node& saver, std::map<std::string, std::string>* hashes);
 
+/** @brief Whether an image file of @p path's kind carries provenance: PNG and EXR do. */
+bool holdsProvenance(const std::string& path);
+
 /** @brief The path of @p node from the top graph: "group/inner/node". */
 std::string nodePath(const Node& node);
 
