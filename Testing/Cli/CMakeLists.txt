@@ -397,7 +397,7 @@ gratin_cli_test(render-set-animated-parameter 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/flame.gratin
         -DBASELINE=${baselines}/flame-frame40.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/flame-dark.png
         -DTHRESHOLD=0.005 "-DARGS=--frame%%40%%--set%%flame.intensity=0.2" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
-    STDERR "replaces its keyframes.*differs from")
+    STDERR "replaces its keyframes.*differs[ \n]+from")
 gratin_regression_test(figure8-histogram ${pipelines}/figure8-histogram.gratin ${baselines}/figure8-histogram.png)
 gratin_regression_test(deferred-shading ${pipelines}/deferred-shading.gratin ${baselines}/deferred-shading.png)
 gratin_regression_test(figure1-curvature ${pipelines}/figure1-curvature.gratin ${baselines}/figure1-curvature.png)
