@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -40,13 +41,17 @@ public:
         skipSpace();
         return m_at >= m_bytes.size();
     }
-    /** The rest of the current line, as words (a section's header). */
-    std::vector<std::string> line() {
+    /** The rest of the current line, as it is. */
+    std::string text() {
         skipSpace();
         std::string text;
         while (m_at < m_bytes.size() && m_bytes[m_at] != '\n') text += m_bytes[m_at++];
         if (m_at < m_bytes.size()) ++m_at;  // the newline; binary data starts right after it
-        std::istringstream in(text);
+        return text;
+    }
+    /** The rest of the current line, as words (a section's header). */
+    std::vector<std::string> line() {
+        std::istringstream in(text());
         std::vector<std::string> words;
         for (std::string w; in >> w;) words.push_back(w);
         return words;
@@ -103,15 +108,6 @@ public:
             if (out.size() != count) fail(what + ": values that are not integers");
         }
         return out;
-    }
-
-    /** The next word, without moving past it. */
-    std::string peekWord() {
-        skipSpace();
-        std::size_t end = m_at;
-        while (end < m_bytes.size() && !std::isspace(static_cast<unsigned char>(m_bytes[end])))
-            ++end;
-        return std::string(m_bytes.data() + m_at, end - m_at);
     }
 
 private:
@@ -178,9 +174,14 @@ void checkLegacyVtk(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::vector<char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     Walker w(path, std::move(bytes));
-    const std::vector<std::string> version = w.line();
-    if (version.size() < 2 || version[0] != "#" || version[1] != "vtk")
-        w.fail("no '# vtk DataFile' line");
+    // The version decides how cells are laid out, as VTK reads it: the line as a C string, and
+    // 0 when no "major.minor" follows (a 5.1 layout under an unreadable version crashed VTK).
+    const std::string first = w.text();
+    const std::string prefix = "# vtk DataFile Version";
+    if (first.rfind(prefix, 0) != 0) w.fail("no '# vtk DataFile Version' line");
+    int major = 0, minor = 0;
+    if (std::sscanf(first.c_str() + prefix.size(), "%d.%d", &major, &minor) != 2) major = 0;
+    const bool offsetsLayout = major >= 5;
     w.line();  // the title
     const std::vector<std::string> mode = w.line();
     if (mode.empty() || (upper(mode[0]) != "ASCII" && upper(mode[0]) != "BINARY"))
@@ -214,7 +215,7 @@ void checkLegacyVtk(const std::string& path) {
         } else if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
                    key == "TRIANGLE_STRIPS") {
             const std::uint64_t first = number(w, header, 1), second = number(w, header, 2);
-            if (w.peekWord() == "OFFSETS") {  // the 5.1 layout: offsets, then connectivity
+            if (offsetsLayout) {  // from 5.1 on: offsets, then connectivity
                 std::vector<std::int64_t> parts[2];
                 for (int part = 0; part < 2; ++part) {
                     const std::string name = part == 0 ? "OFFSETS" : "CONNECTIVITY";

@@ -326,6 +326,27 @@ TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
     // found by fuzzing).
     std::ofstream(dir.path / "prefix.vtk") << head << "FIELDPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
     expectError((dir.path / "prefix.vtk").string(), "FIELDPOINTS");
+    // VTK lays cells out by the version: offsets from 5 on, the old counts before, and when the
+    // version cannot be read (a 5.1 layout under an unreadable version crashed VTK; fuzzing).
+    const std::string cells51 =
+        "ascii\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+        "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 3\n"
+        "CONNECTIVITY vtktypeint64\n0 1 2\n";
+    std::ofstream(dir.path / "v51.vtk") << "# vtk DataFile Version 5.1\nt\n" << cells51;
+    EXPECT_EQ(readers::readMesh((dir.path / "v51.vtk").string()).indices.size(), 3u);
+    std::ofstream(dir.path / "unversioned.vtk", std::ios::binary)
+        << "# vtk DataFile Version " << std::string(3, '\0')
+        << "\xff"
+           "5.1\nt\n"
+        << cells51;
+    expectError((dir.path / "unversioned.vtk").string(), "POLYGONS declares 3 values, 0 found");
+    std::ofstream(dir.path / "old.vtk") << head << "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                                        << "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 3\n";
+    expectError((dir.path / "old.vtk").string(), "POLYGONS declares 3 values, 0 found");
+    std::ofstream(dir.path / "new.vtk") << "# vtk DataFile Version 5.1\nt\nascii\n"
+                                        << "DATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                                        << "POLYGONS 1 4\n3 0 1 2\n";
+    expectError((dir.path / "new.vtk").string(), "POLYGONS: OFFSETS expected");
 }
 
 /** A compressed array's header declares its blocks: vtkXMLDataParser allocates what it says
