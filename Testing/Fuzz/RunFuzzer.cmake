@@ -5,8 +5,8 @@
 #      finds is kept in the findings folder and reported; it fails the test only with
 #      GRATIN_FUZZ_STRICT=1 (the long runs), since a commit's CI must not depend on what a few
 #      random seconds find in third-party readers (Documentation/reliability.md, "Runs").
-# Each run appends to RUNS (a tab-separated log: date, target, seconds, executions, coverage,
-# features, corpus files, status).
+# Each run appends to RUNS (a tab-separated log: date, target, seconds fuzzed (fewer than asked
+# when a finding stops it), executions, coverage, features, corpus files, status).
 #   FUZZER (program), TARGET (its name), CORPUS, SEEDS (folders), RUNS (log file), OPTIONS (list)
 string(REPLACE "@@" ";" options "${OPTIONS}")
 execute_process(COMMAND ${FUZZER} -runs=0 ${options} ${CORPUS} ${SEEDS}
@@ -22,8 +22,11 @@ if(DEFINED ENV{GRATIN_FUZZ_SECONDS})
     set(seconds $ENV{GRATIN_FUZZ_SECONDS})
     list(REMOVE_ITEM options -seed=1)
 endif()
+string(TIMESTAMP started "%s")
 execute_process(COMMAND ${FUZZER} -max_total_time=${seconds} ${options} ${CORPUS} ${SEEDS}
                 RESULT_VARIABLE status ERROR_VARIABLE log OUTPUT_VARIABLE out)
+string(TIMESTAMP ended "%s")
+math(EXPR fuzzed "${ended} - ${started}")
 string(REGEX MATCH "stat::number_of_executed_units: *([0-9]+)" ignored "${log}")
 set(executions "${CMAKE_MATCH_1}")
 string(REGEX MATCHALL "cov: [0-9]+ ft: [0-9]+" progress "${log}")
@@ -35,7 +38,7 @@ string(REGEX MATCH "cov: ([0-9]+) ft: ([0-9]+)" ignored "${last}")
 file(GLOB corpus_files ${CORPUS}/*)
 list(LENGTH corpus_files corpus_size)
 string(TIMESTAMP now "%Y-%m-%d %H:%M")
-file(APPEND ${RUNS} "${now}\t${TARGET}\t${seconds}\t${executions}\t${CMAKE_MATCH_1}\t${CMAKE_MATCH_2}\t${corpus_size}\t${status}\n")
+file(APPEND ${RUNS} "${now}\t${TARGET}\t${fuzzed}\t${executions}\t${CMAKE_MATCH_1}\t${CMAKE_MATCH_2}\t${corpus_size}\t${status}\n")
 if(NOT status EQUAL 0)
     string(LENGTH "${log}" length)
     math(EXPR start "${length} - 6000")
@@ -49,4 +52,4 @@ if(NOT status EQUAL 0)
     message(WARNING "${TARGET}: fuzzing found a new input (kept in the findings folder; fix it "
                     "and keep it in Testing/Data/Bad/Fuzz/${TARGET}/):\n${tail}")
 endif()
-message(STATUS "${TARGET}: ${executions} executions in ${seconds} s, cov ${CMAKE_MATCH_1}, ${corpus_size} corpus files")
+message(STATUS "${TARGET}: ${executions} executions in ${fuzzed} s, cov ${CMAKE_MATCH_1}, ${corpus_size} corpus files")
