@@ -53,6 +53,7 @@ add_library(gratin-workbench-ui STATIC
     app/graph/GraphScene.cpp
     app/graph/GraphView.cpp
     app/graph/NodeLibraryPanel.cpp
+    app/graph/NodeTypeSearch.cpp
     app/viewer/ComparisonPanel.cpp
     app/viewer/TextureDrawer.cpp
     app/viewer/ViewControls.cpp

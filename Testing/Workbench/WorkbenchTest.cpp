@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
+#include <QCompleter>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -1064,11 +1065,16 @@ private slots:
         w->library().setFilter("blur");
         QVERIFY(!w->library().itemOf("gratin.filter.gaussian-blur", 1)->isHidden());
         QVERIFY(w->library().itemOf("gratin.generic.image", 1)->isHidden());
+        // Words in any order, each starting a word of the type ("generic im": Generic/Image).
+        w->library().setFilter("im generic");
+        QVERIFY(!w->library().itemOf("gratin.generic.image", 1)->isHidden());
+        QVERIFY(w->library().itemOf("gratin.filter.gaussian-blur", 1)->isHidden());
         w->library().setFilter("");
         QVERIFY(!w->library().itemOf("gratin.generic.image", 1)->isHidden());
 
-        w->graphView().showQuickAdd();
-        auto* box = w->graphView().findChild<QLineEdit*>("quickAdd");
+        GraphView& view = w->graphView();
+        view.showQuickAdd();
+        auto* box = view.findChild<QLineEdit*>("quickAdd");
         QVERIFY(box);
         box->setText("Generic/Ping-pong");
         emit box->returnPressed();
@@ -1076,6 +1082,32 @@ private slots:
         QCOMPARE(int(w->document().graph().nodeCount()), 1);
         QCOMPARE(w->document().graph().node(w->document().graph().nodeIds().front()).typeInfo().id,
                  std::string("gratin.generic.pingpong"));
+
+        // Opened with the cursor in the view's corner: the box, and the node it adds, stay
+        // inside the view. The suggestion clicked is the node added.
+        QCursor::setPos(
+            view.viewport()->mapToGlobal(view.viewport()->rect().bottomRight() - QPoint(3, 3)));
+        view.showQuickAdd();
+        box = view.findChild<QLineEdit*>("quickAdd");
+        QVERIFY(box);
+        QVERIFY(view.viewport()->rect().contains(box->geometry()));
+        QTest::keyClicks(box, "generic im");
+        QAbstractItemView* popup = box->completer()->popup();
+        QTRY_VERIFY(popup->isVisible());
+        const QModelIndex first = popup->model()->index(0, 0);
+        QCOMPARE(first.data().toString(), QString("Generic/Image"));
+        QTest::mouseClick(popup->viewport(), Qt::LeftButton, {}, popup->visualRect(first).center());
+        settle();
+        QCOMPARE(int(w->document().graph().nodeCount()), 2);
+        const QStringList added = w->scene().selectedNodes();
+        QCOMPARE(added.size(), 1);
+        QCOMPARE(w->document().graph().findNode(added.front().toStdString())->typeInfo().id,
+                 std::string("gratin.generic.image"));
+        const QRectF visible = view.mapToScene(view.viewport()->rect()).boundingRect();
+        QVERIFY2(
+            visible.contains(
+                w->scene().nodeItem(added.front())->sceneBoundingRect().adjusted(2, 2, -2, -2)),
+            "the node added is out of sight");
 
         // A type dragged from the library and dropped on the pipeline.
         QMimeData mime;
@@ -1087,7 +1119,7 @@ private slots:
         QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(w->graphView().viewport(), &drop);
         settle();
-        QCOMPARE(int(w->document().graph().nodeCount()), 2);
+        QCOMPARE(int(w->document().graph().nodeCount()), 3);
         QCOMPARE(w->scene().selectedNodes().size(), 1);
         w->document().undoStack().setClean();
     }

@@ -1,5 +1,6 @@
 #include "graph/GraphView.h"
 
+#include <QAbstractItemView>
 #include <QCompleter>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -12,10 +13,12 @@
 #include <QStringListModel>
 #include <QTimer>
 #include <QUrl>
+#include <algorithm>
 
 #include "document/Document.h"
 #include "graph/GraphItems.h"
 #include "graph/GraphScene.h"
+#include "graph/NodeTypeSearch.h"
 #include "gratin/engine/core/Error.h"
 
 namespace gratin::workbench {
@@ -44,9 +47,18 @@ PortItem* GraphView::portAt(QPoint viewPosition) const {
 }
 
 QPointF GraphView::placementPoint() const {
+    const QRect view = viewport()->rect();
     const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
-    if (viewport()->rect().contains(cursor)) return mapToScene(cursor);
-    return mapToScene(viewport()->rect().center());
+    QPointF at = mapToScene(view.contains(cursor) ? cursor : view.center());
+    // A node hangs right and down from where it is put: keep all of it (as tall as a node
+    // with a thumbnail and a few ports) in sight.
+    const QRectF visible = mapToScene(view).boundingRect();
+    const QSizeF node(NodeItem::kWidth + 4, 200);
+    at.setX(std::clamp(at.x(), visible.left(),
+                       std::max(visible.left(), visible.right() - node.width())));
+    at.setY(std::clamp(at.y(), visible.top(),
+                       std::max(visible.top(), visible.bottom() - node.height())));
+    return at;
 }
 
 void GraphView::showRefusal(const QString& reason, QPointF at) {
@@ -185,6 +197,7 @@ void GraphView::frameAll() {
 }
 
 void GraphView::showQuickAdd() {
+    delete findChild<QLineEdit*>("quickAdd");  // one box at a time (a finished one goes later)
     const QPointF at = placementPoint();
     QStringList types;
     QHash<QString, std::pair<std::string, int>> byLabel;
@@ -200,27 +213,52 @@ void GraphView::showQuickAdd() {
     auto* box = new QLineEdit(this);
     box->setObjectName("quickAdd");
     box->setPlaceholderText(tr("add node: type to search"));
-    auto* completer = new QCompleter(types, box);
-    completer->setCaseSensitivity(Qt::CaseInsensitive);
-    completer->setFilterMode(Qt::MatchContains);
+    // The matches are ours (words, any order: "generic im" finds Generic/Image), so the
+    // completer shows its model as it is.
+    auto* matches = new QStringListModel(box);
+    auto* completer = new QCompleter(matches, box);
+    completer->setCompletionMode(QCompleter::UnfilteredPopupCompletion);
     box->setCompleter(completer);
     box->resize(260, box->sizeHint().height());
-    box->move(mapFromScene(at));
+    // At the cursor, and all of it inside the view.
+    const QPoint corner = mapFromScene(at);
+    box->move(std::clamp(corner.x(), 0, std::max(0, viewport()->width() - box->width())),
+              std::clamp(corner.y(), 0, std::max(0, viewport()->height() - box->height())));
     box->show();
     box->setFocus();
-    connect(box, &QLineEdit::returnPressed, this, [this, box, byLabel, at] {
-        const auto it = byLabel.find(box->text());
+    connect(box, &QLineEdit::textEdited, this, [types, matches, completer](const QString& text) {
+        matches->setStringList(bestNodeTypeMatches(text, types));
+        if (matches->rowCount() > 0) completer->complete();
+    });
+    // Return and a suggestion clicked or chosen both add, once: the best match unless the
+    // text names a type.
+    auto add = [this, box, byLabel, types, at](const QString& text) {
+        if (box->property("added").toBool()) return;
+        box->setProperty("added", true);
+        auto it = byLabel.find(text);
+        if (it == byLabel.end()) {
+            const QStringList best = bestNodeTypeMatches(text, types);
+            if (!best.isEmpty()) it = byLabel.find(best.front());
+        }
         if (it != byLabel.end()) {
             try {
                 m_scene.selectNodes({m_doc.addNode(it->first, it->second, at)});
             } catch (const Error& e) {
                 emit message(QString::fromUtf8(e.what()));
             }
+        } else if (!text.trimmed().isEmpty()) {
+            emit message(tr("no node type matches '%1'").arg(text));
         }
         box->deleteLater();
         setFocus();
+    };
+    connect(completer, qOverload<const QString&>(&QCompleter::activated), box, add);
+    connect(box, &QLineEdit::returnPressed, box, [box, add] { add(box->text()); });
+    // Leaving the box (Escape, a click elsewhere) adds nothing; choosing from the popup takes
+    // the focus only for a moment.
+    connect(box, &QLineEdit::editingFinished, box, [box, completer] {
+        if (!completer->popup()->isVisible()) box->deleteLater();
     });
-    connect(box, &QLineEdit::editingFinished, box, &QObject::deleteLater);
 }
 
 namespace {

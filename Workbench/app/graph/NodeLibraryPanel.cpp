@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "graph/GraphView.h"
+#include "graph/NodeTypeSearch.h"
 #include "gratin/engine/core/NodeRegistry.h"
 
 namespace gratin::workbench {
@@ -124,8 +125,7 @@ void NodeLibraryPanel::setFilter(const QString& text) {
             item->text(0) + " " + item->data(0, kIdRole).toString() + " " + item->toolTip(0);
         QString path;
         for (QTreeWidgetItem* p = item->parent(); p; p = p->parent()) path += p->text(0) + " ";
-        item->setHidden(!text.isEmpty() &&
-                        !(haystack + " " + path).contains(text, Qt::CaseInsensitive));
+        item->setHidden(nodeTypeMatch(text, haystack + " " + path) < 0);
     }
     std::function<bool(QTreeWidgetItem*)> anyVisible = [&](QTreeWidgetItem* folder) {
         bool visible = false;
