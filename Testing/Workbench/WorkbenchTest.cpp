@@ -599,6 +599,17 @@ private slots:
         compare.setMode(ComparisonPanel::Mode::Wipe);
         settle();
         ViewerWidget* wipe = compare.views().front();
+        // The probe reads what is under the cursor: A left of the line, B right of it.
+        wipe->setWipePosition(0.5);
+        for (const auto& [x, node] :
+             {std::pair{wipe->width() * 3 / 4, "img2"}, std::pair{wipe->width() / 4, "img1"}}) {
+            QTest::mouseMove(wipe, QPoint(x, wipe->height() / 2));
+            QTRY_VERIFY(wipe->probe().has_value());
+            QCOMPARE(wipe->probe()->source.node, QString(node));
+            QCOMPARE(wipe->probe()->value, gl::readbackTexel(*w->document().texture(node, 0),
+                                                             wipe->probe()->x, wipe->probe()->y));
+            QVERIFY(compare.probeLabel()->text().startsWith(QString(node) + ":"));
+        }
         wipe->setWipePosition(1.0);
         const QImage onlyA = wipe->grabFramebuffer();
         wipe->setWipePosition(0.0);
@@ -611,6 +622,35 @@ private slots:
         const QRect inside(wipe->width() / 4, wipe->height() / 4, wipe->width() / 2,
                            wipe->height() / 2);
         QCOMPARE(onlyB.copy(inside), b.copy(inside));
+    }
+
+    void compareOpensOnTwoDifferentOutputs() {
+        auto w = window(kExamples + "statue-matcap.gratin");
+        ComparisonPanel& compare = w->comparison();
+        // Both views on the only final node: Compare takes the node viewed now and the one
+        // viewed before it.
+        for (SourceSelector* s : compare.selectors()) s->setSource({"sheet", 0});
+        w->scene().selectNodes({"matcap"});
+        settle();
+        QCOMPARE(w->viewer().selector()->source().node, QString("matcap"));
+        w->showComparison();
+        QCOMPARE(compare.selectors()[0]->source().node, QString("matcap"));
+        QCOMPARE(compare.selectors()[1]->source().node, QString("sheet"));
+        // Two different outputs chosen by the user stay.
+        compare.selectors()[1]->setSource({"clay", 0});
+        w->showComparison();
+        QCOMPARE(compare.selectors()[1]->source().node, QString("clay"));
+        // A variant of the node shown (same type, same inputs) comes first.
+        const QStringList copies =
+            w->document().addVariants("radianceScaling", "enhancement", {"4"});
+        QCOMPARE(copies.size(), 1);
+        w->scene().selectNodes({"radianceScaling"});
+        settle();
+        for (SourceSelector* s : compare.selectors()) s->setSource({"radianceScaling", 0});
+        w->showComparison();
+        QCOMPARE(compare.selectors()[0]->source().node, QString("radianceScaling"));
+        QCOMPARE(compare.selectors()[1]->source().node, copies.front());
+        w->document().undoStack().setClean();
     }
 
     void copyPasteGroupUngroupAndUndo() {

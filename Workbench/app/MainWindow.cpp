@@ -142,6 +142,9 @@ void MainWindow::createDocks() {
     splitDockWidget(m_viewerDock, parameters, Qt::Vertical);
     m_comparisonDock = dock(tr("Compare"), m_comparison, Qt::RightDockWidgetArea);
     tabifyDockWidget(m_viewerDock, m_comparisonDock);
+    connect(m_comparisonDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible) m_comparison->showDifferentOutputs(m_viewer->viewedNodes());
+    });
     QDockWidget* shaders = dock(tr("GLSL"), m_shaders, Qt::RightDockWidgetArea);
     tabifyDockWidget(parameters, shaders);
     QDockWidget* animation = dock(tr("Animation"), m_animation, Qt::BottomDockWidgetArea);
@@ -460,6 +463,7 @@ void MainWindow::offerRecovery() {
 }
 
 void MainWindow::showComparison() {
+    m_comparison->showDifferentOutputs(m_viewer->viewedNodes());
     m_comparisonDock->show();
     m_comparisonDock->raise();
 }

@@ -14,6 +14,31 @@
 
 namespace gratin::workbench {
 
+namespace {
+
+/** Another node of @p name's type fed by the same outputs: a variant of it ("" for none). */
+QString variantOf(const Graph& graph, const QString& name) {
+    std::optional<NodeId> original;
+    for (NodeId id : graph.nodeIds())
+        if (graph.node(id).name() == name.toStdString()) original = id;
+    if (!original) return {};
+    const Node& a = graph.node(*original);
+    auto sameInputs = [&](NodeId other) {
+        for (int port = 0; port < a.inputCount(); ++port)
+            if (graph.source(*original, port) != graph.source(other, port)) return false;
+        return true;
+    };
+    for (NodeId id : graph.nodeIds()) {
+        const Node& b = graph.node(id);
+        if (id != *original && b.typeInfo().id == a.typeInfo().id &&
+            b.inputCount() == a.inputCount() && b.outputCount() > 0 && sameInputs(id))
+            return QString::fromStdString(b.name());
+    }
+    return {};
+}
+
+}  // namespace
+
 ComparisonPanel::ComparisonPanel(Document& doc, QWidget* parent)
     : QWidget(parent),
       m_doc(doc),
@@ -155,6 +180,31 @@ void ComparisonPanel::rebuild() {
     updateProbeText();
 }
 
+void ComparisonPanel::showDifferentOutputs(const QStringList& viewed) {
+    QStringList shown;
+    for (SourceSelector* s : m_selectors) shown << s->source().node;
+    if (shown.size() < 2 || (shown.removeDuplicates() == 0 && !shown.contains(QString()))) return;
+    auto viewable = [this](const QString& name) {
+        const Node* node = m_doc.node(name);
+        return node && node->outputCount() > 0;
+    };
+    QString a, b;
+    for (auto it = viewed.rbegin(); it != viewed.rend() && a.isEmpty(); ++it)
+        if (viewable(*it)) a = *it;
+    if (a.isEmpty()) a = m_selectors[0]->source().node;
+    if (!viewable(a)) return;
+    b = variantOf(m_doc.graph(), a);
+    for (auto it = viewed.rbegin(); it != viewed.rend() && b.isEmpty(); ++it)
+        if (*it != a && viewable(*it)) b = *it;
+    for (NodeId id : m_doc.graph().sinks()) {
+        const QString sink = QString::fromStdString(m_doc.graph().node(id).name());
+        if (b.isEmpty() && sink != a) b = sink;
+    }
+    if (b.isEmpty()) return;  // a pipeline of one output
+    m_selectors[0]->setSource({a, 0});
+    m_selectors[1]->setSource({b, 0});
+}
+
 void ComparisonPanel::linkView(ViewerWidget* from) {
     if (m_linking) return;
     m_linking = true;
@@ -165,9 +215,12 @@ void ComparisonPanel::linkView(ViewerWidget* from) {
 
 void ComparisonPanel::updateProbeText() {
     QStringList lines;
-    for (int i = 0; i < m_views.size(); ++i)
-        lines << QString("%1: %2").arg(m_selectors[i]->source().node,
-                                       describeProbe(m_views[i]->probe()));
+    // The node each view's probe read: in a wipe, A or B by the side of the line.
+    for (int i = 0; i < m_views.size(); ++i) {
+        const std::optional<ProbeSample>& probe = m_views[i]->probe();
+        lines << QString("%1: %2").arg(probe ? probe->source.node : m_selectors[i]->source().node,
+                                       describeProbe(probe));
+    }
     m_probe->setText(lines.join("\n"));
 }
 

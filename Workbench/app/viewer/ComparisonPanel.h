@@ -33,6 +33,13 @@ public:
     QList<SourceSelector*> selectors() const { return m_selectors; }
     QSlider* wipeSlider() const { return m_wipe; }
     QLabel* probeLabel() const { return m_probe; }
+    /**
+     * @brief When the views show one output twice, shows two different ones: the last node of
+     *        @p viewed (the viewer's history, the node shown now last) and its variant (a node
+     *        of the same type fed by the same outputs), else the node viewed before it, else
+     *        another final node. Views that all differ are the user's choice, and stay.
+     */
+    void showDifferentOutputs(const QStringList& viewed);
 
 private:
     void rebuild();

@@ -63,6 +63,12 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
     // After a run: a DEM's range is known once it has been read.
     connect(&doc, &Document::evaluated, this, &ViewerPanel::adaptSettingsToData);
     connect(m_selector, &SourceSelector::sourceChanged, this, &ViewerPanel::adaptSettingsToData);
+    connect(m_selector, &SourceSelector::sourceChanged, this, [this](const OutputRef& source) {
+        if (source.isNull()) return;
+        m_viewed.removeAll(source.node);
+        m_viewed << source.node;
+        if (m_viewed.size() > 16) m_viewed.removeFirst();
+    });
     // Also between evaluations, so the rate falls to 0 when nothing runs.
     auto* status = new QTimer(this);
     connect(status, &QTimer::timeout, this, &ViewerPanel::updateStatus);

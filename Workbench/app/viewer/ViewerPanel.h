@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
 
 #include "viewer/ViewSettings.h"
@@ -29,6 +30,8 @@ public:
     QLabel* probeLabel() const { return m_probe; }
     /** @brief Shows @p node's first output, unless the view is pinned. */
     void followSelection(const QString& node);
+    /** @brief The nodes shown, each once, the one shown now last. */
+    const QStringList& viewedNodes() const { return m_viewed; }
 
 private:
     void updateStatus();
@@ -46,6 +49,7 @@ private:
     QLabel* m_probe;
     QLabel* m_status;
     ViewSettings m_chosen;  ///< the settings adaptSettingsToData() last chose
+    QStringList m_viewed;
 };
 
 }  // namespace gratin::workbench

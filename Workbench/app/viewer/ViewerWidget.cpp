@@ -35,11 +35,13 @@ void ViewerWidget::setSource(const OutputRef& source) {
 
 void ViewerWidget::setWipeSource(const OutputRef& source) {
     m_wipeSource = source;
+    updateProbe();
     update();
 }
 
 void ViewerWidget::setWipePosition(double position) {
     m_wipe = std::clamp(position, 0.0, 1.0);
+    updateProbe();  // the probe may be on the other side of the line now
     update();
 }
 
@@ -110,26 +112,37 @@ QString ViewerWidget::describeFirstHit(const nodes::VolumeNode& volume, QPointF 
         .arg(double(hit->world.z), 0, 'g', 5);
 }
 
+const OutputRef& ViewerWidget::probedSource() const {
+    if (m_wipeSource.isNull() || !m_probeTexel) return m_source;
+    const double x = width() / 2.0 + (m_probeTexel->x() - m_centre.x()) * m_zoom;
+    return x >= m_wipe * width() ? m_wipeSource : m_source;
+}
+
 void ViewerWidget::updateProbe() {
     std::optional<ProbeSample> sample;
-    const gl::Texture2D* t = m_doc.texture(m_source.node, m_source.port);
-    if (t && m_probeTexel) {
+    const gl::Texture2D* a = m_doc.texture(m_source.node, m_source.port);
+    const OutputRef& shown = probedSource();
+    const gl::Texture2D* t = m_doc.texture(shown.node, shown.port);
+    if (a && t && m_probeTexel) {
         const int level = std::clamp(m_settings.level, 0, t->levels() - 1);
         const int w = std::max(1, t->width() >> level), h = std::max(1, t->height() >> level);
-        // The texel the shader shows there: level coordinates scaled from level 0's, as
-        // textureDisplay.glsl does (not halved: odd sizes round down at each level).
-        const int x = int(std::floor(m_probeTexel->x() * w / t->width()));
-        const int y = int(std::floor(m_probeTexel->y() * h / t->height()));
-        if (m_probeTexel->x() >= 0 && m_probeTexel->y() >= 0 && x < w && y < h) {
+        // The texel the shader shows there: both outputs of a wipe at A's texture coordinates,
+        // level coordinates scaled from level 0's, as textureDisplay.glsl does (not halved:
+        // odd sizes round down at each level).
+        const double u = m_probeTexel->x() / a->width(), v = m_probeTexel->y() / a->height();
+        const int x = int(std::floor(u * w));
+        const int y = int(std::floor(v * h));
+        if (u >= 0 && v >= 0 && x < w && y < h) {
             m_doc.gpu().makeCurrent();  // the engine's context: it made the texture
             ProbeSample s;
+            s.source = shown;
             s.x = x;
             s.y = y;
             s.level = level;
             s.value = gl::readbackTexel(*t, x, y, level);
             s.display = toneMap(s.value, m_settings);
-            if (auto* volume = dynamic_cast<const nodes::VolumeNode*>(m_doc.node(m_source.node)))
-                s.volume = describeFirstHit(*volume, *m_probeTexel, t->size());
+            if (auto* volume = dynamic_cast<const nodes::VolumeNode*>(m_doc.node(shown.node)))
+                s.volume = describeFirstHit(*volume, {u * t->width(), v * t->height()}, t->size());
             sample = s;
         }
     }
@@ -170,10 +183,12 @@ void ViewerWidget::paintGL() {
         painter.drawText(QRect(6, 6, x - 12, 20), Qt::AlignLeft, m_source.node);
         painter.drawText(QRect(x + 6, 6, width() - x - 12, 20), Qt::AlignLeft, m_wipeSource.node);
     }
-    if (m_probe) {
-        // A rectangle around the probed texel (level texels span several level-0 ones).
-        const double sx = double(a->width()) / std::max(1, a->width() >> m_probe->level);
-        const double sy = double(a->height()) / std::max(1, a->height() >> m_probe->level);
+    const gl::Texture2D* probed =
+        m_probe ? m_doc.texture(m_probe->source.node, m_probe->source.port) : nullptr;
+    if (m_probe && probed) {
+        // A rectangle around the probed texel (level texels span several of A's level 0).
+        const double sx = double(a->width()) / std::max(1, probed->width() >> m_probe->level);
+        const double sy = double(a->height()) / std::max(1, probed->height() >> m_probe->level);
         const QPointF texel((m_probe->x + 0.5) * sx, (m_probe->y + 0.5) * sy);
         const QPointF at = (texel - m_centre) * m_zoom;
         const QPointF widget(width() / 2.0 + at.x(), height() / 2.0 - at.y());

@@ -28,6 +28,7 @@ struct OutputRef {
 
 /** @brief The texel under the probe: exact float value and what the viewer shows for it. */
 struct ProbeSample {
+    OutputRef source;  ///< the output read: B right of an A/B wipe's line
     int x = 0, y = 0;  ///< texel of the shown level, (0, 0) at the bottom left (GL convention)
     int level = 0;
     Rgba value{};    ///< as stored in the texture
@@ -109,6 +110,8 @@ protected:
 private:
     /** Level-0 texel under a widget position. */
     QPointF texelAt(QPointF widgetPosition) const;
+    /** The output shown at the probe: the wipe's second one right of its line. */
+    const OutputRef& probedSource() const;
     void applyView(QPointF centre, double zoom);
     void updateProbe();
     /** What the probe says of a volume node under level-0 texel @p texel of its @p size output. */
