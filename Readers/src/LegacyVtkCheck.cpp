@@ -137,6 +137,14 @@ std::uint64_t number(const Walker& w, const std::vector<std::string>& words, std
     return n;
 }
 
+/** The data type word @p i of a section's header: VTK reads the next word wherever it is, so a
+ *  type missing from its line would be read from the values (binary ones too; found by
+ *  fuzzing). */
+const std::string& dataType(const Walker& w, const std::vector<std::string>& words, std::size_t i) {
+    if (i >= words.size()) w.fail("'" + words[0] + "' lacks its data type");
+    return words[i];
+}
+
 /** @p word in upper case: VTK reads keywords in any case. */
 std::string upper(std::string word) {
     for (char& c : word) c = char(std::toupper(static_cast<unsigned char>(c)));
@@ -187,9 +195,12 @@ void checkLegacyVtk(const std::string& path) {
     if (mode.empty() || (upper(mode[0]) != "ASCII" && upper(mode[0]) != "BINARY"))
         w.fail("the third line is not ASCII or BINARY");
     const bool binary = upper(mode[0]) == "BINARY";
+    // VTK takes any word starting with "dataset" and "polydata" for them ("DATASET(": found
+    // by fuzzing). Other datasets are not meshes: vtkPolyDataReader refuses them itself.
     const std::vector<std::string> dataset = w.line();
-    if (dataset.size() < 2 || upper(dataset[0]) != "DATASET" || upper(dataset[1]) != "POLYDATA")
-        return;  // other datasets are not meshes: vtkPolyDataReader refuses them itself
+    if (dataset.size() < 2 || upper(dataset[0]).rfind("DATASET", 0) != 0)
+        w.fail("the fourth line is not 'DATASET POLYDATA'");
+    if (upper(dataset[1]).rfind("POLYDATA", 0) != 0) return;
     std::uint64_t attributeCount = 0;  // tuples of the current POINT_DATA / CELL_DATA
     std::int64_t points = 0;
     auto times = [&](std::uint64_t a, std::uint64_t b, const std::string& what) {
@@ -210,8 +221,7 @@ void checkLegacyVtk(const std::string& path) {
         const std::string key = keyword(header[0]);
         if (key == "POINTS") {
             points = std::int64_t(number(w, header, 1));
-            w.values(number(w, header, 1) * 3, header.size() > 2 ? header[2] : "float", binary,
-                     "POINTS");
+            w.values(number(w, header, 1) * 3, dataType(w, header, 2), binary, "POINTS");
         } else if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
                    key == "TRIANGLE_STRIPS") {
             const std::uint64_t first = number(w, header, 1), second = number(w, header, 2);
@@ -257,8 +267,7 @@ void checkLegacyVtk(const std::string& path) {
             const std::uint64_t components = header.size() > 3 ? number(w, header, 3) : 1;
             const std::vector<std::string> table = w.line();
             if (table.empty() || table[0] != "LOOKUP_TABLE") w.fail("SCALARS without LOOKUP_TABLE");
-            w.values(times(attributeCount, components, "SCALARS"),
-                     header.size() > 2 ? header[2] : "float", binary,
+            w.values(times(attributeCount, components, "SCALARS"), dataType(w, header, 2), binary,
                      "SCALARS " + (header.size() > 1 ? header[1] : std::string()));
         } else if (key == "LOOKUP_TABLE") {
             w.values(number(w, header, 2) * 4, binary ? "unsigned_char" : "float", binary,
@@ -267,12 +276,12 @@ void checkLegacyVtk(const std::string& path) {
             w.values(times(attributeCount, number(w, header, 2), key),
                      binary ? "unsigned_char" : "float", binary, "COLOR_SCALARS");
         } else if (key == "VECTORS" || key == "NORMALS") {
-            w.values(attributeCount * 3, header.size() > 2 ? header[2] : "float", binary, key);
+            w.values(attributeCount * 3, dataType(w, header, 2), binary, key);
         } else if (key == "TENSORS") {
-            w.values(attributeCount * 9, header.size() > 2 ? header[2] : "float", binary, key);
+            w.values(attributeCount * 9, dataType(w, header, 2), binary, key);
         } else if (key == "TEXTURE_COORDINATES") {
-            w.values(times(attributeCount, number(w, header, 2), key),
-                     header.size() > 3 ? header[3] : "float", binary, key);
+            w.values(times(attributeCount, number(w, header, 2), key), dataType(w, header, 3),
+                     binary, key);
         } else if (key == "FIELD") {
             const std::uint64_t arrays = number(w, header, 2);
             for (std::uint64_t i = 0; i < arrays; ++i) {

@@ -347,6 +347,19 @@ TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
                                         << "DATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
                                         << "POLYGONS 1 4\n3 0 1 2\n";
     expectError((dir.path / "new.vtk").string(), "POLYGONS: OFFSETS expected");
+    // VTK reads a type missing from its line from the values, and takes "DATASET(" for
+    // DATASET (both crashed it; found by fuzzing).
+    std::ofstream(dir.path / "untyped.vtk") << "# vtk DataFile Version 3.0\nt\nBINARY\n"
+                                            << "DATASET POLYDATA\nPOINTS 1\n"
+                                            << std::string(12, 'x');
+    expectError((dir.path / "untyped.vtk").string(), "'POINTS' lacks its data type");
+    std::ofstream(dir.path / "paren.vtk")
+        << "# vtk DataFile Version 3.0\nt\nascii\nDATASET( POLYDATA\nPOINTS 3 float\n"
+        << "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 7\n";
+    expectError((dir.path / "paren.vtk").string(), "POLYGONS names point 7 of 3");
+    std::ofstream(dir.path / "nodataset.vtk") << "# vtk DataFile Version 3.0\nt\nascii\n"
+                                              << "POINT_DATA 99999999999\n";
+    expectError((dir.path / "nodataset.vtk").string(), "not 'DATASET POLYDATA'");
 }
 
 /** A compressed array's header declares its blocks: vtkXMLDataParser allocates what it says
