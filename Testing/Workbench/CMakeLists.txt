@@ -49,7 +49,9 @@ foreach(test_function
         theViewerOpensOnThePipelinesResult
         aNodeIsRenamedFromItsNameFieldUndoably
         droppingAMeshMakesAShadedObjectInOneUndoStep
-        openingADataFileOffersItsNodesAndAnythingElseExplainsItself)
+        openingADataFileOffersItsNodesAndAnythingElseExplainsItself
+        theLayoutGivesRoomToTheCodeTheGraphAndTheProbe
+        compareOpensOnTwoDifferentOutputs)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.
     set_tests_properties(workbench.${test_function} PROPERTIES

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QCompleter>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -622,6 +623,63 @@ private slots:
         const QRect inside(wipe->width() / 4, wipe->height() / 4, wipe->width() / 2,
                            wipe->height() / 2);
         QCOMPARE(onlyB.copy(inside), b.copy(inside));
+    }
+
+    void theLayoutGivesRoomToTheCodeTheGraphAndTheProbe() {
+        // GRATIN_SCREENSHOT_DIR=DIR writes each size's window there (the docs' screenshots).
+        const QString shots = qEnvironmentVariable("GRATIN_SCREENSHOT_DIR");
+        for (const QSize size : {QSize(1280, 800), QSize(1500, 900), QSize(1920, 1080)}) {
+            QSettings().remove("window/state");  // the default layout, not the last test's
+            auto w = std::make_unique<MainWindow>(m_gpu, loadTypes);
+            QVERIFY(w->openFile(kExamples + "statue-matcap.gratin"));
+            w->resize(size);
+            w->show();
+            QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+            settle();
+            QCOMPARE(w->size(), size);
+            const QString at = QString("at %1x%2").arg(size.width()).arg(size.height());
+            // Every node and port of the pipeline in sight.
+            GraphView& view = w->graphView();
+            const QRectF visible = view.mapToScene(view.viewport()->rect()).boundingRect();
+            for (const QString& name : {"clay", "statue", "matcap", "radianceScaling", "sheet"})
+                QVERIFY2(visible.contains(w->scene().nodeItem(name)->sceneBoundingRect()),
+                         qPrintable(name + " out of sight " + at));
+            // The timeline is one row while nothing is animated; Curves opens the editor.
+            auto* animation = w->findChild<QDockWidget*>("Animation");
+            QVERIFY2(animation->height() < 60, qPrintable(at));
+            w->animation().findChild<QToolButton*>("curves")->click();
+            settle();
+            QVERIFY2(animation->height() > 150, qPrintable(at));
+            QVERIFY(w->animation().curveEditor()->isVisible());
+            w->animation().findChild<QToolButton*>("curves")->click();
+            settle();
+            QVERIFY2(animation->height() < 60, qPrintable(at));
+            // A probe's text, however long, leaves the docks' widths alone.
+            QDockWidget* viewer = w->findChild<QDockWidget*>("Viewer");
+            const int viewerWidth = viewer->width();
+            w->viewer().viewer()->probeAt(QPointF(250, 200));
+            settle();
+            QVERIFY(w->viewer().probeLabel()->text().contains("R "));
+            QCOMPARE(viewer->width(), viewerWidth);
+            QVERIFY2(w->viewer().probeLabel()->height() >= w->viewer().probeLabel()->heightForWidth(
+                                                               w->viewer().probeLabel()->width()),
+                     qPrintable("the probe's text is cut " + at));
+            // The GLSL editor has the room of an editor: 25 lines at 1500x900.
+            w->scene().selectNodes({"matcap"});
+            w->centre().setCurrentIndex(1);
+            settle();
+            CodeEditor* code = w->shaders().editor(gl::ShaderStage::Fragment);
+            QVERIFY(code && code->isVisible());
+            const int lines = code->viewport()->height() / code->fontMetrics().lineSpacing();
+            if (size.width() >= 1500) QVERIFY2(lines >= 25, qPrintable(QString::number(lines)));
+            if (!shots.isEmpty())
+                w->grab().save(QString("%1/workbench-%2x%3.png")
+                                   .arg(shots)
+                                   .arg(size.width())
+                                   .arg(size.height()));
+            w->centre().setCurrentIndex(0);
+            w->document().undoStack().setClean();
+        }
     }
 
     void compareOpensOnTwoDifferentOutputs() {

@@ -14,6 +14,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTimer>
 
 #include "document/Autosave.h"
@@ -44,6 +45,8 @@ namespace gratin::workbench {
 
 namespace {
 constexpr int kMaxRecent = 8;
+// Saved window layouts of another version are dropped (1: the GLSL editor moved to the centre).
+constexpr int kLayoutVersion = 1;
 const char* kFileFilter = "Gratin pipelines (*.gratin);;All files (*)";
 const char* kOpenFilter =
     "Gratin pipelines (*.gratin);;Data files: images, meshes, volumes, terrains (*.exr *.png "
@@ -73,7 +76,14 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
     m_animation = new AnimationPanel(*m_doc);
     m_timings = new TimingsPanel(*m_doc);
     m_autosave = new Autosave(*m_doc, 30000, this);
-    setCentralWidget(m_view);
+    // The pipeline and the GLSL editor share the centre, the largest area: code gets the room
+    // of an editor (issue 17: two lines showed in a dock), one tab away from the graph.
+    m_centre = new QTabWidget;
+    m_centre->setObjectName("centre");
+    m_centre->setDocumentMode(true);
+    m_centre->addTab(m_view, tr("Pipeline"));
+    m_centre->addTab(m_shaders, tr("GLSL"));
+    setCentralWidget(m_centre);
     createDocks();
     createMenus();
 
@@ -145,20 +155,20 @@ void MainWindow::createDocks() {
     connect(m_comparisonDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible) m_comparison->showDifferentOutputs(m_viewer->viewedNodes());
     });
-    QDockWidget* shaders = dock(tr("GLSL"), m_shaders, Qt::RightDockWidgetArea);
-    tabifyDockWidget(parameters, shaders);
-    QDockWidget* animation = dock(tr("Animation"), m_animation, Qt::BottomDockWidgetArea);
-    QDockWidget* log = dock(tr("Log"), m_log, Qt::BottomDockWidgetArea);
-    QDockWidget* timings = dock(tr("Timings"), m_timings, Qt::BottomDockWidgetArea);
-    tabifyDockWidget(animation, log);
+    QDockWidget* log = dock(tr("Log"), m_log, Qt::RightDockWidgetArea);
+    QDockWidget* timings = dock(tr("Timings"), m_timings, Qt::RightDockWidgetArea);
+    tabifyDockWidget(parameters, log);
     tabifyDockWidget(log, timings);
-    animation->raise();
+    // Alone at the bottom: one row of timeline, until curves are shown (AnimationPanel).
+    QDockWidget* animation = dock(tr("Animation"), m_animation, Qt::BottomDockWidgetArea);
+    connect(m_animation, &AnimationPanel::curvesShownChanged, this, [this, animation](bool shown) {
+        if (shown) resizeDocks({animation}, {height() / 4}, Qt::Vertical);
+    });
     parameters->raise();
     m_viewerDock->raise();
     m_arrangeDocks = [=, this] {
-        resizeDocks({library, m_viewerDock}, {190, width() * 2 / 5}, Qt::Horizontal);
-        resizeDocks({m_viewerDock, parameters}, {height() / 2, height() / 4}, Qt::Vertical);
-        resizeDocks({animation}, {height() / 5}, Qt::Vertical);
+        resizeDocks({library, m_viewerDock}, {190, width() * 7 / 20}, Qt::Horizontal);
+        resizeDocks({m_viewerDock, parameters}, {height() * 3 / 5, height() * 2 / 5}, Qt::Vertical);
     };
 }
 
@@ -169,7 +179,8 @@ void MainWindow::showEvent(QShowEvent* event) {
     QTimer::singleShot(0, this, [this] {
         // The layout the user left, else the default one.
         const QSettings settings;
-        if (!restoreState(settings.value("window/state").toByteArray())) m_arrangeDocks();
+        if (!restoreState(settings.value("window/state").toByteArray(), kLayoutVersion))
+            m_arrangeDocks();
         m_arrangeDocks = nullptr;
         m_view->frameAll();
     });
@@ -225,6 +236,9 @@ void MainWindow::createMenus() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("&Compare outputs"), this, &MainWindow::showComparison);
     view->addAction(tr("&Fit image"), m_viewer->viewer(), [this] { m_viewer->viewer()->fit(); });
+    // F4 goes back and forth between the graph and the selected node's code.
+    view->addAction(tr("&GLSL editor / pipeline"), QKeySequence(Qt::Key_F4), this,
+                    [this] { m_centre->setCurrentIndex(m_centre->currentIndex() == 0 ? 1 : 0); });
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
@@ -274,7 +288,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     // The next session opens with the panels where the user left them.
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
+    settings.setValue("window/state", saveState(kLayoutVersion));
     event->accept();
 }
 

@@ -9,6 +9,7 @@
 
 class QDockWidget;
 class QMenu;
+class QTabWidget;
 
 namespace gratin::workbench {
 
@@ -43,6 +44,8 @@ public:
     Document& document() { return *m_doc; }
     GraphScene& scene() { return *m_scene; }
     GraphView& graphView() { return *m_view; }
+    /** @brief The centre: the pipeline's tab and the GLSL editor's. */
+    QTabWidget& centre() { return *m_centre; }
     NodeLibraryPanel& library() { return *m_library; }
     ViewerPanel& viewer() { return *m_viewer; }
     ComparisonPanel& comparison() { return *m_comparison; }
@@ -125,6 +128,7 @@ private:
     Document* m_doc;
     GraphScene* m_scene;
     GraphView* m_view;
+    QTabWidget* m_centre;
     NodeLibraryPanel* m_library;
     ViewerPanel* m_viewer;
     ComparisonPanel* m_comparison;

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
          {"tone", "Viewer tone operator: clamp, reinhard or aces.", "OP"},
          {"false-colour", "Viewer false colour over MIN,MAX.", "MIN,MAX"},
          {"select", "Select NODE (its parameters, GLSL and output are shown).", "NODE"},
+         {"glsl", "Show the GLSL editor (of the selected node) rather than the pipeline."},
          {"probe", "Probe the viewer's texel X,Y.", "X,Y"},
          {"size", "Window size WxH.", "WxH"}});
     parser.process(app);
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
             if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
         }
         if (parser.isSet("select")) window.scene().selectNodes({parser.value("select")});
+        if (parser.isSet("glsl")) window.centre().setCurrentIndex(1);
         if (parser.isSet("compare-variants")) {
             const QString text = parser.value("compare-variants");
             const int dot = int(text.indexOf('.')), eq = int(text.indexOf('='));

@@ -28,7 +28,9 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
       m_frame(new QSpinBox),
       m_parameter(new QComboBox),
       m_interpolation(new QComboBox),
-      m_curve(new CurveEditor) {
+      m_curve(new CurveEditor),
+      m_curvesButton(new QToolButton),
+      m_curveArea(new QWidget) {
     m_play->setText(tr("Play"));
     m_play->setCheckable(true);
     m_play->setObjectName("play");
@@ -42,6 +44,10 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
     m_interpolation->addItems({tr("Step"), tr("Linear"), tr("Hermite"), tr("Bézier")});
     m_interpolation->setToolTip(tr("Interpolation from the selected key to the next"));
     m_parameter->setToolTip(tr("Parameter component whose curve is shown"));
+    m_curvesButton->setText(tr("Curves"));
+    m_curvesButton->setObjectName("curves");
+    m_curvesButton->setCheckable(true);
+    m_curvesButton->setToolTip(tr("Show the keyframe curves of the selected node's parameters"));
     auto* timeline = new QHBoxLayout;
     timeline->addWidget(m_play);
     timeline->addWidget(m_loop);
@@ -50,16 +56,27 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
     timeline->addWidget(m_first);
     timeline->addWidget(m_last);
     timeline->addWidget(m_fps);
+    timeline->addWidget(m_curvesButton);
     auto* curveBar = new QHBoxLayout;
     curveBar->addWidget(new QLabel(tr("Curve of")));
     curveBar->addWidget(m_parameter, 1);
     curveBar->addWidget(new QLabel(tr("selected key")));
     curveBar->addWidget(m_interpolation);
+    auto* curves = new QVBoxLayout(m_curveArea);
+    curves->setContentsMargins(0, 0, 0, 0);
+    curves->addLayout(curveBar);
+    curves->addWidget(m_curve, 1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(timeline);
-    layout->addLayout(curveBar);
-    layout->addWidget(m_curve, 1);
+    layout->addWidget(m_curveArea, 1);
+    m_curveArea->hide();
+    setMaximumHeight(sizeHint().height());
+    connect(m_curvesButton, &QToolButton::clicked, this, [this](bool shown) {
+        m_curvesAutoShown = false;
+        m_curvesClosed = !shown;
+        setCurvesShown(shown);
+    });
 
     connect(m_play, &QToolButton::toggled, this, &AnimationPanel::setPlaying);
     connect(&m_playTimer, &QTimer::timeout, this, &AnimationPanel::step);
@@ -114,7 +131,19 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
     fillParameters();
 }
 
+bool AnimationPanel::curvesShown() const { return m_curvesButton->isChecked(); }
+
+void AnimationPanel::setCurvesShown(bool shown) {
+    m_curvesButton->setChecked(shown);
+    if (m_curveArea->isHidden() != shown) return;  // so already
+    m_curveArea->setHidden(!shown);
+    // Collapsed, the panel is one row: its dock cannot be dragged taller than that.
+    setMaximumHeight(shown ? QWIDGETSIZE_MAX : sizeHint().height());
+    emit curvesShownChanged(shown);
+}
+
 void AnimationPanel::setNode(const QString& path) {
+    if (path != m_node) m_curvesClosed = false;
     m_node = path;
     fillParameters();
 }
@@ -177,6 +206,18 @@ void AnimationPanel::fillParameters() {
     m_parameter->setCurrentIndex(index >= 0 ? index : 0);
     m_parameter->blockSignals(blocked);
     showCurve();
+    // The curves open by themselves for an animated node, and close again after it.
+    bool animated = false;
+    if (const Node* n = m_doc.node(m_node))
+        for (const Parameter& p : n->parameters())
+            for (int c = 0; c < p.size(); ++c) animated = animated || p.curve(c);
+    if (animated && !curvesShown() && !m_curvesClosed) {
+        m_curvesAutoShown = true;
+        setCurvesShown(true);
+    } else if (!animated && m_curvesAutoShown) {
+        m_curvesAutoShown = false;
+        setCurvesShown(false);
+    }
 }
 
 void AnimationPanel::showCurve() {

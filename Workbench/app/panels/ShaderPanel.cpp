@@ -28,7 +28,8 @@ ShaderPanel::ShaderPanel(Document& doc, QWidget* parent)
       m_tabs(new QTabWidget),
       m_messages(new QListWidget) {
     m_messages->setObjectName("shaderMessages");
-    m_messages->setMaximumHeight(110);
+    // Room for four messages: the rest of the height is the code's.
+    m_messages->setMaximumHeight(4 * m_messages->fontMetrics().lineSpacing() + 8);
     m_messages->setMinimumHeight(24);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);

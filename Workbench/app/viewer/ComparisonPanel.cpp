@@ -55,14 +55,16 @@ ComparisonPanel::ComparisonPanel(Document& doc, QWidget* parent)
     m_wipe->setToolTip(tr("Position of the wipe line"));
     m_probe->setObjectName("comparisonProbe");
     m_probe->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    keepProbeLayoutFixed(*m_probe);
     auto* top = new QHBoxLayout;
     top->addWidget(m_modeBox);
     top->addWidget(new QLabel(tr("views")));
     top->addWidget(m_countBox);
-    top->addWidget(m_settings, 1);
+    top->addStretch(1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(top);
+    layout->addWidget(m_settings);  // a row of its own: the dock stays as narrow as the viewer
     layout->addLayout(m_grid, 1);
     layout->addWidget(m_wipe);
     layout->addWidget(m_probe);

@@ -227,6 +227,12 @@ void ColourBar::paintEvent(QPaintEvent*) {
     painter.drawText(labels, Qt::AlignRight, QString::number(m_max, 'g', 5));
 }
 
+void keepProbeLayoutFixed(QLabel& label) {
+    label.setWordWrap(true);
+    label.setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Minimum);
+    label.setMinimumHeight(2 * label.fontMetrics().lineSpacing());
+}
+
 QString describeProbe(const std::optional<ProbeSample>& s) {
     if (!s) return QObject::tr("Hover the image to probe a texel");
     auto number = [](float v) { return QString::number(double(v), 'g', 7); };

@@ -2,6 +2,8 @@
 
 #include <QWidget>
 
+class QLabel;
+
 #include "viewer/ViewSettings.h"
 #include "viewer/ViewerWidget.h"
 
@@ -80,5 +82,8 @@ private:
 
 /** @brief "x 12 y 40 (level 0)  R 0.25 G ... → display 0.53 ...", or a hint without probe. */
 QString describeProbe(const std::optional<ProbeSample>& sample);
+/** @brief Makes a probe's label wrap in the width it is given, two lines high at least: a
+ *         longer value never widens the dock, nor pushes x, y and R off its edge. */
+void keepProbeLayoutFixed(QLabel& label);
 
 }  // namespace gratin::workbench

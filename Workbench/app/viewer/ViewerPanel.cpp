@@ -25,6 +25,7 @@ ViewerPanel::ViewerPanel(Document& doc, QWidget* parent)
     m_pin->setToolTip(tr("Keep showing this output when the selection changes"));
     m_probe->setObjectName("probe");
     m_probe->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    keepProbeLayoutFixed(*m_probe);
     auto* fit = new QToolButton;
     fit->setText(tr("Fit"));
     fit->setObjectName("fitView");
