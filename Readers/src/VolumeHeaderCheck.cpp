@@ -6,6 +6,7 @@
 #include <cctype>
 #include <climits>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -375,6 +376,14 @@ void checkNrrd(const std::string& path) {
         fail(path, 1, "not a NRRD file (no 'NRRD000x' magic)");
     int number = 1;
     Fields fields;
+    // What VTK's reader makes of the axes, field by field (found by fuzzing: a header whose
+    // 'sizes' VTK read otherwise left it reading a volume of no axes, SEGV): it reads as many
+    // sizes as the dimension it holds on the 'sizes' line ('dimension', 'space dimension',
+    // or 3 for 'space', whichever came last above it), and takes a first spacing of 0 (or a
+    // first space direction of none) for an axis of components.
+    int vtkDimension = 0;
+    int sizesDimension = 0;
+    std::optional<double> firstSpacing;
     while (std::getline(in, line)) {
         ++number;
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -384,19 +393,61 @@ void checkNrrd(const std::string& path) {
         if (line.find('\0') != std::string::npos)
             fail(path, number, "a NUL byte in the NRRD header (is the file damaged?)");
         if (line[0] == '#') continue;
-        const auto colon = line.find(':');
-        if (colon == std::string::npos) fail(path, number, "not a NRRD field line: " + line);
-        std::string key = trimmed(line.substr(0, colon));
+        // VTK, as the format, splits a field at the first ": " and takes the name before it as
+        // it is; a line without one is a key/value pair (":=") or skipped.
+        const auto delimiter = line.find(": ");
+        if (delimiter == std::string::npos) {
+            if (line.find(":=") != std::string::npos) continue;  // a key/value pair
+            fail(path, number,
+                 "not a NRRD field line (a field is 'name: value', a space after the colon; "
+                 "VTK skips this line): " +
+                     line);
+        }
+        std::string key = line.substr(0, delimiter);
+        if (key != trimmed(key))
+            fail(path, number,
+                 "field '" + key +
+                     "': a space around a NRRD field name (VTK reads it as another "
+                     "field)");
         // VTK reads field names as the format spells them, in lower case (found by fuzzing:
         // "sizEs" left it without sizes).
         if (key != lowercase(key))
             fail(path, number, "field '" + key + "': NRRD field names are lower case");
-        std::string value = trimmed(line.substr(colon + 1));
-        if (!value.empty() && value[0] == '=') continue;  // a key/value pair, not a field
+        const std::string value = trimmed(line.substr(delimiter + 2));
         if (key == "datafile") key = "data file";
         if (key == "byteskip") key = "byte skip";
         if (key == "lineskip") key = "line skip";
+        // VTK adds the files of every 'data file' field to its list.
+        if (key == "data file" && fields.find("data file"))
+            fail(path, number,
+                 "a second 'data file' field (the first is on line " +
+                     std::to_string(fields.find("data file")->line) +
+                     "; VTK would read the files of both)");
         fields.byKey[key] = {value, number};
+        const std::vector<std::string> words = wordsOf(value);
+        if (key == "dimension" || key == "space dimension") {
+            vtkDimension = std::atoi(value.c_str());
+        } else if (key == "space") {
+            vtkDimension = 3;
+        } else if (key == "sizes") {
+            sizesDimension = vtkDimension;
+        } else if (key == "spacings") {
+            firstSpacing.reset();
+            if (vtkDimension > 0) firstSpacing = words.empty() ? 0.0 : std::atof(words[0].c_str());
+        } else if (key == "space directions") {
+            firstSpacing.reset();
+            if (!words.empty()) {
+                // "none", or "(x,y,z)": VTK keeps the length; any other word is 0 to it.
+                const std::string& first = words[0];
+                double length = 0;
+                if (first.size() >= 2 && first.front() == '(' && first.back() == ')') {
+                    std::istringstream parts(first.substr(1, first.size() - 2));
+                    for (std::string part; std::getline(parts, part, ',');)
+                        length += std::atof(part.c_str()) * std::atof(part.c_str());
+                }
+                firstSpacing = length;
+            }
+        }
         if (key == "data file" && value == "LIST") break;  // file names follow, one a line
         if (number > 1000) fail(path, number, "not a NRRD header (no blank line)");
     }
@@ -447,6 +498,12 @@ void checkNrrd(const std::string& path) {
     if (dimension->value != std::to_string(axes))
         fail(path, dimension->line,
              "dimension " + dimension->value + " for " + std::to_string(axes) + " sizes");
+    if (sizesDimension != axes)
+        fail(path, sizes->line,
+             "sizes '" + sizes->value + "': VTK reads as many sizes as the dimension above them, " +
+                 std::to_string(sizesDimension) +
+                 " there ('dimension' must come before 'sizes', and 'space' or 'space dimension' "
+                 "agree with it)");
     const std::uint64_t expected =
         times(*elements, std::uint64_t(kTypeSizes.at(lowercase(type->value))), path, sizes->line,
               "the volume of sizes " + sizes->value);
@@ -463,6 +520,23 @@ void checkNrrd(const std::string& path) {
             fail(path, s->line,
                  std::string(skip) + " " + s->value +
                      " is not supported (VTK's NRRD reader reads from the start of the data)");
+    // VTK's raw reader reads a file as 2D or 3D data and nothing else (it reads from a file it
+    // never opened: SEGV, found by fuzzing), after taking a first axis of at most 9 (or of
+    // spacing 0, or the fourth) for components; slice files are 2D each.
+    const auto checkAxes = [&](std::size_t fileCount) {
+        const int first = std::atoi(sizes->value.c_str());
+        const bool components = axes > 3 || first <= 9 || (firstSpacing && *firstSpacing == 0);
+        const int fileAxes = axes - (components ? 1 : 0) - (fileCount > 1 ? 1 : 0);
+        if (fileAxes == 2 || (fileAxes == 3 && fileCount <= 1)) return;
+        fail(path, sizes->line,
+             "sizes '" + sizes->value + "' make " + std::to_string(fileAxes) + "D data" +
+                 (fileCount > 1 ? " a file" : "") +
+                 (components
+                      ? " (VTK takes the first size, " + std::to_string(first) + ", for components)"
+                      : "") +
+                 ": VTK's NRRD reader reads " +
+                 (fileCount > 1 ? "2D slice files" : "2D or 3D data"));
+    };
     // The data files: the file itself (attached), one detached file, or a numbered list
     // ("quarter.%d 1 93 1"), each relative to the header's folder.
     const fs::path folder = fs::path(path).parent_path();
@@ -474,7 +548,12 @@ void checkNrrd(const std::string& path) {
         files.push_back(path);
         offset = headerEnd;
     } else if (dataFile->value == "LIST") {
-        return;  // file names follow the header: left to VTK
+        // The file names follow, one a line, up to a blank line: left to VTK, but for their
+        // number.
+        std::size_t listed = 0;
+        while (std::getline(in, line) && !line.empty() && line != "\r") ++listed;
+        checkAxes(listed);
+        return;
     } else if (dataFile->value.find(' ') != std::string::npos) {
         for (const std::string& name : patternFiles(dataFile->value, path, dataLine))
             files.push_back(folder / name);
@@ -489,6 +568,7 @@ void checkNrrd(const std::string& path) {
     } else {
         files.push_back(folder / dataFile->value);
     }
+    checkAxes(files.size());
     std::uint64_t available = 0;
     for (const fs::path& file : files) {
         std::error_code ec;

@@ -631,6 +631,57 @@ TEST(VolumeReader, VtiBlockHeadersPastTheirDataAreErrorsNamingTheArray) {
     expectError(dir.path / "outside.vti", "is not inside the WholeExtent '0 23 0 23 0 0'");
 }
 
+/** NRRD headers that VTK's reader reads otherwise than the check did (found by fuzzing: VTK
+ *  was left with no axes, or one, and read from a file it never opened). The check now reads
+ *  them as VTK does, field by field, and names the line. */
+TEST(VolumeReader, NrrdHeadersThatVtkReadsOtherwiseAreRefusedNamingTheLine) {
+    gratin::testing::TempDir dir("nrrd-as-vtk-reads");
+    const std::vector<char> raw = bytesOf(kData / "HeadMRVolume.raw");
+    auto attached = [&](const std::string& name, const std::string& fields) {
+        const std::string header = "NRRD0004\ntype: uchar\n" + fields + "encoding: raw\n\n";
+        std::vector<char> bytes(header.begin(), header.end());
+        bytes.insert(bytes.end(), raw.begin(), raw.end());
+        write(dir.path / name, bytes);
+        return dir.path / name;
+    };
+    // VTK reads as many sizes as the dimension above them: none before it.
+    const fs::path after = attached("after.nrrd", "sizes: 48 62 42\ndimension: 3\n");
+    expectError(after, "after.nrrd:3:");
+    expectError(after, "sizes '48 62 42': VTK reads as many sizes as the dimension above them, 0");
+    expectError(attached("changed.nrrd", "dimension: 1\nsizes: 48 62 42\ndimension: 3\n"),
+                "VTK reads as many sizes as the dimension above them, 1");
+    expectError(attached("space.nrrd",
+                         "dimension: 4\nspace: left-posterior-superior\n"
+                         "sizes: 1 48 62 42\n"),
+                "VTK reads as many sizes as the dimension above them, 3");
+    // A field is "name: value": VTK skips "sizes:48 62 42", and " sizes" is another field.
+    const fs::path tight = attached("tight.nrrd", "dimension: 3\nsizes:48 62 42\n");
+    expectError(tight, "tight.nrrd:4:");
+    expectError(tight, "not a NRRD field line (a field is 'name: value', a space after the colon");
+    expectError(attached("indented.nrrd", "dimension: 3\n sizes: 48 62 42\n"),
+                "field ' sizes': a space around a NRRD field name");
+    // VTK reads 2D or 3D data from a file, after taking a first size of 9 or less for
+    // components: 1D data (or 2D with components) left it reading an unopened file.
+    expectError(attached("line.nrrd", "dimension: 1\nsizes: 124992\n"),
+                "sizes '124992' make 1D data: VTK's NRRD reader reads 2D or 3D data");
+    expectError(attached("pairs.nrrd", "dimension: 2\nsizes: 2 62496\n"),
+                "sizes '2 62496' make 1D data (VTK takes the first size, 2, for components)");
+    // Every 'data file' field adds its files to VTK's list.
+    write(dir.path / "head.raw", raw);
+    write(dir.path / "twice.nhdr",
+          "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 48 62 42\n"
+          "data file: head.raw\ndatafile: head.raw\n");
+    expectError(dir.path / "twice.nhdr", "a second 'data file' field (the first is on line 5");
+    // What VTK reads right is read: 2D data, key/value pairs and comments, a vector axis.
+    const VolumeData flat = readers::readVolume(
+        attached("flat.nrrd", "# a comment\ndimension: 2\nkey:=value\nsizes: 48 2604\n").string());
+    EXPECT_EQ(flat.dims, (std::array<int, 3>{48, 2604, 1}));
+    const VolumeData pairs =
+        readers::readVolume(attached("vector.nrrd", "dimension: 3\nsizes: 2 48 1302\n").string());
+    EXPECT_EQ(pairs.dims, (std::array<int, 3>{48, 1302, 1}));
+    EXPECT_EQ(pairs.components, 2);
+}
+
 /** Inline base64 in one stream, as a hand-written file may hold it (no white space, the byte
  *  count and the values encoded together): read, not refused. */
 TEST(VolumeReader, CompactInlineBase64IsRead) {
