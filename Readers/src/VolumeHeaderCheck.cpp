@@ -216,6 +216,71 @@ std::vector<std::string> patternFiles(const std::string& value, const std::strin
     return files;
 }
 
+/** A MetaImage HeaderSize: the bytes to skip in a data file (0 for none, -1, or not a size). */
+std::uint64_t headerSkip(const Fields& fields) {
+    long long skip = 0;
+    if (const auto* h = fields.find("HeaderSize")) std::istringstream(h->value) >> skip;
+    return skip > 0 ? std::uint64_t(skip) : 0;
+}
+
+/**
+ * The slice files of a MetaImage "ElementDataFile = LIST [n]D", one name a line after the
+ * header (@p in is there, past line @p line), read as MetaIO reads them: the files are of n
+ * dimensions (the word after LIST; 0, none or more than the axes: one less than the axes), as
+ * many as the sizes of the other axes make. MetaIO reads before its buffer on an empty name
+ * (found by fuzzing) and on a negative n, reads a name in 1023 characters at most, and leaves
+ * the slices of missing or short files unread. @p skip: the bytes before the data in each
+ * file; nullopt for compressed files, whose sizes are left to MetaIO.
+ */
+void checkMetaImageList(const std::string& path, std::istream& in, int line,
+                        const Fields::Field& file, const Fields::Field& dims, int axes,
+                        std::uint64_t voxelBytes, std::optional<std::uint64_t> skip) {
+    const std::string value = file.value.substr(0, file.value.find('\0'));  // MetaIO's C string
+    const std::vector<std::string> words = wordsOf(value);
+    int fileAxes = words.size() > 1 ? int(std::atof(words[1].c_str())) : 0;
+    if (fileAxes == 0 || fileAxes > axes) fileAxes = axes - 1;
+    if (fileAxes < 0 || fileAxes == axes)
+        fail(path, file.line,
+             "ElementDataFile '" + value + "': files of " + std::to_string(fileAxes) +
+                 " dimensions for DimSize " + dims.value + " (0 to " + std::to_string(axes - 1) +
+                 ")");
+    std::vector<std::uint64_t> sizes;
+    for (const std::string& word : wordsOf(dims.value)) sizes.push_back(std::stoull(word));
+    std::uint64_t count = 1, sliceBytes = voxelBytes;
+    for (int axis = 0; axis < axes; ++axis)
+        (axis < fileAxes ? sliceBytes : count) *= sizes[std::size_t(axis)];
+    const fs::path folder = fs::path(path).parent_path();
+    std::uint64_t listed = 0;
+    for (std::string name; listed < count && std::getline(in, name);) {
+        if (in.eof()) break;  // MetaIO reads no name from a last line without its end
+        ++line;
+        if (name.size() >= 1023)
+            fail(path, line, "a slice file name of 1023 characters or more (MetaIO's limit)");
+        name = name.substr(0, name.find('\0'));
+        // MetaIO strips white space and unprintable characters from the end, never the first.
+        while (name.size() > 1 && (std::isspace(static_cast<unsigned char>(name.back())) ||
+                                   !std::isprint(static_cast<unsigned char>(name.back()))))
+            name.pop_back();
+        if (name.empty())
+            fail(path, line, "an empty line in the LIST of slice files (MetaIO reads past it)");
+        const fs::path slice = fs::path(name).is_absolute() ? fs::path(name) : folder / name;
+        std::error_code ec;
+        if (!fs::is_regular_file(slice, ec))
+            fail(path, line,
+                 "slice file '" + name + "' not found (looked for " + slice.string() + ")");
+        if (skip && *skip + sliceBytes > fileSize(slice))  // compressed: left to MetaIO
+            fail(slice.string(), 0,
+                 "truncated slice file: DimSize " + dims.value + " needs " +
+                     sizeText(*skip + sliceBytes) + " a file, " + sizeText(fileSize(slice)) +
+                     " found");
+        ++listed;
+    }
+    if (listed < count)
+        fail(path, file.line,
+             "ElementDataFile LIST names " + std::to_string(listed) + " slice files, DimSize " +
+                 dims.value + " needs " + std::to_string(count));
+}
+
 }  // namespace
 
 void checkMetaImage(const std::string& path) {
@@ -291,7 +356,10 @@ void checkMetaImage(const std::string& path) {
             fail(path, compressedField->line,
                  "inline compressed data (ElementDataFile = LOCAL) needs a CompressedDataSize");
     } else if (file->value.rfind("LIST", 0) == 0) {
-        return;  // the file names follow the header
+        checkMetaImageList(path, in, number, *file, *dims, axes,
+                           std::uint64_t(kElementSizes.at(type->value)) * channels,
+                           compressed ? std::nullopt : std::optional(headerSkip(fields)));
+        return;
     } else if (const std::vector<std::string> words = wordsOf(file->value);
                file->value.find('%') != std::string::npos && words.size() <= 4) {
         // MetaIO leaks its stream on each data file it cannot open (found by fuzzing): the

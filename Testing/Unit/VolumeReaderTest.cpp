@@ -682,6 +682,36 @@ TEST(VolumeReader, NrrdHeadersThatVtkReadsOtherwiseAreRefusedNamingTheLine) {
     EXPECT_EQ(pairs.components, 2);
 }
 
+/** A MetaImage LIST of slice files, read as MetaIO reads it: MetaIO read before its buffer on
+ *  an empty line (found by fuzzing), and leaves the slices of missing files unread. */
+TEST(VolumeReader, MetaImageSliceListsAreCheckedLineByLine) {
+    gratin::testing::TempDir dir("mha-list");
+    write(dir.path / "one.raw", std::string(16, '\1'));
+    write(dir.path / "two.raw", std::string(16, '\2'));
+    write(dir.path / "cut.raw", std::string(10, '\3'));
+    const std::string header =
+        "NDims = 3\nDimSize = 4 4 2\nElementType = MET_UCHAR\nElementDataFile = LIST";
+    write(dir.path / "list.mhd", header + "\none.raw\ntwo.raw\n");
+    const VolumeData v = readers::readVolume((dir.path / "list.mhd").string());
+    EXPECT_EQ(v.dims, (std::array<int, 3>{4, 4, 2}));
+    EXPECT_EQ(v.value(0, 0), 1.0);
+    EXPECT_EQ(v.value(31, 0), 2.0);
+    write(dir.path / "list2d.mhd", header + " 2D\none.raw\ntwo.raw\n");
+    EXPECT_NO_THROW(readers::readVolume((dir.path / "list2d.mhd").string()));
+    write(dir.path / "empty.mhd", header + "\none.raw\n\ntwo.raw\n");
+    expectError(dir.path / "empty.mhd", "empty.mhd:6:");
+    expectError(dir.path / "empty.mhd", "an empty line in the LIST of slice files");
+    write(dir.path / "lost.mhd", header + "\none.raw\nlost.raw\n");
+    expectError(dir.path / "lost.mhd", "slice file 'lost.raw' not found");
+    write(dir.path / "few.mhd", header + "\none.raw\n");
+    expectError(dir.path / "few.mhd",
+                "ElementDataFile LIST names 1 slice files, DimSize 4 4 2 needs 2");
+    write(dir.path / "cut.mhd", header + "\none.raw\ncut.raw\n");
+    expectError(dir.path / "cut.mhd", "needs 16 bytes a file, 10 bytes found", "cut.raw");
+    write(dir.path / "negative.mhd", header + " -1\none.raw\ntwo.raw\n");
+    expectError(dir.path / "negative.mhd", "files of -1 dimensions for DimSize 4 4 2 (0 to 2)");
+}
+
 /** Inline base64 in one stream, as a hand-written file may hold it (no white space, the byte
  *  count and the values encoded together): read, not refused. */
 TEST(VolumeReader, CompactInlineBase64IsRead) {
