@@ -5,8 +5,12 @@
 #include <vtkXMLDataParser.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -167,6 +171,69 @@ std::size_t inlineDataPosition(const std::string& file, vtkXMLDataElement& e) {
     return at == std::string::npos ? file.size() : at;
 }
 
+/**
+ * How many values of VTK XML type @p type the ASCII text of @p file from @p at holds, counted
+ * up to @p needed, as a C++ stream reads them one after another (what VTK does): white space
+ * between them, and the first that does not read ends them. An integer is digits with an
+ * optional sign, in the range of its type; a real is decimal with an optional exponent, finite.
+ */
+std::uint64_t asciiValues(const std::string& file, std::size_t at, std::string_view type,
+                          std::uint64_t needed) {
+    const bool real = type == "Float32" || type == "Float64";
+    const bool isUnsigned = type.substr(0, 4) == "UInt";
+    const int bits = int(valueBytes(type)) * 8;
+    std::uint64_t values = 0;
+    const char* p = file.c_str() + at;
+    const char* end = file.c_str() + file.size();
+    auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    while (values < needed) {
+        while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+        const char* q = p;
+        if (q < end && (*q == '+' || *q == '-')) ++q;
+        const char* digits = q;
+        while (q < end && digit(*q)) ++q;
+        bool any = q > digits;
+        if (real) {
+            if (q < end && *q == '.') {
+                ++q;
+                const char* fraction = q;
+                while (q < end && digit(*q)) ++q;
+                any = any || q > fraction;
+            }
+            if (any && q < end && (*q == 'e' || *q == 'E')) {
+                const char* e = q + 1;
+                if (e < end && (*e == '+' || *e == '-')) ++e;
+                if (e < end && digit(*e)) {
+                    while (e < end && digit(*e)) ++e;
+                    q = e;
+                }
+            }
+        }
+        if (!any) break;
+        const std::string text(p, q);
+        if (real) {
+            const double v = std::strtod(text.c_str(), nullptr);
+            if (!std::isfinite(v) || (bits == 32 && std::fabs(v) > 3.4028234663852886e38)) break;
+        } else {
+            // Int8 and UInt8 are read as 16-bit numbers; unsigned values may carry a minus.
+            const int readBits = std::max(bits, 16);
+            errno = 0;
+            const bool negative = text[0] == '-';
+            const unsigned long long magnitude =
+                std::strtoull(text.c_str() + (text[0] == '-' || text[0] == '+'), nullptr, 10);
+            if (errno == ERANGE) break;
+            const unsigned long long limit =
+                readBits == 64 ? (isUnsigned ? ~0ull : (1ull << 63) - (negative ? 0 : 1))
+                               : (isUnsigned ? (1ull << readBits) - 1
+                                             : (1ull << (readBits - 1)) - (negative ? 0 : 1));
+            if (magnitude > limit) break;
+        }
+        ++values;
+        p = q;
+    }
+    return values;
+}
+
 /** Every DataArray under @p e, in the file's order. */
 void collectArrays(vtkXMLDataElement& e, std::vector<vtkXMLDataElement*>& arrays) {
     for (int i = 0; i < e.GetNumberOfNestedElements(); ++i) {
@@ -244,18 +311,24 @@ void checkVtkXml(const std::string& path) {
     std::size_t counted = 0;
     int line = 1;
     for (vtkXMLDataElement* array : arrays) {
+        // VTK reads an array with an offset from the appended data, whatever its format says
+        // (found by fuzzing: format="cppended" and an offset was not checked, and VTK
+        // allocated what its header said); an inline one is base64 when its format is
+        // "binary", and ASCII otherwise.
         const std::string_view format = attribute(*array, "format");
+        const bool isAppended = array->GetAttribute("offset") != nullptr;
+        const bool isAscii = !isAppended && format != "binary";
         std::optional<DataStream> data;
-        if (format == "binary") {
+        vtkTypeInt64 offset = 0;
+        if (isAppended) {
+            if (!array->GetScalarAttribute("offset", offset) || offset < 0)
+                offset = -1;
+            else
+                data.emplace(
+                    appended.substr(std::min<std::size_t>(std::size_t(offset), appended.size())),
+                    appendedBase64);
+        } else if (!isAscii) {
             data.emplace(std::string_view(file).substr(inlineDataPosition(file, *array)), true);
-        } else if (format == "appended") {
-            vtkTypeInt64 offset = 0;
-            if (!array->GetScalarAttribute("offset", offset) || offset < 0) continue;  // VTK says
-            data.emplace(
-                appended.substr(std::min<std::size_t>(std::size_t(offset), appended.size())),
-                appendedBase64);
-        } else {
-            continue;  // ASCII
         }
         const auto tag = std::size_t(
             std::clamp<vtkTypeInt64>(array->GetXMLByteIndex(), 0, vtkTypeInt64(file.size())));
@@ -270,7 +343,22 @@ void checkVtkXml(const std::string& path) {
             throw Error("DataArray '" + name + "': " + what,
                         ErrorContext{.file = path, .line = line});
         };
+        if (isAppended && offset < 0)
+            bad("its offset '" + std::string(attribute(*array, "offset")) +
+                "' is not a byte offset");
         const std::optional<std::uint64_t> expected = arrayBytes(*array);
+        if (isAscii) {
+            // VTK reads an ASCII array's values up to the first that is not one, and fails on
+            // fewer than the array needs, leaking the array (found by fuzzing).
+            const std::uint64_t size = valueBytes(attribute(*array, "type"));
+            if (!expected || size == 0) continue;
+            const std::uint64_t values = asciiValues(file, inlineDataPosition(file, *array),
+                                                     attribute(*array, "type"), *expected / size);
+            if (values < *expected / size)
+                bad("its ASCII data holds " + std::to_string(values) +
+                    " values, but the array needs " + std::to_string(*expected / size));
+            continue;
+        }
         // Where the array's size is not known here, VTK still allocates what a header says:
         // no more than 64 MiB then.
         const std::uint64_t largest = std::max<std::uint64_t>(expected.value_or(0), 1u << 26);

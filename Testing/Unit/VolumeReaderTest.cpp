@@ -712,6 +712,57 @@ TEST(VolumeReader, MetaImageSliceListsAreCheckedLineByLine) {
     expectError(dir.path / "negative.mhd", "files of -1 dimensions for DimSize 4 4 2 (0 to 2)");
 }
 
+/** VTK reads a DataArray with an offset from the appended data whatever its format says, and
+ *  any other that is not "binary" as ASCII (found by fuzzing: a format="cppended" array's
+ *  header asked VTK for 2^60 bytes; an ASCII one short of its values leaked). */
+TEST(VolumeReader, VtiArraysAreReadAsAppendedOrAsciiAsVtkReadsThem) {
+    gratin::testing::TempDir dir("vti-formats");
+    const std::vector<char> bytes = bytesOf(kData / "abc-flow.vti");
+    std::string text(bytes.begin(), bytes.end());
+    ASSERT_NE(text.find("format=\"appended\""), std::string::npos);
+    std::string other = text;
+    other.replace(other.find("format=\"appended\""), 17, "format=\"cppended\"");
+    other.replace(other.find('_', other.find("<AppendedData")) + 1, 4,
+                  std::string("\xff\xff\xff\x7f", 4));
+    write(dir.path / "other.vti", other);
+    expectError(dir.path / "other.vti", "its header declares 2147483647 compressed blocks");
+    std::string offset = text;
+    const auto at = offset.find("offset=\"0\"");
+    ASSERT_NE(at, std::string::npos);
+    offset.replace(at, 10, "offset=\"x\"");
+    write(dir.path / "offset.vti", offset);
+    expectError(dir.path / "offset.vti", "its offset 'x' is not a byte offset");
+    auto ascii = [&](const std::string& name, const std::string& array) {
+        write(dir.path / name,
+              "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+              "<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+              "<Piece Extent=\"0 1 0 1 0 0\"><PointData Scalars=\"v\">\n" +
+                  array + "\n</PointData></Piece></ImageData></VTKFile>\n");
+        return dir.path / name;
+    };
+    const fs::path few = ascii(
+        "few.vti", "<DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">1 2 3</DataArray>");
+    expectError(few, "few.vti:4:");
+    expectError(few, "DataArray 'v': its ASCII data holds 3 values, but the array needs 4");
+    expectError(ascii("word.vti",
+                      "<DataArray type=\"Int16\" Name=\"v\" format=\"ascii\">1 2 x 4</DataArray>"),
+                "its ASCII data holds 2 values");
+    expectError(
+        ascii("range.vti",
+              "<DataArray type=\"Int16\" Name=\"v\" format=\"ascii\">1 2 3 40000</DataArray>"),
+        "its ASCII data holds 3 values");
+    expectError(
+        ascii("nooffset.vti", "<DataArray type=\"Float32\" Name=\"v\" format=\"appended\"/>"),
+        "its ASCII data holds 0 values, but the array needs 4");
+    const VolumeData read =
+        readers::readVolume(ascii("good.vti",
+                                  "<DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">\n"
+                                  "  1e-3 -2.5\n +3 .5 </DataArray>")
+                                .string());
+    EXPECT_EQ(read.value(1, 0), -2.5);
+    EXPECT_EQ(read.value(3, 0), 0.5);
+}
+
 /** Inline base64 in one stream, as a hand-written file may hold it (no white space, the byte
  *  count and the values encoded together): read, not refused. */
 TEST(VolumeReader, CompactInlineBase64IsRead) {
