@@ -204,6 +204,11 @@ VolumeData readVolume(const std::string& path, const std::string& arrayName) {
     const std::string kind = kindOf(path);
     auto reader = readerFor(kind, path);
     VtkMessages messages;
+    // The header first: where VTK already complains of it, its data is not read (VTK reads
+    // data past what a header it misread declares).
+    reader->UpdateInformation();
+    if (const std::string said = messages.text(); !said.empty())
+        fail(path, "corrupt or unreadable volume file: " + said);
     reader->Update();
     const std::string said = messages.text();
     if (!said.empty() || reader->GetErrorCode() != 0)
