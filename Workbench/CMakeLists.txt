@@ -58,6 +58,7 @@ add_library(gratin-workbench-ui STATIC
     app/viewer/TextureDrawer.cpp
     app/viewer/ViewControls.cpp
     app/viewer/ViewSettings.cpp
+    app/viewer/ViewerMemory.cpp
     app/viewer/ViewerPanel.cpp
     app/viewer/ViewerWidget.cpp
     app/panels/AnimationPanel.cpp

@@ -682,6 +682,42 @@ private slots:
         }
     }
 
+    void theViewersStateIsKeptPerPipeline() {
+        ViewSettings dark;
+        dark.exposure = -4.f;
+        dark.channel = Channel::Red;
+        {
+            auto w = window(kExamples + "hdr-rings.gratin");
+            w->viewer().selector()->setSource({"rings", 0});
+            w->viewer().settingsBar()->setSettings(dark);
+            w->comparison().findChild<ViewSettingsBar*>()->setSettings(dark);
+            settle();
+            // The next pipeline opens with the default settings, on its result.
+            QVERIFY(w->openFile(kExamples + "figure6-max.gratin"));
+            settle();
+            QVERIFY(w->viewer().settingsBar()->settings() == ViewSettings{});
+            QVERIFY(w->viewer().viewer()->settings() == ViewSettings{});
+            QVERIFY(w->comparison().findChild<ViewSettingsBar*>()->settings() == ViewSettings{});
+            QCOMPARE(w->viewer().selector()->source().node, QString("max"));
+            // Back to the first: its node and settings again.
+            QVERIFY(w->openFile(kExamples + "hdr-rings.gratin"));
+            settle();
+            QVERIFY(w->viewer().settingsBar()->settings() == dark);
+            QCOMPARE(w->viewer().selector()->source().node, QString("rings"));
+            QVERIFY(w->close());
+        }
+        // And in the next session.
+        auto w = window(kExamples + "hdr-rings.gratin");
+        QVERIFY(w->viewer().viewer()->settings() == dark);
+        QCOMPARE(w->viewer().selector()->source().node, QString("rings"));
+        // A new pipeline starts from the defaults.
+        for (QAction* a : w->findChildren<QAction*>())
+            if (a->text() == "&New") a->trigger();
+        settle();
+        QCOMPARE(int(w->document().graph().nodeCount()), 0);
+        QVERIFY(w->viewer().settingsBar()->settings() == ViewSettings{});
+    }
+
     void compareOpensOnTwoDifferentOutputs() {
         auto w = window(kExamples + "statue-matcap.gratin");
         ComparisonPanel& compare = w->comparison();

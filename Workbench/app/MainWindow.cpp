@@ -39,6 +39,7 @@
 #include "panels/TimingsPanel.h"
 #include "viewer/ComparisonPanel.h"
 #include "viewer/ViewControls.h"
+#include "viewer/ViewerMemory.h"
 #include "viewer/ViewerPanel.h"
 
 namespace gratin::workbench {
@@ -289,6 +290,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState(kLayoutVersion));
+    rememberViewer();
     event->accept();
 }
 
@@ -296,8 +298,20 @@ void MainWindow::newFile() {
     if (maybeSave()) startNewPipeline();
 }
 
+void MainWindow::rememberViewer() {
+    if (!m_doc->filePath().isEmpty()) rememberViewerState(m_doc->filePath(), m_viewer->state());
+}
+
+void MainWindow::showOpenedPipeline() {
+    m_viewer->restore(m_doc->filePath().isEmpty() ? std::nullopt
+                                                  : rememberedViewerState(m_doc->filePath()));
+    m_comparison->resetViewSettings();
+}
+
 void MainWindow::startNewPipeline() {
+    rememberViewer();
     m_doc->newPipeline();
+    showOpenedPipeline();
     m_template = false;
     updateTitle();
     m_doc->graph().setDefaultOutputSize(
@@ -341,7 +355,9 @@ void MainWindow::openChosenFile(const QString& path) {
 
 bool MainWindow::openFile(const QString& path) {
     try {
+        rememberViewer();
         m_doc->open(path);
+        showOpenedPipeline();
         m_template = isTemplateFile(m_doc->filePath());
         updateTitle();
         addRecent(m_doc->filePath());
@@ -359,6 +375,7 @@ bool MainWindow::openFile(const QString& path) {
 bool MainWindow::saveFile(const QString& path) {
     try {
         m_doc->save(path);
+        rememberViewer();
         m_template = false;  // saved where the user chose: theirs now
         updateTitle();
         addRecent(m_doc->filePath());

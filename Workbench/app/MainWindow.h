@@ -105,6 +105,10 @@ private:
     bool maybeSave();
     void newFile();
     void startNewPipeline();  // without asking about unsaved changes
+    /** The viewer's state for the open pipeline's file (ViewerMemory), and its restoration
+     *  for a pipeline just opened or made. */
+    void rememberViewer();
+    void showOpenedPipeline();
     void open();
     bool save();
     bool saveAs();

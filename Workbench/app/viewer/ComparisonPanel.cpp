@@ -207,6 +207,10 @@ void ComparisonPanel::showDifferentOutputs(const QStringList& viewed) {
     m_selectors[1]->setSource({b, 0});
 }
 
+void ComparisonPanel::resetViewSettings() {
+    m_settings->setSettings(ViewSettings{});
+}
+
 void ComparisonPanel::linkView(ViewerWidget* from) {
     if (m_linking) return;
     m_linking = true;

@@ -40,6 +40,8 @@ public:
      *        another final node. Views that all differ are the user's choice, and stay.
      */
     void showDifferentOutputs(const QStringList& viewed);
+    /** @brief The default view settings (a pipeline was opened). */
+    void resetViewSettings();
 
 private:
     void rebuild();

@@ -83,6 +83,19 @@ void ViewerPanel::followSelection(const QString& node) {
     if (Node* n = m_doc.node(node); n && n->outputCount() > 0) m_selector->setSource({node, 0});
 }
 
+ViewerState ViewerPanel::state() const {
+    return {m_selector->source(), m_settings->settings()};
+}
+
+void ViewerPanel::restore(const std::optional<ViewerState>& state) {
+    m_viewed.clear();
+    m_chosen = ViewSettings{};
+    m_settings->setSettings(state ? state->settings : ViewSettings{});
+    if (state && m_doc.node(state->source.node)) m_selector->setSource(state->source);
+    m_viewer->fit();
+    adaptSettingsToData();
+}
+
 void ViewerPanel::adaptSettingsToData() {
     const OutputRef source = m_selector->source();
     const Node* node = m_doc.node(source.node);

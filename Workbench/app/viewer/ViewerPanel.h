@@ -4,6 +4,7 @@
 #include <QWidget>
 
 #include "viewer/ViewSettings.h"
+#include "viewer/ViewerMemory.h"
 #include "viewer/ViewerWidget.h"
 
 class QCheckBox;
@@ -32,6 +33,10 @@ public:
     void followSelection(const QString& node);
     /** @brief The nodes shown, each once, the one shown now last. */
     const QStringList& viewedNodes() const { return m_viewed; }
+    ViewerState state() const;
+    /** @brief For a pipeline just opened: shows @p state, else the pipeline's result with the
+     *         default settings (those of the pipeline before do not carry over), fitted. */
+    void restore(const std::optional<ViewerState>& state);
 
 private:
     void updateStatus();
