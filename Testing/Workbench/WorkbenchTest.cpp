@@ -250,6 +250,11 @@ private slots:
         QVERIFY2(w->graphView().refusal()->text().contains("cycle"),
                  qPrintable(w->graphView().refusal()->text()));
         QCOMPARE(w->document().text(), before);
+        // However long, and wherever the port is, the refusal shows whole inside the view.
+        QLabel* refusal = w->graphView().refusal();
+        QVERIFY(w->graphView().rect().contains(refusal->geometry()));
+        QVERIFY(refusal->height() >= refusal->heightForWidth(refusal->width()) ||
+                refusal->sizeHint().width() <= refusal->width());
 
         // Undo takes back the edges, then the nodes.
         w->document().undoStack().undo();  // the second edge
@@ -716,6 +721,20 @@ private slots:
         settle();
         QCOMPARE(int(w->document().graph().nodeCount()), 0);
         QVERIFY(w->viewer().settingsBar()->settings() == ViewSettings{});
+    }
+
+    void warningsAreShownOnceInTheirOwnColour() {
+        auto w = window();
+        LogPanel& log = w->log();
+        for (int i = 0; i < 3; ++i) {
+            log.append(LogLevel::Warning, "shader 'x': unused variable");
+            log.append(LogLevel::Error, "node 'x': cannot compile");
+        }
+        const QString html = log.document()->toHtml();
+        QCOMPARE(html.count("unused variable"), 1);
+        QCOMPARE(html.count("cannot compile"), 3);
+        QVERIFY(html.contains("#e0c060"));  // amber
+        QVERIFY(html.contains("#f07060"));  // red
     }
 
     void compareOpensOnTwoDifferentOutputs() {

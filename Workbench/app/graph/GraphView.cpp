@@ -71,9 +71,23 @@ void GraphView::showRefusal(const QString& reason, QPointF at) {
         m_hideRefusal.setInterval(4000);
         connect(&m_hideRefusal, &QTimer::timeout, m_refusal, &QWidget::hide);
     }
+    // Beside the port, wrapped to the view's width and moved inside it: never cut off.
+    m_refusal->setWordWrap(false);
     m_refusal->setText(reason);
     m_refusal->adjustSize();
-    m_refusal->move(mapFromScene(at) + QPoint(12, -30));
+    const int room = std::max(120, width() - 8);
+    if (m_refusal->width() > room) {
+        m_refusal->setWordWrap(true);
+        m_refusal->setFixedWidth(room);
+        m_refusal->setFixedHeight(m_refusal->heightForWidth(room));
+    } else {
+        m_refusal->setMinimumSize(0, 0);
+        m_refusal->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+        m_refusal->adjustSize();
+    }
+    const QPoint wanted = mapFromScene(at) + QPoint(12, -30);
+    m_refusal->move(std::clamp(wanted.x(), 4, std::max(4, width() - m_refusal->width() - 4)),
+                    std::clamp(wanted.y(), 4, std::max(4, height() - m_refusal->height() - 4)));
     m_refusal->show();
     m_refusal->raise();
     m_hideRefusal.start();

@@ -24,6 +24,12 @@ LogPanel::~LogPanel() {
 
 void LogPanel::append(LogLevel level, const QString& message) {
     if (level == LogLevel::Debug) return;
+    // A warning is said once (a shader's warning comes back at every evaluation); errors each
+    // time, since each is a new failure.
+    if (level == LogLevel::Warning) {
+        if (m_warned.contains(message)) return;
+        m_warned.insert(message);
+    }
     const char* colour = level == LogLevel::Error     ? "#f07060"
                          : level == LogLevel::Warning ? "#e0c060"
                                                       : "#c8c8c8";

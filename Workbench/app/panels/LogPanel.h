@@ -1,13 +1,16 @@
 #pragma once
 
 #include <QPlainTextEdit>
+#include <QSet>
+#include <QString>
 
 #include "gratin/engine/core/Log.h"
 
 namespace gratin::workbench {
 
 /** @brief The log dock: every engine message (node errors, shader warnings, loading reports)
- *         and the workbench's own, coloured by level. Routes the engine log here while alive. */
+ *         and the workbench's own, coloured by level (errors red, warnings amber), each warning
+ *         once. Routes the engine log here while alive. */
 class LogPanel : public QPlainTextEdit {
     Q_OBJECT
 
@@ -23,6 +26,7 @@ signals:
 private:
     LogSink m_previous;
     int m_errors = 0;
+    QSet<QString> m_warned;
 };
 
 }  // namespace gratin::workbench
