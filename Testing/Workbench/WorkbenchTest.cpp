@@ -630,6 +630,54 @@ private slots:
         QCOMPARE(onlyB.copy(inside), b.copy(inside));
     }
 
+    void aNodeIsRenamedByDoubleClickingItsTitle() {
+        auto w = window(kExamples + "deferred-shading.gratin");
+        Document& doc = w->document();
+        QWidget* viewport = w->graphView().viewport();
+        auto titleOf = [&](const QString& name) {
+            return w->graphView().mapFromScene(
+                w->scene().nodeItem(name)->mapToScene(QPointF(40, 10)));
+        };
+        QTest::mouseDClick(viewport, Qt::LeftButton, {}, titleOf("lighting"));
+        settle();
+        auto* box = viewport->findChild<QLineEdit*>("renameNode");
+        QVERIFY(box);
+        QVERIFY(box->isVisible());
+        QCOMPARE(box->text(), QString("lighting"));
+        QTest::keyClicks(box, "key light");  // the name is selected: typing replaces it
+        QTest::keyClick(box, Qt::Key_Return);
+        settle();
+        QVERIFY(doc.node("key light") && !doc.node("lighting"));
+        QCOMPARE(w->scene().selectedNodes(), QStringList{"key light"});
+        // A name taken is refused, saying why; Escape leaves the name as it is.
+        QTest::mouseDClick(viewport, Qt::LeftButton, {}, titleOf("key light"));
+        box = viewport->findChild<QLineEdit*>("renameNode");
+        QVERIFY(box);
+        box->setText("gbuffer");
+        QTest::keyClick(box, Qt::Key_Return);
+        settle();
+        QVERIFY(doc.node("key light") && doc.node("gbuffer"));
+        QVERIFY(w->graphView().refusal()->text().contains("cannot rename key light"));
+        QTest::mouseDClick(viewport, Qt::LeftButton, {}, titleOf("key light"));
+        box = viewport->findChild<QLineEdit*>("renameNode");
+        QVERIFY(box);
+        box->setText("other");
+        QTest::keyClick(box, Qt::Key_Escape);
+        QTRY_VERIFY(!viewport->findChild<QLineEdit*>("renameNode"));
+        QVERIFY(doc.node("key light") && !doc.node("other"));
+        // Below the title, a double click shows the node instead.
+        QTest::mouseDClick(viewport, Qt::LeftButton, {},
+                           w->graphView().mapFromScene(
+                               w->scene().nodeItem("gbuffer")->mapToScene(QPointF(80, 90))));
+        settle();
+        QVERIFY(!viewport->findChild<QLineEdit*>("renameNode"));
+        QCOMPARE(w->viewer().selector()->source().node, QString("gbuffer"));
+        doc.undoStack().undo();
+        settle();
+        QVERIFY(doc.node("lighting"));
+        doc.undoStack().setClean();
+    }
+
     void theLayoutGivesRoomToTheCodeTheGraphAndTheProbe() {
         // GRATIN_SCREENSHOT_DIR=DIR writes each size's window there (the docs' screenshots).
         const QString shots = qEnvironmentVariable("GRATIN_SCREENSHOT_DIR");

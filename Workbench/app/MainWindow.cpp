@@ -90,6 +90,8 @@ MainWindow::MainWindow(GpuContext& gpu, std::function<std::unique_ptr<NodeRegist
 
     connect(m_scene, &GraphScene::nodeSelectionChanged, this, &MainWindow::selectionChanged);
     connect(m_view, &GraphView::message, this, &MainWindow::report);
+    connect(m_view, &GraphView::nodeRenamed, this,
+            [this](const QString& path) { m_scene->selectNodes({path}); });
     connect(m_view, &GraphView::nodeActivated, this, [this](const QString& name) {
         m_viewerDock->raise();
         m_viewer->followSelection(name);

@@ -13,7 +13,6 @@ namespace gratin::workbench {
 
 namespace {
 
-constexpr double kHeader = 34.0;
 constexpr double kPortRow = 18.0;
 constexpr double kThumbnail = 100.0;
 constexpr double kFooter = 16.0;

@@ -35,6 +35,7 @@ class NodeItem : public QGraphicsItem {
 public:
     enum { Type = UserType + 2 };
     static constexpr double kWidth = 170.0;
+    static constexpr double kHeader = 34.0;  ///< the title bar: name and type
 
     NodeItem(Document& doc, const QString& name);
     int type() const override { return Type; }

@@ -172,7 +172,11 @@ void GraphView::mouseDoubleClickEvent(QMouseEvent* event) {
     for (QGraphicsItem* item : items(event->pos())) {
         while (item && item->type() != NodeItem::Type) item = item->parentItem();
         if (item) {
-            emit nodeActivated(static_cast<NodeItem*>(item)->name());
+            auto* node = static_cast<NodeItem*>(item);
+            if (node->mapFromScene(mapToScene(event->pos())).y() < NodeItem::kHeader)
+                startRename(node->name());
+            else
+                emit nodeActivated(node->name());
             return;
         }
     }
@@ -227,6 +231,7 @@ void GraphView::showQuickAdd() {
     auto* box = new QLineEdit(this);
     box->setObjectName("quickAdd");
     box->setPlaceholderText(tr("add node: type to search"));
+    box->installEventFilter(this);  // Escape closes it
     // The matches are ours (words, any order: "generic im" finds Generic/Image), so the
     // completer shows its model as it is.
     auto* matches = new QStringListModel(box);
@@ -273,6 +278,48 @@ void GraphView::showQuickAdd() {
     connect(box, &QLineEdit::editingFinished, box, [box, completer] {
         if (!completer->popup()->isVisible()) box->deleteLater();
     });
+}
+
+bool GraphView::eventFilter(QObject* watched, QEvent* event) {
+    // Escape closes the rename and quick-add boxes without a change.
+    if (event->type() == QEvent::KeyPress &&
+        static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape &&
+        (watched->objectName() == "renameNode" || watched->objectName() == "quickAdd")) {
+        watched->deleteLater();
+        setFocus();
+        return true;
+    }
+    return QGraphicsView::eventFilter(watched, event);
+}
+
+void GraphView::startRename(const QString& name) {
+    NodeItem* node = m_scene.nodeItem(name);
+    if (!node) return;
+    delete viewport()->findChild<QLineEdit*>("renameNode");
+    auto* box = new QLineEdit(name, viewport());
+    box->setObjectName("renameNode");
+    box->setToolTip(
+        tr("The node's name: unique, without '/' or ':' (Return renames, Escape "
+           "does not)"));
+    const QRectF title = node->mapRectToScene(QRectF(0, 0, NodeItem::kWidth, 22));
+    box->setGeometry(mapFromScene(title).boundingRect());
+    box->selectAll();
+    box->show();
+    box->setFocus();
+    box->installEventFilter(this);  // Escape closes it
+    connect(box, &QLineEdit::returnPressed, this, [this, box, name] {
+        const QString wanted = box->text().trimmed();
+        box->deleteLater();
+        setFocus();
+        if (wanted.isEmpty() || wanted == name) return;
+        try {
+            emit nodeRenamed(m_doc.renameNode(name, wanted));
+        } catch (const Error& e) {
+            showRefusal(tr("cannot rename %1: %2").arg(name, QString::fromUtf8(e.what())),
+                        m_scene.nodeItem(name) ? m_scene.nodeItem(name)->scenePos() : QPointF());
+        }
+    });
+    connect(box, &QLineEdit::editingFinished, box, &QObject::deleteLater);
 }
 
 namespace {

@@ -40,6 +40,9 @@ public:
     void frameAll();
     /** @brief Opens the quick-add box at the mouse position. */
     void showQuickAdd();
+    /** @brief A name field over @p node's title (a double click there): Return renames the
+     *         node (one undo step), Escape or leaving it does not. */
+    void startRename(const QString& node);
     /**
      * @brief Adds the nodes that show each data file of @p paths at @p at (and below), each
      *        its own undo step, and selects them (Document::addDataFile). A file two kinds of
@@ -56,8 +59,10 @@ public:
 
 signals:
     void message(const QString& text);
-    /** A node was double-clicked: show it in the viewer. */
+    /** A node was double-clicked (not on its title): show it in the viewer. */
     void nodeActivated(const QString& name);
+    /** A node was renamed from its title: @p path is its new path. */
+    void nodeRenamed(const QString& path);
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
@@ -70,6 +75,7 @@ protected:
     void dragMoveEvent(QDragMoveEvent* event) override;
     void dropEvent(QDropEvent* event) override;
     bool event(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     PortItem* portAt(QPoint viewPosition) const;
