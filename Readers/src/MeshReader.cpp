@@ -207,19 +207,24 @@ MeshData meshFromPolyData(vtkPolyData* input, bool triangulate) {
     const vtkIdType n = poly->GetNumberOfPoints();
     vtkDataArray* normals = poly->GetPointData()->GetNormals();
     vtkDataArray* tcoords = poly->GetPointData()->GetTCoords();
+    // vtkOBJReader keeps as many normals and texture coordinates as the file has, fewer than
+    // the points when the last vertices are in no face (a valid file): zeros for those, not a
+    // read past the array (SEGV, found with the OBJ index check).
+    const auto component = [](vtkDataArray* array, vtkIdType i, int c) {
+        return i < array->GetNumberOfTuples() ? float(array->GetComponent(i, c)) : 0.f;
+    };
+    const bool hasNormals = normals && normals->GetNumberOfComponents() >= 3;
+    const bool hasTcoords = tcoords && tcoords->GetNumberOfComponents() >= 2;
     mesh.positions.reserve(std::size_t(n));
     for (vtkIdType i = 0; i < n; ++i) {
         double p[3];
         poly->GetPoint(i, p);
         mesh.positions.emplace_back(float(p[0]), float(p[1]), float(p[2]));
-        if (normals) {
-            const double* v = normals->GetTuple3(i);
-            mesh.normals.emplace_back(float(v[0]), float(v[1]), float(v[2]));
-        }
-        if (tcoords && tcoords->GetNumberOfComponents() >= 2) {
-            const double* t = tcoords->GetTuple(i);
-            mesh.texcoords.emplace_back(float(t[0]), float(t[1]));
-        }
+        if (hasNormals)
+            mesh.normals.emplace_back(component(normals, i, 0), component(normals, i, 1),
+                                      component(normals, i, 2));
+        if (hasTcoords)
+            mesh.texcoords.emplace_back(component(tcoords, i, 0), component(tcoords, i, 1));
     }
     vtkCellArray* polys = poly->GetPolys();
     mesh.indices.reserve(std::size_t(polys->GetNumberOfCells()) * 3);
@@ -242,8 +247,7 @@ MeshData meshFromPolyData(vtkPolyData* input, bool triangulate) {
         attribute.components = components;
         attribute.values.reserve(std::size_t(n) * std::size_t(components));
         for (vtkIdType i = 0; i < n; ++i)
-            for (int c = 0; c < components; ++c)
-                attribute.values.push_back(float(array->GetComponent(i, c)));
+            for (int c = 0; c < components; ++c) attribute.values.push_back(component(array, i, c));
         attribute.range = valueRange(attribute.values);
         mesh.attributes.push_back(std::move(attribute));
     }

@@ -288,6 +288,57 @@ TEST(MeshReader, IndicesOutOfRangeAreErrorsBeforeVtkReadsThem) {
     expectError((dir.path / "ids.vtk").string(), "POLYGONS names point");
 }
 
+/**
+ * OBJ indices as vtkOBJReader reads them, with sscanf from each word to the end of the line:
+ * a texture coordinate the file lacks, read across a blank, made VTK read an empty vector
+ * (SEGV, found by fuzzing: Bad/Fuzz/mesh-reader/obj-texture-index-after-a-blank.obj).
+ */
+TEST(MeshReader, ObjIndicesAreCheckedAsVtkReadsThem) {
+    gratin::testing::TempDir dir("mesh-obj-indices");
+    const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir.path / name, std::ios::binary) << text;
+        return (dir.path / name).string();
+    };
+    // "3/ 4" is vertex 3, texture coordinate 4 to VTK (%d skips the blank), of none.
+    expectError(write("blank.obj", triangle + "v 1 1 0\nf 2 3/ 4\n"),
+                "blank.obj:5: an index names texture coordinate 4 of 0 (read from '3/ 4')");
+    // A negative index counts back from the vertices before the line, not all of them.
+    expectError(write("back.obj", "v 0 0 0\nf -1 -2 -1\nv 1 0 0\nv 0 1 0\n"),
+                "back.obj:2: an index names vertex -2 of 1 defined before it");
+    expectError(write("zero.obj", triangle + "vt 0 0\nf 1/1 2/0 3/1\n"),
+                "zero.obj:5: an index names texture coordinate 0 of 1");
+    expectError(write("normal.obj", triangle + "vn 0 0 1\nf 1//1 2//1 3//-2\n"),
+                "normal.obj:5: an index names normal -2 of 1 defined before it");
+    // An index past an int wraps in sscanf, as it does in VTK: 2^32 + 4 is vertex 4.
+    expectError(write("wrap.obj", triangle + "f 1 2 4294967300\n"),
+                "wrap.obj:4: an index names vertex 4 of 3");
+    expectError(write("line.obj", triangle + "l 1 7/1\nf 1 2 3\n"),
+                "line.obj:4: an index names vertex 7 of 3");
+    expectError(write("word.obj", triangle + "f 1 2 x3\n"), "word.obj:4: 'x3' is not an index");
+    expectError(write("end.obj", triangle + "f 1 2 \\\n"),
+                "end.obj:4: the line ends in '\\' but no line follows");
+    expectError(write("nul.obj", triangle + std::string("f 1 2 3\0 9\n", 11)),
+                "nul.obj:4: a NUL byte in the line");
+    // What VTK reads stays readable: a vt after the face naming it, a face continued on the
+    // next line, an int-wrapped index that lands on a vertex, indices back from the end.
+    for (const std::string& text :
+         {triangle + "f 1/1 2/1 3/1\nvt 0 0\n", triangle + "f 1 2 \\\n 3\n",
+          triangle + "f 1 2 4294967299\n", triangle + "f -3 -2 -1\n"}) {
+        const std::string path = write("good.obj", text);
+        EXPECT_NO_THROW(EXPECT_EQ(readers::readMesh(path).indices.size(), 3u)) << text;
+    }
+    // Fewer normals than vertices, the last vertices in no face: VTK keeps the short array,
+    // which was read past (SEGV); the vertices without one get zeros.
+    std::string unused;
+    for (int i = 0; i < 20000; ++i) unused += "v 5 5 5\n";
+    const MeshData mesh = readers::readMesh(
+        write("short.obj", triangle + unused + "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nf 1//1 2//2 3//3\n"));
+    ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+    EXPECT_EQ(mesh.normals[0], glm::vec3(0.f, 0.f, 1.f));
+    EXPECT_EQ(mesh.normals.back(), glm::vec3(0.f));
+}
+
 /** Headers written to hurt the checks themselves (found by a review). */
 TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
     gratin::testing::TempDir dir("mesh-hostile");
