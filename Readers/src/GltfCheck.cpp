@@ -310,17 +310,62 @@ private:
 
     void checkNodesAndScenes() {
         const Json::Value& nodes = array("nodes");
+        std::vector<std::int64_t> parents(nodes.size(), -1);
         for (Json::ArrayIndex i = 0; i < nodes.size(); ++i) {
             const std::string what = "node " + std::to_string(i);
             if (nodes[i].isMember("mesh")) index(nodes[i]["mesh"], "meshes", what);
-            for (const Json::Value& child : nodes[i]["children"]) index(child, "nodes", what);
+            for (const Json::Value& child : nodes[i]["children"]) {
+                index(child, "nodes", what);
+                std::int64_t& parent = parents[child.asUInt()];
+                if (parent >= 0)
+                    fail(m_path, "node " + std::to_string(child.asUInt()) + " is a child of node " +
+                                     std::to_string(parent) + " and of node " + std::to_string(i) +
+                                     " (glTF nodes form trees: one parent at most)");
+                parent = i;
+            }
         }
+        checkNodeDepths(parents);
         const Json::Value& scenes = array("scenes");
         for (Json::ArrayIndex i = 0; i < scenes.size(); ++i)
             for (const Json::Value& node : scenes[i]["nodes"])
                 index(node, "nodes", "scene " + std::to_string(i));
         if (m_root.isMember("scene")) index(m_root["scene"], "scenes", "the default scene");
         if (scenes.empty()) fail(m_path, "the glTF file has no scene (nothing to draw)");
+    }
+
+    /**
+     * Fails on a cycle of nodes, or a hierarchy deeper than kMaxNodeDepth: VTK 9.1's loader
+     * (BuildGlobalTransforms) recurses once per level from each scene's nodes, for ever round a
+     * cycle (a stack overflow; a node its own child, found by fuzzing) and out of stack down a
+     * chain of 100,000 nodes.
+     */
+    void checkNodeDepths(const std::vector<std::int64_t>& parents) const {
+        constexpr std::int64_t kMaxNodeDepth = 1000;
+        std::vector<std::int64_t> depths(parents.size(), 0);  // 0: not known yet
+        std::vector<std::size_t> path;
+        for (std::size_t start = 0; start < parents.size(); ++start) {
+            path.clear();
+            std::int64_t above = 0;  // depth of the first node up the chain already known
+            for (std::int64_t n = std::int64_t(start); n >= 0; n = parents[std::size_t(n)]) {
+                if (depths[std::size_t(n)] > 0) {
+                    above = depths[std::size_t(n)];
+                    break;
+                }
+                if (depths[std::size_t(n)] < 0)  // on this chain already
+                    fail(m_path, "node " + std::to_string(n) +
+                                     " is its own ancestor (a cycle of children)");
+                depths[std::size_t(n)] = -1;
+                path.push_back(std::size_t(n));
+            }
+            for (auto it = path.rbegin(); it != path.rend(); ++it) {
+                depths[*it] = ++above;
+                if (above > kMaxNodeDepth)
+                    fail(m_path, "node " + std::to_string(*it) + " lies more than " +
+                                     std::to_string(kMaxNodeDepth) +
+                                     " levels down the node hierarchy (VTK's glTF reader "
+                                     "recurses once per level)");
+            }
+        }
     }
 
     const std::string& m_path;
@@ -343,8 +388,20 @@ void checkGltf(const std::string& path) {
     std::string errors;
     Json::CharReaderBuilder builder;
     std::istringstream json(parts.json);
-    if (!Json::parseFromStream(builder, json, &root, &errors))
-        fail(path, "corrupt glTF file, its JSON does not parse: " + oneLine(errors));
+    // VTK's loader parses the JSON again with the same defaults, which throw (uncaught there)
+    // past 1000 nested arrays or objects (stackLimit): an abort, found by fuzzing. Refused
+    // here, a file this parse reads is one VTK's reads.
+    bool parsed = false;
+    try {
+        parsed = Json::parseFromStream(builder, json, &root, &errors);
+    } catch (const Json::Exception& e) {
+        const std::string what = e.what();
+        fail(path, what.find("stackLimit") != std::string::npos
+                       ? "corrupt glTF file: its JSON nests arrays or objects more than " +
+                             builder.settings_["stackLimit"].asString() + " deep"
+                       : "corrupt glTF file, its JSON does not parse: " + oneLine(what));
+    }
+    if (!parsed) fail(path, "corrupt glTF file, its JSON does not parse: " + oneLine(errors));
     if (!root.isObject()) fail(path, "corrupt glTF file: the JSON is not an object");
     try {
         Checker(path, root, parts).run();

@@ -339,6 +339,50 @@ TEST(MeshReader, ObjIndicesAreCheckedAsVtkReadsThem) {
     EXPECT_EQ(mesh.normals.back(), glm::vec3(0.f));
 }
 
+/**
+ * glTF nesting VTK 9.1 recurses into: JSON past jsoncpp's stackLimit threw out of the parse
+ * (an abort, found by fuzzing: Bad/Fuzz/mesh-reader/gltf-json-nested-too-deep.gltf), and a
+ * node hierarchy is walked once per level (a cycle overflowed the stack).
+ */
+TEST(MeshReader, GltfNestingPastWhatVtkRecursesIsRefused) {
+    gratin::testing::TempDir dir("mesh-gltf-nesting");
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir.path / name, std::ios::binary) << text;
+        return (dir.path / name).string();
+    };
+    // One triangle, drawn by the nodes given.
+    const auto scene = [](const std::string& nodes) {
+        return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], )"
+               R"("nodes": [)" +
+               nodes +
+               R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], )"
+               R"("buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,)"
+               R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}], )"
+               R"("bufferViews": [{"buffer": 0, "byteLength": 36}], "accessors": [{"bufferView": )"
+               R"(0, "componentType": 5126, "count": 3, "type": "VEC3"}]})";
+    };
+    const auto chain = [](int length) {
+        std::string nodes;
+        for (int i = 0; i + 1 < length; ++i)
+            nodes += R"({"mesh": 0, "children": [)" + std::to_string(i + 1) + "]}, ";
+        return nodes + R"({"mesh": 0})";
+    };
+    EXPECT_EQ(readers::readMesh(write("one.gltf", scene(R"({"mesh": 0})"))).positions.size(), 3u);
+    expectError(write("deep.gltf", R"({"asset": {"version": "2.0"}, "x": )" +
+                                       std::string(1500, '[') + std::string(1500, ']') + "}"),
+                "corrupt glTF file: its JSON nests arrays or objects more than 1000 deep");
+    expectError(write("cycle.gltf", scene(R"({"mesh": 0, "children": [0]})")),
+                "node 0 is its own ancestor (a cycle of children)");
+    expectError(write("loop.gltf", scene(R"({"children": [1]}, {"mesh": 0, "children": [0]})")),
+                "is its own ancestor");
+    expectError(write("twice.gltf", scene(R"({"children": [1, 1]}, {"mesh": 0})")),
+                "node 1 is a child of node 0 and of node 0 (glTF nodes form trees");
+    // A thousand levels read (each node's triangle, merged); one more is refused.
+    EXPECT_EQ(readers::readMesh(write("chain.gltf", scene(chain(1000)))).positions.size(), 3000u);
+    expectError(write("longer.gltf", scene(chain(1001))),
+                "node 1000 lies more than 1000 levels down the node hierarchy");
+}
+
 /** Headers written to hurt the checks themselves (found by a review). */
 TEST(MeshReader, HostileCountsAndCasesAreRefusedQuickly) {
     gratin::testing::TempDir dir("mesh-hostile");
