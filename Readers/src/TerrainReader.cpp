@@ -266,7 +266,7 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
     // line after line, going back over the lines before each missing one: minutes for a few
     // bytes that declare thousands of rows (found by fuzzing).
     const std::string shortName = GDALGetDriverShortName(driver);
-    if (shortName == "AAIGrid" || shortName == "GRASSASCIIGrid") {
+    if (shortName == "AAIGrid" || shortName == "GRASSASCIIGrid") {  // (textGrid, below)
         const std::uint64_t needed = 2 * std::uint64_t(width) * std::uint64_t(height);
         const std::uint64_t size = std::filesystem::file_size(path);
         if (size < needed)
@@ -296,10 +296,16 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
     RasterMetadata& m = terrain.metadata;
     m.valueUnit = GDALGetRasterUnitType(band);
     m.zFactor = unitInMetres(m.valueUnit);
+    // A text grid has no random access: GDAL samples a range by reading every row up to each
+    // sampled one, again after each bad row (50 s for a 108 KB grid; found by fuzzing). Its
+    // range waits for the whole read.
+    const bool textGrid = shortName == "AAIGrid" || shortName == "GRASSASCIIGrid";
     if (!options.headerOnly) {
         readElevations(terrain, band, size, messages, path);
-    } else if (double range[2]; GDALComputeRasterMinMax(band, TRUE, range) == CE_None) {
+    } else if (double range[2];
+               !textGrid && GDALComputeRasterMinMax(band, TRUE, range) == CE_None) {
         m.minValue = range[0], m.maxValue = range[1];  // from a sample of the raster
+        terrain.rangeSampled = true;
     }
 
     georeference(terrain, dataset.get());
@@ -329,7 +335,12 @@ std::string describeTerrain(const Terrain& terrain) {
     out << "origin (" << formatNumber(t[0]) << ", " << formatNumber(t[3]) << "), pixel "
         << formatNumber(t[1]) << " x " << formatNumber(t[5]) << "; cell "
         << formatNumber(m.cellSizeMetres.x) << " x " << formatNumber(m.cellSizeMetres.y) << " m\n";
-    if (terrain.elevation.empty()) {  // read with headerOnly: a sampled range
+    if (terrain.elevation.empty() && !terrain.rangeSampled) {  // a text grid's header
+        out << "values not read yet (a text grid is read in full)"
+            << (m.valueUnit.empty() ? "" : ", unit " + m.valueUnit) << ", z-factor "
+            << formatNumber(m.zFactor)
+            << (terrain.nodata ? ", nodata " + formatNumber(*terrain.nodata) : std::string());
+    } else if (terrain.elevation.empty()) {  // read with headerOnly: a sampled range
         out << "values about " << formatNumber(m.minValue) << " to " << formatNumber(m.maxValue)
             << (m.valueUnit.empty() ? "" : " " + m.valueUnit) << ", z-factor "
             << formatNumber(m.zFactor)

@@ -442,6 +442,26 @@ TEST(TerrainReader, HeaderOnlyGivesThePlaceWithoutThePixels) {
     EXPECT_NE(describeTerrain(header).find("values about"), std::string::npos);
 }
 
+/** GDAL samples a text grid's range by reading every row up to each sampled one, again after
+ *  each bad row (a fuzzed 108 KB grid took 50 s, kept in Bad/Fuzz/terrain-reader): its header
+ *  gives no range, the full read gives it. */
+TEST(TerrainReader, ATextGridsHeaderLeavesItsRangeToTheFullRead) {
+    gratin::testing::TempDir dir("text-grid-header");
+    const std::string path = (dir.path / "rows.asc").string();
+    {
+        std::ofstream out(path);
+        out << "ncols 8\nnrows 600\nxllcorner 0\nyllcorner 0\ncellsize 30\n";
+        for (int row = 0; row < 600; ++row) out << "1 2 3 4 5 6 7 8\n";
+    }
+    const Terrain header = readTerrainFile(path, {.headerOnly = true});
+    EXPECT_FALSE(header.rangeSampled);
+    EXPECT_NE(describeTerrain(header).find("values not read yet"), std::string::npos)
+        << describeTerrain(header);
+    const Terrain full = readTerrainFile(path);
+    EXPECT_EQ(full.metadata.minValue, 1.0);
+    EXPECT_EQ(full.metadata.maxValue, 8.0);
+}
+
 TEST(GeoTiffWriter, AFailedWriteSaysWhereAndLeavesNothing) {
     gratin::testing::TempDir dir("geotiff-bad");
     const std::string path = (dir.path / "no-such-folder" / "out.tif").string();

@@ -28,6 +28,7 @@ struct Terrain {
     Image elevation;
     RasterMetadata metadata;
     std::string driver;                 ///< GDAL's driver ("GTiff/GeoTIFF")
+    bool rangeSampled = false;          ///< headerOnly: the range is GDAL's sample of the file
     std::string sampleType;             ///< the band's type in the file ("Int16", "Float32")
     Size fileSize;                      ///< pixels in the file, before decimation
     std::optional<double> nodata;       ///< the band's nodata value, when it has one
