@@ -232,6 +232,31 @@ TEST_F(GenericKindsTest, GridSeenFromAboveShowsItsNormalsAndTheClearColourAround
     EXPECT_GT(std::abs(left - right), 0.1f) << "the normals tilt opposite ways on both sides";
 }
 
+TEST_F(GenericKindsTest, AMeshNodeKnowsWhenItDrewNothing) {
+    Graph graph;
+    graph.setDefaultOutputSize({33, 33});
+    auto node = gratin::testing::builtinRegistry().create(GenericGridNode::kTypeId, 1);
+    auto& grid = dynamic_cast<GenericGridNode&>(*node);
+    graph.addNode(std::move(node), "grid");
+    EXPECT_FALSE(grid.drewNothing()) << "not drawn yet";
+    ASSERT_EQ(graph.evaluate().failed, 0) << grid.error();
+    EXPECT_FALSE(grid.drewNothing()) << "the default camera sees the grid";
+    // Looking at a point far from the grid: nothing covers a pixel.
+    Camera away = grid.camera();
+    away.target = glm::vec3(100.f, 0.f, 0.f);
+    away.yaw = 3.14159265f;  // looking along +x: the grid is behind the camera
+    away.pitch = 0.f;
+    grid.setCamera(away);
+    ASSERT_EQ(graph.evaluate().failed, 0) << grid.error();
+    EXPECT_TRUE(grid.drewNothing());
+    const Image out = gl::readbackImage(*grid.outputTexture(0));
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) ASSERT_EQ(out.pixel(x, y)[3], 0.f);
+    grid.setCamera(Camera{});
+    ASSERT_EQ(graph.evaluate().failed, 0) << grid.error();
+    EXPECT_FALSE(grid.drewNothing());
+}
+
 TEST(Camera, TextRoundTripAndTrackballMoves) {
     Camera c;
     c.target = {1.f, -2.f, 0.5f};

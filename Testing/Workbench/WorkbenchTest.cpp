@@ -825,7 +825,10 @@ private slots:
         w->pasteClipboard();
         settle();
         QCOMPARE(int(doc.graph().nodeCount()), 5);
-        QCOMPARE(w->scene().selectedNodes().size(), 2);
+        // Copies are named after what they copy, not after their kind.
+        QStringList pasted = w->scene().selectedNodes();
+        pasted.sort();
+        QCOMPARE(pasted, (QStringList{"img1 2", "img2 2"}));
         doc.undoStack().undo();
         QCOMPARE(int(doc.graph().nodeCount()), 3);
         // Paste of something that is not a pipeline: a message, nothing changes.
@@ -1467,12 +1470,16 @@ private slots:
         lost.target += glm::vec3(5000.f, 0.f, 0.f);
         doc.setCamera("angel", lost);
         settle();
+        // The empty view says why it may be empty, in the viewer and the log.
+        QVERIFY(doc.drewNothing("angel"));
+        QVERIFY(w->log().toPlainText().contains("node 'angel': nothing drawn"));
         Camera framed = lost;
         framed.fit(mesh->sceneBounds()->first, mesh->sceneBounds()->second);
         viewer->setFocus();
         QTest::keyClick(viewer, Qt::Key_F);
         settle();
         QCOMPARE(mesh->camera(), framed);
+        QVERIFY(!doc.drewNothing("angel"));
         doc.undoStack().undo();
         settle();
         QCOMPARE(mesh->camera(), lost);

@@ -114,17 +114,25 @@ void GenericMeshNode::apply() {
     bindInputsAndParameters(*program);
     // The program in use decides, not the current code: it may be the last one that compiled.
     const auto& stages = programStages();
+    if (!m_drawn) m_drawn = gl::SamplesQuery();
+    m_drawn.begin();
     if (std::find(stages.begin(), stages.end(), gl::ShaderStage::TessEvaluation) != stages.end())
         shape.drawPatches();
     else
         shape.draw();
+    m_drawn.end();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
+}
+
+bool GenericMeshNode::drewNothing() const {
+    return m_drawn && m_drawn.anySamplesPassed() == false;
 }
 
 void GenericMeshNode::clean() {
     releaseMesh();
     m_targets.release();
+    m_drawn = gl::SamplesQuery(gl::NoCreate);
     GenericNode::clean();
 }
 

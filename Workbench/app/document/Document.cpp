@@ -13,6 +13,7 @@
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/edit/GraphEdit.h"
 #include "gratin/engine/generic/GenericCameraNode.h"
+#include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/PipelineFile.h"
@@ -489,6 +490,7 @@ void Document::evaluateNow() {
         logWarning("node '" + slow.node + "' took " +
                    formatDouble(std::round(slow.seconds * 10) / 10) + " s to evaluate, past the " +
                    formatDouble(m_watch.limitSeconds()) + " s limit (a loop that runs too long?)");
+    noteEmptyDraws();
     m_gpu.publishFrame();
     m_needsApply = false;
     const qint64 now = m_clock.elapsed();
@@ -504,6 +506,21 @@ double Document::framesPerSecond() const {
     if (m_evaluationTimes.empty() || m_clock.elapsed() - m_evaluationTimes.back() > 1000)
         return 0.0;
     return double(m_evaluationTimes.size());
+}
+
+void Document::noteEmptyDraws() {
+    QStringList empty;
+    for (NodeId id : m_graph->nodeIds()) {
+        const auto* mesh = dynamic_cast<const GenericMeshNode*>(&m_graph->node(id));
+        if (!mesh || !mesh->drewNothing()) continue;
+        const QString name = QString::fromStdString(mesh->name());
+        if (!m_drewNothing.contains(name))
+            logWarning("node '" + mesh->name() +
+                       "': nothing drawn: is the camera outside the mesh's bounds, or looking "
+                       "away from it? (F in the viewer frames the mesh)");
+        empty << name;
+    }
+    m_drewNothing = empty;
 }
 
 void Document::collectTimings() {

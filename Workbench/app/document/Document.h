@@ -149,6 +149,9 @@ public:
     double framesPerSecond() const;
     /** @brief CPU time of the last evaluate() (issuing the GPU work). */
     double lastEvaluationMilliseconds() const { return m_lastEvaluationMs; }
+    /** @brief Whether mesh node @p node covered no pixel at its last draw (its camera looks
+     *         away from the mesh, or is inside it): the viewer says so over the empty view. */
+    bool drewNothing(const QString& node) const { return m_drewNothing.contains(node); }
     /** @} */
 
 signals:
@@ -188,6 +191,8 @@ private:
     void nodeEdited(const QString& name);
     void codeEdited(const QString& name);
     void collectTimings();
+    /** Finds the mesh nodes that drew nothing (after an evaluation), and logs each newly so. */
+    void noteEmptyDraws();
 
     GpuContext& m_gpu;
     const NodeRegistry* m_registry;
@@ -203,6 +208,7 @@ private:
     std::deque<qint64> m_evaluationTimes;  // ms since m_clock started, of the last second
     QElapsedTimer m_clock;
     double m_lastEvaluationMs = 0.0;
+    QStringList m_drewNothing;
 };
 
 }  // namespace gratin::workbench

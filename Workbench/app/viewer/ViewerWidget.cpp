@@ -176,6 +176,10 @@ void ViewerWidget::paintGL() {
                                            : tr("%1 has no output yet").arg(m_source.node));
         return;
     }
+    if (m_doc.drewNothing(m_source.node))
+        painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("Nothing drawn: is the camera outside the mesh's bounds, or looking "
+                            "away from it? F frames the mesh."));
     if (b) {
         const int x = int(m_wipe * width());
         painter.setPen(QPen(QColor(255, 220, 120), 1.5));

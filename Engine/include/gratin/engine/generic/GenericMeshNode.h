@@ -7,6 +7,7 @@
 #include "gratin/engine/generic/GenericCameraNode.h"
 #include "gratin/engine/gl/Mesh.h"
 #include "gratin/engine/gl/RenderTargets.h"
+#include "gratin/engine/gl/SamplesQuery.h"
 
 namespace gratin {
 
@@ -55,6 +56,10 @@ public:
 
     /** @brief The mesh's own attributes, in location order; none by default (the grid). */
     virtual std::vector<MeshAttribute> meshAttributes() const { return {}; }
+    /** @brief Whether the last draw covered no pixel at all (the camera looks away from the
+     *         mesh, or is inside it); false before the first draw. Asks the GPU (an occlusion
+     *         query), so call it after the evaluation, not during it. */
+    bool drewNothing() const;
 
 protected:
     /** @brief The mesh to draw, (re)built when its settings changed; throws Error if none. A
@@ -67,6 +72,7 @@ protected:
 
 private:
     gl::RenderTargets m_targets;
+    gl::SamplesQuery m_drawn{gl::NoCreate};
 };
 
 }  // namespace gratin

@@ -21,8 +21,8 @@ bool hasCurrentContext();
 void reportObjectWithoutContext();
 
 /** @brief The kinds of GL object the wrappers own. */
-enum class GlObjectKind { Texture, Program, Framebuffer, Buffer, VertexArray };
-inline constexpr int kGlObjectKinds = 5;
+enum class GlObjectKind { Texture, Program, Framebuffer, Buffer, VertexArray, Query };
+inline constexpr int kGlObjectKinds = 6;
 
 /** @brief GL objects of @p kind owned by wrappers now, in the whole process: what leak tests
  *         compare before and after (a texture per output, a program per node...). */
