@@ -54,7 +54,8 @@ foreach(test_function
         compareOpensOnTwoDifferentOutputs
         theViewersStateIsKeptPerPipeline
         warningsAreShownOnceInTheirOwnColour
-        aNodeIsRenamedByDoubleClickingItsTitle)
+        aNodeIsRenamedByDoubleClickingItsTitle
+        aStrangersFirstSessionFromAMeshToASavedComparison)
     add_test(NAME workbench.${test_function} COMMAND gratin-workbench-tests ${test_function})
     # Each test its own home: autosaves and settings never mix between parallel tests.
     set_tests_properties(workbench.${test_function} PROPERTIES

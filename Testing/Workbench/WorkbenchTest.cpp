@@ -678,6 +678,53 @@ private slots:
         doc.undoStack().setClean();
     }
 
+    /** Issue 17's stranger: open a mesh, see it shaded, rename, compare two variants, save —
+     *  with the widgets a user touches, and nothing read from the docs. */
+    void aStrangersFirstSessionFromAMeshToASavedComparison() {
+        QSettings().remove("window/state");
+        auto w = window();
+        Document& doc = w->document();
+        // The mesh dropped on the pipeline: shaded and shown at once.
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(GRATIN_SOURCE_DIR "/Testing/Data/Angel_decimated.vtp")});
+        QWidget* viewport = w->graphView().viewport();
+        QDragEnterEvent enter(QPoint(80, 80), Qt::CopyAction, &data, Qt::LeftButton,
+                              Qt::NoModifier);
+        QApplication::sendEvent(viewport, &enter);
+        QDropEvent drop(QPointF(80, 80), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport, &drop);
+        settle();
+        QCOMPARE(w->viewer().selector()->source().node, QString("shading"));
+        QVERIFY(!doc.drewNothing("mesh"));
+        const QImage shown = viewerImage(*w);
+        QVERIFY(shown.pixelColor(shown.width() / 2, shown.height() / 2) != QColor(41, 41, 43));
+        // Renamed on its title.
+        const QPoint title = w->graphView().mapFromScene(
+            w->scene().nodeItem("shading")->mapToScene(QPointF(40, 10)));
+        QTest::mouseDClick(viewport, Qt::LeftButton, {}, title);
+        auto* box = viewport->findChild<QLineEdit*>("renameNode");
+        QVERIFY(box);
+        QTest::keyClicks(box, "clay");
+        QTest::keyClick(box, Qt::Key_Return);
+        settle();
+        QVERIFY(doc.node("clay"));
+        // Two variants of its colour, side by side with it.
+        w->compareVariants("clay", "colour", {"0.9 0.3 0.2 1", "0.2 0.5 0.9 1"});
+        settle();
+        const QList<ViewerWidget*> views = w->comparison().views();
+        QCOMPARE(int(views.size()), 3);
+        QVERIFY(views[0]->grabFramebuffer() != views[1]->grabFramebuffer());
+        QVERIFY(views[1]->grabFramebuffer() != views[2]->grabFramebuffer());
+        // Saved, and opened again as it was.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("statue.gratin");
+        QVERIFY(w->saveFile(file));
+        auto again = window(file);
+        QVERIFY(again->document().node("clay"));
+        QCOMPARE(int(again->document().graph().nodeCount()), 4);
+        QCOMPARE(again->viewer().selector()->source().node, w->viewer().selector()->source().node);
+    }
+
     void theLayoutGivesRoomToTheCodeTheGraphAndTheProbe() {
         // GRATIN_SCREENSHOT_DIR=DIR writes each size's window there (the docs' screenshots).
         const QString shots = qEnvironmentVariable("GRATIN_SCREENSHOT_DIR");
