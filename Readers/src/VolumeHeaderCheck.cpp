@@ -197,11 +197,13 @@ std::vector<std::string> patternFiles(const std::string& value, const std::strin
         if (found) return bad("the name has more than one number conversion");
         std::size_t j = i + 1;
         zero = j < format.size() && format[j] == '0';
+        // The width is counted up to 1000 at most (found by fuzzing: '%1111111111d' made
+        // the count overflow an int).
         while (j < format.size() && std::isdigit(static_cast<unsigned char>(format[j])))
-            width = width * 10 + (format[j++] - '0');
-        if (j >= format.size() || (format[j] != 'd' && format[j] != 'i' && format[j] != 'u') ||
-            width > 32)
+            width = std::min(width * 10 + (format[j++] - '0'), 1000);
+        if (j >= format.size() || (format[j] != 'd' && format[j] != 'i' && format[j] != 'u'))
             return bad("the only conversion allowed is %d (with an optional width, %03d)");
+        if (width > 32) return bad("the number's width is more than 32 characters");
         found = true;
         i = j;
     }
@@ -237,7 +239,14 @@ void checkMetaImageList(const std::string& path, std::istream& in, int line,
                         std::uint64_t voxelBytes, std::optional<std::uint64_t> skip) {
     const std::string value = file.value.substr(0, file.value.find('\0'));  // MetaIO's C string
     const std::vector<std::string> words = wordsOf(value);
-    int fileAxes = words.size() > 1 ? int(std::atof(words[1].c_str())) : 0;
+    // MetaIO casts the word's double to an int: out of an int's range that is undefined (found
+    // by fuzzing: 6.2e14), and in practice INT_MIN, before its buffer.
+    const double word = words.size() > 1 ? std::atof(words[1].c_str()) : 0;
+    if (!(word > double(INT_MIN) - 1 && word < double(INT_MAX) + 1))
+        fail(path, file.line,
+             "ElementDataFile '" + value + "': files of " + words[1] + " dimensions for DimSize " +
+                 dims.value + " (0 to " + std::to_string(axes - 1) + ")");
+    int fileAxes = int(word);
     if (fileAxes == 0 || fileAxes > axes) fileAxes = axes - 1;
     if (fileAxes < 0 || fileAxes == axes)
         fail(path, file.line,
@@ -450,6 +459,7 @@ void checkNrrd(const std::string& path) {
     // or 3 for 'space', whichever came last above it), and takes a first spacing of 0 (or a
     // first space direction of none) for an axis of components.
     int vtkDimension = 0;
+    int dimensionLine = 0;
     int sizesDimension = 0;
     std::optional<double> firstSpacing;
     while (std::getline(in, line)) {
@@ -494,10 +504,22 @@ void checkNrrd(const std::string& path) {
         fields.byKey[key] = {value, number};
         const std::vector<std::string> words = wordsOf(value);
         if (key == "dimension" || key == "space dimension") {
-            vtkDimension = std::atoi(value.c_str());
+            // As atoi reads it: strtol's long, cut to an int.
+            vtkDimension = int(std::strtol(value.c_str(), nullptr, 10));
+            dimensionLine = number;
         } else if (key == "space") {
             vtkDimension = 3;
-        } else if (key == "sizes") {
+            dimensionLine = number;
+        }
+        // VTK makes room for as many sizes (or spacings) as the dimension it holds on each such
+        // line, read or not (found by fuzzing: 'dimension: -7' threw out of VTK, and a dimension
+        // of 10^12 asked for 6 GB).
+        if ((key == "sizes" || key == "spacings") && (vtkDimension < 0 || vtkDimension > 4))
+            fail(path, number,
+                 "'" + key + "' after a dimension of " + std::to_string(vtkDimension) + " (line " +
+                     std::to_string(dimensionLine) +
+                     "): VTK makes room for that many values, and a NRRD volume has 1 to 4 axes");
+        if (key == "sizes") {
             sizesDimension = vtkDimension;
         } else if (key == "spacings") {
             firstSpacing.reset();

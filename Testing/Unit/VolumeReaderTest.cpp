@@ -886,3 +886,35 @@ TEST(VolumeReader, EveryWayVtkWritesXmlFilesReadsBack) {
                 }
     EXPECT_EQ(written, 32);
 }
+
+/** Numbers past an int in NRRD and MetaImage headers (found by fuzzing): a data file's number
+ *  width overflowed the check's count; a dimension VTK's NRRD reader makes room for before
+ *  reading the sizes (negative: thrown out of VTK; 10^12: 6 GB asked); MetaIO's LIST
+ *  dimensions cast from a double past an int. */
+TEST(VolumeReader, NrrdAndMetaImageNumbersPastAnIntAreRefusedNamingTheLine) {
+    gratin::testing::TempDir dir("numbers-past-an-int");
+    const std::string header = "NRRD0004\ntype: uchar\n";
+    write(dir.path / "width.nrrd",
+          header + "dimension: 3\nsizes: 4 4 2\ndata file: s%1111111111d.raw 1 2 1\n\n");
+    expectError(dir.path / "width.nrrd", "width.nrrd:5:");
+    expectError(dir.path / "width.nrrd", "the number's width is more than 32 characters");
+    write(dir.path / "negative.nrrd",
+          header + "dimension: -7\nsizes: 2 2 1\ndimension: 3\nsizes: 4 4 2\n\n" +
+              std::string(32, '\0'));
+    expectError(dir.path / "negative.nrrd", "negative.nrrd:4:");
+    expectError(dir.path / "negative.nrrd",
+                "'sizes' after a dimension of -7 (line 3): VTK makes room for that many values");
+    write(dir.path / "huge.nrrd",
+          header + "dimension: 555555555553\nspacings: 1 1 1\ndimension: 3\nsizes: 4 4 2\n\n" +
+              std::string(32, '\0'));
+    expectError(dir.path / "huge.nrrd", "'spacings' after a dimension of 1504774369 (line 3)");
+    write(dir.path / "fine.nrrd",
+          header + "dimension: 3\nspacings: 1 1 1\nsizes: 4 4 2\n\n" + std::string(32, '\0'));
+    EXPECT_NO_THROW(readers::readVolume((dir.path / "fine.nrrd").string()));
+    write(dir.path / "one.raw", std::string(6, '\1'));
+    write(dir.path / "list.mhd",
+          "NDims = 3\nDimSize = 3 2 2\nElementType = MET_UCHAR\n"
+          "ElementDataFile = LIST 617993877991494\none.raw\none.raw\n");
+    expectError(dir.path / "list.mhd", "list.mhd:4:");
+    expectError(dir.path / "list.mhd", "files of 617993877991494 dimensions for DimSize 3 2 2");
+}
