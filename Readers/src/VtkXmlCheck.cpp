@@ -24,6 +24,9 @@
 namespace gratin::readers {
 namespace {
 
+/** The most bytes one array may declare: VTK allocates them before reading its data. */
+constexpr std::uint64_t kMaxArrayBytes = std::uint64_t(1) << 30;
+
 int base64Value(char c) {
     if (c >= 'A' && c <= 'Z') return c - 'A';
     if (c >= 'a' && c <= 'z') return c - 'a' + 26;
@@ -234,11 +237,15 @@ std::uint64_t asciiValues(const std::string& file, std::size_t at, std::string_v
     return values;
 }
 
-/** Every DataArray under @p e, in the file's order. */
+/** Every array under @p e, in the file's order: each DataArray, and each element of a
+ *  PointData or CellData, which VTK reads as an array whatever its name (found by fuzzing: a
+ *  'DataAzray' was not checked, and VTK allocated the 5.6 GB its attributes made). */
 void collectArrays(vtkXMLDataElement& e, std::vector<vtkXMLDataElement*>& arrays) {
+    const std::string_view kind = e.GetName() ? e.GetName() : "";
     for (int i = 0; i < e.GetNumberOfNestedElements(); ++i) {
         vtkXMLDataElement* nested = e.GetNestedElement(i);
-        if (std::string_view(nested->GetName() ? nested->GetName() : "") == "DataArray")
+        if (std::string_view(nested->GetName() ? nested->GetName() : "") == "DataArray" ||
+            kind == "PointData" || kind == "CellData")
             arrays.push_back(nested);
         else
             collectArrays(*nested, arrays);
@@ -303,6 +310,21 @@ void checkVtkXml(const std::string& path) {
                                     "' is not inside the WholeExtent '" +
                                     std::string(attribute(*image, "WholeExtent")) + "'",
                                 ErrorContext{.file = path});
+            // A piece VTK skips (an empty one, '0 -1') is not read; one that meets the whole
+            // extent on each axis is, and one running backwards on an axis leaked the arrays
+            // VTK made for it (found by fuzzing).
+            bool read = true;
+            for (int axis = 0; axis < 3; ++axis)
+                read = read && extent[2 * axis] <= whole[2 * axis + 1] &&
+                       extent[2 * axis + 1] >= whole[2 * axis];
+            for (int axis = 0; read && axis < 3; ++axis)
+                if (extent[2 * axis + 1] < extent[2 * axis])
+                    throw Error("Piece " + std::to_string(j + 1) + ": its Extent '" +
+                                    std::string(attribute(*piece, "Extent")) +
+                                    "' runs backwards on axis " + "xyz"[axis] + " (" +
+                                    std::to_string(extent[2 * axis]) + " to " +
+                                    std::to_string(extent[2 * axis + 1]) + ")",
+                                ErrorContext{.file = path});
         }
     }
     std::vector<vtkXMLDataElement*> arrays;
@@ -339,14 +361,24 @@ void checkVtkXml(const std::string& path) {
         }
         const std::string name(attribute(*array, "Name").empty() ? "(unnamed)"
                                                                  : attribute(*array, "Name"));
+        const std::string element(array->GetName() ? array->GetName() : "DataArray");
         auto bad = [&](const std::string& what) {
-            throw Error("DataArray '" + name + "': " + what,
+            throw Error(element + " '" + name + "': " + what,
                         ErrorContext{.file = path, .line = line});
         };
         if (isAppended && offset < 0)
             bad("its offset '" + std::string(attribute(*array, "offset")) +
                 "' is not a byte offset");
         const std::optional<std::uint64_t> expected = arrayBytes(*array);
+        // VTK allocates every array before it reads any: no more than a stated limit, whatever
+        // the data (compressed, it may inflate to it).
+        if (expected && *expected > kMaxArrayBytes)
+            bad("its " + std::string(attribute(*array, "type")) + " values of " +
+                std::string(attribute(*array, "NumberOfComponents").empty()
+                                ? "1"
+                                : attribute(*array, "NumberOfComponents")) +
+                " components make " + std::to_string(*expected) + " bytes, more than the " +
+                std::to_string(kMaxArrayBytes >> 30) + " GiB an array may hold");
         if (isAscii) {
             // VTK reads an ASCII array's values up to the first that is not one, and fails on
             // fewer than the array needs, leaking the array (found by fuzzing).

@@ -918,3 +918,43 @@ TEST(VolumeReader, NrrdAndMetaImageNumbersPastAnIntAreRefusedNamingTheLine) {
     expectError(dir.path / "list.mhd", "list.mhd:4:");
     expectError(dir.path / "list.mhd", "files of 617993877991494 dimensions for DimSize 3 2 2");
 }
+
+/** VTK reads every element of a PointData or CellData as an array, and allocates them all
+ *  before reading (found by fuzzing: a 'DataAzray' of 102017 components asked for 5.6 GB),
+ *  and reads a piece running backwards on an axis, leaking its arrays (found by fuzzing). */
+TEST(VolumeReader, VtiArraysOfAnyNameAndBackwardPiecesAreRefused) {
+    gratin::testing::TempDir dir("vti-any-array");
+    const std::vector<char> bytes = bytesOf(kData / "abc-flow.vti");
+    const std::string text(bytes.begin(), bytes.end());
+    const std::string array = R"(<DataArray type="Float32" Name="velocity" NumberOfComponents="3")";
+    ASSERT_NE(text.find(array), std::string::npos);
+    std::string renamed = text;
+    renamed.replace(renamed.find(array), array.size(),
+                    R"(<DataAzray type="Float32" Name="velocity" NumberOfComponents="102017")");
+    write(dir.path / "renamed.vti", renamed);
+    expectError(dir.path / "renamed.vti", "renamed.vti:5:");
+    expectError(dir.path / "renamed.vti",
+                "DataAzray 'velocity': its Float32 values of 102017 components make 5641132032 "
+                "bytes, more than the 1 GiB an array may hold");
+    std::string other = text;
+    other.replace(other.find(array), array.size(),
+                  R"(<Array type="Float32" Name="velocity" NumberOfComponents="4")");
+    write(dir.path / "other.vti", other);
+    expectError(dir.path / "other.vti",
+                "Array 'velocity': its blocks hold 165888 bytes, but the "
+                "array needs 221184");
+    auto piece = [&](const std::string& name, const std::string& extent) {
+        write(dir.path / name,
+              "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+              "<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+              "<Piece Extent=\"" +
+                  extent +
+                  "\"><PointData Scalars=\"v\">\n"
+                  "<DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">1 2 3 4</DataArray>\n"
+                  "</PointData></Piece></ImageData></VTKFile>\n");
+        return dir.path / name;
+    };
+    expectError(piece("backwards.vti", "0 1 1 0 0 0"),
+                "Piece 1: its Extent '0 1 1 0 0 0' runs backwards on axis y (1 to 0)");
+    EXPECT_NO_THROW(readers::readVolume(piece("forwards.vti", "0 1 0 1 0 0").string()));
+}
