@@ -895,7 +895,7 @@ TEST(VolumeReader, NrrdAndMetaImageNumbersPastAnIntAreRefusedNamingTheLine) {
     gratin::testing::TempDir dir("numbers-past-an-int");
     const std::string header = "NRRD0004\ntype: uchar\n";
     write(dir.path / "width.nrrd",
-          header + "dimension: 3\nsizes: 4 4 2\ndata file: s%1111111111d.raw 1 2 1\n\n");
+          header + "dimension: 3\nsizes: 4 4 2\ndata file: s%11111111111d.raw 1 2 1\n\n");
     expectError(dir.path / "width.nrrd", "width.nrrd:5:");
     expectError(dir.path / "width.nrrd", "the number's width is more than 32 characters");
     write(dir.path / "negative.nrrd",
@@ -943,18 +943,18 @@ TEST(VolumeReader, VtiArraysOfAnyNameAndBackwardPiecesAreRefused) {
     expectError(dir.path / "other.vti",
                 "Array 'velocity': its blocks hold 165888 bytes, but the "
                 "array needs 221184");
-    auto piece = [&](const std::string& name, const std::string& extent) {
+    auto piece = [&](const std::string& name, const std::string& whole, const std::string& extent) {
         write(dir.path / name,
               "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-              "<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
-              "<Piece Extent=\"" +
-                  extent +
+              "<ImageData WholeExtent=\"" +
+                  whole + "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"" + extent +
                   "\"><PointData Scalars=\"v\">\n"
                   "<DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">1 2 3 4</DataArray>\n"
                   "</PointData></Piece></ImageData></VTKFile>\n");
         return dir.path / name;
     };
-    expectError(piece("backwards.vti", "0 1 1 0 0 0"),
-                "Piece 1: its Extent '0 1 1 0 0 0' runs backwards on axis y (1 to 0)");
-    EXPECT_NO_THROW(readers::readVolume(piece("forwards.vti", "0 1 0 1 0 0").string()));
+    expectError(piece("backwards.vti", "0 3 0 3 0 3", "0 3 3 0 2 3"),
+                "Piece 1: its Extent '0 3 3 0 2 3' runs backwards on axis y (3 to 0)");
+    EXPECT_NO_THROW(
+        readers::readVolume(piece("forwards.vti", "0 1 0 1 0 0", "0 1 0 1 0 0").string()));
 }
