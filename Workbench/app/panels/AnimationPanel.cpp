@@ -131,7 +131,9 @@ AnimationPanel::AnimationPanel(Document& doc, QWidget* parent)
     fillParameters();
 }
 
-bool AnimationPanel::curvesShown() const { return m_curvesButton->isChecked(); }
+bool AnimationPanel::curvesShown() const {
+    return m_curvesButton->isChecked();
+}
 
 void AnimationPanel::setCurvesShown(bool shown) {
     m_curvesButton->setChecked(shown);
