@@ -609,8 +609,13 @@ private slots:
         wipe->setWipePosition(0.5);
         for (const auto& [x, node] :
              {std::pair{wipe->width() * 3 / 4, "img2"}, std::pair{wipe->width() / 4, "img1"}}) {
-            QTest::mouseMove(wipe, QPoint(x, wipe->height() / 2));
-            QTRY_VERIFY(wipe->probe().has_value());
+            // A hover as the widget receives it (QTest::mouseMove may send none in a fresh
+            // process whose cursor the X server already has there).
+            const QPointF at(x, wipe->height() / 2);
+            QMouseEvent hover(QEvent::MouseMove, at, wipe->mapToGlobal(at), Qt::NoButton,
+                              Qt::NoButton, Qt::NoModifier);
+            QApplication::sendEvent(wipe, &hover);
+            QVERIFY(wipe->probe().has_value());
             QCOMPARE(wipe->probe()->source.node, QString(node));
             QCOMPARE(wipe->probe()->value, gl::readbackTexel(*w->document().texture(node, 0),
                                                              wipe->probe()->x, wipe->probe()->y));
