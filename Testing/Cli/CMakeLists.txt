@@ -211,14 +211,14 @@ gratin_cli_test(regression-catches-a-change 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/changed.png
         -DTHRESHOLD=0.005 "-DARGS=--set%%rings.frequency=13" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
-    STDERR "differs from")
+    STDERR "differs[ \n]+from")
 # A small block far off (4x4 black pixels, every channel's RMSE still <= 0.005) is caught by the
 # outlier count; a missing baseline is an error, not a difference.
 gratin_cli_test(regression-catches-a-local-defect 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${CMAKE_SOURCE_DIR}/Testing/Data/local-defect.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/defect.png
         -DTHRESHOLD=0.005 "-DARGS=--set%%defect.side=4" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
-    STDERR "16 outlier pixels > 2.*differs from")
+    STDERR "16 outlier pixels > 2.*differs[ \n]+from")
 gratin_cli_test(regression-without-defect-passes 0
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${CMAKE_SOURCE_DIR}/Testing/Data/local-defect.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/no-defect.png
@@ -249,7 +249,7 @@ gratin_cli_test(regression-only-a-wrong-baseline-fails 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
         -DBASELINE=${alternative}/one/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/wrong.png
         -DTHRESHOLD=0.005 -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
-    STDERR "differs from")
+    STDERR "differs[ \n]+from")
 gratin_cli_test(render-size-option 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/pattern.gratin
         -DBASELINE=${baselines}/pattern.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/small.png
@@ -290,7 +290,7 @@ gratin_cli_test(render-set-inside-group 1
     CMD ${CMAKE_COMMAND} -DGRATIN=${gratin} -DPIPELINE=${pipelines}/sharpen.gratin
         -DBASELINE=${baselines}/sharpen.png -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/regression/sharper.png
         -DTHRESHOLD=0.005 "-DARGS=--set%%sharpen/unsharp.amount=4" -P ${CMAKE_CURRENT_SOURCE_DIR}/RenderAndCompare.cmake
-    STDERR "differs from")
+    STDERR "differs[ \n]+from")
 gratin_cli_test(render-set-unknown-group-node 2
     CMD ${gratin} render ${pipelines}/sharpen.gratin --set sharpen/nothing.amount=4 --output x.png
     STDERR "no node named 'sharpen/nothing'")
