@@ -191,6 +191,7 @@ void AnimationPanel::fillParameters() {
     const QStringList current = m_parameter->currentData().toStringList();
     const bool blocked = m_parameter->blockSignals(true);
     m_parameter->clear();
+    bool animated = false;
     if (Node* n = m_doc.node(m_node)) {
         static const char* kComponents = "xyzw";
         for (const Parameter& p : n->parameters())
@@ -199,7 +200,10 @@ void AnimationPanel::fillParameters() {
                 if (p.size() > 1)
                     label +=
                         p.size() <= 4 ? QString(".%1").arg(kComponents[c]) : QString("[%1]").arg(c);
-                if (p.curve(c)) label += QString::fromUtf8(" ◆");
+                if (p.curve(c)) {
+                    label += QString::fromUtf8(" ◆");
+                    animated = true;
+                }
                 m_parameter->addItem(
                     label, QStringList{QString::fromStdString(p.name()), QString::number(c)});
             }
@@ -209,10 +213,6 @@ void AnimationPanel::fillParameters() {
     m_parameter->blockSignals(blocked);
     showCurve();
     // The curves open by themselves for an animated node, and close again after it.
-    bool animated = false;
-    if (const Node* n = m_doc.node(m_node))
-        for (const Parameter& p : n->parameters())
-            for (int c = 0; c < p.size(); ++c) animated = animated || p.curve(c);
     if (animated && !curvesShown() && !m_curvesClosed) {
         m_curvesAutoShown = true;
         setCurvesShown(true);
