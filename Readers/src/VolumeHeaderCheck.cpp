@@ -304,11 +304,18 @@ void checkMetaImage(const std::string& path) {
     int number = 0;
     while (std::getline(in, line)) {
         ++number;
-        const auto equals = line.find('=');
+        // MetaIO ends a field's name at '=' or ':', whichever comes first.
+        const auto equals = line.find_first_of("=:");
         if (equals == std::string::npos) {
             if (trimmed(line).empty()) continue;
             fail(path, number, "not a MetaImage header line (no '='): " + trimmed(line));
         }
+        // MetaIO copies the name of a field it does not know into 255 bytes (found by fuzzing).
+        const std::size_t nameStart = line.find_first_not_of(" \t\r");
+        if (equals - std::min(nameStart, equals) > 254)
+            fail(path, number,
+                 "a MetaImage field name of " + std::to_string(equals - nameStart) +
+                     " bytes (at most 254)");
         const std::string key = trimmed(line.substr(0, equals));
         fields.byKey[key] = {trimmed(line.substr(equals + 1)), number};
         if (key == "ElementDataFile") break;  // the header's last field: the data may follow

@@ -269,6 +269,18 @@ TEST(VolumeReader, MetaImageDataThatDoesNotMatchItsHeaderIsAnErrorNamingTheField
     write(dir.path / "local.mha", lowerLocal);
     EXPECT_EQ(readers::readVolume((dir.path / "local.mha").string()).voxels.size(),
               std::size_t(3 * slice));
+    // MetaIO ends a field's name at '=' or ':' and copies an unknown name into 255 bytes: a
+    // longer name is refused naming its line (a fuzzed one overflowed), one of 254 bytes reads.
+    for (const std::size_t length : {std::size_t(254), std::size_t(300)}) {
+        std::string named = three + std::string(length, 'x') + ": y\nElementDataFile = LOCAL\n";
+        named.append(raw.begin(), raw.begin() + 3 * slice);
+        write(dir.path / "named.mha", named);
+        if (length == 254)
+            EXPECT_EQ(readers::readVolume((dir.path / "named.mha").string()).voxels.size(),
+                      std::size_t(3 * slice));
+        else
+            expectError(dir.path / "named.mha", "named.mha:4: a MetaImage field name of 300 bytes");
+    }
     // Compressed data (.zraw) with the right CompressedDataSize reads as the raw file.
     const std::vector<char> packed = deflated(raw);
     write(dir.path / "head.zraw", packed);
