@@ -42,8 +42,9 @@ gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/FilterShaders.h
                   FILES ${CMAKE_CURRENT_SOURCE_DIR}/Filters/gaussianBlur.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/fftPass.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonInit.glsl
-                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonSmooth.glsl
-                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonResidual.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonCoefficients.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonCoarsen.glsl
+                        ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonStencil.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonRestrict.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/poissonProlong.glsl
                         ${CMAKE_CURRENT_SOURCE_DIR}/Filters/labSpace.glsl

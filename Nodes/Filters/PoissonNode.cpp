@@ -8,8 +8,10 @@
 namespace gratin::nodes {
 namespace {
 
-constexpr float kOmega = 0.8f;  // weighted Jacobi's best smoothing factor for the 5-point stencil
-constexpr int kCoarsestSweeps = 40;
+// Red-black Gauss-Seidel over-relaxed by 1.15: with 2 + 2 sweeps it reduced the residual of the
+// benchmark problem about x0.1 a V-cycle (weighted Jacobi, 3 + 3 sweeps: about x0.25).
+constexpr float kOmega = 1.15f;
+constexpr int kCoarsestSweeps = 20;
 
 }  // namespace
 
@@ -24,8 +26,9 @@ std::shared_ptr<NodeHandle> PoissonNode::makeHandle() {
         "Solves lap(u) = f for every pixel whose 'constraints' alpha is <= 0.5, and u = the\n"
         "constraint's colour where alpha > 0.5; the image borders are Neumann (no flux).\n"
         "'laplacian' is f (rgb); without it f = 0 and the fixed colours diffuse smoothly.\n"
-        "'cycles' multigrid V-cycles are run, each with 'smoothing' Jacobi sweeps before and\n"
-        "after the coarse correction. The discrete Laplacian is the 5-point one, unit spacing.";
+        "A full-multigrid pass gives the first guess; then 'cycles' V-cycles refine it, each with\n"
+        "'smoothing' red-black Gauss-Seidel sweeps before and after the coarse correction.\n"
+        "The discrete Laplacian is the 5-point one, unit spacing.";
     info.inputs = {"constraints", "laplacian"};
     info.outputs = {"solution"};
     return makeNodeHandle<PoissonNode>(std::move(info));
@@ -39,13 +42,14 @@ PoissonNode::PoissonNode(const NodeHandle& handle) : PluginNode(handle) {
     parameters().add(Parameter("smoothing", ParameterType::Int)
                          .setRange(1, 20)
                          .setLabel("Sweeps per level")
-                         .setDefault({3}));
+                         .setDefault({2}));
 }
 
 void PoissonNode::init() {
     m_init = fullscreenProgram(kPoissonInitGlsl);
-    m_smooth = fullscreenProgram(kPoissonSmoothGlsl);
-    m_residual = fullscreenProgram(kPoissonResidualGlsl);
+    m_coefficients = fullscreenProgram(kPoissonCoefficientsGlsl);
+    m_coarsen = fullscreenProgram(kPoissonCoarsenGlsl);
+    m_stencil = fullscreenProgram(kPoissonStencilGlsl);
     m_restrict = fullscreenProgram(kPoissonRestrictGlsl);
     m_prolong = fullscreenProgram(kPoissonProlongGlsl);
 }
@@ -60,58 +64,97 @@ void PoissonNode::buildLevels(Size size) {
         level->h2 = h2;
         for (auto& u : level->u) u.ensure(s, 1);
         level->residual.ensure(s, 1);
+        level->coefficients.ensure(s, 2);  // weights, grounding and fixed; grounding by side
+        level->levelTexture = level->coefficients.texture(0);
         if (!m_levels.empty()) {
             level->f.ensure(s, 1);
-            level->mask.ensure(s, 1);
             level->fTexture = level->f.texture(0);
-            level->maskTexture = level->mask.texture(0);
         }
         m_levels.push_back(std::move(level));
-        if (std::min(s.width, s.height) <= 2) break;
+        if (std::max(s.width, s.height) <= 2) break;  // the coarsest level is solved by sweeps
     }
 }
 
-void PoissonNode::smooth(Level& level, bool finest, float omega, const gl::RenderTargets* into) {
+void PoissonNode::relax(Level& level, bool finest, int colour, float omega,
+                        const gl::RenderTargets* into) {
     level.solution()->bind(0);
     level.fTexture->bind(1);
-    level.maskTexture->bind(2);
-    m_smooth.setUniform("h2", level.h2);
-    m_smooth.setUniform("omega", omega);
-    m_smooth.setUniform("finest", int(finest));
+    level.levelTexture->bind(2);
+    m_stencil.setUniform("h2", level.h2);
+    m_stencil.setUniform("omega", omega);
+    m_stencil.setUniform("finest", int(finest));
+    m_stencil.setUniform("residual", 0);
+    m_stencil.setUniform("colour", colour);
     if (into) {
-        drawFullscreen(m_smooth, *into);
+        drawFullscreen(m_stencil, *into);
         return;
     }
-    drawFullscreen(m_smooth, level.u[1 - level.current]);
+    drawFullscreen(m_stencil, level.u[1 - level.current]);
     level.current = 1 - level.current;
 }
 
-void PoissonNode::vCycle(std::size_t l) {
+void PoissonNode::smooth(Level& level, bool finest) {
+    relax(level, finest, 0, kOmega);
+    relax(level, finest, 1, kOmega);
+}
+
+void PoissonNode::restrictResidual(std::size_t l) {
     Level& fine = *m_levels[l];
-    const bool finest = l == 0;
-    if (l + 1 == m_levels.size()) {
-        for (int i = 0; i < kCoarsestSweeps; ++i) smooth(fine, finest, kOmega);
-        return;
-    }
-    for (int i = 0; i < m_smoothing; ++i) smooth(fine, finest, kOmega);
     fine.solution()->bind(0);
     fine.fTexture->bind(1);
-    fine.maskTexture->bind(2);
-    m_residual.setUniform("h2", fine.h2);
-    drawFullscreen(m_residual, fine.residual);
-
-    Level& coarse = *m_levels[l + 1];
+    fine.levelTexture->bind(2);
+    m_stencil.setUniform("h2", fine.h2);
+    m_stencil.setUniform("finest", int(l == 0));
+    m_stencil.setUniform("residual", 1);
+    drawFullscreen(m_stencil, fine.residual);
     fine.residual.texture(0)->bind(0);
-    drawFullscreen(m_restrict, coarse.f);
-    coarse.u[coarse.current].clear(0.f, 0.f, 0.f, 1.f);  // the correction starts at zero
-    vCycle(l + 1);
+    drawFullscreen(m_restrict, m_levels[l + 1]->f);
+}
 
+void PoissonNode::addCoarseCorrection(std::size_t l) {
+    Level& fine = *m_levels[l];
     fine.solution()->bind(0);
-    coarse.solution()->bind(1);
-    fine.maskTexture->bind(2);
+    m_levels[l + 1]->solution()->bind(1);
+    fine.levelTexture->bind(2);
     drawFullscreen(m_prolong, fine.u[1 - fine.current]);
     fine.current = 1 - fine.current;
-    for (int i = 0; i < m_smoothing; ++i) smooth(fine, finest, kOmega);
+}
+
+void PoissonNode::vCycle(std::size_t l) {
+    Level& level = *m_levels[l];
+    const bool finest = l == 0;
+    if (l + 1 == m_levels.size()) {
+        for (int i = 0; i < kCoarsestSweeps; ++i) smooth(level, finest);
+        return;
+    }
+    for (int i = 0; i < m_smoothing; ++i) smooth(level, finest);
+    restrictResidual(l);
+    Level& coarse = *m_levels[l + 1];
+    coarse.u[coarse.current].clear(0.f, 0.f, 0.f, 1.f);  // the correction starts at zero
+    vCycle(l + 1);
+    addCoarseCorrection(l);
+    for (int i = 0; i < m_smoothing; ++i) smooth(level, finest);
+}
+
+void PoissonNode::fullMultigrid() {
+    // The residual of the starting guess, restricted down to the coarsest level: each level's
+    // correction problem. Solved from the coarsest up, each level starting from the coarser one's
+    // prolonged solution and refined by one V-cycle; level 0 then gets its correction.
+    const std::size_t coarsest = m_levels.size() - 1;
+    if (coarsest == 0) return;
+    restrictResidual(0);
+    for (std::size_t l = 1; l < coarsest; ++l) {
+        m_levels[l]->f.texture(0)->bind(0);
+        drawFullscreen(m_restrict, m_levels[l + 1]->f);
+    }
+    for (std::size_t l = coarsest;; --l) {
+        Level& level = *m_levels[l];
+        level.u[level.current].clear(0.f, 0.f, 0.f, 1.f);
+        if (l < coarsest) addCoarseCorrection(l);
+        vCycle(l);
+        if (l == 1) break;
+    }
+    addCoarseCorrection(0);
 }
 
 void PoissonNode::apply() {
@@ -124,7 +167,7 @@ void PoissonNode::apply() {
     m_smoothing = int(parameterValue("smoothing"));
     buildLevels(size);
 
-    // Level 0's mask, right-hand side and starting guess, then the coarse masks.
+    // Level 0's mask, right-hand side and starting guess, then every level's coefficients.
     m_finest.ensure(size, 3);
     bindInput(0, 0);
     bindInput(1, 1);
@@ -133,34 +176,45 @@ void PoissonNode::apply() {
     m_init.setUniform("hasLaplacian", int(!rhsSize.empty()));
     drawFullscreen(m_init, m_finest);
     Level& finest = *m_levels.front();
-    finest.maskTexture = m_finest.texture(0);
-    finest.fTexture = m_finest.texture(1);
+    m_finest.texture(0)->bind(0);
+    m_coefficients.setUniform("mask", 0);
+    drawFullscreen(m_coefficients, finest.coefficients);
+    m_coarsen.setUniform("fineCoefficients", 0);
+    m_coarsen.setUniform("fineGrounding", 1);
     for (std::size_t l = 1; l < m_levels.size(); ++l) {
-        m_levels[l - 1]->maskTexture->bind(0);
-        drawFullscreen(m_restrict, m_levels[l]->mask);
+        m_levels[l - 1]->coefficients.texture(0)->bind(0);
+        m_levels[l - 1]->coefficients.texture(1)->bind(1);
+        drawFullscreen(m_coarsen, m_levels[l]->coefficients);
     }
-    for (const gl::Program* p : {&m_smooth, &m_residual, &m_prolong}) {
-        p->setUniform("u", 0);
-        p->setUniform("f", 1);
-        p->setUniform("correction", 1);
-        p->setUniform("mask", 2);
-    }
+    finest.levelTexture = m_finest.texture(0);
+    finest.fTexture = m_finest.texture(1);
+    m_stencil.setUniform("u", 0);
+    m_stencil.setUniform("f", 1);
+    m_stencil.setUniform("level", 2);
+    m_prolong.setUniform("u", 0);
+    m_prolong.setUniform("correction", 1);
+    m_prolong.setUniform("mask", 2);
     m_restrict.setUniform("fine", 0);
 
     // Start from the constraints (free pixels 0): the first sweep copies them into u.
+    finest.current = 0;
     m_finest.texture(2)->bind(0);
     finest.fTexture->bind(1);
-    finest.maskTexture->bind(2);
-    m_smooth.setUniform("h2", 1.f);
-    m_smooth.setUniform("omega", 0.f);
-    m_smooth.setUniform("finest", 1);
-    drawFullscreen(m_smooth, finest.u[finest.current]);
+    finest.levelTexture->bind(2);
+    m_stencil.setUniform("h2", 1.f);
+    m_stencil.setUniform("omega", 0.f);
+    m_stencil.setUniform("finest", 1);
+    m_stencil.setUniform("residual", 0);
+    m_stencil.setUniform("colour", -1);
+    drawFullscreen(m_stencil, finest.u[finest.current]);
+    fullMultigrid();
     for (int c = 0; c < int(parameterValue("cycles")); ++c) vCycle(0);
-    smooth(finest, true, 0.f, &outputs(size));  // omega 0: a copy that keeps the fixed values
+    relax(finest, true, -1, 0.f, &outputs(size));  // omega 0: a copy that keeps the fixed values
 }
 
 void PoissonNode::clean() {
-    for (gl::Program* p : {&m_init, &m_smooth, &m_residual, &m_restrict, &m_prolong})
+    for (gl::Program* p :
+         {&m_init, &m_coefficients, &m_coarsen, &m_stencil, &m_restrict, &m_prolong})
         *p = gl::Program(gl::NoCreate);
     m_finest.release();
     m_levels.clear();

@@ -50,8 +50,8 @@ GenericImageNode& addGenerator(Graph& graph, std::vector<std::string> outputs,
     return generator;
 }
 
-/** Both solvers must reach this max residual (the GPU's float32 multigrid gets about 1e-5 in 40
- *  cycles at 64x64): a solver that stops converging is an error, not a slow benchmark. */
+/** Both solvers must reach this max residual (the GPU's float32 multigrid gets about 1e-5 in 10
+ *  cycles): a solver that stops converging is an error, not a slow benchmark. */
 constexpr double kMaxResidual = 1e-4;
 
 /** Max residual of the solution's red channel, on the CPU (for the report, not timed). */
@@ -92,6 +92,14 @@ void BM_PoissonGpuMultigrid(benchmark::State& state) {
     const double residual = residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
     state.counters["residual"] = residual;
     if (!(residual < kMaxResidual)) state.SkipWithError("the GPU solver did not converge");
+    // The reduction a V-cycle brings, from the residuals after 1 and 3 cycles (before float32's
+    // floor), not timed.
+    auto residualAfter = [&](int cycles) {
+        graph.node(poisson).parameters().setValue("cycles", {double(cycles)});
+        graph.evaluate();
+        return residualOf(gl::readbackImage(*graph.node(poisson).outputTexture(0)), n);
+    };
+    state.counters["per_cycle"] = std::sqrt(residualAfter(3) / residualAfter(1));
 }
 
 void BM_PoissonCpuEigenCG(benchmark::State& state) {
@@ -185,8 +193,8 @@ void BM_FftCpuEigen(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_PoissonGpuMultigrid)
-    ->Args({1024, 40})
-    ->Args({64, 40})
+    ->Args({1024, 10})
+    ->Args({64, 10})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_PoissonCpuEigenCG)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();

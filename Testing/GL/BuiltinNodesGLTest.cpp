@@ -294,6 +294,58 @@ TEST_F(BuiltinNodesTest, PoissonSolvesAKnownProblemToTheStatedResidual) {
     }
 }
 
+/** Textbook multigrid: each V-cycle cuts the residual at least fivefold, on a border with dots
+ *  every 32 pixels (the benchmark problem) and on fixed shapes that do not line up with the coarse
+ *  cells (a disc, a thin bar, an odd size), measured from the residuals after 1 and 3 cycles. */
+TEST_F(BuiltinNodesTest, PoissonVCyclesCutTheResidualFivefoldWhateverIsFixed) {
+    struct Problem {
+        const char* name;
+        Size size;
+        bool (*fixedAt)(int x, int y, int w, int h);
+    };
+    const Problem problems[] = {
+        {"dots",
+         {256, 256},
+         [](int x, int y, int w, int h) {
+             return x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x % 32 == 16 && y % 32 == 16);
+         }},
+        {"shapes", {203, 150}, [](int x, int y, int w, int h) {
+             const bool disc = std::hypot(x - 0.4 * w, y - 0.5 * h) < 0.13 * w;
+             const bool bar = x > 0.7 * w && x < 0.72 * w && y > 0.2 * h;
+             return x == 0 || y == 0 || x == w - 1 || y == h - 1 || disc || bar;
+         }}};
+    for (const Problem& problem : problems) {
+        const int w = problem.size.width, h = problem.size.height;
+        Image f(w, h), constraints(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const bool fixedPixel = problem.fixedAt(x, y, w, h);
+                const float v = float(std::sin(6.0 * x / w) * std::cos(4.0 * y / h));
+                for (int c = 0; c < 3; ++c) {
+                    constraints.pixel(x, y)[c] = fixedPixel ? v : 0.f;
+                    f.pixel(x, y)[c] = fixedPixel ? 0.f : 0.05f;
+                }
+                constraints.pixel(x, y)[3] = fixedPixel ? 1.f : 0.f;
+            }
+        Graph graph;
+        const NodeId c = addImage(graph, constraints, std::string("constraints-") + problem.name);
+        const NodeId rhs = addImage(graph, f, std::string("rhs-") + problem.name);
+        const NodeId poisson = add(graph, "gratin.filter.poisson", "poisson");
+        graph.connect(c, 0, poisson, 0);
+        graph.connect(rhs, 0, poisson, 1);
+        auto residualAfter = [&](int cycles) {
+            graph.node(poisson).parameters().setValue("cycles", {double(cycles)});
+            EXPECT_EQ(graph.evaluate().failed, 0) << graph.node(poisson).error();
+            return poissonResidual(gl::readbackImage(*graph.node(poisson).outputTexture(0)), f,
+                                   constraints);
+        };
+        const double one = residualAfter(1), three = residualAfter(3);
+        EXPECT_LT(std::sqrt(three / one), 0.2)
+            << problem.name << ": residual " << one << " after 1 cycle, " << three << " after 3";
+        EXPECT_LT(residualAfter(10), 1e-4) << problem.name;
+    }
+}
+
 namespace {
 
 std::array<std::pair<double, double>, 3> meanAndDeviation(const Image& image) {
