@@ -18,6 +18,7 @@ PACKAGES=(
     libopenmesh-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
     libgtest-dev libbenchmark-dev xvfb xauth ffmpeg clang-format clang-14 libfuzzer-14-dev
     pybind11-dev python3-dev python3-numpy python3-pytest python3-vtk9 python3-matplotlib
+    libfftw3-dev
 )
 BUILD_DIR=${GRATIN_BUILD_DIR:-build}
 FUZZ_DIR=${GRATIN_FUZZ_BUILD_DIR:-build-fuzz}

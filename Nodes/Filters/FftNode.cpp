@@ -1,5 +1,7 @@
 #include "FftNode.h"
 
+#include <bit>
+
 #include "FilterShaders.h"
 #include "gratin/engine/core/Error.h"
 
@@ -48,11 +50,21 @@ void FftNode::apply() {
     m_program.setUniform("signal", 0);
     m_program.setUniform("sign", inverse ? 1.f : -1.f);
 
-    // Every stage reads the previous one's texture; the last writes the output.
-    std::vector<std::pair<int, int>> stages;  // (axis, Ns)
-    for (int axis = 0; axis < 2; ++axis)
-        for (int ns = 1; ns < (axis == 0 ? size.width : size.height); ns *= 2)
-            stages.push_back({axis, ns});
+    // Every stage reads the previous one's texture; the last writes the output. Radix 4, with
+    // one radix-2 stage first where log2(N) is odd.
+    struct Stage {
+        int axis, radix, ns;
+    };
+    std::vector<Stage> stages;
+    for (int axis = 0; axis < 2; ++axis) {
+        const int n = axis == 0 ? size.width : size.height;
+        int ns = 1;
+        if (std::countr_zero(unsigned(n)) % 2 == 1) {
+            stages.push_back({axis, 2, ns});
+            ns = 2;
+        }
+        for (; ns < n; ns *= 4) stages.push_back({axis, 4, ns});
+    }
     const gl::Texture2D* source = inputTexture(0);
     if (stages.empty()) {  // 1x1: the transform is the identity
         const gl::RenderTargets& out = outputs(size);
@@ -64,8 +76,9 @@ void FftNode::apply() {
         const bool last = s + 1 == stages.size();
         const gl::RenderTargets& target = last ? outputs(size) : (s % 2 == 0 ? m_ping : m_pong);
         source->bind(0);
-        m_program.setUniform("axis", stages[s].first);
-        m_program.setUniform("stage", stages[s].second);
+        m_program.setUniform("axis", stages[s].axis);
+        m_program.setUniform("radix", stages[s].radix);
+        m_program.setUniform("stage", stages[s].ns);
         m_program.setUniform("scale",
                              last && inverse ? 1.f / float(size.width * size.height) : 1.f);
         drawFullscreen(m_program, target);

@@ -7,7 +7,8 @@
 namespace gratin::nodes {
 
 /**
- * @brief 2D FFT on the GPU (paper 4.3): radix-2 Stockham stages along x then y, ping-ponging
+ * @brief 2D FFT on the GPU (paper 4.3): radix-4 Stockham stages (one radix-2 stage where log2 N
+ *        is odd) along x then y, ping-ponging
  *        between two textures. A texel holds two complex numbers, (R + iG) and (B + iA), so one
  *        node transforms two complex images (or an RGB image's R and B channels as real parts).
  *        The inverse divides by the number of pixels, so forward then inverse is the identity.

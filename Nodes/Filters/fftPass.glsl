@@ -1,10 +1,12 @@
 #version 450 core
-// One radix-2 Stockham stage of an FFT along x (axis 0) or y (axis 1). Each texel holds two
-// complex numbers, (R + iG) and (B + iA). After the stages Ns = 1, 2, ..., N/2 the signal is
-// its DFT in natural order (index 0 = frequency 0).
+// One radix-4 (or radix-2) Stockham stage of an FFT along x (axis 0) or y (axis 1). Each texel
+// holds two complex numbers, (R + iG) and (B + iA). The stages' radices multiply to N and Ns is
+// the product of the earlier ones; after the last the signal is its DFT in natural order
+// (index 0 = frequency 0). Radix 4 halves the passes over the texture that radix 2 needs.
 layout(location = 0) out vec4 result;
 uniform sampler2D signal;
 uniform int axis;
+uniform int radix;      // 2 or 4
 uniform int stage;      // Ns
 uniform float sign;     // -1 forward, +1 inverse
 uniform float scale;    // applied to this stage's output (1/N on the last inverse stage)
@@ -16,17 +18,21 @@ void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     int n = textureSize(signal, 0)[axis];
     int o = p[axis];
-    int block = o / (2 * stage);
-    int r = o - block * 2 * stage;
-    int k = r < stage ? r : r - stage;
-    int j = block * stage + k;
-    ivec2 q0 = p, q1 = p;
-    q0[axis] = j;
-    q1[axis] = j + n / 2;
-    vec4 a = texelFetch(signal, q0, 0);
-    vec4 b = texelFetch(signal, q1, 0);
-    float angle = sign * 3.14159265358979 * float(k) / float(stage);
-    vec2 w = vec2(cos(angle), sin(angle));
-    vec4 v = vec4(mul(b.xy, w), mul(b.zw, w));
-    result = scale * (r < stage ? a + v : a - v);
+    // Output o = block * radix * Ns + r * Ns + k gathers the inputs j + m * n / radix, where
+    // j = block * Ns + k; the twiddle and the radix-point DFT together turn by
+    // m * (o mod radix * Ns) / (radix * Ns) of a circle.
+    int span = radix * stage;
+    int block = o / span;
+    int rem = o - block * span;
+    int j = block * stage + rem % stage;
+    vec4 sum = vec4(0.0);
+    for (int m = 0; m < radix; ++m) {
+        ivec2 q = p;
+        q[axis] = j + m * (n / radix);
+        vec4 v = texelFetch(signal, q, 0);
+        float angle = sign * 6.28318530717959 * float((m * rem) % span) / float(span);
+        vec2 w = vec2(cos(angle), sin(angle));
+        sum += vec4(mul(v.xy, w), mul(v.zw, w));
+    }
+    result = scale * sum;
 }

@@ -9,8 +9,11 @@ add_executable(gratin-bench-pipeline PipelineBenchmark.cpp GlBenchmarkMain.cpp B
 target_link_libraries(gratin-bench-pipeline PRIVATE Gratin::Engine benchmark::benchmark)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 add_executable(gratin-bench-solvers SolverBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
-target_link_libraries(gratin-bench-solvers PRIVATE gratin-test-support benchmark::benchmark Eigen3::Eigen)
+target_link_libraries(gratin-bench-solvers PRIVATE gratin-test-support benchmark::benchmark Eigen3::Eigen
+                      PkgConfig::FFTW3F)
 
 add_executable(gratin-bench-meshes MeshLoadBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
 target_link_libraries(gratin-bench-meshes PRIVATE gratin-test-support Gratin::Readers VTK::IOGeometry VTK::IOPLY

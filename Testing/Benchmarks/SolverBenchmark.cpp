@@ -1,7 +1,9 @@
 // Poisson and FFT at 1024^2 on the GPU (the built-in plugin nodes, through a graph) against CPU
 // references in the same run: Eigen's conjugate gradient on the same discrete Poisson problem,
-// to at least the same residual, and Eigen's FFT (kissfft) on the same two complex signals.
+// to at least the same residual, and Eigen's FFT (kissfft) and FFTW on the same two complex
+// signals.
 #include <benchmark/benchmark.h>
+#include <fftw3.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
@@ -190,6 +192,28 @@ void BM_FftCpuEigen(benchmark::State& state) {
     }
 }
 
+void BM_FftCpuFftw(benchmark::State& state) {
+    // The same two complex n x n signals through FFTW's single-precision 2D plan (one thread),
+    // planned with FFTW_MEASURE before the timing.
+    const int n = int(state.range(0));
+    const int sizes[2] = {n, n};
+    auto* in = fftwf_alloc_complex(std::size_t(2 * n * n));
+    auto* out = fftwf_alloc_complex(std::size_t(2 * n * n));
+    fftwf_plan plan = fftwf_plan_many_dft(2, sizes, 2, in, nullptr, 1, n * n, out, nullptr, 1,
+                                          n * n, FFTW_FORWARD, FFTW_MEASURE);
+    for (int i = 0; i < 2 * n * n; ++i) {  // after planning, which overwrites the arrays
+        in[i][0] = 0.5f;
+        in[i][1] = 0.25f;
+    }
+    for (auto _ : state) {
+        fftwf_execute(plan);
+        benchmark::DoNotOptimize(out);
+    }
+    fftwf_destroy_plan(plan);
+    fftwf_free(in);
+    fftwf_free(out);
+}
+
 }  // namespace
 
 BENCHMARK(BM_PoissonGpuMultigrid)
@@ -200,3 +224,4 @@ BENCHMARK(BM_PoissonGpuMultigrid)
 BENCHMARK(BM_PoissonCpuEigenCG)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FftGpu)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FftCpuEigen)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FftCpuFftw)->Arg(1024)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
