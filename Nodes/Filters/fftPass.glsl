@@ -19,20 +19,23 @@ void main() {
     int n = textureSize(signal, 0)[axis];
     int o = p[axis];
     // Output o = block * radix * Ns + r * Ns + k gathers the inputs j + m * n / radix, where
-    // j = block * Ns + k; the twiddle and the radix-point DFT together turn by
+    // j = block * Ns + k; the twiddle and the radix-point DFT together turn input m by
     // m * (o mod radix * Ns) / (radix * Ns) of a circle.
     int span = radix * stage;
     int block = o / span;
     int rem = o - block * span;
     int j = block * stage + rem % stage;
-    vec4 sum = vec4(0.0);
-    for (int m = 0; m < radix; ++m) {
-        ivec2 q = p;
+    // w^m by products: one sine and cosine a texel rather than one per input.
+    float angle = sign * 6.28318530717959 * float(rem) / float(span);
+    vec2 w = vec2(cos(angle), sin(angle)), wm = w;
+    ivec2 q = p;
+    q[axis] = j;
+    vec4 sum = texelFetch(signal, q, 0);
+    for (int m = 1; m < radix; ++m) {
         q[axis] = j + m * (n / radix);
         vec4 v = texelFetch(signal, q, 0);
-        float angle = sign * 6.28318530717959 * float((m * rem) % span) / float(span);
-        vec2 w = vec2(cos(angle), sin(angle));
-        sum += vec4(mul(v.xy, w), mul(v.zw, w));
+        sum += vec4(mul(v.xy, wm), mul(v.zw, wm));
+        wm = mul(wm, w);
     }
     result = scale * sum;
 }
