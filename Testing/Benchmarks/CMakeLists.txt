@@ -15,6 +15,10 @@ add_executable(gratin-bench-solvers SolverBenchmark.cpp GlBenchmarkMain.cpp Benc
 target_link_libraries(gratin-bench-solvers PRIVATE gratin-test-support benchmark::benchmark Eigen3::Eigen
                       PkgConfig::FFTW3F)
 
+# Costs against the graph's size: nodes (chains, random DAGs; kept or transient outputs), edits.
+add_executable(gratin-bench-scaling ScalingBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
+target_link_libraries(gratin-bench-scaling PRIVATE gratin-test-support benchmark::benchmark)
+
 add_executable(gratin-bench-meshes MeshLoadBenchmark.cpp GlBenchmarkMain.cpp BenchmarkContext.cpp)
 target_link_libraries(gratin-bench-meshes PRIVATE gratin-test-support Gratin::Readers VTK::IOGeometry VTK::IOPLY
                       benchmark::benchmark)
@@ -89,6 +93,8 @@ if(TARGET gratin-bench-batch)
 endif()
 gratin_benchmark_smoke(soak.smoke benchmark
     $<TARGET_FILE:gratin-bench-soak> --benchmark_filter=/100/)
+gratin_benchmark_smoke(scaling.smoke benchmark
+    $<TARGET_FILE:gratin-bench-scaling> --benchmark_filter=/10/256/256|/10$)
 gratin_benchmark_smoke(pipeline.smoke benchmark
     $<TARGET_FILE:gratin-bench-pipeline> --benchmark_min_time=0 --benchmark_filter=/64/)
 # The smoke check can fail: a filter that matches nothing is a failure, not a pass.

@@ -43,6 +43,15 @@ gratin_cli_test(render-past-the-memory-budget 2
     CMD ${gratin} render ${pipelines}/pattern.gratin --size 16384x16384 --memory-budget 1G
         --output big.png
     STDERR "node 'rings': cannot allocate 4 GiB for a 16384x16384 RGBA32F texture: [^\n]* the budget is 1 GiB")
+# --stats: each node's time and outputs; intermediates are released once read unless kept.
+gratin_cli_test(render-stats 0
+    CMD ${gratin} render ${pipelines}/deferred-shading.gratin --size 64x64 --stats
+        --output stats.png
+    STDERR "gbuffer +[0-9.]+ +[0-9.]+ +128 KiB\nlighting +[0-9.]+ +[0-9.]+ +64 KiB\ntextures: peak 208 KiB held at once, 192 KiB of outputs in all, 64 KiB held at the end \\(intermediates released")
+gratin_cli_test(render-stats-keeping-intermediates 0
+    CMD ${gratin} render ${pipelines}/deferred-shading.gratin --size 64x64 --stats
+        --keep-intermediates --output stats-kept.png
+    STDERR "192 KiB of outputs in all, 208 KiB held at the end\n")
 gratin_cli_test(render-bad-memory-budget 2
     CMD ${gratin} render ${pipelines}/pattern.gratin --memory-budget lots --output b.png
     STDERR "--memory-budget expects a size such as 512M or 2G, got 'lots'")

@@ -17,6 +17,7 @@
 #include "gratin/engine/core/Text.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/HeadlessContext.h"
+#include "gratin/engine/gl/NodeTimer.h"
 #include "gratin/engine/gl/TextureMemory.h"
 #include "gratin/engine/io/FileSettings.h"
 #include "gratin/engine/io/ImageFile.h"
@@ -67,6 +68,32 @@ void writeNodeImage(const Node& node, const std::string& path, int port,
         layers.push_back({"", gl::readbackImage(*node.outputTexture(port))});
     }
     nodes::writeOutputFile(path, layers, node.outputMetadata(port), samples, provenance);
+}
+
+/** --stats: each node's last run (GPU and CPU time, its outputs' texture memory), and the
+ *  render's peak texture memory. */
+void printStats(Graph& graph, gl::NodeTimer& timer, bool transient) {
+    glFinish();
+    timer.collect();
+    std::cerr << "node                             GPU ms    CPU ms   outputs\n";
+    std::size_t outputs = 0;
+    for (NodeId id : graph.topologicalOrder()) {
+        const auto timing = timer.timing(id);
+        if (!timing) continue;
+        outputs += timing->outputBytes;
+        char line[160];
+        std::snprintf(line, sizeof line, "%-30.30s %8.2f  %8.2f   %s\n",
+                      graph.node(id).name().c_str(), timing->gpuMilliseconds,
+                      timing->cpuMilliseconds, formatBytes(timing->outputBytes).c_str());
+        std::cerr << line;
+    }
+    std::cerr << "textures: peak " << formatBytes(gl::peakTextureBytes()) << " held at once, "
+              << formatBytes(outputs) << " of outputs in all, "
+              << formatBytes(gl::liveTextureBytes()) << " held at the end"
+              << (transient ? " (intermediates released once read; --keep-intermediates keeps "
+                              "them)"
+                            : "")
+              << '\n';
 }
 
 /** The provenance an image carries; an error naming the image when it has none. */
@@ -277,13 +304,24 @@ int runRender(const std::vector<std::string>& rawArgs) {
             provenance.renderer = context->description();
             std::map<std::string, std::string> hashes;  // the inputs', by file, for every image
             provenance.inputs = nodes::recordInputs(*graph, &hashes);
+            // Intermediate outputs are released once read: memory grows with the graph's width.
+            const Node* kept = &target;
+            while (kept->graph() && kept->graph()->group()) kept = kept->graph()->group();
+            graph->setTransientOutputs(!args.has("--keep-intermediates"), {kept->id()});
+            gl::resetPeakTextureBytes();
             // --timeout: the whole render's time, the node running when it ends named.
             std::unique_ptr<Watchdog> watchdog;
-            if (auto text = args.value("--timeout")) {
+            if (auto text = args.value("--timeout"))
                 watchdog =
                     std::make_unique<Watchdog>(parseSeconds("--timeout", *text), pipelinePath);
-                graph->setApplyObserver(watchdog.get());
-            }
+            std::unique_ptr<gl::NodeTimer> timer;  // --stats
+            if (args.has("--stats")) timer = std::make_unique<gl::NodeTimer>();
+            std::vector<ApplyObserver*> observing;
+            for (ApplyObserver* o : {static_cast<ApplyObserver*>(watchdog.get()),
+                                     static_cast<ApplyObserver*>(timer.get())})
+                if (o) observing.push_back(o);
+            ApplyObservers observers(observing);
+            if (!observing.empty()) graph->setApplyObserver(&observers);
             struct ObserverOff {
                 Graph& graph;
                 ~ObserverOff() { graph.setApplyObserver(nullptr); }
@@ -478,6 +516,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                                   : "")
                           << ", " << executed << " node runs) with " << context->description()
                           << '\n';
+            if (timer) printStats(*graph, *timer, !args.has("--keep-intermediates"));
             if (!failures.empty()) {
                 std::cerr << "gratin render: "
                           << (distribution.distributed() ? distribution.describe() + ": " : "")

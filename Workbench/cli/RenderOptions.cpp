@@ -60,6 +60,11 @@ const char* kHelp =
     "                       whose outputs would pass it fails, naming the bytes asked for;\n"
     "                       default: half the machine's memory on a software renderer, the\n"
     "                       GPU's memory where the driver tells it\n"
+    "  --keep-intermediates keep every node's outputs until the end; by default a node's\n"
+    "                       outputs are released once the nodes reading them have run, so\n"
+    "                       texture memory grows with the graph's width, not its length\n"
+    "  --stats              print each node's GPU and CPU time and outputs' texture memory,\n"
+    "                       and the most texture memory held at once\n"
     "  --allow-write DIR    let the pipeline's saver nodes write inside DIR too (repeatable);\n"
     "                       they write only inside the pipeline's folder and --output's\n"
     "                       otherwise, '..' and symbolic links resolved\n"
@@ -83,7 +88,7 @@ const CommandSpec& renderCommandSpec() {
         kHelp,
         {"--node", "--output", "--port", "--size", "--set", "--frame", "--frames", "--fps",
          "--tiff", "--vary", "--sheet", "--shard", "--timeout", "--allow-write", "--memory-budget"},
-        {"--resume", "--allow-writes"},
+        {"--resume", "--allow-writes", "--keep-intermediates", "--stats"},
         1,
         "one PIPELINE file"};
     return spec;

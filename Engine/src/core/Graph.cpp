@@ -19,6 +19,7 @@ struct Graph::Entry {
     bool scheduled = false;     // dirty when evaluate() started
     bool inputsTouched = true;  // edges or default size changed since the last run
     bool ran = false;           // scratch flag of evaluate()
+    bool released = false;      // transient outputs: freed, to run again before a reader runs
     std::string loggedError;    // last error written to the log
     std::uint32_t mark = 0;     // scratch epoch of graph walks
     std::size_t topologicalIndex = 0;
@@ -465,7 +466,31 @@ EvaluationStats Graph::evaluate() {
         e.dirty = false;
         e.scheduled = true;
     }
-    if (dirty.size() == 1) {
+    if (m_transient) {
+        // The whole list, releasing each node's outputs once its last reader has been passed.
+        std::vector<std::vector<NodeId>> releaseAt(m_topological.size());
+        for (NodeId id : m_topological) releaseAt[lastReaderIndex(id)].push_back(id);
+        std::vector<NodeId> restored;  // released nodes run again for a reader in this pass
+        for (std::size_t i = 0; i < m_topological.size(); ++i) {
+            const NodeId id = m_topological[i];
+            Entry& e = entry(id);
+            bool inputsRan = false;
+            for (std::size_t p = 0; p < e.inputs.size() && !inputsRan; ++p)
+                inputsRan = e.inputs[p] && entry(e.inputs[p]->node).ran;
+            e.ran = e.scheduled || inputsRan;
+            if (e.ran) {
+                restoreReleasedSources(id, stats, restored);
+                e.released = false;
+                run(id, stats, inputsRan);
+            }
+            for (NodeId done : releaseAt[i]) releaseOutputs(done);
+            std::erase_if(restored, [&](NodeId r) {
+                if (lastReaderIndex(r) > i) return false;
+                releaseOutputs(r);
+                return true;
+            });
+        }
+    } else if (dirty.size() == 1) {
         // The common interactive case: one edited node, its own topological list.
         for (NodeId id : downstreamOrder(dirty.front())) run(id, stats, id != dirty.front());
     } else if (!dirty.empty()) {
@@ -484,11 +509,62 @@ EvaluationStats Graph::evaluate() {
     return stats;
 }
 
+void Graph::restoreReleasedSources(NodeId id, EvaluationStats& stats,
+                                   std::vector<NodeId>& restored) {
+    for (const auto& source : entry(id).inputs) {
+        if (!source || !entry(source->node).released) continue;
+        restoreReleasedSources(source->node, stats, restored);
+        entry(source->node).released = false;
+        run(source->node, stats, true);
+        restored.push_back(source->node);
+    }
+}
+
+std::size_t Graph::lastReaderIndex(NodeId id) const {
+    const Entry& e = entry(id);
+    std::size_t last = e.topologicalIndex;
+    for (const auto& targets : e.outputs)
+        for (const Endpoint& t : targets) last = std::max(last, entry(t.node).topologicalIndex);
+    return last;
+}
+
+bool Graph::isKept(NodeId id) const {
+    if (std::find(m_kept.begin(), m_kept.end(), id) != m_kept.end()) return true;
+    // A kept node may show a source's texture as its own (a saver passes its input on).
+    const Node& node = *entry(id).node;
+    for (NodeId k : m_kept) {
+        if (!contains(k)) continue;
+        const Node& shown = *entry(k).node;
+        for (int p = 0; p < shown.outputCount(); ++p)
+            for (int q = 0; q < node.outputCount(); ++q)
+                if (shown.outputTexture(p) && shown.outputTexture(p) == node.outputTexture(q))
+                    return true;
+    }
+    return false;
+}
+
+void Graph::releaseOutputs(NodeId id) {
+    Entry& e = entry(id);
+    if (!e.released && e.initialized && !isKept(id)) e.released = e.node->releaseOutputs();
+}
+
+void Graph::setTransientOutputs(bool on, std::vector<NodeId> kept) {
+    m_transient = on;
+    m_kept = std::move(kept);
+    // A released node that must now hold its outputs runs at the next evaluate().
+    for (auto& e : m_entries)
+        if (e && e->released && (!on || isKept(e->node->id()))) {
+            e->released = false;
+            markDirty(e->node->id());
+        }
+}
+
 void Graph::releaseGpuResources() {
     for (auto& e : m_entries) {
         if (!e || !e->initialized) continue;
         e->node->clean();
         e->initialized = false;
+        e->released = false;
         markDirty(e->node->id());
     }
 }

@@ -200,6 +200,11 @@ const gl::Texture2D* GenericNode::outputTexture(int port) const {
     return m_targets.texture(port);
 }
 
+bool GenericNode::releaseOutputs() {
+    m_targets.release();
+    return true;
+}
+
 void GenericNode::clean() {
     m_targets.release();
     m_program = gl::Program(gl::NoCreate);

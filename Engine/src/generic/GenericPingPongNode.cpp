@@ -87,9 +87,14 @@ void GenericPingPongNode::apply() {
     }
 }
 
-void GenericPingPongNode::clean() {
+bool GenericPingPongNode::releaseOutputs() {
     m_targets[0].release();
     m_targets[1].release();
+    return FullscreenGenericNode::releaseOutputs();
+}
+
+void GenericPingPongNode::clean() {
+    releaseOutputs();
     FullscreenGenericNode::clean();
 }
 

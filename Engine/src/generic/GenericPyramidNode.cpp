@@ -130,10 +130,15 @@ void GenericPyramidNode::apply() {
     for (int i = 0; i < outputCount(); ++i) glBindTextureUnit(GLuint(inputCount() + i), 0);
 }
 
-void GenericPyramidNode::clean() {
+bool GenericPyramidNode::releaseOutputs() {
     m_levels.clear();
     m_outputs.clear();
     m_size = {};
+    return FullscreenGenericNode::releaseOutputs();
+}
+
+void GenericPyramidNode::clean() {
+    releaseOutputs();
     FullscreenGenericNode::clean();
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "gratin/engine/gl/Texture.h"
+
 namespace gratin::gl {
 namespace {
 
@@ -52,6 +54,9 @@ void NodeTimer::afterApply(const Node& node) {
     NodeTiming& t = m_timings[node.id()];
     t.cpuMilliseconds = std::chrono::duration<double, std::milli>(cpu).count();
     t.cpuMedianMilliseconds = pushAndMedian(m_recent[node.id()].cpu, t.cpuMilliseconds);
+    t.outputBytes = 0;
+    for (int port = 0; port < node.outputCount(); ++port)
+        if (const Texture2D* texture = node.outputTexture(port)) t.outputBytes += texture->bytes();
     m_pending.push_back({node.id(), m_runningQuery, end});
     m_running.reset();
 }

@@ -14,6 +14,7 @@ namespace gratin::gl {
 namespace {
 
 std::atomic<std::size_t> liveBytes{0};
+std::atomic<std::size_t> peakBytes{0};
 
 std::mutex& budgetMutex() {
     static std::mutex mutex;
@@ -96,6 +97,14 @@ std::size_t liveTextureBytes() {
     return liveBytes.load();
 }
 
+std::size_t peakTextureBytes() {
+    return peakBytes.load();
+}
+
+void resetPeakTextureBytes() {
+    peakBytes = liveBytes.load();
+}
+
 void setTextureBudget(std::optional<std::size_t> bytes) {
     std::lock_guard lock(budgetMutex());
     if (bytes)
@@ -152,6 +161,9 @@ TextureReservation::TextureReservation(std::size_t bytes, const std::string& wha
                         " (smaller outputs, fewer nodes, or gratin render --memory-budget)");
     } while (!liveBytes.compare_exchange_weak(held, held + bytes));
     m_bytes = bytes;
+    std::size_t peak = peakBytes.load();
+    while (held + bytes > peak && !peakBytes.compare_exchange_weak(peak, held + bytes)) {
+    }
 }
 
 TextureReservation& TextureReservation::operator=(TextureReservation&& other) noexcept {

@@ -43,6 +43,22 @@ public:
     virtual void afterApply(const Node& node) = 0;
 };
 
+/** @brief Several observers in one slot, told in order (after: in reverse). Not owned. */
+class ApplyObservers final : public ApplyObserver {
+public:
+    explicit ApplyObservers(std::vector<ApplyObserver*> observers)
+        : m_observers(std::move(observers)) {}
+    void beforeApply(const Node& node) override {
+        for (ApplyObserver* o : m_observers) o->beforeApply(node);
+    }
+    void afterApply(const Node& node) override {
+        for (auto o = m_observers.rbegin(); o != m_observers.rend(); ++o) (*o)->afterApply(node);
+    }
+
+private:
+    std::vector<ApplyObserver*> m_observers;
+};
+
 /** @brief What one evaluation did. */
 struct EvaluationStats {
     int executed = 0;  ///< nodes whose apply() ran
@@ -153,6 +169,19 @@ public:
      */
     EvaluationStats evaluate();
 
+    /**
+     * @brief Transient outputs, for batch renders (the CLI, scripts, sweeps), in the manner of a
+     *        frame graph's transient resources: during evaluate(), a node's outputs are released
+     *        (Node::releaseOutputs) once the last node that reads them in the whole-graph order
+     *        has been passed, unless the node is in @p kept (what was asked for). Texture memory
+     *        then grows with the widest set of live edges, not with the node count. A released
+     *        node runs again, before its reader, when a reader runs in a later evaluation. Off
+     *        by default: the workbench shows and thumbnails any node. Turning it off re-runs
+     *        the released nodes at the next evaluate().
+     */
+    void setTransientOutputs(bool on, std::vector<NodeId> kept = {});
+    bool transientOutputs() const { return m_transient; }
+
     /** @brief Output size of nodes without input and without override (default 512x512). */
     Size defaultOutputSize() const { return m_defaultSize; }
     void setDefaultOutputSize(Size size);
@@ -204,6 +233,13 @@ private:
     void onPortsChanged(NodeId id, const std::vector<std::string>& oldInputs,
                         const std::vector<std::string>& oldOutputs);
     void run(NodeId id, EvaluationStats& stats, bool inputsRan);
+    /** Transient outputs: runs again the released sources of @p id (theirs first). */
+    void restoreReleasedSources(NodeId id, EvaluationStats& stats, std::vector<NodeId>& restored);
+    void releaseOutputs(NodeId id);
+    /** The whole-graph position of the last node reading @p id's outputs (its own if none). */
+    std::size_t lastReaderIndex(NodeId id) const;
+    /** Asked for, or shown by a node asked for as its own output. */
+    bool isKept(NodeId id) const;
     /** Dirty, and its inputs changed (an edge, or the size its inputs default to). */
     void markInputsChanged(NodeId id);
 
@@ -221,6 +257,8 @@ private:
     std::function<void()> m_onDirty;
     bool m_logErrors = true;
     ApplyObserver* m_observer = nullptr;
+    bool m_transient = false;
+    std::vector<NodeId> m_kept;  // transient outputs: the nodes whose outputs stay
     Timeline m_timeline;
     int m_frame = 0;
     std::string m_baseDirectory;

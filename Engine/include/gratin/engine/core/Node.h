@@ -82,6 +82,14 @@ public:
     virtual void init() {}
     virtual void clean() {}
     virtual void apply() = 0;
+    /**
+     * @brief Frees the output textures and keeps the rest (programs, meshes, inner buffers): a
+     *        batch render calls it once no node left to run reads them (Graph's transient
+     *        outputs), and the next apply() allocates them again. Kinds that hold no outputs of
+     *        their own (groups, loaders keeping their upload) keep the default, which does
+     *        nothing and returns false.
+     */
+    virtual bool releaseOutputs() { return false; }
 
     /** @brief Texture of output @p port; nullptr before the first apply or for CPU-only nodes. */
     virtual const gl::Texture2D* outputTexture(int port) const;

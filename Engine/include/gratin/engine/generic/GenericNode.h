@@ -81,6 +81,7 @@ public:
     Size outputSize() const override { return m_targets.size(); }
 
     void clean() override;
+    bool releaseOutputs() override;
 
 protected:
     /** @brief Gives @p targets the output filtering and wrapping, and clears them to the clear

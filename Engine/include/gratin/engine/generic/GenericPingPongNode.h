@@ -29,6 +29,7 @@ public:
 
     void apply() override;
     void clean() override;
+    bool releaseOutputs() override;
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override;
 

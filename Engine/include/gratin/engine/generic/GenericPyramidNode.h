@@ -31,6 +31,7 @@ public:
 
     void apply() override;
     void clean() override;
+    bool releaseOutputs() override;
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override { return m_size; }
 

@@ -54,6 +54,10 @@ public:
     void init() override;
     void apply() override;
     void clean() override;
+    bool releaseOutputs() override {
+        m_targets.release();
+        return true;
+    }
     const gl::Texture2D* outputTexture(int port) const override { return m_targets.texture(port); }
     Size outputSize() const override { return m_targets.size(); }
 

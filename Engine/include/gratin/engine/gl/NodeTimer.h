@@ -20,7 +20,8 @@ struct NodeTiming {
     double cpuMilliseconds = 0.0;  ///< wall time apply() took on the calling thread
     double gpuMedianMilliseconds = 0.0;
     double cpuMedianMilliseconds = 0.0;
-    std::uint64_t samples = 0;  ///< GPU measurements received so far
+    std::uint64_t samples = 0;    ///< GPU measurements received so far
+    std::size_t outputBytes = 0;  ///< texture bytes of the outputs after the last apply()
 };
 
 /**

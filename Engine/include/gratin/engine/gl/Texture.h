@@ -39,6 +39,8 @@ public:
     /** @brief The size of @p texture, empty for none (an unconnected input). */
     static Size sizeOf(const Texture2D* texture) { return texture ? texture->size() : Size{}; }
     GLenum internalFormat() const { return m_format; }
+    /** @brief Bytes of its storage, all levels. */
+    std::size_t bytes() const { return m_reservation.bytes(); }
 
     void setFilter(Filter minify, Filter magnify);
     void setWrap(Wrap wrap);

@@ -15,6 +15,9 @@ std::size_t textureBytes(int width, int height, int depth, GLenum internalFormat
 
 /** @brief Bytes of texture storage the texture wrappers hold now, in the whole process. */
 std::size_t liveTextureBytes();
+/** @brief The most liveTextureBytes() has been since the last resetPeakTextureBytes(). */
+std::size_t peakTextureBytes();
+void resetPeakTextureBytes();
 
 /**
  * @brief The most texture storage the process may hold: an allocation past it is refused with

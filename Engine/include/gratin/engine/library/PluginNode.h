@@ -26,6 +26,10 @@ public:
     using Node::Node;
 
     const gl::Texture2D* outputTexture(int port) const override { return m_outputs.texture(port); }
+    bool releaseOutputs() override {
+        m_outputs.release();
+        return true;
+    }
     Size outputSize() const override { return m_outputs.size(); }
     void clean() override;
 
