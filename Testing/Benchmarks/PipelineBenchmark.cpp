@@ -133,13 +133,11 @@ void BM_RawOpenGL(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_GratinGraph)
-    ->Args({1920, 1080})
-    ->Args({64, 64})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_RawOpenGL)
-    ->Args({1920, 1080})
-    ->Args({64, 64})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+/** 1080p and 64^2, then squares from 256^2 to 4096^2: the cost against pixels (plot_scaling.py). */
+void sizes(benchmark::internal::Benchmark* b) {
+    b->Args({1920, 1080})->Args({64, 64});
+    for (int side = 256; side <= 4096; side *= 2) b->Args({side, side});
+}
+
+BENCHMARK(BM_GratinGraph)->Apply(sizes)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RawOpenGL)->Apply(sizes)->Unit(benchmark::kMillisecond)->UseRealTime();

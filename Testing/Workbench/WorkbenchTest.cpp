@@ -921,9 +921,19 @@ private slots:
         auto* table = w->findChild<QTableWidget*>("timings");
         QCOMPARE(table->rowCount(), int(doc.graph().nodeCount()));
         // The median of the recent runs beside the last one, GPU and CPU.
-        QCOMPARE(table->columnCount(), 6);
+        QCOMPARE(table->columnCount(), 7);
         QVERIFY(table->horizontalHeaderItem(2)->toolTip().contains("median of the last 16"));
         QCOMPARE(table->horizontalHeaderItem(3)->text(), QString("GPU last"));
+        // Each node's outputs' texture memory (RGBA32F: 16 bytes a pixel).
+        QCOMPARE(table->horizontalHeaderItem(6)->text(), QString("Outputs MiB"));
+        for (int row = 0; row < table->rowCount(); ++row) {
+            const Node* node = doc.node(table->item(row, 0)->text());
+            QVERIFY(node);
+            const Size size = node->outputSize();
+            QVERIFY(!size.empty());
+            QCOMPARE(table->item(row, 6)->data(Qt::UserRole).toDouble(),
+                     double(size.width) * size.height * 16 * node->outputCount() / (1 << 20));
+        }
     }
 
     void keyframeToggleAnimatesAParameter() {
