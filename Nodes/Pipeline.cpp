@@ -209,9 +209,16 @@ EvaluationStats Pipeline::evaluate() {
     return stats;
 }
 
+void Pipeline::setKeepIntermediates(bool on) {
+    m_graph->setTransientOutputs(!on);
+}
+
 Image Pipeline::render(const std::string& name, const std::string& port) {
     Node& target = node(name);
     const int index = portIndex(target, port, target.outputNames(), "output");
+    // The node read stays; a released one runs again.
+    if (m_graph->transientOutputs())
+        m_graph->setTransientOutputs(true, {outermostNode(target).id()});
     const CallScope scope(*this);  // evaluation and readback in one
     evaluate();
     const gl::Texture2D* texture = target.outputTexture(index);

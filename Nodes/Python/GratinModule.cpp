@@ -449,6 +449,11 @@ PYBIND11_MODULE(_gratin, m) {
         .def_property(
             "frame", [](const Pipeline& p) { return p.graph().frame(); }, &Pipeline::setFrame)
         .def_property(
+            "keep_intermediates", [](const Pipeline& p) { return !p.graph().transientOutputs(); },
+            &Pipeline::setKeepIntermediates,
+            "False: each render() keeps only the node it reads and frees every other output\n"
+            "once read, as gratin render does (memory follows the graph's width).")
+        .def_property(
             "fps", [](const Pipeline& p) { return p.graph().timeline().fps; },
             [](Pipeline& p, double fps) {
                 Timeline t = p.graph().timeline();

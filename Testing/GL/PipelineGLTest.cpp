@@ -116,6 +116,31 @@ TEST_F(PipelineTest, RenderedImagesComeBackTopRowFirst) {
     EXPECT_NEAR(out.pixel(1, 7)[0], 1.f / 16.f, 1e-6f);
 }
 
+TEST_F(PipelineTest, WithoutIntermediatesEachRenderHoldsOnlyTheNodeItReads) {
+    // a -> b -> c; rendering c frees a and b; rendering a afterwards runs it again.
+    Pipeline p;
+    p.setSize({4, 4});
+    p.setKeepIntermediates(false);
+    const char* names[] = {"a", "b", "c"};
+    for (int i = 0; i < 3; ++i) {
+        auto& node = p.add<GenericImageNode>(names[i]);
+        node.setPortNames(i == 0 ? std::vector<std::string>{} : std::vector<std::string>{"src"},
+                          {"o"});
+        node.setSource(gl::ShaderStage::Fragment,
+                       i == 0 ? "void main() { o = vec4(0.25); }\n"
+                              : "void main() { o = texture(src, texcoord) * 2.0; }\n");
+        if (i > 0) p.connect(std::string(names[i - 1]) + ".o", std::string(names[i]) + ".src");
+    }
+    EXPECT_FLOAT_EQ(p.render("c").pixel(0, 0)[0], 1.f);
+    EXPECT_EQ(p.graph().findNode("a")->outputTexture(0), nullptr);
+    EXPECT_EQ(p.graph().findNode("b")->outputTexture(0), nullptr);
+    EXPECT_FLOAT_EQ(p.render("a").pixel(0, 0)[0], 0.25f);
+    EXPECT_EQ(p.graph().findNode("c")->outputTexture(0), nullptr);
+    p.setKeepIntermediates(true);
+    EXPECT_FLOAT_EQ(p.render("b").pixel(0, 0)[0], 0.5f);
+    EXPECT_NE(p.graph().findNode("a")->outputTexture(0), nullptr);
+}
+
 TEST_F(PipelineTest, MistakesAreErrorsThatSayWhatAndWhere) {
     Pipeline p;
     p.addImage("photo", gradient(4, 4));

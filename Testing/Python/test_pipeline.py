@@ -80,6 +80,25 @@ def test_an_edit_reruns_only_what_it_reaches():
     np.testing.assert_allclose(p.render("gain"), first * 0.5, atol=1e-6)
 
 
+def test_without_intermediates_a_render_frees_what_it_has_read():
+    p = gratin.Pipeline()
+    p.add_image("photo", np.full((2, 3), 188, np.uint8))
+    scaled(p)
+    twice = p.add("gratin.generic.image", "twice")
+    twice.set_ports(["img"], ["o"])
+    twice.set_source("fragment", "void main() { o = texture(img, texcoord) * 2.0; }\n")
+    p.connect("gain", "twice.img")
+    assert p.keep_intermediates
+    kept = p.render("gain")
+    p.keep_intermediates = False
+    np.testing.assert_allclose(p.render("twice"), kept * 2, atol=1e-6)
+    # 'gain' was read and freed: it runs again for its reader, or when it is rendered.
+    p.set("gain.k", 0.5)
+    assert p.evaluate()["executed"] == 2
+    np.testing.assert_allclose(p.render("gain"), kept * 0.5, atol=1e-6)
+    np.testing.assert_allclose(p.render("twice"), kept, atol=1e-6)
+
+
 def test_keyframes_give_the_value_of_each_frame():
     p = gratin.Pipeline()
     p.add_image("photo", np.ones((2, 2, 4), np.float32))

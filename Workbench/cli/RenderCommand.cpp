@@ -305,9 +305,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
             std::map<std::string, std::string> hashes;  // the inputs', by file, for every image
             provenance.inputs = nodes::recordInputs(*graph, &hashes);
             // Intermediate outputs are released once read: memory grows with the graph's width.
-            const Node* kept = &target;
-            while (kept->graph() && kept->graph()->group()) kept = kept->graph()->group();
-            graph->setTransientOutputs(!args.has("--keep-intermediates"), {kept->id()});
+            graph->setTransientOutputs(!args.has("--keep-intermediates"),
+                                       {outermostNode(target).id()});
             gl::resetPeakTextureBytes();
             // --timeout: the whole render's time, the node running when it ends named.
             std::unique_ptr<Watchdog> watchdog;

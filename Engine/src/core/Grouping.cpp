@@ -216,4 +216,10 @@ Node* findNodeByPath(Graph& graph, const std::string& path) {
     }
 }
 
+const Node& outermostNode(const Node& node) {
+    const Node* top = &node;
+    while (top->graph() && top->graph()->group()) top = top->graph()->group();
+    return *top;
+}
+
 }  // namespace gratin

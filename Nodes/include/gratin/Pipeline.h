@@ -139,6 +139,14 @@ public:
     /** @brief Goes to frame @p frame: animated parameters take their values there. */
     void setFrame(int frame) { m_graph->setFrame(frame); }
     /**
+     * @brief Batch memory, as `gratin render` has it: with @p on false, each render() keeps only
+     *        the node it reads and releases every other output once read (Graph's transient
+     *        outputs), so texture memory follows the graph's width; a node released runs again
+     *        when it is rendered later. True (the default) keeps every output, for code that
+     *        reads nodes' textures itself.
+     */
+    void setKeepIntermediates(bool on);
+    /**
      * @brief Runs what changed since the last evaluation, and nothing else.
      * @throws EvaluationError listing every node that failed (the others ran).
      */

@@ -28,4 +28,8 @@ std::vector<NodeId> ungroupNode(Graph& graph, NodeId group);
 /** @brief The node at "a/b/c": node a of @p graph, then b inside group a, ...; nullptr if none. */
 Node* findNodeByPath(Graph& graph, const std::string& path);
 
+/** @brief @p node itself when it is in a pipeline's own graph, else the outermost group holding
+ *         it (the node of the top graph that shows it). */
+const Node& outermostNode(const Node& node);
+
 }  // namespace gratin
