@@ -242,7 +242,11 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
     GDALRasterBandH band = GDALGetRasterBand(dataset.get(), 1);
     terrain.sampleType = GDALGetDataTypeName(GDALGetRasterDataType(band));
     // Bands interleaved by pixel are decoded together: band 1 of a block costs every band's
-    // bytes (an 877-byte TIFF of 5,632 bands made GDAL decode 1.1 GB; found by fuzzing).
+    // bytes (an 877-byte TIFF of 5,632 bands made GDAL decode 1.1 GB; found by fuzzing). Past
+    // kMostBandsByPixel, that is refused even in small blocks: an 813-byte TIFF of 65,535 bands
+    // in rows of 327 pixels had GDAL allocate and clear 42 MB for each read of its 327 values
+    // (0.8 s natively, 2 s under ASan, timeouts while fuzzing; found by fuzzing).
+    constexpr int kMostBandsByPixel = 1024;
     if (const char* interleave =
             GDALGetMetadataItem(dataset.get(), "INTERLEAVE", "IMAGE_STRUCTURE");
         bands > 1 && interleave && std::string_view(interleave) == "PIXEL") {
@@ -257,6 +261,11 @@ Terrain readTerrainFile(const std::string& path, const TerrainOptions& options) 
                            ": reading band 1 would decode " +
                            std::to_string(std::uint64_t(block / (1024 * 1024))) +
                            " MiB a block (at most 256 MiB)");
+        if (bands > kMostBandsByPixel)
+            fail(path, std::to_string(bands) +
+                           " bands interleaved by pixel: reading band 1 would decode " +
+                           std::to_string(bands) + " samples for each of its values (at most " +
+                           std::to_string(kMostBandsByPixel) + " bands interleaved by pixel)");
     }
 
     const int width = GDALGetRasterXSize(dataset.get());

@@ -267,6 +267,43 @@ TEST(TerrainReader, ManyBandsInterleavedByPixelAreRefusedBeforeDecoding) {
     EXPECT_NE(message.find("would decode 512 MiB a block"), std::string::npos) << message;
 }
 
+/** Past 1,024 bands interleaved by pixel, GDAL decodes so many samples for each value of band 1
+ *  that even small blocks are slow: a fuzzed 813-byte TIFF of 65,535 Int16 bands in one row of
+ *  327 pixels (kept in Bad/Fuzz/terrain-reader) had it allocate and clear 42 MB for each read,
+ *  0.8 s natively and timeouts under ASan (found by fuzzing). 1,024 such bands still read. */
+TEST(TerrainReader, MoreThan1024BandsInterleavedByPixelAreRefusedInBlocksOfAnySize) {
+    const std::string fuzzed = std::string(GRATIN_TEST_DATA_DIR) +
+                               "/Bad/Fuzz/terrain-reader/tiff-65535-bands-by-pixel.tif";
+    for (const bool headerOnly : {true, false}) {
+        const std::string message = errorOf(fuzzed, {.headerOnly = headerOnly});
+        EXPECT_NE(message.find("tiff-65535-bands-by-pixel.tif"), std::string::npos) << message;
+        EXPECT_NE(message.find("65535 bands interleaved by pixel: reading band 1 would decode "
+                               "65535 samples for each of its values (at most 1024 bands "
+                               "interleaved by pixel)"),
+                  std::string::npos)
+            << message;
+    }
+
+    gratin::testing::TempDir dir("terrain-bands-by-pixel");
+    GDALAllRegister();
+    char interleave[] = "INTERLEAVE=PIXEL", sparse[] = "SPARSE_OK=TRUE";
+    char* options[] = {interleave, sparse, nullptr};
+    for (const int bands : {1024, 1025}) {
+        const std::string path = (dir.path / (std::to_string(bands) + ".tif")).string();
+        GDALDatasetH created =
+            GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), 8, 2, bands, GDT_Byte, options);
+        ASSERT_NE(created, nullptr);
+        GDALClose(created);
+        if (bands == 1024) {
+            const Terrain terrain = readTerrainFile(path);
+            EXPECT_EQ(terrain.validCount, 16u);
+        } else {
+            EXPECT_NE(errorOf(path).find("1025 bands interleaved by pixel"), std::string::npos)
+                << errorOf(path);
+        }
+    }
+}
+
 TEST(TerrainReader, BadFilesGetErrorsNamingTheFile) {
     gratin::testing::TempDir dir("terrain-bad");
     EXPECT_NE(errorOf((dir.path / "missing.tif").string()).find("no such file"), std::string::npos);
