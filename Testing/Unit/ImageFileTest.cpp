@@ -645,6 +645,108 @@ TEST_F(ImageFileTest, CorruptExrThrows) {
     expectErrorNaming([&] { readExrLayer(text, ""); }, text);
 }
 
+// @p bytes (an EXR written by writeExr) with an attribute added at the end of its header,
+// declaring @p declared bytes for @p value, and its line offsets moved along.
+std::vector<unsigned char> withExrAttribute(std::vector<unsigned char> bytes,
+                                            const std::string& name, const std::string& type,
+                                            const std::string& value, std::uint32_t declared) {
+    auto int32At = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        for (int i = 3; i >= 0; --i) v = v << 8 | bytes[at + std::size_t(i)];
+        return v;
+    };
+    std::size_t end = 8;  // after the magic number and the version
+    while (bytes[end] != 0) {
+        end += std::strlen(reinterpret_cast<const char*>(&bytes[end])) + 1;
+        end += std::strlen(reinterpret_cast<const char*>(&bytes[end])) + 1;
+        end += 4 + int32At(end);
+    }
+    std::vector<unsigned char> attribute(name.begin(), name.end());
+    attribute.push_back(0);
+    attribute.insert(attribute.end(), type.begin(), type.end());
+    attribute.push_back(0);
+    for (int i = 0; i < 4; ++i) attribute.push_back(static_cast<unsigned char>(declared >> 8 * i));
+    attribute.insert(attribute.end(), value.begin(), value.end());
+    // The offset table follows the header; its first offset is where the table ends.
+    const std::size_t table = end + 1;
+    std::uint64_t first = 0;
+    for (int i = 7; i >= 0; --i) first = first << 8 | bytes[table + std::size_t(i)];
+    for (std::size_t entry = table; entry < first; entry += 8) {
+        std::uint64_t offset = 0;
+        for (int i = 7; i >= 0; --i) offset = offset << 8 | bytes[entry + std::size_t(i)];
+        offset += attribute.size();
+        for (int i = 0; i < 8; ++i) bytes[entry + std::size_t(i)] = (offset >> 8 * i) & 0xff;
+    }
+    bytes.insert(bytes.begin() + long(end), attribute.begin(), attribute.end());
+    return bytes;
+}
+
+// OpenEXR allocates what an attribute declares (a string, a vector, an unknown type) before
+// reading it, and a data window's line buffers before any check: fuzzed files of a few hundred
+// bytes declaring 1 to 2 GB, or a data window 16.7 million pixels wide, took nothing natively
+// (pages never touched) but 8 to 38 s each under ASan (found by fuzzing, kept in
+// Bad/Fuzz/image-reader). Their header is now read first, and they are refused before OpenEXR
+// allocates, on every path that opens an EXR.
+TEST_F(ImageFileTest, ExrHeaderDeclaringMoreThanTheFileIsRefusedBeforeOpenExrAllocates) {
+    const std::string good = path("good.exr");
+    writeExr(good, {{"", makeNoise(8, 4)}});
+    const std::vector<unsigned char> bytes = readBytes(good);
+
+    // An attribute of an unknown type and a string, with their bytes: they read as before.
+    const std::string opaque = path("opaque.exr");
+    writeBytes(opaque, withExrAttribute(bytes, "note", "mystery", "abc", 3));
+    EXPECT_EQ(readImage(opaque).width, 8);
+    const std::string text = path("text.exr");
+    writeBytes(text, withExrAttribute(bytes, "comments", "string", "kept", 4));
+    EXPECT_EQ(readImage(text).width, 8);
+    bool found = false;
+    for (const auto& [key, value] : readImageText(text))
+        found |= key == "comments" && value == "kept";
+    EXPECT_TRUE(found);
+
+    // The same declaring 1 GiB.
+    for (const char* type : {"mystery", "string"}) {
+        const std::string huge = path(std::string("huge-") + type + ".exr");
+        writeBytes(huge, withExrAttribute(bytes, "note", type, "abc", 1u << 30));
+        const std::string expected = std::string("header attribute 'note' of type '") + type +
+                                     "' declares 1073741824 bytes, more than the ";
+        expectErrorNaming([&] { readImage(huge); }, huge, expected);
+        expectErrorNaming([&] { exrLayerNames(huge); }, huge, expected);
+        expectErrorNaming([&] { readExrLayer(huge, ""); }, huge, expected);
+        expectErrorNaming([&] { readImageText(huge); }, huge, expected);
+        expectErrorNaming([&] { readExrMetadata(huge); }, huge, expected);
+    }
+
+    // The fuzzed files.
+    const std::string fuzzed = std::string(GRATIN_TEST_DATA_DIR) + "/Bad/Fuzz/image-reader/";
+    const std::pair<const char*, const char*> kept[] = {
+        {"exr-attribute-of-1215289581-bytes.exr", "declares 1215289581 bytes, more than the 558"},
+        {"exr-attribute-of-1634231040-bytes.exr", "declares 1634231040 bytes, more than the 665"},
+        {"exr-attribute-of-1768712291-bytes-in-264.exr", "declares 1768712291 bytes"},
+        {"exr-attribute-of-1879048192-bytes.exr", "declares 1879048192 bytes"},
+        {"exr-attribute-of-1929380639-bytes.exr", "declares 1929380639 bytes"},
+        {"exr-attribute-of-2048534310-bytes.exr", "declares 2048534310 bytes"},
+        {"exr-channel-named-by-ab-bytes-then-attribute-of-1634231040-bytes.exr",
+         "declares 1634231040 bytes"},
+        {"exr-channel-named-by-ff-bytes-then-attribute-of-1634231040-bytes.exr",
+         "declares 1634231040 bytes"},
+        {"exr-jpeg-icc-profile-as-an-attribute-of-1869479936-bytes.exr",
+         "header attribute 'acspAPPL' of type '' declares 1869479936 bytes"},
+        {"exr-jpeg-icc-profile-as-an-attribute-of-1869479936-bytes-other-pixels.exr",
+         "declares 1869479936 bytes"},
+        {"exr-screen-window-of-unknown-type-of-1660944384-bytes.exr",
+         "header attribute 'screenWindow' of type '\\x01' declares 1660944384 bytes, more than "
+         "the 464 left in the file"},
+        {"exr-data-window-16711681-pixels-wide.exr", "unsupported data window size 16711681x1"},
+        {"exr-data-window-16778016-by-800.exr", "unsupported data window size 16778016x800"}};
+    for (const auto& [name, expected] : kept) {
+        const std::string file = fuzzed + name;
+        expectErrorNaming([&] { readImage(file); }, file, expected);
+        expectErrorNaming([&] { exrLayerNames(file); }, file, expected);
+        expectErrorNaming([&] { readImageText(file); }, file, expected);
+    }
+}
+
 // Cut at every few bytes, a file either reads (when only trailing chunks are lost) or throws
 // gratin::Error: never another exception, never a crash.
 TEST_F(ImageFileTest, EveryTruncationThrowsErrorOrReads) {

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -64,6 +65,160 @@ void checkDataWindow(const std::string& path, const Imath::Box2i& dw) {
                     ErrorContext{.file = path});
 }
 
+namespace {
+
+/** An EXR header's bytes as OpenEXR's Xdr reads them (little-endian), and where they are. */
+class HeaderBytes {
+public:
+    explicit HeaderBytes(std::istream& in) : m_in(in) {
+        m_in.seekg(0, std::ios::end);
+        m_size = std::int64_t(m_in.tellg());
+        m_in.seekg(0);
+    }
+    std::int64_t left() const { return m_size - m_position; }
+    /** A name as Xdr::read(is, Name::MAX_LENGTH, name) reads it: up to 256 bytes with its NUL;
+     *  false when the file ends first or there is no NUL (OpenEXR refuses both). */
+    bool name(std::string& out) {
+        out.clear();
+        for (int i = 0; i < 256; ++i) {
+            const int c = m_in.get();
+            if (c == std::char_traits<char>::eof()) return false;
+            ++m_position;
+            if (c == 0) return true;
+            out.push_back(char(c));
+        }
+        return false;
+    }
+    bool int32(std::int32_t& value) {
+        unsigned char b[4];
+        if (!m_in.read(reinterpret_cast<char*>(b), 4)) return false;
+        m_position += 4;
+        value = std::int32_t(std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 |
+                             std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24);
+        return true;
+    }
+    bool skip(std::int64_t bytes) {
+        if (bytes > left()) return false;
+        m_position += bytes;
+        return bool(m_in.seekg(m_position));
+    }
+    /** The next byte without reading it; -1 at the end of the file. */
+    int peek() {
+        const int c = m_in.peek();
+        return c == std::char_traits<char>::eof() ? -1 : c;
+    }
+
+private:
+    std::istream& m_in;
+    std::int64_t m_size = 0;
+    std::int64_t m_position = 0;
+};
+
+/** The bytes OpenEXR 3.1 reads for a value of a fixed-size type, whatever size the file declares
+ *  (Box2iAttribute::readValueFrom reads four ints and ignores it); -1 for the other types. */
+int fixedValueSize(const std::string& type) {
+    // clang-format off
+    static const std::pair<const char*, int> kSizes[] = {
+        {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1},
+        {"deepImageState", 1}, {"double", 8}, {"envmap", 1}, {"float", 4}, {"int", 4},
+        {"keycode", 28}, {"lineOrder", 1}, {"m33d", 72}, {"m33f", 36}, {"m44d", 128},
+        {"m44f", 64}, {"rational", 8}, {"tiledesc", 9}, {"timecode", 8}, {"v2d", 16},
+        {"v2f", 8}, {"v2i", 8}, {"v3d", 24}, {"v3f", 12}, {"v3i", 12}};
+    // clang-format on
+    for (const auto& [name, size] : kSizes)
+        if (type == name) return size;
+    return -1;
+}
+
+/** A name from the file for a message: other bytes than printable ASCII as \xNN, cut at 32. */
+std::string printable(const std::string& name) {
+    static const char* const kHex = "0123456789abcdef";
+    std::string out;
+    for (const char c : name.substr(0, 32)) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte < 0x7f) {
+            out += c;
+        } else {
+            out += "\\x";
+            out += kHex[byte >> 4];
+            out += kHex[byte & 15];
+        }
+    }
+    return name.size() > 32 ? out + "..." : out;
+}
+
+/**
+ * One part's header, attribute by attribute as Imf::Header::readFrom reads it; false where
+ * OpenEXR itself stops (a name without its NUL, a negative size, the end of the file).
+ */
+bool checkExrPartHeader(const std::string& path, HeaderBytes& in) {
+    Imath::Box2i dataWindow(Imath::V2i(0, 0), Imath::V2i(63, 63));  // Imf::Header's default
+    // The types of the attributes so far, the predefined ones first: another type for one of
+    // them makes OpenEXR stop ("Unexpected type for image attribute").
+    std::map<std::string, std::string> types = {
+        {"displayWindow", "box2i"},     {"dataWindow", "box2i"},
+        {"pixelAspectRatio", "float"},  {"screenWindowCenter", "v2f"},
+        {"screenWindowWidth", "float"}, {"lineOrder", "lineOrder"},
+        {"compression", "compression"}, {"channels", "chlist"}};
+    std::string name, type;
+    while (true) {
+        if (!in.name(name)) return false;
+        if (name.empty()) break;  // the end of the header
+        std::int32_t size = 0;
+        if (!in.name(type) || !in.int32(size) || size < 0) return false;
+        if (const auto [known, added] = types.emplace(name, type); !added && known->second != type)
+            return false;
+        if (type == "box2i" && name == "dataWindow") {
+            std::int32_t v[4];
+            for (std::int32_t& value : v)
+                if (!in.int32(value)) return false;
+            dataWindow = Imath::Box2i(Imath::V2i(v[0], v[1]), Imath::V2i(v[2], v[3]));
+        } else if (const int fixed = fixedValueSize(type); fixed >= 0) {
+            if (!in.skip(fixed)) return false;
+        } else if (type == "chlist") {  // read up to its empty name, whatever its size says
+            while (true) {
+                if (!in.name(name)) return false;
+                if (name.empty()) break;
+                if (!in.skip(16)) return false;  // type, pLinear, 3 reserved, x and y sampling
+            }
+        } else {
+            // A string, a vector, a preview, an ID manifest or an unknown type: OpenEXR
+            // allocates the declared size, then reads it.
+            if (size > in.left())
+                fail(path, "header attribute '" + printable(name) + "' of type '" +
+                               printable(type) + "' declares " + std::to_string(size) +
+                               " bytes, more than the " + std::to_string(in.left()) +
+                               " left in the file");
+            if (!in.skip(type == "floatvector" ? size - size % 4 : size)) return false;
+        }
+    }
+    checkDataWindow(path, dataWindow);
+    return true;
+}
+
+/**
+ * Reads the header before OpenEXR does, refusing what it would allocate before reading or
+ * checking: an attribute's declared size (a 264-byte file declared one of 1.8 GB) and the line
+ * buffers of the data window (one 16.7 million pixels wide made four of 1.6 GB). Pages never
+ * touched cost little natively (15 to 40 ms), but 8 to 38 s a file under ASan (found by
+ * fuzzing). Whatever else is wrong is left to OpenEXR's own errors. The stream is left at its
+ * start.
+ */
+void checkExrHeader(const std::string& path, std::istream& stream) {
+    HeaderBytes in(stream);
+    std::int32_t magic = 0, version = 0;
+    if (in.int32(magic) && magic == 20000630 && in.int32(version) && (version & 0xff) == 2) {
+        const bool multiPart = version & 0x1000;
+        // Every part's header comes first, the last followed by an empty one (a NUL).
+        while (checkExrPartHeader(path, in) && multiPart && in.peek() > 0) {
+        }
+    }
+    stream.clear();
+    stream.seekg(0);
+}
+
+}  // namespace
+
 // Luminance/chroma files (Y, RY, BY, chroma subsampled) need OpenEXR's own reconstruction; they
 // are half precision by nature, so going through Imf::Rgba loses nothing.
 Image readExrLuminanceChroma(const std::string& path, const std::string& layer) {
@@ -101,6 +256,7 @@ Image readExrLuminanceChroma(const std::string& path, const std::string& layer) 
 Image readExr(const std::string& path, const std::string& requestedLayer, bool fallBack) {
     std::ifstream stream = openForReading(path);
     return guarded(path, "cannot read EXR file", [&]() -> Image {
+        checkExrHeader(path, stream);
         Imf::StdIFStream input(stream, path.c_str());
         Imf::InputFile file(input);
         const Imf::Header& header = file.header();
@@ -272,6 +428,7 @@ Image readExrLayer(const std::string& path, const std::string& layer) {
 std::vector<std::string> exrLayerNames(const std::string& path) {
     std::ifstream stream = openForReading(path);
     return guarded(path, "cannot read EXR file", [&] {
+        checkExrHeader(path, stream);
         Imf::StdIFStream input(stream, path.c_str());
         Imf::InputFile file(input);
         return layerNamesOf(file.header().channels());
@@ -291,6 +448,7 @@ namespace imagefile {
 ImageText readExrText(const std::string& path) {
     std::ifstream stream = openForReading(path);
     return guarded(path, "cannot read EXR file", [&] {
+        checkExrHeader(path, stream);
         Imf::StdIFStream input(stream, path.c_str());
         Imf::InputFile file(input);
         ImageText text;
@@ -306,6 +464,7 @@ ImageText readExrText(const std::string& path) {
 std::optional<RasterMetadata> readExrMetadata(const std::string& path) {
     std::ifstream stream = openForReading(path);
     return guarded(path, "cannot read EXR file", [&] {
+        checkExrHeader(path, stream);
         Imf::StdIFStream input(stream, path.c_str());
         Imf::InputFile file(input);
         return extractMetadata(file.header());
