@@ -15,7 +15,7 @@ add_executable(gratin-gl-tests
     UndoCountersGLTest.cpp
     TerrainGLTest.cpp
     LeakSoakGLTest.cpp
-    TransientOutputsGLTest.cpp
+    EvaluationModesGLTest.cpp
 )
 target_link_libraries(gratin-gl-tests PRIVATE gratin-test-support Gratin::Readers GDAL::GDAL
                       GTest::gtest_main)

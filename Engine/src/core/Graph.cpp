@@ -455,7 +455,7 @@ void Graph::run(NodeId id, EvaluationStats& stats, bool inputsRan) {
     }
 }
 
-EvaluationStats Graph::evaluate() {
+EvaluationStats Graph::evaluate(const std::function<bool()>& pause) {
     ensureStructure();
     EvaluationStats stats;
     // Marks made while nodes run (a node dirtying another) wait for the next evaluate().
@@ -466,23 +466,43 @@ EvaluationStats Graph::evaluate() {
         e.dirty = false;
         e.scheduled = true;
     }
-    if (m_transient) {
-        // The whole list, releasing each node's outputs once its last reader has been passed.
-        std::vector<std::vector<NodeId>> releaseAt(m_topological.size());
-        for (NodeId id : m_topological) releaseAt[lastReaderIndex(id)].push_back(id);
+    const auto paused = [&] { return pause && stats.executed > 0 && pause(); };
+    if (dirty.size() == 1 && !m_transient) {
+        // The common interactive case: one edited node, its own topological list.
+        const std::vector<NodeId>& order = downstreamOrder(dirty.front());
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            if (paused()) {
+                // Everything left is downstream of the edited node, which ran.
+                for (; k < order.size(); ++k) markInputsChanged(order[k]);
+                stats.complete = false;
+                break;
+            }
+            run(order[k], stats, order[k] != dirty.front());
+        }
+    } else if (!dirty.empty() || m_transient) {
+        // Several changes: one pass over the whole list, running a node if it was dirty or one
+        // of its sources ran in this pass. Transient outputs: each node's outputs are released
+        // once its last reader has been passed.
+        std::vector<std::vector<NodeId>> releaseAt(m_transient ? m_topological.size() : 0);
+        if (m_transient)
+            for (NodeId id : m_topological) releaseAt[lastReaderIndex(id)].push_back(id);
         std::vector<NodeId> restored;  // released nodes run again for a reader in this pass
         for (std::size_t i = 0; i < m_topological.size(); ++i) {
             const NodeId id = m_topological[i];
             Entry& e = entry(id);
-            bool inputsRan = false;
-            for (std::size_t p = 0; p < e.inputs.size() && !inputsRan; ++p)
-                inputsRan = e.inputs[p] && entry(e.inputs[p]->node).ran;
+            const bool inputsRan = sourceRan(e);
             e.ran = e.scheduled || inputsRan;
+            if (e.ran && paused()) {
+                markRemaining(i);
+                stats.complete = false;
+                break;
+            }
             if (e.ran) {
                 restoreReleasedSources(id, stats, restored);
                 e.released = false;
                 run(id, stats, inputsRan);
             }
+            if (!m_transient) continue;
             for (NodeId done : releaseAt[i]) releaseOutputs(done);
             std::erase_if(restored, [&](NodeId r) {
                 if (lastReaderIndex(r) > i) return false;
@@ -490,23 +510,31 @@ EvaluationStats Graph::evaluate() {
                 return true;
             });
         }
-    } else if (dirty.size() == 1) {
-        // The common interactive case: one edited node, its own topological list.
-        for (NodeId id : downstreamOrder(dirty.front())) run(id, stats, id != dirty.front());
-    } else if (!dirty.empty()) {
-        // Several changes: one pass over the whole list, running a node if it was dirty or
-        // one of its sources ran in this pass.
-        for (NodeId id : m_topological) {
-            Entry& e = entry(id);
-            bool inputsRan = false;
-            for (std::size_t p = 0; p < e.inputs.size() && !inputsRan; ++p)
-                inputsRan = e.inputs[p] && entry(e.inputs[p]->node).ran;
-            e.ran = e.scheduled || inputsRan;
-            if (e.ran) run(id, stats, inputsRan);
-        }
     }
     for (NodeId id : dirty) entry(id).scheduled = false;
     return stats;
+}
+
+bool Graph::sourceRan(const Entry& e) const {
+    for (const auto& source : e.inputs)
+        if (source && entry(source->node).ran) return true;
+    return false;
+}
+
+void Graph::markRemaining(std::size_t from) {
+    // In order, so that a node sees whether its sources ran in this pass (those before
+    // @p from) and not the stale flags of an earlier pass (those after it, cleared here).
+    for (std::size_t j = from; j < m_topological.size(); ++j) {
+        const NodeId id = m_topological[j];
+        Entry& e = entry(id);
+        const bool inputsRan = sourceRan(e);
+        const bool due = e.scheduled;
+        e.ran = false;
+        if (inputsRan)
+            markInputsChanged(id);
+        else if (due)
+            markDirty(id);
+    }
 }
 
 void Graph::restoreReleasedSources(NodeId id, EvaluationStats& stats,

@@ -63,6 +63,9 @@ private:
 struct EvaluationStats {
     int executed = 0;  ///< nodes whose apply() ran
     int failed = 0;    ///< of those, nodes that reported an error
+    /** False when evaluate()'s pause stopped it between two nodes: what is left is marked for
+     *  the next evaluate(). */
+    bool complete = true;
 };
 
 /**
@@ -166,8 +169,12 @@ public:
      * @brief Rebuilds lists and initialises new nodes if the structure changed, then runs dirty
      *        nodes and their downstream. A node that throws gets the error recorded (see
      *        Node::error()) and logged; the others still run.
+     * @param pause asked after each node that ran (none: never): true stops the evaluation
+     *        there, and what is left to run is marked dirty — as having new inputs where a
+     *        source ran — so that the next evaluate() goes on (the workbench's time slices; an
+     *        edit made meanwhile joins in, the latest value winning).
      */
-    EvaluationStats evaluate();
+    EvaluationStats evaluate(const std::function<bool()>& pause = {});
 
     /**
      * @brief Transient outputs, for batch renders (the CLI, scripts, sweeps), in the manner of a
@@ -236,6 +243,10 @@ private:
     /** Transient outputs: runs again the released sources of @p id (theirs first). */
     void restoreReleasedSources(NodeId id, EvaluationStats& stats, std::vector<NodeId>& restored);
     void releaseOutputs(NodeId id);
+    /** Whether one of @p e's sources ran in the current pass. */
+    bool sourceRan(const Entry& e) const;
+    /** A paused evaluation: marks what is left from whole-list position @p from on. */
+    void markRemaining(std::size_t from);
     /** The whole-graph position of the last node reading @p id's outputs (its own if none). */
     std::size_t lastReaderIndex(NodeId id) const;
     /** Asked for, or shown by a node asked for as its own output. */

@@ -1,5 +1,8 @@
-// Transient outputs (Graph::setTransientOutputs): a batch render releases what no node left to
-// run reads, holds no more than the widest set of live edges, and gives the same pixels.
+// Two ways of evaluating that must give the same pixels as the plain one:
+// - transient outputs (Graph::setTransientOutputs): a batch render releases what no node left to
+//   run reads and holds no more than the widest set of live edges;
+// - an evaluation paused between nodes (the workbench's time slices), which goes on at the next
+//   evaluate(), with the edits made meanwhile.
 #include <gtest/gtest.h>
 
 #include "BuiltinRegistry.h"
@@ -49,14 +52,14 @@ Image result(const Graph& graph, NodeId id) {
     return texture ? gl::readbackImage(*texture) : Image();
 }
 
-class TransientOutputsTest : public ::testing::Test {
+class EvaluationModesTest : public ::testing::Test {
 protected:
     void SetUp() override { GRATIN_REQUIRE_CONTEXT(); }
 };
 
 }  // namespace
 
-TEST_F(TransientOutputsTest, AChainHoldsTwoOutputsAtOnceAndGivesTheSamePixels) {
+TEST_F(EvaluationModesTest, AChainHoldsTwoOutputsAtOnceAndGivesTheSamePixels) {
     Graph kept, transient;
     const std::vector<NodeId> all = makeChain(kept, 8), ids = makeChain(transient, 8);
     kept.evaluate();
@@ -72,7 +75,7 @@ TEST_F(TransientOutputsTest, AChainHoldsTwoOutputsAtOnceAndGivesTheSamePixels) {
     EXPECT_EQ(result(transient, ids.back()).pixels, result(kept, all.back()).pixels);
 }
 
-TEST_F(TransientOutputsTest, AnEditRunsAgainTheReleasedNodesItReads) {
+TEST_F(EvaluationModesTest, AnEditRunsAgainTheReleasedNodesItReads) {
     Graph kept, transient;
     const std::vector<NodeId> all = makeChain(kept, 6), ids = makeChain(transient, 6);
     transient.setTransientOutputs(true, {ids.back()});
@@ -92,7 +95,7 @@ TEST_F(TransientOutputsTest, AnEditRunsAgainTheReleasedNodesItReads) {
     for (NodeId id : ids) EXPECT_NE(transient.node(id).outputTexture(0), nullptr);
 }
 
-TEST_F(TransientOutputsTest, ADiamondKeepsWhatIsAskedForAndWhatIsStillToBeRead) {
+TEST_F(EvaluationModesTest, ADiamondKeepsWhatIsAskedForAndWhatIsStillToBeRead) {
     // a feeds b and c, which both feed d; e reads a too and is asked for, as is b.
     Graph graphs[2];
     NodeId a{}, b{}, d{}, e{};
@@ -116,4 +119,55 @@ TEST_F(TransientOutputsTest, ADiamondKeepsWhatIsAskedForAndWhatIsStillToBeRead) 
     EXPECT_EQ(transient.node(a).outputTexture(0), nullptr);
     EXPECT_EQ(transient.node(d).outputTexture(0), nullptr) << "not asked for, read by none";
     for (NodeId id : {b, e}) EXPECT_EQ(result(transient, id).pixels, result(kept, id).pixels);
+}
+
+TEST_F(EvaluationModesTest, APausedEvaluationGoesOnWhereItStoppedWithTheLatestEdits) {
+    Graph whole, sliced;
+    const std::vector<NodeId> all = makeChain(whole, 6), ids = makeChain(sliced, 6);
+    whole.evaluate();
+    sliced.evaluate();
+    // One node a call: the edit of the first node takes six calls.
+    const auto everyNode = [] { return true; };
+    whole.node(all[0]).parameters().setValue("gain", {0.2});
+    sliced.node(ids[0]).parameters().setValue("gain", {0.2});
+    for (int call = 0; call < 2; ++call) {
+        const EvaluationStats stats = sliced.evaluate(everyNode);
+        EXPECT_EQ(stats.executed, 1);
+        EXPECT_FALSE(stats.complete);
+    }
+    // An edit meanwhile, of a node already run and of one still to run: both take effect.
+    for (Graph* g : {&whole, &sliced}) {
+        const std::vector<NodeId>& chain = g == &whole ? all : ids;
+        g->node(chain[1]).parameters().setValue("gain", {0.3});
+        g->node(chain[4]).parameters().setValue("gain", {0.4});
+    }
+    whole.evaluate();
+    int calls = 0;
+    while (!sliced.evaluate(everyNode).complete) ++calls;
+    EXPECT_EQ(calls, 4) << "steps 1 to 5, one a call (the last call runs step 5 and ends)";
+    EXPECT_EQ(result(sliced, ids.back()).pixels, result(whole, all.back()).pixels);
+    EXPECT_TRUE(sliced.evaluate(everyNode).complete);
+    EXPECT_EQ(sliced.evaluate(everyNode).executed, 0) << "nothing left";
+}
+
+TEST_F(EvaluationModesTest, APausedEvaluationOfSeveralEditsRunsEachNodeOnce) {
+    // a -> b -> d and c -> d: a and c edited; paused after each node.
+    Graph graph;
+    graph.setDefaultOutputSize({kSide, kSide});
+    const NodeId a = addStep(graph, "a", {}), b = addStep(graph, "b", {"x"}),
+                 c = addStep(graph, "c", {}), d = addStep(graph, "d", {"x", "y"});
+    graph.connect(a, 0, b, 0);
+    graph.connect(b, 0, d, 0);
+    graph.connect(c, 0, d, 1);
+    graph.evaluate();
+    graph.node(a).parameters().setValue("gain", {0.5});
+    graph.node(c).parameters().setValue("gain", {0.6});
+    int executed = 0;
+    EvaluationStats stats;
+    do {
+        stats = graph.evaluate([] { return true; });
+        executed += stats.executed;
+    } while (!stats.complete);
+    EXPECT_EQ(executed, 4);
+    EXPECT_FALSE(graph.isDirty(d));
 }
