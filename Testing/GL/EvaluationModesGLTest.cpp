@@ -1,8 +1,8 @@
 // Two ways of evaluating that must give the same pixels as the plain one:
 // - transient outputs (Graph::setTransientOutputs): a batch render releases what no node left to
 //   run reads and holds no more than the widest set of live edges;
-// - an evaluation paused between nodes (the workbench's time slices), which goes on at the next
-//   evaluate(), with the edits made meanwhile.
+// - an evaluation paused between nodes, which goes on at the next evaluate(), with the edits
+//   made meanwhile.
 #include <gtest/gtest.h>
 
 #include "BuiltinRegistry.h"

@@ -171,8 +171,9 @@ public:
      *        Node::error()) and logged; the others still run.
      * @param pause asked after each node that ran (none: never): true stops the evaluation
      *        there, and what is left to run is marked dirty — as having new inputs where a
-     *        source ran — so that the next evaluate() goes on (the workbench's time slices; an
-     *        edit made meanwhile joins in, the latest value winning).
+     *        source ran — so that the next evaluate() goes on: for a caller that must stop
+     *        between nodes (time slices, or a newer edit arriving); an edit made meanwhile joins
+     *        in, the latest value winning.
      */
     EvaluationStats evaluate(const std::function<bool()>& pause = {});
 
