@@ -9,6 +9,7 @@ Needs python3-matplotlib."""
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -26,8 +27,9 @@ IMAGES = os.path.join(ROOT, "Documentation", "images")
 def run(program, extra):
     out = tempfile.NamedTemporaryFile(suffix=".json", delete=False).name
     try:
+        # The console table to stderr: stdout is the Markdown.
         subprocess.run([program, "--benchmark_out=" + out, "--benchmark_out_format=json"] + extra,
-                       check=True)
+                       check=True, stdout=sys.stderr)
         with open(out) as f:
             return json.load(f)
     finally:
@@ -83,12 +85,13 @@ def plot_pixels(results, renderer):
         time.plot([p for p, _ in data], [t for _, t in data], label=who, **style)
         time.plot([p for p, _ in data], [t / p * 1e6 for p, t in data], linestyle=":",
                   color=style["color"], label=who + ": ns per pixel")
-    loglog(time, "pixels", "ms per pass (ns per pixel dotted)", "One full-screen pass, " + renderer)
+    loglog(time, "pixels", "ms per pass (ns per pixel dotted)", "One full-screen pass (%s)" % renderer)
     gratin, raw = sorted(points["Gratin"]), sorted(points["raw OpenGL"])
     ratio.plot([p for p, _ in gratin], [g / r for (_, g), (_, r) in zip(gratin, raw)],
                color="#c0392b", marker="o", label="Gratin / raw OpenGL")
     ratio.set_xscale("log")
-    ratio.set_ylim(0.8, 1.3)
+    values = [g / r for (_, g), (_, r) in zip(gratin, raw)] + [1.0]
+    ratio.set_ylim(min(0.9, min(values) - 0.05), max(1.1, max(values) + 0.05))
     ratio.axhline(1.0, color="#888", linewidth=0.8)
     ratio.set_xlabel("pixels")
     ratio.set_title("Ratio", fontsize=10)
@@ -145,8 +148,9 @@ def plot_edits(results):
     for which, style in [("last", dict(color="#c0392b", marker="o")),
                          ("first", dict(color="#2c3e50", marker="s", fillstyle="none"))]:
         points = sorted(series[which])
-        axes.plot([n for n, _ in points], [t for _, t in points],
-                  label="edit of the %s node (it and what follows re-run)" % which, **style)
+        label = {"last": "edit of the last node (it alone re-runs)",
+                 "first": "edit of the first node (every node re-runs)"}[which]
+        axes.plot([n for n, _ in points], [t for _, t in points], label=label, **style)
     loglog(axes, "nodes in the chain", "ms per re-evaluation", "After one edit, 64² passes")
     save(figure, "edit-vs-size.png")
     print("\n| chain | edit of the last node | edit of the first |")
@@ -169,12 +173,16 @@ def main():
     parser.add_argument("--scaling-json")
     args = parser.parse_args()
     bin_dir = os.path.join(args.build, "bin")
+    # Medians of 3, Gratin and raw OpenGL interleaved so that a disturbance hits both.
+    repeated = ["--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true",
+                "--benchmark_enable_random_interleaving=true"]
     pipeline = load(args.pipeline_json, os.path.join(bin_dir, "gratin-bench-pipeline"),
-                    ["--benchmark_filter=/(256|512|1024|2048|4096)/", "--benchmark_repetitions=3",
-                     "--benchmark_report_aggregates_only=true"])
-    scaling = load(args.scaling_json, os.path.join(bin_dir, "gratin-bench-scaling"), [])
-    renderer = pipeline["context"].get("renderer", "").split(",")[-1].strip()
-    plot_pixels(pipeline, renderer.split("(")[0].strip() or "this machine")
+                    ["--benchmark_filter=/(256|512|1024|2048|4096)/"] + repeated)
+    scaling = load(args.scaling_json, os.path.join(bin_dir, "gratin-bench-scaling"), repeated)
+    # "EGL device 0 (Mesa software), OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)"
+    found = re.search(r"llvmpipe|NVIDIA [^,(]*|AMD [^,(]*|Intel[^,(]*",
+                      pipeline["context"].get("renderer", ""))
+    plot_pixels(pipeline, found.group(0).strip() if found else "this machine")
     plot_nodes(scaling)
     plot_edits(scaling)
 

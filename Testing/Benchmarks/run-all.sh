@@ -49,10 +49,12 @@ run() {
     fi
 }
 
-medians=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true)
+# Medians of 3; a program's benchmarks interleaved, so that a disturbance hits each baseline too.
+medians=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+    --benchmark_enable_random_interleaving=true)
 run scheduling - "${medians[@]}"
 run pipeline - "${medians[@]}"
-run scaling -
+run scaling - "${medians[@]}"
 run solvers - --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 run terrain - --benchmark_filter=/0/ "${medians[@]}"
 run soak -
