@@ -9,6 +9,7 @@
 #include "GlTestContext.h"
 #include "gratin/engine/core/Graph.h"
 #include "gratin/engine/generic/GenericImageNode.h"
+#include "gratin/engine/gl/GlObject.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/TextureMemory.h"
 
@@ -151,23 +152,37 @@ TEST_F(EvaluationModesTest, APausedEvaluationGoesOnWhereItStoppedWithTheLatestEd
 }
 
 TEST_F(EvaluationModesTest, APausedEvaluationOfSeveralEditsRunsEachNodeOnce) {
-    // a -> b -> d and c -> d: a and c edited; paused after each node.
-    Graph graph;
-    graph.setDefaultOutputSize({kSide, kSide});
-    const NodeId a = addStep(graph, "a", {}), b = addStep(graph, "b", {"x"}),
-                 c = addStep(graph, "c", {}), d = addStep(graph, "d", {"x", "y"});
-    graph.connect(a, 0, b, 0);
-    graph.connect(b, 0, d, 0);
-    graph.connect(c, 0, d, 1);
-    graph.evaluate();
-    graph.node(a).parameters().setValue("gain", {0.5});
-    graph.node(c).parameters().setValue("gain", {0.6});
-    int executed = 0;
-    EvaluationStats stats;
-    do {
-        stats = graph.evaluate([] { return true; });
-        executed += stats.executed;
-    } while (!stats.complete);
-    EXPECT_EQ(executed, 4);
-    EXPECT_FALSE(graph.isDirty(d));
+    // a -> b -> d and c -> d: a and c edited; one graph paused after each node, one not.
+    const long objects = gl::liveGlObjects();
+    {
+        Graph graphs[2];
+        NodeId a{}, c{}, d{};
+        for (Graph& graph : graphs) {
+            graph.setDefaultOutputSize({kSide, kSide});
+            a = addStep(graph, "a", {});
+            const NodeId b = addStep(graph, "b", {"x"});
+            c = addStep(graph, "c", {});
+            d = addStep(graph, "d", {"x", "y"});
+            graph.connect(a, 0, b, 0);
+            graph.connect(b, 0, d, 0);
+            graph.connect(c, 0, d, 1);
+            graph.evaluate();
+            graph.node(a).parameters().setValue("gain", {0.5});
+            graph.node(c).parameters().setValue("gain", {0.6});
+        }
+        Graph &whole = graphs[0], &sliced = graphs[1];
+        whole.evaluate();
+        int executed = 0;
+        EvaluationStats stats;
+        do {
+            stats = sliced.evaluate([] { return true; });
+            executed += stats.executed;
+        } while (!stats.complete);
+        EXPECT_EQ(executed, 4);
+        EXPECT_FALSE(sliced.isDirty(d));
+        EXPECT_EQ(result(sliced, d).pixels, result(whole, d).pixels);
+    }
+    // Every GL object the graphs made is deleted (under ASan, LeakSanitizer still reports
+    // llvmpipe's own allocations at exit for this test: Testing/Sanitizers/lsan.supp).
+    EXPECT_EQ(gl::liveGlObjects(), objects);
 }
