@@ -305,8 +305,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
             std::map<std::string, std::string> hashes;  // the inputs', by file, for every image
             provenance.inputs = nodes::recordInputs(*graph, &hashes);
             // Intermediate outputs are released once read: memory grows with the graph's width.
-            graph->setTransientOutputs(!args.has("--keep-intermediates"),
-                                       {outermostNode(target).id()});
+            const bool transient = !args.has("--keep-intermediates");
+            graph->setTransientOutputs(transient, {outermostNode(target).id()});
             gl::resetPeakTextureBytes();
             // --timeout: the whole render's time, the node running when it ends named.
             std::unique_ptr<Watchdog> watchdog;
@@ -316,9 +316,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
             std::unique_ptr<gl::NodeTimer> timer;  // --stats
             if (args.has("--stats")) timer = std::make_unique<gl::NodeTimer>();
             std::vector<ApplyObserver*> observing;
-            for (ApplyObserver* o : {static_cast<ApplyObserver*>(watchdog.get()),
-                                     static_cast<ApplyObserver*>(timer.get())})
-                if (o) observing.push_back(o);
+            if (watchdog) observing.push_back(watchdog.get());
+            if (timer) observing.push_back(timer.get());
             ApplyObservers observers(observing);
             if (!observing.empty()) graph->setApplyObserver(&observers);
             struct ObserverOff {
@@ -515,7 +514,7 @@ int runRender(const std::vector<std::string>& rawArgs) {
                                   : "")
                           << ", " << executed << " node runs) with " << context->description()
                           << '\n';
-            if (timer) printStats(*graph, *timer, !args.has("--keep-intermediates"));
+            if (timer) printStats(*graph, *timer, transient);
             if (!failures.empty()) {
                 std::cerr << "gratin render: "
                           << (distribution.distributed() ? distribution.describe() + ": " : "")

@@ -60,10 +60,11 @@ void TimingsPanel::refresh() {
         setItem(row, 3, new NumberItem(t->gpuMilliseconds));
         setItem(row, 4, new NumberItem(t->cpuMedianMilliseconds));
         setItem(row, 5, new NumberItem(t->cpuMilliseconds));
-        setItem(row, 6, new NumberItem(double(t->outputBytes) / (1 << 20), 1));
+        const double outputsMib = double(t->outputBytes) / (1 << 20);
+        setItem(row, 6, new NumberItem(outputsMib, 1));
         gpu += t->gpuMedianMilliseconds;
         cpu += t->cpuMedianMilliseconds;
-        mib += double(t->outputBytes) / (1 << 20);
+        mib += outputsMib;
     }
     setSortingEnabled(true);
     setToolTip(tr("Each node's median of its last %1 runs: %2 ms GPU, %3 ms CPU in all; "
