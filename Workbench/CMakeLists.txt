@@ -42,11 +42,14 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 gratin_embed_glsl(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/WorkbenchShaders.h
                   FILES ${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/textureDisplay.glsl)
 add_library(gratin-workbench-ui STATIC
+    app/Application.cpp
     app/document/Autosave.cpp
     app/document/DataFileNodes.cpp
     app/document/Document.cpp
     app/document/EvaluationWatch.cpp
     app/document/EditCommands.cpp
+    app/document/EngineThread.cpp
+    app/document/FrameStore.cpp
     app/document/GpuContext.cpp
     app/document/TemplateFiles.cpp
     app/graph/GraphItems.cpp

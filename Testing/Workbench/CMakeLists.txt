@@ -15,6 +15,7 @@ foreach(test_function
         addNodesFromTheLibraryAndConnectByDragging
         buildFigure6FromScratchCompareProbeSaveAndReopen
         parameterChangeUpdatesTheViewerAndUndoRestoresIt
+        fastSliderEditsEndOnTheEnginesRenderOfTheLastValue
         savedPipelineReopensIdentical
         compileErrorIsMarkedOnTheRightLineAndTheLastProgramStays
         probeShowsTheExactTexelAndTheViewerDrawsItsToneMappedValue

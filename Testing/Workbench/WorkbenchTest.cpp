@@ -36,9 +36,11 @@
 #include <cstdio>
 #include <thread>
 
+#include "Application.h"
 #include "MainWindow.h"
 #include "document/Autosave.h"
 #include "document/Document.h"
+#include "document/EngineThread.h"
 #include "document/GpuContext.h"
 #include "graph/GraphItems.h"
 #include "graph/GraphScene.h"
@@ -46,6 +48,7 @@
 #include "graph/NodeLibraryPanel.h"
 #include "gratin/engine/core/Error.h"
 #include "gratin/engine/generic/GenericCameraNode.h"
+#include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/generic/GenericMeshNode.h"
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
@@ -161,8 +164,11 @@ private:
 
     /** Lets what an action queued run to its end: the events it posted, the evaluation it
      *  requested (waited for as such, failing the test after 10 s), the repaints that follow. No
-     *  fixed delay: it returns as soon as nothing is pending. */
+     *  fixed delay: it returns as soon as nothing is pending. The test's own code held the
+     *  engine (it called the document outside any event): it lets go first, as the event loop
+     *  does before it sleeps. */
     static void settle() {
+        EngineThread::letGoAll();
         const auto pending = [] {
             for (QWidget* w : QApplication::topLevelWidgets())
                 if (auto* main = qobject_cast<MainWindow*>(w);
@@ -213,6 +219,9 @@ private slots:
         QVERIFY(qEnvironmentVariableIsSet("XDG_DATA_HOME"));
         QVERIFY(qEnvironmentVariableIsSet("XDG_CONFIG_HOME"));
         for (const Recovery& r : Autosave::pending()) Autosave::discard(r);
+        // Each run starts as a first launch: what an earlier run of the same test remembered
+        // (the viewer's state per pipeline) would change what this one sees.
+        QSettings().clear();
     }
 
     void addNodesFromTheLibraryAndConnectByDragging() {
@@ -490,6 +499,72 @@ private slots:
         w->document().undoStack().setClean();
     }
 
+    /** A chain of @p count image nodes at @p size², node i "pass i", each with a `gain`. */
+    static std::string gainChain(const NodeRegistry& registry, int count, int size) {
+        Graph graph;
+        graph.setDefaultOutputSize({size, size});
+        NodeId previous = kNoNode;
+        for (int i = 0; i < count; ++i) {
+            auto node = registry.create(GenericImageNode::kTypeId, GenericImageNode::kVersion);
+            auto& image = dynamic_cast<GenericImageNode&>(*node);
+            image.setPortNames(
+                i == 0 ? std::vector<std::string>{} : std::vector<std::string>{"src"}, {"o"});
+            Parameter gain("gain", ParameterType::Float);
+            gain.setDefault({1.0});
+            image.addUserParameter(gain);
+            image.setSource(gl::ShaderStage::Fragment,
+                            i == 0 ? "void main() { o = gain * vec4(texcoord, 0.5, 1.0); }\n"
+                                   : "void main() { o = gain * sqrt(texture(src, texcoord)); }\n");
+            const NodeId id = graph.addNode(std::move(node), "pass " + std::to_string(i));
+            if (i > 0) graph.connect(previous, 0, id, 0);
+            previous = id;
+        }
+        return serializePipeline(graph);
+    }
+
+    void fastSliderEditsEndOnTheEnginesRenderOfTheLastValue() {
+        auto w = window();
+        Document& doc = w->document();
+        constexpr int kPasses = 24;
+        const QString last = QString("pass %1").arg(kPasses - 1);
+        doc.openText(gainChain(doc.registry(), kPasses, 512), "");
+        w->scene().selectNodes({"pass 0"});
+        w->viewer().viewer()->setSource({last, 0});
+        settle();
+        auto* spin = w->parameters().editor("gain")->findChild<QDoubleSpinBox*>();
+        QVERIFY(spin);
+        int evaluations = 0;
+        connect(&doc, &Document::evaluated, this, [&] { ++evaluations; });
+        const int stoppedBefore = doc.stoppedEvaluations();
+        // A drag: each value its own event, a few milliseconds apart, shorter than one
+        // evaluation of the chain, so each edit finds one running.
+        constexpr int kEdits = 40;
+        for (int i = 1; i <= kEdits; ++i) {
+            spin->setValue(1.0 - 0.01 * i);
+            EngineThread::letGoAll();  // the event handled: the engine thread goes on
+            QTest::qSleep(4);
+            QCoreApplication::processEvents();
+        }
+        settle();
+        QCOMPARE(spin->value(), 1.0 - 0.01 * kEdits);
+        QCOMPARE(doc.node("pass 0")->parameters().at("gain").component(0),
+                 float(1.0 - 0.01 * kEdits));
+        // Latest wins: fewer evaluations ended than edits, and running ones were stopped.
+        QVERIFY2(evaluations >= 1 && evaluations < kEdits,
+                 qPrintable(QString::number(evaluations)));
+        QVERIFY(doc.stoppedEvaluations() > stoppedBefore);
+        QVERIFY(!viewerImage(*w).isNull());
+        // What the viewer shows is the engine's own render of the last value.
+        doc.gpu().makeCurrent();
+        const Image shown = gl::readbackImage(*doc.texture(last, 0));
+        std::unique_ptr<Graph> reference = parsePipeline(doc.text(), doc.registry());
+        reference->evaluate();
+        const Image expected =
+            gl::readbackImage(*reference->findNode(last.toStdString())->outputTexture(0));
+        QCOMPARE(shown.pixels, expected.pixels);
+        doc.undoStack().setClean();
+    }
+
     void savedPipelineReopensIdentical() {
         QTemporaryDir dir;
         const QString path = dir.filePath("blend-edited.gratin");
@@ -526,6 +601,7 @@ private slots:
         code->setPlainText(
             "void main() {\n    vec4 a = texture(img1, texcoord);\n    maxColor = a + "
             "undefinedThing;\n}\n");
+        EngineThread::letGoAll();  // the edit made: the engine thread evaluates it
         QTRY_VERIFY_WITH_TIMEOUT(code->lineMessages().contains(3), 10000);
         settle();
         QVERIFY2(code->lineMessages().contains(3), "no mark on line 3");
@@ -916,6 +992,7 @@ private slots:
     void timingsArriveForEveryNode() {
         auto w = window(kExamples + "figure6-max.gratin");
         Document& doc = w->document();
+        EngineThread::letGoAll();
         QTRY_VERIFY_WITH_TIMEOUT(doc.timer().pending() == 0, 3000);
         for (NodeId id : doc.graph().nodeIds()) QVERIFY(doc.timer().timing(id));
         auto* table = w->findChild<QTableWidget*>("timings");
@@ -1796,7 +1873,7 @@ private slots:
 
 int main(int argc, char** argv) {
     configureOpenGL();
-    QApplication app(argc, argv);
+    Application app(argc, argv);
     QApplication::setOrganizationName("gratin-tests");
     QApplication::setApplicationName("workbench");
     GpuContext gpu;

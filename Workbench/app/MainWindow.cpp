@@ -246,8 +246,7 @@ void MainWindow::createMenus() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
     QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
-    pipeline->addAction(tr("&Apply now"), QKeySequence(tr("Ctrl+Return")), m_doc,
-                        &Document::evaluateNow);
+    pipeline->addAction(tr("&Apply now"), QKeySequence(tr("Ctrl+Return")), m_doc, &Document::apply);
     pipeline->addAction(tr("&Play / pause"), QKeySequence(tr("Ctrl+P")), this,
                         [this] { m_animation->setPlaying(!m_animation->isPlaying()); });
     pipeline->addAction(tr("Compare &variants..."), this, &MainWindow::compareVariantsOfSelection);

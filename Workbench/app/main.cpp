@@ -5,7 +5,6 @@
 //                    [--screenshot FILE [--screenshot-width W]]
 // --screenshot renders the window once the pipeline has been evaluated, writes it as PNG and
 // quits (pictures for the documentation, smoke tests).
-#include <QApplication>
 #include <QCommandLineParser>
 #include <QMessageBox>
 #include <QPixmap>
@@ -13,6 +12,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "Application.h"
 #include "MainWindow.h"
 #include "document/Autosave.h"
 #include "document/Document.h"
@@ -41,7 +41,7 @@ std::unique_ptr<NodeRegistry> loadTypes() {
 
 int main(int argc, char** argv) {
     configureOpenGL();
-    QApplication app(argc, argv);
+    Application app(argc, argv);
     QApplication::setOrganizationName("gratin");
     QApplication::setApplicationName("workbench");
     QCommandLineParser parser;
@@ -126,7 +126,13 @@ int main(int argc, char** argv) {
         if (parser.isSet("screenshot")) {
             const QString file = parser.value("screenshot");
             const int width = parser.value("screenshot-width").toInt();
-            QTimer::singleShot(1500, &window, [&window, &status, file, width] {
+            // Once the window has settled and the engine thread's frame is shown.
+            auto* shoot = new QTimer(&window);
+            shoot->setInterval(100);
+            QTimer::singleShot(1500, shoot, qOverload<>(&QTimer::start));
+            QObject::connect(shoot, &QTimer::timeout, &window, [&, shoot, file, width] {
+                if (window.document().evaluationPending()) return;
+                shoot->stop();
                 // The screen's pixels, as the user sees them (OpenGL widgets included).
                 QPixmap shot = window.screen()->grabWindow(window.winId());
                 if (width > 0) shot = shot.scaledToWidth(width, Qt::SmoothTransformation);

@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QOpenGLContext>
 #include <QSettings>
 #include <cmath>
 
@@ -39,6 +40,8 @@ Document::Document(GpuContext& gpu, const NodeRegistry& registry, QObject* paren
 Document::~Document() {
     // Nodes free GL objects: in the context that made them.
     m_gpu.makeCurrent();
+    m_gpu.engine().cancel(this);
+    m_frames.clear();
     m_undo.clear();
     m_graph->setApplyObserver(nullptr);
     m_graph.reset();
@@ -61,6 +64,8 @@ void Document::replaceGraph(std::unique_ptr<Graph> graph) {
     m_gpu.makeCurrent();
     if (m_graph) m_graph->setApplyObserver(nullptr);
     m_timer.reset();
+    m_frames.clear();
+    m_partial = false;
     m_graph = std::move(graph);
     m_graph->setApplyObserver(&m_watch);
     emit structureChanged();
@@ -100,7 +105,7 @@ void Document::openText(const std::string& text, const QString& path) {
 void Document::save(const QString& path) {
     // Relative files are relative to the pipeline's folder: saved elsewhere, they are rewritten
     // to name the same files from there.
-    const std::string oldBase = m_graph->baseDirectory();
+    const std::string oldBase = graph().baseDirectory();
     const std::string newBase = QFileInfo(path).absolutePath().toStdString();
     m_gpu.makeCurrent();
     rebaseFileSettings(*m_graph, oldBase, newBase);
@@ -119,10 +124,17 @@ void Document::save(const QString& path) {
 }
 
 std::string Document::text() const {
+    m_gpu.engine().hold();
     return serializePipeline(*m_graph);
 }
 
+Graph& Document::graph() {
+    m_gpu.engine().hold();
+    return *m_graph;
+}
+
 Node* Document::node(const QString& path) {
+    m_gpu.engine().hold();
     return findNodeByPath(*m_graph, path.toStdString());
 }
 
@@ -132,10 +144,25 @@ Node& Document::requireNode(const QString& path) {
     return *n;
 }
 
-const gl::Texture2D* Document::texture(const QString& path, int port) {
-    Node* n = node(path);
-    if (!n || port < 0 || port >= n->outputCount()) return nullptr;
-    return n->outputTexture(port);
+const gl::Texture2D* Document::copyOf(const QString& path, int port, int box) {
+    m_gpu.engine().hold();
+    const std::string p = path.toStdString();
+    const Node* n = findNodeByPath(*m_graph, p);
+    if (!n || port < 0 || port >= n->outputCount() || !n->outputTexture(port)) return nullptr;
+    if (m_partial || m_frames.holds(p, port, box)) {
+        // Not a whole frame in the nodes now: copied when the running evaluation ends.
+        const gl::Texture2D* copy = m_frames.texture(*m_graph, p, port, box, false);
+        if (!copy) requestEngine(false);
+        return copy;
+    }
+    // Copied now, in the engine's context, then back to the caller's: a widget asks inside its
+    // paint, and its framebuffer and state are its context's own.
+    QOpenGLContext* caller = QOpenGLContext::currentContext();
+    QSurface* surface = caller ? caller->surface() : nullptr;
+    m_gpu.makeCurrent();
+    const gl::Texture2D* copy = m_frames.texture(*m_graph, p, port, box, true);
+    if (caller && caller != QOpenGLContext::currentContext()) caller->makeCurrent(surface);
+    return copy;
 }
 
 namespace {
@@ -149,7 +176,7 @@ QString groupPathOf(const QString& nodePath) {
 }  // namespace
 
 Graph& Document::graphAt(const QString& groupPath) {
-    if (groupPath.isEmpty()) return *m_graph;
+    if (groupPath.isEmpty()) return graph();
     auto* group = dynamic_cast<GroupNode*>(&requireNode(groupPath));
     if (!group) throw Error("node '" + groupPath.toStdString() + "' is not a group");
     return group->inner();
@@ -278,7 +305,7 @@ void Document::setCamera(const QString& nodeName, const Camera& camera, const QS
 }
 
 void Document::setTimeline(const Timeline& timeline) {
-    if (timeline == m_graph->timeline()) return;
+    if (timeline == graph().timeline()) return;
     applyEdit(tr("Change the timeline"), std::make_unique<SetTimelineEdit>(timeline));
     emit frameChanged(m_graph->frame());
 }
@@ -394,7 +421,7 @@ QStringList Document::addDataFile(const QString& path, const DataFileReader& rea
 
 QStringList Document::addVariants(const QString& name, const QString& parameter,
                                   const QStringList& values) {
-    Node* original = m_graph->findNode(name.toStdString());
+    Node* original = graph().findNode(name.toStdString());
     if (!original) throw Error("no node named '" + name.toStdString() + "'");
     if (!original->parameters().find(parameter.toStdString()))
         throw Error("node '" + name.toStdString() + "' has no parameter '" +
@@ -436,7 +463,7 @@ QStringList Document::addVariants(const QString& name, const QString& parameter,
 }
 
 void Document::setFrame(int frame) {
-    if (frame == m_graph->frame()) return;
+    if (frame == graph().frame()) return;
     m_gpu.makeCurrent();
     m_graph->setFrame(frame);
     emit frameChanged(frame);
@@ -472,26 +499,66 @@ void Document::requestEvaluation() {
         m_needsApply = true;
         return;
     }
-    if (m_evaluationQueued) return;
-    m_evaluationQueued = true;
-    QTimer::singleShot(0, this, [this] {
-        m_evaluationQueued = false;
-        evaluateNow();
-    });
+    apply();
 }
 
-void Document::evaluateNow() {
-    m_gpu.makeCurrent();
-    QElapsedTimer cpu;
-    cpu.start();
-    m_graph->evaluate();
-    m_lastEvaluationMs = double(cpu.nsecsElapsed()) * 1e-6;
+void Document::apply() {
+    requestEngine(true);
+}
+
+void Document::requestEngine(bool evaluate) {
+    m_gpu.engine().hold();
+    m_evaluateWanted = m_evaluateWanted || evaluate;
+    m_evaluationQueued = true;
+    ++m_requests;
+    m_gpu.engine().request(
+        this, [this](const std::function<bool()>& pause) { return runOnEngineThread(pause); });
+}
+
+bool Document::runOnEngineThread(const std::function<bool()>& pause) {
+    const unsigned request = m_requests;  // not changed while this thread has the engine
+    const bool evaluates = m_evaluateWanted;
+    if (evaluates) {
+        QElapsedTimer cpu;
+        cpu.start();
+        bool complete = true;
+        try {
+            complete = m_graph->evaluate(pause).complete;
+        } catch (const std::exception& e) {
+            logError(std::string("evaluation stopped: ") + e.what());
+        }
+        m_runningMs += double(cpu.nsecsElapsed()) * 1e-6;
+        if (!complete) {
+            m_partial = true;
+            ++m_stopped;
+            return false;
+        }
+        m_lastEvaluationMs = m_runningMs;
+        m_runningMs = 0.0;
+        m_partial = false;
+        m_evaluateWanted = false;
+        noteEmptyDraws();  // waits for the draws' answers: here, not on the UI thread
+    }
+    m_gpu.waitForReaders();
+    m_frames.present(*m_graph);
+    m_gpu.publishFrame();
+    QMetaObject::invokeMethod(
+        this, [this, request, evaluates] { evaluationEnded(request, evaluates); },
+        Qt::QueuedConnection);
+    return true;
+}
+
+void Document::evaluationEnded(unsigned request, bool graphRan) {
+    m_gpu.engine().hold();
+    if (request == m_requests) m_evaluationQueued = false;
+    if (!graphRan) {  // only copies of what is shown
+        emit frameReady();
+        return;
+    }
     for (const RunningNode& slow : m_watch.evaluationEnded())
         logWarning("node '" + slow.node + "' took " +
                    formatDouble(std::round(slow.seconds * 10) / 10) + " s to evaluate, past the " +
                    formatDouble(m_watch.limitSeconds()) + " s limit (a loop that runs too long?)");
-    noteEmptyDraws();
-    m_gpu.publishFrame();
     m_needsApply = false;
     const qint64 now = m_clock.elapsed();
     m_evaluationTimes.push_back(now);
@@ -500,6 +567,7 @@ void Document::evaluateNow() {
     collectTimings();
     if (m_timer.pending() > 0) m_timingPoll.start();
     emit evaluated();
+    emit frameReady();
 }
 
 double Document::framesPerSecond() const {

@@ -13,6 +13,7 @@
 
 #include "document/DataFileNodes.h"
 #include "document/EvaluationWatch.h"
+#include "document/FrameStore.h"
 #include "document/GpuContext.h"
 #include "gratin/engine/core/Camera.h"
 #include "gratin/engine/core/Curve.h"
@@ -30,6 +31,10 @@ namespace gratin::workbench {
  *        engine's invertible GraphEdits: undo touches only the nodes an edit names. Nodes are
  *        named by path ("group/inner"), as the user sees them.
  *
+ * Evaluations run in the engine thread (EngineThread): edits are made on the UI thread, which
+ * takes the engine between two nodes, and join the running evaluation. Widgets draw the last
+ * complete frame (texture(), thumbnail(): copies in a FrameStore) while the next one runs.
+ *
  * Edits throw gratin::Error with the reason when refused (a cycle, a missing port) and then
  * leave the pipeline unchanged.
  */
@@ -44,7 +49,8 @@ public:
     const NodeRegistry& registry() const { return *m_registry; }
     /** @brief Replaces the node types (library reloaded): the pipeline is rebuilt with them. */
     void setRegistry(const NodeRegistry& registry);
-    Graph& graph() { return *m_graph; }
+    /** @brief The pipeline's graph, the engine held (see EngineThread). */
+    Graph& graph();
     QUndoStack& undoStack() { return m_undo; }
 
     /** @name Files
@@ -63,8 +69,12 @@ public:
 
     /** @brief The node at @p path, nullptr when none. */
     Node* node(const QString& path);
-    /** @brief Texture of output @p port of node @p path, nullptr when none (yet). */
-    const gl::Texture2D* texture(const QString& path, int port);
+    /** @brief Output @p port of node @p path in the last complete frame, nullptr when none
+     *         (yet: an output first asked for inside another context's paint is copied at the
+     *         engine thread's next turn, and evaluated() follows). */
+    const gl::Texture2D* texture(const QString& path, int port) { return copyOf(path, port, 0); }
+    /** @brief The same, shrunk to fit a node's thumbnail. */
+    const gl::Texture2D* thumbnail(const QString& path) { return copyOf(path, 0, kThumbnailBox); }
 
     /** @name Undoable edits
      *  @{ */
@@ -134,24 +144,38 @@ public:
     bool autoUpdate() const { return m_autoUpdate; }
     void setAutoUpdate(bool on);
     bool needsApply() const { return m_needsApply; }
-    /** @brief Evaluates at the next turn of the event loop (several edits, one evaluation). */
+    /** @brief Evaluates in the engine thread once the UI thread lets go of the engine (the
+     *         current event handled: several edits, one evaluation), unless auto-update is off. */
     void requestEvaluation();
     /** @brief Runs node @p path again at the next evaluation (a saver allowed to write now). */
     void runAgain(const QString& path);
-    /** @brief True while an evaluation is requested and has not run yet. */
+    /** @brief True from a request until its evaluation has ended and evaluated() was emitted:
+     *         the views show an older frame meanwhile. */
     bool evaluationPending() const { return m_evaluationQueued; }
-    void evaluateNow();
-    const gl::NodeTimer& timer() const { return m_timer; }
+    /** @brief Evaluates what changed, auto-update on or off (the "apply" button). */
+    void apply();
+    const gl::NodeTimer& timer() const {
+        m_gpu.engine().hold();
+        return m_timer;
+    }
     /** @brief Watches for nodes that run past the evaluation limit (QSettings
      *         "evaluationLimitSeconds", 5 by default). */
     EvaluationWatch& watch() { return m_watch; }
     /** @brief Evaluations during the last second. */
     double framesPerSecond() const;
-    /** @brief CPU time of the last evaluate() (issuing the GPU work). */
-    double lastEvaluationMilliseconds() const { return m_lastEvaluationMs; }
+    /** @brief Evaluations stopped between two nodes for an edit (they went on afterwards). */
+    int stoppedEvaluations() const { return m_stopped; }
+    /** @brief CPU time of the last evaluation (issuing the GPU work), in the engine thread. */
+    double lastEvaluationMilliseconds() const {
+        m_gpu.engine().hold();
+        return m_lastEvaluationMs;
+    }
     /** @brief Whether mesh node @p node covered no pixel at its last draw (its camera looks
      *         away from the mesh, or is inside it): the viewer says so over the empty view. */
-    bool drewNothing(const QString& node) const { return m_drewNothing.contains(node); }
+    bool drewNothing(const QString& node) const {
+        m_gpu.engine().hold();
+        return m_drewNothing.contains(node);
+    }
     /** @} */
 
 signals:
@@ -160,6 +184,9 @@ signals:
     /** A node's parameters, code, camera or position changed. */
     void nodeChanged(const QString& name);
     void evaluated();
+    /** New copies of the shown outputs (after evaluated(), or after copying what was newly
+     *  asked for): the views repaint. */
+    void frameReady();
     void timingsUpdated();
     void frameChanged(int frame);
     void filePathChanged(const QString& path);
@@ -191,7 +218,16 @@ private:
     void nodeEdited(const QString& name);
     void codeEdited(const QString& name);
     void collectTimings();
-    /** Finds the mesh nodes that drew nothing (after an evaluation), and logs each newly so. */
+    const gl::Texture2D* copyOf(const QString& path, int port, int box);
+    /** Asks the engine thread to evaluate (when @p evaluate) and to copy what is shown. */
+    void requestEngine(bool evaluate);
+    /** The engine thread's job: see EngineThread::Job. */
+    bool runOnEngineThread(const std::function<bool()>& pause);
+    /** Back on the UI thread after the job of request @p request: a complete evaluation when
+     *  @p graphRan, else copies only. */
+    void evaluationEnded(unsigned request, bool graphRan);
+    /** Finds the mesh nodes that drew nothing (after an evaluation, in the engine thread), and
+     *  logs each newly so. */
     void noteEmptyDraws();
 
     GpuContext& m_gpu;
@@ -204,6 +240,14 @@ private:
     bool m_autoUpdate = true;
     bool m_needsApply = false;
     bool m_evaluationQueued = false;
+    // Read by the engine thread's job; written by the UI thread with the engine held.
+    unsigned m_requests = 0;  // requests made so far
+    bool m_evaluateWanted = false;
+    bool m_partial = false;    // an evaluation stopped between nodes: outputs are a mix
+    double m_runningMs = 0.0;  // CPU time of the steps of the evaluation in progress
+    int m_stopped = 0;
+    static constexpr int kThumbnailBox = 160;
+    FrameStore m_frames;
     QTimer m_timingPoll;
     std::deque<qint64> m_evaluationTimes;  // ms since m_clock started, of the last second
     QElapsedTimer m_clock;

@@ -17,6 +17,8 @@ void configureOpenGL() {
     format.setStencilBufferSize(8);
     QSurfaceFormat::setDefaultFormat(format);
     QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+    // The engine's context moves between the UI and the engine thread (EngineThread).
+    QCoreApplication::setAttribute(Qt::AA_DontCheckOpenGLContextThreadAffinity);
 }
 
 GpuContext::GpuContext() {
@@ -35,21 +37,24 @@ GpuContext::GpuContext() {
                     ", " +
                     QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     m_drawer = std::make_unique<TextureDrawer>();
+    m_engine = std::make_unique<EngineThread>(m_context, m_surface);
 }
 
 GpuContext::~GpuContext() {
+    m_engine.reset();
     makeCurrent();
     if (m_fence) glDeleteSync(m_fence);
+    for (GLsync reader : m_readers) glDeleteSync(reader);
     m_drawer.reset();
     m_context.doneCurrent();
 }
 
 void GpuContext::makeCurrent() {
+    if (m_engine) m_engine->hold();
     if (QOpenGLContext::currentContext() != &m_context) m_context.makeCurrent(&m_surface);
 }
 
 void GpuContext::publishFrame() {
-    makeCurrent();
     if (m_fence) glDeleteSync(m_fence);
     m_fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     glFlush();  // the fence must reach the GPU before another context waits on it
@@ -59,5 +64,15 @@ void GpuContext::drawTexture(const gl::Texture2D& texture, const TexturePlacemen
                              const ViewSettings& settings, const gl::Texture2D* b, float wipeX) {
     if (m_fence) glWaitSync(m_fence, 0, GL_TIMEOUT_IGNORED);
     m_drawer->draw(texture, placement, settings, b, wipeX);
+    m_readers.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+    glFlush();  // the engine's context waits on it
+}
+
+void GpuContext::waitForReaders() {
+    for (GLsync reader : m_readers) {
+        glWaitSync(reader, 0, GL_TIMEOUT_IGNORED);
+        glDeleteSync(reader);
+    }
+    m_readers.clear();
 }
 }  // namespace gratin::workbench

@@ -141,7 +141,7 @@ void NodeItem::paintThumbnail(QPainter* painter, const QRectF& rect) {
     painter->setPen(Qt::NoPen);
     painter->setBrush(QColor(30, 30, 32));
     painter->drawRect(rect);
-    const gl::Texture2D* texture = m_doc.texture(m_name, 0);
+    const gl::Texture2D* texture = m_doc.thumbnail(m_name);
     const Node* node = m_doc.node(m_name);
     // The engine texture is drawn directly only where the painter draws with OpenGL (the
     // editor's viewport); elsewhere (printing, a raster grab) the frame stays empty.

@@ -19,7 +19,7 @@ GraphScene::GraphScene(Document& doc, QObject* parent) : QGraphicsScene(parent),
     const auto repaintAll = [this] {
         for (NodeItem* item : m_nodes) item->refresh();
     };
-    connect(&doc, &Document::evaluated, this, repaintAll);
+    connect(&doc, &Document::frameReady, this, repaintAll);
     connect(&doc, &Document::timingsUpdated, this, repaintAll);
     connect(this, &QGraphicsScene::selectionChanged, this, [this] {
         if (m_rebuilding) return;  // items are being deleted

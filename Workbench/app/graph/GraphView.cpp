@@ -118,6 +118,11 @@ bool GraphView::tryConnect(PortItem* a, PortItem* b) {
     }
 }
 
+void GraphView::paintEvent(QPaintEvent* event) {
+    const EngineThread::Borrow engine(m_doc.gpu().engine());
+    QGraphicsView::paintEvent(event);
+}
+
 void GraphView::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::MiddleButton) {
         m_panning = true;

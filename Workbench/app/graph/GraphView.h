@@ -65,6 +65,8 @@ signals:
     void nodeRenamed(const QString& path);
 
 protected:
+    /** Paints with the engine borrowed (the items read their nodes), not through compositing. */
+    void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;

@@ -244,7 +244,7 @@ ParameterPanel::ParameterPanel(Document& doc, QWidget* parent)
         m_doc.setAutoUpdate(on);
         m_apply->setEnabled(!on && m_doc.needsApply());
     });
-    connect(m_apply, &QPushButton::clicked, this, [this] { m_doc.evaluateNow(); });
+    connect(m_apply, &QPushButton::clicked, this, [this] { m_doc.apply(); });
     connect(&doc, &Document::autoUpdateChanged, this, [this](bool on) {
         const QSignalBlocker quiet(m_auto);
         m_auto->setChecked(on);

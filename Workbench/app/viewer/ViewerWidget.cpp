@@ -20,8 +20,8 @@ ViewerWidget::ViewerWidget(Document& doc, QWidget* parent) : QOpenGLWidget(paren
     connect(&doc, &Document::evaluated, this, [this] {
         if (m_fitted) fit();
         updateProbe();
-        update();
     });
+    connect(&doc, &Document::frameReady, this, [this] { update(); });
     connect(&doc, &Document::structureChanged, this, [this] { update(); });
 }
 
@@ -157,6 +157,8 @@ void ViewerWidget::resizeGL(int, int) {
 }
 
 void ViewerWidget::paintGL() {
+    // Let go once drawn: compositing the widget needs no engine.
+    const EngineThread::Borrow engine(m_doc.gpu().engine());
     glClearColor(0.16f, 0.16f, 0.17f, 1.f);
     glClear(GL_COLOR_BUFFER_BIT);
     const gl::Texture2D* a = m_doc.texture(m_source.node, m_source.port);
@@ -180,6 +182,13 @@ void ViewerWidget::paintGL() {
         painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
                          tr("Nothing drawn: is the camera outside the mesh's bounds, or looking "
                             "away from it? F frames the mesh."));
+    // A newer frame is on its way: this is the last complete one.
+    if (m_doc.evaluationPending()) {
+        painter.setPen(QColor(255, 220, 120));
+        painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignRight | Qt::AlignBottom,
+                         tr("updating\u2026"));
+        painter.setPen(QColor(230, 230, 230));
+    }
     if (b) {
         const int x = int(m_wipe * width());
         painter.setPen(QPen(QColor(255, 220, 120), 1.5));
