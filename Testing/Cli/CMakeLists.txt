@@ -52,6 +52,15 @@ gratin_cli_test(render-stats-keeping-intermediates 0
     CMD ${gratin} render ${pipelines}/deferred-shading.gratin --size 64x64 --stats
         --keep-intermediates --output stats-kept.png
     STDERR "192 KiB of outputs in all, 208 KiB held at the end\n")
+# A node's output precision, set for one render: half floats halve what the lighting holds.
+gratin_cli_test(render-stats-in-half-floats 0
+    CMD ${gratin} render ${pipelines}/deferred-shading.gratin --size 64x64 --stats
+        --set lighting:precision=rgba16f --output stats-half.exr
+    STDERR "lighting +[0-9.]+ +[0-9.]+ +32 KiB\n")
+gratin_cli_test(render-bad-precision 2
+    CMD ${gratin} render ${pipelines}/deferred-shading.gratin --set lighting:precision=rgb8
+        --output bad-precision.exr
+    STDERR "node 'lighting': setting 'precision' must be one of rgba32f, rgba16f, rg32f, r32f, got 'rgb8'")
 gratin_cli_test(render-bad-memory-budget 2
     CMD ${gratin} render ${pipelines}/pattern.gratin --memory-budget lots --output b.png
     STDERR "--memory-budget expects a size such as 512M or 2G, got 'lots'")

@@ -135,6 +135,52 @@ TEST_F(GenericImageNodeTest, SeveralOutputsAreRenderTargetsOfOnePass) {
     EXPECT_EQ(readOutput(node, 2).pixel(0, 0)[2], 3.f);
 }
 
+TEST_F(GenericImageNodeTest, OutputPrecisionSetsTheFormatMemoryAndWhatIsKept) {
+    Graph graph;
+    graph.setDefaultOutputSize({16, 8});
+    // 1.0009765625 = 1 + 2^-10 is exact in a half float; 1 + 2^-12 is not.
+    GenericImageNode& source =
+        addImageNode(graph, "values", {}, {"o"},
+                     "void main() { o = vec4(1.0009765625, 1.000244140625, -3, 0.5); }\n");
+    GenericImageNode& reader = addImageNode(graph, "reader", {"src"}, {"o"},
+                                            "void main() { o = texture(src, texcoord) * 2.0; }\n");
+    graph.connect(graph.findNode("values")->id(), 0, graph.findNode("reader")->id(), 0);
+    struct Case {
+        const char* name;
+        GLenum format;
+        std::size_t bytes;  // of one 16x8 output
+        std::array<float, 4> value;
+    };
+    const float exact = 1.0009765625f, fine = 1.000244140625f;
+    for (const Case& c : {Case{"rgba32f", GL_RGBA32F, 16 * 8 * 16, {exact, fine, -3.f, 0.5f}},
+                          Case{"rgba16f", GL_RGBA16F, 16 * 8 * 8, {exact, 1.f, -3.f, 0.5f}},
+                          Case{"rg32f", GL_RG32F, 16 * 8 * 8, {exact, fine, 0.f, 1.f}},
+                          Case{"r32f", GL_R32F, 16 * 8 * 4, {exact, 0.f, 0.f, 1.f}}}) {
+        SCOPED_TRACE(c.name);
+        source.setSetting("precision", c.name);
+        EXPECT_EQ(graph.evaluate().failed, 0);
+        ASSERT_EQ(source.error(), "");
+        EXPECT_EQ(source.outputTexture(0)->internalFormat(), c.format);
+        EXPECT_EQ(source.outputTexture(0)->bytes(), c.bytes);
+        const Image out = readOutput(source);
+        for (int i = 0; i < 4; ++i) EXPECT_EQ(out.pixel(3, 2)[i], c.value[std::size_t(i)]) << i;
+        // Its reader samples what was kept, and its own outputs stay RGBA32F.
+        EXPECT_EQ(readOutput(reader).pixel(3, 2)[0], 2.f * exact);
+        EXPECT_EQ(reader.outputTexture(0)->internalFormat(), GLenum(GL_RGBA32F));
+    }
+    // Files say it only when it is not the default, and read it back.
+    source.setSetting("precision", "rgba16f");
+    const std::string text = serializePipeline(graph);
+    EXPECT_EQ(text.find("precision=\"rgba32f\""), std::string::npos);
+    EXPECT_NE(text.find("precision=\"rgba16f\""), std::string::npos);
+    auto reread = parsePipeline(text, registry());
+    EXPECT_EQ(dynamic_cast<GenericImageNode&>(*reread->findNode("values")).outputPrecision(),
+              OutputPrecision::Rgba16f);
+    EXPECT_EQ(dynamic_cast<GenericImageNode&>(*reread->findNode("reader")).outputPrecision(),
+              OutputPrecision::Rgba32f);
+    EXPECT_THROW(source.setSetting("precision", "rgb8"), Error);
+}
+
 TEST_F(GenericImageNodeTest, EveryParameterTypeReachesItsUniform) {
     Graph graph;
     graph.setDefaultOutputSize({1, 1});

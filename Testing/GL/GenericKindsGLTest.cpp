@@ -171,6 +171,27 @@ TEST_F(GenericKindsTest, PingPongPassesEqualACpuReference) {
     }
 }
 
+TEST_F(GenericKindsTest, EveryKindAllocatesItsOutputsInTheChosenPrecision) {
+    for (const char* type :
+         {GenericImageNode::kTypeId, GenericPingPongNode::kTypeId, GenericPyramidNode::kTypeId,
+          GenericGridNode::kTypeId, GenericSplatNode::kTypeId}) {
+        SCOPED_TRACE(type);
+        Graph graph;
+        graph.setDefaultOutputSize({32, 16});
+        auto created = gratin::testing::builtinRegistry().create(type, 1);
+        Node& node = *created;
+        graph.addNode(std::move(created), "kind");
+        for (const auto& [name, format] : {std::pair{"rgba16f", GL_RGBA16F}, {"r32f", GL_R32F}}) {
+            node.setSetting("precision", name);
+            EXPECT_EQ(graph.evaluate().failed, 0) << node.error();
+            for (int port = 0; port < node.outputCount(); ++port) {
+                ASSERT_NE(node.outputTexture(port), nullptr);
+                EXPECT_EQ(node.outputTexture(port)->internalFormat(), GLenum(format)) << name;
+            }
+        }
+    }
+}
+
 TEST_F(GenericKindsTest, KindSettingsRoundTripAndBadValuesNameTheLine) {
     Graph graph;
     auto& pingpong = addKind<GenericPingPongNode>(graph, {"result"},

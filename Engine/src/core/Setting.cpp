@@ -76,6 +76,11 @@ Setting& Setting::setRequired(bool required) {
     return *this;
 }
 
+Setting& Setting::setOmittedAtDefault(bool omitted) {
+    m_omittedAtDefault = omitted;
+    return *this;
+}
+
 Setting& Setting::bindText(std::function<std::string()> get,
                            std::function<void(const std::string&)> set) {
     m_get = std::move(get);
@@ -161,7 +166,13 @@ void SettingSet::declare(Setting setting) {
     if (find(setting.name()))
         throw LogicError("setting '" + setting.name() + "' is declared twice");
     setting.m_default = setting.text();
-    m_settings.push_back(std::move(setting));
+    // A kind's own settings come before those every node of its family has (declared first,
+    // by the base class, and omitted at their default): the node's file, then its precision.
+    auto at = m_settings.end();
+    if (!setting.omittedAtDefault())
+        at = std::find_if(m_settings.begin(), m_settings.end(),
+                          [](const Setting& s) { return s.omittedAtDefault(); });
+    m_settings.insert(at, std::move(setting));
 }
 
 const Setting* SettingSet::find(const std::string& name) const {

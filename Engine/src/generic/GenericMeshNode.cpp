@@ -92,7 +92,7 @@ std::optional<gl::ShaderMessage> GenericMeshNode::stageSetError() const {
 
 void GenericMeshNode::apply() {
     const Size size = resolveOutputSize();
-    m_targets.ensure(size, outputCount(), true);
+    m_targets.ensure(size, outputCount(), true, outputFormat());
     prepareTargets(m_targets, true);
     const gl::Mesh& shape = mesh();
     const gl::Program* program = ensureProgram();

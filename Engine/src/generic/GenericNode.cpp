@@ -16,9 +16,39 @@ constexpr int kMaxOutputs = 8;
 
 }  // namespace
 
+GLenum glFormat(OutputPrecision precision) {
+    switch (precision) {
+        case OutputPrecision::Rgba16f:
+            return GL_RGBA16F;
+        case OutputPrecision::Rg32f:
+            return GL_RG32F;
+        case OutputPrecision::R32f:
+            return GL_R32F;
+        case OutputPrecision::Rgba32f:
+            break;
+    }
+    return GL_RGBA32F;
+}
+
 GenericNode::GenericNode(const NodeHandle& handle) : Node(handle) {
     // One uniform per parameter: adding or removing one changes the header.
     parameters().setStructureCallback([this] { invalidateProgram(); });
+    declareSetting(Setting::enumeration("precision", {kOutputPrecisionNames.names.begin(),
+                                                      kOutputPrecisionNames.names.end()})
+                       .setLabel("Output precision")
+                       .setHelp("the outputs' texture format: rgba32f; rgba16f (half floats) "
+                                "halves their memory, rg32f keeps two channels, r32f one")
+                       .setOmittedAtDefault()
+                       .bindText([this] { return std::string(toString(m_precision)); },
+                                 [this](const std::string& name) {
+                                     setOutputPrecision(*kOutputPrecisionNames.parse(name));
+                                 }));
+}
+
+void GenericNode::setOutputPrecision(OutputPrecision precision) {
+    if (precision == m_precision) return;
+    m_precision = precision;
+    markDirty();
 }
 
 void GenericNode::addUserParameter(Parameter parameter) {
@@ -167,7 +197,7 @@ const gl::Program* GenericNode::ensureProgram() {
 }
 
 void GenericNode::ensureOutputs(Size size) {
-    m_targets.ensure(size, outputCount());
+    m_targets.ensure(size, outputCount(), false, outputFormat());
 }
 
 void GenericNode::bindInputsAndParameters(const gl::Program& program) const {

@@ -60,8 +60,8 @@ std::string GenericPingPongNode::kindDeclarations() const {
 
 void GenericPingPongNode::apply() {
     const Size size = resolveOutputSize();
-    m_targets[0].ensure(size, outputCount());
-    m_targets[1].ensure(size, outputCount());
+    m_targets[0].ensure(size, outputCount(), false, outputFormat());
+    m_targets[1].ensure(size, outputCount(), false, outputFormat());
     for (const gl::RenderTargets& t : m_targets)
         prepareTargets(t, renderSettings().blend != Blend::None);
     const gl::Program* program = ensureProgram();

@@ -75,12 +75,14 @@ std::string GenericPyramidNode::kindDeclarations() const {
 }
 
 void GenericPyramidNode::allocate(Size size) {
-    if (size == m_size && int(m_outputs.size()) == outputCount()) return;
+    if (size == m_size && int(m_outputs.size()) == outputCount() &&
+        (m_outputs.empty() || m_outputs.front().internalFormat() == outputFormat()))
+        return;
     const int levels = levelCount(size);
     m_levels.clear();
     m_outputs.clear();
     for (int i = 0; i < outputCount(); ++i)
-        m_outputs.emplace_back(size.width, size.height, GL_RGBA32F, levels);
+        m_outputs.emplace_back(size.width, size.height, outputFormat(), levels);
     std::vector<const gl::Texture2D*> targets;
     for (const gl::Texture2D& t : m_outputs) targets.push_back(&t);
     for (int level = 0; level < levels; ++level) m_levels.emplace_back(targets, level);

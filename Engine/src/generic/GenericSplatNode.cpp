@@ -106,7 +106,7 @@ RenderSettings GenericSplatNode::defaultRenderSettings() const {
 
 void GenericSplatNode::apply() {
     const Size size = resolveOutputSize();
-    m_targets.ensure(size, outputCount());
+    m_targets.ensure(size, outputCount(), false, outputFormat());
     prepareTargets(m_targets, true);
     const int splats = m_count > 0 ? m_count : size.width * size.height;
     if (!m_vao || splats != m_splats || size != m_splatGrid) {

@@ -250,7 +250,7 @@ void GenericVolumeNode::init() {
 void GenericVolumeNode::apply() {
     const Size size = resolveOutputSize();
     updateVolume();  // first: a bad file leaves the last good picture
-    m_targets.ensure(size, outputCount());
+    m_targets.ensure(size, outputCount(), false, outputFormat());
     prepareTargets(m_targets, true);
     const gl::Program* program = ensureProgram();
     if (!program) return;

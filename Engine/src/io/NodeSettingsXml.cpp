@@ -83,7 +83,8 @@ void readDeclared(const SettingsReader& r, const pugi::xml_node& settings, Node&
 
 void writeDeclared(const Node& node, pugi::xml_node& settings) {
     for (const Setting& s : node.settings())
-        settings.append_attribute(s.name().c_str()) = s.text().c_str();
+        if (!s.omittedAtDefault() || s.text() != s.defaultText())
+            settings.append_attribute(s.name().c_str()) = s.text().c_str();
 }
 
 // --- The generic kinds -------------------------------------------------------------------------

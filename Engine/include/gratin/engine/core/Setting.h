@@ -62,6 +62,9 @@ public:
     /** @brief A setting that pipeline files must write out (a loader's file: "" is allowed and
      *         means "not chosen yet"); others take their default when the file omits them. */
     Setting& setRequired(bool required = true);
+    /** @brief A setting that pipeline files write only when it is not at its default: one every
+     *         node of a kind has (an output precision) stays out of simple nodes' files. */
+    Setting& setOmittedAtDefault(bool omitted = true);
 
     /** @name Binding to the node's state (done once, by the node that declares the setting)
      *  @{ */
@@ -77,6 +80,7 @@ public:
     const std::string& help() const { return m_help; }
     SettingType type() const { return m_type; }
     bool required() const { return m_required; }
+    bool omittedAtDefault() const { return m_omittedAtDefault; }
     FileKind fileKind() const { return m_fileKind; }
     FileMode fileMode() const { return m_fileMode; }
     /** @brief Lower-case extensions without the dot ("exr", "png"); empty for any file. */
@@ -106,6 +110,7 @@ private:
     std::string m_help;
     SettingType m_type;
     bool m_required = false;
+    bool m_omittedAtDefault = false;
     FileKind m_fileKind = FileKind::Any;
     FileMode m_fileMode = FileMode::Read;
     std::vector<std::string> m_extensions;
@@ -117,7 +122,8 @@ private:
     std::function<void(const std::string&)> m_set;
 };
 
-/** @brief A node's declared settings, in declaration order (the order files write them in). */
+/** @brief A node's declared settings, in declaration order (the order files write them in), those
+ *         omitted at their default last. */
 class SettingSet {
 public:
     /** @brief Adds a bound setting and records its current value as the default.

@@ -15,6 +15,21 @@
 namespace gratin {
 
 /**
+ * @brief The texture format of a generic node's outputs, chosen per node where the user accepts
+ *        less: 16, 8, 8 or 4 bytes a texel, so memory and bandwidth are halved or quartered. The
+ *        header is the same for all (vec4 outputs; what a format lacks is dropped, and reads
+ *        back as 0, with alpha 1). Half floats keep 11 significant bits, up to 65504.
+ */
+enum class OutputPrecision { Rgba32f, Rgba16f, Rg32f, R32f };
+inline constexpr auto kOutputPrecisionNames =
+    enumNames<OutputPrecision>("rgba32f", "rgba16f", "rg32f", "r32f");
+inline const char* toString(OutputPrecision precision) {
+    return kOutputPrecisionNames(precision);
+}
+/** @brief GL_RGBA32F, GL_RGBA16F, GL_RG32F or GL_R32F. */
+GLenum glFormat(OutputPrecision precision);
+
+/**
  * @brief Base of the generic nodes (paper 4.2): GLSL written by the user, with a header the
  *        engine generates from the node's settings. Holds what every kind shares — GLSL version,
  *        input and output names, user parameters, the sources of the editable stages, program
@@ -80,6 +95,12 @@ public:
     const gl::Texture2D* outputTexture(int port) const override;
     Size outputSize() const override { return m_targets.size(); }
 
+    /** @brief Declared setting "precision" (RGBA32F by default; files omit it then). */
+    OutputPrecision outputPrecision() const { return m_precision; }
+    void setOutputPrecision(OutputPrecision precision);
+    /** @brief The GL format of the outputs: what every kind allocates them in. */
+    GLenum outputFormat() const { return glFormat(m_precision); }
+
     void clean() override;
     bool releaseOutputs() override;
 
@@ -99,7 +120,8 @@ protected:
     /** @brief Rebuilds the program if code or settings changed. Returns the program to draw with
      *         (the last good one when the new one failed), nullptr when none ever compiled. */
     const gl::Program* ensureProgram();
-    /** @brief (Re)allocates one RGBA32F texture per output at @p size, attached to one FBO. */
+    /** @brief (Re)allocates one texture per output at @p size in outputFormat(), attached to
+     *         one FBO. */
     void ensureOutputs(Size size);
     /** @brief Binds input textures to units 0..n-1 and sets the samplers and parameters.
      *         An unconnected input samples as (0, 0, 0, 1), GL's value for no texture. */
@@ -121,6 +143,7 @@ private:
     std::vector<gl::ShaderStage> m_programStages;
     bool m_programOutOfDate = true;
     RenderSettings m_render;
+    OutputPrecision m_precision = OutputPrecision::Rgba32f;
     bool m_usesTime = false;
     std::string m_buildError;
     std::vector<gl::ShaderMessage> m_messages;

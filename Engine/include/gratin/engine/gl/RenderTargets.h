@@ -9,15 +9,15 @@
 namespace gratin::gl {
 
 /**
- * @brief A node's outputs: one RGBA32F texture per output, all attached to one framebuffer
- *        (attachment i = output i = `layout(location = i)`). Reallocated only when the size or
- *        the number of outputs changes.
+ * @brief A node's outputs: one texture per output (RGBA32F unless told otherwise), all attached
+ *        to one framebuffer (attachment i = output i = `layout(location = i)`). Reallocated
+ *        only when the size, the number of outputs or their format changes.
  */
 class RenderTargets {
 public:
-    /** @brief Makes sure there are @p count textures of @p size, and a depth texture when
-     *         @p depth (3D kinds draw with a depth test). */
-    void ensure(Size size, int count, bool depth = false);
+    /** @brief Makes sure there are @p count textures of @p size in @p format, and a depth
+     *         texture when @p depth (3D kinds draw with a depth test). */
+    void ensure(Size size, int count, bool depth = false, GLenum format = GL_RGBA32F);
     void release();
 
     int count() const { return int(m_textures.size()); }
@@ -39,6 +39,7 @@ private:
     Texture2D m_depth{NoCreate};
     Framebuffer m_framebuffer{NoCreate};
     Size m_size;
+    GLenum m_format = GL_RGBA32F;
 };
 
 }  // namespace gratin::gl
