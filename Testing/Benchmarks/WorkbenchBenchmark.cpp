@@ -97,12 +97,14 @@ struct Bench {
         EngineThread::letGoAll();
         return elapsedMs(held);
     }
-    /** A repaint of the viewer: how long it held the UI thread, then how long the viewer's
-     *  own draw took the GPU (llvmpipe: the CPU) after that (added to finishMs). */
+    /** A repaint of the viewer and its composition into the window (the update requests it
+     *  posts): how long they held the UI thread; then how long the viewer's own draw took the
+     *  GPU (llvmpipe: the CPU) after that (added to finishMs). */
     double repaintViewer() {
         QElapsedTimer held;
         held.start();
         viewer.repaint();
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::UpdateRequest);
         const double paintMs = elapsedMs(held);
         viewer.makeCurrent();
         glFinish();  // the pixels are on screen once the GPU is done

@@ -16,6 +16,7 @@ foreach(test_function
         buildFigure6FromScratchCompareProbeSaveAndReopen
         parameterChangeUpdatesTheViewerAndUndoRestoresIt
         fastSliderEditsEndOnTheEnginesRenderOfTheLastValue
+        droppedIntermediatesFreeTheirMemoryAndTheViewAndThumbnailsStay
         savedPipelineReopensIdentical
         compileErrorIsMarkedOnTheRightLineAndTheLastProgramStays
         probeShowsTheExactTexelAndTheViewerDrawsItsToneMappedValue

@@ -2,6 +2,7 @@
 #include <signal.h>
 
 #include <QAbstractButton>
+#include <QAction>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -53,6 +54,7 @@
 #include "gratin/engine/generic/GenericNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/gl/Program.h"
+#include "gratin/engine/gl/TextureMemory.h"
 #include "gratin/engine/io/ImageFile.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/BuiltinNodes.h"
@@ -562,6 +564,49 @@ private slots:
         const Image expected =
             gl::readbackImage(*reference->findNode(last.toStdString())->outputTexture(0));
         QCOMPARE(shown.pixels, expected.pixels);
+        doc.undoStack().setClean();
+    }
+
+    void droppedIntermediatesFreeTheirMemoryAndTheViewAndThumbnailsStay() {
+        auto w = window();
+        Document& doc = w->document();
+        constexpr int kPasses = 12;
+        const QString last = QString("pass %1").arg(kPasses - 1);
+        doc.openText(gainChain(doc.registry(), kPasses, 512), "");
+        w->viewer().viewer()->setSource({last, 0});
+        settle();
+        const QImage shown = viewerImage(*w);
+        const std::size_t kept = gl::liveTextureBytes();
+        auto* keep = w->findChild<QAction*>("keepIntermediates");
+        QVERIFY(keep && keep->isChecked());
+        keep->trigger();
+        settle();
+        QVERIFY(!doc.keepsIntermediates());
+        // Ten of the twelve 4 MiB outputs are gone at least; the view is the same.
+        const std::size_t output = 512 * 512 * 16;
+        QVERIFY2(gl::liveTextureBytes() + 10 * output <= kept,
+                 qPrintable(QString("%1 then %2").arg(kept).arg(gl::liveTextureBytes())));
+        QVERIFY(!doc.node("pass 3")->outputTexture(0));
+        QCOMPARE(viewerImage(*w), shown);
+        for (int i = 0; i < kPasses; ++i) QVERIFY(doc.thumbnail(QString("pass %1").arg(i)));
+        // An edit upstream runs the dropped nodes again: the view and their thumbnails follow.
+        doc.gpu().makeCurrent();
+        const Image before = gl::readbackImage(*doc.thumbnail("pass 5"));
+        doc.setParameter("pass 0", "gain", {0.5});
+        settle();
+        doc.gpu().makeCurrent();
+        QVERIFY(gl::readbackImage(*doc.thumbnail("pass 5")).pixels != before.pixels);
+        std::unique_ptr<Graph> reference = parsePipeline(doc.text(), doc.registry());
+        reference->evaluate();
+        QCOMPARE(
+            gl::readbackImage(*doc.texture(last, 0)).pixels,
+            gl::readbackImage(*reference->findNode(last.toStdString())->outputTexture(0)).pixels);
+        reference.reset();
+        // Kept again: every node holds its outputs after the next evaluation.
+        keep->trigger();
+        settle();
+        QVERIFY(doc.node("pass 3")->outputTexture(0));
+        QVERIFY(gl::liveTextureBytes() >= kept - output);
         doc.undoStack().setClean();
     }
 

@@ -250,6 +250,21 @@ void MainWindow::createMenus() {
     pipeline->addAction(tr("&Play / pause"), QKeySequence(tr("Ctrl+P")), this,
                         [this] { m_animation->setPlaying(!m_animation->isPlaying()); });
     pipeline->addAction(tr("Compare &variants..."), this, &MainWindow::compareVariantsOfSelection);
+    pipeline->addSeparator();
+    pipeline->setToolTipsVisible(true);
+    QAction* keep = pipeline->addAction(tr("&Keep intermediate outputs"));
+    keep->setObjectName("keepIntermediates");
+    keep->setCheckable(true);
+    keep->setToolTip(
+        tr("Off: outputs no later node reads are freed once read, as in batch "
+           "renders. Less GPU memory; the viewed nodes and the thumbnails stay, and "
+           "an edit re-runs the freed nodes upstream of it."));
+    connect(keep, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue("keepIntermediates", on);
+        m_doc->setKeepIntermediates(on);
+    });
+    keep->setChecked(QSettings().value("keepIntermediates", true).toBool());
+    m_doc->setKeepIntermediates(keep->isChecked());
 }
 
 void MainWindow::selectionChanged(const QStringList& names) {

@@ -67,7 +67,8 @@ void Document::replaceGraph(std::unique_ptr<Graph> graph) {
     m_frames.clear();
     m_partial = false;
     m_graph = std::move(graph);
-    m_graph->setApplyObserver(&m_watch);
+    m_graph->setApplyObserver(&m_observers);
+    m_graph->setTransientOutputs(!m_keepIntermediates);
     emit structureChanged();
     requestEvaluation();
 }
@@ -148,11 +149,20 @@ const gl::Texture2D* Document::copyOf(const QString& path, int port, int box) {
     m_gpu.engine().hold();
     const std::string p = path.toStdString();
     const Node* n = findNodeByPath(*m_graph, p);
-    if (!n || port < 0 || port >= n->outputCount() || !n->outputTexture(port)) return nullptr;
-    if (m_partial || m_frames.holds(p, port, box)) {
-        // Not a whole frame in the nodes now: copied when the running evaluation ends.
+    if (!n || port < 0 || port >= n->outputCount()) return nullptr;
+    const bool live = n->outputTexture(port) != nullptr;
+    const bool known = m_frames.holds(p, port, box);
+    if (known || m_partial || !live) {
         const gl::Texture2D* copy = m_frames.texture(*m_graph, p, port, box, false);
-        if (!copy) requestEngine(false);
+        // Asked for the first time: copied when the running evaluation ends (a stopped one
+        // holds no whole frame); viewed with no outputs (dropped, or not run yet), a node runs
+        // at the next evaluation, kept, which waits for Apply when updates are not automatic.
+        if (!copy && !known) {
+            if (live)
+                requestEngine(false);
+            else if (box == 0)
+                requestEvaluation();
+        }
         return copy;
     }
     // Copied now, in the engine's context, then back to the caller's: a widget asks inside its
@@ -481,6 +491,24 @@ void Document::codeEdited(const QString& name) {
     nodeEdited(name);
 }
 
+void Document::setKeepIntermediates(bool keep) {
+    if (keep == m_keepIntermediates) return;
+    m_gpu.makeCurrent();
+    m_keepIntermediates = keep;
+    m_frames.setCopyingAfterEachNode(!keep);
+    // Kept again: the dropped outputs are made at the next evaluation; dropped: the next
+    // evaluation (a pass over the whole graph) frees what no later node reads.
+    m_graph->setTransientOutputs(!keep, viewedNodes());
+    requestEvaluation();
+}
+
+std::vector<NodeId> Document::viewedNodes() const {
+    std::vector<NodeId> ids;
+    for (const std::string& path : m_frames.viewedPaths())
+        if (Node* n = findNodeByPath(*m_graph, path)) ids.push_back(outermostNode(*n).id());
+    return ids;
+}
+
 void Document::setAutoUpdate(bool on) {
     if (on != m_autoUpdate) {
         m_autoUpdate = on;
@@ -519,6 +547,8 @@ bool Document::runOnEngineThread(const std::function<bool()>& pause) {
     const unsigned request = m_requests;  // not changed while this thread has the engine
     const bool evaluates = m_evaluateWanted;
     if (evaluates) {
+        // Dropping intermediates: what the views show stays (and runs again if it was dropped).
+        if (!m_keepIntermediates) m_graph->setTransientOutputs(true, viewedNodes());
         QElapsedTimer cpu;
         cpu.start();
         bool complete = true;

@@ -140,7 +140,16 @@ public:
 
     /** @name Evaluation
      *  @{ */
-    /** @brief When off, edits wait for evaluateNow() (the "apply" button). */
+    /**
+     * @brief Whether every node's outputs stay (on, the default: any edit re-runs only what it
+     *        reaches). Off, the outputs no later node reads are freed once read, as in batch
+     *        renders (Graph::setTransientOutputs): GPU memory follows the graph's width, the
+     *        viewed nodes and the thumbnails stay (as copies), and an edit re-runs the dropped
+     *        nodes upstream of it.
+     */
+    bool keepsIntermediates() const { return m_keepIntermediates; }
+    void setKeepIntermediates(bool keep);
+    /** @brief When off, edits wait for apply() (the "apply" button). */
     bool autoUpdate() const { return m_autoUpdate; }
     void setAutoUpdate(bool on);
     bool needsApply() const { return m_needsApply; }
@@ -219,6 +228,8 @@ private:
     void codeEdited(const QString& name);
     void collectTimings();
     const gl::Texture2D* copyOf(const QString& path, int port, int box);
+    /** The top-level nodes whose outputs the views show (kept when intermediates are dropped). */
+    std::vector<NodeId> viewedNodes() const;
     /** Asks the engine thread to evaluate (when @p evaluate) and to copy what is shown. */
     void requestEngine(bool evaluate);
     /** The engine thread's job: see EngineThread::Job. */
@@ -246,8 +257,11 @@ private:
     bool m_partial = false;    // an evaluation stopped between nodes: outputs are a mix
     double m_runningMs = 0.0;  // CPU time of the steps of the evaluation in progress
     int m_stopped = 0;
+    bool m_keepIntermediates = true;
     static constexpr int kThumbnailBox = 160;
     FrameStore m_frames;
+    // The copies after a node run outside its timing: observers end in reverse order.
+    ApplyObservers m_observers{{&m_frames, &m_watch}};
     QTimer m_timingPoll;
     std::deque<qint64> m_evaluationTimes;  // ms since m_clock started, of the last second
     QElapsedTimer m_clock;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gratin/engine/core/Graph.h"
 #include "gratin/engine/core/Grouping.h"
 #include "gratin/engine/core/Node.h"
 #include "gratin/engine/gl/Framebuffer.h"
@@ -15,10 +14,8 @@ namespace {
  *  may be rarer than evaluations during a slider drag. */
 constexpr std::chrono::seconds kForgetAfter{3};
 
-const gl::Texture2D* liveOutput(Graph& graph, const std::string& path, int port) {
-    Node* node = findNodeByPath(graph, path);
-    if (!node || port < 0 || port >= node->outputCount()) return nullptr;
-    return node->outputTexture(port);
+bool hasOutput(const Node* node, int port) {
+    return node && port >= 0 && port < node->outputCount();
 }
 
 /** Copy size: the texture itself, or shrunk (never grown) to fit a box of @p box texels. */
@@ -29,52 +26,11 @@ Size copySize(const gl::Texture2D& from, int box) {
             std::max(1, int(std::lround(from.height() * scale)))};
 }
 
-}  // namespace
-
-FrameStore::~FrameStore() {
-    clear();
-}
-
-const gl::Texture2D* FrameStore::texture(Graph& graph, const std::string& path, int port, int box,
-                                         bool liveIsComplete) {
-    const gl::Texture2D* live = liveOutput(graph, path, port);
-    const Key key{path, port, box};
-    auto it = m_copies.find(key);
-    if (!live) {
-        if (it != m_copies.end()) m_copies.erase(it);
-        return nullptr;
-    }
-    if (it == m_copies.end()) {
-        it = m_copies.emplace(key, Copy{}).first;
-        if (liveIsComplete) copyInto(*live, box, it->second);
-    }
-    it->second.asked = std::chrono::steady_clock::now();
-    return it->second.texture.get();
-}
-
-void FrameStore::present(Graph& graph) {
-    const auto now = std::chrono::steady_clock::now();
-    for (auto it = m_copies.begin(); it != m_copies.end();) {
-        const auto& [path, port, box] = it->first;
-        const gl::Texture2D* live = liveOutput(graph, path, port);
-        if (!live || now - it->second.asked > kForgetAfter) {
-            it = m_copies.erase(it);
-            continue;
-        }
-        copyInto(*live, box, it->second);
-        ++it;
-    }
-}
-
-void FrameStore::clear() {
-    m_copies.clear();
-}
-
-void FrameStore::copyInto(const gl::Texture2D& from, int box, Copy& copy) {
+/** Copies @p from into @p to (made or remade to fit), shrunk to @p box when it is > 0. */
+void copyInto(const gl::Texture2D& from, int box, std::unique_ptr<gl::Texture2D>& to) {
     const Size size = copySize(from, box);
     const bool whole = size == from.size();
     const int levels = whole ? from.levels() : 1;
-    auto& to = copy.texture;
     if (!to || to->size() != size || to->levels() != levels ||
         to->internalFormat() != from.internalFormat())
         to =
@@ -89,6 +45,69 @@ void FrameStore::copyInto(const gl::Texture2D& from, int box, Copy& copy) {
     const gl::Framebuffer read({&from}), draw({to.get()});
     glBlitNamedFramebuffer(read.id(), draw.id(), 0, 0, from.width(), from.height(), 0, 0,
                            size.width, size.height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+}  // namespace
+
+FrameStore::~FrameStore() {
+    clear();
+}
+
+const gl::Texture2D* FrameStore::texture(Graph& graph, const std::string& path, int port, int box,
+                                         bool liveIsComplete) {
+    const Node* node = findNodeByPath(graph, path);
+    const Key key{path, port, box};
+    auto it = m_copies.find(key);
+    if (!hasOutput(node, port)) {
+        if (it != m_copies.end()) m_copies.erase(it);
+        return nullptr;
+    }
+    if (it == m_copies.end()) {
+        it = m_copies.emplace(key, Copy{}).first;
+        if (liveIsComplete && node->outputTexture(port))
+            copyInto(*node->outputTexture(port), box, it->second.texture);
+    }
+    it->second.asked = std::chrono::steady_clock::now();
+    return it->second.texture.get();
+}
+
+std::vector<std::string> FrameStore::viewedPaths() const {
+    std::vector<std::string> paths;
+    for (const auto& [key, copy] : m_copies)
+        if (std::get<2>(key) == 0) paths.push_back(std::get<0>(key));
+    return paths;
+}
+
+void FrameStore::afterApply(const Node& node) {
+    if (!m_afterEachNode || &outermostNode(node) != &node) return;  // groups keep their insides
+    for (auto& [key, copy] : m_copies) {
+        const auto& [path, port, box] = key;
+        if (path == node.name() && hasOutput(&node, port) && node.outputTexture(port))
+            copyInto(*node.outputTexture(port), box, copy.next);
+    }
+}
+
+void FrameStore::present(Graph& graph) {
+    const auto now = std::chrono::steady_clock::now();
+    for (auto it = m_copies.begin(); it != m_copies.end();) {
+        const auto& [path, port, box] = it->first;
+        const Node* node = findNodeByPath(graph, path);
+        Copy& copy = it->second;
+        if (!hasOutput(node, port) || now - copy.asked > kForgetAfter) {
+            it = m_copies.erase(it);
+            continue;
+        }
+        if (copy.next)
+            copy.texture = std::move(copy.next);
+        else if (node->outputTexture(port))
+            copyInto(*node->outputTexture(port), box, copy.texture);
+        // else: its outputs were dropped and it did not run: its copy still holds.
+        ++it;
+    }
+}
+
+void FrameStore::clear() {
+    m_copies.clear();
 }
 
 }  // namespace gratin::workbench

@@ -7,12 +7,10 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
+#include "gratin/engine/core/Graph.h"
 #include "gratin/engine/gl/Texture.h"
-
-namespace gratin {
-class Graph;
-}
 
 namespace gratin::workbench {
 
@@ -23,20 +21,23 @@ namespace gratin::workbench {
  *
  * An output is copied from the first time it is asked for until it has not been for a few
  * seconds. Thumbnails are copies shrunk to a box (one level); views are whole copies, every
- * level. Used with the engine held (see EngineThread), in the engine's context.
+ * level. When outputs are dropped once read (transient outputs), the copies of a node are taken
+ * right after it runs (it is an apply observer), before its outputs go, and shown when the
+ * evaluation ends; a node that did not run keeps its copies. Used with the engine held (see
+ * EngineThread), in the engine's context.
  */
-class FrameStore {
+class FrameStore final : public ApplyObserver {
 public:
     FrameStore() = default;
-    ~FrameStore();
+    ~FrameStore() override;
     FrameStore(const FrameStore&) = delete;
     FrameStore& operator=(const FrameStore&) = delete;
 
     /**
      * @brief The copy of output @p port of node @p path (@p box > 0: shrunk to fit a box of
-     *        that many texels); nullptr when the node has no such output. An output not
-     *        copied yet is copied now when @p liveIsComplete (the nodes hold a whole frame),
-     *        else at the end of the running evaluation.
+     *        that many texels); nullptr when the node has no such output, or none is copied
+     *        yet. An output asked for the first time is copied now when @p liveIsComplete and
+     *        the node holds it, else at the end of the next evaluation.
      */
     const gl::Texture2D* texture(Graph& graph, const std::string& path, int port, int box,
                                  bool liveIsComplete);
@@ -44,7 +45,14 @@ public:
     bool holds(const std::string& path, int port, int box) const {
         return m_copies.contains({path, port, box});
     }
-    /** @brief After a complete evaluation: copies every output asked for lately (call it after
+    /** @brief The nodes shown whole (views and the probe, not thumbnails). */
+    std::vector<std::string> viewedPaths() const;
+    /** @brief Copies right after each node runs (on for transient outputs). */
+    void setCopyingAfterEachNode(bool on) { m_afterEachNode = on; }
+    void beforeApply(const Node&) override {}
+    void afterApply(const Node& node) override;
+    /** @brief After a complete evaluation: shows the copies taken after each node, and copies
+     *         every other output asked for lately that its node holds (call it after
      *         GpuContext::waitForReaders()). */
     void present(Graph& graph);
     /** @brief Frees every copy (another pipeline is open). */
@@ -54,12 +62,12 @@ private:
     using Key = std::tuple<std::string, int, int>;  // path, port, box
     struct Copy {
         std::unique_ptr<gl::Texture2D> texture;
+        std::unique_ptr<gl::Texture2D> next;  // taken after its node ran, shown at present()
         std::chrono::steady_clock::time_point asked;
     };
-    /** Copies @p from into @p copy, shrunk to @p box when it is > 0. */
-    void copyInto(const gl::Texture2D& from, int box, Copy& copy);
 
     std::map<Key, Copy> m_copies;
+    bool m_afterEachNode = false;
 };
 
 }  // namespace gratin::workbench
