@@ -17,6 +17,7 @@ foreach(test_function
         parameterChangeUpdatesTheViewerAndUndoRestoresIt
         fastSliderEditsEndOnTheEnginesRenderOfTheLastValue
         droppedIntermediatesFreeTheirMemoryAndTheViewAndThumbnailsStay
+        aPipelineClosedWhileItEvaluatesStopsBetweenTwoNodes
         savedPipelineReopensIdentical
         compileErrorIsMarkedOnTheRightLineAndTheLastProgramStays
         probeShowsTheExactTexelAndTheViewerDrawsItsToneMappedValue

@@ -610,6 +610,35 @@ private slots:
         doc.undoStack().setClean();
     }
 
+    /** Closing, or opening another pipeline, while the engine thread evaluates: it stops
+     *  between two nodes, and nothing of the old pipeline is drawn or left. */
+    void aPipelineClosedWhileItEvaluatesStopsBetweenTwoNodes() {
+        const std::size_t before = gl::liveTextureBytes();
+        for (int round = 0; round < 2; ++round) {
+            auto w = window();
+            Document& doc = w->document();
+            doc.openText(gainChain(doc.registry(), 24, 1024), "");
+            EngineThread::letGoAll();
+            QTest::qSleep(30);  // a few nodes into the chain
+            QVERIFY(doc.evaluationPending());
+            QElapsedTimer closing;
+            closing.start();
+            if (round == 0) {
+                doc.undoStack().setClean();
+                w.reset();  // the window closed
+            } else {
+                QVERIFY(w->openFile(kExamples + "blend.gratin"));  // another pipeline instead
+                settle();
+                QVERIFY(doc.node("blend") && !doc.node("pass 3"));
+                QVERIFY(!viewerImage(*w).isNull());
+                w.reset();
+            }
+            QVERIFY2(closing.elapsed() < 5000, qPrintable(QString::number(closing.elapsed())));
+        }
+        m_gpu.makeCurrent();
+        QCOMPARE(gl::liveTextureBytes(), before);
+    }
+
     void savedPipelineReopensIdentical() {
         QTemporaryDir dir;
         const QString path = dir.filePath("blend-edited.gratin");
