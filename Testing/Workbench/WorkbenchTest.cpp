@@ -524,14 +524,31 @@ private slots:
         return serializePipeline(graph);
     }
 
+    /** Opens gainChain(@p passes, 512) in @p w, its last node in the viewer; returns its name. */
+    static QString openChainViewingItsEnd(MainWindow& w, int passes) {
+        const QString last = QString("pass %1").arg(passes - 1);
+        w.document().openText(gainChain(w.document().registry(), passes, 512), "");
+        w.viewer().viewer()->setSource({last, 0});
+        settle();
+        return last;
+    }
+
+    /** What the document shows of @p node is the engine's own render of the pipeline's text. */
+    static void compareWithTheEnginesRender(Document& doc, const QString& node) {
+        doc.gpu().makeCurrent();
+        const Image shown = gl::readbackImage(*doc.texture(node, 0));
+        std::unique_ptr<Graph> reference = parsePipeline(doc.text(), doc.registry());
+        reference->evaluate();
+        QCOMPARE(
+            shown.pixels,
+            gl::readbackImage(*reference->findNode(node.toStdString())->outputTexture(0)).pixels);
+    }
+
     void fastSliderEditsEndOnTheEnginesRenderOfTheLastValue() {
         auto w = window();
         Document& doc = w->document();
-        constexpr int kPasses = 24;
-        const QString last = QString("pass %1").arg(kPasses - 1);
-        doc.openText(gainChain(doc.registry(), kPasses, 512), "");
+        const QString last = openChainViewingItsEnd(*w, 24);
         w->scene().selectNodes({"pass 0"});
-        w->viewer().viewer()->setSource({last, 0});
         settle();
         auto* spin = w->parameters().editor("gain")->findChild<QDoubleSpinBox*>();
         QVERIFY(spin);
@@ -557,13 +574,7 @@ private slots:
         QVERIFY(doc.stoppedEvaluations() > stoppedBefore);
         QVERIFY(!viewerImage(*w).isNull());
         // What the viewer shows is the engine's own render of the last value.
-        doc.gpu().makeCurrent();
-        const Image shown = gl::readbackImage(*doc.texture(last, 0));
-        std::unique_ptr<Graph> reference = parsePipeline(doc.text(), doc.registry());
-        reference->evaluate();
-        const Image expected =
-            gl::readbackImage(*reference->findNode(last.toStdString())->outputTexture(0));
-        QCOMPARE(shown.pixels, expected.pixels);
+        compareWithTheEnginesRender(doc, last);
         doc.undoStack().setClean();
     }
 
@@ -571,10 +582,7 @@ private slots:
         auto w = window();
         Document& doc = w->document();
         constexpr int kPasses = 12;
-        const QString last = QString("pass %1").arg(kPasses - 1);
-        doc.openText(gainChain(doc.registry(), kPasses, 512), "");
-        w->viewer().viewer()->setSource({last, 0});
-        settle();
+        const QString last = openChainViewingItsEnd(*w, kPasses);
         const QImage shown = viewerImage(*w);
         const std::size_t kept = gl::liveTextureBytes();
         auto* keep = w->findChild<QAction*>("keepIntermediates");
@@ -596,12 +604,7 @@ private slots:
         settle();
         doc.gpu().makeCurrent();
         QVERIFY(gl::readbackImage(*doc.thumbnail("pass 5")).pixels != before.pixels);
-        std::unique_ptr<Graph> reference = parsePipeline(doc.text(), doc.registry());
-        reference->evaluate();
-        QCOMPARE(
-            gl::readbackImage(*doc.texture(last, 0)).pixels,
-            gl::readbackImage(*reference->findNode(last.toStdString())->outputTexture(0)).pixels);
-        reference.reset();
+        compareWithTheEnginesRender(doc, last);
         // Kept again: every node holds its outputs after the next evaluation.
         keep->trigger();
         settle();
