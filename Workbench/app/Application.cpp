@@ -1,17 +1,12 @@
 #include "Application.h"
 
-#include <QAbstractEventDispatcher>
 #include <QThread>
 
 #include "document/EngineThread.h"
 
 namespace gratin::workbench {
 
-Application::Application(int& argc, char** argv) : QApplication(argc, argv) {
-    // Code outside any event (start-up) may hold the engine: the loop lets go before it sleeps.
-    connect(QAbstractEventDispatcher::instance(), &QAbstractEventDispatcher::aboutToBlock, this,
-            [] { EngineThread::letGoAll(); });
-}
+Application::Application(int& argc, char** argv) : QApplication(argc, argv) {}
 
 bool Application::notify(QObject* receiver, QEvent* event) {
     if (QThread::currentThread() != thread()) return QApplication::notify(receiver, event);

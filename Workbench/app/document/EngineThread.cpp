@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "gratin/engine/core/Error.h"
 #include "gratin/engine/core/Log.h"
 
 namespace gratin::workbench {
@@ -37,6 +38,8 @@ EngineThread::~EngineThread() {
 
 void EngineThread::hold() {
     if (m_uiHolds) return;
+    if (std::this_thread::get_id() == m_thread.get_id())
+        throw LogicError("the engine thread asked for the engine it has (a UI call in a job)");
     m_uiWaiting = true;  // the worker's pause: it stops after the node it runs
     std::unique_lock lock(m_mutex);
     m_changed.wait(lock, [&] { return m_owner == Owner::Nobody; });

@@ -71,8 +71,10 @@ public:
         const bool m_wasHeld;
     };
     /** @brief Every engine thread of the process not held now: the application lets go of
-     *         them after an event; and of all of them before the event loop sleeps. */
+     *         them after an event. */
     static std::vector<EngineThread*> notHeld();
+    /** @brief Lets go of every engine thread: for code outside the event loop that now waits
+     *         for the engine thread (a test). GpuContext does it before the loop sleeps. */
     static void letGoAll();
     /** @} */
 

@@ -1,5 +1,6 @@
 #include "document/GpuContext.h"
 
+#include <QAbstractEventDispatcher>
 #include <QCoreApplication>
 #include <QGuiApplication>
 #include <QSurfaceFormat>
@@ -38,6 +39,9 @@ GpuContext::GpuContext() {
                     QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     m_drawer = std::make_unique<TextureDrawer>();
     m_engine = std::make_unique<EngineThread>(m_context, m_surface);
+    // Code outside any event (start-up) may hold the engine: the loop lets go before it sleeps.
+    QObject::connect(QAbstractEventDispatcher::instance(), &QAbstractEventDispatcher::aboutToBlock,
+                     &m_surface, [this] { m_engine->letGo(); });
 }
 
 GpuContext::~GpuContext() {
