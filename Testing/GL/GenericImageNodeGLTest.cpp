@@ -10,6 +10,7 @@
 #include "gratin/engine/generic/GenericImageNode.h"
 #include "gratin/engine/gl/GpuTransfer.h"
 #include "gratin/engine/io/ImageFile.h"
+#include "gratin/engine/io/NodeFile.h"
 #include "gratin/engine/io/PipelineFile.h"
 #include "gratin/nodes/ImageLoaderNode.h"
 
@@ -179,6 +180,29 @@ TEST_F(GenericImageNodeTest, OutputPrecisionSetsTheFormatMemoryAndWhatIsKept) {
     EXPECT_EQ(dynamic_cast<GenericImageNode&>(*reread->findNode("reader")).outputPrecision(),
               OutputPrecision::Rgba32f);
     EXPECT_THROW(source.setSetting("precision", "rgb8"), Error);
+}
+
+TEST_F(GenericImageNodeTest, ANodeTypeInHalfFloatsKeepsAnInstanceSetBackToFullFloats) {
+    // A node type saved from a node in half floats: its instances start in half floats.
+    auto node = registry().create(GenericImageNode::kTypeId, GenericImageNode::kVersion);
+    node->setSetting("precision", "rgba16f");
+    NodeTypeInfo info;
+    info.id = "user.half";
+    info.version = 1;
+    info.name = "Half";
+    const std::string file = (m_dir / "half.gratin-node").string();
+    saveNodeFile(*node, info, file);
+    NodeRegistry types;
+    types.add(loadNodeFile(file, registry()));
+    Graph graph;
+    graph.addNode(types.create("user.half", 1), "h");
+    EXPECT_EQ(graph.findNode("h")->settings().at("precision").text(), "rgba16f");
+    // Set back to the default, the file omits it, and it reads back as the default.
+    graph.findNode("h")->setSetting("precision", "rgba32f");
+    const std::string text = serializePipeline(graph);
+    EXPECT_EQ(text.find("precision="), std::string::npos);
+    EXPECT_EQ(parsePipeline(text, types)->findNode("h")->settings().at("precision").text(),
+              "rgba32f");
 }
 
 TEST_F(GenericImageNodeTest, EveryParameterTypeReachesItsUniform) {

@@ -34,6 +34,7 @@
 #include <QTreeWidget>
 #include <QUrl>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <thread>
 
@@ -533,6 +534,15 @@ private slots:
         return last;
     }
 
+    /** How long the engine thread takes to evaluate the chain open in @p w again from its
+     *  first node: what the threading tests scale their waits by (llvmpipe or a GPU). */
+    static std::chrono::microseconds wholeChainTime(MainWindow& w) {
+        Document& doc = w.document();
+        doc.setParameter("pass 0", "gain", {0.999});
+        settle();
+        return std::chrono::microseconds(std::lround(doc.lastEvaluationMilliseconds() * 1e3));
+    }
+
     /** What the document shows of @p node is the engine's own render of the pipeline's text. */
     static void compareWithTheEnginesRender(Document& doc, const QString& node) {
         doc.gpu().makeCurrent();
@@ -552,17 +562,18 @@ private slots:
         settle();
         auto* spin = w->parameters().editor("gain")->findChild<QDoubleSpinBox*>();
         QVERIFY(spin);
+        // A drag: each value its own event, a quarter of an evaluation of the chain apart, so
+        // that each edit finds one running (the window's own events, its repaints, wait for
+        // the end: they would give the engine thread the time to finish).
+        const auto interval = wholeChainTime(*w) / 4;
         int evaluations = 0;
         connect(&doc, &Document::evaluated, this, [&] { ++evaluations; });
         const int stoppedBefore = doc.stoppedEvaluations();
-        // A drag: each value its own event, a few milliseconds apart, shorter than one
-        // evaluation of the chain, so each edit finds one running.
         constexpr int kEdits = 40;
         for (int i = 1; i <= kEdits; ++i) {
             spin->setValue(1.0 - 0.01 * i);
             EngineThread::letGoAll();  // the event handled: the engine thread goes on
-            QTest::qSleep(4);
-            QCoreApplication::processEvents();
+            std::this_thread::sleep_for(interval);
         }
         settle();
         QCOMPARE(spin->value(), 1.0 - 0.01 * kEdits);
@@ -617,15 +628,25 @@ private slots:
      *  between two nodes, and nothing of the old pipeline is drawn or left. */
     void aPipelineClosedWhileItEvaluatesStopsBetweenTwoNodes() {
         const std::size_t before = gl::liveTextureBytes();
+        std::chrono::microseconds whole{};
+        {
+            auto w = window();
+            openChainViewingItsEnd(*w, 24);
+            whole = wholeChainTime(*w);
+            w->document().undoStack().setClean();
+        }
         for (int round = 0; round < 2; ++round) {
             auto w = window();
             Document& doc = w->document();
-            doc.openText(gainChain(doc.registry(), 24, 1024), "");
+            doc.openText(gainChain(doc.registry(), 24, 512), "");
             EngineThread::letGoAll();
-            QTest::qSleep(30);  // a few nodes into the chain
+            // A quarter of an evaluation in (the first also compiles): taking the engine stops
+            // it between two nodes, before the last.
+            std::this_thread::sleep_for(whole / 4);
             QVERIFY(doc.evaluationPending());
-            QElapsedTimer closing;
-            closing.start();
+            QVERIFY(!doc.node("pass 23")->outputTexture(0));
+            EngineThread::letGoAll();
+            std::this_thread::sleep_for(whole / 8);
             if (round == 0) {
                 doc.undoStack().setClean();
                 w.reset();  // the window closed
@@ -636,7 +657,6 @@ private slots:
                 QVERIFY(!viewerImage(*w).isNull());
                 w.reset();
             }
-            QVERIFY2(closing.elapsed() < 5000, qPrintable(QString::number(closing.elapsed())));
         }
         m_gpu.makeCurrent();
         QCOMPARE(gl::liveTextureBytes(), before);

@@ -543,7 +543,10 @@ void MainWindow::compareVariantsOfSelection() {
         QInputDialog::getItem(this, tr("Compare variants"),
                               tr("Parameter of %1:").arg(selected.front()), names, 0, false, &ok);
     if (!ok) return;
-    const Parameter* p = node->parameters().find(parameter.toStdString());
+    // Found again: the dialog's loop let the engine thread have the pipeline meanwhile.
+    node = m_doc->node(selected.front());
+    const Parameter* p = node ? node->parameters().find(parameter.toStdString()) : nullptr;
+    if (!p) return;
     const double lo = p->minimum(), hi = p->maximum();
     const QString suggested = QStringLiteral("%1, %2, %3").arg(lo).arg((lo + hi) / 2).arg(hi);
     const QString text = QInputDialog::getText(

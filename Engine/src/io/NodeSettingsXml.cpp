@@ -62,6 +62,9 @@ void readDeclared(const SettingsReader& r, const pugi::xml_node& settings, Node&
         if (!a) {
             if (s.required())
                 r.fail(settings, "missing attribute '" + s.name() + "' (" + s.help() + ")");
+            // Omitted because it was at its default: so it is, whatever the node held before
+            // (a node type's file may have set another).
+            if (s.omittedAtDefault()) node.setSetting(s.name(), s.defaultText());
             continue;
         }
         std::string value;

@@ -170,7 +170,13 @@ const gl::Texture2D* Document::copyOf(const QString& path, int port, int box) {
     QOpenGLContext* caller = QOpenGLContext::currentContext();
     QSurface* surface = caller ? caller->surface() : nullptr;
     m_gpu.makeCurrent();
-    const gl::Texture2D* copy = m_frames.texture(*m_graph, p, port, box, true);
+    const gl::Texture2D* copy = nullptr;
+    try {
+        copy = m_frames.texture(*m_graph, p, port, box, true);
+        m_gpu.publishFrame();   // the caller's context samples the copy after it is made
+    } catch (const Error& e) {  // past the texture budget: no copy, and the reason logged
+        logError("cannot show node '" + p + "': " + e.what());
+    }
     if (caller && caller != QOpenGLContext::currentContext()) caller->makeCurrent(surface);
     return copy;
 }
@@ -546,32 +552,35 @@ void Document::requestEngine(bool evaluate) {
 bool Document::runOnEngineThread(const std::function<bool()>& pause) {
     const unsigned request = m_requests;  // not changed while this thread has the engine
     const bool evaluates = m_evaluateWanted;
+    // Whatever fails (an output past the texture budget), the job ends and the UI hears of it:
+    // a request is never left pending.
+    try {
+        if (evaluates) {
+            // Dropping intermediates: what the views show stays (runs again if it was dropped).
+            if (!m_keepIntermediates) m_graph->setTransientOutputs(true, viewedNodes());
+            QElapsedTimer cpu;
+            cpu.start();
+            const bool complete = m_graph->evaluate(pause).complete;
+            m_runningMs += double(cpu.nsecsElapsed()) * 1e-6;
+            if (!complete) {
+                m_partial = true;
+                ++m_stopped;
+                return false;
+            }
+            m_lastEvaluationMs = m_runningMs;
+            noteEmptyDraws();  // waits for the draws' answers: here, not on the UI thread
+        }
+        m_gpu.waitForReaders();
+        m_frames.present(*m_graph);
+        m_gpu.publishFrame();
+    } catch (const std::exception& e) {
+        logError(std::string("evaluation stopped: ") + e.what());
+    }
     if (evaluates) {
-        // Dropping intermediates: what the views show stays (and runs again if it was dropped).
-        if (!m_keepIntermediates) m_graph->setTransientOutputs(true, viewedNodes());
-        QElapsedTimer cpu;
-        cpu.start();
-        bool complete = true;
-        try {
-            complete = m_graph->evaluate(pause).complete;
-        } catch (const std::exception& e) {
-            logError(std::string("evaluation stopped: ") + e.what());
-        }
-        m_runningMs += double(cpu.nsecsElapsed()) * 1e-6;
-        if (!complete) {
-            m_partial = true;
-            ++m_stopped;
-            return false;
-        }
-        m_lastEvaluationMs = m_runningMs;
         m_runningMs = 0.0;
         m_partial = false;
         m_evaluateWanted = false;
-        noteEmptyDraws();  // waits for the draws' answers: here, not on the UI thread
     }
-    m_gpu.waitForReaders();
-    m_frames.present(*m_graph);
-    m_gpu.publishFrame();
     QMetaObject::invokeMethod(
         this, [this, request, evaluates] { evaluationEnded(request, evaluates); },
         Qt::QueuedConnection);
@@ -580,12 +589,14 @@ bool Document::runOnEngineThread(const std::function<bool()>& pause) {
 
 void Document::evaluationEnded(unsigned request, bool graphRan) {
     m_gpu.engine().hold();
-    if (request == m_requests) m_evaluationQueued = false;
+    const bool latest = request == m_requests;
+    if (latest) m_evaluationQueued = false;
     if (!graphRan) {  // only copies of what is shown
         emit frameReady();
         return;
     }
-    for (const RunningNode& slow : m_watch.evaluationEnded())
+    // An older request's end must not end the watch over newer code, not run yet.
+    for (const RunningNode& slow : latest ? m_watch.evaluationEnded() : std::vector<RunningNode>{})
         logWarning("node '" + slow.node + "' took " +
                    formatDouble(std::round(slow.seconds * 10) / 10) + " s to evaluate, past the " +
                    formatDouble(m_watch.limitSeconds()) + " s limit (a loop that runs too long?)");
@@ -622,6 +633,8 @@ void Document::noteEmptyDraws() {
 }
 
 void Document::collectTimings() {
+    // A poll never stops an evaluation: it waits for the next turn if the engine is busy.
+    if (!m_gpu.engine().held() && !m_gpu.engine().tryHold()) return;
     m_gpu.makeCurrent();
     if (m_timer.collect() > 0) emit timingsUpdated();
     if (m_timer.pending() == 0) m_timingPoll.stop();

@@ -173,7 +173,10 @@ public:
     /** @brief Evaluations during the last second. */
     double framesPerSecond() const;
     /** @brief Evaluations stopped between two nodes for an edit (they went on afterwards). */
-    int stoppedEvaluations() const { return m_stopped; }
+    int stoppedEvaluations() const {
+        m_gpu.engine().hold();
+        return m_stopped;
+    }
     /** @brief CPU time of the last evaluation (issuing the GPU work), in the engine thread. */
     double lastEvaluationMilliseconds() const {
         m_gpu.engine().hold();

@@ -48,6 +48,15 @@ void EngineThread::hold() {
     m_uiHolds = true;
 }
 
+bool EngineThread::tryHold() {
+    if (m_uiHolds) return true;
+    std::lock_guard lock(m_mutex);
+    if (m_owner != Owner::Nobody) return false;
+    m_owner = Owner::Ui;
+    m_uiHolds = true;
+    return true;
+}
+
 void EngineThread::letGo() {
     if (!m_uiHolds) return;
     // A context is current in one thread at a time: the worker makes it current next.

@@ -48,6 +48,8 @@ public:
      *  @{ */
     /** @brief Takes the engine (no-op when held): waits for the worker to stop between nodes. */
     void hold();
+    /** @brief Takes the engine only if the worker is not using it; returns whether held. */
+    bool tryHold();
     /** @brief Gives the engine to the worker (no-op when not held). */
     void letGo();
     bool held() const { return m_uiHolds; }

@@ -23,8 +23,8 @@ struct RunningNode {
  *        whose evaluation runs past a limit (a shader that loops for minutes on a software
  *        renderer, or for ever). While one does, a watchdog thread writes its name to a marker
  *        file beside the autosave, so that a forced kill leaves it for the recovery to name; the
- *        marker goes once the node ends. The UI thread is the one stuck, so the thread only writes
- *        a file.
+ *        marker goes once the node ends. The engine thread is the one stuck (and the UI's next
+ *        edit waits for it), so the watchdog only writes a file.
  *
  * Draws are queued: a node's GPU work ends later than its apply(). After new code
  * (expectNewCode()) each node of the next evaluation is therefore waited for (glFinish), so that

@@ -13,6 +13,7 @@ namespace {
 /** How long an output nobody asks for is still copied: the viewer asks at each repaint, which
  *  may be rarer than evaluations during a slider drag. */
 constexpr std::chrono::seconds kForgetAfter{3};
+constexpr int kForgetAfterFrames = 2;
 
 bool hasOutput(const Node* node, int port) {
     return node && port >= 0 && port < node->outputCount();
@@ -68,6 +69,7 @@ const gl::Texture2D* FrameStore::texture(Graph& graph, const std::string& path, 
             copyInto(*node->outputTexture(port), box, it->second.texture);
     }
     it->second.asked = std::chrono::steady_clock::now();
+    it->second.presentsSinceAsked = 0;
     return it->second.texture.get();
 }
 
@@ -76,6 +78,12 @@ std::vector<std::string> FrameStore::viewedPaths() const {
     for (const auto& [key, copy] : m_copies)
         if (std::get<2>(key) == 0) paths.push_back(std::get<0>(key));
     return paths;
+}
+
+void FrameStore::setCopyingAfterEachNode(bool on) {
+    m_afterEachNode = on;
+    if (on) return;
+    for (auto& [key, copy] : m_copies) copy.next.reset();  // a stopped pass's: older than live
 }
 
 void FrameStore::afterApply(const Node& node) {
@@ -93,7 +101,11 @@ void FrameStore::present(Graph& graph) {
         const auto& [path, port, box] = it->first;
         const Node* node = findNodeByPath(graph, path);
         Copy& copy = it->second;
-        if (!hasOutput(node, port) || now - copy.asked > kForgetAfter) {
+        // Forgotten when nobody asked for a while and for a few frames, unless it cannot be
+        // made again (its node's outputs were dropped).
+        const bool forgotten = ++copy.presentsSinceAsked > kForgetAfterFrames &&
+                               now - copy.asked > kForgetAfter && node && node->outputTexture(port);
+        if (!hasOutput(node, port) || forgotten) {
             it = m_copies.erase(it);
             continue;
         }

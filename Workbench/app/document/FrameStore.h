@@ -20,7 +20,8 @@ namespace gratin::workbench {
  *        and read these while the next evaluation writes the nodes' own textures.
  *
  * An output is copied from the first time it is asked for until it has not been for a few
- * seconds. Thumbnails are copies shrunk to a box (one level); views are whole copies, every
+ * seconds and a few frames (views ask when they repaint, after each frame), while its node
+ * holds it. Thumbnails are copies shrunk to a box (one level); views are whole copies, every
  * level. When outputs are dropped once read (transient outputs), the copies of a node are taken
  * right after it runs (it is an apply observer), before its outputs go, and shown when the
  * evaluation ends; a node that did not run keeps its copies. Used with the engine held (see
@@ -48,7 +49,7 @@ public:
     /** @brief The nodes shown whole (views and the probe, not thumbnails). */
     std::vector<std::string> viewedPaths() const;
     /** @brief Copies right after each node runs (on for transient outputs). */
-    void setCopyingAfterEachNode(bool on) { m_afterEachNode = on; }
+    void setCopyingAfterEachNode(bool on);
     void beforeApply(const Node&) override {}
     void afterApply(const Node& node) override;
     /** @brief After a complete evaluation: shows the copies taken after each node, and copies
@@ -64,6 +65,7 @@ private:
         std::unique_ptr<gl::Texture2D> texture;
         std::unique_ptr<gl::Texture2D> next;  // taken after its node ran, shown at present()
         std::chrono::steady_clock::time_point asked;
+        int presentsSinceAsked = 0;
     };
 
     std::map<Key, Copy> m_copies;

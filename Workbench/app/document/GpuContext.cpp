@@ -48,7 +48,7 @@ GpuContext::~GpuContext() {
     m_engine.reset();
     makeCurrent();
     if (m_fence) glDeleteSync(m_fence);
-    for (GLsync reader : m_readers) glDeleteSync(reader);
+    for (const auto& [context, reader] : m_readers) glDeleteSync(reader);
     m_drawer.reset();
     m_context.doneCurrent();
 }
@@ -66,14 +66,17 @@ void GpuContext::publishFrame() {
 
 void GpuContext::drawTexture(const gl::Texture2D& texture, const TexturePlacement& placement,
                              const ViewSettings& settings, const gl::Texture2D* b, float wipeX) {
+    m_engine->hold();  // the fences are the engine's (held already by whoever asked the copy)
     if (m_fence) glWaitSync(m_fence, 0, GL_TIMEOUT_IGNORED);
     m_drawer->draw(texture, placement, settings, b, wipeX);
-    m_readers.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+    GLsync& reader = m_readers[QOpenGLContext::currentContext()];
+    if (reader) glDeleteSync(reader);
+    reader = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     glFlush();  // the engine's context waits on it
 }
 
 void GpuContext::waitForReaders() {
-    for (GLsync reader : m_readers) {
+    for (const auto& [context, reader] : m_readers) {
         glWaitSync(reader, 0, GL_TIMEOUT_IGNORED);
         glDeleteSync(reader);
     }

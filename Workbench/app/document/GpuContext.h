@@ -5,8 +5,8 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QString>
+#include <map>
 #include <memory>
-#include <vector>
 
 #include "document/EngineThread.h"
 #include "viewer/TextureDrawer.h"
@@ -68,7 +68,8 @@ private:
     QOpenGLContext m_context;
     QString m_description;
     GLsync m_fence = nullptr;
-    std::vector<GLsync> m_readers;  // fences after widgets' draws, in their contexts
+    // The newest fence after a widget's draw, per context (a context's commands end in order).
+    std::map<const QOpenGLContext*, GLsync> m_readers;
     std::unique_ptr<TextureDrawer> m_drawer;
     std::unique_ptr<EngineThread> m_engine;  // last: stopped before the context goes
 };

@@ -17,11 +17,12 @@ ViewerWidget::ViewerWidget(Document& doc, QWidget* parent) : QOpenGLWidget(paren
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(160, 120);
-    connect(&doc, &Document::evaluated, this, [this] {
+    // A new frame, or the first copy of a newly viewed output: fitted, probed and drawn anew.
+    connect(&doc, &Document::frameReady, this, [this] {
         if (m_fitted) fit();
         updateProbe();
+        update();
     });
-    connect(&doc, &Document::frameReady, this, [this] { update(); });
     connect(&doc, &Document::structureChanged, this, [this] { update(); });
 }
 
