@@ -111,8 +111,8 @@ void EngineThread::run() {
         }
         m_context.doneCurrent();
         lock.lock();
-        // Not done: it goes on next time, unless the owner asked anew meanwhile (it cannot
-        // while the worker has the engine, but a job may be asked for by another owner).
+        // Stopped between two nodes: queued again, to go on from there. (Its owner cannot have
+        // asked anew meanwhile: asking needs the engine, which this thread had.)
         if (!done) m_jobs.try_emplace(owner, std::move(job));
         m_owner = Owner::Nobody;
         m_changed.notify_all();
